@@ -1,0 +1,28 @@
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+
+# Functions shared by the command line and (later) Plumb Studio: every job the GUI runs is one
+# of these, so no logic lives only in a widget.
+add_library(plumb_app_core STATIC
+  core/ErrorText.cpp
+  core/ParameterCatalog.cpp
+  core/PrepareJob.cpp
+  core/SynthJob.cpp
+)
+target_include_directories(plumb_app_core PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(plumb_app_core PUBLIC plumb_desktop Qt5::Core)
+target_compile_definitions(plumb_app_core PUBLIC PLUMB_VERSION_STRING="${PROJECT_VERSION}")
+plumb_set_warnings(plumb_app_core)
+
+add_executable(plumb
+  cli/main.cpp
+  cli/CliSupport.cpp
+  cli/DemoCommand.cpp
+  cli/ExportCommand.cpp
+  cli/InspectCommand.cpp
+  cli/PrepareCommand.cpp
+  cli/SynthCommand.cpp
+)
+target_link_libraries(plumb PRIVATE plumb_app_core)
+
+plumb_set_warnings(plumb)
+install(TARGETS plumb RUNTIME DESTINATION bin)

@@ -1,0 +1,15 @@
+#pragma once
+// The `plumb` subcommands. Each takes its arguments with the subcommand name first and
+// returns the process exit code.
+
+#include <QStringList>
+
+namespace plumb::cli {
+
+int synthCommand(const QStringList& arguments);
+int prepareCommand(const QStringList& arguments);
+int inspectCommand(const QStringList& arguments);
+int exportCommand(const QStringList& arguments);
+int demoCommand(const QStringList& arguments);
+
+}  // namespace plumb::cli

@@ -1,0 +1,58 @@
+// plumb: the command line of Plumb. Each subcommand calls the same app/core functions as
+// Plumb Studio.
+
+#include <QCoreApplication>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+
+namespace {
+
+void printUsage() {
+  std::printf(
+      "Usage: plumb <command> [options]\n\n"
+      "Commands:\n"
+      "  synth apartment|lab -o DIR   generate a building (model.glb + truth.json)\n"
+      "  prepare MODEL -o PACK        build a registration pack from a building model\n"
+      "  inspect PACK                 print a pack's manifest and verify its hash\n"
+      "  export PACK --ply DIR        write the pack's point clouds as PLY files\n"
+      "  demo                         run the whole pipeline on the bundled sample site\n\n"
+      "Run 'plumb <command> --help' for a command's options.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName(QStringLiteral("plumb"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(PLUMB_VERSION_STRING));
+  const QStringList args = QCoreApplication::arguments();
+  if (args.size() < 2 || args[1] == QLatin1String("--help") || args[1] == QLatin1String("-h")) {
+    printUsage();
+    return args.size() < 2 ? plumb::cli::kExitUsage : plumb::cli::kExitOk;
+  }
+  if (args[1] == QLatin1String("--version")) {
+    std::printf("plumb %s\n", PLUMB_VERSION_STRING);
+    return 0;
+  }
+  const std::map<QString, std::function<int(const QStringList&)>> commands = {
+      {QStringLiteral("synth"), plumb::cli::synthCommand},
+      {QStringLiteral("prepare"), plumb::cli::prepareCommand},
+      {QStringLiteral("inspect"), plumb::cli::inspectCommand},
+      {QStringLiteral("export"), plumb::cli::exportCommand},
+      {QStringLiteral("demo"), plumb::cli::demoCommand},
+  };
+  const auto it = commands.find(args[1]);
+  if (it == commands.end()) {
+    std::fprintf(stderr, "plumb: unknown command '%s'\n\n", qPrintable(args[1]));
+    printUsage();
+    return plumb::cli::kExitUsage;
+  }
+  QStringList rest = args.mid(1);
+  rest[0] = QStringLiteral("plumb ") + args[1];
+  return it->second(rest);
+}

@@ -1,0 +1,75 @@
+#include "core/ParameterCatalog.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "headset/common/Error.h"
+
+namespace plumb {
+namespace {
+
+std::string shortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+}  // namespace
+
+const std::vector<ParameterSpec>& packParameterSpecs() {
+  using P = PackParameters;
+  static const std::vector<ParameterSpec> specs = {
+      {"grid", "Coarse cell size for the geometry-presence filter", "m", 0.5, 100, &P::gridM},
+      {"probe", "Probe lattice spacing", "m", 0.05, 10, &P::probeM},
+      {"rays", "Rays cast per probe for the inner shell", "rays", 6, 100000, nullptr, &P::rays},
+      {"base", "Base voxel size (ICP level)", "m", 0.005, 2, &P::baseM},
+      {"fine", "Fine voxel size (precision RANSAC level)", "m", 0.005, 4, &P::fineM},
+      {"coarse", "Coarse voxel size (room search level)", "m", 0.005, 8, &P::coarseM},
+      {"normal-radius", "Normal radius as a multiple of the level's voxel", "x voxel", 0.5, 20,
+       &P::normalRadiusFactor},
+      {"normal-neighbors", "Nearest points used for a normal", "points", 3, 1000, nullptr,
+       &P::normalMaxNeighbors},
+      {"fpfh-radius", "FPFH radius as a multiple of the level's voxel", "x voxel", 1, 50,
+       &P::fpfhRadiusFactor},
+      {"clearance", "Probes closer than this to a surface are dropped", "m", 0, 5,
+       &P::probeClearanceM},
+      {"visibility-radius", "Longest probe-to-probe sight line tested", "m", 0.5, 200,
+       &P::visibilityRadiusM},
+      {"sight-lines", "Sight lines sampled per probe", "lines", 1, 10000, nullptr,
+       &P::visibilityPairsPerProbe},
+      {"merge-visibility", "Share of sight lines seen between two clusters to merge them", "",
+       0.01, 1, &P::mergeVisibility},
+      {"min-workspace-probes", "Smaller clusters join a neighbour or are dropped", "probes", 1,
+       100000, nullptr, &P::minWorkspaceProbes},
+      {"max-range", "Longest shell ray kept (0 = no limit)", "m", 0, 1000, &P::maxRangeM},
+      {"seed", "Random seed for ray directions and sight lines", "", 0, 1e15, nullptr, nullptr,
+       &P::seed},
+  };
+  return specs;
+}
+
+double parameterValue(const PackParameters& parameters, const ParameterSpec& spec) {
+  if (spec.real != nullptr) return parameters.*spec.real;
+  if (spec.integer != nullptr) return parameters.*spec.integer;
+  return double(parameters.*spec.count);
+}
+
+void setParameterValue(PackParameters& parameters, const ParameterSpec& spec, double value) {
+  if (!(value >= spec.minimum && value <= spec.maximum)) {
+    throw Error(ErrorCode::InvalidArgument, {},
+                std::string("--") + spec.option + " must be between " +
+                    shortNumber(spec.minimum) + " and " + shortNumber(spec.maximum));
+  }
+  if (spec.real != nullptr) {
+    parameters.*spec.real = value;
+  } else {
+    if (value != std::floor(value))
+      throw Error(ErrorCode::InvalidArgument, {},
+                  std::string("--") + spec.option + " must be a whole number");
+    if (spec.integer != nullptr) parameters.*spec.integer = int(value);
+    else parameters.*spec.count = std::uint64_t(value);
+  }
+}
+
+}  // namespace plumb

@@ -1,0 +1,2 @@
+add_subdirectory(headset)
+add_subdirectory(desktop)

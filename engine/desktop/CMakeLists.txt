@@ -1,0 +1,35 @@
+# Desktop-side engine: model import (web-ifc, assimp), probe ray casting (Embree), pack
+# writing, synthetic buildings and exports. Each third-party engine is hidden behind one small
+# interface (import/ModelImporter.h, raycast/RayScene.h).
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+
+add_library(plumb_desktop STATIC
+  eval/AdjustedRandIndex.cpp
+  eval/RoomTruth.cpp
+  eval/WorkspaceScore.cpp
+  export/PlyExport.cpp
+  import/AssimpReader.cpp
+  import/GazeboWorldReader.cpp
+  import/IfcReader.cpp
+  import/ModelImporter.cpp
+  model/Model.cpp
+  pack/PackWriter.cpp
+  prep/Louvain.cpp
+  prep/ProbeField.cpp
+  prep/ShellSampler.cpp
+  prep/SitePreparation.cpp
+  prep/SpaceContainment.cpp
+  prep/SphereDirections.cpp
+  prep/VisibilityGraph.cpp
+  prep/WorkspaceClustering.cpp
+  raycast/RayScene.cpp
+)
+target_link_libraries(plumb_desktop PUBLIC plumb_headset PRIVATE embree assimp::assimp)
+target_compile_definitions(plumb_desktop PRIVATE
+  PLUMB_SOURCE_IFC_EXPORTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/import/ifc")
+plumb_set_warnings(plumb_desktop)
+
+install(FILES import/ifc/ifc-export.mjs import/ifc/package.json import/ifc/package-lock.json
+        DESTINATION share/plumb/ifc OPTIONAL)
+install(DIRECTORY import/ifc/node_modules DESTINATION share/plumb/ifc OPTIONAL)

@@ -1,0 +1,176 @@
+#include "desktop/raycast/RayScene.h"
+
+#include <embree3/rtcore.h>
+
+#include <string>
+
+#include "headset/common/Error.h"
+
+namespace plumb {
+namespace {
+
+void reportEmbreeError(void* /*user*/, RTCError code, const char* message) {
+  // Embree calls this on internal errors; they surface as exceptions at the call site below.
+  (void)code;
+  (void)message;
+}
+
+Vec3f closestPointOnTriangle(const Vec3f& p, const Vec3f& a, const Vec3f& b, const Vec3f& c) {
+  // Ericson, Real-Time Collision Detection, 5.1.5.
+  const Vec3f ab = b - a, ac = c - a, ap = p - a;
+  const float d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3f bp = p - b;
+  const float d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const Vec3f cp = p - c;
+  const float d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const float denom = 1.0f / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+struct ClosestQueryState {
+  const TriangleMesh* mesh;
+  ClosestPoint* result;
+};
+
+bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
+  auto* state = static_cast<ClosestQueryState*>(args->userPtr);
+  const Triangle& t = state->mesh->triangles[args->primID];
+  const Vec3f q(args->query->x, args->query->y, args->query->z);
+  const Vec3f p = closestPointOnTriangle(q, state->mesh->vertices[t[0]],
+                                         state->mesh->vertices[t[1]], state->mesh->vertices[t[2]]);
+  const float d = (p - q).norm();
+  if (d < args->query->radius) {
+    args->query->radius = d;
+    state->result->point = p;
+    state->result->distance = d;
+    state->result->triangle = args->primID;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+struct RayScene::Impl {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<Vec3f> unitNormals;
+
+  ~Impl() {
+    if (scene != nullptr) rtcReleaseScene(scene);
+    if (device != nullptr) rtcReleaseDevice(device);
+  }
+};
+
+RayScene::RayScene(const TriangleMesh& mesh) : mesh_(mesh), impl_(std::make_unique<Impl>()) {
+  impl_->device = rtcNewDevice(nullptr);
+  if (impl_->device == nullptr)
+    throw Error(ErrorCode::ExternalTool, {}, "cannot create the ray-casting device");
+  rtcSetDeviceErrorFunction(impl_->device, reportEmbreeError, nullptr);
+  impl_->scene = rtcNewScene(impl_->device);
+  rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
+  if (!mesh_.triangles.empty()) {
+    RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               mesh_.vertices.data(), 0, sizeof(Vec3f), mesh_.vertices.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                               mesh_.triangles.data(), 0, sizeof(Triangle), mesh_.triangles.size());
+    rtcSetGeometryPointQueryFunction(geometry, closestPointCallback);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(impl_->scene, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+  rtcCommitScene(impl_->scene);
+  const RTCError error = rtcGetDeviceError(impl_->device);
+  if (error != RTC_ERROR_NONE) {
+    throw Error(ErrorCode::ExternalTool, {},
+                "building the ray-casting scene failed (Embree error " +
+                    std::to_string(int(error)) + ")");
+  }
+  impl_->unitNormals.resize(mesh_.triangles.size());
+  for (std::size_t i = 0; i < mesh_.triangles.size(); ++i) {
+    const Triangle& t = mesh_.triangles[i];
+    const Vec3f& a = mesh_.vertices[t[0]];
+    impl_->unitNormals[i] = (mesh_.vertices[t[1]] - a).cross(mesh_.vertices[t[2]] - a).normalized();
+  }
+}
+
+RayScene::~RayScene() = default;
+
+RayHit RayScene::intersect(const Vec3f& origin, const Vec3f& direction, float maxDistance) const {
+  raysCast_.fetch_add(1, std::memory_order_relaxed);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x();
+  rh.ray.org_y = origin.y();
+  rh.ray.org_z = origin.z();
+  rh.ray.dir_x = direction.x();
+  rh.ray.dir_y = direction.y();
+  rh.ray.dir_z = direction.z();
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = maxDistance;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = ~0u;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &context, &rh);
+  RayHit hit;
+  if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+    hit.distance = rh.ray.tfar;
+    hit.triangle = rh.hit.primID;
+    hit.normal = impl_->unitNormals[rh.hit.primID];
+  }
+  return hit;
+}
+
+bool RayScene::occluded(const Vec3f& origin, const Vec3f& direction, float maxDistance) const {
+  raysCast_.fetch_add(1, std::memory_order_relaxed);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = origin.x();
+  ray.org_y = origin.y();
+  ray.org_z = origin.z();
+  ray.dir_x = direction.x();
+  ray.dir_y = direction.y();
+  ray.dir_z = direction.z();
+  ray.tnear = 0.0f;
+  ray.tfar = maxDistance;
+  ray.time = 0.0f;
+  ray.mask = ~0u;
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(impl_->scene, &context, &ray);
+  return ray.tfar < 0.0f;
+}
+
+ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
+  ClosestPoint result;
+  ClosestQueryState state{&mesh_, &result};
+  RTCPointQuery pq;
+  pq.x = query.x();
+  pq.y = query.y();
+  pq.z = query.z();
+  pq.time = 0.0f;
+  pq.radius = maxDistance;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene, &pq, &context, nullptr, &state);
+  return result;
+}
+
+}  // namespace plumb

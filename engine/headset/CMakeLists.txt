@@ -1,0 +1,23 @@
+# The headset part of the engine: capture fusion, features, registration, pack reading and
+# session recording. It must build for a headset: the standard library, Eigen, TBB and small
+# header-only libraries only. plumb_check_headset_target() enforces it at configure time.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(plumb_headset STATIC
+  common/AtomicFile.cpp
+  common/Error.cpp
+  common/Sha256.cpp
+  features/Fpfh.cpp
+  features/Normals.cpp
+  pack/PackReader.cpp
+  spatial/RadiusGrid.cpp
+  spatial/VoxelDecimation.cpp
+)
+target_include_directories(plumb_headset PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(plumb_headset PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
+                                           Threads::Threads)
+plumb_set_warnings(plumb_headset)
+plumb_check_headset_target(plumb_headset)

@@ -1,0 +1,95 @@
+#pragma once
+// Fixed-radius neighbour search over a static point set, on a hashed uniform grid.
+//
+// Points are bucketed into cubic cells of `cellSizeM`; a query visits the cells that the query
+// ball touches. For the fixed-radius queries of normals and FPFH on surface clouds (radius close
+// to the cell size), this is faster than a k-d tree and keeps every bucket contiguous in memory.
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "headset/geometry/PointCloud.h"
+
+namespace plumb {
+
+struct Neighbor {
+  std::uint32_t index;
+  float squaredDistance;
+};
+
+class RadiusGrid {
+ public:
+  /// `points` must outlive the grid. `cellSizeM` > 0; the best choice is the usual query radius.
+  RadiusGrid(const std::vector<Vec3f>& points, float cellSizeM);
+
+  /// Calls `visit(index, squaredDistance)` for every point within `radiusM` of `query`
+  /// (the query point itself included when it is in the set). The order is unspecified.
+  template <class Visit>
+  void forEachWithin(const Vec3f& query, float radiusM, Visit&& visit) const;
+
+  /// The points within `radiusM`, nearest first. With `maxCount` > 0 only the nearest `maxCount`.
+  void search(const Vec3f& query, float radiusM, std::size_t maxCount,
+              std::vector<Neighbor>& out) const;
+
+  float cellSize() const { return cellSize_; }
+
+ private:
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+  };
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+
+  std::uint64_t keyOf(int ix, int iy, int iz) const;
+  const Slot* find(std::uint64_t key) const;
+
+  const std::vector<Vec3f>& points_;
+  float cellSize_;
+  float inverseCell_;
+  std::vector<std::uint32_t> order_;  ///< Point indices grouped by cell.
+  std::vector<Vec3f> sorted_;         ///< points_[order_[i]], for locality.
+  std::vector<Slot> slots_;           ///< Open-addressing table, size a power of two.
+  std::uint64_t mask_ = 0;
+};
+
+inline std::uint64_t RadiusGrid::keyOf(int ix, int iy, int iz) const {
+  constexpr std::int64_t kBias = 1 << 20;
+  return (std::uint64_t(ix + kBias) << 42) | (std::uint64_t(iy + kBias) << 21) |
+         std::uint64_t(iz + kBias);
+}
+
+inline const RadiusGrid::Slot* RadiusGrid::find(std::uint64_t key) const {
+  std::uint64_t h = (key * 0x9E3779B97F4A7C15ull) >> 20;
+  for (;;) {
+    const Slot& slot = slots_[h & mask_];
+    if (slot.key == key) return &slot;
+    if (slot.key == kEmpty) return nullptr;
+    ++h;
+  }
+}
+
+template <class Visit>
+void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit) const {
+  const float r2 = radiusM * radiusM;
+  const Vec3f lo = (query.array() - radiusM) * inverseCell_;
+  const Vec3f hi = (query.array() + radiusM) * inverseCell_;
+  const int x0 = int(std::floor(lo.x())), x1 = int(std::floor(hi.x()));
+  const int y0 = int(std::floor(lo.y())), y1 = int(std::floor(hi.y()));
+  const int z0 = int(std::floor(lo.z())), z1 = int(std::floor(hi.z()));
+  for (int ix = x0; ix <= x1; ++ix) {
+    for (int iy = y0; iy <= y1; ++iy) {
+      for (int iz = z0; iz <= z1; ++iz) {
+        const Slot* slot = find(keyOf(ix, iy, iz));
+        if (slot == nullptr) continue;
+        for (std::uint32_t i = slot->begin; i < slot->end; ++i) {
+          const float d2 = (sorted_[i] - query).squaredNorm();
+          if (d2 <= r2) visit(order_[i], d2);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace plumb

@@ -1,0 +1,42 @@
+#pragma once
+// Helpers shared by the tests: the shared data folder (skip when absent) and temp folders.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace plumb::test {
+
+/// Path of a file in ../shared/data, or "" when the folder is absent.
+inline std::string sharedData(const std::string& relative) {
+  const std::filesystem::path root(PLUMB_SHARED_DATA);
+  if (!std::filesystem::exists(root)) return {};
+  return (root / relative).string();
+}
+
+/// A fresh folder under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "plumb-test-XXXXXX").string();
+    path_ = mkdtemp(pattern.data());
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace plumb::test
+
+/// Skips the current test with a message when a shared-data file is missing.
+#define PLUMB_REQUIRE_SHARED(var, relative)                                              \
+  const std::string var = ::plumb::test::sharedData(relative);                          \
+  if (var.empty() || !std::filesystem::exists(var))                                     \
+  GTEST_SKIP() << "shared test data not found (" << relative << "); skipping"

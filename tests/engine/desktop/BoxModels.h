@@ -1,0 +1,67 @@
+#pragma once
+// Small hand-built models for tests: closed, outward-facing boxes.
+
+#include "desktop/model/Model.h"
+
+namespace plumb::test {
+
+inline void addBox(ModelBuilder& builder, std::uint32_t element, const Vec3d& lo, const Vec3d& hi) {
+  std::vector<Vec3d> v;
+  for (int i = 0; i < 8; ++i)
+    v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+  // Counter-clockwise seen from outside.
+  const std::vector<std::uint32_t> idx = {0, 2, 1, 1, 2, 3,   // z = lo
+                                          4, 5, 6, 5, 7, 6,   // z = hi
+                                          0, 1, 4, 1, 5, 4,   // y = lo
+                                          2, 6, 3, 3, 6, 7,   // y = hi
+                                          0, 4, 2, 2, 4, 6,   // x = lo
+                                          1, 3, 5, 3, 7, 5};  // x = hi
+  builder.addTriangles(element, v, idx);
+}
+
+inline std::uint32_t addBoxElement(ModelBuilder& builder, const std::string& type,
+                                   const std::string& name, const Vec3d& lo, const Vec3d& hi) {
+  const std::uint32_t e = builder.addElement({"id-" + name, type, name, "Level 0"});
+  addBox(builder, e, lo, hi);
+  return e;
+}
+
+/// Two rooms of 4 x 4 x 2.7 m side by side along x, joined by a door, with floor and roof
+/// slabs, 0.2 m walls, and (when `hiddenPipe`) a pipe running inside the middle wall.
+inline Model twoRoomModel(bool hiddenPipe) {
+  ModelBuilder b;
+  const double t = 0.2, h = 2.7;
+  addBoxElement(b, "IfcSlab", "Floor", {-t, -t, -0.25}, {8 + 2 * t, 4 + t, 0});
+  addBoxElement(b, "IfcSlab", "Roof", {-t, -t, h}, {8 + 2 * t, 4 + t, h + 0.25});
+  addBoxElement(b, "IfcWall", "South", {-t, -t, 0}, {8 + 2 * t, 0, h});
+  addBoxElement(b, "IfcWall", "North", {-t, 4, 0}, {8 + 2 * t, 4 + t, h});
+  addBoxElement(b, "IfcWall", "West", {-t, 0, 0}, {0, 4, h});
+  addBoxElement(b, "IfcWall", "East", {8 + t, 0, 0}, {8 + 2 * t, 4, h});
+  // Middle wall at x in [4, 4.2] with a 0.9 x 2.1 m door at y in [1.5, 2.4].
+  addBoxElement(b, "IfcWall", "Middle-A", {4, 0, 0}, {4 + t, 1.5, h});
+  addBoxElement(b, "IfcWall", "Middle-B", {4, 2.4, 0}, {4 + t, 4, h});
+  addBoxElement(b, "IfcWall", "Middle-Lintel", {4, 1.5, 2.1}, {4 + t, 2.4, h});
+  if (hiddenPipe) addBoxElement(b, "IfcPipeSegment", "Hidden pipe", {4.07, 2.5, 0.3}, {4.13, 3.9, 0.36});
+  for (int room = 0; room < 2; ++room) {
+    ModelSpace space;
+    space.globalId = room == 0 ? "0SpaceA000000000000000" : "0SpaceB000000000000000";
+    space.name = room == 0 ? "A101" : "A102";
+    space.longName = room == 0 ? "Office" : "Kitchen";
+    space.storey = "Level 0";
+    const double x0 = room == 0 ? 0 : 4 + t;
+    std::vector<Vec3d> v;
+    std::vector<std::uint32_t> idx;
+    // Reuse the box layout for the space boundary.
+    const Vec3d lo(x0, 0, 0), hi(x0 + 4, 4, h);
+    for (int i = 0; i < 8; ++i)
+      v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+    idx = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+           2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+    b.addSpace(space, v, idx);
+  }
+  Model m = b.build("two-rooms", "test");
+  m.sha256 = "test";
+  return m;
+}
+
+}  // namespace plumb::test

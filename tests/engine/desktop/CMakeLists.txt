@@ -1,0 +1,5 @@
+plumb_test(desktop_ray_scene_test unit SOURCES RaySceneTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_louvain_test unit SOURCES LouvainTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_pack_test unit SOURCES PackRoundTripTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_prepare_two_rooms_test unit SOURCES PrepareTwoRoomsTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_import_test integration SOURCES ImportTest.cpp LIBS plumb_desktop)

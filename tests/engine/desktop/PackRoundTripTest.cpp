@@ -1,0 +1,171 @@
+// The pack writer and the headset's pack reader: round trip, and every kind of damaged file.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "TestSupport.h"
+#include "desktop/pack/PackWriter.h"
+#include "headset/common/Error.h"
+#include "headset/pack/PackReader.h"
+
+namespace plumb {
+namespace {
+
+Pack samplePack() {
+  Pack pack;
+  pack.createdBy = "plumb test";
+  pack.createdAt = "2026-12-12T00:00:00Z";
+  pack.sourceName = "model.ifc";
+  pack.sourceSha256 = std::string(64, 'a');
+  pack.origin = Vec3d(512345.25, 5401234.5, 312.0);
+  pack.elements = {{"2O2Fr$t4X7Zf8NOew3FLOH", "IfcWall", "Wall 1", "Level 1"},
+                   {"1kTvXnbbzCWw8lcMd1dR4o", "IfcSlab", "Floor", "Level 1"}};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-5, 5);
+  for (int w = 0; w < 3; ++w) {
+    PackWorkspace ws;
+    ws.name = "A10" + std::to_string(w) + " Room";
+    ws.spaces.push_back({"3vB2YO$MX4xv5uCqZZG05x", "A10" + std::to_string(w), "Room", 17});
+    ws.boundsMin = Vec3f(-5, -5, -5);
+    ws.boundsMax = Vec3f(5, 5, 5);
+    for (int p = 0; p < 7 + w; ++p) ws.probes.emplace_back(u(rng), u(rng), u(rng));
+    for (int l = 0; l < kPackLevelCount; ++l) {
+      PackLevel& level = ws.levels[std::size_t(l)];
+      level.voxelM = 0.075f * float(1 << l);
+      const int n = 50 * (w + 1) / (l + 1);
+      for (int i = 0; i < n; ++i) {
+        level.points.emplace_back(u(rng), u(rng), u(rng));
+        level.normals.push_back(Vec3f(u(rng), u(rng), u(rng)).normalized());
+        level.elements.push_back(std::uint32_t(i % 2));
+      }
+      if (l > 0) {
+        level.fpfhRadiusM = 5 * level.voxelM;
+        for (int i = 0; i < n * 33; ++i) level.fpfh.push_back(u(rng) + 5);
+      }
+    }
+    pack.workspaces.push_back(ws);
+  }
+  return pack;
+}
+
+std::string bytesOf(const Pack& pack) {
+  std::string bytes;
+  serializePack(pack, bytes);
+  return bytes;
+}
+
+Pack parse(const std::string& bytes) {
+  return readPackBytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "t.plumbpack");
+}
+
+TEST(Pack, RoundTripKeepsEverything) {
+  const Pack pack = samplePack();
+  test::TempDir dir;
+  const std::string path = dir.file("site.plumbpack");
+  const std::string hash = writePackFile(pack, path);
+  const Pack read = readPackFile(path);
+  EXPECT_EQ(read.contentSha256, hash);
+  EXPECT_EQ(read.formatVersion, 1);
+  EXPECT_EQ(read.origin, pack.origin);  // double precision survives
+  EXPECT_EQ(read.sourceName, pack.sourceName);
+  ASSERT_EQ(read.elements.size(), 2u);
+  EXPECT_EQ(read.elements[0].globalId, pack.elements[0].globalId);
+  ASSERT_EQ(read.workspaces.size(), pack.workspaces.size());
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
+    const PackWorkspace& a = pack.workspaces[w];
+    const PackWorkspace& b = read.workspaces[w];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.probes, b.probes);
+    ASSERT_EQ(b.spaces.size(), 1u);
+    EXPECT_EQ(b.spaces[0].probeCount, 17u);
+    for (int l = 0; l < kPackLevelCount; ++l) {
+      EXPECT_EQ(a.levels[l].points, b.levels[l].points);
+      EXPECT_EQ(a.levels[l].normals, b.levels[l].normals);
+      EXPECT_EQ(a.levels[l].elements, b.levels[l].elements);
+      EXPECT_EQ(a.levels[l].fpfh, b.levels[l].fpfh);
+      EXPECT_EQ(a.levels[l].voxelM, b.levels[l].voxelM);
+    }
+  }
+  // No temporary file is left beside the pack.
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) { (void)entry; ++files; }
+  EXPECT_EQ(files, 1u);
+}
+
+TEST(Pack, EveryTruncationIsReportedNeverCrashes) {
+  const std::string bytes = bytesOf(samplePack());
+  for (std::size_t cut = 0; cut < bytes.size(); cut += 1 + cut / 50) {
+    try {
+      parse(bytes.substr(0, cut));
+      ADD_FAILURE() << "a pack cut at " << cut << " of " << bytes.size() << " bytes was accepted";
+    } catch (const Error& e) {
+      if (cut >= 8) EXPECT_EQ(e.code(), ErrorCode::Truncated) << "cut at " << cut << ": " << e.what();
+      EXPECT_EQ(e.path(), "t.plumbpack");
+    }
+  }
+}
+
+TEST(Pack, CorruptionIsDetected) {
+  const std::string bytes = bytesOf(samplePack());
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::string damaged = bytes;
+    const std::size_t at = 64 + rng() % (bytes.size() - 64);
+    damaged[at] = char(damaged[at] ^ (1 + rng() % 255));
+    try {
+      parse(damaged);
+      ADD_FAILURE() << "a flipped byte at " << at << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Corrupt);
+    }
+  }
+  std::string wrongMagic = bytes;
+  wrongMagic[0] = 'X';
+  EXPECT_THROW(parse(wrongMagic), Error);
+  std::string extra = bytes + "trailing";
+  EXPECT_THROW(parse(extra), Error);
+}
+
+TEST(Pack, NewerVersionIsRefusedClearly) {
+  std::string bytes = bytesOf(samplePack());
+  bytes[8] = 2;
+  try {
+    parse(bytes);
+    FAIL() << "a newer pack version was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::UnsupportedVersion);
+    EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos);
+  }
+}
+
+TEST(Pack, MissingFileAndUnwritableFolderAreClearErrors) {
+  try {
+    readPackFile("/nonexistent/site.plumbpack");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::FileNotFound);
+    EXPECT_EQ(e.path(), "/nonexistent/site.plumbpack");
+  }
+  EXPECT_THROW(writePackFile(samplePack(), "/nonexistent/dir/site.plumbpack"), Error);
+}
+
+TEST(Pack, FailedWriteLeavesNothingHalfWritten) {
+  // The target is a non-empty folder, so the final rename fails (even for root).
+  test::TempDir dir;
+  const std::string path = dir.file("site.plumbpack");
+  std::filesystem::create_directories(std::filesystem::path(path) / "keep");
+  EXPECT_THROW(writePackFile(samplePack(), path), Error);
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename(), "site.plumbpack") << "left behind: " << entry.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1u);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(path) / "keep"));
+}
+
+}  // namespace
+}  // namespace plumb

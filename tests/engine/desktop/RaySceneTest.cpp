@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include "BoxModels.h"
+#include "desktop/raycast/RayScene.h"
+
+namespace plumb {
+namespace {
+
+Model unitBox() {
+  ModelBuilder b;
+  test::addBoxElement(b, "IfcBuildingElementProxy", "Box", {0, 0, 0}, {1, 1, 1});
+  return b.build("box", "test");
+}
+
+TEST(RayScene, HitsFrontFacesFromOutsideAndBackFacesFromInside) {
+  const Model model = unitBox();
+  const RayScene scene(model.mesh);
+  const Vec3f dir(1, 0, 0);
+  const RayHit outside = scene.intersect(Vec3f(-2, 0.5f, 0.5f), dir);
+  ASSERT_TRUE(outside.hit());
+  EXPECT_NEAR(outside.distance, 2.0f, 1e-5f);
+  EXPECT_TRUE(outside.frontFace(dir));
+  const RayHit inside = scene.intersect(Vec3f(0.5f, 0.5f, 0.5f), dir);
+  ASSERT_TRUE(inside.hit());
+  EXPECT_NEAR(inside.distance, 0.5f, 1e-5f);
+  EXPECT_FALSE(inside.frontFace(dir));
+  EXPECT_FALSE(scene.intersect(Vec3f(-2, 3, 0.5f), dir).hit());
+  EXPECT_FALSE(scene.intersect(Vec3f(-2, 0.5f, 0.5f), dir, 1.5f).hit());
+  EXPECT_EQ(scene.raysCast(), 4u);
+}
+
+TEST(RayScene, OcclusionAndClosestPoint) {
+  const Model model = unitBox();
+  const RayScene scene(model.mesh);
+  EXPECT_TRUE(scene.occluded(Vec3f(-1, 0.5f, 0.5f), Vec3f(1, 0, 0), 3.0f));
+  EXPECT_FALSE(scene.occluded(Vec3f(-1, 0.5f, 0.5f), Vec3f(1, 0, 0), 0.9f));
+  const ClosestPoint c = scene.closest(Vec3f(2, 0.5f, 0.5f));
+  ASSERT_TRUE(c.found());
+  EXPECT_NEAR(c.distance, 1.0f, 1e-5f);
+  EXPECT_NEAR(c.point.x(), 1.0f, 1e-5f);
+  EXPECT_FALSE(scene.closest(Vec3f(2, 0.5f, 0.5f), 0.5f).found());
+  const ClosestPoint corner = scene.closest(Vec3f(2, 2, 2));
+  EXPECT_NEAR(corner.distance, std::sqrt(3.0f), 1e-5f);
+}
+
+}  // namespace
+}  // namespace plumb

@@ -1,0 +1,55 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "headset/spatial/RadiusGrid.h"
+
+namespace plumb {
+namespace {
+
+std::vector<Vec3f> randomPoints(std::size_t n, unsigned seed, float extent) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-extent, extent);
+  std::vector<Vec3f> points(n);
+  for (Vec3f& p : points) p = Vec3f(u(rng), u(rng), u(rng));
+  return points;
+}
+
+TEST(RadiusGrid, FindsExactlyThePointsWithinTheRadius) {
+  const std::vector<Vec3f> points = randomPoints(5000, 1, 2.0f);
+  for (float cell : {0.1f, 0.3f, 1.0f}) {
+    const RadiusGrid grid(points, cell);
+    const std::vector<Vec3f> queries = randomPoints(50, 2, 2.5f);
+    std::vector<Neighbor> found;
+    for (const Vec3f& q : queries) {
+      for (float radius : {0.05f, 0.3f, 0.7f}) {
+        grid.search(q, radius, 0, found);
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t i = 0; i < points.size(); ++i) {
+          if ((points[i] - q).squaredNorm() <= radius * radius) expected.push_back(i);
+        }
+        std::vector<std::uint32_t> got;
+        for (const Neighbor& nb : found) got.push_back(nb.index);
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, expected) << "cell " << cell << " radius " << radius;
+      }
+    }
+  }
+}
+
+TEST(RadiusGrid, KeepsTheNearestWhenCapped) {
+  const std::vector<Vec3f> points = randomPoints(2000, 3, 1.0f);
+  const RadiusGrid grid(points, 0.2f);
+  std::vector<Neighbor> capped, all;
+  const Vec3f q(0.1f, -0.2f, 0.05f);
+  grid.search(q, 0.5f, 10, capped);
+  grid.search(q, 0.5f, 0, all);
+  ASSERT_EQ(capped.size(), 10u);
+  for (std::size_t i = 0; i < capped.size(); ++i) EXPECT_EQ(capped[i].index, all[i].index);
+  for (std::size_t i = 1; i < all.size(); ++i)
+    EXPECT_LE(all[i - 1].squaredDistance, all[i].squaredDistance);
+}
+
+}  // namespace
+}  // namespace plumb
