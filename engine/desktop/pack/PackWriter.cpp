@@ -46,9 +46,11 @@ json parametersJson(const PackParameters& p) {
           {"normalMaxNeighbors", p.normalMaxNeighbors},
           {"fpfhRadiusFactor", p.fpfhRadiusFactor},
           {"probeClearanceM", p.probeClearanceM},
+          {"standingHeightM", p.standingHeightM},
           {"visibilityRadiusM", p.visibilityRadiusM},
           {"visibilityPairsPerProbe", p.visibilityPairsPerProbe},
           {"mergeVisibility", p.mergeVisibility},
+          {"clusterResolution", p.clusterResolution},
           {"minWorkspaceProbes", p.minWorkspaceProbes},
           {"maxRangeM", p.maxRangeM},
           {"seed", p.seed}};

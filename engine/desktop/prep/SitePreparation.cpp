@@ -5,6 +5,7 @@
 #include <ctime>
 #include <filesystem>
 #include <map>
+#include <unordered_map>
 
 #include "desktop/prep/ShellSampler.h"
 #include "desktop/prep/SpaceContainment.h"
@@ -98,6 +99,27 @@ void buildLevel(const ShellSamples& shell, const std::vector<Vec3f>& probes,
   }
 }
 
+/// A navigable probe that is not standing takes the workspace of the nearest labelled probe
+/// below it in its lattice column (the floor ray proved the column below it is open).
+void assignProbesAboveStanding(const ProbeField& field, const std::vector<std::uint32_t>& navigable,
+                               const std::vector<bool>& isStanding,
+                               std::vector<std::int32_t>& workspaceOfProbe) {
+  std::unordered_map<std::uint64_t, std::uint32_t> byLattice;
+  const auto key = [](const Eigen::Vector3i& v) {
+    return (std::uint64_t(std::uint32_t(v.x())) << 42) ^ (std::uint64_t(std::uint32_t(v.y())) << 21) ^
+           std::uint64_t(std::uint32_t(v.z()));
+  };
+  for (std::uint32_t i : navigable) byLattice.emplace(key(field.lattice[i]), i);
+  // Lattice order is z-major, so every probe below has been settled before the ones above.
+  for (std::uint32_t i : navigable) {
+    if (isStanding[i]) continue;
+    Eigen::Vector3i below = field.lattice[i];
+    below.z() -= 1;
+    const auto it = byLattice.find(key(below));
+    if (it != byLattice.end()) workspaceOfProbe[i] = workspaceOfProbe[it->second];
+  }
+}
+
 }  // namespace
 
 SitePreparation prepareSite(const Model& model, const PackParameters& parameters,
@@ -118,21 +140,34 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
     throw Error(ErrorCode::NotABuilding, model.path,
                 "no enclosed navigable space: no probe lies between walls, floor and ceiling");
 
-  const VisibilityGraph graph = sampleVisibility(out.probes, navigable, scene, parameters, progress);
+  // Only probes where a person could stand take part in the clustering; probes high in a
+  // double-height space or a stair void join the room whose floor they are over.
+  std::vector<std::uint32_t> standing;
+  std::vector<bool> isStanding(out.probes.positions.size(), false);
+  for (std::uint32_t i : navigable) {
+    const RayHit floor = scene.intersect(out.probes.positions[i], -Vec3f::UnitZ());
+    if (floor.hit() && floor.distance <= parameters.standingHeightM) {
+      standing.push_back(i);
+      isStanding[i] = true;
+    }
+  }
+  if (standing.empty())
+    throw Error(ErrorCode::NotABuilding, model.path, "no probe stands on a floor");
+  const VisibilityGraph graph = sampleVisibility(out.probes, standing, scene, parameters, progress);
   out.sightLinesTested = graph.tested.size();
   out.sightLinesVisible = graph.visibleCount();
   out.raySeconds += timer.lap("visibility");
   progress.update("grouping workspaces", 0.0);
   const std::vector<std::int32_t> cluster =
-      clusterWorkspaces(std::uint32_t(navigable.size()), graph, parameters);
-  timer.lap("workspaces");
-
+      clusterWorkspaces(std::uint32_t(standing.size()), graph, parameters);
   out.workspaceOfProbe.assign(out.probes.positions.size(), -1);
   std::int32_t workspaceCount = 0;
-  for (std::size_t i = 0; i < navigable.size(); ++i) {
-    out.workspaceOfProbe[navigable[i]] = cluster[i];
+  for (std::size_t i = 0; i < standing.size(); ++i) {
+    out.workspaceOfProbe[standing[i]] = cluster[i];
     workspaceCount = std::max(workspaceCount, cluster[i] + 1);
   }
+  assignProbesAboveStanding(out.probes, navigable, isStanding, out.workspaceOfProbe);
+  timer.lap("workspaces");
   if (workspaceCount == 0)
     throw Error(ErrorCode::NotABuilding, model.path, "no workspace could be formed from the probes");
 

@@ -69,7 +69,7 @@ std::vector<std::int32_t> clusterWorkspaces(std::uint32_t probeCount, const Visi
   for (const SightLine& s : graph.tested) {
     if (s.visible) edges.push_back({s.a, s.b, 1.0});
   }
-  std::vector<std::uint32_t> cluster = louvainCommunities(probeCount, edges);
+  std::vector<std::uint32_t> cluster = louvainCommunities(probeCount, edges, parameters.clusterResolution);
   mergeVisibleClusters(graph, parameters.mergeVisibility, cluster);
 
   // Small clusters: join the neighbour seen most, else drop.

@@ -65,10 +65,13 @@ struct PackParameters {
   int normalMaxNeighbors = 30;
   double fpfhRadiusFactor = 5.0;    ///< FPFH radius = factor x level voxel.
   double probeClearanceM = 0.2;     ///< Probes closer than this to a surface are dropped.
+  double standingHeightM = 2.0;     ///< Probes higher than this above the floor below them are
+                                    ///< not clustered: they join the room whose floor they are over.
   double visibilityRadiusM = 12.0;  ///< Longest probe-to-probe sight line tested.
   int visibilityPairsPerProbe = 64;  ///< Sight lines sampled per probe.
-  double mergeVisibility = 0.35;    ///< Workspaces whose probes see each other at least this
+  double mergeVisibility = 0.6;     ///< Workspaces whose probes see each other at least this
                                     ///< often (share of tested sight lines) are one room.
+  double clusterResolution = 1.0;   ///< Louvain modularity resolution (higher: smaller rooms).
   int minWorkspaceProbes = 6;       ///< Smaller clusters join a neighbour or are dropped.
   double maxRangeM = 0.0;           ///< Shell rays longer than this are dropped; 0 = no limit.
   std::uint64_t seed = 1;

@@ -102,9 +102,11 @@ void parseParameters(const ManifestParser& m, const json& p, PackParameters& out
   out.normalMaxNeighbors = int(m.number(p, "normalMaxNeighbors"));
   out.fpfhRadiusFactor = m.number(p, "fpfhRadiusFactor");
   out.probeClearanceM = m.number(p, "probeClearanceM");
+  out.standingHeightM = m.number(p, "standingHeightM");
   out.visibilityRadiusM = m.number(p, "visibilityRadiusM");
   out.visibilityPairsPerProbe = int(m.number(p, "visibilityPairsPerProbe"));
   out.mergeVisibility = m.number(p, "mergeVisibility");
+  out.clusterResolution = m.number(p, "clusterResolution");
   out.minWorkspaceProbes = int(m.number(p, "minWorkspaceProbes"));
   out.maxRangeM = m.number(p, "maxRangeM");
   out.seed = m.count(p, "seed");
@@ -198,7 +200,8 @@ const char* packLevelName(PackLevelId level) {
   return "unknown";
 }
 
-Pack readPackBytes(const std::uint8_t* data, std::size_t size, const std::string& label) {
+Pack readPackBytes(const std::uint8_t* data, std::size_t size, const std::string& label,
+                   bool verifyHash) {
   if (size < kPackHeaderSize) {
     if (size >= 8 && std::memcmp(data, kPackMagic, 8) == 0)
       throw Error(ErrorCode::Truncated, label, "the file ends inside the pack header");
@@ -227,7 +230,7 @@ Pack readPackBytes(const std::uint8_t* data, std::size_t size, const std::string
     throw Error(ErrorCode::Corrupt, label, "unexpected bytes after the pack content");
   const std::uint8_t* content = data + kPackHeaderSize;
   const Sha256::Digest digest = Sha256::of(content, std::size_t(contentSize));
-  if (std::memcmp(digest.data(), data + 24, 32) != 0)
+  if (verifyHash && std::memcmp(digest.data(), data + 24, 32) != 0)
     throw Error(ErrorCode::Corrupt, label, "content hash mismatch (the file is damaged)");
   Pack pack = parseManifest(content, contentSize, label);
   if (pack.formatVersion != int(version))

@@ -16,7 +16,9 @@ namespace plumb {
 /// Reads and verifies the pack at `path`.
 Pack readPackFile(const std::string& path);
 
-/// Reads and verifies a pack held in memory; `label` names it in errors.
-Pack readPackBytes(const std::uint8_t* data, std::size_t size, const std::string& label);
+/// Reads and verifies a pack held in memory; `label` names it in errors. `verifyHash` false
+/// skips only the content hash (for fuzzing the structural checks behind it).
+Pack readPackBytes(const std::uint8_t* data, std::size_t size, const std::string& label,
+                   bool verifyHash = true);
 
 }  // namespace plumb
