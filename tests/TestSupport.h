@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace plumb::test {
@@ -13,6 +15,14 @@ inline std::string sharedData(const std::string& relative) {
   const std::filesystem::path root(PLUMB_SHARED_DATA);
   if (!std::filesystem::exists(root)) return {};
   return (root / relative).string();
+}
+
+/// The whole content of a file ("" when it cannot be opened).
+inline std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 /// A fresh folder under the system temp dir, removed when the object dies.

@@ -3,6 +3,7 @@
 #include <QDir>
 
 #include "desktop/synth/GlbWriter.h"
+#include "headset/common/Error.h"
 #include "desktop/synth/TruthWriter.h"
 
 namespace plumb {

@@ -24,6 +24,12 @@ add_library(plumb_desktop STATIC
   prep/VisibilityGraph.cpp
   prep/WorkspaceClustering.cpp
   raycast/RayScene.cpp
+  synth/BuildingSynth.cpp
+  synth/GlbWriter.cpp
+  synth/PlanRaster.cpp
+  synth/SynthFitOut.cpp
+  synth/SynthRandom.cpp
+  synth/TruthWriter.cpp
 )
 target_link_libraries(plumb_desktop PUBLIC plumb_headset PRIVATE embree assimp::assimp)
 target_compile_definitions(plumb_desktop PRIVATE
