@@ -10,7 +10,7 @@ namespace {
 
 template <class RoomOf>
 WorkspaceScore score(const SitePreparation& preparation, RoomOf roomOf) {
-  std::vector<std::int32_t> workspaces, rooms;
+  std::vector<std::int32_t> workspaces, rooms, standingWorkspaces, standingRooms;
   std::set<std::int32_t> seen;
   for (std::size_t i = 0; i < preparation.probes.positions.size(); ++i) {
     const std::int32_t w = preparation.workspaceOfProbe[i];
@@ -20,9 +20,14 @@ WorkspaceScore score(const SitePreparation& preparation, RoomOf roomOf) {
     workspaces.push_back(w);
     rooms.push_back(r);
     seen.insert(r);
+    if (preparation.standingProbe[i]) {
+      standingWorkspaces.push_back(w);
+      standingRooms.push_back(r);
+    }
   }
   WorkspaceScore out;
   out.adjustedRand = adjustedRandIndex(workspaces, rooms);
+  out.adjustedRandStanding = adjustedRandIndex(standingWorkspaces, standingRooms);
   out.probesScored = workspaces.size();
   out.roomsSeen = seen.size();
   return out;

@@ -14,12 +14,20 @@ constexpr int kClassifyDirections = 24;     ///< Plus straight up and straight d
 constexpr double kMaxEscapeShare = 0.25;    ///< More escaping sight lines: outside.
 constexpr double kMaxBackFaceShare = 0.5;   ///< More back faces met: inside a solid.
 
-ProbeStatus classify(const RayScene& scene, const Vec3f& p, const std::vector<Vec3f>& dirs,
-                     float clearanceM) {
+/// Adds the rays it casts to `rays`.
+ProbeStatus classify(const RayScene& scene, const SpaceContainment& spaces, const Vec3f& p,
+                     const std::vector<Vec3f>& dirs, float clearanceM, std::uint64_t& rays) {
   int escapes = 0, back = 0, hits = 0;
+  int inSpace = spaces.empty() ? 0 : -1;  // -1: not asked yet
   for (std::size_t d = 0; d < dirs.size(); ++d) {
     const RayHit hit = scene.intersect(p, dirs[d]);
+    ++rays;
     if (!hit.hit()) {
+      if (inSpace < 0) inSpace = spaces.spaceAt(p) >= 0 ? 1 : 0;
+      if (inSpace == 1 && spaces.boundaryHit(p, dirs[d]).hit()) {
+        ++hits;  // the room's own boundary stands in for missing geometry
+        continue;
+      }
       if (d < 2) return ProbeStatus::Outside;  // nothing above or below
       ++escapes;
       continue;
@@ -42,7 +50,8 @@ std::size_t ProbeField::navigableCount() const {
 }
 
 ProbeField placeProbes(const TriangleMesh& mesh, const RayScene& scene,
-                       const PackParameters& parameters, const Progress& progress) {
+                       const PackParameters& parameters, const Progress& progress,
+                       const SpaceContainment& spaces) {
   if (!(parameters.gridM > 0) || !(parameters.probeM > 0) ||
       parameters.probeM > parameters.gridM)
     throw Error(ErrorCode::InvalidArgument, {},
@@ -103,8 +112,10 @@ ProbeField placeProbes(const TriangleMesh& mesh, const RayScene& scene,
     progress.update("placing probes", double(begin) / double(std::max<std::size_t>(n, 1)));
     const std::size_t end = std::min(n, begin + chunk);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 64), [&](const auto& range) {
+      std::uint64_t rays = 0;
       for (std::size_t i = range.begin(); i != range.end(); ++i)
-        field.status[i] = classify(scene, field.positions[i], dirs, clearance);
+        field.status[i] = classify(scene, spaces, field.positions[i], dirs, clearance, rays);
+      scene.countRays(rays);
     });
   }
   return field;

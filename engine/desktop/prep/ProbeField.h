@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "desktop/prep/SpaceContainment.h"
 #include "desktop/raycast/RayScene.h"
 #include "headset/common/Progress.h"
 #include "headset/pack/Pack.h"
@@ -29,7 +30,10 @@ struct ProbeField {
 };
 
 /// Places and classifies probes. `scene` is the model's ray scene (relative to its origin).
+/// Inside an IfcSpace of `spaces`, a sight line that leaves the building geometry (a model with
+/// walls but no slabs, say) stops at the space's boundary instead of counting as an escape.
 ProbeField placeProbes(const TriangleMesh& mesh, const RayScene& scene,
-                       const PackParameters& parameters, const Progress& progress);
+                       const PackParameters& parameters, const Progress& progress,
+                       const SpaceContainment& spaces);
 
 }  // namespace plumb

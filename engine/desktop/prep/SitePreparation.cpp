@@ -128,9 +128,10 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
   SitePreparation out;
   StageTimer timer(out.stages);
   const RayScene scene(model.mesh);
+  const SpaceContainment containment(model.spaces);
   timer.lap("scene");
 
-  out.probes = placeProbes(model.mesh, scene, parameters, progress);
+  out.probes = placeProbes(model.mesh, scene, parameters, progress, containment);
   out.raySeconds += timer.lap("probes");
   std::vector<std::uint32_t> navigable;
   for (std::uint32_t i = 0; i < out.probes.positions.size(); ++i) {
@@ -145,12 +146,15 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
   std::vector<std::uint32_t> standing;
   std::vector<bool> isStanding(out.probes.positions.size(), false);
   for (std::uint32_t i : navigable) {
-    const RayHit floor = scene.intersect(out.probes.positions[i], -Vec3f::UnitZ());
+    const Vec3f& p = out.probes.positions[i];
+    RayHit floor = scene.intersect(p, -Vec3f::UnitZ());
+    if (!floor.hit()) floor = containment.boundaryHitFromInside(p, -Vec3f::UnitZ());
     if (floor.hit() && floor.distance <= parameters.standingHeightM) {
       standing.push_back(i);
       isStanding[i] = true;
     }
   }
+  scene.countRays(navigable.size());
   if (standing.empty())
     throw Error(ErrorCode::NotABuilding, model.path, "no probe stands on a floor");
   const VisibilityGraph graph = sampleVisibility(out.probes, standing, scene, parameters, progress);
@@ -167,6 +171,7 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
     workspaceCount = std::max(workspaceCount, cluster[i] + 1);
   }
   assignProbesAboveStanding(out.probes, navigable, isStanding, out.workspaceOfProbe);
+  out.standingProbe = std::move(isStanding);
   timer.lap("workspaces");
   if (workspaceCount == 0)
     throw Error(ErrorCode::NotABuilding, model.path, "no workspace could be formed from the probes");
@@ -187,7 +192,6 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
   }
 
   // IfcSpace links.
-  const SpaceContainment containment(model.spaces);
   for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
     PackWorkspace& ws = pack.workspaces[w];
     std::map<std::int32_t, std::uint32_t> counts;

@@ -31,4 +31,14 @@ std::int32_t SpaceContainment::spaceAt(const Vec3f& point) const {
   return std::int32_t(a);
 }
 
+RayHit SpaceContainment::boundaryHit(const Vec3f& origin, const Vec3f& direction) const {
+  if (scene_ == nullptr) return {};
+  return scene_->intersect(origin, direction);
+}
+
+RayHit SpaceContainment::boundaryHitFromInside(const Vec3f& point, const Vec3f& direction) const {
+  if (spaceAt(point) < 0) return {};
+  return boundaryHit(point, direction);
+}
+
 }  // namespace plumb

@@ -18,6 +18,13 @@ class SpaceContainment {
   std::int32_t spaceAt(const Vec3f& point) const;
   bool empty() const { return scene_ == nullptr; }
 
+  /// The first space boundary met from `origin` along `direction` (no hit when there are no
+  /// spaces). Stands in for a floor or ceiling that the building geometry lacks.
+  RayHit boundaryHit(const Vec3f& origin, const Vec3f& direction) const;
+
+  /// The boundary along `direction` when `point` lies inside a space, else no hit.
+  RayHit boundaryHitFromInside(const Vec3f& point, const Vec3f& direction) const;
+
  private:
   std::unique_ptr<RayScene> scene_;
   std::vector<std::uint32_t> triangleSpace_;
