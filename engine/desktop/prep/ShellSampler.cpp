@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "desktop/prep/SphereDirections.h"
@@ -17,28 +18,50 @@ ShellSamples sampleShell(const RayScene& scene, const std::vector<Vec3f>& probes
   const float maxRange = parameters.maxRangeM > 0 ? float(parameters.maxRangeM)
                                                   : std::numeric_limits<float>::infinity();
   const std::size_t n = probes.size();
-  std::vector<RayHit> hits(n * std::size_t(rays));
-  std::vector<Vec3f> directions(n * std::size_t(rays));
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4), [&](const auto& range) {
-    for (std::size_t p = range.begin(); p != range.end(); ++p) {
-      const Eigen::Matrix3f rotation = randomRotation(probeSeeds[p]);
-      for (int r = 0; r < rays; ++r) {
-        const std::size_t k = p * std::size_t(rays) + std::size_t(r);
-        directions[k] = rotation * lattice[std::size_t(r)];
-        hits[k] = scene.intersect(probes[p], directions[k], maxRange);
-      }
-    }
-  });
+  // Probes go in blocks: the block's hits are cast in parallel, then its front hits appended in
+  // probe and ray order, so the output is the same whatever the thread count.
+  const auto perProbe = std::size_t(rays);
+  const std::size_t kBlock = std::max<std::size_t>(1, (std::size_t(1) << 20) / perProbe);
+  std::vector<Vec3f> points(kBlock * perProbe);
+  std::vector<std::uint32_t> triangles(kBlock * perProbe);
+  std::vector<std::uint32_t> frontHits(kBlock);
   ShellSamples out;
-  for (std::size_t p = 0; p < n; ++p) {
-    for (int r = 0; r < rays; ++r) {
-      const std::size_t k = p * std::size_t(rays) + std::size_t(r);
-      const RayHit& hit = hits[k];
-      if (!hit.hit() || !hit.frontFace(directions[k])) continue;
-      out.points.push_back(probes[p] + hit.distance * directions[k]);
-      out.triangles.push_back(hit.triangle);
-      out.probes.push_back(std::uint32_t(p));
-    }
+  out.points.reserve(n * perProbe);
+  out.triangles.reserve(n * perProbe);
+  out.probes.reserve(n * perProbe);
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t end = std::min(n, begin + kBlock);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 4), [&](const auto& range) {
+      for (std::size_t p = range.begin(); p != range.end(); ++p) {
+        const Eigen::Matrix3f rotation = randomRotation(probeSeeds[p]);
+        const std::size_t slot = (p - begin) * perProbe;
+        std::uint32_t kept = 0;
+        for (std::size_t r = 0; r < perProbe; ++r) {
+          const Vec3f direction = rotation * lattice[r];
+          const RayHit hit = scene.intersect(probes[p], direction, maxRange);
+          if (!hit.hit() || !hit.frontFace(direction)) continue;
+          points[slot + kept] = probes[p] + hit.distance * direction;
+          triangles[slot + kept] = hit.triangle;
+          ++kept;
+        }
+        frontHits[p - begin] = kept;
+      }
+    });
+    scene.countRays((end - begin) * perProbe);
+    std::vector<std::size_t> offset(end - begin + 1, out.points.size());
+    for (std::size_t p = begin; p < end; ++p) offset[p - begin + 1] = offset[p - begin] + frontHits[p - begin];
+    out.points.resize(offset.back());
+    out.triangles.resize(offset.back());
+    out.probes.resize(offset.back());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 16), [&](const auto& range) {
+      for (std::size_t p = range.begin(); p != range.end(); ++p) {
+        const std::size_t slot = (p - begin) * perProbe, at = offset[p - begin];
+        const std::size_t kept = frontHits[p - begin];
+        std::copy_n(points.begin() + slot, kept, out.points.begin() + at);
+        std::copy_n(triangles.begin() + slot, kept, out.triangles.begin() + at);
+        std::fill_n(out.probes.begin() + at, kept, std::uint32_t(p));
+      }
+    });
   }
   return out;
 }

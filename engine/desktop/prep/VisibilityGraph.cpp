@@ -18,11 +18,15 @@ std::uint64_t latticeKey(const Eigen::Vector3i& v) {
          std::uint64_t(std::uint32_t(v.z()) & 0x1FFFFF);
 }
 
-bool seesBothWays(const RayScene& scene, const Vec3f& p, const Vec3f& q) {
+/// Adds the rays it casts (one or two) to `rays`.
+bool seesBothWays(const RayScene& scene, const Vec3f& p, const Vec3f& q, std::uint64_t& rays) {
   const Vec3f d = q - p;
   const float length = d.norm();
   const Vec3f dir = d / length;
-  return !scene.occluded(p, dir, length) && !scene.occluded(q, -dir, length);
+  ++rays;
+  if (scene.occluded(p, dir, length)) return false;
+  ++rays;
+  return !scene.occluded(q, -dir, length);
 }
 
 }  // namespace
@@ -83,11 +87,13 @@ VisibilityGraph sampleVisibility(const ProbeField& field,
     progress.update("testing visibility", double(begin) / double(std::max<std::size_t>(n, 1)));
     tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, std::min(n, begin + chunk), 256),
                       [&](const auto& range) {
+                        std::uint64_t rays = 0;
                         for (std::size_t e = range.begin(); e != range.end(); ++e) {
                           SightLine& s = graph.tested[e];
                           s.visible = seesBothWays(scene, field.positions[navigable[s.a]],
-                                                   field.positions[navigable[s.b]]);
+                                                   field.positions[navigable[s.b]], rays);
                         }
+                        scene.countRays(rays);
                       });
   }
   return graph;

@@ -108,7 +108,7 @@ RayScene::RayScene(const TriangleMesh& mesh) : mesh_(mesh), impl_(std::make_uniq
 RayScene::~RayScene() = default;
 
 RayHit RayScene::intersect(const Vec3f& origin, const Vec3f& direction, float maxDistance) const {
-  raysCast_.fetch_add(1, std::memory_order_relaxed);
+  
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;
@@ -138,7 +138,6 @@ RayHit RayScene::intersect(const Vec3f& origin, const Vec3f& direction, float ma
 }
 
 bool RayScene::occluded(const Vec3f& origin, const Vec3f& direction, float maxDistance) const {
-  raysCast_.fetch_add(1, std::memory_order_relaxed);
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRay ray;

@@ -5,6 +5,7 @@
 // All queries are thread-safe once the scene is built. Coordinates are those of the mesh given
 // (Plumb passes meshes relative to the model origin).
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -50,8 +51,10 @@ class RayScene {
   ClosestPoint closest(const Vec3f& query,
                        float maxDistance = std::numeric_limits<float>::infinity()) const;
 
-  /// Rays cast so far (intersect and occluded), for throughput figures.
+  /// Rays cast so far, for throughput figures. intersect and occluded do not count (a counter
+  /// touched on every ray costs ~10 % of Embree's throughput); callers add their rays in bulk.
   std::uint64_t raysCast() const { return raysCast_.load(std::memory_order_relaxed); }
+  void countRays(std::uint64_t rays) const { raysCast_.fetch_add(rays, std::memory_order_relaxed); }
   const TriangleMesh& mesh() const { return mesh_; }
 
  private:

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "BoxModels.h"
+#include "desktop/prep/ShellSampler.h"
 #include "desktop/raycast/RayScene.h"
 
 namespace plumb {
@@ -26,7 +27,20 @@ TEST(RayScene, HitsFrontFacesFromOutsideAndBackFacesFromInside) {
   EXPECT_FALSE(inside.frontFace(dir));
   EXPECT_FALSE(scene.intersect(Vec3f(-2, 3, 0.5f), dir).hit());
   EXPECT_FALSE(scene.intersect(Vec3f(-2, 0.5f, 0.5f), dir, 1.5f).hit());
-  EXPECT_EQ(scene.raysCast(), 4u);
+}
+
+TEST(RayScene, ShellSamplerCountsItsRaysAndKeepsOnlyFrontHits) {
+  const Model model = unitBox();
+  const RayScene scene(model.mesh);
+  PackParameters parameters;
+  parameters.rays = 50;
+  const std::vector<Vec3f> probes = {Vec3f(0.5f, 0.5f, 0.5f), Vec3f(-0.2f, 0.5f, 0.5f)};
+  const ShellSamples shell = sampleShell(scene, probes, {1, 2}, parameters);
+  EXPECT_EQ(scene.raysCast(), 100u);
+  // From inside the box every ray meets a back face; from just outside a face about a third to a half meet a front face.
+  for (std::uint32_t p : shell.probes) EXPECT_EQ(p, 1u);
+  EXPECT_GT(shell.points.size(), 10u);
+  EXPECT_LT(shell.points.size(), 30u);
 }
 
 TEST(RayScene, OcclusionAndClosestPoint) {
