@@ -25,7 +25,8 @@ bool pairFeatures(const Vec3f& p1, const Vec3f& n1, const Vec3f& p2, const Vec3f
   Vec3f b = n2;
   const float angle1 = a.dot(dp) / f4;
   const float angle2 = b.dot(dp) / f4;
-  if (std::acos(std::fabs(angle1)) > std::acos(std::fabs(angle2))) {
+  // PCL compares acos(|angle1|) > acos(|angle2|); acos is decreasing, so compare the cosines.
+  if (std::fabs(angle1) < std::fabs(angle2)) {
     std::swap(a, b);
     dp = -dp;
     f3 = -angle2;
@@ -60,10 +61,11 @@ std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vect
   if (n == 0) return fpfh;
   const RadiusGrid grid(points, options.radiusM);
   const float radius = options.radiusM;
-
+  // Each neighbourhood is searched once and kept for the weighting pass (8 bytes a neighbour).
+  std::vector<std::vector<Neighbor>> neighborhoods(n);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
-    std::vector<Neighbor> neighbors;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      std::vector<Neighbor>& neighbors = neighborhoods[i];
       neighbors.clear();
       grid.forEachWithin(points[i], radius,
                          [&](std::uint32_t j, float d2) { neighbors.push_back({j, d2}); });
@@ -83,12 +85,9 @@ std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vect
   });
 
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
-    std::vector<Neighbor> neighbors;
     std::array<double, kFpfhBins> acc;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      neighbors.clear();
-      grid.forEachWithin(points[i], radius,
-                         [&](std::uint32_t j, float d2) { neighbors.push_back({j, d2}); });
+      std::vector<Neighbor> neighbors = std::move(neighborhoods[i]);
       acc.fill(0.0);
       for (const Neighbor& nb : neighbors) {
         if (nb.squaredDistance == 0.0f) continue;
