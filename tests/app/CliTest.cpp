@@ -1,0 +1,187 @@
+// The `plumb` command line as users and scripts call it.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "TestSupport.h"
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result plumb(const std::string& args, const plumb::test::TempDir& dir) {
+  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
+  const std::string command = std::string(PLUMB_CLI) + " " + args + " >" + out + " 2>" + err;
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+QJsonObject json(const std::string& text) {
+  return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new plumb::test::TempDir;
+    const Result synth = plumb("synth lab --rooms 4 --seed 3 -o " + dir_->file("site"), *dir_);
+    ASSERT_EQ(synth.status, 0) << synth.err;
+    const Result prep = plumb("prepare " + dir_->file("site/model.glb") + " -o " +
+                                  dir_->file("site.plumbpack") + " --json -q --export-probes " +
+                                  dir_->file("probes.csv"),
+                              *dir_);
+    ASSERT_EQ(prep.status, 0) << prep.err;
+    summary_ = new QJsonObject(json(prep.out));
+  }
+  static void TearDownTestSuite() {
+    delete summary_;
+    delete dir_;
+  }
+  static plumb::test::TempDir* dir_;
+  static QJsonObject* summary_;
+};
+
+plumb::test::TempDir* Cli::dir_ = nullptr;
+QJsonObject* Cli::summary_ = nullptr;
+
+TEST_F(Cli, SynthWritesModelAndTruth) {
+  EXPECT_TRUE(std::filesystem::exists(dir_->file("site/model.glb")));
+  const QJsonObject truth = json(slurp(dir_->file("site/truth.json")));
+  EXPECT_EQ(truth.value("rooms").toArray().size(), 4);
+  const QJsonObject room = truth.value("rooms").toArray().at(0).toObject();
+  for (const char* key : {"id", "name", "footprint", "floor", "ceiling"})
+    EXPECT_TRUE(room.contains(key)) << key;
+  EXPECT_FALSE(truth.value("elements").toArray().isEmpty());
+}
+
+TEST_F(Cli, PrepareJsonHasTheFigures) {
+  const QJsonObject& s = *summary_;
+  EXPECT_GE(s.value("workspaceCount").toInt(), 3);
+  EXPECT_GT(s.value("probeCount").toInt(), 100);
+  const QJsonObject points = s.value("pointsPerLevel").toObject();
+  EXPECT_GT(points.value("base").toInt(), points.value("fine").toInt());
+  EXPECT_GT(points.value("fine").toInt(), points.value("coarse").toInt());
+  EXPECT_GT(s.value("raysCast").toDouble(), 1e5);
+  EXPECT_GT(s.value("raysPerSecond").toDouble(), 0);
+  const QJsonObject stages = s.value("secondsPerStage").toObject();
+  for (const char* stage : {"import", "probes", "visibility", "workspaces", "shells", "features", "write", "total"})
+    EXPECT_TRUE(stages.contains(stage)) << stage;
+}
+
+TEST_F(Cli, ProbesCsvListsEveryProbe) {
+  std::ifstream in(dir_->file("probes.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "x,y,z,workspace");
+  int rows = 0, kept = 0, discarded = 0;
+  while (std::getline(in, line)) {
+    float x, y, z;
+    int w;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%f,%f,%f,%d", &x, &y, &z, &w), 4) << line;
+    ++rows;
+    (w >= 0 ? kept : discarded)++;
+    EXPECT_GE(w, -1);
+  }
+  EXPECT_EQ(rows, summary_->value("probeCandidates").toInt());
+  EXPECT_GT(discarded, 0);
+  EXPECT_GT(kept, 0);
+}
+
+TEST_F(Cli, InspectVerifiesTheHash) {
+  const Result r = plumb("inspect " + dir_->file("site.plumbpack") + " --json", *dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const QJsonObject o = json(r.out);
+  EXPECT_TRUE(o.value("verified").toBool());
+  EXPECT_EQ(o.value("contentSha256").toString(), summary_->value("contentSha256").toString());
+  const QJsonObject manifest = o.value("manifest").toObject();
+  EXPECT_EQ(manifest.value("format").toString(), "plumbpack");
+  EXPECT_TRUE(manifest.value("parameters").toObject().contains("fpfhRadiusFactor"));
+  EXPECT_EQ(manifest.value("source").toObject().value("name").toString(), "model.glb");
+  const Result text = plumb("inspect " + dir_->file("site.plumbpack"), *dir_);
+  EXPECT_EQ(text.status, 0);
+  EXPECT_NE(text.out.find("verified"), std::string::npos);
+}
+
+TEST_F(Cli, ExportWritesReadablePly) {
+  const Result r = plumb("export " + dir_->file("site.plumbpack") + " --ply " + dir_->file("ply"), *dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_->file("ply"))) {
+    ++files;
+    const std::string text = slurp(entry.path().string());
+    EXPECT_EQ(text.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+    EXPECT_NE(text.find("property uint element"), std::string::npos);
+    EXPECT_NE(text.find("property float nx"), std::string::npos);
+  }
+  EXPECT_EQ(files, 3 * summary_->value("workspaceCount").toInt());
+}
+
+TEST_F(Cli, DamagedPackIsRefusedWithTheFileName) {
+  const std::string bytes = slurp(dir_->file("site.plumbpack"));
+  const std::string cut = dir_->file("cut.plumbpack");
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  const Result r = plumb("inspect " + cut, *dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("cut.plumbpack"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("incomplete"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, BadModelIsRefusedWithTheFileNameAndNothingIsWritten) {
+  const std::string model = dir_->file("broken.ifc");
+  std::ofstream(model) << "ISO-10303-21;\nHEADER;\nnot really\n";
+  const Result r = plumb("prepare " + model + " -o " + dir_->file("broken.plumbpack"), *dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("broken.ifc"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_->file("broken.plumbpack")));
+  const Result bad = plumb("prepare " + dir_->file("site/model.glb") + " -o x.plumbpack --rays abc", *dir_);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--rays"), std::string::npos) << bad.err;
+}
+
+TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
+  const std::string pack = dir_->file("cancelled.plumbpack");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string model = dir_->file("site/model.glb");
+    execl(PLUMB_CLI, PLUMB_CLI, "prepare", model.c_str(), "-o", pack.c_str(), "-q", "--rays", "20000",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  usleep(1500 * 1000);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(pack));
+  for (const auto& entry : std::filesystem::directory_iterator(dir_->path()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+}
+
+TEST_F(Cli, UsageErrorsExitWithOne) {
+  EXPECT_EQ(plumb("frobnicate", *dir_).status, 1);
+  EXPECT_EQ(plumb("prepare --no-such-option", *dir_).status, 1);
+  EXPECT_EQ(plumb("prepare --help", *dir_).status, 0);
+}
+
+}  // namespace
