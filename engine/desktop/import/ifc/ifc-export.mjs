@@ -65,6 +65,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { createRequire } from 'node:module';
+import vm from 'node:vm';
 
 const require = createRequire(import.meta.url);
 const TOOL = 'ifc-export';
@@ -90,9 +91,53 @@ process.on('unhandledRejection', (e) => fail(`internal error: ${e?.message ?? e}
 // through a filter so they are counted (reported in the summary) instead of
 // mixed into our output.
 
+// web-ifc's API is a 6 MB script whose compilation takes most of a small export (~0.4 s of
+// ~0.5 s). Its V8 code cache is kept in the user's cache folder, keyed by the package file and
+// the Node version, and rebuilt whenever V8 rejects it; any cache problem falls back to a plain
+// require.
+function cacheFolder() {
+  const base = process.env.XDG_CACHE_HOME || path.join(os.homedir(), '.cache');
+  return path.join(base, 'plumb');
+}
+
+function requireWithCodeCache(id) {
+  const file = require.resolve(id);
+  const stat = fs.statSync(file);
+  const key = `${id}-${stat.size}-${Math.trunc(stat.mtimeMs)}-${process.version}-${process.arch}`;
+  const cacheFile = path.join(cacheFolder(), `${key.replace(/[^A-Za-z0-9.-]/g, '_')}.v8cache`);
+  let cachedData;
+  try {
+    cachedData = fs.readFileSync(cacheFile);
+  } catch {
+    cachedData = undefined;
+  }
+  const source = fs.readFileSync(file, 'utf8');
+  const wrapper = `(function (exports, require, module, __filename, __dirname) {${source}\n})`;
+  const script = new vm.Script(wrapper, { filename: file, cachedData });
+  const module = { exports: {} };
+  script.runInThisContext().call(module.exports, module.exports, createRequire(file), module, file,
+    path.dirname(file));
+  if (cachedData === undefined || script.cachedDataRejected) {
+    try {
+      fs.mkdirSync(cacheFolder(), { recursive: true });
+      const temporary = `${cacheFile}.${process.pid}.tmp`;
+      fs.writeFileSync(temporary, script.createCachedData());
+      fs.renameSync(temporary, cacheFile);
+    } catch {
+      // A read-only home only costs the compile time.
+    }
+  }
+  return module.exports;
+}
+
 let WebIFC;
 try {
-  WebIFC = require('web-ifc');
+  try {
+    WebIFC = requireWithCodeCache('web-ifc');
+  } catch (e) {
+    if (e?.code === 'MODULE_NOT_FOUND') throw e;
+    WebIFC = require('web-ifc');
+  }
 } catch (e) {
   fail(`cannot load the web-ifc package (run "npm ci" in ${path.dirname(new URL(import.meta.url).pathname)}): ${e.message}`);
 }
