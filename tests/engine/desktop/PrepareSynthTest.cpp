@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ShellChecks.h"
 #include "TestSupport.h"
 #include "desktop/eval/WorkspaceScore.h"
 #include "desktop/import/ModelImporter.h"
@@ -28,6 +29,22 @@ WorkspaceScore prepareAndScore(SynthKind kind, std::uint64_t seed, std::size_t& 
   const SitePreparation prep = prepareSite(model, PackParameters{});
   rooms = building.rooms.size();
   workspaces = prep.pack.workspaces.size();
+  const test::ShellCheck shells = test::checkInnerShells(model, prep.pack);
+  std::printf("  inner shells: %.4f of %zu pack points within 2 mm of a front face\n",
+              shells.share(), shells.points);
+  EXPECT_GE(shells.share(), 0.99);
+  // Pipes in wall cores and ducts in the roof slab ("...:Concealed ...") are hidden: no ray
+  // may reach them.
+  const auto concealed = [](const std::string& name) {
+    return name.find(":Concealed") != std::string::npos;
+  };
+  std::size_t hiddenElements = 0, hiddenPoints = 0;
+  for (const ModelElement& e : model.elements) hiddenElements += concealed(e.name) ? 1 : 0;
+  for (const PackWorkspace& ws : prep.pack.workspaces)
+    for (const PackLevel& level : ws.levels)
+      for (std::uint32_t e : level.elements) hiddenPoints += concealed(prep.pack.elements[e].name) ? 1 : 0;
+  EXPECT_GT(hiddenElements, 0u);
+  EXPECT_EQ(hiddenPoints, 0u) << "points of concealed pipes or ducts reached the pack";
   return scoreAgainstRooms(prep, prep.pack.origin, readTruthRooms(dir.file("truth.json")));
 }
 

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "BoxModels.h"
+#include "ShellChecks.h"
 #include "desktop/eval/WorkspaceScore.h"
 #include "desktop/prep/SitePreparation.h"
 #include "desktop/raycast/RayScene.h"
@@ -62,26 +63,17 @@ TEST_F(TwoRooms, ShellsAreInnerShellsWithoutHiddenElements) {
   std::uint32_t pipe = 0;
   for (std::uint32_t e = 0; e < model.elements.size(); ++e)
     if (model.elements[e].type == "IfcPipeSegment") pipe = e;
-  const RayScene scene(model.mesh);
-  std::size_t total = 0, onFrontSurface = 0;
+  std::size_t total = 0;
   for (const PackWorkspace& ws : preparation_->pack.workspaces) {
     for (const PackLevel& level : ws.levels) {
       ASSERT_EQ(level.points.size(), level.normals.size());
-      for (std::size_t i = 0; i < level.points.size(); ++i) {
-        EXPECT_NE(level.elements[i], pipe) << "a hidden pipe point reached the pack";
-        const ClosestPoint c = scene.closest(level.points[i], 0.002f);
-        ++total;
-        if (!c.found()) continue;
-        const Triangle& t = model.mesh.triangles[c.triangle];
-        const Vec3f n = (model.mesh.vertices[t[1]] - model.mesh.vertices[t[0]])
-                            .cross(model.mesh.vertices[t[2]] - model.mesh.vertices[t[0]])
-                            .normalized();
-        if (n.dot(level.normals[i]) > 0.0f) ++onFrontSurface;
-      }
+      for (std::uint32_t element : level.elements)
+        EXPECT_NE(element, pipe) << "a hidden pipe point reached the pack";
+      total += level.points.size();
     }
   }
   ASSERT_GT(total, 1000u);
-  EXPECT_GE(double(onFrontSurface) / double(total), 0.99);
+  EXPECT_GE(test::checkInnerShells(model, preparation_->pack).share(), 0.99);
 }
 
 TEST_F(TwoRooms, LevelsAndFeaturesAreComplete) {
