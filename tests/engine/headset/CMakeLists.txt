@@ -2,6 +2,7 @@ plumb_test(headset_sha256_test unit SOURCES Sha256Test.cpp LIBS plumb_headset)
 plumb_test(headset_radius_grid_test unit SOURCES RadiusGridTest.cpp LIBS plumb_headset)
 plumb_test(headset_voxel_test unit SOURCES VoxelDecimationTest.cpp LIBS plumb_headset)
 plumb_test(headset_normals_test unit SOURCES NormalsTest.cpp LIBS plumb_headset)
+plumb_test(headset_recording_test unit SOURCES RecordingTest.cpp LIBS plumb_headset)
 plumb_test(headset_includes_test unit SOURCES HeadsetIncludesTest.cpp)
 
 # The headset FPFH is checked number for number against PCL's FPFHEstimation (the reference).

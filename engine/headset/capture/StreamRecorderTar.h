@@ -1,0 +1,51 @@
+#pragma once
+// The tar archives of a StreamRecorder recording ("Depth Long Throw.tar", "PV.tar"): reading an
+// archive held in memory and writing a ustar archive.
+//
+// The reader understands ustar (POSIX and GNU magic) and plain v7 headers, GNU 'L' long names and
+// pax 'path' records. It checks every header checksum and every size against the end of the
+// archive before it uses them, so it never reads outside the bytes it was given.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace plumb {
+
+struct TarEntry {
+  std::string name;        ///< Full name inside the archive (ustar prefix joined with '/').
+  std::size_t offset = 0;  ///< Where the entry's data starts in the archive bytes.
+  std::size_t size = 0;    ///< Size of the data in bytes.
+};
+
+struct TarIndex {
+  std::vector<TarEntry> files;  ///< Regular files, in archive order.
+  /// False when the archive ended at a block boundary without the zero end-of-archive block
+  /// (as when the recorder was stopped before closing the archive).
+  bool endMarker = false;
+};
+
+/// Lists the regular files of the tar archive `archive`; directories, links and other entry types
+/// are skipped. `label` names the archive in errors. Throws Error(Truncated) when the archive ends
+/// inside a header or an entry's data, Error(Corrupt) for a bad checksum or header field.
+TarIndex indexTar(std::string_view archive, const std::string& label);
+
+/// Builds a ustar archive in memory, entry by entry.
+class TarWriter {
+ public:
+  /// Appends a regular file (mode 0644, owner 0) named `name`, at most 255 bytes and split into
+  /// ustar prefix and name when longer than 100. `mtimeS` is the modification time in seconds
+  /// since 1970. Throws Error(InvalidArgument) for a name that does not fit.
+  void add(const std::string& name, std::string_view data, std::uint64_t mtimeS = 0);
+  /// Appends the two zero end-of-archive blocks and returns the archive; the writer is then empty.
+  std::string finish();
+  /// Reserves room for `bytes` more archive bytes.
+  void reserve(std::size_t bytes) { bytes_.reserve(bytes_.size() + bytes); }
+
+ private:
+  std::string bytes_;
+};
+
+}  // namespace plumb
