@@ -7,12 +7,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(plumb_headset STATIC
+  capture/Recording.cpp
+  capture/StreamRecorderTar.cpp
+  capture/ScanFusion.cpp
   common/AtomicFile.cpp
   common/Error.cpp
   common/Sha256.cpp
+  features/EdgeAwareDecimation.cpp
   features/Fpfh.cpp
   features/Normals.cpp
   pack/PackReader.cpp
+  registration/FeatureCloud.cpp
+  registration/FeatureIndex.cpp
+  registration/Icp.cpp
+  registration/Ransac.cpp
+  registration/Registration.cpp
   spatial/RadiusGrid.cpp
   spatial/VoxelDecimation.cpp
 )

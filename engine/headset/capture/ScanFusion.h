@@ -1,0 +1,69 @@
+#pragma once
+// Fusing a depth sweep into one cloud in the headset's world frame (METHOD.md section 2).
+//
+// Each frame's valid pixels become points p_world = cam2world * (range * ray), kept when the
+// range lies within [minRangeM, maxRangeM] (3.5 m by default: farther Long Throw samples are not
+// reliable on site). Points are merged on a fine voxel grid as they arrive, keeping per voxel
+// the sample seen from closest, so memory follows the scanned surface, not the frame count.
+// Flying pixels (mixed returns across depth edges) are dropped first. Coverage counts the points per heading sector of the gaze, so that the user can be told
+// which directions still need scanning.
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "headset/capture/Recording.h"
+#include "headset/geometry/PointCloud.h"
+
+namespace plumb {
+
+struct FusionOptions {
+  float minRangeM = 0.25f;
+  float maxRangeM = 3.5f;
+  float mergeVoxelM = 0.0375f;  ///< Half the base voxel.
+  /// Flying-pixel filter: a pixel is kept only when at least `minAgreeingNeighbours` of its 8
+  /// neighbours have a range within agreeM + agreeShare x range of its own. Pixels blended
+  /// across a depth edge agree with neither side. 0 turns the filter off.
+  int minAgreeingNeighbours = 3;
+  float agreeM = 0.02f;
+  float agreeShare = 0.01f;
+  int headingSectors = 12;       ///< 30-degree sectors.
+  std::size_t sectorMinPoints = 2000;  ///< A sector with fewer points still needs scanning.
+};
+
+struct FusedScan {
+  std::vector<Vec3f> points;      ///< World frame.
+  std::vector<Vec3f> viewpoints;  ///< Sensor position that saw each point, world frame.
+  std::size_t framesUsed = 0;
+  std::vector<std::size_t> pointsPerSector;  ///< By gaze heading, sector 0 centred on world -Z.
+  /// Headings (degrees, about world +Y from -Z) of the sectors that still need scanning.
+  std::vector<double> missingHeadingsDeg(std::size_t minPoints) const;
+};
+
+class ScanFusion {
+ public:
+  explicit ScanFusion(const FusionOptions& options = {});
+  /// `lut` and `rig2cam` as in Recording.
+  void addFrame(const DepthFrame& frame, const std::vector<Eigen::Vector3f>& lut,
+                const Eigen::Matrix4d& rig2cam);
+  FusedScan result() const;
+  std::size_t pointCount() const { return samples_.size(); }
+
+ private:
+  struct Sample {
+    Vec3f point;
+    Vec3f viewpoint;
+    float range;
+  };
+  bool agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm, std::size_t i) const;
+  FusionOptions options_;
+  std::unordered_map<std::uint64_t, Sample> samples_;
+  std::vector<std::uint64_t> order_;  ///< Voxel keys in first-seen order (determinism).
+  std::vector<std::size_t> sectors_;
+  std::size_t frames_ = 0;
+};
+
+/// Fuses every frame of `recording`.
+FusedScan fuseRecording(const Recording& recording, const FusionOptions& options = {});
+
+}  // namespace plumb

@@ -1,0 +1,189 @@
+#include "headset/registration/Ransac.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace plumb {
+namespace {
+
+constexpr int kBlockIterations = 1024;  ///< Iterations per random stream (thread-count free).
+constexpr std::size_t kKeep = 8;        ///< Top hypotheses kept per block.
+constexpr int kYawBins = 36;            ///< The best hypothesis per 10-degree yaw bin is kept too,
+                                        ///< so that a symmetric alternative survives.
+constexpr float kPi = 3.14159265358979f;
+
+float wrapAngle(float a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a < -kPi) a += 2 * kPi;
+  return a;
+}
+
+bool distinct(const YawPose& a, const YawPose& b, const RansacOptions& o) {
+  return (a.translation - b.translation).norm() > o.distinctTranslationM ||
+         std::fabs(wrapAngle(a.yawRad - b.yawRad)) > o.distinctYawRad;
+}
+
+/// Keeps the best `kKeep` hypotheses, best first, ties by insertion order.
+void keepTop(std::vector<RansacHypothesis>& top, const RansacHypothesis& h) {
+  if (top.size() == kKeep && top.back().inliers >= h.inliers) return;
+  auto at = std::upper_bound(top.begin(), top.end(), h, [](const auto& x, const auto& y) {
+    return x.inliers > y.inliers;
+  });
+  top.insert(at, h);
+  if (top.size() > kKeep) top.pop_back();
+}
+
+struct Block {
+  std::vector<RansacHypothesis> top;
+  std::vector<RansacHypothesis> perYaw = std::vector<RansacHypothesis>(kYawBins);
+  std::uint64_t scored = 0;
+};
+
+int yawBin(float yaw) {
+  const float wrapped = wrapAngle(yaw) + kPi;  // 0 .. 2 pi
+  return std::min(kYawBins - 1, int(wrapped / (2 * kPi) * kYawBins));
+}
+
+}  // namespace
+
+Eigen::Matrix4f YawPose::matrix() const {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.topLeftCorner<3, 3>() = Eigen::AngleAxisf(yawRad, Vec3f::UnitZ()).toRotationMatrix();
+  m.topRightCorner<3, 1>() = translation;
+  return m;
+}
+
+Vec3f YawPose::apply(const Vec3f& p) const {
+  const float c = std::cos(yawRad), s = std::sin(yawRad);
+  return Vec3f(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z()) + translation;
+}
+
+RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
+                       const std::vector<Vec3f>& sourceNormals,
+                       const std::vector<Vec3f>& targetPoints,
+                       const std::vector<Vec3f>& targetNormals,
+                       const std::vector<Correspondence>& correspondences,
+                       const RansacOptions& options) {
+  RansacResult result;
+  const std::size_t n = correspondences.size();
+  if (n < 2 || options.iterations <= 0) return result;
+  // Correspondences in a fixed shuffled order, as flat arrays for the scoring loop.
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+  std::mt19937_64 shuffle(options.seed ^ 0x9E3779B97F4A7C15ull);
+  std::shuffle(order.begin(), order.end(), shuffle);
+  std::vector<Vec3f> src(n), dst(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    src[k] = sourcePoints[correspondences[order[k]].source];
+    dst[k] = targetPoints[correspondences[order[k]].target];
+  }
+  const float d2 = options.inlierDistanceM * options.inlierDistanceM;
+  const float minHorizontal = 2 * options.inlierDistanceM;
+  const int blocks = (options.iterations + kBlockIterations - 1) / kBlockIterations;
+  std::vector<Block> results(static_cast<std::size_t>(blocks));
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, blocks, 1), [&](const auto& range) {
+    for (int b = range.begin(); b != range.end(); ++b) {
+      Block& block = results[std::size_t(b)];
+      std::mt19937_64 rng(options.seed * 0x100000001B3ull + std::uint64_t(b) * 0x9E3779B97F4A7C15ull);
+      std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+      const int count = std::min(kBlockIterations, options.iterations - b * kBlockIterations);
+      for (int it = 0; it < count; ++it) {
+        const std::size_t i = pick(rng), j = pick(rng);
+        if (i == j) continue;
+        const Vec3f ds = src[j] - src[i], dt = dst[j] - dst[i];
+        // Checks before solving: the pair must look the same in both clouds.
+        if (std::fabs(ds.z() - dt.z()) > options.inlierDistanceM) continue;
+        const float ls = ds.norm(), lt = dt.norm();
+        if (ls < options.edgeLengthRatio * lt || lt < options.edgeLengthRatio * ls) continue;
+        const float hs = std::hypot(ds.x(), ds.y()), ht = std::hypot(dt.x(), dt.y());
+        if (hs < minHorizontal || ht < minHorizontal) continue;
+        YawPose pose;
+        pose.yawRad = std::atan2(dt.y(), dt.x()) - std::atan2(ds.y(), ds.x());
+        const float c = std::cos(pose.yawRad), s = std::sin(pose.yawRad);
+        const auto rotate = [c, s](const Vec3f& p) {
+          return Vec3f(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z());
+        };
+        const std::uint32_t ci = order[i], cj = order[j];
+        if (rotate(sourceNormals[correspondences[ci].source]).dot(targetNormals[correspondences[ci].target]) <
+                options.normalAgreementCos ||
+            rotate(sourceNormals[correspondences[cj].source]).dot(targetNormals[correspondences[cj].target]) <
+                options.normalAgreementCos)
+          continue;
+        pose.translation = 0.5f * (dst[i] + dst[j]) - rotate(0.5f * (src[i] + src[j]));
+        ++block.scored;
+        // Score with early rejection: stop once the remaining correspondences cannot lift
+        // this hypothesis past the weakest one kept.
+        RansacHypothesis& bin = block.perYaw[std::size_t(yawBin(pose.yawRad))];
+        const std::uint32_t topBar =
+            block.top.size() == kKeep ? block.top.back().inliers : std::uint32_t(0);
+        const std::uint32_t bar = std::min(topBar, bin.inliers);
+        std::uint32_t inliers = 0;
+        std::size_t k = 0;
+        for (; k < n; ++k) {
+          if ((rotate(src[k]) + pose.translation - dst[k]).squaredNorm() < d2) ++inliers;
+          if ((k & 63) == 63 && inliers + (n - k - 1) <= bar) break;
+        }
+        if (k < n) continue;
+        if (inliers > bin.inliers) bin = {pose, inliers};
+        if (inliers <= topBar) continue;
+        keepTop(block.top, {pose, inliers});
+      }
+    }
+  });
+
+  std::vector<RansacHypothesis> all;
+  for (const Block& b : results) {
+    result.hypothesesScored += b.scored;
+    all.insert(all.end(), b.top.begin(), b.top.end());
+    for (const RansacHypothesis& h : b.perYaw)
+      if (h.inliers > 0) all.push_back(h);
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& x, const auto& y) { return x.inliers > y.inliers; });
+  if (all.empty()) return result;
+  result.best = all.front();
+  for (std::size_t k = 1; k < all.size(); ++k) {
+    if (distinct(all[k].pose, result.best.pose, options)) {
+      result.runnerUp = all[k];
+      break;
+    }
+  }
+  return result;
+}
+
+YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints, const std::vector<Vec3f>& targetPoints,
+                      const std::vector<Correspondence>& correspondences, const YawPose& pose,
+                      float distanceM) {
+  const float d2 = distanceM * distanceM;
+  Eigen::Vector3d sumS = Eigen::Vector3d::Zero(), sumT = Eigen::Vector3d::Zero();
+  std::vector<std::pair<Vec3f, Vec3f>> inliers;
+  for (const Correspondence& c : correspondences) {
+    const Vec3f& s = sourcePoints[c.source];
+    const Vec3f& t = targetPoints[c.target];
+    if ((pose.apply(s) - t).squaredNorm() >= d2) continue;
+    inliers.emplace_back(s, t);
+    sumS += s.cast<double>();
+    sumT += t.cast<double>();
+  }
+  if (inliers.size() < 3) return pose;
+  const Eigen::Vector3d ms = sumS / double(inliers.size()), mt = sumT / double(inliers.size());
+  double sinSum = 0, cosSum = 0;
+  for (const auto& [s, t] : inliers) {
+    const Eigen::Vector3d a = s.cast<double>() - ms, b = t.cast<double>() - mt;
+    cosSum += a.x() * b.x() + a.y() * b.y();
+    sinSum += a.x() * b.y() - a.y() * b.x();
+  }
+  YawPose out;
+  out.yawRad = float(std::atan2(sinSum, cosSum));
+  const float c = std::cos(out.yawRad), s = std::sin(out.yawRad);
+  const Vec3f msf = ms.cast<float>();
+  out.translation = mt.cast<float>() - Vec3f(c * msf.x() - s * msf.y(), s * msf.x() + c * msf.y(), msf.z());
+  return out;
+}
+
+}  // namespace plumb

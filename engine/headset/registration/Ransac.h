@@ -1,0 +1,72 @@
+#pragma once
+// Gravity-aware RANSAC on feature correspondences (METHOD.md section 4, one stage).
+//
+// The headset's world frame is gravity-aligned (WinRT, Y up) and so is the BIM frame (Z up),
+// so once the scan is levelled (see levelFromWorld) the unknown pose has four degrees of
+// freedom: a rotation about the vertical and a translation. Two correspondences fix it, against
+// three for a general rigid pose, which cuts the iterations needed for a given inlier ratio by
+// the inlier ratio itself, and no sample can propose a tilted floor.
+//
+// Speed without losing robustness: samples are checked before solving (edge lengths within
+// `edgeLengthRatio`, equal height differences, normals that agree once rotated); hypotheses are
+// scored on a fixed random order of correspondences and abandoned as soon as they cannot beat
+// the best; iterations run in fixed blocks on threads, each block with its own random stream,
+// so the same seed gives the same result at any thread count.
+
+#include <cstdint>
+#include <vector>
+
+#include "headset/geometry/PointCloud.h"
+
+namespace plumb {
+
+struct Correspondence {
+  std::uint32_t source;  ///< Index into the scan cloud.
+  std::uint32_t target;  ///< Index into the model cloud.
+};
+
+/// A pose about the vertical: p' = Rz(yaw) p + translation.
+struct YawPose {
+  float yawRad = 0;
+  Vec3f translation = Vec3f::Zero();
+  Eigen::Matrix4f matrix() const;
+  Vec3f apply(const Vec3f& p) const;
+};
+
+struct RansacOptions {
+  int iterations = 10000;
+  float inlierDistanceM = 0.45f;   ///< Correspondence inlier threshold (1.5 x voxel).
+  float edgeLengthRatio = 0.9f;    ///< Open3D's edge-length checker similarity.
+  float normalAgreementCos = 0.5f; ///< cos of the largest angle between matched normals.
+  float distinctTranslationM = 0.5f;  ///< Runner-up poses must differ by this much ...
+  float distinctYawRad = 0.35f;       ///< ... or by this rotation.
+  std::uint64_t seed = 1;
+};
+
+struct RansacHypothesis {
+  YawPose pose;
+  std::uint32_t inliers = 0;  ///< Consistent correspondences.
+};
+
+struct RansacResult {
+  RansacHypothesis best;
+  /// The best hypothesis distinct from `best` (another pose in the same room: a symmetry, or a
+  /// slide along a featureless corridor); inliers 0 when none was found.
+  RansacHypothesis runnerUp;
+  std::uint64_t hypothesesScored = 0;  ///< Samples that passed the checks.
+};
+
+/// `source`/`target` points and normals are in the levelled scan frame and the model frame.
+RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
+                       const std::vector<Vec3f>& sourceNormals,
+                       const std::vector<Vec3f>& targetPoints,
+                       const std::vector<Vec3f>& targetNormals,
+                       const std::vector<Correspondence>& correspondences,
+                       const RansacOptions& options);
+
+/// Least-squares yaw pose of the correspondences consistent with `pose` (within `distanceM`).
+YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints, const std::vector<Vec3f>& targetPoints,
+                      const std::vector<Correspondence>& correspondences, const YawPose& pose,
+                      float distanceM);
+
+}  // namespace plumb

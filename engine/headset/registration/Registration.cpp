@@ -1,0 +1,410 @@
+#include "headset/registration/Registration.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "headset/features/EdgeAwareDecimation.h"
+#include "headset/features/Fpfh.h"
+#include "headset/registration/FeatureIndex.h"
+#include "headset/registration/Icp.h"
+#include "headset/registration/Ransac.h"
+#include "headset/spatial/RadiusGrid.h"
+
+namespace plumb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p) {
+  return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
+}
+
+/// Share of `points` (moved by `pose`) with a grid point within `distanceM`, and their RMSE.
+std::pair<double, double> fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                                    const RadiusGrid& grid, float distanceM) {
+  if (points.empty()) return {0.0, 0.0};
+  std::size_t inliers = 0;
+  double squared = 0;
+  const float r2 = distanceM * distanceM;
+  for (const Vec3f& p : points) {
+    float best = r2;
+    bool found = false;
+    grid.forEachWithin(transformPoint(pose, p), distanceM, [&](std::uint32_t, float d2) {
+      if (d2 < best) {
+        best = d2;
+        found = true;
+      }
+    });
+    if (found) {
+      ++inliers;
+      squared += best;
+    }
+  }
+  return {double(inliers) / double(points.size()),
+          inliers ? std::sqrt(squared / double(inliers)) : 0.0};
+}
+
+/// Share of the model points within `gateM` (horizontally) of `centre` that have a moved scan
+/// point within `distanceM`: how much of what the room should show the scan did show.
+double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanGrid,
+                  const Vec3f& centre, float gateM, float distanceM) {
+  std::size_t expected = 0, seen = 0;
+  const float g2 = gateM * gateM;
+  for (const Vec3f& q : modelPoints) {
+    const float dx = q.x() - centre.x(), dy = q.y() - centre.y();
+    if (dx * dx + dy * dy > g2) continue;
+    ++expected;
+    bool found = false;
+    scanGrid.forEachWithin(q, distanceM, [&](std::uint32_t, float) { found = true; });
+    seen += found ? 1 : 0;
+  }
+  return expected ? double(seen) / double(expected) : 0.0;
+}
+
+std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud, const RegistrationOptions& o) {
+  if (o.edgeAware) {
+    std::vector<std::uint32_t> edges = selectEdgePoints(cloud.surfaceVariation, o.edgeTau);
+    if (edges.size() >= 16) return edges;
+  }
+  std::vector<std::uint32_t> all(cloud.points.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+struct StagePose {
+  RansacResult ransac;
+  YawPose best;
+  YawPose runnerUp;
+  double fitness = 0;
+};
+
+}  // namespace
+
+struct RegistrationModel::Workspace {
+  const PackLevel* coarse = nullptr;
+  const PackLevel* fine = nullptr;
+  const PackLevel* base = nullptr;
+  std::unique_ptr<FeatureIndex> coarseIndex, fineIndex;
+  std::unique_ptr<RadiusGrid> coarseGrid, fineGrid, baseGrid;
+};
+
+Eigen::Matrix4f levelFromWorld() {
+  Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+  m.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return m;
+}
+
+const char* registrationStatusName(RegistrationStatus status) {
+  switch (status) {
+    case RegistrationStatus::Registered: return "registered";
+    case RegistrationStatus::Ambiguous: return "ambiguous";
+    case RegistrationStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
+                         const PackParameters& parameters) {
+  const auto start = Clock::now();
+  if (points.size() != viewpoints.size())
+    throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per scan point is needed");
+  const Eigen::Matrix4f level = levelFromWorld();
+  std::vector<Vec3f> p(points.size()), v(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    p[i] = transformPoint(level, points[i]);
+    v[i] = transformPoint(level, viewpoints[i]);
+  }
+  PreparedScan scan;
+  scan.inputPoints = points.size();
+  scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, false);
+  scan.fine = buildFeatureCloud(p, v, float(parameters.fineM), parameters, true);
+  scan.coarse = buildFeatureCloud(p, v, float(parameters.coarseM), parameters, true);
+  scan.seconds = secondsSince(start);
+  return scan;
+}
+
+RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions& options)
+    : pack_(pack) {
+  const auto start = Clock::now();
+  workspaces_.resize(pack.workspaces.size());
+  tbb::parallel_for(std::size_t(0), pack.workspaces.size(), [&](std::size_t w) {
+    const PackWorkspace& ws = pack.workspaces[w];
+    auto out = std::make_unique<Workspace>();
+    out->coarse = &ws.level(PackLevelId::Coarse);
+    out->fine = &ws.level(PackLevelId::Fine);
+    out->base = &ws.level(PackLevelId::Base);
+    out->coarseIndex = std::make_unique<FeatureIndex>(out->coarse->fpfh);
+    out->fineIndex = std::make_unique<FeatureIndex>(out->fine->fpfh);
+    out->coarseGrid = std::make_unique<RadiusGrid>(out->coarse->points,
+                                                   options.inlierFactor * out->coarse->voxelM);
+    out->fineGrid =
+        std::make_unique<RadiusGrid>(out->fine->points, options.inlierFactor * out->fine->voxelM);
+    out->baseGrid =
+        std::make_unique<RadiusGrid>(out->base->points, options.inlierFactor * out->base->voxelM);
+    workspaces_[w] = std::move(out);
+  });
+  buildSeconds_ = secondsSince(start);
+}
+
+RegistrationModel::~RegistrationModel() = default;
+
+namespace {
+
+/// One RANSAC stage of one workspace: correspondences by FPFH, RANSAC, refinement, fitness.
+StagePose runStage(const FeatureCloud& scan, const std::vector<std::uint32_t>& sources,
+                   const PackLevel& level, const FeatureIndex& index, const RadiusGrid& grid,
+                   int iterations, const RegistrationOptions& o, std::uint64_t seed) {
+  StagePose out;
+  if (level.points.empty() || index.size() == 0) return out;
+  std::vector<Correspondence> matches;
+  matches.reserve(sources.size());
+  for (std::uint32_t s : sources) {
+    const std::int32_t t = index.nearest(&scan.fpfh[std::size_t(s) * kFpfhBins]);
+    if (t >= 0) matches.push_back({s, std::uint32_t(t)});
+  }
+  RansacOptions ro;
+  ro.iterations = iterations;
+  ro.inlierDistanceM = o.inlierFactor * level.voxelM;
+  ro.seed = seed;
+  out.ransac = ransacYaw(scan.points, scan.normals, level.points, level.normals, matches, ro);
+  if (out.ransac.best.inliers == 0) return out;
+  out.best = refineYawPose(scan.points, level.points, matches, out.ransac.best.pose,
+                           ro.inlierDistanceM);
+  out.runnerUp = out.ransac.runnerUp.pose;
+  out.fitness = fitnessOf(scan.points, out.best.matrix(), grid, ro.inlierDistanceM).first;
+  return out;
+}
+
+}  // namespace
+
+RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
+                                                   const RegistrationOptions& o,
+                                                   const Progress& progress) const {
+  RegistrationResult result;
+  const auto start = Clock::now();
+  const std::size_t count = workspaces_.size();
+  if (count == 0 || scan.coarse.points.empty()) {
+    result.reason = "the scan or the pack is empty";
+    return result;
+  }
+  const std::vector<std::uint32_t> coarseSources = correspondenceSources(scan.coarse, o);
+  const std::vector<std::uint32_t> fineSources = correspondenceSources(scan.fine, o);
+
+  // Coarse stage: every workspace, as a structural filter.
+  std::vector<RegistrationCandidate> candidates(count);
+  std::vector<StagePose> coarse(count), fine(count);
+  progress.update("coarse search", 0.0);
+  std::vector<std::size_t> toFine;
+  if (o.coarseStage) {
+    tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
+      const Workspace& ws = *workspaces_[w];
+      coarse[w] = runStage(scan.coarse, coarseSources, *ws.coarse, *ws.coarseIndex,
+                           *ws.coarseGrid, o.coarseIterations, o, o.seed + 2 * w);
+    });
+    for (std::size_t w = 0; w < count; ++w) candidates[w] = {int(w), coarse[w].fitness, -1};
+    std::vector<std::size_t> order(count);
+    for (std::size_t w = 0; w < count; ++w) order[w] = w;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return coarse[a].fitness > coarse[b].fitness;
+    });
+    order.resize(std::min(count, std::size_t(std::max(1, o.fineCandidates))));
+    toFine = order;
+  } else {
+    for (std::size_t w = 0; w < count; ++w) {
+      candidates[w] = {int(w), 0, -1};
+      toFine.push_back(w);
+    }
+  }
+  result.stages.push_back({"coarse", secondsSince(start)});
+  progress.update("precision search", 0.0);
+
+  const auto fineStart = Clock::now();
+  tbb::parallel_for(std::size_t(0), toFine.size(), [&](std::size_t k) {
+    const std::size_t w = toFine[k];
+    const Workspace& ws = *workspaces_[w];
+    fine[w] = runStage(scan.fine, fineSources, *ws.fine, *ws.fineIndex, *ws.fineGrid,
+                       o.fineIterations, o, o.seed + 2 * w + 1);
+    candidates[w].fineFitness = fine[w].fitness;
+  });
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.fineFitness != b.fineFitness ? a.fineFitness > b.fineFitness
+                                          : a.coarseFitness > b.coarseFitness;
+  });
+  result.stages.push_back({"fine", secondsSince(fineStart)});
+  result.candidates = candidates;
+
+  // ICP on the best candidate and on its two possible runner-ups.
+  progress.update("refining", 0.0);
+  const auto icpStart = Clock::now();
+  IcpOptions icp;
+  const float baseM = float(pack_.parameters.baseM);
+  for (float f : o.icpRadiusFactors) icp.phases.push_back({f * baseM, o.icpIterationsPerPhase});
+  const float fitDistance = o.inlierFactor * baseM;
+  // The sweep centre (the headset's first position) in the levelled scan frame.
+  const Vec3f sweepCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
+  const float tightDistance = o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.back() * baseM;
+  // Scores use a strided subset of the base scan (their sampling error stays under 1 %).
+  std::vector<Vec3f> scoreSource;
+  {
+    const std::size_t stride = std::max<std::size_t>(1, scan.base.points.size() / std::size_t(std::max(1, o.scoreSourcePoints)));
+    for (std::size_t i = 0; i < scan.base.points.size(); i += stride) scoreSource.push_back(scan.base.points[i]);
+  }
+  std::vector<Vec3f> icpSource;
+  {
+    const std::size_t stride = std::max<std::size_t>(1, scan.fine.points.size() / std::size_t(std::max(1, o.icpSourcePoints)));
+    for (std::size_t i = 0; i < scan.fine.points.size(); i += stride) icpSource.push_back(scan.fine.points[i]);
+  }
+  struct Refined {
+    int workspace = -1;
+    Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
+    double fitness = 0, rmse = 0, tightFitness = 0, coverage = 0, score = 0;
+  };
+  const auto scoreAt = [&](int w, const Eigen::Matrix4f& pose) {
+    Refined r;
+    r.workspace = w;
+    const Workspace& ws = *workspaces_[std::size_t(w)];
+    r.pose = pose;
+    std::tie(r.fitness, r.rmse) = fitnessOf(scoreSource, r.pose, *ws.baseGrid, fitDistance);
+    // The score that decides between candidates is two-sided and tight: the scan must lie on
+    // the model (within the last ICP radius) and the model around the headset must be seen.
+    r.tightFitness = fitnessOf(scoreSource, r.pose, *ws.baseGrid, tightDistance).first;
+    std::vector<Vec3f> moved(scan.base.points.size());
+    for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = transformPoint(r.pose, scan.base.points[i]);
+    const RadiusGrid scanGrid(moved, tightDistance);
+    r.coverage = coverageOf(ws.base->points, scanGrid, transformPoint(r.pose, sweepCentre),
+                            o.coverageGateM, tightDistance);
+    const double sum = r.tightFitness + r.coverage;
+    r.score = sum > 0 ? 2 * r.tightFitness * r.coverage / sum : 0.0;
+    return r;
+  };
+  const auto refine = [&](int w, const YawPose& start) {
+    const Workspace& ws = *workspaces_[std::size_t(w)];
+    // Candidates are refined from a strided subset of the fine scan (a few thousand points
+    // fix six unknowns well); wide phases pair it with the fine model, the narrow ones with the
+    // dense base model. The winner is polished afterwards with the whole base scan.
+    IcpOptions wide, narrow;
+    for (const IcpPhase& phase : icp.phases)
+      (phase.radiusM > 2.0f * baseM ? wide : narrow).phases.push_back(phase);
+    Eigen::Matrix4f pose = start.matrix();
+    if (!wide.phases.empty())
+      pose = icpPointToPlane(icpSource, ws.fine->points, ws.fine->normals, *ws.fineGrid, pose, wide).transform;
+    if (!narrow.phases.empty())
+      pose = icpPointToPlane(icpSource, ws.base->points, ws.base->normals, *ws.baseGrid, pose, narrow).transform;
+    return scoreAt(w, pose);
+  };
+  if (candidates.front().fineFitness <= 0) {
+    result.reason = "no workspace matched the scan";
+    result.stages.push_back({"icp", secondsSince(icpStart)});
+    result.totalSeconds = secondsSince(start);
+    return result;
+  }
+  // The leading candidates are refined and judged by score; the runner-up is the best of the
+  // other rooms or a distinct pose in the winner's room.
+  std::vector<Refined> refined;
+  for (std::size_t k = 0; k < candidates.size() && int(k) < o.refinedCandidates; ++k) {
+    if (candidates[k].fineFitness <= 0) break;
+    refined.push_back(refine(candidates[k].workspace, fine[std::size_t(candidates[k].workspace)].best));
+  }
+  std::stable_sort(refined.begin(), refined.end(),
+                   [](const Refined& x, const Refined& y) { return x.score > y.score; });
+  Refined best = refined.front();
+  {
+    // Polish: the narrow phases again with the whole base scan, then score again.
+    IcpOptions narrow;
+    for (const IcpPhase& phase : icp.phases)
+      if (phase.radiusM <= 2.0f * baseM) narrow.phases.push_back({phase.radiusM, o.polishIterationsPerPhase});
+    std::vector<Vec3f> polishSource;
+    const std::size_t stride = std::max<std::size_t>(
+        1, scan.base.points.size() / std::size_t(std::max(1, o.polishSourcePoints)));
+    for (std::size_t i = 0; i < scan.base.points.size(); i += stride) polishSource.push_back(scan.base.points[i]);
+    const Workspace& ws = *workspaces_[std::size_t(best.workspace)];
+    const Eigen::Matrix4f polished =
+        icpPointToPlane(polishSource, ws.base->points, ws.base->normals, *ws.baseGrid, best.pose, narrow).transform;
+    best = scoreAt(best.workspace, polished);
+  }
+  Refined runner;
+  std::string runnerKind;
+  if (refined.size() > 1) {
+    runner = refined[1];
+    runnerKind = "other room";
+  }
+  const StagePose& winner = fine[std::size_t(best.workspace)];
+  if (winner.ransac.runnerUp.inliers > 0) {
+    Refined same = refine(best.workspace, winner.runnerUp);
+    if (same.score > best.score) std::swap(same, best);
+    const Eigen::Matrix4f delta = best.pose.inverse() * same.pose;
+    const double moved = delta.topRightCorner<3, 1>().norm();
+    const double turned = Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle();
+    const bool distinctPose = moved > 0.25 || turned > 0.1;
+    if (distinctPose && same.score > runner.score) {
+      runner = same;
+      runnerKind = "same room";
+    }
+  }
+  // Symmetry test: the winner turned by 90, 180 and 270 degrees about the room's centre. A room
+  // that looks the same turned (an empty rectangle, a square hall) must not come out confident.
+  {
+    const PackWorkspace& room = pack_.workspaces[std::size_t(best.workspace)];
+    const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
+    for (int quarter = 1; quarter <= 3; ++quarter) {
+      Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+      turn.topLeftCorner<3, 3>() =
+          Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
+      turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
+      const Eigen::Matrix4f startPose = turn * best.pose;
+      YawPose start;
+      start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
+      start.translation = startPose.topRightCorner<3, 1>();
+      const Refined turned = refine(best.workspace, start);
+      const Eigen::Matrix4f delta = best.pose.inverse() * turned.pose;
+      const bool distinctPose = delta.topRightCorner<3, 1>().norm() > 0.25 ||
+                                Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle() > 0.1;
+      if (distinctPose && turned.score > runner.score) {
+        runner = turned;
+        runnerKind = "same room";
+      }
+    }
+  }
+  result.stages.push_back({"icp", secondsSince(icpStart)});
+
+  const Eigen::Matrix4d toBim = [&] {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topRightCorner<3, 1>() = pack_.origin;
+    return m;
+  }();
+  result.workspace = best.workspace;
+  result.workspaceName = pack_.workspaces[std::size_t(best.workspace)].name;
+  result.T_bim_from_world = toBim * best.pose.cast<double>() * levelFromWorld().cast<double>();
+  result.fitness = best.fitness;
+  result.inlierRmse = best.rmse;
+  result.runnerUpKind = runnerKind;
+  result.runnerUpWorkspace = runner.workspace;
+  result.runnerUpFitness = runner.fitness;
+  result.score = best.score;
+  result.coverage = best.coverage;
+  result.runnerUpScore = runner.score;
+  result.margin = best.score > 0 ? (best.score - runner.score) / best.score : 0.0;
+  if (best.fitness < o.minFitness || best.score < o.minScore) {
+    result.status = RegistrationStatus::Failed;
+    result.reason = "the best pose explains too little of the scan";
+  } else if (result.margin < o.minMargin) {
+    result.status = RegistrationStatus::Ambiguous;
+    result.reason = runnerKind == "same room"
+                        ? "another pose in the same room fits nearly as well (symmetric or featureless room)"
+                        : "another room fits nearly as well";
+  } else {
+    result.status = RegistrationStatus::Registered;
+  }
+  result.totalSeconds = secondsSince(start);
+  return result;
+}
+
+}  // namespace plumb

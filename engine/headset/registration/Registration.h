@@ -1,0 +1,113 @@
+#pragma once
+// Which room of the pack the headset stands in, and its pose (METHOD.md sections 3 to 5):
+// edge-aware scan features, a coarse RANSAC stage over every workspace at the coarse level, a
+// precision stage on the best candidates at the fine level, then multi-scale point-to-plane ICP
+// at the base level. The result says `registered` only when the pose fits well and no other
+// room, and no other pose in the same room (a symmetry, a featureless corridor), fits nearly as
+// well; otherwise `ambiguous` or `failed`, never a confident guess.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "headset/common/Progress.h"
+#include "headset/pack/Pack.h"
+#include "headset/registration/FeatureCloud.h"
+
+namespace plumb {
+
+struct RegistrationOptions {
+  int coarseIterations = 10000;    ///< RANSAC iterations per workspace, coarse stage.
+  int fineIterations = 100000;     ///< RANSAC iterations per candidate, precision stage.
+  int fineCandidates = 10;         ///< Workspaces passed from the coarse to the fine stage.
+  int refinedCandidates = 3;       ///< Leading workspaces refined by ICP and scored.
+  bool coarseStage = true;         ///< false: the precision stage runs on every workspace.
+  bool edgeAware = true;           ///< Correspondences only from points with c > edgeTau.
+  float edgeTau = 0.075f;
+  float inlierFactor = 1.5f;       ///< RANSAC and fitness inlier distance, x level voxel.
+  std::vector<float> icpRadiusFactors = {3.0f, 3.0f, 1.2f, 0.5f};  ///< x base voxel.
+  int icpIterationsPerPhase = 12;
+  int icpSourcePoints = 4000;      ///< Scan points used to refine each candidate.
+  int polishSourcePoints = 30000;  ///< Base scan points of the winner's final narrow phases.
+  int polishIterationsPerPhase = 10;
+  int scoreSourcePoints = 15000;   ///< Base scan points used for fitness.
+  double minFitness = 0.25;        ///< Below: failed.
+  double minScore = 0.3;           ///< Below: failed.
+  double minMargin = 0.15;         ///< Relative score lead over the runner-up; below: ambiguous.
+  float coverageGateM = 3.5f;      ///< Model points this close (horizontally) should be seen.
+  std::uint64_t seed = 1;
+};
+
+/// A scan made ready for registration: levelled (Z up) and described at the pack's levels.
+struct PreparedScan {
+  FeatureCloud base, fine, coarse;  ///< In the levelled scan frame (see levelFromWorld).
+  std::size_t inputPoints = 0;
+  double seconds = 0;
+};
+
+/// The rotation taking a WinRT world frame (Y up) to a Z-up frame: (x, y, z) -> (x, -z, y).
+Eigen::Matrix4f levelFromWorld();
+
+/// `points` and `viewpoints` (the sensor position that saw each point) in the headset's world frame.
+PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
+                         const PackParameters& parameters);
+
+enum class RegistrationStatus { Registered, Ambiguous, Failed };
+const char* registrationStatusName(RegistrationStatus status);
+
+struct RegistrationCandidate {
+  int workspace = -1;
+  double coarseFitness = 0;
+  double fineFitness = -1;  ///< -1 when the candidate did not reach the precision stage.
+};
+
+struct RegistrationStage {
+  std::string name;
+  double seconds = 0;
+};
+
+struct RegistrationResult {
+  RegistrationStatus status = RegistrationStatus::Failed;
+  int workspace = -1;
+  std::string workspaceName;
+  Eigen::Matrix4d T_bim_from_world = Eigen::Matrix4d::Identity();
+  double fitness = 0;     ///< Share of base scan points within inlierFactor x base of the model.
+  double inlierRmse = 0;  ///< Metres, over those points.
+  /// Share of the model within coverageGateM of the headset that the scan shows.
+  double coverage = 0;
+  /// Harmonic mean of the tight fitness (within the last ICP radius) and the coverage: what
+  /// decides between candidates.
+  double score = 0;
+  double margin = 0;      ///< (score - runner-up score) / score.
+  double runnerUpScore = 0;
+  std::string runnerUpKind;  ///< "other room", "same room" or "" when there was none.
+  int runnerUpWorkspace = -1;
+  double runnerUpFitness = 0;
+  std::string reason;        ///< Why the status is not `registered`.
+  std::vector<RegistrationCandidate> candidates;  ///< Best first.
+  std::vector<RegistrationStage> stages;
+  double totalSeconds = 0;
+};
+
+/// The model side, built once when a pack is loaded: feature indices and search grids per
+/// workspace. The pack must outlive it.
+class RegistrationModel {
+ public:
+  RegistrationModel(const Pack& pack, const RegistrationOptions& options);
+  ~RegistrationModel();
+  const Pack& pack() const { return pack_; }
+  double buildSeconds() const { return buildSeconds_; }
+
+  RegistrationResult registerScan(const PreparedScan& scan, const RegistrationOptions& options,
+                                  const Progress& progress = {}) const;
+
+  struct Workspace;
+
+ private:
+  const Pack& pack_;
+  std::vector<std::unique_ptr<Workspace>> workspaces_;
+  double buildSeconds_ = 0;
+};
+
+}  // namespace plumb
