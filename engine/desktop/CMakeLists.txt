@@ -24,6 +24,11 @@ add_library(plumb_desktop STATIC
   prep/VisibilityGraph.cpp
   prep/WorkspaceClustering.cpp
   raycast/RayScene.cpp
+  sim/AsBuiltScene.cpp
+  sim/LongThrowLut.cpp
+  sim/LongThrowNoise.cpp
+  sim/SensorSimulator.cpp
+  sim/SweepTrajectory.cpp
   synth/BuildingSynth.cpp
   synth/GlbWriter.cpp
   synth/PlanRaster.cpp

@@ -1,0 +1,30 @@
+#include "desktop/sim/LongThrowLut.h"
+
+#include <cmath>
+
+#include "headset/capture/Recording.h"
+
+namespace plumb {
+
+std::vector<Vec3f> syntheticLongThrowLut(const LongThrowLens& lens) {
+  std::vector<Vec3f> lut;
+  lut.reserve(std::size_t(kLongThrowWidth) * kLongThrowHeight);
+  for (int y = 0; y < kLongThrowHeight; ++y) {
+    for (int x = 0; x < kLongThrowWidth; ++x) {
+      const double dx = x + 0.5 - lens.centreXPx, dy = y + 0.5 - lens.centreYPx;
+      const double r = std::hypot(dx, dy);
+      // Invert r = f theta (1 - k theta^2) by Newton's method from the pinhole-free guess.
+      double theta = r / lens.focalPx;
+      for (int it = 0; it < 20; ++it) {
+        const double g = lens.focalPx * theta * (1 - lens.rollOff * theta * theta) - r;
+        const double dg = lens.focalPx * (1 - 3 * lens.rollOff * theta * theta);
+        theta -= g / dg;
+      }
+      const double s = r > 0 ? std::sin(theta) / r : 0.0;
+      lut.emplace_back(float(dx * s), float(dy * s), float(std::cos(theta)));
+    }
+  }
+  return lut;
+}
+
+}  // namespace plumb

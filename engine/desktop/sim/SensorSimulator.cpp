@@ -1,0 +1,172 @@
+#include "desktop/sim/SensorSimulator.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include "desktop/raycast/RayScene.h"
+#include "desktop/sim/LongThrowLut.h"
+#include "headset/common/Error.h"
+
+namespace plumb {
+namespace {
+
+constexpr std::uint64_t kFirstTimestamp = 134'100'000'000'000'000ull;  // FILETIME, late 2025
+
+Eigen::Matrix4d levelFromWorldD() {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return m;
+}
+
+/// A standing point of `workspace`: a probe with a floor 1 to 2.2 m below it and at least
+/// 0.6 m of clearance, picked at random; its floor point.
+Vec3f standingPointIn(const PackWorkspace& ws, const RayScene& scene, std::uint64_t seed) {
+  std::vector<Vec3f> floors;
+  for (const Vec3f& p : ws.probes) {
+    const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
+    if (!down.hit() || down.distance < 1.0f || down.distance > 2.2f) continue;
+    if (scene.closest(p, 0.6f).found()) continue;
+    floors.push_back(p - Vec3f(0, 0, down.distance));
+  }
+  if (floors.empty()) {
+    for (const Vec3f& p : ws.probes) {
+      const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
+      if (down.hit() && down.distance < 2.5f) floors.push_back(p - Vec3f(0, 0, down.distance));
+    }
+  }
+  if (floors.empty())
+    throw Error(ErrorCode::InvalidArgument, {}, "workspace '" + ws.name + "' has no standing point");
+  std::mt19937_64 rng(seed);
+  return floors[std::uniform_int_distribution<std::size_t>(0, floors.size() - 1)(rng)];
+}
+
+nlohmann::json matrixRowMajor(const Eigen::Matrix4d& m) {
+  nlohmann::json j = nlohmann::json::array();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) j.push_back(m(r, c));
+  return j;
+}
+
+}  // namespace
+
+Eigen::Matrix4d simulatedRigToCamera() {
+  const double down = 10.0 * M_PI / 180.0;
+  Eigen::Matrix3d camInRig;  // columns: camera x, y, z in rig coordinates
+  camInRig.col(0) = Eigen::Vector3d(1, 0, 0);
+  camInRig.col(2) = Eigen::Vector3d(0, -std::sin(down), -std::cos(down));
+  camInRig.col(1) = camInRig.col(2).cross(camInRig.col(0));
+  const Eigen::Vector3d position(0, 0.02, -0.08);
+  Eigen::Matrix4d rig2cam = Eigen::Matrix4d::Identity();
+  rig2cam.topLeftCorner<3, 3>() = camInRig.transpose();
+  rig2cam.topRightCorner<3, 1>() = -camInRig.transpose() * position;
+  return rig2cam;
+}
+
+Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationOptions& o,
+                         const Progress& progress) {
+  const RayScene bimScene(model.mesh);
+  Simulation out;
+  SimulationTruth& truth = out.truth;
+  std::mt19937_64 rng(o.seed);
+  Vec3f standing;
+  if (o.standingBim) {
+    standing = (*o.standingBim - model.origin).cast<float>();
+  } else {
+    if (o.workspace < 0 || o.workspace >= int(pack.workspaces.size()))
+      throw Error(ErrorCode::InvalidArgument, {},
+                  "workspace " + std::to_string(o.workspace) + " is not in the pack (0.." +
+                      std::to_string(int(pack.workspaces.size()) - 1) + ")");
+    standing = standingPointIn(pack.workspaces[std::size_t(o.workspace)], bimScene, rng());
+    truth.workspace = o.workspace;
+    truth.workspaceName = pack.workspaces[std::size_t(o.workspace)].name;
+  }
+  const std::vector<Vec3f> roomProbes =
+      truth.workspace >= 0 ? pack.workspaces[std::size_t(truth.workspace)].probes : std::vector<Vec3f>{};
+  const AsBuiltScene asBuilt = buildAsBuiltScene(model, o.deviations, roomProbes, standing);
+  truth.deviations = asBuilt.summary;
+  const RayScene scene(asBuilt.mesh);
+
+  truth.headingDeg = o.headingDeg ? *o.headingDeg : std::uniform_real_distribution<double>(0, 360)(rng);
+  truth.standingBim = model.origin + standing.cast<double>();
+  const Eigen::Vector3d eyeBim = truth.standingBim + Eigen::Vector3d(0, 0, o.eyeHeightM);
+  const double psi = (truth.headingDeg - 90.0) * M_PI / 180.0;
+  truth.T_bim_from_world.setIdentity();
+  truth.T_bim_from_world.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      levelFromWorldD().topLeftCorner<3, 3>();
+  truth.T_bim_from_world.topRightCorner<3, 1>() = eyeBim;
+
+  Recording& rec = out.recording;
+  rec.lut = o.lut.empty() ? syntheticLongThrowLut() : o.lut;
+  if (rec.lut.size() != std::size_t(kLongThrowWidth) * kLongThrowHeight)
+    throw Error(ErrorCode::InvalidArgument, {}, "the ray table must have 320 x 288 entries");
+  rec.rig2cam = simulatedRigToCamera();
+  const std::vector<HeadPose> poses = sweepTrajectory(o.sweep, rng());
+  const Eigen::Matrix4d cam2rig = rec.rig2cam.inverse();
+  Eigen::Matrix4d relative = Eigen::Matrix4d::Identity();
+  relative.topRightCorner<3, 1>() = -model.origin;
+  const std::size_t pixels = rec.lut.size();
+  for (std::size_t f = 0; f < poses.size(); ++f) {
+    progress.update("simulating depth frames", double(f) / double(poses.size()));
+    const Eigen::Matrix4d camToScene = relative * truth.T_bim_from_world * poses[f].truth * cam2rig;
+    const Eigen::Matrix3f R = camToScene.topLeftCorner<3, 3>().cast<float>();
+    const Vec3f origin = camToScene.topRightCorner<3, 1>().cast<float>();
+    CleanFrame clean;
+    clean.rangeM.assign(pixels, std::numeric_limits<float>::infinity());
+    clean.incidenceCos.assign(pixels, 0.0f);
+    clean.pointCam.assign(pixels, Vec3f::Zero());
+    clean.normalCam.assign(pixels, Vec3f::Zero());
+    clean.element.assign(pixels, -1);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const Vec3f dir = R * rec.lut[i];
+        const RayHit hit = scene.intersect(origin, dir);
+        if (!hit.hit()) continue;
+        const Vec3f facing = hit.normal.dot(dir) < 0 ? hit.normal : Vec3f(-hit.normal);
+        clean.rangeM[i] = hit.distance;
+        clean.incidenceCos[i] = -facing.dot(dir);
+        clean.pointCam[i] = hit.distance * rec.lut[i];
+        clean.normalCam[i] = R.transpose() * facing;
+        clean.element[i] = asBuilt.triangleElement[hit.triangle];
+      }
+    });
+    scene.countRays(pixels);
+    DepthFrame frame;
+    frame.timestamp = kFirstTimestamp + std::uint64_t(std::llround(poses[f].timeS * 1e7));
+    frame.depthMm = applyLongThrowNoise(clean, o.noise, o.seed * 1000003ull + f);
+    frame.activeBrightness = activeBrightness(clean);
+    frame.rig2world = poses[f].reported;
+    rec.frames.push_back(std::move(frame));
+  }
+  return out;
+}
+
+std::string Simulation::truthJson() const {
+  nlohmann::json j;
+  j["T_bim_from_world"] = matrixRowMajor(truth.T_bim_from_world);
+  j["workspace"] = truth.workspace;
+  j["workspaceName"] = truth.workspaceName;
+  j["standingBim"] = {truth.standingBim.x(), truth.standingBim.y(), truth.standingBim.z()};
+  j["headingDeg"] = truth.headingDeg;
+  j["frames"] = recording.frames.size();
+  nlohmann::json clutter = nlohmann::json::array();
+  for (const PlacedClutter& c : truth.deviations.clutter)
+    clutter.push_back({{"kind", c.kind},
+                       {"centreM", {c.centreM.x(), c.centreM.y(), c.centreM.z()}},
+                       {"sizeM", {c.sizeM.x(), c.sizeM.y(), c.sizeM.z()}},
+                       {"yawRad", c.yawRad}});
+  nlohmann::json moved = nlohmann::json::array();
+  for (const ElementMove& m : truth.deviations.moved)
+    moved.push_back({{"globalId", m.globalId}, {"offsetM", {m.offsetM.x(), m.offsetM.y(), m.offsetM.z()}}});
+  j["deviations"] = {{"clutter", clutter}, {"removed", truth.deviations.removed}, {"moved", moved}};
+  return j.dump(1) + "\n";
+}
+
+}  // namespace plumb
