@@ -6,6 +6,9 @@ add_library(plumb_app_core STATIC
   core/ErrorText.cpp
   core/ParameterCatalog.cpp
   core/PrepareJob.cpp
+  core/RegisterJob.cpp
+  core/RegistrationBench.cpp
+  core/SimulateJob.cpp
   core/SynthJob.cpp
 )
 target_include_directories(plumb_app_core PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/engine)
@@ -15,11 +18,14 @@ plumb_set_warnings(plumb_app_core)
 
 add_executable(plumb
   cli/main.cpp
+  cli/BenchCommand.cpp
   cli/CliSupport.cpp
   cli/DemoCommand.cpp
   cli/ExportCommand.cpp
   cli/InspectCommand.cpp
   cli/PrepareCommand.cpp
+  cli/RegisterCommand.cpp
+  cli/SimulateCommand.cpp
   cli/SynthCommand.cpp
 )
 target_link_libraries(plumb PRIVATE plumb_app_core)

@@ -11,5 +11,8 @@ int prepareCommand(const QStringList& arguments);
 int inspectCommand(const QStringList& arguments);
 int exportCommand(const QStringList& arguments);
 int demoCommand(const QStringList& arguments);
+int simulateCommand(const QStringList& arguments);
+int registerCommand(const QStringList& arguments);
+int benchCommand(const QStringList& arguments);
 
 }  // namespace plumb::cli

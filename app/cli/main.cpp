@@ -20,6 +20,12 @@ void printUsage() {
       "  prepare MODEL -o PACK        build a registration pack from a building model\n"
       "  inspect PACK                 print a pack's manifest and verify its hash\n"
       "  export PACK --ply DIR        write the pack's point clouds as PLY files\n"
+      "  simulate --model M --pack P --room ID -o DIR\n"
+      "                               simulate a HoloLens 2 depth sweep (StreamRecorder layout)\n"
+      "  register --pack P --session DIR\n"
+      "                               find the room and pose of a recorded sweep\n"
+      "  bench registration --pack P --model M --trials N\n"
+      "                               success, errors and times on simulated sweeps\n"
       "  demo                         run the whole pipeline on the bundled sample site\n\n"
       "Run 'plumb <command> --help' for a command's options.\n");
 }
@@ -45,6 +51,9 @@ int main(int argc, char** argv) {
       {QStringLiteral("inspect"), plumb::cli::inspectCommand},
       {QStringLiteral("export"), plumb::cli::exportCommand},
       {QStringLiteral("demo"), plumb::cli::demoCommand},
+      {QStringLiteral("simulate"), plumb::cli::simulateCommand},
+      {QStringLiteral("register"), plumb::cli::registerCommand},
+      {QStringLiteral("bench"), plumb::cli::benchCommand},
   };
   const auto it = commands.find(args[1]);
   if (it == commands.end()) {

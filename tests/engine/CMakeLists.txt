@@ -1,2 +1,3 @@
 add_subdirectory(headset)
 add_subdirectory(desktop)
+add_subdirectory(integration)

@@ -1,0 +1,133 @@
+#include "core/RegisterJob.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <chrono>
+#include <memory>
+
+#include <tbb/global_control.h>
+
+#include "headset/common/Error.h"
+#include "headset/pack/PackReader.h"
+
+namespace plumb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+QJsonArray rowMajor(const Eigen::Matrix4d& m) {
+  QJsonArray a;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) a.append(m(r, c));
+  return a;
+}
+
+std::optional<Eigen::Matrix4d> readTruthPose(const QString& folder) {
+  QFile file(QDir(folder).filePath(QStringLiteral("truth.json")));
+  if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
+  const QJsonArray a = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("T_bim_from_world")).toArray();
+  if (a.size() != 16) return std::nullopt;
+  Eigen::Matrix4d m;
+  for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = a[k].toDouble();
+  return m;
+}
+
+}  // namespace
+
+PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth) {
+  PoseError e;
+  // The world origin is where the headset started the sweep.
+  e.translationM = (estimate.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+  const Eigen::Matrix3d delta = estimate.topLeftCorner<3, 3>() * truth.topLeftCorner<3, 3>().transpose();
+  e.rotationDeg = Eigen::AngleAxisd(delta).angle() * 180.0 / M_PI;
+  return e;
+}
+
+SessionRegistration registerRecording(const RegistrationModel& model, const Recording& recording,
+                                      const RegistrationOptions& options, const FusionOptions& fusion,
+                                      const Progress& progress) {
+  SessionRegistration out;
+  progress.update("fusing depth frames", 0.0);
+  auto start = Clock::now();
+  out.fused = fuseRecording(recording, fusion);
+  out.fuseSeconds = secondsSince(start);
+  progress.update("describing the scan", 0.0);
+  out.scan = prepareScan(out.fused.points, out.fused.viewpoints, model.pack().parameters);
+  out.result = model.registerScan(out.scan, options, progress);
+  return out;
+}
+
+QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
+  const RegistrationResult& r = s.result;
+  QJsonObject stages{{"fuse", s.fuseSeconds}, {"features", s.scan.seconds}};
+  for (const RegistrationStage& st : r.stages) stages.insert(QString::fromStdString(st.name), st.seconds);
+  stages.insert(QStringLiteral("registration"), s.scan.seconds + r.totalSeconds);
+  QJsonArray candidates;
+  for (std::size_t k = 0; k < r.candidates.size() && k < 10; ++k) {
+    const RegistrationCandidate& c = r.candidates[k];
+    candidates.append(QJsonObject{{"workspace", c.workspace},
+                                  {"name", QString::fromStdString(pack.workspaces[std::size_t(c.workspace)].name)},
+                                  {"coarseFitness", c.coarseFitness},
+                                  {"fineFitness", c.fineFitness}});
+  }
+  QJsonArray missing;
+  for (double h : s.fused.missingHeadingsDeg(FusionOptions{}.sectorMinPoints)) missing.append(h);
+  return QJsonObject{
+      {"status", QString::fromLatin1(registrationStatusName(r.status))},
+      {"workspace", r.workspace},
+      {"workspaceName", QString::fromStdString(r.workspaceName)},
+      {"T_bim_from_world", rowMajor(r.T_bim_from_world)},
+      {"fitness", r.fitness},
+      {"inlierRmse", r.inlierRmse},
+      {"margin", r.margin},
+      {"runnerUp", QJsonObject{{"kind", QString::fromStdString(r.runnerUpKind)},
+                               {"workspace", r.runnerUpWorkspace},
+                               {"fitness", r.runnerUpFitness}}},
+      {"reason", QString::fromStdString(r.reason)},
+      {"secondsPerStage", stages},
+      {"candidates", candidates},
+      {"scan", QJsonObject{{"frames", double(s.fused.framesUsed)},
+                           {"fusedPoints", double(s.fused.points.size())},
+                           {"basePoints", double(s.scan.base.points.size())},
+                           {"finePoints", double(s.scan.fine.points.size())},
+                           {"coarsePoints", double(s.scan.coarse.points.size())},
+                           {"missingHeadingsDeg", missing}}},
+  };
+}
+
+RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress) {
+  std::unique_ptr<tbb::global_control> threads;
+  if (request.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    std::size_t(request.threads));
+  progress.update("reading pack", 0.0);
+  const auto start = Clock::now();
+  const Pack pack = readPackFile(request.packPath.toStdString());
+  const double packSeconds = secondsSince(start);
+  const RegistrationModel model(pack, request.options);
+  progress.update("reading recording", 0.0);
+  const auto readStart = Clock::now();
+  const Recording recording = readRecording(request.sessionFolder.toStdString(), progress);
+  const double readSeconds = secondsSince(readStart);
+  RegisterOutcome out;
+  out.registration = registerRecording(model, recording, request.options, request.fusion, progress);
+  out.summary = registrationJson(out.registration, pack);
+  QJsonObject stages = out.summary.value(QStringLiteral("secondsPerStage")).toObject();
+  stages.insert(QStringLiteral("readPack"), packSeconds);
+  stages.insert(QStringLiteral("modelIndex"), model.buildSeconds());
+  stages.insert(QStringLiteral("readRecording"), readSeconds);
+  out.summary.insert(QStringLiteral("secondsPerStage"), stages);
+  if (const auto truth = readTruthPose(request.sessionFolder)) {
+    out.errorToTruth = poseError(out.registration.result.T_bim_from_world, *truth);
+    out.summary.insert(QStringLiteral("errorToTruth"),
+                       QJsonObject{{"translationM", out.errorToTruth->translationM},
+                                   {"rotationDeg", out.errorToTruth->rotationDeg}});
+  }
+  return out;
+}
+
+}  // namespace plumb

@@ -1,0 +1,54 @@
+#pragma once
+// `plumb register` as a function: a recorded (or simulated) sweep against a pack. The headset
+// service and Plumb Studio's replay call the same engine functions.
+
+#include <QJsonObject>
+#include <QString>
+#include <optional>
+
+#include "headset/capture/Recording.h"
+#include "headset/capture/ScanFusion.h"
+#include "headset/registration/Registration.h"
+
+namespace plumb {
+
+struct RegisterRequest {
+  QString packPath;
+  QString sessionFolder;
+  RegistrationOptions options;
+  FusionOptions fusion;
+  int threads = 0;  ///< 0: all cores.
+};
+
+struct PoseError {
+  double translationM = 0;  ///< At the headset's first position.
+  double rotationDeg = 0;
+};
+
+/// The error of `estimate` against `truth` (both T_bim_from_world).
+PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth);
+
+struct SessionRegistration {
+  FusedScan fused;
+  PreparedScan scan;
+  RegistrationResult result;
+  double fuseSeconds = 0;
+};
+
+/// Fuses the recording, prepares the scan with the pack's parameters and registers it.
+SessionRegistration registerRecording(const RegistrationModel& model, const Recording& recording,
+                                      const RegistrationOptions& options, const FusionOptions& fusion,
+                                      const Progress& progress);
+
+struct RegisterOutcome {
+  SessionRegistration registration;
+  std::optional<PoseError> errorToTruth;  ///< When the session folder holds a truth.json.
+  QJsonObject summary;                    ///< What `plumb register --json` prints.
+};
+
+RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);
+
+/// The JSON of a result (status, workspace, T_bim_from_world as 16 numbers row-major, ...).
+QJsonObject registrationJson(const SessionRegistration& registration, const Pack& pack);
+
+}  // namespace plumb

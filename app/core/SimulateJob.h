@@ -1,0 +1,32 @@
+#pragma once
+// `plumb simulate` as a function: a simulated Long Throw sweep in one room of a pack, written as
+// a StreamRecorder recording with its truth.json.
+
+#include <QJsonObject>
+#include <QString>
+
+#include "desktop/sim/SensorSimulator.h"
+
+namespace plumb {
+
+struct SimulateRequest {
+  QString modelPath;
+  QString packPath;
+  QString deviationsPath;  ///< Empty: the as-built equals the BIM.
+  QString lutPath;         ///< Empty: the synthetic ray table.
+  QString outputFolder;
+  SimulationOptions options;
+};
+
+struct SimulateOutcome {
+  Simulation simulation;
+  QString truthPath;
+  QJsonObject summary;
+};
+
+SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& progress);
+
+/// Reads a "Depth Long Throw_lut.bin" (float32 LE, 288 x 320 x 3); throws Error naming the file.
+std::vector<Vec3f> readLookUpTable(const QString& path);
+
+}  // namespace plumb

@@ -1,0 +1,2 @@
+# Whole-chain tests across the desktop and headset engines, with generated ground truth.
+plumb_test(engine_simulate_register_test integration SOURCES SimulateRegisterTest.cpp LIBS plumb_desktop)
