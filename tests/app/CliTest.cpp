@@ -184,4 +184,43 @@ TEST_F(Cli, UsageErrorsExitWithOne) {
   EXPECT_EQ(plumb("prepare --help", *dir_).status, 0);
 }
 
+TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
+  const std::string session = dir_->file("session");
+  const Result sim = plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
+                               dir_->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q --json",
+                           *dir_);
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  EXPECT_EQ(json(sim.out).value("frames").toInt(), 60);
+  const Result reg = plumb("register --pack " + dir_->file("site.plumbpack") + " --session " + session +
+                               " --json -q --threads 1",
+                           *dir_);
+  ASSERT_EQ(reg.status, 0) << reg.err;
+  const QJsonObject r = json(reg.out);
+  for (const char* key : {"status", "workspace", "T_bim_from_world", "fitness", "inlierRmse", "margin",
+                          "runnerUp", "secondsPerStage", "candidates", "errorToTruth"})
+    EXPECT_TRUE(r.contains(key)) << key;
+  EXPECT_EQ(r.value("T_bim_from_world").toArray().size(), 16);
+  const QString status = r.value("status").toString();
+  EXPECT_TRUE(status == "registered" || status == "ambiguous" || status == "failed");
+  if (status == "registered") {
+    EXPECT_EQ(r.value("workspace").toInt(), 1);
+    EXPECT_LT(r.value("errorToTruth").toObject().value("translationM").toDouble(), 0.05);
+  }
+}
+
+TEST_F(Cli, TruncatedRecordingIsRefusedWithTheFileName) {
+  const std::string session = dir_->file("session-cut");
+  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + dir_->file("site.plumbpack") +
+                      " --room 0 -o " + session + " -q",
+                  *dir_)
+                .status,
+            0);
+  const std::string tar = session + "/Depth Long Throw.tar";
+  const std::string bytes = slurp(tar);
+  std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
+  const Result r = plumb("register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q", *dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("Depth Long Throw.tar"), std::string::npos) << r.err;
+}
+
 }  // namespace
