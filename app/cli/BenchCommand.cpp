@@ -19,7 +19,14 @@ int benchCommand(const QStringList& arguments) {
   const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Seed of the trials."), QStringLiteral("S"), QStringLiteral("1"));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")}, QStringLiteral("No progress output."));
-  parser.addOptions({pack, model, trials, seed, json, quiet});
+  const RegistrationOptions defaults;
+  const QCommandLineOption coarse(QStringLiteral("coarse-iterations"), QStringLiteral("RANSAC iterations per workspace, coarse stage."), QStringLiteral("N"), QString::number(defaults.coarseIterations));
+  const QCommandLineOption fine(QStringLiteral("fine-iterations"), QStringLiteral("RANSAC iterations per candidate, precision stage."), QStringLiteral("N"), QString::number(defaults.fineIterations));
+  const QCommandLineOption candidates(QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."), QStringLiteral("N"), QString::number(defaults.fineCandidates));
+  const QCommandLineOption epsilon(QStringLiteral("feature-epsilon"), QStringLiteral("Approximate feature search tolerance (0: exact)."), QStringLiteral("E"), QString::number(double(defaults.featureSearchEpsilon)));
+  const QCommandLineOption coarseLevel(QStringLiteral("coarse-level-features"), QStringLiteral("Coarse stage on the coarse level's own descriptors (the reference method)."));
+  const QCommandLineOption noEdges(QStringLiteral("no-edge-aware"), QStringLiteral("Correspondences from every point (regular decimation only)."));
+  parser.addOptions({pack, model, trials, seed, json, quiet, coarse, fine, candidates, epsilon, coarseLevel, noEdges});
   int exitCode = 0;
   if (!parseArguments(parser, arguments, QStringLiteral("Benchmark registration on simulated sweeps."), exitCode))
     return exitCode;
@@ -31,6 +38,12 @@ int benchCommand(const QStringList& arguments) {
     request.modelPath = parser.value(model);
     request.trials = int(numberOption(parser, QStringLiteral("trials")));
     request.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
+    request.options.coarseIterations = int(numberOption(parser, QStringLiteral("coarse-iterations")));
+    request.options.fineIterations = int(numberOption(parser, QStringLiteral("fine-iterations")));
+    request.options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
+    request.options.coarseFromFineFeatures = !parser.isSet(coarseLevel);
+    request.options.edgeAware = !parser.isSet(noEdges);
+    request.options.featureSearchEpsilon = float(numberOption(parser, QStringLiteral("feature-epsilon")));
     const MethodSummary plumb = runRegistrationTrials(request, consoleProgress(parser.isSet(quiet)));
     const QJsonObject summary = plumb.json();
     if (parser.isSet(json)) {

@@ -4,6 +4,8 @@
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "core/PrepareJob.h"
+#include "core/RegisterJob.h"
+#include "core/SimulateJob.h"
 #include "core/SynthJob.h"
 #include "desktop/eval/WorkspaceScore.h"
 #include "desktop/export/PlyExport.h"
@@ -24,7 +26,8 @@ int demoCommand(const QStringList& arguments) {
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Run the whole pipeline on the bundled sample site: generate "
-                                     "the sample apartment, prepare its pack, verify and export it."),
+                                     "the sample apartment, prepare its pack, verify and export it, simulate a headset sweep "
+                                     "in one room and register it."),
                       exitCode))
     return exitCode;
   return runGuarded([&] {
@@ -52,7 +55,34 @@ int demoCommand(const QStringList& arguments) {
     const QString plyDir = dir.filePath(QStringLiteral("ply"));
     const std::vector<std::string> plys = exportPackPly(pack, plyDir.toStdString());
 
+    // The sweep stands in the first room that is not a corridor (corridors are the hardest case
+    // and get their own benchmark trials).
+    int sweepRoom = 0;
+    for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
+      if (pack.workspaces[w].name.find("Corridor") == std::string::npos) {
+        sweepRoom = int(w);
+        break;
+      }
+    }
+    if (!quiet)
+      printLine(QStringLiteral("4. Simulating a HoloLens 2 sweep in '%1' and registering it...")
+                    .arg(QString::fromStdString(pack.workspaces[std::size_t(sweepRoom)].name)));
+    SimulateRequest simulate;
+    simulate.modelPath = site.modelPath;
+    simulate.packPath = request.packPath;
+    simulate.outputFolder = dir.filePath(QStringLiteral("session"));
+    simulate.options.workspace = sweepRoom;
+    runSimulate(simulate, progress);
+    RegisterRequest registration;
+    registration.packPath = request.packPath;
+    registration.sessionFolder = simulate.outputFolder;
+    const RegisterOutcome registered = runRegister(registration, progress);
+    const RegistrationResult& r = registered.registration.result;
+    const double registerMs = (registered.registration.scan.seconds + r.totalSeconds) * 1000;
+
     const QJsonObject summary{
+        {"session", simulate.outputFolder},
+        {"registration", registered.summary},
         {"model", site.modelPath},
         {"truth", site.truthPath},
         {"pack", request.packPath},
@@ -75,9 +105,17 @@ int demoCommand(const QStringList& arguments) {
                   .arg(pack.workspaces.size())
                   .arg(score.adjustedRand, 0, 'f', 3)
                   .arg(prepared.totalSeconds, 0, 'f', 1));
-    printLine(QStringLiteral("  model:   %1\n  truth:   %2\n  pack:    %3\n  probes:  %4\n  PLY:     %5 (%6 files)")
+    printLine(QStringLiteral("Sweep in '%1': %2 as '%3', %4 ms, error %5 cm / %6 deg against the truth.")
+                  .arg(QString::fromStdString(pack.workspaces[std::size_t(sweepRoom)].name),
+                       QString::fromLatin1(registrationStatusName(r.status)),
+                       QString::fromStdString(r.workspaceName))
+                  .arg(registerMs, 0, 'f', 0)
+                  .arg(registered.errorToTruth ? registered.errorToTruth->translationM * 100 : -1.0, 0, 'f', 2)
+                  .arg(registered.errorToTruth ? registered.errorToTruth->rotationDeg : -1.0, 0, 'f', 3));
+    printLine(QStringLiteral("  model:   %1\n  truth:   %2\n  pack:    %3\n  probes:  %4\n  PLY:     %5 (%6 files)\n  session: %7")
                   .arg(site.modelPath, site.truthPath, request.packPath, request.probesCsvPath, plyDir)
-                  .arg(plys.size()));
+                  .arg(plys.size())
+                  .arg(simulate.outputFolder));
     return kExitOk;
   });
 }

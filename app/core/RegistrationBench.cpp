@@ -48,7 +48,11 @@ QJsonObject MethodSummary::json() const {
                             {"status", QString::fromStdString(o.status)},
                             {"t_err_m", o.translationErrorM},
                             {"r_err_deg", o.rotationErrorDeg},
-                            {"ms", o.milliseconds}});
+                            {"ms", o.milliseconds},
+                            {"truthRank", o.truthRank},
+                            {"score", o.score},
+                            {"margin", o.margin},
+                            {"runnerUpKind", QString::fromStdString(o.runnerUpKind)}});
   }
   const double n = std::max<double>(1, double(trials.size()));
   return QJsonObject{{"trials", double(trials.size())},
@@ -86,6 +90,11 @@ MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request, con
     o.room = sim.workspace;
     o.foundRoom = r.workspace;
     o.status = registrationStatusName(r.status);
+    o.score = r.score;
+    o.margin = r.margin;
+    o.runnerUpKind = r.runnerUpKind;
+    for (std::size_t c = 0; c < r.candidates.size(); ++c)
+      if (r.candidates[c].workspace == sim.workspace) o.truthRank = int(c);
     const PoseError e = poseError(r.T_bim_from_world, simulated.truth.T_bim_from_world);
     o.translationErrorM = e.translationM;
     o.rotationErrorDeg = e.rotationDeg;

@@ -25,6 +25,9 @@ struct TrialOutcome {
   double translationErrorM = 0;
   double rotationErrorDeg = 0;
   double milliseconds = 0;  ///< Scan features + registration (the fused scan is the input).
+  int truthRank = -1;       ///< Rank of the true room among the candidates (0 = first).
+  double score = 0, margin = 0;
+  std::string runnerUpKind;
   bool success = false;         ///< Registered, right room, < 5 cm and < 1 degree.
   bool falseConfident = false;  ///< Registered with a wrong room or pose.
 };

@@ -1,5 +1,7 @@
 #pragma once
-// Nearest neighbour in FPFH space (33 dimensions), for scan-to-model correspondences.
+// Nearest neighbours in FPFH space (33 dimensions), for scan-to-model correspondences. One
+// index can span many descriptor arrays (every workspace of a pack), so that one search per scan
+// point serves every room at once.
 
 #include <cstdint>
 #include <memory>
@@ -9,14 +11,20 @@ namespace plumb {
 
 class FeatureIndex {
  public:
-  /// `descriptors` (row-major N x 33) must outlive the index.
-  explicit FeatureIndex(const std::vector<float>& descriptors);
+  /// Each segment is a row-major N x 33 array; the arrays must outlive the index.
+  explicit FeatureIndex(const std::vector<const std::vector<float>*>& segments);
   ~FeatureIndex();
   FeatureIndex(FeatureIndex&&) noexcept;
   FeatureIndex& operator=(FeatureIndex&&) noexcept;
 
-  /// Index of the descriptor nearest to `query` (33 floats), or -1 when the index is empty.
-  std::int32_t nearest(const float* query) const;
+  struct Hit {
+    std::uint32_t segment;  ///< Which array.
+    std::uint32_t index;    ///< Row in that array.
+    float squaredDistance;
+  };
+  /// The `k` nearest descriptors over every segment, nearest first. `epsilon` > 0 allows an
+  /// approximate search (a hit may be up to 1 + epsilon times farther than the true one).
+  void nearest(const float* query, std::size_t k, float epsilon, std::vector<Hit>& out) const;
   std::size_t size() const;
 
  private:

@@ -13,6 +13,7 @@
 #include "headset/registration/Icp.h"
 #include "headset/registration/Ransac.h"
 #include "headset/spatial/RadiusGrid.h"
+#include "headset/spatial/VoxelDecimation.h"
 
 namespace plumb {
 namespace {
@@ -92,8 +93,8 @@ struct RegistrationModel::Workspace {
   const PackLevel* coarse = nullptr;
   const PackLevel* fine = nullptr;
   const PackLevel* base = nullptr;
-  std::unique_ptr<FeatureIndex> coarseIndex, fineIndex;
   std::unique_ptr<RadiusGrid> coarseGrid, fineGrid, baseGrid;
+  std::unique_ptr<FeatureIndex> coarseIndex, fineIndex;
 };
 
 Eigen::Matrix4f levelFromWorld() {
@@ -141,14 +142,14 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
     out->coarse = &ws.level(PackLevelId::Coarse);
     out->fine = &ws.level(PackLevelId::Fine);
     out->base = &ws.level(PackLevelId::Base);
-    out->coarseIndex = std::make_unique<FeatureIndex>(out->coarse->fpfh);
-    out->fineIndex = std::make_unique<FeatureIndex>(out->fine->fpfh);
     out->coarseGrid = std::make_unique<RadiusGrid>(out->coarse->points,
                                                    options.inlierFactor * out->coarse->voxelM);
     out->fineGrid =
         std::make_unique<RadiusGrid>(out->fine->points, options.inlierFactor * out->fine->voxelM);
     out->baseGrid =
         std::make_unique<RadiusGrid>(out->base->points, options.inlierFactor * out->base->voxelM);
+    out->coarseIndex = std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->coarse->fpfh});
+    out->fineIndex = std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->fine->fpfh});
     workspaces_[w] = std::move(out);
   });
   buildSeconds_ = secondsSince(start);
@@ -158,18 +159,25 @@ RegistrationModel::~RegistrationModel() = default;
 
 namespace {
 
-/// One RANSAC stage of one workspace: correspondences by FPFH, RANSAC, refinement, fitness.
-StagePose runStage(const FeatureCloud& scan, const std::vector<std::uint32_t>& sources,
-                   const PackLevel& level, const FeatureIndex& index, const RadiusGrid& grid,
-                   int iterations, const RegistrationOptions& o, std::uint64_t seed) {
-  StagePose out;
-  if (level.points.empty() || index.size() == 0) return out;
-  std::vector<Correspondence> matches;
-  matches.reserve(sources.size());
+/// Correspondences of `sources` (scan rows) to their nearest descriptor in one workspace.
+std::vector<Correspondence> matchInto(const FeatureCloud& scan, const std::vector<std::uint32_t>& sources,
+                                      const FeatureIndex& index, const RegistrationOptions& o) {
+  std::vector<Correspondence> out;
+  out.reserve(sources.size());
+  std::vector<FeatureIndex::Hit> hits;
   for (std::uint32_t s : sources) {
-    const std::int32_t t = index.nearest(&scan.fpfh[std::size_t(s) * kFpfhBins]);
-    if (t >= 0) matches.push_back({s, std::uint32_t(t)});
+    index.nearest(&scan.fpfh[std::size_t(s) * kFpfhBins], 1, o.featureSearchEpsilon, hits);
+    if (!hits.empty()) out.push_back({s, hits.front().index});
   }
+  return out;
+}
+
+/// One RANSAC stage of one workspace: RANSAC on its correspondences, refinement, fitness.
+StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& matches,
+                   const PackLevel& level, const RadiusGrid& grid, int iterations,
+                   const RegistrationOptions& o, std::uint64_t seed) {
+  StagePose out;
+  if (level.points.empty() || matches.size() < 2) return out;
   RansacOptions ro;
   ro.iterations = iterations;
   ro.inlierDistanceM = o.inlierFactor * level.voxelM;
@@ -197,6 +205,21 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   }
   const std::vector<std::uint32_t> coarseSources = correspondenceSources(scan.coarse, o);
   const std::vector<std::uint32_t> fineSources = correspondenceSources(scan.fine, o);
+  // Coarse keypoints: the fine edge points thinned to one per coarse voxel, described with the
+  // fine features (the coarse-level descriptors of a partial scan, 1.5 m wide, do not match the
+  // whole room's).
+  std::vector<std::uint32_t> coarseKeypoints;
+  {
+    std::vector<Vec3f> points;
+    for (std::uint32_t i : fineSources) points.push_back(scan.fine.points[i]);
+    for (std::uint32_t k : voxelDecimate(points, scan.coarse.voxelM)) coarseKeypoints.push_back(fineSources[k]);
+    const std::size_t cap = std::size_t(std::max(16, o.coarseKeypoints));
+    if (coarseKeypoints.size() > cap) {
+      std::vector<std::uint32_t> kept;
+      for (std::size_t k = 0; k < cap; ++k) kept.push_back(coarseKeypoints[k * coarseKeypoints.size() / cap]);
+      coarseKeypoints.swap(kept);
+    }
+  }
 
   // Coarse stage: every workspace, as a structural filter.
   std::vector<RegistrationCandidate> candidates(count);
@@ -206,8 +229,13 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
       const Workspace& ws = *workspaces_[w];
-      coarse[w] = runStage(scan.coarse, coarseSources, *ws.coarse, *ws.coarseIndex,
-                           *ws.coarseGrid, o.coarseIterations, o, o.seed + 2 * w);
+      if (o.coarseFromFineFeatures) {
+        coarse[w] = runStage(scan.fine, matchInto(scan.fine, coarseKeypoints, *ws.fineIndex, o),
+                             *ws.fine, *ws.coarseGrid, o.coarseIterations, o, o.seed + 2 * w);
+      } else {
+        coarse[w] = runStage(scan.coarse, matchInto(scan.coarse, coarseSources, *ws.coarseIndex, o),
+                             *ws.coarse, *ws.coarseGrid, o.coarseIterations, o, o.seed + 2 * w);
+      }
     });
     for (std::size_t w = 0; w < count; ++w) candidates[w] = {int(w), coarse[w].fitness, -1};
     std::vector<std::size_t> order(count);
@@ -227,11 +255,12 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   progress.update("precision search", 0.0);
 
   const auto fineStart = Clock::now();
+
   tbb::parallel_for(std::size_t(0), toFine.size(), [&](std::size_t k) {
     const std::size_t w = toFine[k];
     const Workspace& ws = *workspaces_[w];
-    fine[w] = runStage(scan.fine, fineSources, *ws.fine, *ws.fineIndex, *ws.fineGrid,
-                       o.fineIterations, o, o.seed + 2 * w + 1);
+    fine[w] = runStage(scan.fine, matchInto(scan.fine, fineSources, *ws.fineIndex, o), *ws.fine,
+                       *ws.fineGrid, o.fineIterations, o, o.seed + 2 * w + 1);
     candidates[w].fineFitness = fine[w].fitness;
   });
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
@@ -354,7 +383,11 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   {
     const PackWorkspace& room = pack_.workspaces[std::size_t(best.workspace)];
     const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
+    // Quarter turns only matter for a room about as wide as it is deep.
+    const Vec3f extent = room.boundsMax - room.boundsMin;
+    const bool squarish = std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
     for (int quarter = 1; quarter <= 3; ++quarter) {
+      if (quarter != 2 && !squarish) continue;
       Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
       turn.topLeftCorner<3, 3>() =
           Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();

@@ -24,6 +24,11 @@ struct RegistrationOptions {
   int refinedCandidates = 3;       ///< Leading workspaces refined by ICP and scored.
   bool coarseStage = true;         ///< false: the precision stage runs on every workspace.
   bool edgeAware = true;           ///< Correspondences only from points with c > edgeTau.
+  float featureSearchEpsilon = 0.0f;  ///< Approximate feature search (0: exact).
+  /// Coarse stage on fine descriptors of coarse-spaced keypoints (false: the coarse level's own
+  /// descriptors, as the reference method).
+  bool coarseFromFineFeatures = true;
+  int coarseKeypoints = 250;       ///< At most this many scan keypoints in the coarse stage.
   float edgeTau = 0.075f;
   float inlierFactor = 1.5f;       ///< RANSAC and fitness inlier distance, x level voxel.
   std::vector<float> icpRadiusFactors = {3.0f, 3.0f, 1.2f, 0.5f};  ///< x base voxel.
