@@ -13,17 +13,12 @@
 #include "desktop/raycast/RayScene.h"
 #include "desktop/sim/LongThrowLut.h"
 #include "headset/common/Error.h"
+#include "headset/registration/Registration.h"
 
 namespace plumb {
 namespace {
 
 constexpr std::uint64_t kFirstTimestamp = 134'100'000'000'000'000ull;  // FILETIME, late 2025
-
-Eigen::Matrix4d levelFromWorldD() {
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-  return m;
-}
 
 /// A standing point of `workspace`: a probe with a floor 1 to 2.2 m below it and at least
 /// 0.6 m of clearance, picked at random; its floor point.
@@ -42,7 +37,8 @@ Vec3f standingPointIn(const PackWorkspace& ws, const RayScene& scene, std::uint6
     }
   }
   if (floors.empty())
-    throw Error(ErrorCode::InvalidArgument, {}, "workspace '" + ws.name + "' has no standing point");
+    throw Error(ErrorCode::InvalidArgument, {},
+                "workspace '" + ws.name + "' has no standing point");
   std::mt19937_64 rng(seed);
   return floors[std::uniform_int_distribution<std::size_t>(0, floors.size() - 1)(rng)];
 }
@@ -87,20 +83,22 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
     truth.workspace = o.workspace;
     truth.workspaceName = pack.workspaces[std::size_t(o.workspace)].name;
   }
-  const std::vector<Vec3f> roomProbes =
-      truth.workspace >= 0 ? pack.workspaces[std::size_t(truth.workspace)].probes : std::vector<Vec3f>{};
+  const std::vector<Vec3f> roomProbes = truth.workspace >= 0
+                                            ? pack.workspaces[std::size_t(truth.workspace)].probes
+                                            : std::vector<Vec3f>{};
   const AsBuiltScene asBuilt = buildAsBuiltScene(model, o.deviations, roomProbes, standing);
   truth.deviations = asBuilt.summary;
   const RayScene scene(asBuilt.mesh);
 
-  truth.headingDeg = o.headingDeg ? *o.headingDeg : std::uniform_real_distribution<double>(0, 360)(rng);
+  truth.headingDeg =
+      o.headingDeg ? *o.headingDeg : std::uniform_real_distribution<double>(0, 360)(rng);
   truth.standingBim = model.origin + standing.cast<double>();
   const Eigen::Vector3d eyeBim = truth.standingBim + Eigen::Vector3d(0, 0, o.eyeHeightM);
   const double psi = (truth.headingDeg - 90.0) * M_PI / 180.0;
   truth.T_bim_from_world.setIdentity();
   truth.T_bim_from_world.topLeftCorner<3, 3>() =
       Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-      levelFromWorldD().topLeftCorner<3, 3>();
+      levelFromWorld().cast<double>().topLeftCorner<3, 3>();
   truth.T_bim_from_world.topRightCorner<3, 1>() = eyeBim;
 
   Recording& rec = out.recording;
@@ -164,7 +162,8 @@ std::string Simulation::truthJson() const {
                        {"yawRad", c.yawRad}});
   nlohmann::json moved = nlohmann::json::array();
   for (const ElementMove& m : truth.deviations.moved)
-    moved.push_back({{"globalId", m.globalId}, {"offsetM", {m.offsetM.x(), m.offsetM.y(), m.offsetM.z()}}});
+    moved.push_back(
+        {{"globalId", m.globalId}, {"offsetM", {m.offsetM.x(), m.offsetM.y(), m.offsetM.z()}}});
   j["deviations"] = {{"clutter", clutter}, {"removed", truth.deviations.removed}, {"moved", moved}};
   return j.dump(1) + "\n";
 }

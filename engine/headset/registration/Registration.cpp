@@ -70,7 +70,8 @@ double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanG
   return expected ? double(seen) / double(expected) : 0.0;
 }
 
-std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud, const RegistrationOptions& o) {
+std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
+                                                 const RegistrationOptions& o) {
   if (o.edgeAware) {
     std::vector<std::uint32_t> edges = selectEdgePoints(cloud.surfaceVariation, o.edgeTau);
     if (edges.size() >= 16) return edges;
@@ -78,6 +79,16 @@ std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud, cons
   std::vector<std::uint32_t> all(cloud.points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
   return all;
+}
+
+/// Every `stride`-th point, with the stride chosen to keep about `count` points.
+std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count) {
+  const std::size_t stride =
+      std::max<std::size_t>(1, points.size() / std::size_t(std::max(1, count)));
+  std::vector<Vec3f> out;
+  out.reserve(points.size() / stride + 1);
+  for (std::size_t i = 0; i < points.size(); i += stride) out.push_back(points[i]);
+  return out;
 }
 
 struct StagePose {
@@ -105,9 +116,12 @@ Eigen::Matrix4f levelFromWorld() {
 
 const char* registrationStatusName(RegistrationStatus status) {
   switch (status) {
-    case RegistrationStatus::Registered: return "registered";
-    case RegistrationStatus::Ambiguous: return "ambiguous";
-    case RegistrationStatus::Failed: return "failed";
+    case RegistrationStatus::Registered:
+      return "registered";
+    case RegistrationStatus::Ambiguous:
+      return "ambiguous";
+    case RegistrationStatus::Failed:
+      return "failed";
   }
   return "failed";
 }
@@ -148,8 +162,10 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
         std::make_unique<RadiusGrid>(out->fine->points, options.inlierFactor * out->fine->voxelM);
     out->baseGrid =
         std::make_unique<RadiusGrid>(out->base->points, options.inlierFactor * out->base->voxelM);
-    out->coarseIndex = std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->coarse->fpfh});
-    out->fineIndex = std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->fine->fpfh});
+    out->coarseIndex =
+        std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->coarse->fpfh});
+    out->fineIndex =
+        std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->fine->fpfh});
     workspaces_[w] = std::move(out);
   });
   buildSeconds_ = secondsSince(start);
@@ -160,7 +176,8 @@ RegistrationModel::~RegistrationModel() = default;
 namespace {
 
 /// Correspondences of `sources` (scan rows) to their nearest descriptor in one workspace.
-std::vector<Correspondence> matchInto(const FeatureCloud& scan, const std::vector<std::uint32_t>& sources,
+std::vector<Correspondence> matchInto(const FeatureCloud& scan,
+                                      const std::vector<std::uint32_t>& sources,
                                       const FeatureIndex& index, const RegistrationOptions& o) {
   std::vector<Correspondence> out;
   out.reserve(sources.size());
@@ -184,8 +201,8 @@ StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& 
   ro.seed = seed;
   out.ransac = ransacYaw(scan.points, scan.normals, level.points, level.normals, matches, ro);
   if (out.ransac.best.inliers == 0) return out;
-  out.best = refineYawPose(scan.points, level.points, matches, out.ransac.best.pose,
-                           ro.inlierDistanceM);
+  out.best =
+      refineYawPose(scan.points, level.points, matches, out.ransac.best.pose, ro.inlierDistanceM);
   out.runnerUp = out.ransac.runnerUp.pose;
   out.fitness = fitnessOf(scan.points, out.best.matrix(), grid, ro.inlierDistanceM).first;
   return out;
@@ -212,11 +229,13 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   {
     std::vector<Vec3f> points;
     for (std::uint32_t i : fineSources) points.push_back(scan.fine.points[i]);
-    for (std::uint32_t k : voxelDecimate(points, scan.coarse.voxelM)) coarseKeypoints.push_back(fineSources[k]);
+    for (std::uint32_t k : voxelDecimate(points, scan.coarse.voxelM))
+      coarseKeypoints.push_back(fineSources[k]);
     const std::size_t cap = std::size_t(std::max(16, o.coarseKeypoints));
     if (coarseKeypoints.size() > cap) {
       std::vector<std::uint32_t> kept;
-      for (std::size_t k = 0; k < cap; ++k) kept.push_back(coarseKeypoints[k * coarseKeypoints.size() / cap]);
+      for (std::size_t k = 0; k < cap; ++k)
+        kept.push_back(coarseKeypoints[k * coarseKeypoints.size() / cap]);
       coarseKeypoints.swap(kept);
     }
   }
@@ -279,18 +298,11 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const float fitDistance = o.inlierFactor * baseM;
   // The sweep centre (the headset's first position) in the levelled scan frame.
   const Vec3f sweepCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
-  const float tightDistance = o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.back() * baseM;
+  const float tightDistance =
+      o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.back() * baseM;
   // Scores use a strided subset of the base scan (their sampling error stays under 1 %).
-  std::vector<Vec3f> scoreSource;
-  {
-    const std::size_t stride = std::max<std::size_t>(1, scan.base.points.size() / std::size_t(std::max(1, o.scoreSourcePoints)));
-    for (std::size_t i = 0; i < scan.base.points.size(); i += stride) scoreSource.push_back(scan.base.points[i]);
-  }
-  std::vector<Vec3f> icpSource;
-  {
-    const std::size_t stride = std::max<std::size_t>(1, scan.fine.points.size() / std::size_t(std::max(1, o.icpSourcePoints)));
-    for (std::size_t i = 0; i < scan.fine.points.size(); i += stride) icpSource.push_back(scan.fine.points[i]);
-  }
+  const std::vector<Vec3f> scoreSource = stridedSubset(scan.base.points, o.scoreSourcePoints);
+  const std::vector<Vec3f> icpSource = stridedSubset(scan.fine.points, o.icpSourcePoints);
   struct Refined {
     int workspace = -1;
     Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
@@ -306,7 +318,8 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     // the model (within the last ICP radius) and the model around the headset must be seen.
     r.tightFitness = fitnessOf(scoreSource, r.pose, *ws.baseGrid, tightDistance).first;
     std::vector<Vec3f> moved(scan.base.points.size());
-    for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = transformPoint(r.pose, scan.base.points[i]);
+    for (std::size_t i = 0; i < moved.size(); ++i)
+      moved[i] = transformPoint(r.pose, scan.base.points[i]);
     const RadiusGrid scanGrid(moved, tightDistance);
     r.coverage = coverageOf(ws.base->points, scanGrid, transformPoint(r.pose, sweepCentre),
                             o.coverageGateM, tightDistance);
@@ -324,9 +337,12 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
       (phase.radiusM > 2.0f * baseM ? wide : narrow).phases.push_back(phase);
     Eigen::Matrix4f pose = start.matrix();
     if (!wide.phases.empty())
-      pose = icpPointToPlane(icpSource, ws.fine->points, ws.fine->normals, *ws.fineGrid, pose, wide).transform;
+      pose = icpPointToPlane(icpSource, ws.fine->points, ws.fine->normals, *ws.fineGrid, pose, wide)
+                 .transform;
     if (!narrow.phases.empty())
-      pose = icpPointToPlane(icpSource, ws.base->points, ws.base->normals, *ws.baseGrid, pose, narrow).transform;
+      pose =
+          icpPointToPlane(icpSource, ws.base->points, ws.base->normals, *ws.baseGrid, pose, narrow)
+              .transform;
     return scoreAt(w, pose);
   };
   if (candidates.front().fineFitness <= 0) {
@@ -340,7 +356,8 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   std::vector<Refined> refined;
   for (std::size_t k = 0; k < candidates.size() && int(k) < o.refinedCandidates; ++k) {
     if (candidates[k].fineFitness <= 0) break;
-    refined.push_back(refine(candidates[k].workspace, fine[std::size_t(candidates[k].workspace)].best));
+    refined.push_back(
+        refine(candidates[k].workspace, fine[std::size_t(candidates[k].workspace)].best));
   }
   std::stable_sort(refined.begin(), refined.end(),
                    [](const Refined& x, const Refined& y) { return x.score > y.score; });
@@ -349,14 +366,14 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     // Polish: the narrow phases again with the whole base scan, then score again.
     IcpOptions narrow;
     for (const IcpPhase& phase : icp.phases)
-      if (phase.radiusM <= 2.0f * baseM) narrow.phases.push_back({phase.radiusM, o.polishIterationsPerPhase});
-    std::vector<Vec3f> polishSource;
-    const std::size_t stride = std::max<std::size_t>(
-        1, scan.base.points.size() / std::size_t(std::max(1, o.polishSourcePoints)));
-    for (std::size_t i = 0; i < scan.base.points.size(); i += stride) polishSource.push_back(scan.base.points[i]);
+      if (phase.radiusM <= 2.0f * baseM)
+        narrow.phases.push_back({phase.radiusM, o.polishIterationsPerPhase});
+    const std::vector<Vec3f> polishSource = stridedSubset(scan.base.points, o.polishSourcePoints);
     const Workspace& ws = *workspaces_[std::size_t(best.workspace)];
     const Eigen::Matrix4f polished =
-        icpPointToPlane(polishSource, ws.base->points, ws.base->normals, *ws.baseGrid, best.pose, narrow).transform;
+        icpPointToPlane(polishSource, ws.base->points, ws.base->normals, *ws.baseGrid, best.pose,
+                        narrow)
+            .transform;
     best = scoreAt(best.workspace, polished);
   }
   Refined runner;
@@ -385,7 +402,8 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
     // Quarter turns only matter for a room about as wide as it is deep.
     const Vec3f extent = room.boundsMax - room.boundsMin;
-    const bool squarish = std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
+    const bool squarish =
+        std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
     for (int quarter = 1; quarter <= 3; ++quarter) {
       if (quarter != 2 && !squarish) continue;
       Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
@@ -398,8 +416,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
       start.translation = startPose.topRightCorner<3, 1>();
       const Refined turned = refine(best.workspace, start);
       const Eigen::Matrix4f delta = best.pose.inverse() * turned.pose;
-      const bool distinctPose = delta.topRightCorner<3, 1>().norm() > 0.25 ||
-                                Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle() > 0.1;
+      const bool distinctPose =
+          delta.topRightCorner<3, 1>().norm() > 0.25 ||
+          Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle() > 0.1;
       if (distinctPose && turned.score > runner.score) {
         runner = turned;
         runnerKind = "same room";
@@ -430,9 +449,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     result.reason = "the best pose explains too little of the scan";
   } else if (result.margin < o.minMargin) {
     result.status = RegistrationStatus::Ambiguous;
-    result.reason = runnerKind == "same room"
-                        ? "another pose in the same room fits nearly as well (symmetric or featureless room)"
-                        : "another room fits nearly as well";
+    result.reason =
+        runnerKind == "same room"
+            ? "another pose in the same room fits nearly as well (symmetric or featureless room)"
+            : "another room fits nearly as well";
   } else {
     result.status = RegistrationStatus::Registered;
   }
