@@ -46,7 +46,7 @@ class TempDir {
 }  // namespace plumb::test
 
 /// Skips the current test with a message when a shared-data file is missing.
-#define PLUMB_REQUIRE_SHARED(var, relative)                                              \
-  const std::string var = ::plumb::test::sharedData(relative);                          \
-  if (var.empty() || !std::filesystem::exists(var))                                     \
+#define PLUMB_REQUIRE_SHARED(var, relative)                    \
+  const std::string var = ::plumb::test::sharedData(relative); \
+  if (var.empty() || !std::filesystem::exists(var))            \
   GTEST_SKIP() << "shared test data not found (" << relative << "); skipping"

@@ -1,10 +1,10 @@
 #include "cli/CliSupport.h"
 
+#include <unistd.h>
 #include <QJsonDocument>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
-#include <unistd.h>
 
 #include "core/ErrorText.h"
 
@@ -13,7 +13,9 @@ namespace {
 
 std::atomic<bool> gCancel{false};
 
-extern "C" void onInterrupt(int /*signal*/) { gCancel.store(true); }
+extern "C" void onInterrupt(int /*signal*/) {
+  gCancel.store(true);
+}
 
 }  // namespace
 
@@ -83,7 +85,9 @@ void printJson(const QJsonObject& object) {
   std::printf("%s\n", QJsonDocument(object).toJson(QJsonDocument::Indented).constData());
 }
 
-void printLine(const QString& text) { std::printf("%s\n", qPrintable(text)); }
+void printLine(const QString& text) {
+  std::printf("%s\n", qPrintable(text));
+}
 
 double numberOption(const QCommandLineParser& parser, const QString& name) {
   bool ok = false;

@@ -26,7 +26,8 @@ int demoCommand(const QStringList& arguments) {
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Run the whole pipeline on the bundled sample site: generate "
-                                     "the sample apartment, prepare its pack, verify and export it, simulate a headset sweep "
+                                     "the sample apartment, prepare its pack, verify and export "
+                                     "it, simulate a headset sweep "
                                      "in one room and register it."),
                       exitCode))
     return exitCode;
@@ -37,7 +38,9 @@ int demoCommand(const QStringList& arguments) {
     SynthOptions synth;
     synth.kind = SynthKind::Apartment;
     synth.rooms = int(numberOption(parser, QStringLiteral("rooms")));
-    if (!quiet) printLine(QStringLiteral("1. Generating the sample apartment (%1 rooms)...").arg(synth.rooms));
+    if (!quiet)
+      printLine(
+          QStringLiteral("1. Generating the sample apartment (%1 rooms)...").arg(synth.rooms));
     const SynthOutcome site = runSynth(synth, dir.filePath(QStringLiteral("site")));
 
     if (!quiet) printLine(QStringLiteral("2. Preparing the registration pack..."));
@@ -105,17 +108,21 @@ int demoCommand(const QStringList& arguments) {
                   .arg(pack.workspaces.size())
                   .arg(score.adjustedRand, 0, 'f', 3)
                   .arg(prepared.totalSeconds, 0, 'f', 1));
-    printLine(QStringLiteral("Sweep in '%1': %2 as '%3', %4 ms, error %5 cm / %6 deg against the truth.")
-                  .arg(QString::fromStdString(pack.workspaces[std::size_t(sweepRoom)].name),
-                       QString::fromLatin1(registrationStatusName(r.status)),
-                       QString::fromStdString(r.workspaceName))
-                  .arg(registerMs, 0, 'f', 0)
-                  .arg(registered.errorToTruth ? registered.errorToTruth->translationM * 100 : -1.0, 0, 'f', 2)
-                  .arg(registered.errorToTruth ? registered.errorToTruth->rotationDeg : -1.0, 0, 'f', 3));
-    printLine(QStringLiteral("  model:   %1\n  truth:   %2\n  pack:    %3\n  probes:  %4\n  PLY:     %5 (%6 files)\n  session: %7")
-                  .arg(site.modelPath, site.truthPath, request.packPath, request.probesCsvPath, plyDir)
-                  .arg(plys.size())
-                  .arg(simulate.outputFolder));
+    printLine(
+        QStringLiteral("Sweep in '%1': %2 as '%3', %4 ms, error %5 cm / %6 deg against the truth.")
+            .arg(QString::fromStdString(pack.workspaces[std::size_t(sweepRoom)].name),
+                 QString::fromLatin1(registrationStatusName(r.status)),
+                 QString::fromStdString(r.workspaceName))
+            .arg(registerMs, 0, 'f', 0)
+            .arg(registered.errorToTruth ? registered.errorToTruth->translationM * 100 : -1.0, 0,
+                 'f', 2)
+            .arg(registered.errorToTruth ? registered.errorToTruth->rotationDeg : -1.0, 0, 'f', 3));
+    printLine(
+        QStringLiteral("  model:   %1\n  truth:   %2\n  pack:    %3\n  probes:  %4\n  PLY:     %5 "
+                       "(%6 files)\n  session: %7")
+            .arg(site.modelPath, site.truthPath, request.packPath, request.probesCsvPath, plyDir)
+            .arg(plys.size())
+            .arg(simulate.outputFolder));
     return kExitOk;
   });
 }

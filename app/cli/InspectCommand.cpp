@@ -10,8 +10,8 @@ namespace plumb::cli {
 int inspectCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.addPositionalArgument(QStringLiteral("pack"), QStringLiteral("Pack file."));
-  const QCommandLineOption json(QStringLiteral("json"),
-                                QStringLiteral("Print the manifest as JSON, with the verification."));
+  const QCommandLineOption json(
+      QStringLiteral("json"), QStringLiteral("Print the manifest as JSON, with the verification."));
   parser.addOption(json);
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
@@ -39,7 +39,8 @@ int inspectCommand(const QStringList& arguments) {
                   .arg(pack.formatVersion)
                   .arg(QString::fromStdString(pack.contentSha256)));
     printLine(QStringLiteral("Created by %1 at %2 from %3 (sha256 %4)")
-                  .arg(QString::fromStdString(pack.createdBy), QString::fromStdString(pack.createdAt),
+                  .arg(QString::fromStdString(pack.createdBy),
+                       QString::fromStdString(pack.createdAt),
                        QString::fromStdString(pack.sourceName),
                        QString::fromStdString(pack.sourceSha256).left(16)));
     printLine(QStringLiteral("Origin (BIM frame, m): %1 %2 %3")
@@ -47,11 +48,19 @@ int inspectCommand(const QStringList& arguments) {
                   .arg(pack.origin.y(), 0, 'f', 3)
                   .arg(pack.origin.z(), 0, 'f', 3));
     const PackParameters& p = pack.parameters;
-    printLine(QStringLiteral("Parameters: grid %1 m, probe %2 m, %3 rays, base/fine/coarse %4/%5/%6 m, "
-                             "FPFH radius %7 x voxel")
-                  .arg(p.gridM).arg(p.probeM).arg(p.rays).arg(p.baseM).arg(p.fineM).arg(p.coarseM)
-                  .arg(p.fpfhRadiusFactor));
-    printLine(QStringLiteral("%1 elements, %2 workspaces:").arg(pack.elements.size()).arg(pack.workspaces.size()));
+    printLine(
+        QStringLiteral("Parameters: grid %1 m, probe %2 m, %3 rays, base/fine/coarse %4/%5/%6 m, "
+                       "FPFH radius %7 x voxel")
+            .arg(p.gridM)
+            .arg(p.probeM)
+            .arg(p.rays)
+            .arg(p.baseM)
+            .arg(p.fineM)
+            .arg(p.coarseM)
+            .arg(p.fpfhRadiusFactor));
+    printLine(QStringLiteral("%1 elements, %2 workspaces:")
+                  .arg(pack.elements.size())
+                  .arg(pack.workspaces.size()));
     for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
       const PackWorkspace& ws = pack.workspaces[w];
       printLine(QStringLiteral("  %1  %2  probes %3  points %4/%5/%6")

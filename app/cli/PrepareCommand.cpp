@@ -28,8 +28,11 @@ void printSummary(const PrepareOutcome& outcome, const QString& packPath) {
                 .arg(outcome.preparation.raysPerSecond() / 1e6, 0, 'f', 1));
   QString stages;
   for (const StageTime& st : outcome.preparation.stages)
-    stages += QStringLiteral("%1 %2 s, ").arg(QString::fromStdString(st.stage)).arg(st.seconds, 0, 'f', 2);
-  printLine(QStringLiteral("Stages: %1total %2 s").arg(stages).arg(outcome.totalSeconds, 0, 'f', 2));
+    stages += QStringLiteral("%1 %2 s, ")
+                  .arg(QString::fromStdString(st.stage))
+                  .arg(st.seconds, 0, 'f', 2);
+  printLine(
+      QStringLiteral("Stages: %1total %2 s").arg(stages).arg(outcome.totalSeconds, 0, 'f', 2));
   for (const std::string& w : outcome.warnings)
     printLine(QStringLiteral("Warning: %1").arg(QString::fromStdString(w)));
   printLine(QStringLiteral("Pack: %1 (%2 MB, sha256 %3)")
@@ -42,8 +45,9 @@ void printSummary(const PrepareOutcome& outcome, const QString& packPath) {
 
 int prepareCommand(const QStringList& arguments) {
   QCommandLineParser parser;
-  parser.addPositionalArgument(QStringLiteral("model"),
-                               QStringLiteral("Building model (.ifc .glb .gltf .fbx .obj .dae .ply .stl .world)."));
+  parser.addPositionalArgument(
+      QStringLiteral("model"),
+      QStringLiteral("Building model (.ifc .glb .gltf .fbx .obj .dae .ply .stl .world)."));
   const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("output")},
                                QStringLiteral("Pack file to write (.plumbpack)."),
                                QStringLiteral("PACK"));
@@ -75,17 +79,21 @@ int prepareCommand(const QStringList& arguments) {
     request.packPath = parser.value(out);
     request.probesCsvPath = parser.value(probes);
     const QString axis = parser.value(upAxis);
-    if (axis == QLatin1String("y")) request.import.upAxis = UpAxis::Y;
-    else if (axis == QLatin1String("z")) request.import.upAxis = UpAxis::Z;
+    if (axis == QLatin1String("y"))
+      request.import.upAxis = UpAxis::Y;
+    else if (axis == QLatin1String("z"))
+      request.import.upAxis = UpAxis::Z;
     else if (axis != QLatin1String("auto"))
       throw Error(ErrorCode::InvalidArgument, {}, "--up-axis must be auto, y or z");
     for (const ParameterSpec& spec : packParameterSpecs())
-      setParameterValue(request.parameters, spec, numberOption(parser, QString::fromUtf8(spec.option)));
+      setParameterValue(request.parameters, spec,
+                        numberOption(parser, QString::fromUtf8(spec.option)));
     const bool jsonOutput = parser.isSet(json);
-    const PrepareOutcome outcome =
-        runPrepare(request, consoleProgress(parser.isSet(quiet)));
-    if (jsonOutput) printJson(outcome.summary);
-    else printSummary(outcome, request.packPath);
+    const PrepareOutcome outcome = runPrepare(request, consoleProgress(parser.isSet(quiet)));
+    if (jsonOutput)
+      printJson(outcome.summary);
+    else
+      printSummary(outcome, request.packPath);
     return kExitOk;
   });
 }

@@ -11,30 +11,54 @@ namespace plumb::cli {
 int registerCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   const RegistrationOptions defaults;
-  const QCommandLineOption pack(QStringLiteral("pack"), QStringLiteral("Pack of the site."), QStringLiteral("PACK"));
-  const QCommandLineOption session(QStringLiteral("session"), QStringLiteral("StreamRecorder recording folder."), QStringLiteral("DIR"));
-  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print the result as JSON."));
-  const QCommandLineOption threads(QStringLiteral("threads"), QStringLiteral("Worker threads (0: all cores)."), QStringLiteral("N"), QStringLiteral("0"));
-  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("RANSAC seed."), QStringLiteral("S"), QStringLiteral("1"));
-  const QCommandLineOption coarse(QStringLiteral("coarse-iterations"), QStringLiteral("RANSAC iterations per workspace, coarse stage."), QStringLiteral("N"), QString::number(defaults.coarseIterations));
-  const QCommandLineOption fine(QStringLiteral("fine-iterations"), QStringLiteral("RANSAC iterations per candidate, precision stage."), QStringLiteral("N"), QString::number(defaults.fineIterations));
-  const QCommandLineOption candidates(QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."), QStringLiteral("N"), QString::number(defaults.fineCandidates));
-  const QCommandLineOption range(QStringLiteral("max-range"), QStringLiteral("Range gate of the fusion (m)."), QStringLiteral("M"), QString::number(double(FusionOptions{}.maxRangeM)));
-  const QCommandLineOption tau(QStringLiteral("edge-tau"), QStringLiteral("Surface variation threshold of the edge-aware decimation."), QStringLiteral("TAU"), QString::number(double(defaults.edgeTau)));
-  const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")}, QStringLiteral("No progress output."));
-  parser.addOptions({pack, session, json, threads, seed, coarse, fine, candidates, range, tau, quiet});
+  const QCommandLineOption pack(QStringLiteral("pack"), QStringLiteral("Pack of the site."),
+                                QStringLiteral("PACK"));
+  const QCommandLineOption session(QStringLiteral("session"),
+                                   QStringLiteral("StreamRecorder recording folder."),
+                                   QStringLiteral("DIR"));
+  const QCommandLineOption json(QStringLiteral("json"),
+                                QStringLiteral("Print the result as JSON."));
+  const QCommandLineOption threads(QStringLiteral("threads"),
+                                   QStringLiteral("Worker threads (0: all cores)."),
+                                   QStringLiteral("N"), QStringLiteral("0"));
+  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("RANSAC seed."),
+                                QStringLiteral("S"), QStringLiteral("1"));
+  const QCommandLineOption coarse(QStringLiteral("coarse-iterations"),
+                                  QStringLiteral("RANSAC iterations per workspace, coarse stage."),
+                                  QStringLiteral("N"), QString::number(defaults.coarseIterations));
+  const QCommandLineOption fine(QStringLiteral("fine-iterations"),
+                                QStringLiteral("RANSAC iterations per candidate, precision stage."),
+                                QStringLiteral("N"), QString::number(defaults.fineIterations));
+  const QCommandLineOption candidates(
+      QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."),
+      QStringLiteral("N"), QString::number(defaults.fineCandidates));
+  const QCommandLineOption range(
+      QStringLiteral("max-range"), QStringLiteral("Range gate of the fusion (m)."),
+      QStringLiteral("M"), QString::number(double(FusionOptions{}.maxRangeM)));
+  const QCommandLineOption tau(
+      QStringLiteral("edge-tau"),
+      QStringLiteral("Surface variation threshold of the edge-aware decimation."),
+      QStringLiteral("TAU"), QString::number(double(defaults.edgeTau)));
+  const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
+                                 QStringLiteral("No progress output."));
+  parser.addOptions(
+      {pack, session, json, threads, seed, coarse, fine, candidates, range, tau, quiet});
   int exitCode = 0;
-  if (!parseArguments(parser, arguments, QStringLiteral("Find the room and pose of a recorded sweep in a pack."), exitCode))
+  if (!parseArguments(parser, arguments,
+                      QStringLiteral("Find the room and pose of a recorded sweep in a pack."),
+                      exitCode))
     return exitCode;
   return runGuarded([&] {
     if (!parser.isSet(pack) || !parser.isSet(session))
-      throw Error(ErrorCode::InvalidArgument, {}, "usage: plumb register --pack PACK --session DIR");
+      throw Error(ErrorCode::InvalidArgument, {},
+                  "usage: plumb register --pack PACK --session DIR");
     RegisterRequest request;
     request.packPath = parser.value(pack);
     request.sessionFolder = parser.value(session);
     request.threads = int(numberOption(parser, QStringLiteral("threads")));
     request.options.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
-    request.options.coarseIterations = int(numberOption(parser, QStringLiteral("coarse-iterations")));
+    request.options.coarseIterations =
+        int(numberOption(parser, QStringLiteral("coarse-iterations")));
     request.options.fineIterations = int(numberOption(parser, QStringLiteral("fine-iterations")));
     request.options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
     request.options.edgeTau = float(numberOption(parser, QStringLiteral("edge-tau")));
@@ -45,11 +69,17 @@ int registerCommand(const QStringList& arguments) {
       printJson(s);
     } else {
       const RegistrationResult& r = outcome.registration.result;
-      printLine(QStringLiteral("Status: %1%2").arg(QString::fromLatin1(registrationStatusName(r.status)),
-                                                  r.reason.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(r.reason))));
+      printLine(QStringLiteral("Status: %1%2")
+                    .arg(QString::fromLatin1(registrationStatusName(r.status)),
+                         r.reason.empty()
+                             ? QString()
+                             : QStringLiteral(" (%1)").arg(QString::fromStdString(r.reason))));
       printLine(QStringLiteral("Room: %1 (workspace %2)   fitness %3   RMSE %4 m   margin %5")
-                    .arg(QString::fromStdString(r.workspaceName)).arg(r.workspace)
-                    .arg(r.fitness, 0, 'f', 3).arg(r.inlierRmse, 0, 'f', 4).arg(r.margin, 0, 'f', 3));
+                    .arg(QString::fromStdString(r.workspaceName))
+                    .arg(r.workspace)
+                    .arg(r.fitness, 0, 'f', 3)
+                    .arg(r.inlierRmse, 0, 'f', 4)
+                    .arg(r.margin, 0, 'f', 3));
       printLine(QStringLiteral("Registration: %1 ms (features %2 ms)")
                     .arg((outcome.registration.scan.seconds + r.totalSeconds) * 1000, 0, 'f', 0)
                     .arg(outcome.registration.scan.seconds * 1000, 0, 'f', 0));

@@ -12,15 +12,16 @@ int synthCommand(const QStringList& arguments) {
   const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("output")},
                                QStringLiteral("Folder to write model.glb and truth.json into."),
                                QStringLiteral("DIR"));
-  const QCommandLineOption rooms(QStringLiteral("rooms"),
-                                 QStringLiteral("Rooms, corridors included (apartment 94, lab 16)."),
-                                 QStringLiteral("N"), QStringLiteral("0"));
+  const QCommandLineOption rooms(
+      QStringLiteral("rooms"), QStringLiteral("Rooms, corridors included (apartment 94, lab 16)."),
+      QStringLiteral("N"), QStringLiteral("0"));
   const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Random seed."),
                                 QStringLiteral("S"), QStringLiteral("1"));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print a JSON summary."));
   parser.addOptions({out, rooms, seed, json});
   int exitCode = 0;
-  if (!parseArguments(parser, arguments, QStringLiteral("Generate a synthetic building."), exitCode))
+  if (!parseArguments(parser, arguments, QStringLiteral("Generate a synthetic building."),
+                      exitCode))
     return exitCode;
   return runGuarded([&] {
     if (parser.positionalArguments().size() != 1 || !parser.isSet(out))

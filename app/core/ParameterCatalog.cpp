@@ -34,14 +34,14 @@ const std::vector<ParameterSpec>& packParameterSpecs() {
        &P::fpfhRadiusFactor},
       {"clearance", "Probes closer than this to a surface are dropped", "m", 0, 5,
        &P::probeClearanceM},
-      {"standing-height", "Probes higher above the floor join the room below them", "m", 0.1,
-       100, &P::standingHeightM},
+      {"standing-height", "Probes higher above the floor join the room below them", "m", 0.1, 100,
+       &P::standingHeightM},
       {"visibility-radius", "Longest probe-to-probe sight line tested", "m", 0.5, 200,
        &P::visibilityRadiusM},
       {"sight-lines", "Sight lines sampled per probe", "lines", 1, 10000, nullptr,
        &P::visibilityPairsPerProbe},
-      {"merge-visibility", "Share of sight lines seen between two clusters to merge them", "",
-       0.01, 1, &P::mergeVisibility},
+      {"merge-visibility", "Share of sight lines seen between two clusters to merge them", "", 0.01,
+       1, &P::mergeVisibility},
       {"cluster-resolution", "Modularity resolution of the room clustering (higher: smaller rooms)",
        "", 0.05, 50, &P::clusterResolution},
       {"min-workspace-probes", "Smaller clusters join a neighbour or are dropped", "probes", 1,
@@ -62,8 +62,8 @@ double parameterValue(const PackParameters& parameters, const ParameterSpec& spe
 void setParameterValue(PackParameters& parameters, const ParameterSpec& spec, double value) {
   if (!(value >= spec.minimum && value <= spec.maximum)) {
     throw Error(ErrorCode::InvalidArgument, {},
-                std::string("--") + spec.option + " must be between " +
-                    shortNumber(spec.minimum) + " and " + shortNumber(spec.maximum));
+                std::string("--") + spec.option + " must be between " + shortNumber(spec.minimum) +
+                    " and " + shortNumber(spec.maximum));
   }
   if (spec.real != nullptr) {
     parameters.*spec.real = value;
@@ -71,8 +71,10 @@ void setParameterValue(PackParameters& parameters, const ParameterSpec& spec, do
     if (value != std::floor(value))
       throw Error(ErrorCode::InvalidArgument, {},
                   std::string("--") + spec.option + " must be a whole number");
-    if (spec.integer != nullptr) parameters.*spec.integer = int(value);
-    else parameters.*spec.count = std::uint64_t(value);
+    if (spec.integer != nullptr)
+      parameters.*spec.integer = int(value);
+    else
+      parameters.*spec.count = std::uint64_t(value);
   }
 }
 

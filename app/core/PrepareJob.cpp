@@ -42,9 +42,9 @@ PrepareOutcome runPrepare(const PrepareRequest& request, const Progress& progres
   progress.throwIfCancelled();
   writeFileAtomically(request.packPath.toStdString(), bytes);
   outcome.packBytes = bytes.size();
-  if (!request.probesCsvPath.isEmpty())
-    writeProbesCsv(prep, model.origin, request.probesCsvPath);
-  prep.stages.push_back({"write", std::chrono::duration<double>(Clock::now() - writeStart).count()});
+  if (!request.probesCsvPath.isEmpty()) writeProbesCsv(prep, model.origin, request.probesCsvPath);
+  prep.stages.push_back(
+      {"write", std::chrono::duration<double>(Clock::now() - writeStart).count()});
   outcome.totalSeconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   QJsonObject seconds;

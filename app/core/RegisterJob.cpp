@@ -17,7 +17,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 QJsonArray rowMajor(const Eigen::Matrix4d& m) {
   QJsonArray a;
@@ -29,7 +31,10 @@ QJsonArray rowMajor(const Eigen::Matrix4d& m) {
 std::optional<Eigen::Matrix4d> readTruthPose(const QString& folder) {
   QFile file(QDir(folder).filePath(QStringLiteral("truth.json")));
   if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
-  const QJsonArray a = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("T_bim_from_world")).toArray();
+  const QJsonArray a = QJsonDocument::fromJson(file.readAll())
+                           .object()
+                           .value(QStringLiteral("T_bim_from_world"))
+                           .toArray();
   if (a.size() != 16) return std::nullopt;
   Eigen::Matrix4d m;
   for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = a[k].toDouble();
@@ -42,14 +47,15 @@ PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& trut
   PoseError e;
   // The world origin is where the headset started the sweep.
   e.translationM = (estimate.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
-  const Eigen::Matrix3d delta = estimate.topLeftCorner<3, 3>() * truth.topLeftCorner<3, 3>().transpose();
+  const Eigen::Matrix3d delta =
+      estimate.topLeftCorner<3, 3>() * truth.topLeftCorner<3, 3>().transpose();
   e.rotationDeg = Eigen::AngleAxisd(delta).angle() * 180.0 / M_PI;
   return e;
 }
 
 SessionRegistration registerRecording(const RegistrationModel& model, const Recording& recording,
-                                      const RegistrationOptions& options, const FusionOptions& fusion,
-                                      const Progress& progress) {
+                                      const RegistrationOptions& options,
+                                      const FusionOptions& fusion, const Progress& progress) {
   SessionRegistration out;
   progress.update("fusing depth frames", 0.0);
   auto start = Clock::now();
@@ -64,15 +70,17 @@ SessionRegistration registerRecording(const RegistrationModel& model, const Reco
 QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
   const RegistrationResult& r = s.result;
   QJsonObject stages{{"fuse", s.fuseSeconds}, {"features", s.scan.seconds}};
-  for (const RegistrationStage& st : r.stages) stages.insert(QString::fromStdString(st.name), st.seconds);
+  for (const RegistrationStage& st : r.stages)
+    stages.insert(QString::fromStdString(st.name), st.seconds);
   stages.insert(QStringLiteral("registration"), s.scan.seconds + r.totalSeconds);
   QJsonArray candidates;
   for (std::size_t k = 0; k < r.candidates.size() && k < 10; ++k) {
     const RegistrationCandidate& c = r.candidates[k];
-    candidates.append(QJsonObject{{"workspace", c.workspace},
-                                  {"name", QString::fromStdString(pack.workspaces[std::size_t(c.workspace)].name)},
-                                  {"coarseFitness", c.coarseFitness},
-                                  {"fineFitness", c.fineFitness}});
+    candidates.append(QJsonObject{
+        {"workspace", c.workspace},
+        {"name", QString::fromStdString(pack.workspaces[std::size_t(c.workspace)].name)},
+        {"coarseFitness", c.coarseFitness},
+        {"fineFitness", c.fineFitness}});
   }
   QJsonArray missing;
   for (double h : s.fused.missingHeadingsDeg(FusionOptions{}.sectorMinPoints)) missing.append(h);

@@ -37,8 +37,8 @@ struct SessionRegistration {
 
 /// Fuses the recording, prepares the scan with the pack's parameters and registers it.
 SessionRegistration registerRecording(const RegistrationModel& model, const Recording& recording,
-                                      const RegistrationOptions& options, const FusionOptions& fusion,
-                                      const Progress& progress);
+                                      const RegistrationOptions& options,
+                                      const FusionOptions& fusion, const Progress& progress);
 
 struct RegisterOutcome {
   SessionRegistration registration;

@@ -68,7 +68,8 @@ QJsonObject MethodSummary::json() const {
                      {"runs", rows}};
 }
 
-MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request, const Progress& progress) {
+MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request,
+                                    const Progress& progress) {
   const Model model = importModel(request.modelPath.toStdString());
   const Pack pack = readPackFile(request.packPath.toStdString());
   const RegistrationModel engine(pack, request.options);
@@ -78,7 +79,8 @@ MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request, con
   for (int k = 0; k < request.trials; ++k) {
     progress.update("registration trials", double(k) / request.trials);
     SimulationOptions sim;
-    sim.workspace = int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
+    sim.workspace =
+        int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
     sim.seed = rng();
     const Simulation simulated = simulateSweep(model, pack, sim);
     const FusedScan fused = fuseRecording(simulated.recording);
@@ -86,7 +88,8 @@ MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request, con
     const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
     const RegistrationResult r = engine.registerScan(scan, request.options);
     TrialOutcome o;
-    o.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    o.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     o.room = sim.workspace;
     o.foundRoom = r.workspace;
     o.status = registrationStatusName(r.status);

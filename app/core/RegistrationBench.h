@@ -39,7 +39,8 @@ struct MethodSummary {
 };
 
 /// Runs the trials for Plumb's method; `progress` reports per trial.
-MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request, const Progress& progress);
+MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request,
+                                    const Progress& progress);
 
 /// Peak resident memory of this process so far, MB.
 double peakRssMb();

@@ -3,8 +3,8 @@
 #include <QDir>
 
 #include "desktop/synth/GlbWriter.h"
-#include "headset/common/Error.h"
 #include "desktop/synth/TruthWriter.h"
+#include "headset/common/Error.h"
 
 namespace plumb {
 

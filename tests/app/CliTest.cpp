@@ -46,10 +46,10 @@ class Cli : public ::testing::Test {
     dir_ = new plumb::test::TempDir;
     const Result synth = plumb("synth lab --rooms 4 --seed 3 -o " + dir_->file("site"), *dir_);
     ASSERT_EQ(synth.status, 0) << synth.err;
-    const Result prep = plumb("prepare " + dir_->file("site/model.glb") + " -o " +
-                                  dir_->file("site.plumbpack") + " --json -q --export-probes " +
-                                  dir_->file("probes.csv"),
-                              *dir_);
+    const Result prep =
+        plumb("prepare " + dir_->file("site/model.glb") + " -o " + dir_->file("site.plumbpack") +
+                  " --json -q --export-probes " + dir_->file("probes.csv"),
+              *dir_);
     ASSERT_EQ(prep.status, 0) << prep.err;
     summary_ = new QJsonObject(json(prep.out));
   }
@@ -84,7 +84,8 @@ TEST_F(Cli, PrepareJsonHasTheFigures) {
   EXPECT_GT(s.value("raysCast").toDouble(), 1e5);
   EXPECT_GT(s.value("raysPerSecond").toDouble(), 0);
   const QJsonObject stages = s.value("secondsPerStage").toObject();
-  for (const char* stage : {"import", "probes", "visibility", "workspaces", "shells", "features", "write", "total"})
+  for (const char* stage :
+       {"import", "probes", "visibility", "workspaces", "shells", "features", "write", "total"})
     EXPECT_TRUE(stages.contains(stage)) << stage;
 }
 
@@ -123,7 +124,8 @@ TEST_F(Cli, InspectVerifiesTheHash) {
 }
 
 TEST_F(Cli, ExportWritesReadablePly) {
-  const Result r = plumb("export " + dir_->file("site.plumbpack") + " --ply " + dir_->file("ply"), *dir_);
+  const Result r =
+      plumb("export " + dir_->file("site.plumbpack") + " --ply " + dir_->file("ply"), *dir_);
   ASSERT_EQ(r.status, 0) << r.err;
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir_->file("ply"))) {
@@ -153,7 +155,8 @@ TEST_F(Cli, BadModelIsRefusedWithTheFileNameAndNothingIsWritten) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("broken.ifc"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_->file("broken.plumbpack")));
-  const Result bad = plumb("prepare " + dir_->file("site/model.glb") + " -o x.plumbpack --rays abc", *dir_);
+  const Result bad =
+      plumb("prepare " + dir_->file("site/model.glb") + " -o x.plumbpack --rays abc", *dir_);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--rays"), std::string::npos) << bad.err;
 }
@@ -163,8 +166,8 @@ TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
   const pid_t pid = fork();
   if (pid == 0) {
     const std::string model = dir_->file("site/model.glb");
-    execl(PLUMB_CLI, PLUMB_CLI, "prepare", model.c_str(), "-o", pack.c_str(), "-q", "--rays", "20000",
-          static_cast<char*>(nullptr));
+    execl(PLUMB_CLI, PLUMB_CLI, "prepare", model.c_str(), "-o", pack.c_str(), "-q", "--rays",
+          "20000", static_cast<char*>(nullptr));
     _exit(127);
   }
   usleep(1500 * 1000);
@@ -186,18 +189,19 @@ TEST_F(Cli, UsageErrorsExitWithOne) {
 
 TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   const std::string session = dir_->file("session");
-  const Result sim = plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
-                               dir_->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q --json",
-                           *dir_);
+  const Result sim =
+      plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
+                dir_->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q --json",
+            *dir_);
   ASSERT_EQ(sim.status, 0) << sim.err;
   EXPECT_EQ(json(sim.out).value("frames").toInt(), 60);
-  const Result reg = plumb("register --pack " + dir_->file("site.plumbpack") + " --session " + session +
-                               " --json -q --threads 1",
+  const Result reg = plumb("register --pack " + dir_->file("site.plumbpack") + " --session " +
+                               session + " --json -q --threads 1",
                            *dir_);
   ASSERT_EQ(reg.status, 0) << reg.err;
   const QJsonObject r = json(reg.out);
-  for (const char* key : {"status", "workspace", "T_bim_from_world", "fitness", "inlierRmse", "margin",
-                          "runnerUp", "secondsPerStage", "candidates", "errorToTruth"})
+  for (const char* key : {"status", "workspace", "T_bim_from_world", "fitness", "inlierRmse",
+                          "margin", "runnerUp", "secondsPerStage", "candidates", "errorToTruth"})
     EXPECT_TRUE(r.contains(key)) << key;
   EXPECT_EQ(r.value("T_bim_from_world").toArray().size(), 16);
   const QString status = r.value("status").toString();
@@ -210,15 +214,16 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
 
 TEST_F(Cli, TruncatedRecordingIsRefusedWithTheFileName) {
   const std::string session = dir_->file("session-cut");
-  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + dir_->file("site.plumbpack") +
-                      " --room 0 -o " + session + " -q",
+  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
+                      dir_->file("site.plumbpack") + " --room 0 -o " + session + " -q",
                   *dir_)
                 .status,
             0);
   const std::string tar = session + "/Depth Long Throw.tar";
   const std::string bytes = slurp(tar);
   std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
-  const Result r = plumb("register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q", *dir_);
+  const Result r = plumb(
+      "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q", *dir_);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("Depth Long Throw.tar"), std::string::npos) << r.err;
 }

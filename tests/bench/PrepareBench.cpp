@@ -14,10 +14,10 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-#include <thread>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "desktop/import/ModelImporter.h"
@@ -77,7 +77,8 @@ std::vector<Vec3f> readProbes(const std::string& csv) {
   while (std::getline(in, line)) {
     float x, y, z;
     int w;
-    if (std::sscanf(line.c_str(), "%f,%f,%f,%d", &x, &y, &z, &w) == 4 && w >= 0) probes.emplace_back(x, y, z);
+    if (std::sscanf(line.c_str(), "%f,%f,%f,%d", &x, &y, &z, &w) == 4 && w >= 0)
+      probes.emplace_back(x, y, z);
   }
   return probes;
 }
@@ -90,10 +91,10 @@ double bareEmbreeRaysPerSecond(const plumb::TriangleMesh& mesh, const std::vecto
   RTCScene scene = rtcNewScene(device);
   rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.vertices.data(), 0,
-                             sizeof(Vec3f), mesh.vertices.size());
-  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(), 0,
-                             sizeof(plumb::Triangle), mesh.triangles.size());
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.vertices.data(),
+                             0, sizeof(Vec3f), mesh.vertices.size());
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, mesh.triangles.data(),
+                             0, sizeof(plumb::Triangle), mesh.triangles.size());
   rtcCommitGeometry(g);
   rtcAttachGeometry(scene, g);
   rtcReleaseGeometry(g);
@@ -143,13 +144,15 @@ int main(int argc, char** argv) {
   std::printf("== plumb prepare, %zu-room apartment (%zu triangles), %u threads\n",
               building.rooms.size(), building.model.mesh.triangles.size(),
               std::thread::hardware_concurrency());
-  const ChildRun run = runChild({cli, "prepare", model, "-o", pack, "--json", "-q", "--export-probes", csv},
-                                dir + "/prepare.json");
+  const ChildRun run =
+      runChild({cli, "prepare", model, "-o", pack, "--json", "-q", "--export-probes", csv},
+               dir + "/prepare.json");
   if (run.status != 0) {
     std::fprintf(stderr, "plumb prepare failed (status %d)\n", run.status);
     return 1;
   }
-  std::printf("wall %.2f s, peak RSS %.0f MB\n%s\n", run.seconds, run.peakRssKb / 1024.0, run.out.c_str());
+  std::printf("wall %.2f s, peak RSS %.0f MB\n%s\n", run.seconds, run.peakRssKb / 1024.0,
+              run.out.c_str());
 
   // Ray throughput: Plumb's shell sampler against the bare loop, same scene, same rays.
   const plumb::Model imported = plumb::importModel(model);
@@ -163,7 +166,8 @@ int main(int argc, char** argv) {
   std::vector<Vec3f> directions(probes.size() * lattice.size());
   for (std::size_t p = 0; p < probes.size(); ++p) {
     const Eigen::Matrix3f rotation = plumb::randomRotation(seeds[p]);
-    for (std::size_t r = 0; r < lattice.size(); ++r) directions[p * lattice.size() + r] = rotation * lattice[r];
+    for (std::size_t r = 0; r < lattice.size(); ++r)
+      directions[p * lattice.size() + r] = rotation * lattice[r];
   }
   double best = 0, bestBare = 0;
   std::size_t hits = 0;
@@ -172,15 +176,18 @@ int main(int argc, char** argv) {
     const plumb::ShellSamples shell = plumb::sampleShell(scene, probes, seeds, parameters);
     best = std::max(best, double(directions.size()) / secondsSince(start));
     hits = shell.points.size();
-    bestBare = std::max(bestBare, bareEmbreeRaysPerSecond(imported.mesh, probes, directions, parameters.rays));
+    bestBare = std::max(
+        bestBare, bareEmbreeRaysPerSecond(imported.mesh, probes, directions, parameters.rays));
   }
   std::printf("== Embree throughput, %zu probes x %d rays = %zu rays (%zu front hits), best of 3\n",
               probes.size(), parameters.rays, directions.size(), hits);
   std::printf("  %-28s %8.2f M rays/s\n  %-28s %8.2f M rays/s\n  ratio plumb / bare: %.3f\n",
-              "plumb shell sampler", best / 1e6, "bare Embree loop", bestBare / 1e6, best / bestBare);
-  std::printf("{\"prepareWallSeconds\": %.3f, \"peakRssMB\": %.1f, \"plumbRaysPerSecond\": %.0f, "
-              "\"bareRaysPerSecond\": %.0f, \"throughputRatio\": %.4f}\n",
-              run.seconds, run.peakRssKb / 1024.0, best, bestBare, best / bestBare);
+              "plumb shell sampler", best / 1e6, "bare Embree loop", bestBare / 1e6,
+              best / bestBare);
+  std::printf(
+      "{\"prepareWallSeconds\": %.3f, \"peakRssMB\": %.1f, \"plumbRaysPerSecond\": %.0f, "
+      "\"bareRaysPerSecond\": %.0f, \"throughputRatio\": %.4f}\n",
+      run.seconds, run.peakRssKb / 1024.0, best, bestBare, best / bestBare);
   std::string cleanup = "rm -rf " + dir;
   return std::system(cleanup.c_str()) == 0 && hits > 0 ? 0 : 1;
 }

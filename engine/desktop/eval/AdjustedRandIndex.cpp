@@ -6,7 +6,9 @@
 namespace plumb {
 namespace {
 
-double pairs(double n) { return n * (n - 1) / 2; }
+double pairs(double n) {
+  return n * (n - 1) / 2;
+}
 
 }  // namespace
 

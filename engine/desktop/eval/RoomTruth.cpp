@@ -39,8 +39,9 @@ std::int32_t roomContaining(const std::vector<TruthRoomShape>& rooms, const Vec3
     const auto& poly = room.footprint;
     for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
       if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-          p.x() < (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) +
-                      poly[i].x())
+          p.x() <
+              (poly[j].x() - poly[i].x()) * (p.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) +
+                  poly[i].x())
         inside = !inside;
     }
     if (inside) return std::int32_t(r);

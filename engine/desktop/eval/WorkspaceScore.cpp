@@ -37,9 +37,8 @@ WorkspaceScore score(const SitePreparation& preparation, RoomOf roomOf) {
 
 WorkspaceScore scoreAgainstRooms(const SitePreparation& preparation, const Vec3d& origin,
                                  const std::vector<TruthRoomShape>& rooms) {
-  return score(preparation, [&](const Vec3f& p) {
-    return roomContaining(rooms, origin + p.cast<double>());
-  });
+  return score(preparation,
+               [&](const Vec3f& p) { return roomContaining(rooms, origin + p.cast<double>()); });
 }
 
 WorkspaceScore scoreAgainstSpaces(const SitePreparation& preparation, const Model& model) {

@@ -10,8 +10,8 @@ namespace plumb {
 
 struct WorkspaceScore {
   double adjustedRand = 0;
-  std::size_t probesScored = 0;  ///< Probes inside a room and in a workspace.
-  std::size_t roomsSeen = 0;     ///< Rooms holding at least one scored probe.
+  std::size_t probesScored = 0;     ///< Probes inside a room and in a workspace.
+  std::size_t roomsSeen = 0;        ///< Rooms holding at least one scored probe.
   double adjustedRandStanding = 0;  ///< The same over standing probes only (the clustered ones).
 };
 

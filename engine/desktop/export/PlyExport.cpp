@@ -38,21 +38,26 @@ std::vector<std::string> exportPackPly(const Pack& pack, const std::string& fold
       const PackLevel& level = ws.levels[std::size_t(l)];
       char prefix[16];
       std::snprintf(prefix, sizeof prefix, "ws%03zu", w);
-      const std::string path = (std::filesystem::path(folder) /
-                                (std::string(prefix) + "_" + safeFileName(ws.name) + "_" +
-                                 packLevelName(PackLevelId(l)) + ".ply"))
-                                   .string();
+      const std::string path =
+          (std::filesystem::path(folder) / (std::string(prefix) + "_" + safeFileName(ws.name) +
+                                            "_" + packLevelName(PackLevelId(l)) + ".ply"))
+              .string();
       std::string out = "ply\nformat binary_little_endian 1.0\ncomment Plumb pack " +
                         pack.sourceName + ", workspace \"" + ws.name + "\", level " +
                         packLevelName(PackLevelId(l)) + ", BIM frame, metres\n";
       out += "element vertex " + std::to_string(level.points.size()) + "\n";
-      for (const char* axis : {"x", "y", "z"}) out += std::string("property ") + coordinate + " " + axis + "\n";
-      out += "property float nx\nproperty float ny\nproperty float nz\nproperty uint element\nend_header\n";
+      for (const char* axis : {"x", "y", "z"})
+        out += std::string("property ") + coordinate + " " + axis + "\n";
+      out +=
+          "property float nx\nproperty float ny\nproperty float nz\nproperty uint "
+          "element\nend_header\n";
       for (std::size_t i = 0; i < level.points.size(); ++i) {
         const Vec3d p = pack.origin + level.points[i].cast<double>();
         for (int k = 0; k < 3; ++k) {
-          if (wide) put(out, p[k]);
-          else put(out, float(p[k]));
+          if (wide)
+            put(out, p[k]);
+          else
+            put(out, float(p[k]));
         }
         for (int k = 0; k < 3; ++k) put(out, level.normals[i][k]);
         put(out, std::uint32_t(level.elements[i]));

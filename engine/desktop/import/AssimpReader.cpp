@@ -1,8 +1,8 @@
 #include "desktop/import/AssimpReader.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <filesystem>
 #include <map>
@@ -108,10 +108,13 @@ class SceneWalker {
     if (indices.empty()) return;
     // A mirroring placement flips the winding; undo it so fronts stay fronts.
     if (toBim.block<3, 3>(0, 0).determinant() < 0) {
-      for (std::size_t t = 0; t + 2 < indices.size(); t += 3) std::swap(indices[t + 1], indices[t + 2]);
+      for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
+        std::swap(indices[t + 1], indices[t + 2]);
     }
-    const std::string pathKey = fileTag_ + "#" + std::to_string(counter_++) + "#" + node.mName.C_Str();
-    const std::string globalId = label.globalId.empty() ? syntheticGlobalId(pathKey) : label.globalId;
+    const std::string pathKey =
+        fileTag_ + "#" + std::to_string(counter_++) + "#" + node.mName.C_Str();
+    const std::string globalId =
+        label.globalId.empty() ? syntheticGlobalId(pathKey) : label.globalId;
     if (label.type == "IfcSpace") {
       ModelSpace space;
       space.globalId = globalId;

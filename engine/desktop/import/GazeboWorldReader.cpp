@@ -127,9 +127,10 @@ Model readGazeboWorld(const std::string& path, const ImportOptions& /*options*/)
     if (scaleText >> scale.x() >> scale.y() >> scale.z())
       placement.block<3, 3>(0, 0) *= scale.asDiagonal();
     std::string modelName;
-    const std::size_t q = attributes.find('\'') != std::string::npos ? attributes.find('\'')
-                                                                      : attributes.find('"');
-    if (q != std::string::npos) modelName = attributes.substr(q + 1, attributes.find_first_of("'\"", q + 1) - q - 1);
+    const std::size_t q =
+        attributes.find('\'') != std::string::npos ? attributes.find('\'') : attributes.find('"');
+    if (q != std::string::npos)
+      modelName = attributes.substr(q + 1, attributes.find_first_of("'\"", q + 1) - q - 1);
     parts.push_back({mesh.string(), placement, modelName.empty() ? name : modelName});
   }
   if (parts.empty())

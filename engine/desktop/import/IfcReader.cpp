@@ -157,7 +157,8 @@ Model readIfcExport(const std::string& exportPath, const std::string& sourcePath
   }
   for (Slot& slot : slots) {
     if (slot.isSpace) {
-      if (!slot.indices.empty()) builder.addSpace(std::move(slot.space), slot.vertices, slot.indices);
+      if (!slot.indices.empty())
+        builder.addSpace(std::move(slot.space), slot.vertices, slot.indices);
     } else {
       builder.addTriangles(slot.elementIndex, slot.vertices, slot.indices);
     }
@@ -188,10 +189,12 @@ Model readIfc(const std::string& path, const Progress& progress) {
   std::error_code ec;
   if (status != 0) {
     fs::remove_all(work, ec);
-    while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
+    while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+      message.pop_back();
     if (status == -1)
       throw Error(ErrorCode::ExternalTool, path, "cannot run Node.js for the IFC reader");
-    if (message.empty()) message = "the IFC reader failed (exit status " + std::to_string(status) + ")";
+    if (message.empty())
+      message = "the IFC reader failed (exit status " + std::to_string(status) + ")";
     const std::size_t lastLine = message.rfind('\n');
     if (lastLine != std::string::npos) message = message.substr(lastLine + 1);
     throw Error(ErrorCode::FileUnreadable, path, message);

@@ -25,8 +25,7 @@ std::string fileSha256(const std::string& path) {
 }
 
 std::string syntheticGlobalId(const std::string& seedText) {
-  static const char* kAlphabet =
-      "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
+  static const char* kAlphabet = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
   const Sha256::Digest d = Sha256::of(seedText.data(), seedText.size());
   // 128 bits as IFC does: 2 bits in the first character, then 21 characters of 6 bits.
   std::string id;
@@ -45,14 +44,14 @@ std::string syntheticGlobalId(const std::string& seedText) {
   return id;
 }
 
-Model importModel(const std::string& path, const ImportOptions& options,
-                  const Progress& progress) {
+Model importModel(const std::string& path, const ImportOptions& options, const Progress& progress) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(ErrorCode::FileNotFound, path, "no such file");
   if (fs::is_directory(path, ec)) throw Error(ErrorCode::UnsupportedFormat, path, "is a folder");
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
 
   progress.update("reading model", 0.0);
   Model model;

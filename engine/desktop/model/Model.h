@@ -21,7 +21,7 @@ struct ModelElement {
   std::string globalId;  ///< IFC GlobalId, or a stable synthetic id for non-IFC formats.
   std::string type;      ///< IFC entity type ("IfcWall"); empty when the format has none.
   std::string name;
-  std::string storey;    ///< Name of the containing storey; empty when unknown.
+  std::string storey;  ///< Name of the containing storey; empty when unknown.
 };
 
 struct TriangleMesh {
@@ -44,7 +44,7 @@ struct Model {
   std::string schema;  ///< "IFC2X3", "IFC4", ... for IFC; empty otherwise.
   std::string sha256;  ///< Hex SHA-256 of the file.
   Vec3d origin = Vec3d::Zero();
-  TriangleMesh mesh;                         ///< Everything that can be scanned.
+  TriangleMesh mesh;                           ///< Everything that can be scanned.
   std::vector<std::uint32_t> triangleElement;  ///< Element index per triangle of `mesh`.
   std::vector<ModelElement> elements;
   std::vector<ModelSpace> spaces;

@@ -33,7 +33,9 @@ class BlobWriter {
   std::string bytes_;
 };
 
-json vec(const Vec3f& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec(const Vec3f& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 
 json parametersJson(const PackParameters& p) {
   return {{"gridM", p.gridM},
@@ -76,7 +78,9 @@ std::string serializePack(const Pack& pack, std::string& bytes) {
     w["boundsMax"] = vec(ws.boundsMax);
     json spaces = json::array();
     for (const PackSpaceLink& s : ws.spaces)
-      spaces.push_back({{"globalId", s.globalId}, {"name", s.name}, {"longName", s.longName},
+      spaces.push_back({{"globalId", s.globalId},
+                        {"name", s.name},
+                        {"longName", s.longName},
                         {"probeCount", s.probeCount}});
     w["spaces"] = spaces;
     w["probes"] = {{"count", ws.probes.size()}, {"offset", blob.vectors(ws.probes)}};
@@ -117,12 +121,15 @@ std::string serializePack(const Pack& pack, std::string& bytes) {
   manifest["features"] = {
       {"descriptor", "FPFH"},
       {"bins", 33},
-      {"normals", {{"radius", "normalRadiusFactor x voxelM"}, {"maxNeighbors", p.normalMaxNeighbors}}},
-      {"radiusM", {{"fine", p.fpfhRadiusFactor * p.fineM}, {"coarse", p.fpfhRadiusFactor * p.coarseM}}}};
-  manifest["summary"] = {{"workspaces", pack.workspaces.size()},
-                         {"probes", probeTotal},
-                         {"elements", pack.elements.size()},
-                         {"points", {{"base", totals[0]}, {"fine", totals[1]}, {"coarse", totals[2]}}}};
+      {"normals",
+       {{"radius", "normalRadiusFactor x voxelM"}, {"maxNeighbors", p.normalMaxNeighbors}}},
+      {"radiusM",
+       {{"fine", p.fpfhRadiusFactor * p.fineM}, {"coarse", p.fpfhRadiusFactor * p.coarseM}}}};
+  manifest["summary"] = {
+      {"workspaces", pack.workspaces.size()},
+      {"probes", probeTotal},
+      {"elements", pack.elements.size()},
+      {"points", {{"base", totals[0]}, {"fine", totals[1]}, {"coarse", totals[2]}}}};
   manifest["elements"] = elements;
   manifest["workspaces"] = workspaces;
 

@@ -128,9 +128,10 @@ std::vector<std::uint32_t> louvainCommunities(std::uint32_t nodeCount,
     levelEdges.clear();
     for (const auto& [key, w] : merged)
       levelEdges.push_back({std::uint32_t(key >> 32), std::uint32_t(key & 0xFFFFFFFF), w});
-    std::sort(levelEdges.begin(), levelEdges.end(), [](const WeightedEdge& x, const WeightedEdge& y) {
-      return x.a != y.a ? x.a < y.a : x.b < y.b;
-    });
+    std::sort(levelEdges.begin(), levelEdges.end(),
+              [](const WeightedEdge& x, const WeightedEdge& y) {
+                return x.a != y.a ? x.a < y.a : x.b < y.b;
+              });
     if (communities == levelSize) break;
     levelSize = communities;
   }

@@ -10,9 +10,9 @@
 namespace plumb {
 namespace {
 
-constexpr int kClassifyDirections = 24;     ///< Plus straight up and straight down.
-constexpr double kMaxEscapeShare = 0.25;    ///< More escaping sight lines: outside.
-constexpr double kMaxBackFaceShare = 0.5;   ///< More back faces met: inside a solid.
+constexpr int kClassifyDirections = 24;    ///< Plus straight up and straight down.
+constexpr double kMaxEscapeShare = 0.25;   ///< More escaping sight lines: outside.
+constexpr double kMaxBackFaceShare = 0.5;  ///< More back faces met: inside a solid.
 
 /// Adds the rays it casts to `rays`.
 ProbeStatus classify(const RayScene& scene, const SpaceContainment& spaces, const Vec3f& p,
@@ -52,8 +52,7 @@ std::size_t ProbeField::navigableCount() const {
 ProbeField placeProbes(const TriangleMesh& mesh, const RayScene& scene,
                        const PackParameters& parameters, const Progress& progress,
                        const SpaceContainment& spaces) {
-  if (!(parameters.gridM > 0) || !(parameters.probeM > 0) ||
-      parameters.probeM > parameters.gridM)
+  if (!(parameters.gridM > 0) || !(parameters.probeM > 0) || parameters.probeM > parameters.gridM)
     throw Error(ErrorCode::InvalidArgument, {},
                 "grid and probe spacing must be positive, with probe <= grid");
   ProbeField field;
@@ -85,7 +84,8 @@ ProbeField placeProbes(const TriangleMesh& mesh, const RayScene& scene,
     }
     for (int z = cellOf(tlo.z(), 2); z <= cellOf(thi.z(), 2); ++z)
       for (int y = cellOf(tlo.y(), 1); y <= cellOf(thi.y(), 1); ++y)
-        for (int x = cellOf(tlo.x(), 0); x <= cellOf(thi.x(), 0); ++x) occupied[cellIndex(x, y, z)] = 1;
+        for (int x = cellOf(tlo.x(), 0); x <= cellOf(thi.x(), 0); ++x)
+          occupied[cellIndex(x, y, z)] = 1;
   }
   for (std::uint8_t o : occupied) field.cellsKept += o;
 

@@ -49,7 +49,8 @@ ShellSamples sampleShell(const RayScene& scene, const std::vector<Vec3f>& probes
     });
     scene.countRays((end - begin) * perProbe);
     std::vector<std::size_t> offset(end - begin + 1, out.points.size());
-    for (std::size_t p = begin; p < end; ++p) offset[p - begin + 1] = offset[p - begin] + frontHits[p - begin];
+    for (std::size_t p = begin; p < end; ++p)
+      offset[p - begin + 1] = offset[p - begin] + frontHits[p - begin];
     out.points.resize(offset.back());
     out.triangles.resize(offset.back());
     out.probes.resize(offset.back());

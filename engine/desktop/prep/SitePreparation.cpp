@@ -106,8 +106,8 @@ void assignProbesAboveStanding(const ProbeField& field, const std::vector<std::u
                                std::vector<std::int32_t>& workspaceOfProbe) {
   std::unordered_map<std::uint64_t, std::uint32_t> byLattice;
   const auto key = [](const Eigen::Vector3i& v) {
-    return (std::uint64_t(std::uint32_t(v.x())) << 42) ^ (std::uint64_t(std::uint32_t(v.y())) << 21) ^
-           std::uint64_t(std::uint32_t(v.z()));
+    return (std::uint64_t(std::uint32_t(v.x())) << 42) ^
+           (std::uint64_t(std::uint32_t(v.y())) << 21) ^ std::uint64_t(std::uint32_t(v.z()));
   };
   for (std::uint32_t i : navigable) byLattice.emplace(key(field.lattice[i]), i);
   // Lattice order is z-major, so every probe below has been settled before the ones above.
@@ -174,7 +174,8 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
   out.standingProbe = std::move(isStanding);
   timer.lap("workspaces");
   if (workspaceCount == 0)
-    throw Error(ErrorCode::NotABuilding, model.path, "no workspace could be formed from the probes");
+    throw Error(ErrorCode::NotABuilding, model.path,
+                "no workspace could be formed from the probes");
 
   Pack& pack = out.pack;
   pack.formatVersion = 1;
@@ -203,10 +204,9 @@ SitePreparation prepareSite(const Model& model, const PackParameters& parameters
       const ModelSpace& space = model.spaces[std::size_t(s)];
       ws.spaces.push_back({space.globalId, space.name, space.longName, count});
     }
-    std::stable_sort(ws.spaces.begin(), ws.spaces.end(),
-                     [](const PackSpaceLink& a, const PackSpaceLink& b) {
-                       return a.probeCount > b.probeCount;
-                     });
+    std::stable_sort(
+        ws.spaces.begin(), ws.spaces.end(),
+        [](const PackSpaceLink& a, const PackSpaceLink& b) { return a.probeCount > b.probeCount; });
     ws.name = workspaceName(ws.spaces, w);
   }
   timer.lap("spaces");

@@ -21,9 +21,10 @@ struct StageTime {
 
 struct SitePreparation {
   Pack pack;
-  ProbeField probes;                    ///< Every candidate probe with its status.
+  ProbeField probes;                           ///< Every candidate probe with its status.
   std::vector<std::int32_t> workspaceOfProbe;  ///< Per candidate; -1 when discarded.
-  std::vector<bool> standingProbe;  ///< Per candidate: navigable with a floor within standing height.
+  std::vector<bool>
+      standingProbe;  ///< Per candidate: navigable with a floor within standing height.
   std::vector<StageTime> stages;
   std::uint64_t raysCast = 0;
   double raySeconds = 0;  ///< Wall time of the ray-casting stages.

@@ -25,6 +25,8 @@ inline std::uint64_t mixSeed(std::uint64_t x) {
 }
 
 /// Uniform double in [0, 1) from a 64-bit value.
-inline double unitFromBits(std::uint64_t x) { return double(x >> 11) * (1.0 / 9007199254740992.0); }
+inline double unitFromBits(std::uint64_t x) {
+  return double(x >> 11) * (1.0 / 9007199254740992.0);
+}
 
 }  // namespace plumb

@@ -38,9 +38,8 @@ std::size_t VisibilityGraph::visibleCount() const {
 }
 
 VisibilityGraph sampleVisibility(const ProbeField& field,
-                                 const std::vector<std::uint32_t>& navigable,
-                                 const RayScene& scene, const PackParameters& parameters,
-                                 const Progress& progress) {
+                                 const std::vector<std::uint32_t>& navigable, const RayScene& scene,
+                                 const PackParameters& parameters, const Progress& progress) {
   std::unordered_map<std::uint64_t, std::uint32_t> byLattice;
   byLattice.reserve(navigable.size() * 2);
   for (std::uint32_t i = 0; i < navigable.size(); ++i)
@@ -55,7 +54,8 @@ VisibilityGraph sampleVisibility(const ProbeField& field,
   for (std::uint32_t i = 0; i < navigable.size(); ++i) {
     const Eigen::Vector3i& from = field.lattice[navigable[i]];
     for (int k = 0; k < perProbe; ++k) {
-      const std::uint64_t s = mixSeed(parameters.seed ^ (std::uint64_t(i) << 20) ^ std::uint64_t(k));
+      const std::uint64_t s =
+          mixSeed(parameters.seed ^ (std::uint64_t(i) << 20) ^ std::uint64_t(k));
       // Distance strata: log-uniform within the k-th of `perProbe` equal slices.
       const double u = (k + unitFromBits(mixSeed(s))) / perProbe;
       const double distance = minRange * std::exp(u * logSpan);
@@ -71,16 +71,16 @@ VisibilityGraph sampleVisibility(const ProbeField& field,
   }
   VisibilityGraph graph;
   for (std::uint32_t i = 0; i < navigable.size(); ++i) {
-    for (std::uint32_t j : targets[i]) graph.tested.push_back({std::min(i, j), std::max(i, j), false});
+    for (std::uint32_t j : targets[i])
+      graph.tested.push_back({std::min(i, j), std::max(i, j), false});
   }
   std::sort(graph.tested.begin(), graph.tested.end(), [](const SightLine& x, const SightLine& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
   });
-  graph.tested.erase(std::unique(graph.tested.begin(), graph.tested.end(),
-                                 [](const SightLine& x, const SightLine& y) {
-                                   return x.a == y.a && x.b == y.b;
-                                 }),
-                     graph.tested.end());
+  graph.tested.erase(
+      std::unique(graph.tested.begin(), graph.tested.end(),
+                  [](const SightLine& x, const SightLine& y) { return x.a == y.a && x.b == y.b; }),
+      graph.tested.end());
   const std::size_t n = graph.tested.size();
   const std::size_t chunk = 1 << 16;
   for (std::size_t begin = 0; begin < n; begin += chunk) {

@@ -24,8 +24,7 @@ struct VisibilityGraph {
 
 /// `navigable` lists the probe indices (into `field`) that take part.
 VisibilityGraph sampleVisibility(const ProbeField& field,
-                                 const std::vector<std::uint32_t>& navigable,
-                                 const RayScene& scene, const PackParameters& parameters,
-                                 const Progress& progress);
+                                 const std::vector<std::uint32_t>& navigable, const RayScene& scene,
+                                 const PackParameters& parameters, const Progress& progress);
 
 }  // namespace plumb

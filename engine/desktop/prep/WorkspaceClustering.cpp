@@ -11,7 +11,8 @@ namespace plumb {
 namespace {
 
 constexpr std::size_t kMinTestedToMerge = 12;  ///< Sight lines needed to judge two clusters.
-constexpr std::size_t kMinSplitFactor = 8;     ///< Communities under 8 x minWorkspaceProbes stay whole.
+constexpr std::size_t kMinSplitFactor =
+    8;  ///< Communities under 8 x minWorkspaceProbes stay whole.
 
 struct PairStats {
   std::size_t tested = 0;
@@ -111,7 +112,8 @@ std::vector<std::uint32_t> recursiveCommunities(std::uint32_t nodeCount,
   for (const auto& m : members)
     for (std::uint32_t k = 0; k < m.size(); ++k) local[m[k]] = k;
   for (const WeightedEdge& e : edges) {
-    if (cluster[e.a] == cluster[e.b]) inside[cluster[e.a]].push_back({local[e.a], local[e.b], e.weight});
+    if (cluster[e.a] == cluster[e.b])
+      inside[cluster[e.a]].push_back({local[e.a], local[e.b], e.weight});
   }
   std::vector<std::uint32_t> out(nodeCount);
   std::uint32_t next = 0;
@@ -143,8 +145,8 @@ std::vector<std::int32_t> clusterWorkspaces(std::uint32_t probeCount, const Visi
     if (s.visible) edges.push_back({s.a, s.b, 1.0});
   }
   const auto minProbes = std::size_t(std::max(1, parameters.minWorkspaceProbes));
-  std::vector<std::uint32_t> cluster =
-      recursiveCommunities(probeCount, edges, parameters.clusterResolution, kMinSplitFactor * minProbes);
+  std::vector<std::uint32_t> cluster = recursiveCommunities(
+      probeCount, edges, parameters.clusterResolution, kMinSplitFactor * minProbes);
   mergeVisibleClusters(graph, parameters.mergeVisibility, cluster);
 
   // Small clusters: join the neighbour seen most, else drop.

@@ -93,9 +93,9 @@ RayScene::RayScene(const TriangleMesh& mesh) : mesh_(mesh), impl_(std::make_uniq
   rtcCommitScene(impl_->scene);
   const RTCError error = rtcGetDeviceError(impl_->device);
   if (error != RTC_ERROR_NONE) {
-    throw Error(ErrorCode::ExternalTool, {},
-                "building the ray-casting scene failed (Embree error " +
-                    std::to_string(int(error)) + ")");
+    throw Error(
+        ErrorCode::ExternalTool, {},
+        "building the ray-casting scene failed (Embree error " + std::to_string(int(error)) + ")");
   }
   impl_->unitNormals.resize(mesh_.triangles.size());
   for (std::size_t i = 0; i < mesh_.triangles.size(); ++i) {
@@ -108,7 +108,6 @@ RayScene::RayScene(const TriangleMesh& mesh) : mesh_(mesh), impl_(std::make_uniq
 RayScene::~RayScene() = default;
 
 RayHit RayScene::intersect(const Vec3f& origin, const Vec3f& direction, float maxDistance) const {
-  
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh;

@@ -43,8 +43,9 @@ void addBox(TriangleMesh& mesh, std::vector<std::int32_t>& owner, const PlacedCl
     const float z = (k & 4) ? c.sizeM.z() : 0.0f;
     mesh.vertices.push_back(c.centreM + Vec3f(cs * x - sn * y, sn * x + cs * y, z));
   }
-  static const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  static const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                                   {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                                   {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
   for (const auto& f : faces) {
     mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
     owner.push_back(-1);
@@ -77,7 +78,8 @@ DeviationSpec readDeviationSpec(const std::string& path) {
     for (const auto& id : j.value("remove", nlohmann::json::array()))
       spec.remove.push_back(id.get<std::string>());
     for (const auto& m : j.value("move", nlohmann::json::array()))
-      spec.move.push_back({m.at("globalId").get<std::string>(), vec3(m.at("offsetM"), path, "offsetM")});
+      spec.move.push_back(
+          {m.at("globalId").get<std::string>(), vec3(m.at("offsetM"), path, "offsetM")});
     spec.seed = j.value("seed", std::uint64_t(1));
   } catch (const Error&) {
     throw;
@@ -90,7 +92,8 @@ DeviationSpec readDeviationSpec(const std::string& path) {
 AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
                                const std::vector<Vec3f>& floorProbes, const Vec3f& standing) {
   std::map<std::string, std::uint32_t> byId;
-  for (std::uint32_t e = 0; e < model.elements.size(); ++e) byId.emplace(model.elements[e].globalId, e);
+  for (std::uint32_t e = 0; e < model.elements.size(); ++e)
+    byId.emplace(model.elements[e].globalId, e);
   std::vector<bool> removed(model.elements.size(), false);
   std::vector<Vec3f> offset(model.elements.size(), Vec3f::Zero());
   AsBuiltScene out;
@@ -104,7 +107,8 @@ AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
   for (const ElementMove& m : spec.move) {
     const auto it = byId.find(m.globalId);
     if (it == byId.end())
-      throw Error(ErrorCode::InvalidArgument, {}, "deviation: no element with GlobalId " + m.globalId);
+      throw Error(ErrorCode::InvalidArgument, {},
+                  "deviation: no element with GlobalId " + m.globalId);
     offset[it->second] += m.offsetM;
     out.summary.moved.push_back(m);
   }
@@ -113,7 +117,8 @@ AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
     const std::uint32_t e = model.triangleElement[t];
     if (removed[e]) continue;
     const auto base = std::uint32_t(out.mesh.vertices.size());
-    for (int k = 0; k < 3; ++k) out.mesh.vertices.push_back(model.mesh.vertices[model.mesh.triangles[t][k]] + offset[e]);
+    for (int k = 0; k < 3; ++k)
+      out.mesh.vertices.push_back(model.mesh.vertices[model.mesh.triangles[t][k]] + offset[e]);
     out.mesh.triangles.push_back({base, base + 1, base + 2});
     out.triangleElement.push_back(std::int32_t(e));
   }
@@ -129,7 +134,8 @@ AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
     std::uniform_real_distribution<float> yaw(-3.14159f, 3.14159f);
     for (const ClutterRequest& request : spec.clutter) {
       for (int k = 0; k < request.count; ++k) {
-        const Vec3f& spot = spots[std::uniform_int_distribution<std::size_t>(0, spots.size() - 1)(rng)];
+        const Vec3f& spot =
+            spots[std::uniform_int_distribution<std::size_t>(0, spots.size() - 1)(rng)];
         const RayHit floor = scene.intersect(spot, -Vec3f::UnitZ());
         if (!floor.hit()) continue;
         PlacedClutter c;

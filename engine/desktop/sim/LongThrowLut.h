@@ -13,9 +13,9 @@ namespace plumb {
 
 struct LongThrowLens {
   double focalPx = 252.0;
-  double rollOff = 0.24;      ///< k in r = f theta (1 - k theta^2).
-  double centreXPx = 166.0;   ///< Principal point (pixel units, from the left edge).
-  double centreYPx = 166.0;   ///< From the top edge.
+  double rollOff = 0.24;     ///< k in r = f theta (1 - k theta^2).
+  double centreXPx = 166.0;  ///< Principal point (pixel units, from the left edge).
+  double centreYPx = 166.0;  ///< From the top edge.
 };
 
 /// Row-major (rows outer) 320 x 288 unit rays.

@@ -62,15 +62,16 @@ std::vector<std::uint16_t> applyLongThrowNoise(const CleanFrame& f, const LongTh
         const int nx = x + dx, ny = y + dy;
         if (nx < 0 || ny < 0 || nx >= kW || ny >= kH) continue;
         const float rn = f.rangeM[std::size_t(ny) * kW + nx];
-        if (std::isfinite(rn) && std::fabs(rn - r) > n.flyingEdgeM && std::fabs(rn - r) > std::fabs(edgeRange - r))
+        if (std::isfinite(rn) && std::fabs(rn - r) > n.flyingEdgeM &&
+            std::fabs(rn - r) > std::fabs(edgeRange - r))
           edgeRange = rn;
       }
       if (edgeRange != r && unitFromBits(mixSeed(s + 17)) < n.flyingShare)
         r += (edgeRange - r) * unitFromBits(mixSeed(s + 19));
       else if (n.multipathBiasM > 0)
         r += n.multipathBiasM * concavity(f, x, y, n.multipathWindowPx);
-      const double sigma =
-          (n.sigma0M + n.sigmaPerM2 * r * r) / std::max<double>(f.incidenceCos[i], n.minIncidenceCos);
+      const double sigma = (n.sigma0M + n.sigmaPerM2 * r * r) /
+                           std::max<double>(f.incidenceCos[i], n.minIncidenceCos);
       r += sigma * gaussianFromBits(s + 23);
       if (r > n.maxRangeM || r <= 0) continue;
       out[i] = std::uint16_t(std::min(65535.0, std::round(r * 1000.0)));

@@ -19,14 +19,14 @@
 namespace plumb {
 
 struct SimulationOptions {
-  int workspace = -1;                  ///< Pack workspace to stand in (-1: use `standingBim`).
-  std::optional<Vec3d> standingBim;    ///< Floor-level standing point (BIM frame, metres).
-  std::optional<double> headingDeg;    ///< World -Z (first gaze) heading in BIM, from +X, CCW.
+  int workspace = -1;                ///< Pack workspace to stand in (-1: use `standingBim`).
+  std::optional<Vec3d> standingBim;  ///< Floor-level standing point (BIM frame, metres).
+  std::optional<double> headingDeg;  ///< World -Z (first gaze) heading in BIM, from +X, CCW.
   double eyeHeightM = 1.65;
   SweepOptions sweep;
   LongThrowNoise noise;
   DeviationSpec deviations;
-  std::vector<Vec3f> lut;              ///< Empty: the synthetic Long Throw table.
+  std::vector<Vec3f> lut;  ///< Empty: the synthetic Long Throw table.
   std::uint64_t seed = 1;
 };
 

@@ -22,20 +22,22 @@ std::vector<HeadPose> sweepTrajectory(const SweepOptions& o, std::uint64_t seed)
     const double yaw = 2 * M_PI * s;
     const double nod = 0.5 * (1 - std::cos(2 * M_PI * o.nodsPerTurn * s));  // 0 level .. 1 down
     const double pitch = (o.pitchUpDeg - nod * (o.pitchDownDeg + o.pitchUpDeg)) * deg;
-    const Eigen::Vector3d sway(o.walkRadiusM * std::sin(2 * M_PI * s), 0.02 * std::sin(6 * M_PI * s),
+    const Eigen::Vector3d sway(o.walkRadiusM * std::sin(2 * M_PI * s),
+                               0.02 * std::sin(6 * M_PI * s),
                                o.walkRadiusM * (1 - std::cos(2 * M_PI * s)));
     HeadPose pose;
     pose.timeS = f * dt;
-    pose.truth.topLeftCorner<3, 3>() =
-        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()))
-            .toRotationMatrix();
+    pose.truth.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
     pose.truth.topRightCorner<3, 1>() = sway;
     if (f > 0) {
       for (int k = 0; k < 3; ++k) drift[k] += o.driftMPerSqrtS * std::sqrt(dt) * gauss(rng);
       driftYaw += o.driftDegPerSqrtS * deg * std::sqrt(dt) * gauss(rng);
     }
     Eigen::Matrix4d error = Eigen::Matrix4d::Identity();
-    error.topLeftCorner<3, 3>() = Eigen::AngleAxisd(driftYaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    error.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(driftYaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
     error.topRightCorner<3, 1>() = drift;
     pose.reported = error * pose.truth;
     out.push_back(pose);

@@ -7,7 +7,9 @@ namespace {
 
 std::uint64_t voxelKey(const Vec3f& p, float inverse) {
   constexpr std::int64_t kBias = 1 << 20;
-  const auto c = [&](float v) { return std::uint64_t(std::int64_t(std::floor(v * inverse)) + kBias) & 0x1FFFFF; };
+  const auto c = [&](float v) {
+    return std::uint64_t(std::int64_t(std::floor(v * inverse)) + kBias) & 0x1FFFFF;
+  };
   return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
 }
 
@@ -36,7 +38,8 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
   const double heading = std::atan2(-forward.x(), -forward.z()) * 180.0 / M_PI;
   const double wrapped = heading < 0 ? heading + 360.0 : heading;
   const double step = 360.0 / double(sectors_.size());
-  std::size_t& sector = sectors_[std::size_t(std::fmod(wrapped + step / 2, 360.0) / step) % sectors_.size()];
+  std::size_t& sector =
+      sectors_[std::size_t(std::fmod(wrapped + step / 2, 360.0) / step) % sectors_.size()];
   const float inverse = 1.0f / options_.mergeVoxelM;
   for (std::size_t i = 0; i < pixels; ++i) {
     const std::uint16_t mm = frame.depthMm[i];
@@ -57,7 +60,8 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
   ++frames_;
 }
 
-bool ScanFusion::agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm, std::size_t i) const {
+bool ScanFusion::agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm,
+                                      std::size_t i) const {
   const int x = int(i % kLongThrowWidth), y = int(i / kLongThrowWidth);
   const float range = float(depthMm[i]);
   const float tolerance = 1000.0f * options_.agreeM + options_.agreeShare * range;
@@ -65,7 +69,8 @@ bool ScanFusion::agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm,
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       const int nx = x + dx, ny = y + dy;
-      if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= kLongThrowWidth || ny >= kLongThrowHeight)
+      if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= kLongThrowWidth ||
+          ny >= kLongThrowHeight)
         continue;
       const std::uint16_t n = depthMm[std::size_t(ny) * kLongThrowWidth + std::size_t(nx)];
       if (n != 0 && std::fabs(float(n) - range) <= tolerance) ++agreeing;
@@ -90,7 +95,8 @@ FusedScan ScanFusion::result() const {
 
 FusedScan fuseRecording(const Recording& recording, const FusionOptions& options) {
   ScanFusion fusion(options);
-  for (const DepthFrame& frame : recording.frames) fusion.addFrame(frame, recording.lut, recording.rig2cam);
+  for (const DepthFrame& frame : recording.frames)
+    fusion.addFrame(frame, recording.lut, recording.rig2cam);
   return fusion.result();
 }
 

@@ -5,8 +5,9 @@
 // range lies within [minRangeM, maxRangeM] (3.5 m by default: farther Long Throw samples are not
 // reliable on site). Points are merged on a fine voxel grid as they arrive, keeping per voxel
 // the sample seen from closest, so memory follows the scanned surface, not the frame count.
-// Flying pixels (mixed returns across depth edges) are dropped first. Coverage counts the points per heading sector of the gaze, so that the user can be told
-// which directions still need scanning.
+// Flying pixels (mixed returns across depth edges) are dropped first. Coverage counts the points
+// per heading sector of the gaze, so that the user can be told which directions still need
+// scanning.
 
 #include <cstdint>
 #include <unordered_map>
@@ -27,7 +28,7 @@ struct FusionOptions {
   int minAgreeingNeighbours = 3;
   float agreeM = 0.02f;
   float agreeShare = 0.01f;
-  int headingSectors = 12;       ///< 30-degree sectors.
+  int headingSectors = 12;             ///< 30-degree sectors.
   std::size_t sectorMinPoints = 2000;  ///< A sector with fewer points still needs scanning.
 };
 

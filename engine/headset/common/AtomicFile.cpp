@@ -16,9 +16,9 @@ namespace plumb {
 
 void writeFileAtomically(const std::string& path, std::string_view bytes) {
   const std::filesystem::path target(path);
-  std::string pattern = (target.parent_path().empty() ? std::filesystem::path(".")
-                                                      : target.parent_path()) /
-                        ("." + target.filename().string() + ".tmp-XXXXXX");
+  std::string pattern =
+      (target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path()) /
+      ("." + target.filename().string() + ".tmp-XXXXXX");
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = mkstemp(name.data());

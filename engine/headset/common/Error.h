@@ -9,17 +9,17 @@
 namespace plumb {
 
 enum class ErrorCode {
-  FileNotFound,     ///< The file does not exist or cannot be opened.
-  FileUnreadable,   ///< The file exists but its content cannot be parsed.
-  Truncated,        ///< The file ends before its declared content.
-  Corrupt,          ///< The content hash or a structural check failed.
+  FileNotFound,        ///< The file does not exist or cannot be opened.
+  FileUnreadable,      ///< The file exists but its content cannot be parsed.
+  Truncated,           ///< The file ends before its declared content.
+  Corrupt,             ///< The content hash or a structural check failed.
   UnsupportedVersion,  ///< Written by a newer Plumb.
   UnsupportedFormat,   ///< The extension or content is not a format Plumb reads.
-  NotABuilding,     ///< The model has no enclosing geometry to prepare.
-  InvalidArgument,  ///< A parameter is out of its valid range.
-  WriteFailed,      ///< The output could not be written.
-  ExternalTool,     ///< A helper process (such as the IFC reader) failed.
-  Cancelled,        ///< The user cancelled the operation.
+  NotABuilding,        ///< The model has no enclosing geometry to prepare.
+  InvalidArgument,     ///< A parameter is out of its valid range.
+  WriteFailed,         ///< The output could not be written.
+  ExternalTool,        ///< A helper process (such as the IFC reader) failed.
+  Cancelled,           ///< The user cancelled the operation.
 };
 
 /// Short stable name of a code, for logs and JSON ("truncated", "corrupt", ...).

@@ -67,8 +67,9 @@ std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vect
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       std::vector<Neighbor>& neighbors = neighborhoods[i];
       neighbors.clear();
-      grid.forEachWithin(points[i], radius,
-                         [&](std::uint32_t j, float d2) { neighbors.push_back({j, d2}); });
+      grid.forEachWithin(points[i], radius, [&](std::uint32_t j, float d2) {
+        neighbors.push_back({j, d2});
+      });
       if (neighbors.size() < 2) continue;
       const float increment = 100.0f / float(neighbors.size() - 1);
       float* hist = &spfh[i * kFpfhBins];
@@ -101,7 +102,8 @@ std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vect
         for (int b = 0; b < kSplit; ++b) sum += acc[part * kSplit + b];
         if (sum == 0.0) continue;
         const double scale = 100.0 / sum;
-        for (int b = 0; b < kSplit; ++b) out[part * kSplit + b] = float(acc[part * kSplit + b] * scale);
+        for (int b = 0; b < kSplit; ++b)
+          out[part * kSplit + b] = float(acc[part * kSplit + b] * scale);
       }
     }
   });

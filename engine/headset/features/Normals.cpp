@@ -1,8 +1,8 @@
 #include "headset/features/Normals.h"
 
-#include <Eigen/Eigenvalues>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <Eigen/Eigenvalues>
 
 #include "headset/common/Error.h"
 #include "headset/spatial/RadiusGrid.h"

@@ -13,7 +13,7 @@
 namespace plumb {
 
 struct NormalOptions {
-  float radiusM = 0.15f;       ///< Neighbourhood radius (the pack uses 2 x voxel).
+  float radiusM = 0.15f;          ///< Neighbourhood radius (the pack uses 2 x voxel).
   std::size_t maxNeighbors = 30;  ///< Nearest points used within the radius.
 };
 

@@ -27,8 +27,8 @@ struct PackElement {
 
 struct PackSpaceLink {
   std::string globalId;
-  std::string name;      ///< IfcSpace Name, e.g. "A102".
-  std::string longName;  ///< IfcSpace LongName, e.g. "Kitchen".
+  std::string name;              ///< IfcSpace Name, e.g. "A102".
+  std::string longName;          ///< IfcSpace LongName, e.g. "Kitchen".
   std::uint32_t probeCount = 0;  ///< Probes of the workspace inside this space.
 };
 
@@ -63,32 +63,32 @@ struct PackParameters {
   double coarseM = 0.30;
   double normalRadiusFactor = 2.0;  ///< Normal radius = factor x level voxel.
   int normalMaxNeighbors = 30;
-  double fpfhRadiusFactor = 5.0;    ///< FPFH radius = factor x level voxel.
-  double probeClearanceM = 0.2;     ///< Probes closer than this to a surface are dropped.
-  double standingHeightM = 2.0;     ///< Probes higher than this above the floor below them are
-                                    ///< not clustered: they join the room whose floor they are over.
-  double visibilityRadiusM = 12.0;  ///< Longest probe-to-probe sight line tested.
+  double fpfhRadiusFactor = 5.0;  ///< FPFH radius = factor x level voxel.
+  double probeClearanceM = 0.2;   ///< Probes closer than this to a surface are dropped.
+  double standingHeightM = 2.0;   ///< Probes higher than this above the floor below them are
+                                  ///< not clustered: they join the room whose floor they are over.
+  double visibilityRadiusM = 12.0;   ///< Longest probe-to-probe sight line tested.
   int visibilityPairsPerProbe = 64;  ///< Sight lines sampled per probe.
-  double mergeVisibility = 0.6;     ///< Workspaces whose probes see each other at least this
-                                    ///< often (share of tested sight lines) are one room.
-  double clusterResolution = 1.0;   ///< Louvain modularity resolution (higher: smaller rooms).
-  int minWorkspaceProbes = 6;       ///< Smaller clusters join a neighbour or are dropped.
-  double maxRangeM = 0.0;           ///< Shell rays longer than this are dropped; 0 = no limit.
+  double mergeVisibility = 0.6;      ///< Workspaces whose probes see each other at least this
+                                     ///< often (share of tested sight lines) are one room.
+  double clusterResolution = 1.0;    ///< Louvain modularity resolution (higher: smaller rooms).
+  int minWorkspaceProbes = 6;        ///< Smaller clusters join a neighbour or are dropped.
+  double maxRangeM = 0.0;            ///< Shell rays longer than this are dropped; 0 = no limit.
   std::uint64_t seed = 1;
 };
 
 struct Pack {
   int formatVersion = 0;
   std::string createdBy;
-  std::string createdAt;       ///< ISO 8601 UTC.
-  std::string sourceName;      ///< File name of the model.
-  std::string sourceSha256;    ///< Hex SHA-256 of the model file.
-  std::string contentSha256;   ///< Hex SHA-256 of the pack content, checked on reading.
+  std::string createdAt;      ///< ISO 8601 UTC.
+  std::string sourceName;     ///< File name of the model.
+  std::string sourceSha256;   ///< Hex SHA-256 of the model file.
+  std::string contentSha256;  ///< Hex SHA-256 of the pack content, checked on reading.
   Vec3d origin = Vec3d::Zero();
   PackParameters parameters;
   std::vector<PackElement> elements;
   std::vector<PackWorkspace> workspaces;
-  std::string manifestJson;    ///< The manifest as stored (filled by the reader).
+  std::string manifestJson;  ///< The manifest as stored (filled by the reader).
 };
 
 }  // namespace plumb

@@ -127,7 +127,8 @@ void parseLevel(const ManifestParser& m, const json& j, std::size_t elementCount
   }
 }
 
-Pack parseManifest(const std::uint8_t* content, std::uint64_t contentSize, const std::string& label) {
+Pack parseManifest(const std::uint8_t* content, std::uint64_t contentSize,
+                   const std::string& label) {
   if (contentSize < 8) throw Error(ErrorCode::Truncated, label, "content too short for a manifest");
   const std::uint64_t manifestSize = readU64(content);
   if (manifestSize > contentSize - 8)
@@ -148,8 +149,8 @@ Pack parseManifest(const std::uint8_t* content, std::uint64_t contentSize, const
   pack.sourceSha256 = m.text(source, "sha256");
   m.vec3(root, "origin");  // validates the shape
   const json& originJson = m.member(root, "origin");
-  pack.origin = Vec3d(originJson[0].get<double>(), originJson[1].get<double>(),
-                      originJson[2].get<double>());
+  pack.origin =
+      Vec3d(originJson[0].get<double>(), originJson[1].get<double>(), originJson[2].get<double>());
   parseParameters(m, m.member(root, "parameters"), pack.parameters);
 
   const json& elements = m.member(root, "elements");
@@ -193,9 +194,12 @@ Pack parseManifest(const std::uint8_t* content, std::uint64_t contentSize, const
 
 const char* packLevelName(PackLevelId level) {
   switch (level) {
-    case PackLevelId::Base: return "base";
-    case PackLevelId::Fine: return "fine";
-    case PackLevelId::Coarse: return "coarse";
+    case PackLevelId::Base:
+      return "base";
+    case PackLevelId::Fine:
+      return "fine";
+    case PackLevelId::Coarse:
+      return "coarse";
   }
   return "unknown";
 }

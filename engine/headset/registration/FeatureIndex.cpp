@@ -44,9 +44,12 @@ FeatureIndex::~FeatureIndex() = default;
 FeatureIndex::FeatureIndex(FeatureIndex&&) noexcept = default;
 FeatureIndex& FeatureIndex::operator=(FeatureIndex&&) noexcept = default;
 
-std::size_t FeatureIndex::size() const { return impl_->dataset.rows.size(); }
+std::size_t FeatureIndex::size() const {
+  return impl_->dataset.rows.size();
+}
 
-void FeatureIndex::nearest(const float* query, std::size_t k, float epsilon, std::vector<Hit>& out) const {
+void FeatureIndex::nearest(const float* query, std::size_t k, float epsilon,
+                           std::vector<Hit>& out) const {
   out.clear();
   if (!impl_->tree || k == 0) return;
   k = std::min(k, size());
@@ -57,7 +60,8 @@ void FeatureIndex::nearest(const float* query, std::size_t k, float epsilon, std
   impl_->tree->findNeighbors(result, query, nanoflann::SearchParams(32, epsilon, true));
   const std::vector<std::uint32_t>& start = impl_->segmentStart;
   for (std::size_t h = 0; h < result.size(); ++h) {
-    const auto segment = std::uint32_t(std::upper_bound(start.begin(), start.end(), rows[h]) - start.begin() - 1);
+    const auto segment =
+        std::uint32_t(std::upper_bound(start.begin(), start.end(), rows[h]) - start.begin() - 1);
     out.push_back({segment, rows[h] - start[segment], distances[h]});
   }
 }

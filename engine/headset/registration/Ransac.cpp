@@ -30,9 +30,8 @@ bool distinct(const YawPose& a, const YawPose& b, const RansacOptions& o) {
 /// Keeps the best `kKeep` hypotheses, best first, ties by insertion order.
 void keepTop(std::vector<RansacHypothesis>& top, const RansacHypothesis& h) {
   if (top.size() == kKeep && top.back().inliers >= h.inliers) return;
-  auto at = std::upper_bound(top.begin(), top.end(), h, [](const auto& x, const auto& y) {
-    return x.inliers > y.inliers;
-  });
+  auto at = std::upper_bound(top.begin(), top.end(), h,
+                             [](const auto& x, const auto& y) { return x.inliers > y.inliers; });
   top.insert(at, h);
   if (top.size() > kKeep) top.pop_back();
 }
@@ -89,7 +88,8 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
   tbb::parallel_for(tbb::blocked_range<int>(0, blocks, 1), [&](const auto& range) {
     for (int b = range.begin(); b != range.end(); ++b) {
       Block& block = results[std::size_t(b)];
-      std::mt19937_64 rng(options.seed * 0x100000001B3ull + std::uint64_t(b) * 0x9E3779B97F4A7C15ull);
+      std::mt19937_64 rng(options.seed * 0x100000001B3ull +
+                          std::uint64_t(b) * 0x9E3779B97F4A7C15ull);
       std::uniform_int_distribution<std::size_t> pick(0, n - 1);
       const int count = std::min(kBlockIterations, options.iterations - b * kBlockIterations);
       for (int it = 0; it < count; ++it) {
@@ -109,10 +109,10 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
           return Vec3f(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z());
         };
         const std::uint32_t ci = order[i], cj = order[j];
-        if (rotate(sourceNormals[correspondences[ci].source]).dot(targetNormals[correspondences[ci].target]) <
-                options.normalAgreementCos ||
-            rotate(sourceNormals[correspondences[cj].source]).dot(targetNormals[correspondences[cj].target]) <
-                options.normalAgreementCos)
+        if (rotate(sourceNormals[correspondences[ci].source])
+                    .dot(targetNormals[correspondences[ci].target]) < options.normalAgreementCos ||
+            rotate(sourceNormals[correspondences[cj].source])
+                    .dot(targetNormals[correspondences[cj].target]) < options.normalAgreementCos)
           continue;
         pose.translation = 0.5f * (dst[i] + dst[j]) - rotate(0.5f * (src[i] + src[j]));
         ++block.scored;
@@ -156,7 +156,8 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
   return result;
 }
 
-YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints, const std::vector<Vec3f>& targetPoints,
+YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints,
+                      const std::vector<Vec3f>& targetPoints,
                       const std::vector<Correspondence>& correspondences, const YawPose& pose,
                       float distanceM) {
   const float d2 = distanceM * distanceM;
@@ -182,7 +183,8 @@ YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints, const std::vector<
   out.yawRad = float(std::atan2(sinSum, cosSum));
   const float c = std::cos(out.yawRad), s = std::sin(out.yawRad);
   const Vec3f msf = ms.cast<float>();
-  out.translation = mt.cast<float>() - Vec3f(c * msf.x() - s * msf.y(), s * msf.x() + c * msf.y(), msf.z());
+  out.translation =
+      mt.cast<float>() - Vec3f(c * msf.x() - s * msf.y(), s * msf.x() + c * msf.y(), msf.z());
   return out;
 }
 

@@ -35,9 +35,9 @@ struct YawPose {
 
 struct RansacOptions {
   int iterations = 10000;
-  float inlierDistanceM = 0.45f;   ///< Correspondence inlier threshold (1.5 x voxel).
-  float edgeLengthRatio = 0.9f;    ///< Open3D's edge-length checker similarity.
-  float normalAgreementCos = 0.5f; ///< cos of the largest angle between matched normals.
+  float inlierDistanceM = 0.45f;      ///< Correspondence inlier threshold (1.5 x voxel).
+  float edgeLengthRatio = 0.9f;       ///< Open3D's edge-length checker similarity.
+  float normalAgreementCos = 0.5f;    ///< cos of the largest angle between matched normals.
   float distinctTranslationM = 0.5f;  ///< Runner-up poses must differ by this much ...
   float distinctYawRad = 0.35f;       ///< ... or by this rotation.
   std::uint64_t seed = 1;
@@ -65,7 +65,8 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
                        const RansacOptions& options);
 
 /// Least-squares yaw pose of the correspondences consistent with `pose` (within `distanceM`).
-YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints, const std::vector<Vec3f>& targetPoints,
+YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints,
+                      const std::vector<Vec3f>& targetPoints,
                       const std::vector<Correspondence>& correspondences, const YawPose& pose,
                       float distanceM);
 

@@ -18,29 +18,29 @@
 namespace plumb {
 
 struct RegistrationOptions {
-  int coarseIterations = 10000;    ///< RANSAC iterations per workspace, coarse stage.
-  int fineIterations = 100000;     ///< RANSAC iterations per candidate, precision stage.
-  int fineCandidates = 10;         ///< Workspaces passed from the coarse to the fine stage.
-  int refinedCandidates = 3;       ///< Leading workspaces refined by ICP and scored.
-  bool coarseStage = true;         ///< false: the precision stage runs on every workspace.
-  bool edgeAware = true;           ///< Correspondences only from points with c > edgeTau.
+  int coarseIterations = 10000;       ///< RANSAC iterations per workspace, coarse stage.
+  int fineIterations = 100000;        ///< RANSAC iterations per candidate, precision stage.
+  int fineCandidates = 10;            ///< Workspaces passed from the coarse to the fine stage.
+  int refinedCandidates = 3;          ///< Leading workspaces refined by ICP and scored.
+  bool coarseStage = true;            ///< false: the precision stage runs on every workspace.
+  bool edgeAware = true;              ///< Correspondences only from points with c > edgeTau.
   float featureSearchEpsilon = 0.0f;  ///< Approximate feature search (0: exact).
   /// Coarse stage on fine descriptors of coarse-spaced keypoints (false: the coarse level's own
   /// descriptors, as the reference method).
   bool coarseFromFineFeatures = true;
-  int coarseKeypoints = 250;       ///< At most this many scan keypoints in the coarse stage.
+  int coarseKeypoints = 250;  ///< At most this many scan keypoints in the coarse stage.
   float edgeTau = 0.075f;
-  float inlierFactor = 1.5f;       ///< RANSAC and fitness inlier distance, x level voxel.
+  float inlierFactor = 1.5f;  ///< RANSAC and fitness inlier distance, x level voxel.
   std::vector<float> icpRadiusFactors = {3.0f, 3.0f, 1.2f, 0.5f};  ///< x base voxel.
   int icpIterationsPerPhase = 12;
   int icpSourcePoints = 4000;      ///< Scan points used to refine each candidate.
   int polishSourcePoints = 30000;  ///< Base scan points of the winner's final narrow phases.
   int polishIterationsPerPhase = 10;
-  int scoreSourcePoints = 15000;   ///< Base scan points used for fitness.
-  double minFitness = 0.25;        ///< Below: failed.
-  double minScore = 0.3;           ///< Below: failed.
-  double minMargin = 0.15;         ///< Relative score lead over the runner-up; below: ambiguous.
-  float coverageGateM = 3.5f;      ///< Model points this close (horizontally) should be seen.
+  int scoreSourcePoints = 15000;  ///< Base scan points used for fitness.
+  double minFitness = 0.25;       ///< Below: failed.
+  double minScore = 0.3;          ///< Below: failed.
+  double minMargin = 0.15;        ///< Relative score lead over the runner-up; below: ambiguous.
+  float coverageGateM = 3.5f;     ///< Model points this close (horizontally) should be seen.
   std::uint64_t seed = 1;
 };
 
@@ -54,7 +54,8 @@ struct PreparedScan {
 /// The rotation taking a WinRT world frame (Y up) to a Z-up frame: (x, y, z) -> (x, -z, y).
 Eigen::Matrix4f levelFromWorld();
 
-/// `points` and `viewpoints` (the sensor position that saw each point) in the headset's world frame.
+/// `points` and `viewpoints` (the sensor position that saw each point) in the headset's world
+/// frame.
 PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
                          const PackParameters& parameters);
 
@@ -84,12 +85,12 @@ struct RegistrationResult {
   /// Harmonic mean of the tight fitness (within the last ICP radius) and the coverage: what
   /// decides between candidates.
   double score = 0;
-  double margin = 0;      ///< (score - runner-up score) / score.
+  double margin = 0;  ///< (score - runner-up score) / score.
   double runnerUpScore = 0;
   std::string runnerUpKind;  ///< "other room", "same room" or "" when there was none.
   int runnerUpWorkspace = -1;
   double runnerUpFitness = 0;
-  std::string reason;        ///< Why the status is not `registered`.
+  std::string reason;                             ///< Why the status is not `registered`.
   std::vector<RegistrationCandidate> candidates;  ///< Best first.
   std::vector<RegistrationStage> stages;
   double totalSeconds = 0;

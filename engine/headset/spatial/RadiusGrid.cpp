@@ -9,7 +9,8 @@ namespace plumb {
 
 RadiusGrid::RadiusGrid(const std::vector<Vec3f>& points, float cellSizeM)
     : points_(points), cellSize_(cellSizeM), inverseCell_(1.0f / cellSizeM) {
-  if (!(cellSizeM > 0.0f)) throw Error(ErrorCode::InvalidArgument, {}, "grid cell size must be > 0");
+  if (!(cellSizeM > 0.0f))
+    throw Error(ErrorCode::InvalidArgument, {}, "grid cell size must be > 0");
   const std::size_t n = points.size();
   std::vector<std::uint64_t> keys(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -25,7 +25,8 @@ std::vector<std::uint32_t> voxelDecimate(const std::vector<Vec3f>& points, float
   for (std::size_t i = 0; i < n;) {
     std::size_t j = i;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    while (j < n && keyed[j].first == keyed[i].first) sum += points[keyed[j++].second].cast<double>();
+    while (j < n && keyed[j].first == keyed[i].first)
+      sum += points[keyed[j++].second].cast<double>();
     const Vec3f centroid = (sum / double(j - i)).cast<float>();
     std::uint32_t best = keyed[i].second;
     float bestD2 = (points[best] - centroid).squaredNorm();

@@ -41,7 +41,8 @@ inline Model twoRoomModel(bool hiddenPipe) {
   addBoxElement(b, "IfcWall", "Middle-A", {4, 0, 0}, {4 + t, 1.5, h});
   addBoxElement(b, "IfcWall", "Middle-B", {4, 2.4, 0}, {4 + t, 4, h});
   addBoxElement(b, "IfcWall", "Middle-Lintel", {4, 1.5, 2.1}, {4 + t, 2.4, h});
-  if (hiddenPipe) addBoxElement(b, "IfcPipeSegment", "Hidden pipe", {4.07, 2.5, 0.3}, {4.13, 3.9, 0.36});
+  if (hiddenPipe)
+    addBoxElement(b, "IfcPipeSegment", "Hidden pipe", {4.07, 2.5, 0.3}, {4.13, 3.9, 0.36});
   for (int room = 0; room < 2; ++room) {
     ModelSpace space;
     space.globalId = room == 0 ? "0SpaceA000000000000000" : "0SpaceB000000000000000";
@@ -54,7 +55,8 @@ inline Model twoRoomModel(bool hiddenPipe) {
     // Reuse the box layout for the space boundary.
     const Vec3d lo(x0, 0, 0), hi(x0 + 4, 4, h);
     for (int i = 0; i < 8; ++i)
-      v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+      v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                     (i & 4) ? hi.z() : lo.z());
     idx = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
            2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     b.addSpace(space, v, idx);

@@ -50,22 +50,21 @@ TEST_P(IfcImport, LoadsWithElementsStoreysAndSpaces) {
   EXPECT_LT(size.x(), 200.0f);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SharedModels, IfcImport,
-    ::testing::Values(IfcCase{"AC11-FZK-Haus-IFC.ifc", "IFC2X3", 7},
-                      IfcCase{"AC20-FZK-Haus.ifc", "IFC4", 7},
-                      IfcCase{"AC90R1-niedriha-V2-2x3.ifc", "IFC2X3", 19},
-                      IfcCase{"IfcOpenHouse_IFC4.ifc", "IFC4", 0},
-                      IfcCase{"duplex.ifc", "IFC2X3", 21},
-                      IfcCase{"example.ifc", "IFC2X3", 0},
-                      IfcCase{"revit_quantities.ifc", "IFC2X3", 7},
-                      IfcCase{"tested_sample_project.ifc", "IFC2X3", 0}),
-    [](const auto& info) {
-      std::string name = info.param.file;
-      for (char& ch : name)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(SharedModels, IfcImport,
+                         ::testing::Values(IfcCase{"AC11-FZK-Haus-IFC.ifc", "IFC2X3", 7},
+                                           IfcCase{"AC20-FZK-Haus.ifc", "IFC4", 7},
+                                           IfcCase{"AC90R1-niedriha-V2-2x3.ifc", "IFC2X3", 19},
+                                           IfcCase{"IfcOpenHouse_IFC4.ifc", "IFC4", 0},
+                                           IfcCase{"duplex.ifc", "IFC2X3", 21},
+                                           IfcCase{"example.ifc", "IFC2X3", 0},
+                                           IfcCase{"revit_quantities.ifc", "IFC2X3", 7},
+                                           IfcCase{"tested_sample_project.ifc", "IFC2X3", 0}),
+                         [](const auto& info) {
+                           std::string name = info.param.file;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
 
 TEST(IfcImport, KeepsTheIfcWorldFrame) {
   PLUMB_REQUIRE_SHARED(path, "ifc/duplex.ifc");

@@ -58,7 +58,8 @@ std::string bytesOf(const Pack& pack) {
 }
 
 Pack parse(const std::string& bytes) {
-  return readPackBytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "t.plumbpack");
+  return readPackBytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(),
+                       "t.plumbpack");
 }
 
 TEST(Pack, RoundTripKeepsEverything) {
@@ -91,7 +92,10 @@ TEST(Pack, RoundTripKeepsEverything) {
   }
   // No temporary file is left beside the pack.
   std::size_t files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) { (void)entry; ++files; }
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    (void)entry;
+    ++files;
+  }
   EXPECT_EQ(files, 1u);
 }
 
@@ -102,7 +106,8 @@ TEST(Pack, EveryTruncationIsReportedNeverCrashes) {
       parse(bytes.substr(0, cut));
       ADD_FAILURE() << "a pack cut at " << cut << " of " << bytes.size() << " bytes was accepted";
     } catch (const Error& e) {
-      if (cut >= 8) EXPECT_EQ(e.code(), ErrorCode::Truncated) << "cut at " << cut << ": " << e.what();
+      if (cut >= 8)
+        EXPECT_EQ(e.code(), ErrorCode::Truncated) << "cut at " << cut << ": " << e.what();
       EXPECT_EQ(e.path(), "t.plumbpack");
     }
   }

@@ -35,9 +35,11 @@ TEST_P(PrepareShared, PreparesAndMatchesRooms) {
   }
   EXPECT_GT(points, 1000u);
   const WorkspaceScore score = scoreAgainstSpaces(prep, model);
-  std::printf("%s: %zu workspaces, %zu spaces, ARI %.3f (standing probes %.3f) over %zu probes in %zu spaces\n", c.file,
-              prep.pack.workspaces.size(), model.spaces.size(), score.adjustedRand,
-              score.adjustedRandStanding, score.probesScored, score.roomsSeen);
+  std::printf(
+      "%s: %zu workspaces, %zu spaces, ARI %.3f (standing probes %.3f) over %zu probes in %zu "
+      "spaces\n",
+      c.file, prep.pack.workspaces.size(), model.spaces.size(), score.adjustedRand,
+      score.adjustedRandStanding, score.probesScored, score.roomsSeen);
   for (const PackWorkspace& ws : prep.pack.workspaces)
     std::printf("   %-40s %5zu probes\n", ws.name.c_str(), ws.probes.size());
   if (c.minAdjustedRand >= 0) {
@@ -45,23 +47,22 @@ TEST_P(PrepareShared, PreparesAndMatchesRooms) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SharedModels, PrepareShared,
-    ::testing::Values(ModelCase{"ifc/duplex.ifc", 0.80},
-                      ModelCase{"ifc/AC11-FZK-Haus-IFC.ifc", 0.80},
-                      ModelCase{"ifc/AC90R1-niedriha-V2-2x3.ifc", 0.80},
-                      ModelCase{"ifc/AC20-FZK-Haus.ifc", -1},
-                      ModelCase{"ifc/IfcOpenHouse_IFC4.ifc", -1},
-                      ModelCase{"ifc/example.ifc", -1},
-                      ModelCase{"ifc/revit_quantities.ifc", 0.80},
-                      ModelCase{"ifc/tested_sample_project.ifc", -1},
-                      ModelCase{"dae/small_house.world", -1}),
-    [](const auto& info) {
-      std::string name = info.param.file;
-      for (char& ch : name)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(SharedModels, PrepareShared,
+                         ::testing::Values(ModelCase{"ifc/duplex.ifc", 0.80},
+                                           ModelCase{"ifc/AC11-FZK-Haus-IFC.ifc", 0.80},
+                                           ModelCase{"ifc/AC90R1-niedriha-V2-2x3.ifc", 0.80},
+                                           ModelCase{"ifc/AC20-FZK-Haus.ifc", -1},
+                                           ModelCase{"ifc/IfcOpenHouse_IFC4.ifc", -1},
+                                           ModelCase{"ifc/example.ifc", -1},
+                                           ModelCase{"ifc/revit_quantities.ifc", 0.80},
+                                           ModelCase{"ifc/tested_sample_project.ifc", -1},
+                                           ModelCase{"dae/small_house.world", -1}),
+                         [](const auto& info) {
+                           std::string name = info.param.file;
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace plumb

@@ -42,7 +42,8 @@ WorkspaceScore prepareAndScore(SynthKind kind, std::uint64_t seed, std::size_t& 
   for (const ModelElement& e : model.elements) hiddenElements += concealed(e.name) ? 1 : 0;
   for (const PackWorkspace& ws : prep.pack.workspaces)
     for (const PackLevel& level : ws.levels)
-      for (std::uint32_t e : level.elements) hiddenPoints += concealed(prep.pack.elements[e].name) ? 1 : 0;
+      for (std::uint32_t e : level.elements)
+        hiddenPoints += concealed(prep.pack.elements[e].name) ? 1 : 0;
   EXPECT_GT(hiddenElements, 0u);
   EXPECT_EQ(hiddenPoints, 0u) << "points of concealed pipes or ducts reached the pack";
   return scoreAgainstRooms(prep, prep.pack.origin, readTruthRooms(dir.file("truth.json")));

@@ -37,7 +37,8 @@ TEST(RayScene, ShellSamplerCountsItsRaysAndKeepsOnlyFrontHits) {
   const std::vector<Vec3f> probes = {Vec3f(0.5f, 0.5f, 0.5f), Vec3f(-0.2f, 0.5f, 0.5f)};
   const ShellSamples shell = sampleShell(scene, probes, {1, 2}, parameters);
   EXPECT_EQ(scene.raysCast(), 100u);
-  // From inside the box every ray meets a back face; from just outside a face about a third to a half meet a front face.
+  // From inside the box every ray meets a back face; from just outside a face about a third to a
+  // half meet a front face.
   for (std::uint32_t p : shell.probes) EXPECT_EQ(p, 1u);
   EXPECT_GT(shell.points.size(), 10u);
   EXPECT_LT(shell.points.size(), 30u);

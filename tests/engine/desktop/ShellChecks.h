@@ -17,7 +17,8 @@ struct ShellCheck {
   double share() const { return points == 0 ? 0.0 : double(onFrontSurface) / double(points); }
 };
 
-inline ShellCheck checkInnerShells(const Model& model, const Pack& pack, float toleranceM = 0.002f) {
+inline ShellCheck checkInnerShells(const Model& model, const Pack& pack,
+                                   float toleranceM = 0.002f) {
   const RayScene scene(model.mesh);
   ShellCheck out;
   for (const PackWorkspace& ws : pack.workspaces) {

@@ -19,8 +19,8 @@ namespace plumb {
 namespace {
 
 struct Comparison {
-  double meanAbs = 0;    ///< Mean absolute bin difference (bins sum to 300 per point).
-  double within = 0;     ///< Share of points whose L1 difference is under 1 (of 300).
+  double meanAbs = 0;  ///< Mean absolute bin difference (bins sum to 300 per point).
+  double within = 0;   ///< Share of points whose L1 difference is under 1 (of 300).
   std::size_t points = 0;
 };
 
@@ -35,7 +35,8 @@ Comparison compareWithPcl(const std::vector<Vec3f>& points, const std::vector<Ve
   pcl::FPFHEstimation<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> estimation;
   estimation.setInputCloud(cloud);
   estimation.setInputNormals(cloudNormals);
-  estimation.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  estimation.setSearchMethod(
+      pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
   estimation.setRadiusSearch(radius);
   pcl::PointCloud<pcl::FPFHSignature33> reference;
   estimation.compute(reference);
@@ -48,7 +49,8 @@ Comparison compareWithPcl(const std::vector<Vec3f>& points, const std::vector<Ve
   for (std::size_t i = 0; i < points.size(); ++i) {
     double l1 = 0;
     for (int b = 0; b < kFpfhBins; ++b) {
-      const float theirs = std::isfinite(reference[i].histogram[b]) ? reference[i].histogram[b] : 0.0f;
+      const float theirs =
+          std::isfinite(reference[i].histogram[b]) ? reference[i].histogram[b] : 0.0f;
       l1 += std::abs(double(ours[i * kFpfhBins + b]) - theirs);
     }
     total += l1;
@@ -67,9 +69,15 @@ TEST(FpfhAgainstPcl, SyntheticCornerWithNoise) {
   for (int i = 0; i < 30000; ++i) {
     const float a = u(rng), b = u(rng);
     switch (i % 3) {
-      case 0: raw.emplace_back(a, b, noise(rng)); break;
-      case 1: raw.emplace_back(a, noise(rng), b); break;
-      default: raw.emplace_back(noise(rng), a, b); break;
+      case 0:
+        raw.emplace_back(a, b, noise(rng));
+        break;
+      case 1:
+        raw.emplace_back(a, noise(rng), b);
+        break;
+      default:
+        raw.emplace_back(noise(rng), a, b);
+        break;
     }
   }
   std::vector<Vec3f> points;

@@ -62,12 +62,14 @@ Errors errorsOf(const Eigen::Matrix4f& estimate, const Eigen::Matrix4f& truth) {
 
 /// The source is the target moved by the inverse of `truth` (target <- source is `truth`),
 /// with 5 mm of noise.
-void makeSource(const std::vector<Vec3f>& target, const Eigen::Matrix4f& truth, std::vector<Vec3f>& source) {
+void makeSource(const std::vector<Vec3f>& target, const Eigen::Matrix4f& truth,
+                std::vector<Vec3f>& source) {
   std::mt19937 rng(9);
   std::normal_distribution<float> noise(0, 0.005f);
   const Eigen::Matrix4f inverse = truth.inverse();
   source.clear();
-  for (const Vec3f& p : target) source.push_back(apply(inverse, p) + Vec3f(noise(rng), noise(rng), noise(rng)));
+  for (const Vec3f& p : target)
+    source.push_back(apply(inverse, p) + Vec3f(noise(rng), noise(rng), noise(rng)));
 }
 
 TEST(Icp, ConvergesFromLowMediumAndHighInitialErrors) {
@@ -115,7 +117,8 @@ TEST(Ransac, RecoversTheYawPoseAmongOutliersTheSameAtAnyThreadCount) {
   options.seed = 11;
   std::vector<RansacResult> results;
   for (int threads : {1, 2}) {
-    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                    std::size_t(threads));
     results.push_back(ransacYaw(source, sourceNormals, target, normals, matches, options));
   }
   const RansacResult& r = results[0];

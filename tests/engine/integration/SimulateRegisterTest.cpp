@@ -43,10 +43,16 @@ TEST(SimulateRegister, FusedScanLiesOnTheModelUnderTheTruePose) {
   options.seed = 5;
   if (const char* e = std::getenv("PLUMB_EXP")) {
     const std::string x = e;
-    if (x.find('r') != std::string::npos) { options.noise.sigma0M = 0; options.noise.sigmaPerM2 = 0; }
+    if (x.find('r') != std::string::npos) {
+      options.noise.sigma0M = 0;
+      options.noise.sigmaPerM2 = 0;
+    }
     if (x.find('m') != std::string::npos) options.noise.multipathBiasM = 0;
     if (x.find('f') != std::string::npos) options.noise.flyingShare = 0;
-    if (x.find('d') != std::string::npos) { options.sweep.driftMPerSqrtS = 0; options.sweep.driftDegPerSqrtS = 0; }
+    if (x.find('d') != std::string::npos) {
+      options.sweep.driftMPerSqrtS = 0;
+      options.sweep.driftDegPerSqrtS = 0;
+    }
   }
   const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
   const FusedScan fused = fuseRecording(sim.recording);
@@ -83,11 +89,14 @@ Trial simulateAndRegister(const Model& model, const Pack& pack, const Registrati
   Trial t;
   t.result = engine.registerScan(scan, RegistrationOptions{});
   t.translationM = (t.result.T_bim_from_world.topRightCorner<3, 1>() -
-                    sim.truth.T_bim_from_world.topRightCorner<3, 1>()).norm();
+                    sim.truth.T_bim_from_world.topRightCorner<3, 1>())
+                       .norm();
   t.rotationDeg = rotationDeg(t.result.T_bim_from_world, sim.truth.T_bim_from_world);
-  std::printf("room %d: %s workspace %d fitness %.3f score %.3f margin %.3f (%s) error %.3f m %.3f deg\n",
-              room, registrationStatusName(t.result.status), t.result.workspace, t.result.fitness,
-              t.result.score, t.result.margin, t.result.runnerUpKind.c_str(), t.translationM, t.rotationDeg);
+  std::printf(
+      "room %d: %s workspace %d fitness %.3f score %.3f margin %.3f (%s) error %.3f m %.3f deg\n",
+      room, registrationStatusName(t.result.status), t.result.workspace, t.result.fitness,
+      t.result.score, t.result.margin, t.result.runnerUpKind.c_str(), t.translationM,
+      t.rotationDeg);
   return t;
 }
 
@@ -96,7 +105,8 @@ TEST(SimulateRegister, NeverConfidentlyWrongAndPreciseWhenRegistered) {
   const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
   int registered = 0;
   for (int room : {1, 3, 9, 12}) {
-    const Trial t = simulateAndRegister(site.building.model, site.prep.pack, engine, room, 40u + room);
+    const Trial t =
+        simulateAndRegister(site.building.model, site.prep.pack, engine, room, 40u + room);
     if (t.result.status != RegistrationStatus::Registered) continue;
     ++registered;
     EXPECT_EQ(t.result.workspace, room);
@@ -115,8 +125,9 @@ Model symmetricRoom() {
     e.name = name;
     e.globalId = std::string("sym-") + name;
     const std::uint32_t id = b.addElement(e);
-    const std::vector<Vec3d> v = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()}, {lo.x(), hi.y(), lo.z()},
-                                  {hi.x(), hi.y(), lo.z()}, {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
+    const std::vector<Vec3d> v = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()},
+                                  {lo.x(), hi.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
+                                  {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
                                   {lo.x(), hi.y(), hi.z()}, {hi.x(), hi.y(), hi.z()}};
     b.addTriangles(id, v, {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                            2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5});

@@ -16,7 +16,6 @@
 #include <string>
 #include <vector>
 
-
 #include "desktop/synth/GlbWriter.h"
 #include "headset/common/Error.h"
 

@@ -13,10 +13,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "TestSupport.h"
 #include "desktop/synth/BuildingSynth.h"
 #include "desktop/synth/TruthWriter.h"
 #include "headset/common/Error.h"
-#include "TestSupport.h"
 
 namespace plumb {
 namespace {
