@@ -29,6 +29,8 @@ add_executable(plumb
   cli/SynthCommand.cpp
 )
 target_link_libraries(plumb PRIVATE plumb_app_core)
+target_compile_definitions(plumb PRIVATE
+  PLUMB_PEER_SCRIPT="${PROJECT_SOURCE_DIR}/tests/bench/peers/open3d_registration.py")
 
 plumb_set_warnings(plumb)
 install(TARGETS plumb RUNTIME DESTINATION bin)

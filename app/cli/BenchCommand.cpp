@@ -1,5 +1,5 @@
 #include <QCommandLineParser>
-#include <QJsonArray>
+#include <QDir>
 #include <QJsonObject>
 #include <QStringList>
 #include <cstdio>
@@ -9,46 +9,70 @@
 #include "core/RegistrationBench.h"
 
 namespace plumb::cli {
+namespace {
+
+QCommandLineOption valueOption(const char* name, const char* help, const QString& fallback) {
+  return QCommandLineOption(QString::fromLatin1(name), QString::fromLatin1(help),
+                            QStringLiteral("VALUE"), fallback);
+}
+
+void printTable(const std::vector<MethodSummary>& methods, const QJsonObject& all) {
+  std::printf("%-8s %7s %9s %10s %10s %10s %10s %9s %9s %8s %9s\n", "method", "trials", "success",
+              "false-conf", "med t cm", "p95 t cm", "med r deg", "med ms", "p95 ms", "RSS MB",
+              "ms ratio");
+  const double plumbMs =
+      all.value(QStringLiteral("plumb")).toObject().value(QStringLiteral("median_ms")).toDouble();
+  for (const MethodSummary& m : methods) {
+    const QJsonObject s = all.value(QString::fromStdString(m.name)).toObject();
+    const auto v = [&](const char* key) { return s.value(QLatin1String(key)).toDouble(); };
+    std::printf("%-8s %7.0f %8.1f%% %9.1f%% %10.2f %10.2f %10.3f %9.0f %9.0f %8.0f %8.1fx\n",
+                m.name.c_str(), v("trials"), 100 * v("success_rate"),
+                100 * v("false_confident_rate"), 100 * v("median_t_err_m"), 100 * v("p95_t_err_m"),
+                v("median_r_err_deg"), v("median_ms"), v("p95_ms"), v("peak_rss_mb"),
+                plumbMs > 0 ? v("median_ms") / plumbMs : 0.0);
+  }
+}
+
+}  // namespace
 
 int benchCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.addPositionalArgument(QStringLiteral("what"), QStringLiteral("registration"));
-  const QCommandLineOption pack(QStringLiteral("pack"), QStringLiteral("Pack of the site."),
-                                QStringLiteral("PACK"));
-  const QCommandLineOption model(
-      QStringLiteral("model"),
-      QStringLiteral("Model the pack was made from (the simulated as-built)."),
-      QStringLiteral("MODEL"));
-  const QCommandLineOption trials(QStringLiteral("trials"),
-                                  QStringLiteral("Number of random trials."), QStringLiteral("N"),
-                                  QStringLiteral("20"));
-  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Seed of the trials."),
-                                QStringLiteral("S"), QStringLiteral("1"));
-  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
-  const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
-                                 QStringLiteral("No progress output."));
   const RegistrationOptions defaults;
-  const QCommandLineOption coarse(QStringLiteral("coarse-iterations"),
-                                  QStringLiteral("RANSAC iterations per workspace, coarse stage."),
-                                  QStringLiteral("N"), QString::number(defaults.coarseIterations));
-  const QCommandLineOption fine(QStringLiteral("fine-iterations"),
-                                QStringLiteral("RANSAC iterations per candidate, precision stage."),
-                                QStringLiteral("N"), QString::number(defaults.fineIterations));
-  const QCommandLineOption candidates(
-      QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."),
-      QStringLiteral("N"), QString::number(defaults.fineCandidates));
-  const QCommandLineOption epsilon(
-      QStringLiteral("feature-epsilon"),
-      QStringLiteral("Approximate feature search tolerance (0: exact)."), QStringLiteral("E"),
-      QString::number(double(defaults.featureSearchEpsilon)));
+  const QCommandLineOption pack = valueOption("pack", "Pack of the site.", {});
+  const QCommandLineOption model =
+      valueOption("model", "Model the pack was made from (the simulated as-built).", {});
+  const QCommandLineOption trials = valueOption("trials", "Number of random trials.", "20");
+  const QCommandLineOption seed = valueOption("seed", "Seed of the trials.", "1");
+  const QCommandLineOption coarse =
+      valueOption("coarse-iterations", "RANSAC iterations per workspace, coarse stage.",
+                  QString::number(defaults.coarseIterations));
+  const QCommandLineOption fine =
+      valueOption("fine-iterations", "RANSAC iterations per candidate, precision stage.",
+                  QString::number(defaults.fineIterations));
+  const QCommandLineOption candidates =
+      valueOption("candidates", "Workspaces passed to the precision stage.",
+                  QString::number(defaults.fineCandidates));
+  const QCommandLineOption epsilon =
+      valueOption("feature-epsilon", "Approximate feature search tolerance (0: exact).",
+                  QString::number(double(defaults.featureSearchEpsilon)));
+  const QCommandLineOption peers = valueOption(
+      "peers", "Peers run on the same inputs: open3d (RANSAC + ICP), fgr (comma-separated).", {});
+  const QCommandLineOption peerTrials =
+      valueOption("peer-trials", "Trials also given to the peers.", "3");
+  const QCommandLineOption work = valueOption("work", "Folder for the peers' inputs.",
+                                              QDir::temp().filePath(QStringLiteral("plumb-bench")));
   const QCommandLineOption coarseLevel(
       QStringLiteral("coarse-level-features"),
       QStringLiteral("Coarse stage on the coarse level's own descriptors (the reference method)."));
   const QCommandLineOption noEdges(
       QStringLiteral("no-edge-aware"),
       QStringLiteral("Correspondences from every point (regular decimation only)."));
-  parser.addOptions({pack, model, trials, seed, json, quiet, coarse, fine, candidates, epsilon,
-                     coarseLevel, noEdges});
+  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
+  const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
+                                 QStringLiteral("No progress output."));
+  parser.addOptions({pack, model, trials, seed, coarse, fine, candidates, epsilon, peers,
+                     peerTrials, work, coarseLevel, noEdges, json, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Benchmark registration on simulated sweeps."), exitCode))
@@ -67,29 +91,27 @@ int benchCommand(const QStringList& arguments) {
         int(numberOption(parser, QStringLiteral("coarse-iterations")));
     request.options.fineIterations = int(numberOption(parser, QStringLiteral("fine-iterations")));
     request.options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
-    request.options.coarseFromFineFeatures = !parser.isSet(coarseLevel);
-    request.options.edgeAware = !parser.isSet(noEdges);
     request.options.featureSearchEpsilon =
         float(numberOption(parser, QStringLiteral("feature-epsilon")));
-    const MethodSummary plumb =
-        runRegistrationTrials(request, consoleProgress(parser.isSet(quiet)));
-    const QJsonObject summary = plumb.json();
-    if (parser.isSet(json)) {
-      printJson(QJsonObject{{"methods", QJsonObject{{"plumb", summary}}}});
-      return kExitOk;
+    request.options.coarseFromFineFeatures = !parser.isSet(coarseLevel);
+    request.options.edgeAware = !parser.isSet(noEdges);
+    for (const QString& p : parser.value(peers).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+      if (p != QLatin1String("open3d") && p != QLatin1String("fgr"))
+        throw Error(ErrorCode::InvalidArgument, {},
+                    "--peers takes open3d and/or fgr (the PCL peer is not wired in yet)");
+      request.peers.append(p);
     }
-    std::printf("%-8s %7s %9s %10s %10s %10s %10s %9s %9s %8s\n", "method", "trials", "success",
-                "false-conf", "med t cm", "p95 t cm", "med r deg", "med ms", "p95 ms", "RSS MB");
-    std::printf("%-8s %7.0f %8.1f%% %9.1f%% %10.2f %10.2f %10.3f %9.0f %9.0f %8.0f\n", "plumb",
-                summary[QStringLiteral("trials")].toDouble(),
-                100 * summary[QStringLiteral("success_rate")].toDouble(),
-                100 * summary[QStringLiteral("false_confident_rate")].toDouble(),
-                100 * summary[QStringLiteral("median_t_err_m")].toDouble(),
-                100 * summary[QStringLiteral("p95_t_err_m")].toDouble(),
-                summary[QStringLiteral("median_r_err_deg")].toDouble(),
-                summary[QStringLiteral("median_ms")].toDouble(),
-                summary[QStringLiteral("p95_ms")].toDouble(),
-                summary[QStringLiteral("peak_rss_mb")].toDouble());
+    request.peerTrials = int(numberOption(parser, QStringLiteral("peer-trials")));
+    request.workFolder = parser.value(work);
+    request.peerScript = QStringLiteral(PLUMB_PEER_SCRIPT);
+    const std::vector<MethodSummary> methods =
+        runRegistrationTrials(request, consoleProgress(parser.isSet(quiet)));
+    QJsonObject all;
+    for (const MethodSummary& m : methods) all.insert(QString::fromStdString(m.name), m.json());
+    if (parser.isSet(json))
+      printJson(QJsonObject{{"methods", all}});
+    else
+      printTable(methods, all);
     return kExitOk;
   });
 }

@@ -1,8 +1,13 @@
 #include "core/RegistrationBench.h"
 
+#include <QDir>
 #include <QJsonArray>
+#include <QJsonDocument>
+#include <QProcess>
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include <sys/resource.h>
@@ -25,11 +30,82 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
 }
 
+void writeF32(const std::string& path, const float* data, std::size_t count) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), std::streamsize(count * sizeof(float)));
+  if (!out) throw Error(ErrorCode::WriteFailed, path, "cannot write the peer input");
+}
+
+void writeCloud(const std::string& prefix, const std::vector<Vec3f>& points,
+                const std::vector<Vec3f>* normals, const std::vector<float>* fpfh) {
+  writeF32(prefix + "_points.f32", points.empty() ? nullptr : points[0].data(), points.size() * 3);
+  if (normals)
+    writeF32(prefix + "_normals.f32", normals->empty() ? nullptr : (*normals)[0].data(),
+             normals->size() * 3);
+  if (fpfh) writeF32(prefix + "_fpfh.f32", fpfh->data(), fpfh->size());
+}
+
+void writePeerPack(const Pack& pack, const std::string& folder) {
+  std::filesystem::create_directories(folder);
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
+    const PackLevel& fine = pack.workspaces[w].level(PackLevelId::Fine);
+    const PackLevel& base = pack.workspaces[w].level(PackLevelId::Base);
+    const std::string prefix = folder + "/ws" + std::to_string(w);
+    writeCloud(prefix, fine.points, &fine.normals, &fine.fpfh);
+    writeCloud(prefix + "_base", base.points, &base.normals, nullptr);
+  }
+  std::ofstream(folder + "/index.json")
+      << "{\"workspaces\": " << pack.workspaces.size()
+      << ", \"fineVoxelM\": " << pack.parameters.fineM << ", \"ransacIterations\": 100000}\n";
+}
+
+void writePeerScan(const PreparedScan& scan, const std::string& folder) {
+  std::filesystem::create_directories(folder);
+  writeCloud(folder + "/scan", scan.fine.points, &scan.fine.normals, &scan.fine.fpfh);
+  writeCloud(folder + "/scan_base", scan.base.points, nullptr, nullptr);
+}
+
+TrialOutcome runPeer(const QString& script, const QString& packFolder, const QString& scanFolder,
+                     const QString& method, const Pack& pack) {
+  QProcess process;
+  process.start(
+      QStringLiteral("/usr/bin/python3"),
+      {script, packFolder, scanFolder,
+       method == QLatin1String("fgr") ? QStringLiteral("fgr") : QStringLiteral("ransac")});
+  if (!process.waitForFinished(-1) || process.exitCode() != 0)
+    throw Error(ErrorCode::ExternalTool, script.toStdString(),
+                "the " + method.toStdString() +
+                    " peer failed: " + process.readAllStandardError().toStdString());
+  const QJsonObject r = QJsonDocument::fromJson(process.readAllStandardOutput()).object();
+  TrialOutcome o;
+  o.foundRoom = r.value(QStringLiteral("workspace")).toInt(-1);
+  o.status = "registered";
+  o.milliseconds = r.value(QStringLiteral("seconds")).toDouble() * 1000;
+  const QJsonArray t = r.value(QStringLiteral("T")).toArray();
+  for (int k = 0; k < 16 && k < t.size(); ++k) o.peerTransform[k] = t[k].toDouble();
+  (void)pack;
+  return o;
+}
+
+Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack) {
+  Eigen::Matrix4d t;
+  for (int k = 0; k < 16; ++k) t(k / 4, k % 4) = o.peerTransform[k];
+  Eigen::Matrix4d toBim = Eigen::Matrix4d::Identity();
+  toBim.topRightCorner<3, 1>() = pack.origin;
+  return toBim * t * levelFromWorld().cast<double>();
+}
+
 }  // namespace
 
 double peakRssMb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;
+}
+
+double childrenPeakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
   return double(usage.ru_maxrss) / 1024.0;
 }
 
@@ -64,18 +140,25 @@ QJsonObject MethodSummary::json() const {
                      {"p95_t_err_m", quantile(t, 0.95)},
                      {"median_r_err_deg", quantile(r, 0.5)},
                      {"p95_r_err_deg", quantile(r, 0.95)},
-                     {"peak_rss_mb", peakRssMb()},
+                     {"peak_rss_mb", peakRssMb},
                      {"runs", rows}};
 }
 
-MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request,
-                                    const Progress& progress) {
+std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
+                                                 const Progress& progress) {
   const Model model = importModel(request.modelPath.toStdString());
   const Pack pack = readPackFile(request.packPath.toStdString());
   const RegistrationModel engine(pack, request.options);
   std::mt19937_64 rng(request.seed);
-  MethodSummary out;
-  out.name = "plumb";
+  std::vector<MethodSummary> methods(1);
+  methods[0].name = "plumb";
+  for (const QString& peer : request.peers) {
+    methods.emplace_back();
+    methods.back().name = peer.toStdString();
+  }
+  MethodSummary& out = methods[0];  // taken once the vector no longer grows
+  const QString packFolder = QDir(request.workFolder).filePath(QStringLiteral("pack"));
+  if (!request.peers.isEmpty()) writePeerPack(pack, packFolder.toStdString());
   for (int k = 0; k < request.trials; ++k) {
     progress.update("registration trials", double(k) / request.trials);
     SimulationOptions sim;
@@ -105,8 +188,28 @@ MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request,
     o.success = r.status == RegistrationStatus::Registered && correct;
     o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
     out.trials.push_back(o);
+    if (k < request.peerTrials && !request.peers.isEmpty()) {
+      const QString scanFolder =
+          QDir(request.workFolder).filePath(QStringLiteral("trial%1").arg(k));
+      writePeerScan(scan, scanFolder.toStdString());
+      for (std::size_t m = 1; m < methods.size(); ++m) {
+        progress.update("peer " + methods[m].name, double(k) / request.trials);
+        TrialOutcome p = runPeer(request.peerScript, packFolder, scanFolder,
+                                 QString::fromStdString(methods[m].name), pack);
+        p.room = sim.workspace;
+        const PoseError pe = poseError(peerPose(p, pack), simulated.truth.T_bim_from_world);
+        p.translationErrorM = pe.translationM;
+        p.rotationErrorDeg = pe.rotationDeg;
+        const bool right = pe.translationM < 0.05 && pe.rotationDeg < 1.0;
+        p.success = right;
+        p.falseConfident = !right;  // the peers always answer with confidence
+        methods[m].trials.push_back(p);
+      }
+    }
   }
-  return out;
+  methods[0].peakRssMb = peakRssMb();
+  for (std::size_t m = 1; m < methods.size(); ++m) methods[m].peakRssMb = childrenPeakRssMb();
+  return methods;
 }
 
 }  // namespace plumb

@@ -4,6 +4,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 #include <vector>
 
 #include "headset/registration/Registration.h"
@@ -16,6 +17,10 @@ struct RegistrationBenchRequest {
   int trials = 20;
   std::uint64_t seed = 1;
   RegistrationOptions options;
+  QStringList peers;   ///< "open3d" (RANSAC + ICP) and/or "fgr" (Open3D's FGR + ICP).
+  int peerTrials = 3;  ///< The first trials are also given to the peers (they are slow).
+  QString peerScript;  ///< tests/bench/peers/open3d_registration.py
+  QString workFolder;  ///< Where the peers' inputs are written.
 };
 
 struct TrialOutcome {
@@ -28,21 +33,27 @@ struct TrialOutcome {
   int truthRank = -1;       ///< Rank of the true room among the candidates (0 = first).
   double score = 0, margin = 0;
   std::string runnerUpKind;
-  bool success = false;         ///< Registered, right room, < 5 cm and < 1 degree.
-  bool falseConfident = false;  ///< Registered with a wrong room or pose.
+  double peerTransform[16] = {};  ///< A peer's answer (target <- levelled scan), row-major.
+  bool success = false;           ///< Registered, right room, < 5 cm and < 1 degree.
+  bool falseConfident = false;    ///< Registered with a wrong room or pose.
 };
 
 struct MethodSummary {
   std::string name;
   std::vector<TrialOutcome> trials;
+  double peakRssMb = 0;  ///< Plumb: this process (simulator included); peers: their process.
   QJsonObject json() const;
 };
 
-/// Runs the trials for Plumb's method; `progress` reports per trial.
-MethodSummary runRegistrationTrials(const RegistrationBenchRequest& request,
-                                    const Progress& progress);
+/// Runs the trials for Plumb's method and, on the first `peerTrials`, for each peer with the
+/// same inputs (Plumb's fused scan and its features, the pack's clouds and features). Returns
+/// the methods, Plumb first; `progress` reports per trial.
+std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
+                                                 const Progress& progress);
 
 /// Peak resident memory of this process so far, MB.
 double peakRssMb();
+/// The largest peak resident memory of the child processes waited for so far, MB.
+double childrenPeakRssMb();
 
 }  // namespace plumb
