@@ -1,18 +1,36 @@
 #pragma once
-// Nearest neighbours in FPFH space (33 dimensions), for scan-to-model correspondences. One
-// index can span many descriptor arrays (every workspace of a pack), so that one search per scan
-// point serves every room at once.
+// Nearest neighbours in FPFH space (33 dimensions), for scan-to-model correspondences.
+//
+// Exact k-d tree search degenerates to a linear scan in 33 dimensions. FPFH descriptors are
+// strongly correlated (each 11-bin part sums to 100), so the index searches a projection onto
+// their leading principal axes and re-ranks the few best candidates by the full 33-bin distance.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace plumb {
+
+/// Principal axes of a descriptor sample (rows of a k x 33 matrix), for FeatureIndex.
+struct FeatureProjection {
+  Eigen::Matrix<float, Eigen::Dynamic, 33, Eigen::RowMajor> axes;  ///< k x 33, unit rows.
+  Eigen::Matrix<float, 33, 1> mean = Eigen::Matrix<float, 33, 1>::Zero();
+  int dimensions() const { return int(axes.rows()); }
+};
+
+/// The `dimensions` leading principal axes of `descriptors` (arrays of row-major N x 33),
+/// estimated from at most `sample` rows spread over all of them.
+FeatureProjection principalAxes(const std::vector<const std::vector<float>*>& descriptors,
+                                int dimensions, std::size_t sample = 50000);
 
 class FeatureIndex {
  public:
-  /// Each segment is a row-major N x 33 array; the arrays must outlive the index.
-  explicit FeatureIndex(const std::vector<const std::vector<float>*>& segments);
+  /// Each segment is a row-major N x 33 array; the arrays must outlive the index. An empty
+  /// projection searches the full 33 dimensions.
+  explicit FeatureIndex(const std::vector<const std::vector<float>*>& segments,
+                        const FeatureProjection& projection = {}, int rerank = 8);
   ~FeatureIndex();
   FeatureIndex(FeatureIndex&&) noexcept;
   FeatureIndex& operator=(FeatureIndex&&) noexcept;
@@ -20,10 +38,11 @@ class FeatureIndex {
   struct Hit {
     std::uint32_t segment;  ///< Which array.
     std::uint32_t index;    ///< Row in that array.
-    float squaredDistance;
+    float squaredDistance;  ///< Full 33-bin distance.
   };
-  /// The `k` nearest descriptors over every segment, nearest first. `epsilon` > 0 allows an
-  /// approximate search (a hit may be up to 1 + epsilon times farther than the true one).
+  /// The `k` nearest descriptors, nearest first. With a projection they are the nearest among
+  /// the max(k, rerank) nearest in the projected space. `epsilon` > 0 allows an approximate
+  /// tree search.
   void nearest(const float* query, std::size_t k, float epsilon, std::vector<Hit>& out) const;
   std::size_t size() const;
 

@@ -28,6 +28,16 @@ Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p) {
   return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
 }
 
+/// Share of `points` (moved by `pose`) with a grid point within `distanceM`.
+double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                   const RadiusGrid& grid, float distanceM) {
+  if (points.empty()) return 0.0;
+  std::size_t inliers = 0;
+  for (const Vec3f& p : points)
+    inliers += grid.anyWithin(transformPoint(pose, p), distanceM) ? 1 : 0;
+  return double(inliers) / double(points.size());
+}
+
 /// Share of `points` (moved by `pose`) with a grid point within `distanceM`, and their RMSE.
 std::pair<double, double> fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
                                     const RadiusGrid& grid, float distanceM) {
@@ -63,9 +73,7 @@ double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanG
     const float dx = q.x() - centre.x(), dy = q.y() - centre.y();
     if (dx * dx + dy * dy > g2) continue;
     ++expected;
-    bool found = false;
-    scanGrid.forEachWithin(q, distanceM, [&](std::uint32_t, float) { found = true; });
-    seen += found ? 1 : 0;
+    seen += scanGrid.anyWithin(q, distanceM) ? 1 : 0;
   }
   return expected ? double(seen) / double(expected) : 0.0;
 }
@@ -150,6 +158,14 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
     : pack_(pack) {
   const auto start = Clock::now();
   workspaces_.resize(pack.workspaces.size());
+  // One projection per level of the pack's descriptors, shared by every workspace's index.
+  std::vector<const std::vector<float>*> fineDescriptors, coarseDescriptors;
+  for (const PackWorkspace& ws : pack.workspaces) {
+    fineDescriptors.push_back(&ws.level(PackLevelId::Fine).fpfh);
+    coarseDescriptors.push_back(&ws.level(PackLevelId::Coarse).fpfh);
+  }
+  const FeatureProjection fineAxes = principalAxes(fineDescriptors, options.featureDimensions);
+  const FeatureProjection coarseAxes = principalAxes(coarseDescriptors, options.featureDimensions);
   tbb::parallel_for(std::size_t(0), pack.workspaces.size(), [&](std::size_t w) {
     const PackWorkspace& ws = pack.workspaces[w];
     auto out = std::make_unique<Workspace>();
@@ -163,9 +179,10 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
     out->baseGrid =
         std::make_unique<RadiusGrid>(out->base->points, options.inlierFactor * out->base->voxelM);
     out->coarseIndex =
-        std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->coarse->fpfh});
-    out->fineIndex =
-        std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->fine->fpfh});
+        std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->coarse->fpfh},
+                                       coarseAxes, options.featureRerank);
+    out->fineIndex = std::make_unique<FeatureIndex>(
+        std::vector<const std::vector<float>*>{&out->fine->fpfh}, fineAxes, options.featureRerank);
     workspaces_[w] = std::move(out);
   });
   buildSeconds_ = secondsSince(start);
@@ -190,8 +207,10 @@ std::vector<Correspondence> matchInto(const FeatureCloud& scan,
 }
 
 /// One RANSAC stage of one workspace: RANSAC on its correspondences, refinement, fitness.
+/// `fitnessPoints` (scan points) are scored against `grid` within `fitnessDistanceM`.
 StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& matches,
-                   const PackLevel& level, const RadiusGrid& grid, int iterations,
+                   const PackLevel& level, const std::vector<Vec3f>& fitnessPoints,
+                   const RadiusGrid& grid, float fitnessDistanceM, int iterations,
                    const RegistrationOptions& o, std::uint64_t seed) {
   StagePose out;
   if (level.points.empty() || matches.size() < 2) return out;
@@ -204,7 +223,7 @@ StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& 
   out.best =
       refineYawPose(scan.points, level.points, matches, out.ransac.best.pose, ro.inlierDistanceM);
   out.runnerUp = out.ransac.runnerUp.pose;
-  out.fitness = fitnessOf(scan.points, out.best.matrix(), grid, ro.inlierDistanceM).first;
+  out.fitness = shareWithin(fitnessPoints, out.best.matrix(), grid, fitnessDistanceM);
   return out;
 }
 
@@ -248,12 +267,15 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
       const Workspace& ws = *workspaces_[w];
+      const float coarseDistance = o.inlierFactor * ws.coarse->voxelM;
       if (o.coarseFromFineFeatures) {
         coarse[w] = runStage(scan.fine, matchInto(scan.fine, coarseKeypoints, *ws.fineIndex, o),
-                             *ws.fine, *ws.coarseGrid, o.coarseIterations, o, o.seed + 2 * w);
+                             *ws.fine, scan.coarse.points, *ws.coarseGrid, coarseDistance,
+                             o.coarseIterations, o, o.seed + 2 * w);
       } else {
         coarse[w] = runStage(scan.coarse, matchInto(scan.coarse, coarseSources, *ws.coarseIndex, o),
-                             *ws.coarse, *ws.coarseGrid, o.coarseIterations, o, o.seed + 2 * w);
+                             *ws.coarse, scan.coarse.points, *ws.coarseGrid, coarseDistance,
+                             o.coarseIterations, o, o.seed + 2 * w);
       }
     });
     for (std::size_t w = 0; w < count; ++w) candidates[w] = {int(w), coarse[w].fitness, -1};
@@ -279,7 +301,8 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     const std::size_t w = toFine[k];
     const Workspace& ws = *workspaces_[w];
     fine[w] = runStage(scan.fine, matchInto(scan.fine, fineSources, *ws.fineIndex, o), *ws.fine,
-                       *ws.fineGrid, o.fineIterations, o, o.seed + 2 * w + 1);
+                       scan.fine.points, *ws.fineGrid, o.inlierFactor * ws.fine->voxelM,
+                       o.fineIterations, o, o.seed + 2 * w + 1);
     candidates[w].fineFitness = fine[w].fitness;
   });
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
@@ -316,10 +339,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     std::tie(r.fitness, r.rmse) = fitnessOf(scoreSource, r.pose, *ws.baseGrid, fitDistance);
     // The score that decides between candidates is two-sided and tight: the scan must lie on
     // the model (within the last ICP radius) and the model around the headset must be seen.
-    r.tightFitness = fitnessOf(scoreSource, r.pose, *ws.baseGrid, tightDistance).first;
-    std::vector<Vec3f> moved(scan.base.points.size());
+    r.tightFitness = shareWithin(scoreSource, r.pose, *ws.baseGrid, tightDistance);
+    std::vector<Vec3f> moved(scoreSource.size());
     for (std::size_t i = 0; i < moved.size(); ++i)
-      moved[i] = transformPoint(r.pose, scan.base.points[i]);
+      moved[i] = transformPoint(r.pose, scoreSource[i]);
     const RadiusGrid scanGrid(moved, tightDistance);
     r.coverage = coverageOf(ws.base->points, scanGrid, transformPoint(r.pose, sweepCentre),
                             o.coverageGateM, tightDistance);

@@ -21,10 +21,12 @@ struct RegistrationOptions {
   int coarseIterations = 10000;       ///< RANSAC iterations per workspace, coarse stage.
   int fineIterations = 100000;        ///< RANSAC iterations per candidate, precision stage.
   int fineCandidates = 10;            ///< Workspaces passed from the coarse to the fine stage.
-  int refinedCandidates = 3;          ///< Leading workspaces refined by ICP and scored.
+  int refinedCandidates = 2;          ///< Leading workspaces refined by ICP and scored.
   bool coarseStage = true;            ///< false: the precision stage runs on every workspace.
   bool edgeAware = true;              ///< Correspondences only from points with c > edgeTau.
   float featureSearchEpsilon = 0.0f;  ///< Approximate feature search (0: exact).
+  int featureDimensions = 10;  ///< Principal axes the fine feature index searches (0: all 33).
+  int featureRerank = 8;       ///< Projected candidates re-ranked by the full 33-bin distance.
   /// Coarse stage on fine descriptors of coarse-spaced keypoints (false: the coarse level's own
   /// descriptors, as the reference method).
   bool coarseFromFineFeatures = true;

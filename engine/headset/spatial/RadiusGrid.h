@@ -28,6 +28,10 @@ class RadiusGrid {
   template <class Visit>
   void forEachWithin(const Vec3f& query, float radiusM, Visit&& visit) const;
 
+  /// True when some point lies within `radiusM` of `query`; stops at the first one found,
+  /// looking in the query's own cell first.
+  bool anyWithin(const Vec3f& query, float radiusM) const;
+
   /// The points within `radiusM`, nearest first. With `maxCount` > 0 only the nearest `maxCount`.
   void search(const Vec3f& query, float radiusM, std::size_t maxCount,
               std::vector<Neighbor>& out) const;
@@ -90,6 +94,27 @@ void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit)
       }
     }
   }
+}
+
+inline bool RadiusGrid::anyWithin(const Vec3f& query, float radiusM) const {
+  const float r2 = radiusM * radiusM;
+  const auto cellHas = [&](int ix, int iy, int iz) {
+    const Slot* slot = find(keyOf(ix, iy, iz));
+    if (slot == nullptr) return false;
+    for (std::uint32_t i = slot->begin; i < slot->end; ++i)
+      if ((sorted_[i] - query).squaredNorm() <= r2) return true;
+    return false;
+  };
+  const Vec3f c = query * inverseCell_;
+  const int cx = int(std::floor(c.x())), cy = int(std::floor(c.y())), cz = int(std::floor(c.z()));
+  if (cellHas(cx, cy, cz)) return true;
+  const Vec3f lo = (query.array() - radiusM) * inverseCell_;
+  const Vec3f hi = (query.array() + radiusM) * inverseCell_;
+  for (int ix = int(std::floor(lo.x())); ix <= int(std::floor(hi.x())); ++ix)
+    for (int iy = int(std::floor(lo.y())); iy <= int(std::floor(hi.y())); ++iy)
+      for (int iz = int(std::floor(lo.z())); iz <= int(std::floor(hi.z())); ++iz)
+        if ((ix != cx || iy != cy || iz != cz) && cellHas(ix, iy, iz)) return true;
+  return false;
 }
 
 }  // namespace plumb
