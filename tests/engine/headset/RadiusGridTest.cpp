@@ -53,3 +53,25 @@ TEST(RadiusGrid, KeepsTheNearestWhenCapped) {
 
 }  // namespace
 }  // namespace plumb
+
+namespace plumb {
+namespace {
+
+TEST(RadiusGrid, AnyWithinAgreesWithBruteForce) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-2, 2);
+  std::vector<Vec3f> points;
+  for (int i = 0; i < 3000; ++i) points.emplace_back(u(rng), u(rng), u(rng));
+  for (float radius : {0.05f, 0.2f, 0.6f}) {
+    const RadiusGrid grid(points, 0.2f);
+    for (int q = 0; q < 500; ++q) {
+      const Vec3f query(u(rng), u(rng), u(rng));
+      bool brute = false;
+      for (const Vec3f& p : points) brute = brute || (p - query).squaredNorm() <= radius * radius;
+      EXPECT_EQ(grid.anyWithin(query, radius), brute) << radius;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace plumb
