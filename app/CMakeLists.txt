@@ -4,6 +4,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
 # of these, so no logic lives only in a widget.
 add_library(plumb_app_core STATIC
   core/ErrorText.cpp
+  core/IcpAblation.cpp
   core/ParameterCatalog.cpp
   core/PrepareJob.cpp
   core/RegisterJob.cpp

@@ -6,6 +6,7 @@
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
+#include "core/IcpAblation.h"
 #include "core/RegistrationBench.h"
 
 namespace plumb::cli {
@@ -68,11 +69,14 @@ int benchCommand(const QStringList& arguments) {
   const QCommandLineOption noEdges(
       QStringLiteral("no-edge-aware"),
       QStringLiteral("Correspondences from every point (regular decimation only)."));
+  const QCommandLineOption icpAblation(
+      QStringLiteral("icp-ablation"),
+      QStringLiteral("Instead: ICP radius schedules from low, medium and high initial errors."));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
   parser.addOptions({pack, model, trials, seed, coarse, fine, candidates, epsilon, peers,
-                     peerTrials, work, coarseLevel, noEdges, json, quiet});
+                     peerTrials, work, coarseLevel, noEdges, icpAblation, json, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Benchmark registration on simulated sweeps."), exitCode))
@@ -82,6 +86,34 @@ int benchCommand(const QStringList& arguments) {
         !parser.isSet(pack) || !parser.isSet(model))
       throw Error(ErrorCode::InvalidArgument, {},
                   "usage: plumb bench registration --pack PACK --model MODEL --trials N");
+    if (parser.isSet(icpAblation)) {
+      IcpAblationRequest ablation;
+      ablation.packPath = parser.value(pack);
+      ablation.modelPath = parser.value(model);
+      ablation.trials = int(numberOption(parser, QStringLiteral("trials")));
+      ablation.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
+      const QJsonObject table = runIcpAblation(ablation, consoleProgress(parser.isSet(quiet)));
+      if (parser.isSet(json)) {
+        printJson(QJsonObject{{"ablations", QJsonObject{{"icp", table}}}});
+        return kExitOk;
+      }
+      std::printf("%-7s %-12s %10s %10s %10s %10s\n", "start", "schedule", "med t cm", "med r deg",
+                  "RMSE cm", "converged");
+      for (const char* start : {"low", "medium", "high"}) {
+        for (const char* schedule : {"multi-scale", "coarse", "medium", "fine"}) {
+          const QJsonObject c = table.value(QLatin1String(start))
+                                    .toObject()
+                                    .value(QLatin1String(schedule))
+                                    .toObject();
+          std::printf("%-7s %-12s %10.2f %10.3f %10.2f %9.0f%%\n", start, schedule,
+                      100 * c.value(QStringLiteral("median_t_err_m")).toDouble(),
+                      c.value(QStringLiteral("median_r_err_deg")).toDouble(),
+                      100 * c.value(QStringLiteral("median_rmse_m")).toDouble(),
+                      100 * c.value(QStringLiteral("converged_rate")).toDouble());
+        }
+      }
+      return kExitOk;
+    }
     RegistrationBenchRequest request;
     request.packPath = parser.value(pack);
     request.modelPath = parser.value(model);

@@ -40,9 +40,13 @@ struct RegistrationOptions {
   int polishIterationsPerPhase = 10;
   int scoreSourcePoints = 15000;  ///< Base scan points used for fitness.
   double minFitness = 0.25;       ///< Below: failed.
-  double minScore = 0.3;          ///< Below: failed.
-  double minMargin = 0.15;        ///< Relative score lead over the runner-up; below: ambiguous.
-  float coverageGateM = 3.5f;     ///< Model points this close (horizontally) should be seen.
+  /// Below: failed. Calibrated on 50 simulated apartment sweeps (seed 7): every correct pose
+  /// scored 0.606 or more, every wrong one 0.585 or less.
+  double minScore = 0.6;
+  /// Relative score lead over the runner-up; below: ambiguous. A symmetric room's turned pose
+  /// scores within 3 % of the true one; near-identical lab rooms differ by 8 %.
+  double minMargin = 0.1;
+  float coverageGateM = 3.5f;  ///< Model points this close (horizontally) should be seen.
   std::uint64_t seed = 1;
 };
 
