@@ -72,7 +72,10 @@ QJsonObject runIcpAblation(const IcpAblationRequest& request, const Progress& pr
       offset.topLeftCorner<3, 3>() =
           Eigen::AngleAxisf(starts[s].rotationDeg * 3.14159265f / 180, Vec3f::UnitZ())
               .toRotationMatrix();
+      // Turned about the headset's start position (not the pack origin), then shifted.
+      const Vec3f centre = truth.topRightCorner<3, 1>();
       offset.topRightCorner<3, 1>() =
+          centre - offset.topLeftCorner<3, 3>() * centre +
           starts[s].translationM * Vec3f(std::cos(a), std::sin(a), 0.0f);
       const Eigen::Matrix4f initial = offset * truth;
       for (int c = 0; c < 4; ++c) {
