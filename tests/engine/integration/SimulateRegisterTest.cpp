@@ -41,19 +41,6 @@ TEST(SimulateRegister, FusedScanLiesOnTheModelUnderTheTruePose) {
   SimulationOptions options;
   options.workspace = 3;
   options.seed = 5;
-  if (const char* e = std::getenv("PLUMB_EXP")) {
-    const std::string x = e;
-    if (x.find('r') != std::string::npos) {
-      options.noise.sigma0M = 0;
-      options.noise.sigmaPerM2 = 0;
-    }
-    if (x.find('m') != std::string::npos) options.noise.multipathBiasM = 0;
-    if (x.find('f') != std::string::npos) options.noise.flyingShare = 0;
-    if (x.find('d') != std::string::npos) {
-      options.sweep.driftMPerSqrtS = 0;
-      options.sweep.driftDegPerSqrtS = 0;
-    }
-  }
   const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
   const FusedScan fused = fuseRecording(sim.recording);
   ASSERT_GT(fused.points.size(), 10000u);
