@@ -31,7 +31,8 @@ add_executable(plumb
 )
 target_link_libraries(plumb PRIVATE plumb_app_core)
 target_compile_definitions(plumb PRIVATE
-  PLUMB_PEER_SCRIPT="${PROJECT_SOURCE_DIR}/tests/bench/peers/open3d_registration.py")
+  PLUMB_PEER_SCRIPT="${PROJECT_SOURCE_DIR}/tests/bench/peers/open3d_registration.py"
+  PLUMB_PCL_PEER="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_pcl_peer")
 
 plumb_set_warnings(plumb)
 install(TARGETS plumb RUNTIME DESTINATION bin)

@@ -58,7 +58,8 @@ int benchCommand(const QStringList& arguments) {
       valueOption("feature-epsilon", "Approximate feature search tolerance (0: exact).",
                   QString::number(double(defaults.featureSearchEpsilon)));
   const QCommandLineOption peers = valueOption(
-      "peers", "Peers run on the same inputs: open3d (RANSAC + ICP), fgr (comma-separated).", {});
+      "peers", "Peers run on the same inputs: open3d (RANSAC + ICP), fgr, pcl (comma-separated).",
+      {});
   const QCommandLineOption peerTrials =
       valueOption("peer-trials", "Trials also given to the peers.", "3");
   const QCommandLineOption work = valueOption("work", "Folder for the peers' inputs.",
@@ -128,14 +129,14 @@ int benchCommand(const QStringList& arguments) {
     request.options.coarseFromFineFeatures = !parser.isSet(coarseLevel);
     request.options.edgeAware = !parser.isSet(noEdges);
     for (const QString& p : parser.value(peers).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-      if (p != QLatin1String("open3d") && p != QLatin1String("fgr"))
-        throw Error(ErrorCode::InvalidArgument, {},
-                    "--peers takes open3d and/or fgr (the PCL peer is not wired in yet)");
+      if (p != QLatin1String("open3d") && p != QLatin1String("fgr") && p != QLatin1String("pcl"))
+        throw Error(ErrorCode::InvalidArgument, {}, "--peers takes open3d, fgr and pcl");
       request.peers.append(p);
     }
     request.peerTrials = int(numberOption(parser, QStringLiteral("peer-trials")));
     request.workFolder = parser.value(work);
     request.peerScript = QStringLiteral(PLUMB_PEER_SCRIPT);
+    request.pclPeer = QStringLiteral(PLUMB_PCL_PEER);
     const std::vector<MethodSummary> methods =
         runRegistrationTrials(request, consoleProgress(parser.isSet(quiet)));
     QJsonObject all;

@@ -65,13 +65,16 @@ void writePeerScan(const PreparedScan& scan, const std::string& folder) {
   writeCloud(folder + "/scan_base", scan.base.points, nullptr, nullptr);
 }
 
-TrialOutcome runPeer(const QString& script, const QString& packFolder, const QString& scanFolder,
-                     const QString& method, const Pack& pack) {
+TrialOutcome runPeer(const QString& script, const QString& pclPeer, const QString& packFolder,
+                     const QString& scanFolder, const QString& method, const Pack& pack) {
   QProcess process;
-  process.start(
-      QStringLiteral("/usr/bin/python3"),
-      {script, packFolder, scanFolder,
-       method == QLatin1String("fgr") ? QStringLiteral("fgr") : QStringLiteral("ransac")});
+  if (method == QLatin1String("pcl"))
+    process.start(pclPeer, {packFolder, scanFolder});
+  else
+    process.start(
+        QStringLiteral("/usr/bin/python3"),
+        {script, packFolder, scanFolder,
+         method == QLatin1String("fgr") ? QStringLiteral("fgr") : QStringLiteral("ransac")});
   if (!process.waitForFinished(-1) || process.exitCode() != 0)
     throw Error(ErrorCode::ExternalTool, script.toStdString(),
                 "the " + method.toStdString() +
@@ -194,7 +197,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
       writePeerScan(scan, scanFolder.toStdString());
       for (std::size_t m = 1; m < methods.size(); ++m) {
         progress.update("peer " + methods[m].name, double(k) / request.trials);
-        TrialOutcome p = runPeer(request.peerScript, packFolder, scanFolder,
+        TrialOutcome p = runPeer(request.peerScript, request.pclPeer, packFolder, scanFolder,
                                  QString::fromStdString(methods[m].name), pack);
         p.room = sim.workspace;
         const PoseError pe = poseError(peerPose(p, pack), simulated.truth.T_bim_from_world);

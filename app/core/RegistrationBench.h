@@ -20,6 +20,7 @@ struct RegistrationBenchRequest {
   QStringList peers;   ///< "open3d" (RANSAC + ICP) and/or "fgr" (Open3D's FGR + ICP).
   int peerTrials = 3;  ///< The first trials are also given to the peers (they are slow).
   QString peerScript;  ///< tests/bench/peers/open3d_registration.py
+  QString pclPeer;     ///< The bench_pcl_peer executable.
   QString workFolder;  ///< Where the peers' inputs are written.
 };
 

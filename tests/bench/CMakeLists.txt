@@ -7,3 +7,13 @@ target_compile_definitions(bench_prepare PRIVATE PLUMB_CLI="$<TARGET_FILE:plumb>
 add_dependencies(bench_prepare plumb)
 add_test(NAME bench_prepare COMMAND bench_prepare)
 set_tests_properties(bench_prepare PROPERTIES LABELS bench TIMEOUT 900)
+
+# The PCL peer of `plumb bench registration --peers pcl` (SampleConsensusPrerejective + ICP).
+find_package(PCL 1.13 QUIET COMPONENTS common features search kdtree registration)
+find_package(nlohmann_json 3 REQUIRED)
+if(PCL_FOUND)
+  add_executable(bench_pcl_peer peers/PclPeer.cpp)
+  target_include_directories(bench_pcl_peer PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(bench_pcl_peer PRIVATE ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
+  add_dependencies(plumb bench_pcl_peer)
+endif()
