@@ -13,11 +13,13 @@ std::vector<Vec3f> syntheticLongThrowLut(const LongThrowLens& lens) {
     for (int x = 0; x < kLongThrowWidth; ++x) {
       const double dx = x + 0.5 - lens.centreXPx, dy = y + 0.5 - lens.centreYPx;
       const double r = std::hypot(dx, dy);
-      // Invert r = f theta (1 - k theta^2) by Newton's method from the pinhole-free guess.
+      // Invert r = f theta (1 - k1 theta^2 - k2 theta^4) by Newton's method (the polynomial is
+      // increasing over the sensor, so this converges from the equidistant guess).
       double theta = r / lens.focalPx;
-      for (int it = 0; it < 20; ++it) {
-        const double g = lens.focalPx * theta * (1 - lens.rollOff * theta * theta) - r;
-        const double dg = lens.focalPx * (1 - 3 * lens.rollOff * theta * theta);
+      for (int it = 0; it < 30; ++it) {
+        const double t2 = theta * theta;
+        const double g = lens.focalPx * theta * (1 - lens.k1 * t2 - lens.k2 * t2 * t2) - r;
+        const double dg = lens.focalPx * (1 - 3 * lens.k1 * t2 - 5 * lens.k2 * t2 * t2);
         theta -= g / dg;
       }
       const double s = r > 0 ? std::sin(theta) / r : 0.0;
