@@ -22,6 +22,7 @@ add_library(plumb_headset STATIC
   registration/Icp.cpp
   registration/Ransac.cpp
   registration/Registration.cpp
+  registration/Scoring.cpp
   spatial/RadiusGrid.cpp
   spatial/VoxelDecimation.cpp
 )

@@ -12,6 +12,7 @@
 #include "headset/registration/FeatureIndex.h"
 #include "headset/registration/Icp.h"
 #include "headset/registration/Ransac.h"
+#include "headset/registration/Scoring.h"
 #include "headset/spatial/RadiusGrid.h"
 #include "headset/spatial/VoxelDecimation.h"
 
@@ -24,60 +25,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p) {
-  return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
-}
-
-/// Share of `points` (moved by `pose`) with a grid point within `distanceM`.
-double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                   const RadiusGrid& grid, float distanceM) {
-  if (points.empty()) return 0.0;
-  std::size_t inliers = 0;
-  for (const Vec3f& p : points)
-    inliers += grid.anyWithin(transformPoint(pose, p), distanceM) ? 1 : 0;
-  return double(inliers) / double(points.size());
-}
-
-/// Share of `points` (moved by `pose`) with a grid point within `distanceM`, and their RMSE.
-std::pair<double, double> fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                                    const RadiusGrid& grid, float distanceM) {
-  if (points.empty()) return {0.0, 0.0};
-  std::size_t inliers = 0;
-  double squared = 0;
-  const float r2 = distanceM * distanceM;
-  for (const Vec3f& p : points) {
-    float best = r2;
-    bool found = false;
-    grid.forEachWithin(transformPoint(pose, p), distanceM, [&](std::uint32_t, float d2) {
-      if (d2 < best) {
-        best = d2;
-        found = true;
-      }
-    });
-    if (found) {
-      ++inliers;
-      squared += best;
-    }
-  }
-  return {double(inliers) / double(points.size()),
-          inliers ? std::sqrt(squared / double(inliers)) : 0.0};
-}
-
-/// Share of the model points within `gateM` (horizontally) of `centre` that have a moved scan
-/// point within `distanceM`: how much of what the room should show the scan did show.
-double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanGrid,
-                  const Vec3f& centre, float gateM, float distanceM) {
-  std::size_t expected = 0, seen = 0;
-  const float g2 = gateM * gateM;
-  for (const Vec3f& q : modelPoints) {
-    const float dx = q.x() - centre.x(), dy = q.y() - centre.y();
-    if (dx * dx + dy * dy > g2) continue;
-    ++expected;
-    seen += scanGrid.anyWithin(q, distanceM) ? 1 : 0;
-  }
-  return expected ? double(seen) / double(expected) : 0.0;
-}
-
 std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
                                                  const RegistrationOptions& o) {
   if (o.edgeAware) {
@@ -87,16 +34,6 @@ std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
   std::vector<std::uint32_t> all(cloud.points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
   return all;
-}
-
-/// Every `stride`-th point, with the stride chosen to keep about `count` points.
-std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count) {
-  const std::size_t stride =
-      std::max<std::size_t>(1, points.size() / std::size_t(std::max(1, count)));
-  std::vector<Vec3f> out;
-  out.reserve(points.size() / stride + 1);
-  for (std::size_t i = 0; i < points.size(); i += stride) out.push_back(points[i]);
-  return out;
 }
 
 struct StagePose {
