@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "headset/features/EdgeAwareDecimation.h"
 #include "headset/features/Fpfh.h"
@@ -313,52 +314,45 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   }
   // The leading candidates are refined and judged by score; the runner-up is the best of the
   // other rooms or a distinct pose in the winner's room.
-  std::vector<Refined> refined;
+  // Refinements are independent of each other: they run side by side, each collected in its
+  // own slot so the result does not depend on the thread count.
+  std::vector<std::size_t> leaders;
   for (std::size_t k = 0; k < candidates.size() && int(k) < o.refinedCandidates; ++k) {
     if (candidates[k].fineFitness <= 0) break;
-    refined.push_back(
-        refine(candidates[k].workspace, fine[std::size_t(candidates[k].workspace)].best));
+    leaders.push_back(k);
   }
+  std::vector<Refined> refined(leaders.size());
+  tbb::parallel_for(std::size_t(0), leaders.size(), [&](std::size_t i) {
+    const int w = candidates[leaders[i]].workspace;
+    refined[i] = refine(w, fine[std::size_t(w)].best);
+  });
   std::stable_sort(refined.begin(), refined.end(),
                    [](const Refined& x, const Refined& y) { return x.score > y.score; });
-  Refined best = refined.front();
-  {
-    // Polish: the narrow phases again with the whole base scan, then score again.
+  const Refined leader = refined.front();
+
+  // Then, side by side: the polish of the leader (its narrow phases again with the whole base
+  // scan), the best other pose RANSAC found in its room, and the symmetry test (the leader
+  // turned by 90, 180 and 270 degrees about the room's centre: a room that looks the same
+  // turned, an empty rectangle or a square hall, must not come out confident).
+  std::vector<std::function<Refined()>> tasks;
+  tasks.push_back([&] {
     IcpOptions narrow;
     for (const IcpPhase& phase : icp.phases)
       if (phase.radiusM <= 2.0f * baseM)
         narrow.phases.push_back({phase.radiusM, o.polishIterationsPerPhase});
     const std::vector<Vec3f> polishSource = stridedSubset(scan.base.points, o.polishSourcePoints);
-    const Workspace& ws = *workspaces_[std::size_t(best.workspace)];
-    const Eigen::Matrix4f polished =
-        icpPointToPlane(polishSource, ws.base->points, ws.base->normals, *ws.baseGrid, best.pose,
-                        narrow)
-            .transform;
-    best = scoreAt(best.workspace, polished);
-  }
-  Refined runner;
-  std::string runnerKind;
-  if (refined.size() > 1) {
-    runner = refined[1];
-    runnerKind = "other room";
-  }
-  const StagePose& winner = fine[std::size_t(best.workspace)];
-  if (winner.ransac.runnerUp.inliers > 0) {
-    Refined same = refine(best.workspace, winner.runnerUp);
-    if (same.score > best.score) std::swap(same, best);
-    const Eigen::Matrix4f delta = best.pose.inverse() * same.pose;
-    const double moved = delta.topRightCorner<3, 1>().norm();
-    const double turned = Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle();
-    const bool distinctPose = moved > 0.25 || turned > 0.1;
-    if (distinctPose && same.score > runner.score) {
-      runner = same;
-      runnerKind = "same room";
-    }
-  }
-  // Symmetry test: the winner turned by 90, 180 and 270 degrees about the room's centre. A room
-  // that looks the same turned (an empty rectangle, a square hall) must not come out confident.
+    const Workspace& ws = *workspaces_[std::size_t(leader.workspace)];
+    return scoreAt(leader.workspace,
+                   icpPointToPlane(polishSource, ws.base->points, ws.base->normals, *ws.baseGrid,
+                                   leader.pose, narrow)
+                       .transform);
+  });
+  const StagePose& winner = fine[std::size_t(leader.workspace)];
+  const bool hasSameRoomAlternative = winner.ransac.runnerUp.inliers > 0;
+  if (hasSameRoomAlternative)
+    tasks.push_back([&] { return refine(leader.workspace, winner.runnerUp); });
   {
-    const PackWorkspace& room = pack_.workspaces[std::size_t(best.workspace)];
+    const PackWorkspace& room = pack_.workspaces[std::size_t(leader.workspace)];
     const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
     // Quarter turns only matter for a room about as wide as it is deep.
     const Vec3f extent = room.boundsMax - room.boundsMin;
@@ -366,23 +360,42 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
         std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
     for (int quarter = 1; quarter <= 3; ++quarter) {
       if (quarter != 2 && !squarish) continue;
-      Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
-      turn.topLeftCorner<3, 3>() =
-          Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
-      turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
-      const Eigen::Matrix4f startPose = turn * best.pose;
-      YawPose start;
-      start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
-      start.translation = startPose.topRightCorner<3, 1>();
-      const Refined turned = refine(best.workspace, start);
-      const Eigen::Matrix4f delta = best.pose.inverse() * turned.pose;
-      const bool distinctPose =
-          delta.topRightCorner<3, 1>().norm() > 0.25 ||
-          Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle() > 0.1;
-      if (distinctPose && turned.score > runner.score) {
-        runner = turned;
-        runnerKind = "same room";
-      }
+      tasks.push_back([&, quarter, centre] {
+        Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+        turn.topLeftCorner<3, 3>() =
+            Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
+        turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
+        const Eigen::Matrix4f startPose = turn * leader.pose;
+        YawPose start;
+        start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
+        start.translation = startPose.topRightCorner<3, 1>();
+        return refine(leader.workspace, start);
+      });
+    }
+  }
+  std::vector<Refined> outcomes(tasks.size());
+  tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) { outcomes[i] = tasks[i](); });
+
+  Refined best = outcomes[0];
+  Refined runner;
+  std::string runnerKind;
+  if (refined.size() > 1) {
+    runner = refined[1];
+    runnerKind = "other room";
+  }
+  std::size_t next = 1;
+  if (hasSameRoomAlternative) {
+    Refined& same = outcomes[next++];
+    if (same.score > best.score) std::swap(same, best);
+  }
+  for (std::size_t i = 1; i < outcomes.size(); ++i) {
+    const Eigen::Matrix4f delta = best.pose.inverse() * outcomes[i].pose;
+    const bool distinctPose =
+        delta.topRightCorner<3, 1>().norm() > 0.25 ||
+        Eigen::AngleAxisf(Eigen::Matrix3f(delta.topLeftCorner<3, 3>())).angle() > 0.1;
+    if (distinctPose && outcomes[i].score > runner.score) {
+      runner = outcomes[i];
+      runnerKind = "same room";
     }
   }
   result.stages.push_back({"icp", secondsSince(icpStart)});
