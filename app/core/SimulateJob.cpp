@@ -1,7 +1,6 @@
 #include "core/SimulateJob.h"
 
 #include <QDir>
-#include <QFile>
 
 #include "desktop/import/ModelImporter.h"
 #include "headset/common/AtomicFile.h"
@@ -10,21 +9,9 @@
 
 namespace plumb {
 
-std::vector<Vec3f> readLookUpTable(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly))
-    throw Error(ErrorCode::FileNotFound, path.toStdString(), "cannot open the ray table");
-  const QByteArray bytes = file.readAll();
-  const std::size_t count = std::size_t(kLongThrowWidth) * kLongThrowHeight;
-  if (std::size_t(bytes.size()) != count * 12)
-    throw Error(ErrorCode::Corrupt, path.toStdString(),
-                "a Long Throw ray table holds 320 x 288 x 3 float32 values (" +
-                    std::to_string(count * 12) + " bytes), not " + std::to_string(bytes.size()));
-  std::vector<Vec3f> lut(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    float v[3];
-    std::memcpy(v, bytes.constData() + i * 12, 12);
-    lut[i] = Vec3f(v[0], v[1], v[2]);
+std::vector<Vec3f> readRayTable(const QString& path) {
+  std::vector<Vec3f> lut = readLookUpTable(path.toStdString());
+  for (std::size_t i = 0; i < lut.size(); ++i) {
     if (!lut[i].allFinite() || std::fabs(lut[i].norm() - 1.0f) > 1e-3f)
       throw Error(ErrorCode::Corrupt, path.toStdString(),
                   "entry " + std::to_string(i) + " of the ray table is not a unit vector");
@@ -39,7 +26,7 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   SimulationOptions options = request.options;
   if (!request.deviationsPath.isEmpty())
     options.deviations = readDeviationSpec(request.deviationsPath.toStdString());
-  if (!request.lutPath.isEmpty()) options.lut = readLookUpTable(request.lutPath);
+  if (!request.lutPath.isEmpty()) options.lut = readRayTable(request.lutPath);
   SimulateOutcome out;
   out.simulation = simulateSweep(model, pack, options, progress);
   progress.update("writing recording", 1.0);

@@ -26,7 +26,8 @@ struct SimulateOutcome {
 
 SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& progress);
 
-/// Reads a "Depth Long Throw_lut.bin" (float32 LE, 288 x 320 x 3); throws Error naming the file.
-std::vector<Vec3f> readLookUpTable(const QString& path);
+/// Reads a "Depth Long Throw_lut.bin" for the simulator (the engine's reader, plus the check
+/// that every ray is a unit vector); throws Error naming the file.
+std::vector<Vec3f> readRayTable(const QString& path);
 
 }  // namespace plumb

@@ -284,7 +284,7 @@ Recording readRecording(const std::string& folder, const Progress& progress) {
 
   Recording recording;
   const std::string lutPath = joinPath(folder, kLutName);
-  recording.lut = parseLut(readWholeFile(lutPath), lutPath);
+  recording.lut = readLookUpTable(lutPath);
   const std::string extrinsicsPath = joinPath(folder, kExtrinsicsName);
   recording.rig2cam = parseExtrinsics(readWholeFile(extrinsicsPath), extrinsicsPath);
   const std::string rig2worldPath = joinPath(folder, kRig2WorldName);
@@ -353,6 +353,10 @@ Recording readRecording(const std::string& folder, const Progress& progress) {
                 "none of the " + std::to_string(depthFrames) + " depth frames has a pose");
   progress.update("reading depth frames", 1.0);
   return recording;
+}
+
+std::vector<Eigen::Vector3f> readLookUpTable(const std::string& path) {
+  return parseLut(readWholeFile(path), path);
 }
 
 void writeRecording(const Recording& recording, const std::string& folder) {

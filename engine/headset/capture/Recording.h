@@ -64,6 +64,10 @@ struct Recording {
 /// crashes on any input bytes.
 Recording readRecording(const std::string& folder, const Progress& progress = {});
 
+/// Reads a "Depth Long Throw_lut.bin" on its own (320 x 288 rays, as in Recording::lut).
+/// Throws Error naming the file when it is missing, truncated or too long.
+std::vector<Eigen::Vector3f> readLookUpTable(const std::string& path);
+
 /// Writes `recording` in the layout above into `folder` (created when needed): a ustar tar of
 /// 512-byte blocks with correct checksums, big-endian PGMs, a little-endian LUT and text files
 /// whose numbers read back exactly (shortest round-trip form). Each file is written atomically.
