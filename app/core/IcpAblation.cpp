@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/RegisterJob.h"
+#include "core/RegistrationBench.h"
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "headset/capture/ScanFusion.h"
@@ -24,12 +25,6 @@ struct Schedule {
   const char* name;
   std::vector<float> factors;  ///< x base voxel
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 
@@ -53,14 +48,12 @@ QJsonObject runIcpAblation(const IcpAblationRequest& request, const Progress& pr
   }();
   for (int k = 0; k < request.trials; ++k) {
     progress.update("ICP ablation", double(k) / request.trials);
-    SimulationOptions sim;
-    sim.workspace =
-        int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
-    sim.seed = rng();
-    const Simulation simulated = simulateSweep(model, pack, sim);
-    const FusedScan fused = fuseRecording(simulated.recording);
+    const RandomSweep sweep = simulateRandomSweep(model, pack, rng);
+    const Simulation& simulated = sweep.simulation;
+    const FusedScan& fused = sweep.fused;
     const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
-    const PackLevel& target = pack.workspaces[std::size_t(sim.workspace)].level(PackLevelId::Base);
+    const PackLevel& target =
+        pack.workspaces[std::size_t(sweep.workspace)].level(PackLevelId::Base);
     // True pose from the levelled scan frame to the pack frame.
     const Eigen::Matrix4f truth =
         (toPack * simulated.truth.T_bim_from_world * levelFromWorld().cast<double>().inverse())
@@ -103,9 +96,9 @@ QJsonObject runIcpAblation(const IcpAblationRequest& request, const Progress& pr
       }
       perStart.insert(
           QString::fromLatin1(schedules[c].name),
-          QJsonObject{{"median_t_err_m", median(t)},
-                      {"median_r_err_deg", median(r)},
-                      {"median_rmse_m", median(rmse)},
+          QJsonObject{{"median_t_err_m", quantile(t, 0.5)},
+                      {"median_r_err_deg", quantile(r, 0.5)},
+                      {"median_rmse_m", quantile(rmse, 0.5)},
                       {"converged_rate", double(converged) / std::max(1, request.trials)}});
     }
     out.insert(QString::fromLatin1(starts[s].name), perStart);

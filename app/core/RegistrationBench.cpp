@@ -21,15 +21,6 @@
 namespace plumb {
 namespace {
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double at = q * double(v.size() - 1);
-  const std::size_t lo = std::size_t(at);
-  const std::size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
-}
-
 void writeF32(const std::string& path, const float* data, std::size_t count) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), std::streamsize(count * sizeof(float)));
@@ -66,7 +57,7 @@ void writePeerScan(const PreparedScan& scan, const std::string& folder) {
 }
 
 TrialOutcome runPeer(const QString& script, const QString& pclPeer, const QString& packFolder,
-                     const QString& scanFolder, const QString& method, const Pack& pack) {
+                     const QString& scanFolder, const QString& method) {
   QProcess process;
   if (method == QLatin1String("pcl"))
     process.start(pclPeer, {packFolder, scanFolder});
@@ -86,7 +77,6 @@ TrialOutcome runPeer(const QString& script, const QString& pclPeer, const QStrin
   o.milliseconds = r.value(QStringLiteral("seconds")).toDouble() * 1000;
   const QJsonArray t = r.value(QStringLiteral("T")).toArray();
   for (int k = 0; k < 16 && k < t.size(); ++k) o.peerTransform[k] = t[k].toDouble();
-  (void)pack;
   return o;
 }
 
@@ -99,6 +89,27 @@ Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack) {
 }
 
 }  // namespace
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = q * double(v.size() - 1);
+  const std::size_t lo = std::size_t(at);
+  const std::size_t hi = std::min(v.size() - 1, lo + 1);
+  return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
+}
+
+RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng) {
+  SimulationOptions sim;
+  sim.workspace =
+      int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
+  sim.seed = rng();
+  RandomSweep out;
+  out.workspace = sim.workspace;
+  out.simulation = simulateSweep(model, pack, sim);
+  out.fused = fuseRecording(out.simulation.recording);
+  return out;
+}
 
 double peakRssMb() {
   rusage usage{};
@@ -164,26 +175,23 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
   if (!request.peers.isEmpty()) writePeerPack(pack, packFolder.toStdString());
   for (int k = 0; k < request.trials; ++k) {
     progress.update("registration trials", double(k) / request.trials);
-    SimulationOptions sim;
-    sim.workspace =
-        int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
-    sim.seed = rng();
-    const Simulation simulated = simulateSweep(model, pack, sim);
-    const FusedScan fused = fuseRecording(simulated.recording);
+    const RandomSweep sweep = simulateRandomSweep(model, pack, rng);
+    const Simulation& simulated = sweep.simulation;
+    const FusedScan& fused = sweep.fused;
     const auto start = std::chrono::steady_clock::now();
     const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
     const RegistrationResult r = engine.registerScan(scan, request.options);
     TrialOutcome o;
     o.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    o.room = sim.workspace;
+    o.room = sweep.workspace;
     o.foundRoom = r.workspace;
     o.status = registrationStatusName(r.status);
     o.score = r.score;
     o.margin = r.margin;
     o.runnerUpKind = r.runnerUpKind;
     for (std::size_t c = 0; c < r.candidates.size(); ++c)
-      if (r.candidates[c].workspace == sim.workspace) o.truthRank = int(c);
+      if (r.candidates[c].workspace == sweep.workspace) o.truthRank = int(c);
     const PoseError e = poseError(r.T_bim_from_world, simulated.truth.T_bim_from_world);
     o.translationErrorM = e.translationM;
     o.rotationErrorDeg = e.rotationDeg;
@@ -198,8 +206,8 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
       for (std::size_t m = 1; m < methods.size(); ++m) {
         progress.update("peer " + methods[m].name, double(k) / request.trials);
         TrialOutcome p = runPeer(request.peerScript, request.pclPeer, packFolder, scanFolder,
-                                 QString::fromStdString(methods[m].name), pack);
-        p.room = sim.workspace;
+                                 QString::fromStdString(methods[m].name));
+        p.room = sweep.workspace;
         const PoseError pe = poseError(peerPose(p, pack), simulated.truth.T_bim_from_world);
         p.translationErrorM = pe.translationM;
         p.rotationErrorDeg = pe.rotationDeg;

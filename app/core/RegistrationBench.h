@@ -7,6 +7,10 @@
 #include <QStringList>
 #include <vector>
 
+#include <random>
+
+#include "desktop/sim/SensorSimulator.h"
+#include "headset/capture/ScanFusion.h"
 #include "headset/registration/Registration.h"
 
 namespace plumb {
@@ -51,6 +55,17 @@ struct MethodSummary {
 /// the methods, Plumb first; `progress` reports per trial.
 std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
                                                  const Progress& progress);
+
+/// One random trial's sweep: a room of `pack` and a seed drawn from `rng`, simulated and fused.
+struct RandomSweep {
+  int workspace = -1;
+  Simulation simulation;
+  FusedScan fused;
+};
+RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng);
+
+/// The `q` quantile of `values` (linear between neighbours), 0 when empty.
+double quantile(std::vector<double> values, double q);
 
 /// Peak resident memory of this process so far, MB.
 double peakRssMb();
