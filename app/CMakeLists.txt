@@ -7,6 +7,7 @@ add_library(plumb_app_core STATIC
   core/IcpAblation.cpp
   core/ParameterCatalog.cpp
   core/PrepareJob.cpp
+  core/ProcessMemory.cpp
   core/RegisterJob.cpp
   core/RegistrationBench.cpp
   core/SimulateJob.cpp

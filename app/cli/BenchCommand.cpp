@@ -1,4 +1,5 @@
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QDir>
 #include <QJsonObject>
 #include <QStringList>
@@ -62,6 +63,8 @@ int benchCommand(const QStringList& arguments) {
       {});
   const QCommandLineOption peerTrials =
       valueOption("peer-trials", "Trials also given to the peers.", "3");
+  const QCommandLineOption memoryTrials = valueOption(
+      "memory-trials", "Trials also registered by 'plumb register' to measure its memory.", "3");
   const QCommandLineOption work = valueOption("work", "Folder for the peers' inputs.",
                                               QDir::temp().filePath(QStringLiteral("plumb-bench")));
   const QCommandLineOption coarseLevel(
@@ -77,7 +80,8 @@ int benchCommand(const QStringList& arguments) {
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
   parser.addOptions({pack, model, trials, seed, coarse, fine, candidates, epsilon, peers,
-                     peerTrials, work, coarseLevel, noEdges, icpAblation, json, quiet});
+                     peerTrials, memoryTrials, work, coarseLevel, noEdges, icpAblation, json,
+                     quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Benchmark registration on simulated sweeps."), exitCode))
@@ -135,6 +139,8 @@ int benchCommand(const QStringList& arguments) {
     }
     request.peerTrials = int(numberOption(parser, QStringLiteral("peer-trials")));
     request.workFolder = parser.value(work);
+    request.memoryTrials = int(numberOption(parser, QStringLiteral("memory-trials")));
+    request.plumbExecutable = QCoreApplication::applicationFilePath();
     request.peerScript = QStringLiteral(PLUMB_PEER_SCRIPT);
     request.pclPeer = QStringLiteral(PLUMB_PCL_PEER);
     const std::vector<MethodSummary> methods =

@@ -1,5 +1,7 @@
 #include "core/RegisterJob.h"
 
+#include "core/ProcessMemory.h"
+
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -53,14 +55,12 @@ PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& trut
   return e;
 }
 
-SessionRegistration registerRecording(const RegistrationModel& model, const Recording& recording,
-                                      const RegistrationOptions& options,
-                                      const FusionOptions& fusion, const Progress& progress) {
+SessionRegistration registerFusedScan(const RegistrationModel& model, FusedScan fused,
+                                      double fuseSeconds, const RegistrationOptions& options,
+                                      const Progress& progress) {
   SessionRegistration out;
-  progress.update("fusing depth frames", 0.0);
-  auto start = Clock::now();
-  out.fused = fuseRecording(recording, fusion);
-  out.fuseSeconds = secondsSince(start);
+  out.fused = std::move(fused);
+  out.fuseSeconds = fuseSeconds;
   progress.update("describing the scan", 0.0);
   out.scan = prepareScan(out.fused.points, out.fused.viewpoints, model.pack().parameters);
   out.result = model.registerScan(out.scan, options, progress);
@@ -114,21 +114,33 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
                                                     std::size_t(request.threads));
   progress.update("reading pack", 0.0);
   const auto start = Clock::now();
-  const Pack pack = readPackFile(request.packPath.toStdString());
+  // As the headset does: the features in memory, each candidate room's dense level read when
+  // it is refined.
+  const PackFile file(request.packPath.toStdString(), registrationPackLoad(request.options));
+  const Pack& pack = file.pack();
   const double packSeconds = secondsSince(start);
-  const RegistrationModel model(pack, request.options);
+  const RegistrationModel model(pack, request.options, &file);
   progress.update("reading recording", 0.0);
   const auto readStart = Clock::now();
-  const Recording recording = readRecording(request.sessionFolder.toStdString(), progress);
+  // The frames are dropped once fused, as the headset fuses them while they arrive.
+  auto recording =
+      std::make_unique<Recording>(readRecording(request.sessionFolder.toStdString(), progress));
   const double readSeconds = secondsSince(readStart);
+  progress.update("fusing depth frames", 0.0);
+  const auto fuseStart = Clock::now();
+  FusedScan fused = fuseRecording(*recording, request.fusion);
+  const double fuseSeconds = secondsSince(fuseStart);
+  recording.reset();
   RegisterOutcome out;
-  out.registration = registerRecording(model, recording, request.options, request.fusion, progress);
+  out.registration =
+      registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);
   out.summary = registrationJson(out.registration, pack);
   QJsonObject stages = out.summary.value(QStringLiteral("secondsPerStage")).toObject();
   stages.insert(QStringLiteral("readPack"), packSeconds);
   stages.insert(QStringLiteral("modelIndex"), model.buildSeconds());
   stages.insert(QStringLiteral("readRecording"), readSeconds);
   out.summary.insert(QStringLiteral("secondsPerStage"), stages);
+  out.summary.insert(QStringLiteral("peakRssMb"), peakRssMb());
   if (const auto truth = readTruthPose(request.sessionFolder)) {
     out.errorToTruth = poseError(out.registration.result.T_bim_from_world, *truth);
     out.summary.insert(QStringLiteral("errorToTruth"),

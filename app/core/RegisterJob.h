@@ -35,10 +35,10 @@ struct SessionRegistration {
   double fuseSeconds = 0;
 };
 
-/// Fuses the recording, prepares the scan with the pack's parameters and registers it.
-SessionRegistration registerRecording(const RegistrationModel& model, const Recording& recording,
-                                      const RegistrationOptions& options,
-                                      const FusionOptions& fusion, const Progress& progress);
+/// Prepares the fused scan with the pack's parameters and registers it.
+SessionRegistration registerFusedScan(const RegistrationModel& model, FusedScan fused,
+                                      double fuseSeconds, const RegistrationOptions& options,
+                                      const Progress& progress);
 
 struct RegisterOutcome {
   SessionRegistration registration;

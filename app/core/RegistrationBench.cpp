@@ -10,12 +10,11 @@
 #include <fstream>
 #include <random>
 
-#include <sys/resource.h>
-
 #include "core/RegisterJob.h"
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "headset/capture/ScanFusion.h"
+#include "headset/features/Fpfh.h"
 #include "headset/pack/PackReader.h"
 
 namespace plumb {
@@ -42,7 +41,8 @@ void writePeerPack(const Pack& pack, const std::string& folder) {
     const PackLevel& fine = pack.workspaces[w].level(PackLevelId::Fine);
     const PackLevel& base = pack.workspaces[w].level(PackLevelId::Base);
     const std::string prefix = folder + "/ws" + std::to_string(w);
-    writeCloud(prefix, fine.points, &fine.normals, &fine.fpfh);
+    const std::vector<float> descriptors = dequantizeFpfh(fine.fpfh);
+    writeCloud(prefix, fine.points, &fine.normals, &descriptors);
     writeCloud(prefix + "_base", base.points, &base.normals, nullptr);
   }
   std::ofstream(folder + "/index.json")
@@ -75,9 +75,23 @@ TrialOutcome runPeer(const QString& script, const QString& pclPeer, const QStrin
   o.foundRoom = r.value(QStringLiteral("workspace")).toInt(-1);
   o.status = "registered";
   o.milliseconds = r.value(QStringLiteral("seconds")).toDouble() * 1000;
+  o.peakRssMb = r.value(QStringLiteral("peak_rss_mb")).toDouble();
   const QJsonArray t = r.value(QStringLiteral("T")).toArray();
   for (int k = 0; k < 16 && k < t.size(); ++k) o.peerTransform[k] = t[k].toDouble();
   return o;
+}
+
+/// Registers a recording with `plumb register` in its own process; returns its peak memory.
+double engineProcessPeakMb(const QString& plumb, const QString& pack, const QString& session) {
+  QProcess process;
+  process.start(plumb, {QStringLiteral("register"), QStringLiteral("--pack"), pack,
+                        QStringLiteral("--session"), session, QStringLiteral("--json"),
+                        QStringLiteral("--quiet")});
+  if (!process.waitForFinished(-1) || process.exitCode() != 0)
+    throw Error(ErrorCode::ExternalTool, plumb.toStdString(),
+                "plumb register failed: " + process.readAllStandardError().toStdString());
+  const QJsonObject r = QJsonDocument::fromJson(process.readAllStandardOutput()).object();
+  return r.value(QStringLiteral("peakRssMb")).toDouble();
 }
 
 Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack) {
@@ -109,18 +123,6 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
   out.simulation = simulateSweep(model, pack, sim);
   out.fused = fuseRecording(out.simulation.recording);
   return out;
-}
-
-double peakRssMb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return double(usage.ru_maxrss) / 1024.0;
-}
-
-double childrenPeakRssMb() {
-  rusage usage{};
-  getrusage(RUSAGE_CHILDREN, &usage);
-  return double(usage.ru_maxrss) / 1024.0;
 }
 
 QJsonObject MethodSummary::json() const {
@@ -161,8 +163,10 @@ QJsonObject MethodSummary::json() const {
 std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
                                                  const Progress& progress) {
   const Model model = importModel(request.modelPath.toStdString());
-  const Pack pack = readPackFile(request.packPath.toStdString());
-  const RegistrationModel engine(pack, request.options);
+  const Pack pack = readPackFile(request.packPath.toStdString());  // for the simulator and peers
+  // The engine as the headset holds it: features in memory, dense levels read per candidate.
+  const PackFile engineFile(request.packPath.toStdString(), registrationPackLoad(request.options));
+  const RegistrationModel engine(engineFile.pack(), request.options, &engineFile);
   std::mt19937_64 rng(request.seed);
   std::vector<MethodSummary> methods(1);
   methods[0].name = "plumb";
@@ -199,6 +203,13 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     o.success = r.status == RegistrationStatus::Registered && correct;
     o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
     out.trials.push_back(o);
+    if (k < request.memoryTrials && !request.plumbExecutable.isEmpty()) {
+      progress.update("engine memory", double(k) / request.trials);
+      const QString session = QDir(request.workFolder).filePath(QStringLiteral("session%1").arg(k));
+      writeRecording(simulated.recording, session.toStdString());
+      out.peakRssMb = std::max(
+          out.peakRssMb, engineProcessPeakMb(request.plumbExecutable, request.packPath, session));
+    }
     if (k < request.peerTrials && !request.peers.isEmpty()) {
       const QString scanFolder =
           QDir(request.workFolder).filePath(QStringLiteral("trial%1").arg(k));
@@ -214,12 +225,11 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
         const bool right = pe.translationM < 0.05 && pe.rotationDeg < 1.0;
         p.success = right;
         p.falseConfident = !right;  // the peers always answer with confidence
+        methods[m].peakRssMb = std::max(methods[m].peakRssMb, p.peakRssMb);
         methods[m].trials.push_back(p);
       }
     }
   }
-  methods[0].peakRssMb = peakRssMb();
-  for (std::size_t m = 1; m < methods.size(); ++m) methods[m].peakRssMb = childrenPeakRssMb();
   return methods;
 }
 

@@ -26,6 +26,10 @@ struct RegistrationBenchRequest {
   QString peerScript;  ///< tests/bench/peers/open3d_registration.py
   QString pclPeer;     ///< The bench_pcl_peer executable.
   QString workFolder;  ///< Where the peers' inputs are written.
+  /// The first trials' recordings are also registered by `plumb register` in a process of its
+  /// own (this executable), whose peak memory is the engine's.
+  int memoryTrials = 3;
+  QString plumbExecutable;
 };
 
 struct TrialOutcome {
@@ -35,6 +39,7 @@ struct TrialOutcome {
   double translationErrorM = 0;
   double rotationErrorDeg = 0;
   double milliseconds = 0;  ///< Scan features + registration (the fused scan is the input).
+  double peakRssMb = 0;     ///< A peer's process (0 for Plumb's in-process trials).
   int truthRank = -1;       ///< Rank of the true room among the candidates (0 = first).
   double score = 0, margin = 0;
   std::string runnerUpKind;
@@ -46,7 +51,7 @@ struct TrialOutcome {
 struct MethodSummary {
   std::string name;
   std::vector<TrialOutcome> trials;
-  double peakRssMb = 0;  ///< Plumb: this process (simulator included); peers: their process.
+  double peakRssMb = 0;  ///< The largest peak of the method's own registration processes.
   QJsonObject json() const;
 };
 
@@ -66,10 +71,5 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
 
 /// The `q` quantile of `values` (linear between neighbours), 0 when empty.
 double quantile(std::vector<double> values, double q);
-
-/// Peak resident memory of this process so far, MB.
-double peakRssMb();
-/// The largest peak resident memory of the child processes waited for so far, MB.
-double childrenPeakRssMb();
 
 }  // namespace plumb

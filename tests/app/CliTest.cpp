@@ -204,6 +204,7 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
                           "margin", "runnerUp", "secondsPerStage", "candidates", "errorToTruth"})
     EXPECT_TRUE(r.contains(key)) << key;
   EXPECT_EQ(r.value("T_bim_from_world").toArray().size(), 16);
+  EXPECT_GT(r.value("peakRssMb").toDouble(), 1.0);  // this process's own peak, reported
   const QString status = r.value("status").toString();
   EXPECT_TRUE(status == "registered" || status == "ambiguous" || status == "failed");
   if (status == "registered") {

@@ -36,7 +36,7 @@ std::vector<std::string> exportPackPly(const Pack& pack, const std::string& fold
     const PackWorkspace& ws = pack.workspaces[w];
     for (int l = 0; l < kPackLevelCount; ++l) {
       const PackLevel& level = ws.levels[std::size_t(l)];
-      char prefix[16];
+      char prefix[32];
       std::snprintf(prefix, sizeof prefix, "ws%03zu", w);
       const std::string path =
           (std::filesystem::path(folder) / (std::string(prefix) + "_" + safeFileName(ws.name) +

@@ -95,7 +95,7 @@ std::string serializePack(const Pack& pack, std::string& bytes) {
                 {"elements", blob.append(level.elements.data(), level.elements.size() * 4)}};
       if (!level.fpfh.empty()) {
         j["fpfhRadiusM"] = level.fpfhRadiusM;
-        j["fpfh"] = blob.append(level.fpfh.data(), level.fpfh.size() * sizeof(float));
+        j["fpfh"] = blob.append(level.fpfh.data(), level.fpfh.size());
       }
       totals[l] += level.points.size();
       levels[packLevelName(PackLevelId(l))] = j;
@@ -121,6 +121,7 @@ std::string serializePack(const Pack& pack, std::string& bytes) {
   manifest["features"] = {
       {"descriptor", "FPFH"},
       {"bins", 33},
+      {"encoding", "u8 per bin, value x 2.55"},
       {"normals",
        {{"radius", "normalRadiusFactor x voxelM"}, {"maxNeighbors", p.normalMaxNeighbors}}},
       {"radiusM",

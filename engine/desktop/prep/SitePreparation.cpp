@@ -95,7 +95,8 @@ void buildLevel(const ShellSamples& shell, const std::vector<Vec3f>& probes,
   level.normals = estimateNormals(level.points, viewpoints, normals).normals;
   if (withFeatures) {
     level.fpfhRadiusM = float(parameters.fpfhRadiusFactor) * voxelM;
-    level.fpfh = computeFpfh(level.points, level.normals, FpfhOptions{level.fpfhRadiusM});
+    level.fpfh =
+        quantizeFpfh(computeFpfh(level.points, level.normals, FpfhOptions{level.fpfhRadiusM}));
   }
 }
 

@@ -1,5 +1,6 @@
 #include "headset/features/Fpfh.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -108,6 +109,20 @@ std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vect
     }
   });
   return fpfh;
+}
+
+std::vector<std::uint8_t> quantizeFpfh(const std::vector<float>& descriptors) {
+  std::vector<std::uint8_t> out(descriptors.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] =
+        std::uint8_t(std::lround(std::clamp(descriptors[i] * kFpfhQuantaPerUnit, 0.0f, 255.0f)));
+  return out;
+}
+
+std::vector<float> dequantizeFpfh(const std::vector<std::uint8_t>& descriptors) {
+  std::vector<float> out(descriptors.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = float(descriptors[i]) / kFpfhQuantaPerUnit;
+  return out;
 }
 
 }  // namespace plumb

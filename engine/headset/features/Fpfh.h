@@ -7,6 +7,7 @@
 //   each of the three 11-bin parts normalised to sum to 100.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "headset/geometry/PointCloud.h"
@@ -23,5 +24,12 @@ struct FpfhOptions {
 /// neighbour gets an all-zero descriptor.
 std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vector<Vec3f>& normals,
                                const FpfhOptions& options);
+
+/// Packs store descriptors in one byte per bin: every bin lies in [0, 100], and a step of
+/// 1 / 2.55 (0.39) is far below the descriptor's own noise. byte = round(value x
+/// kFpfhQuantaPerUnit).
+constexpr float kFpfhQuantaPerUnit = 2.55f;
+std::vector<std::uint8_t> quantizeFpfh(const std::vector<float>& descriptors);
+std::vector<float> dequantizeFpfh(const std::vector<std::uint8_t>& descriptors);
 
 }  // namespace plumb

@@ -37,8 +37,9 @@ struct PackLevel {
   std::vector<Vec3f> points;
   std::vector<Vec3f> normals;
   std::vector<std::uint32_t> elements;  ///< Index into Pack::elements, per point.
-  std::vector<float> fpfh;              ///< Row-major N x 33, or empty for levels without features.
-  float fpfhRadiusM = 0.0f;             ///< 0 when the level has no features.
+  /// Row-major N x 33 FPFH in bytes (see quantizeFpfh), or empty for levels without features.
+  std::vector<std::uint8_t> fpfh;
+  float fpfhRadiusM = 0.0f;  ///< 0 when the level has no features.
 };
 
 struct PackWorkspace {

@@ -13,7 +13,8 @@
 //                   then the arrays the manifest points to, each 8-byte aligned.
 //
 // Manifest array references are {"offset": bytes from the content start, "count": items};
-// item sizes: points/normals/probes 12 bytes (3 x f32), elements 4 (u32), fpfh 132 (33 x f32).
+// item sizes: points/normals/probes 12 bytes (3 x f32), elements 4 (u32), fpfh 33 (33 x u8,
+// value x kFpfhQuantaPerUnit, see Fpfh.h). Version 1 stored fpfh as 33 x f32; it is no longer read.
 
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +22,7 @@
 namespace plumb {
 
 constexpr char kPackMagic[8] = {'P', 'L', 'U', 'M', 'B', 'P', 'A', 'K'};
-constexpr std::uint32_t kPackFormatVersion = 1;
+constexpr std::uint32_t kPackFormatVersion = 2;
 constexpr std::size_t kPackHeaderSize = 64;
 constexpr const char* kPackExtension = ".plumbpack";
 

@@ -1,5 +1,6 @@
 #include "headset/pack/PackReader.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -24,10 +25,47 @@ std::uint64_t readU64(const std::uint8_t* p) {
   return std::uint64_t(readU32(p)) | (std::uint64_t(readU32(p + 4)) << 32);
 }
 
+/// Reads byte ranges of a pack's content, from memory or from the file.
+class ContentSource {
+ public:
+  virtual ~ContentSource() = default;
+  virtual void read(std::uint64_t offset, void* out, std::size_t bytes) const = 0;
+};
+
+class MemorySource final : public ContentSource {
+ public:
+  explicit MemorySource(const std::uint8_t* content) : content_(content) {}
+  void read(std::uint64_t offset, void* out, std::size_t bytes) const override {
+    if (bytes > 0) std::memcpy(out, content_ + offset, bytes);
+  }
+
+ private:
+  const std::uint8_t* content_;
+};
+
+class FileSource final : public ContentSource {
+ public:
+  explicit FileSource(const std::string& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) throw Error(ErrorCode::FileNotFound, path, "cannot open the pack");
+  }
+  void read(std::uint64_t offset, void* out, std::size_t bytes) const override {
+    in_.clear();
+    in_.seekg(std::streamoff(kPackHeaderSize + offset));
+    if (bytes > 0 && !in_.read(static_cast<char*>(out), std::streamsize(bytes))) {
+      throw Error(ErrorCode::Truncated, path_,
+                  "the pack ends early (was it changed after it was opened?)");
+    }
+  }
+
+ private:
+  std::string path_;
+  mutable std::ifstream in_;
+};
+
 class ManifestParser {
  public:
-  ManifestParser(const std::uint8_t* content, std::uint64_t contentSize, std::string label)
-      : content_(content), contentSize_(contentSize), label_(std::move(label)) {}
+  ManifestParser(std::uint64_t contentSize, std::string label)
+      : contentSize_(contentSize), label_(std::move(label)) {}
 
   [[noreturn]] void fail(const std::string& what) const {
     throw Error(ErrorCode::Corrupt, label_, "invalid manifest: " + what);
@@ -62,34 +100,35 @@ class ManifestParser {
     return Vec3f(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
   }
 
-  template <class S>
-  void scalars(const json& object, const char* key, std::uint64_t items, std::size_t perItem,
-               std::vector<S>& out) const {
+  /// The offset of array `key` of `items` items of `itemBytes`, checked against the content.
+  std::uint64_t array(const json& object, const char* key, std::uint64_t items,
+                      std::uint64_t itemBytes) const {
     const std::uint64_t offset = count(object, key);
-    const std::uint64_t itemBytes = sizeof(S) * perItem;
     if (items > contentSize_ / itemBytes)
       fail(std::string("array '") + key + "' is larger than the file");
     const std::uint64_t bytes = items * itemBytes;
     if (offset % 8 != 0 || offset > contentSize_ || bytes > contentSize_ - offset)
       fail(std::string("array '") + key + "' lies outside the content");
-    out.resize(std::size_t(items * perItem));
-    std::memcpy(out.data(), content_ + offset, std::size_t(bytes));
-  }
-
-  void vectors(const json& object, const char* key, std::uint64_t items,
-               std::vector<Vec3f>& out) const {
-    std::vector<float> flat;
-    scalars(object, key, items, 3, flat);
-    out.resize(std::size_t(items));
-    for (std::size_t i = 0; i < out.size(); ++i)
-      out[i] = Vec3f(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+    return offset;
   }
 
  private:
-  const std::uint8_t* content_;
   std::uint64_t contentSize_;
   std::string label_;
 };
+
+template <class S>
+void readArray(const ContentSource& source, std::uint64_t offset, std::uint64_t items,
+               std::size_t perItem, std::vector<S>& out) {
+  out.resize(std::size_t(items * perItem));
+  source.read(offset, out.data(), out.size() * sizeof(S));
+}
+
+void readVectors(const ContentSource& source, std::uint64_t offset, std::uint64_t items,
+                 std::vector<Vec3f>& out) {
+  static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Vec3f must be three packed floats");
+  readArray(source, offset, items, 1, out);
+}
 
 void parseParameters(const ManifestParser& m, const json& p, PackParameters& out) {
   out.gridM = m.number(p, "gridM");
@@ -112,41 +151,68 @@ void parseParameters(const ManifestParser& m, const json& p, PackParameters& out
   out.seed = m.count(p, "seed");
 }
 
-void parseLevel(const ManifestParser& m, const json& j, std::size_t elementCount, PackLevel& out) {
+PackLevelLayout parseLevelLayout(const ManifestParser& m, const json& j, PackLevel& out) {
+  PackLevelLayout layout;
   out.voxelM = float(m.number(j, "voxelM"));
-  const std::uint64_t n = m.count(j, "count");
-  m.vectors(j, "points", n, out.points);
-  m.vectors(j, "normals", n, out.normals);
-  m.scalars(j, "elements", n, 1, out.elements);
-  for (std::uint32_t e : out.elements) {
-    if (e >= elementCount) m.fail("a point refers to an element that does not exist");
-  }
-  if (j.contains("fpfh")) {
+  layout.count = m.count(j, "count");
+  layout.points = m.array(j, "points", layout.count, 12);
+  layout.normals = m.array(j, "normals", layout.count, 12);
+  layout.elements = m.array(j, "elements", layout.count, 4);
+  layout.hasFpfh = j.contains("fpfh");
+  if (layout.hasFpfh) {
     out.fpfhRadiusM = float(m.number(j, "fpfhRadiusM"));
-    m.scalars(j, "fpfh", n, 33, out.fpfh);
+    layout.fpfh = m.array(j, "fpfh", layout.count, 33);
   }
+  return layout;
 }
 
-Pack parseManifest(const std::uint8_t* content, std::uint64_t contentSize,
-                   const std::string& label) {
+/// Reads the arrays of one level that `elements` and `fpfh` ask for.
+void readLevelArrays(const ContentSource& source, const PackLevelLayout& layout,
+                     std::size_t elementCount, bool elements, bool fpfh, const std::string& label,
+                     PackLevel& out) {
+  readVectors(source, layout.points, layout.count, out.points);
+  readVectors(source, layout.normals, layout.count, out.normals);
+  if (elements) {
+    readArray(source, layout.elements, layout.count, 1, out.elements);
+    for (std::uint32_t e : out.elements) {
+      if (e >= elementCount) {
+        throw Error(ErrorCode::Corrupt, label,
+                    "invalid manifest: a point refers to an element that does not exist");
+      }
+    }
+  }
+  if (fpfh && layout.hasFpfh) readArray(source, layout.fpfh, layout.count, 33, out.fpfh);
+}
+
+struct ParsedPack {
+  Pack pack;
+  std::vector<std::array<PackLevelLayout, kPackLevelCount>> layouts;
+};
+
+ParsedPack parseManifest(const ContentSource& source, std::uint64_t contentSize,
+                         const std::string& label, const PackLoad& load) {
   if (contentSize < 8) throw Error(ErrorCode::Truncated, label, "content too short for a manifest");
-  const std::uint64_t manifestSize = readU64(content);
+  std::uint8_t sizeBytes[8];
+  source.read(0, sizeBytes, 8);
+  const std::uint64_t manifestSize = readU64(sizeBytes);
   if (manifestSize > contentSize - 8)
     throw Error(ErrorCode::Corrupt, label, "manifest size exceeds the content");
-  const std::string text(reinterpret_cast<const char*>(content + 8), std::size_t(manifestSize));
+  std::string text(std::size_t(manifestSize), '\0');
+  source.read(8, text.data(), text.size());
   json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (root.is_discarded()) throw Error(ErrorCode::Corrupt, label, "manifest is not valid JSON");
 
-  const ManifestParser m(content, contentSize, label);
-  Pack pack;
+  const ManifestParser m(contentSize, label);
+  ParsedPack parsed;
+  Pack& pack = parsed.pack;
   pack.manifestJson = text;
   if (m.text(root, "format") != "plumbpack") m.fail("not a plumbpack manifest");
   pack.formatVersion = int(m.count(root, "version"));
   pack.createdBy = m.text(root, "createdBy");
   pack.createdAt = m.text(root, "createdAt");
-  const json& source = m.member(root, "source");
-  pack.sourceName = m.text(source, "name");
-  pack.sourceSha256 = m.text(source, "sha256");
+  const json& sourceJson = m.member(root, "source");
+  pack.sourceName = m.text(sourceJson, "name");
+  pack.sourceSha256 = m.text(sourceJson, "sha256");
   m.vec3(root, "origin");  // validates the shape
   const json& originJson = m.member(root, "origin");
   pack.origin =
@@ -179,15 +245,76 @@ Pack parseManifest(const std::uint8_t* content, std::uint64_t contentSize,
                            std::uint32_t(m.count(s, "probeCount"))});
     }
     const json& probes = m.member(w, "probes");
-    m.vectors(probes, "offset", m.count(probes, "count"), ws.probes);
+    const std::uint64_t probeCount = m.count(probes, "count");
+    readVectors(source, m.array(probes, "offset", probeCount, 12), probeCount, ws.probes);
     const json& levels = m.member(w, "levels");
+    std::array<PackLevelLayout, kPackLevelCount> layout;
     for (int l = 0; l < kPackLevelCount; ++l) {
-      parseLevel(m, m.member(levels, packLevelName(PackLevelId(l))), pack.elements.size(),
-                 ws.levels[std::size_t(l)]);
+      PackLevel& level = ws.levels[std::size_t(l)];
+      layout[std::size_t(l)] =
+          parseLevelLayout(m, m.member(levels, packLevelName(PackLevelId(l))), level);
+      const PackLevelId id = PackLevelId(l);
+      if (id == PackLevelId::Base && !load.baseLevel) continue;
+      readLevelArrays(source, layout[std::size_t(l)], pack.elements.size(), load.elements,
+                      id != PackLevelId::Coarse || load.coarseFeatures, label, level);
     }
     pack.workspaces.push_back(std::move(ws));
+    parsed.layouts.push_back(layout);
   }
-  return pack;
+  return parsed;
+}
+
+struct PackHeader {
+  std::uint32_t version = 0;
+  std::uint64_t contentSize = 0;
+  const std::uint8_t* digest = nullptr;  ///< 32 bytes inside the header.
+};
+
+/// Checks the 64-byte header of a file of `size` bytes.
+PackHeader checkHeader(const std::uint8_t* data, std::uint64_t size, const std::string& label) {
+  if (size < kPackHeaderSize) {
+    if (size >= 8 && std::memcmp(data, kPackMagic, 8) == 0)
+      throw Error(ErrorCode::Truncated, label, "the file ends inside the pack header");
+    throw Error(ErrorCode::FileUnreadable, label, "not a Plumb pack (too short)");
+  }
+  if (std::memcmp(data, kPackMagic, 8) != 0)
+    throw Error(ErrorCode::FileUnreadable, label, "not a Plumb pack (bad magic number)");
+  PackHeader header;
+  header.version = readU32(data + 8);
+  if (header.version > kPackFormatVersion) {
+    throw Error(ErrorCode::UnsupportedVersion, label,
+                "pack format version " + std::to_string(header.version) +
+                    " is newer than this Plumb reads (" + std::to_string(kPackFormatVersion) +
+                    "); update Plumb");
+  }
+  if (header.version == 0)
+    throw Error(ErrorCode::Corrupt, label, "pack format version 0 is invalid");
+  if (header.version < kPackFormatVersion) {
+    throw Error(ErrorCode::UnsupportedVersion, label,
+                "pack format version " + std::to_string(header.version) +
+                    " was written by an older Plumb; prepare the site again");
+  }
+  if (readU32(data + 12) != kPackHeaderSize)
+    throw Error(ErrorCode::Corrupt, label, "unexpected pack header size");
+  header.contentSize = readU64(data + 16);
+  const std::uint64_t available = size - kPackHeaderSize;
+  if (header.contentSize > available) {
+    throw Error(ErrorCode::Truncated, label,
+                "the file is truncated: " + std::to_string(available) + " of " +
+                    std::to_string(header.contentSize) + " content bytes present");
+  }
+  if (header.contentSize < available)
+    throw Error(ErrorCode::Corrupt, label, "unexpected bytes after the pack content");
+  header.digest = data + 24;
+  return header;
+}
+
+Pack finishPack(ParsedPack& parsed, const PackHeader& header, const Sha256::Digest& digest,
+                const std::string& label) {
+  if (parsed.pack.formatVersion != int(header.version))
+    throw Error(ErrorCode::Corrupt, label, "manifest version differs from the header");
+  parsed.pack.contentSha256 = Sha256::toHex(digest);
+  return std::move(parsed.pack);
 }
 
 }  // namespace
@@ -206,54 +333,59 @@ const char* packLevelName(PackLevelId level) {
 
 Pack readPackBytes(const std::uint8_t* data, std::size_t size, const std::string& label,
                    bool verifyHash) {
-  if (size < kPackHeaderSize) {
-    if (size >= 8 && std::memcmp(data, kPackMagic, 8) == 0)
-      throw Error(ErrorCode::Truncated, label, "the file ends inside the pack header");
-    throw Error(ErrorCode::FileUnreadable, label, "not a Plumb pack (too short)");
-  }
-  if (std::memcmp(data, kPackMagic, 8) != 0)
-    throw Error(ErrorCode::FileUnreadable, label, "not a Plumb pack (bad magic number)");
-  const std::uint32_t version = readU32(data + 8);
-  if (version > kPackFormatVersion) {
-    throw Error(ErrorCode::UnsupportedVersion, label,
-                "pack format version " + std::to_string(version) +
-                    " is newer than this Plumb reads (" + std::to_string(kPackFormatVersion) +
-                    "); update Plumb");
-  }
-  if (version == 0) throw Error(ErrorCode::Corrupt, label, "pack format version 0 is invalid");
-  if (readU32(data + 12) != kPackHeaderSize)
-    throw Error(ErrorCode::Corrupt, label, "unexpected pack header size");
-  const std::uint64_t contentSize = readU64(data + 16);
-  const std::uint64_t available = size - kPackHeaderSize;
-  if (contentSize > available) {
-    throw Error(ErrorCode::Truncated, label,
-                "the file is truncated: " + std::to_string(available) + " of " +
-                    std::to_string(contentSize) + " content bytes present");
-  }
-  if (contentSize < available)
-    throw Error(ErrorCode::Corrupt, label, "unexpected bytes after the pack content");
+  const PackHeader header = checkHeader(data, size, label);
   const std::uint8_t* content = data + kPackHeaderSize;
-  const Sha256::Digest digest = Sha256::of(content, std::size_t(contentSize));
-  if (verifyHash && std::memcmp(digest.data(), data + 24, 32) != 0)
+  const Sha256::Digest digest = Sha256::of(content, std::size_t(header.contentSize));
+  if (verifyHash && std::memcmp(digest.data(), header.digest, 32) != 0)
     throw Error(ErrorCode::Corrupt, label, "content hash mismatch (the file is damaged)");
-  Pack pack = parseManifest(content, contentSize, label);
-  if (pack.formatVersion != int(version))
-    throw Error(ErrorCode::Corrupt, label, "manifest version differs from the header");
-  pack.contentSha256 = Sha256::toHex(digest);
-  return pack;
+  ParsedPack parsed = parseManifest(MemorySource(content), header.contentSize, label, PackLoad{});
+  return finishPack(parsed, header, digest, label);
 }
 
-Pack readPackFile(const std::string& path) {
+PackFile::PackFile(const std::string& path, const PackLoad& load) : path_(path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::FileNotFound, path, "cannot open the pack");
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) throw Error(ErrorCode::FileUnreadable, path, "cannot read the pack");
   in.seekg(0, std::ios::beg);
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+  std::array<std::uint8_t, kPackHeaderSize> headerBytes{};
+  const std::size_t headerRead = std::size_t(std::min<std::streamoff>(size, kPackHeaderSize));
+  if (!in.read(reinterpret_cast<char*>(headerBytes.data()), std::streamsize(headerRead)))
     throw Error(ErrorCode::FileUnreadable, path, "cannot read the pack");
-  return readPackBytes(bytes.data(), bytes.size(), path);
+  const PackHeader header = checkHeader(headerBytes.data(), std::uint64_t(size), path);
+  // The content is hashed as it streams past, then only the arrays asked for are read.
+  Sha256 hash;
+  std::vector<char> chunk(std::size_t(1) << 20);
+  for (std::uint64_t left = header.contentSize; left > 0;) {
+    const std::size_t n = std::size_t(std::min<std::uint64_t>(left, chunk.size()));
+    if (!in.read(chunk.data(), std::streamsize(n)))
+      throw Error(ErrorCode::FileUnreadable, path, "cannot read the pack");
+    hash.update(chunk.data(), n);
+    left -= n;
+  }
+  const Sha256::Digest digest = hash.finish();
+  if (std::memcmp(digest.data(), header.digest, 32) != 0)
+    throw Error(ErrorCode::Corrupt, path, "content hash mismatch (the file is damaged)");
+  ParsedPack parsed = parseManifest(FileSource(path), header.contentSize, path, load);
+  layouts_ = std::move(parsed.layouts);
+  pack_ = finishPack(parsed, header, digest, path);
+}
+
+PackLevel PackFile::readLevel(std::size_t workspace, PackLevelId level) const {
+  if (workspace >= layouts_.size())
+    throw Error(ErrorCode::InvalidArgument, path_, "no such workspace in the pack");
+  const PackLevel& known = pack_.workspaces[workspace].level(level);
+  PackLevel out;
+  out.voxelM = known.voxelM;
+  out.fpfhRadiusM = known.fpfhRadiusM;
+  readLevelArrays(FileSource(path_), layouts_[workspace][std::size_t(level)], pack_.elements.size(),
+                  true, true, path_, out);
+  return out;
+}
+
+Pack readPackFile(const std::string& path) {
+  return PackFile(path).takePack();
 }
 
 }  // namespace plumb

@@ -3,6 +3,7 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 #include <Eigen/Eigenvalues>
 
@@ -10,7 +11,17 @@
 
 namespace plumb {
 
-FeatureProjection principalAxes(const std::vector<const std::vector<float>*>& descriptors,
+namespace {
+
+/// A stored row in FPFH units.
+Eigen::Matrix<float, 33, 1> rowValues(const std::uint8_t* row) {
+  return Eigen::Map<const Eigen::Matrix<std::uint8_t, 33, 1>>(row).cast<float>() /
+         kFpfhQuantaPerUnit;
+}
+
+}  // namespace
+
+FeatureProjection principalAxes(const std::vector<const QuantizedFpfh*>& descriptors,
                                 int dimensions, std::size_t sample) {
   std::size_t total = 0;
   for (const auto* d : descriptors) total += d->size() / kFpfhBins;
@@ -23,8 +34,7 @@ FeatureProjection principalAxes(const std::vector<const std::vector<float>*>& de
   for (const auto* d : descriptors) {
     for (std::size_t r = 0; r + kFpfhBins <= d->size(); r += kFpfhBins, ++row) {
       if (row % stride != 0) continue;
-      const Eigen::Matrix<double, 33, 1> x =
-          Eigen::Map<const Eigen::Matrix<float, 33, 1>>(d->data() + r).cast<double>();
+      const Eigen::Matrix<double, 33, 1> x = rowValues(d->data() + r).cast<double>();
       sum += x;
       outer += x * x.transpose();
       ++n;
@@ -42,13 +52,29 @@ FeatureProjection principalAxes(const std::vector<const std::vector<float>*>& de
 }
 
 struct FeatureIndex::Impl {
+  /// Projected coordinates are held in 16 bits, in steps of 1 / kProjectedSteps FPFH units
+  /// (descriptors span at most a few hundred units; the bytes they come from step by 0.39).
+  static constexpr float kProjectedSteps = 64.0f;
+
   struct Dataset {
-    std::vector<const float*> rows;  ///< Global row -> its 33 floats.
-    std::vector<float> projected;    ///< Global row -> its projection (when projecting).
+    std::vector<const std::uint8_t*> segmentRows;  ///< First row of each segment.
+    std::vector<std::uint32_t> segmentStart;  ///< First global row of each segment, plus the end.
+    std::vector<std::int16_t> projected;      ///< Global row -> its projection (when projecting).
     int dims = kFpfhBins;
-    std::size_t kdtree_get_point_count() const { return rows.size(); }
+
+    std::uint32_t segmentOf(std::size_t row) const {
+      if (segmentRows.size() == 1) return 0;
+      return std::uint32_t(std::upper_bound(segmentStart.begin(), segmentStart.end(), row) -
+                           segmentStart.begin() - 1);
+    }
+    const std::uint8_t* row(std::size_t i) const {
+      const std::uint32_t s = segmentOf(i);
+      return segmentRows[s] + (i - segmentStart[s]) * kFpfhBins;
+    }
+    std::size_t kdtree_get_point_count() const { return segmentStart.back(); }
     float kdtree_get_pt(std::size_t i, std::size_t d) const {
-      return projected.empty() ? rows[i][d] : projected[i * std::size_t(dims) + d];
+      return projected.empty() ? float(row(i)[d]) / kFpfhQuantaPerUnit
+                               : float(projected[i * std::size_t(dims) + d]) / kProjectedSteps;
     }
     template <class Box>
     bool kdtree_get_bbox(Box&) const {
@@ -60,34 +86,36 @@ struct FeatureIndex::Impl {
   Dataset dataset;
   FeatureProjection projection;
   int rerank = 8;
-  std::vector<std::uint32_t> segmentStart;  ///< First global row of each segment, plus the end.
   std::unique_ptr<Tree> tree;
 };
 
-FeatureIndex::FeatureIndex(const std::vector<const std::vector<float>*>& segments,
+FeatureIndex::FeatureIndex(const std::vector<const QuantizedFpfh*>& segments,
                            const FeatureProjection& projection, int rerank)
     : impl_(std::make_unique<Impl>()) {
   impl_->projection = projection;
   impl_->rerank = std::max(1, rerank);
-  for (const std::vector<float>* s : segments) {
-    impl_->segmentStart.push_back(std::uint32_t(impl_->dataset.rows.size()));
-    for (std::size_t r = 0; r + kFpfhBins <= s->size(); r += kFpfhBins)
-      impl_->dataset.rows.push_back(s->data() + r);
+  Impl::Dataset& data = impl_->dataset;
+  std::uint32_t rows = 0;
+  for (const QuantizedFpfh* s : segments) {
+    data.segmentRows.push_back(s->data());
+    data.segmentStart.push_back(rows);
+    rows += std::uint32_t(s->size() / kFpfhBins);
   }
-  impl_->segmentStart.push_back(std::uint32_t(impl_->dataset.rows.size()));
+  data.segmentStart.push_back(rows);
   const int dims = projection.dimensions();
   if (dims > 0) {
-    impl_->dataset.dims = dims;
-    impl_->dataset.projected.resize(impl_->dataset.rows.size() * std::size_t(dims));
-    for (std::size_t i = 0; i < impl_->dataset.rows.size(); ++i) {
-      const Eigen::Matrix<float, 33, 1> x =
-          Eigen::Map<const Eigen::Matrix<float, 33, 1>>(impl_->dataset.rows[i]);
-      Eigen::Map<Eigen::VectorXf>(impl_->dataset.projected.data() + i * std::size_t(dims), dims) =
-          projection.axes * (x - projection.mean);
+    data.dims = dims;
+    data.projected.resize(std::size_t(rows) * std::size_t(dims));
+    for (std::size_t i = 0; i < rows; ++i) {
+      const Eigen::VectorXf p = projection.axes * (rowValues(data.row(i)) - projection.mean);
+      for (int d = 0; d < dims; ++d) {
+        data.projected[i * std::size_t(dims) + std::size_t(d)] = std::int16_t(
+            std::lround(std::clamp(p[d] * Impl::kProjectedSteps, -32767.0f, 32767.0f)));
+      }
     }
   }
-  if (!impl_->dataset.rows.empty()) {
-    impl_->tree = std::make_unique<Impl::Tree>(impl_->dataset.dims, impl_->dataset,
+  if (rows > 0) {
+    impl_->tree = std::make_unique<Impl::Tree>(data.dims, data,
                                                nanoflann::KDTreeSingleIndexAdaptorParams(16));
     impl_->tree->buildIndex();
   }
@@ -98,7 +126,7 @@ FeatureIndex::FeatureIndex(FeatureIndex&&) noexcept = default;
 FeatureIndex& FeatureIndex::operator=(FeatureIndex&&) noexcept = default;
 
 std::size_t FeatureIndex::size() const {
-  return impl_->dataset.rows.size();
+  return impl_->dataset.segmentStart.back();
 }
 
 void FeatureIndex::nearest(const float* query, std::size_t k, float epsilon,
@@ -121,14 +149,19 @@ void FeatureIndex::nearest(const float* query, std::size_t k, float epsilon,
   }
   impl_->tree->findNeighbors(result, key, nanoflann::SearchParams(32, epsilon, true));
   rows.resize(result.size());
-  const std::vector<std::uint32_t>& start = impl_->segmentStart;
+  float scaledQuery[kFpfhBins];
+  for (int b = 0; b < kFpfhBins; ++b) scaledQuery[b] = query[b] * kFpfhQuantaPerUnit;
+  const Impl::Dataset& data = impl_->dataset;
   for (std::uint32_t row : rows) {
     float d2 = 0;
-    const float* r = impl_->dataset.rows[row];
-    for (int b = 0; b < kFpfhBins; ++b) d2 += (r[b] - query[b]) * (r[b] - query[b]);
-    const auto segment =
-        std::uint32_t(std::upper_bound(start.begin(), start.end(), row) - start.begin() - 1);
-    out.push_back({segment, row - start[segment], d2});
+    const std::uint8_t* r = data.row(row);
+    for (int b = 0; b < kFpfhBins; ++b) {
+      const float d = float(r[b]) - scaledQuery[b];
+      d2 += d * d;
+    }
+    d2 /= kFpfhQuantaPerUnit * kFpfhQuantaPerUnit;
+    const std::uint32_t segment = data.segmentOf(row);
+    out.push_back({segment, row - data.segmentStart[segment], d2});
   }
   std::stable_sort(out.begin(), out.end(), [](const Hit& a, const Hit& b) {
     return a.squaredDistance < b.squaredDistance;

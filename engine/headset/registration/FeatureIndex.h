@@ -20,16 +20,18 @@ struct FeatureProjection {
   int dimensions() const { return int(axes.rows()); }
 };
 
-/// The `dimensions` leading principal axes of `descriptors` (arrays of row-major N x 33),
-/// estimated from at most `sample` rows spread over all of them.
-FeatureProjection principalAxes(const std::vector<const std::vector<float>*>& descriptors,
+/// Model descriptors as packs hold them: row-major N x 33 bytes (see quantizeFpfh).
+using QuantizedFpfh = std::vector<std::uint8_t>;
+
+/// The `dimensions` leading principal axes of `descriptors`, estimated from at most `sample`
+/// rows spread over all of them.
+FeatureProjection principalAxes(const std::vector<const QuantizedFpfh*>& descriptors,
                                 int dimensions, std::size_t sample = 50000);
 
 class FeatureIndex {
  public:
-  /// Each segment is a row-major N x 33 array; the arrays must outlive the index. An empty
-  /// projection searches the full 33 dimensions.
-  explicit FeatureIndex(const std::vector<const std::vector<float>*>& segments,
+  /// The segments must outlive the index. An empty projection searches the full 33 dimensions.
+  explicit FeatureIndex(const std::vector<const QuantizedFpfh*>& segments,
                         const FeatureProjection& projection = {}, int rerank = 8);
   ~FeatureIndex();
   FeatureIndex(FeatureIndex&&) noexcept;
@@ -38,11 +40,11 @@ class FeatureIndex {
   struct Hit {
     std::uint32_t segment;  ///< Which array.
     std::uint32_t index;    ///< Row in that array.
-    float squaredDistance;  ///< Full 33-bin distance.
+    float squaredDistance;  ///< Full 33-bin distance, FPFH units.
   };
-  /// The `k` nearest descriptors, nearest first. With a projection they are the nearest among
-  /// the max(k, rerank) nearest in the projected space. `epsilon` > 0 allows an approximate
-  /// tree search.
+  /// The `k` nearest descriptors to `query` (33 floats, FPFH units), nearest first. With a
+  /// projection they are the nearest among the max(k, rerank) nearest in the projected space.
+  /// `epsilon` > 0 allows an approximate tree search.
   void nearest(const float* query, std::size_t k, float epsilon, std::vector<Hit>& out) const;
   std::size_t size() const;
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 
+#include "headset/common/Error.h"
 #include "headset/features/EdgeAwareDecimation.h"
 #include "headset/features/Fpfh.h"
 #include "headset/registration/FeatureIndex.h"
@@ -49,10 +50,39 @@ struct StagePose {
 struct RegistrationModel::Workspace {
   const PackLevel* coarse = nullptr;
   const PackLevel* fine = nullptr;
-  const PackLevel* base = nullptr;
-  std::unique_ptr<RadiusGrid> coarseGrid, fineGrid, baseGrid;
-  std::unique_ptr<FeatureIndex> coarseIndex, fineIndex;
+  std::unique_ptr<RadiusGrid> coarseGrid, fineGrid;
+  std::unique_ptr<FeatureIndex> coarseIndex;  ///< Only for the reference coarse stage.
+  std::unique_ptr<FeatureIndex> fineIndex;
 };
+
+/// A workspace's dense base level and its search grid, for one registration.
+struct RegistrationModel::BaseLevel {
+  PackLevel read;  ///< Filled when the level came from the file.
+  const PackLevel* level = nullptr;
+  std::unique_ptr<RadiusGrid> grid;
+};
+
+std::unique_ptr<RegistrationModel::BaseLevel> RegistrationModel::baseLevel(std::size_t workspace,
+                                                                           float gridCellM) const {
+  auto out = std::make_unique<BaseLevel>();
+  const PackLevel& inMemory = pack_.workspaces[workspace].level(PackLevelId::Base);
+  if (inMemory.points.empty() && file_ != nullptr) {
+    out->read = file_->readLevel(workspace, PackLevelId::Base);
+    out->level = &out->read;
+  } else {
+    out->level = &inMemory;
+  }
+  out->grid = std::make_unique<RadiusGrid>(out->level->points, gridCellM);
+  return out;
+}
+
+PackLoad registrationPackLoad(const RegistrationOptions& options) {
+  PackLoad load;
+  load.baseLevel = false;
+  load.elements = false;
+  load.coarseFeatures = options.coarseStage && !options.coarseFromFineFeatures;
+  return load;
+}
 
 Eigen::Matrix4f levelFromWorld() {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -92,35 +122,44 @@ PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec
   return scan;
 }
 
-RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions& options)
-    : pack_(pack) {
+RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions& options,
+                                     const PackFile* file)
+    : pack_(pack), file_(file) {
   const auto start = Clock::now();
   workspaces_.resize(pack.workspaces.size());
+  const bool coarseDescriptorsUsed = options.coarseStage && !options.coarseFromFineFeatures;
   // One projection per level of the pack's descriptors, shared by every workspace's index.
-  std::vector<const std::vector<float>*> fineDescriptors, coarseDescriptors;
+  std::vector<const QuantizedFpfh*> fineDescriptors, coarseDescriptors;
   for (const PackWorkspace& ws : pack.workspaces) {
     fineDescriptors.push_back(&ws.level(PackLevelId::Fine).fpfh);
     coarseDescriptors.push_back(&ws.level(PackLevelId::Coarse).fpfh);
+    const bool coarseMissing = coarseDescriptorsUsed &&
+                               ws.level(PackLevelId::Coarse).fpfh.empty() &&
+                               !ws.level(PackLevelId::Coarse).points.empty();
+    if (ws.level(PackLevelId::Fine).fpfh.empty() != ws.level(PackLevelId::Fine).points.empty() ||
+        coarseMissing) {
+      throw Error(ErrorCode::InvalidArgument, {},
+                  "workspace '" + ws.name + "' lacks the descriptors registration needs");
+    }
   }
   const FeatureProjection fineAxes = principalAxes(fineDescriptors, options.featureDimensions);
-  const FeatureProjection coarseAxes = principalAxes(coarseDescriptors, options.featureDimensions);
+  const FeatureProjection coarseAxes =
+      coarseDescriptorsUsed ? principalAxes(coarseDescriptors, options.featureDimensions)
+                            : FeatureProjection{};
   tbb::parallel_for(std::size_t(0), pack.workspaces.size(), [&](std::size_t w) {
     const PackWorkspace& ws = pack.workspaces[w];
     auto out = std::make_unique<Workspace>();
     out->coarse = &ws.level(PackLevelId::Coarse);
     out->fine = &ws.level(PackLevelId::Fine);
-    out->base = &ws.level(PackLevelId::Base);
     out->coarseGrid = std::make_unique<RadiusGrid>(out->coarse->points,
                                                    options.inlierFactor * out->coarse->voxelM);
     out->fineGrid =
         std::make_unique<RadiusGrid>(out->fine->points, options.inlierFactor * out->fine->voxelM);
-    out->baseGrid =
-        std::make_unique<RadiusGrid>(out->base->points, options.inlierFactor * out->base->voxelM);
-    out->coarseIndex =
-        std::make_unique<FeatureIndex>(std::vector<const std::vector<float>*>{&out->coarse->fpfh},
-                                       coarseAxes, options.featureRerank);
+    if (coarseDescriptorsUsed)
+      out->coarseIndex = std::make_unique<FeatureIndex>(
+          std::vector<const QuantizedFpfh*>{&out->coarse->fpfh}, coarseAxes, options.featureRerank);
     out->fineIndex = std::make_unique<FeatureIndex>(
-        std::vector<const std::vector<float>*>{&out->fine->fpfh}, fineAxes, options.featureRerank);
+        std::vector<const QuantizedFpfh*>{&out->fine->fpfh}, fineAxes, options.featureRerank);
     workspaces_[w] = std::move(out);
   });
   buildSeconds_ = secondsSince(start);
@@ -202,6 +241,11 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   std::vector<StagePose> coarse(count), fine(count);
   progress.update("coarse search", 0.0);
   std::vector<std::size_t> toFine;
+  if (o.coarseStage && !o.coarseFromFineFeatures && !workspaces_.front()->coarseIndex) {
+    throw Error(ErrorCode::InvalidArgument, {},
+                "the coarse-level descriptors were not indexed: build the model with the same "
+                "options");
+  }
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
       const Workspace& ws = *workspaces_[w];
@@ -269,20 +313,23 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
     double fitness = 0, rmse = 0, tightFitness = 0, coverage = 0, score = 0;
   };
+  // The dense base level of each workspace that is refined: read (when it is not in memory)
+  // and gridded once per registration, before the refinements that share it.
+  std::vector<std::unique_ptr<BaseLevel>> bases(count);
   const auto scoreAt = [&](int w, const Eigen::Matrix4f& pose) {
     Refined r;
     r.workspace = w;
-    const Workspace& ws = *workspaces_[std::size_t(w)];
+    const BaseLevel& base = *bases[std::size_t(w)];
     r.pose = pose;
-    std::tie(r.fitness, r.rmse) = fitnessOf(scoreSource, r.pose, *ws.baseGrid, fitDistance);
+    std::tie(r.fitness, r.rmse) = fitnessOf(scoreSource, r.pose, *base.grid, fitDistance);
     // The score that decides between candidates is two-sided and tight: the scan must lie on
     // the model (within the last ICP radius) and the model around the headset must be seen.
-    r.tightFitness = shareWithin(scoreSource, r.pose, *ws.baseGrid, tightDistance);
+    r.tightFitness = shareWithin(scoreSource, r.pose, *base.grid, tightDistance);
     std::vector<Vec3f> moved(scoreSource.size());
     for (std::size_t i = 0; i < moved.size(); ++i)
       moved[i] = transformPoint(r.pose, scoreSource[i]);
     const RadiusGrid scanGrid(moved, tightDistance);
-    r.coverage = coverageOf(ws.base->points, scanGrid, transformPoint(r.pose, sweepCentre),
+    r.coverage = coverageOf(base.level->points, scanGrid, transformPoint(r.pose, sweepCentre),
                             o.coverageGateM, tightDistance);
     const double sum = r.tightFitness + r.coverage;
     r.score = sum > 0 ? 2 * r.tightFitness * r.coverage / sum : 0.0;
@@ -290,6 +337,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   };
   const auto refine = [&](int w, const YawPose& start) {
     const Workspace& ws = *workspaces_[std::size_t(w)];
+    const BaseLevel& base = *bases[std::size_t(w)];
     // Candidates are refined from a strided subset of the fine scan (a few thousand points
     // fix six unknowns well); wide phases pair it with the fine model, the narrow ones with the
     // dense base model. The winner is polished afterwards with the whole base scan.
@@ -301,9 +349,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
       pose = icpPointToPlane(icpSource, ws.fine->points, ws.fine->normals, *ws.fineGrid, pose, wide)
                  .transform;
     if (!narrow.phases.empty())
-      pose =
-          icpPointToPlane(icpSource, ws.base->points, ws.base->normals, *ws.baseGrid, pose, narrow)
-              .transform;
+      pose = icpPointToPlane(icpSource, base.level->points, base.level->normals, *base.grid, pose,
+                             narrow)
+                 .transform;
     return scoreAt(w, pose);
   };
   if (candidates.front().fineFitness <= 0) {
@@ -324,6 +372,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   std::vector<Refined> refined(leaders.size());
   tbb::parallel_for(std::size_t(0), leaders.size(), [&](std::size_t i) {
     const int w = candidates[leaders[i]].workspace;
+    bases[std::size_t(w)] = baseLevel(std::size_t(w), fitDistance);
     refined[i] = refine(w, fine[std::size_t(w)].best);
   });
   std::stable_sort(refined.begin(), refined.end(),
@@ -341,10 +390,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
       if (phase.radiusM <= 2.0f * baseM)
         narrow.phases.push_back({phase.radiusM, o.polishIterationsPerPhase});
     const std::vector<Vec3f> polishSource = stridedSubset(scan.base.points, o.polishSourcePoints);
-    const Workspace& ws = *workspaces_[std::size_t(leader.workspace)];
+    const BaseLevel& base = *bases[std::size_t(leader.workspace)];
     return scoreAt(leader.workspace,
-                   icpPointToPlane(polishSource, ws.base->points, ws.base->normals, *ws.baseGrid,
-                                   leader.pose, narrow)
+                   icpPointToPlane(polishSource, base.level->points, base.level->normals,
+                                   *base.grid, leader.pose, narrow)
                        .transform);
   });
   const StagePose& winner = fine[std::size_t(leader.workspace)];

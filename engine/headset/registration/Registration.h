@@ -13,6 +13,7 @@
 
 #include "headset/common/Progress.h"
 #include "headset/pack/Pack.h"
+#include "headset/pack/PackReader.h"
 #include "headset/registration/FeatureCloud.h"
 
 namespace plumb {
@@ -102,11 +103,21 @@ struct RegistrationResult {
   double totalSeconds = 0;
 };
 
+/// What of a pack registration keeps in memory: the fine and coarse points and the fine
+/// descriptors (the coarse ones only for the reference coarse stage); base levels are read on
+/// demand and per-point elements are not needed.
+PackLoad registrationPackLoad(const RegistrationOptions& options);
+
 /// The model side, built once when a pack is loaded: feature indices and search grids per
-/// workspace. The pack must outlive it.
+/// workspace. The pack (and `file`) must outlive it.
+///
+/// The coarse and fine levels must be in memory. A workspace's base level may be left out of
+/// memory when `file` is given: it is then read from the file when that workspace is refined,
+/// which keeps a headset's memory to the features plus a few rooms' dense points.
 class RegistrationModel {
  public:
-  RegistrationModel(const Pack& pack, const RegistrationOptions& options);
+  RegistrationModel(const Pack& pack, const RegistrationOptions& options,
+                    const PackFile* file = nullptr);
   ~RegistrationModel();
   const Pack& pack() const { return pack_; }
   double buildSeconds() const { return buildSeconds_; }
@@ -117,7 +128,11 @@ class RegistrationModel {
   struct Workspace;
 
  private:
+  struct BaseLevel;
+  std::unique_ptr<BaseLevel> baseLevel(std::size_t workspace, float gridCellM) const;
+
   const Pack& pack_;
+  const PackFile* file_;
   std::vector<std::unique_ptr<Workspace>> workspaces_;
   double buildSeconds_ = 0;
 };

@@ -15,6 +15,7 @@ Prints one JSON object: method, workspace, T (16 numbers, row-major, target <- s
 seconds (registration only, loading excluded).
 """
 import json
+import resource
 import sys
 import time
 
@@ -78,7 +79,8 @@ def main():
     seconds = time.perf_counter() - start
     print(json.dumps({"method": method, "workspace": w,
                       "T": np.asarray(icp.transformation).reshape(-1).tolist(),
-                      "fitness": icp.fitness, "seconds": seconds}))
+                      "fitness": icp.fitness, "seconds": seconds,
+                      "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 
 
 if __name__ == "__main__":

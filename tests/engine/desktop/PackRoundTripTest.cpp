@@ -9,6 +9,7 @@
 #include "TestSupport.h"
 #include "desktop/pack/PackWriter.h"
 #include "headset/common/Error.h"
+#include "headset/pack/PackFormat.h"
 #include "headset/pack/PackReader.h"
 
 namespace plumb {
@@ -43,7 +44,7 @@ Pack samplePack() {
       }
       if (l > 0) {
         level.fpfhRadiusM = 5 * level.voxelM;
-        for (int i = 0; i < n * 33; ++i) level.fpfh.push_back(u(rng) + 5);
+        for (int i = 0; i < n * 33; ++i) level.fpfh.push_back(std::uint8_t(rng() % 256));
       }
     }
     pack.workspaces.push_back(ws);
@@ -69,7 +70,7 @@ TEST(Pack, RoundTripKeepsEverything) {
   const std::string hash = writePackFile(pack, path);
   const Pack read = readPackFile(path);
   EXPECT_EQ(read.contentSha256, hash);
-  EXPECT_EQ(read.formatVersion, 1);
+  EXPECT_EQ(read.formatVersion, int(kPackFormatVersion));
   EXPECT_EQ(read.origin, pack.origin);  // double precision survives
   EXPECT_EQ(read.sourceName, pack.sourceName);
   ASSERT_EQ(read.elements.size(), 2u);
@@ -106,8 +107,9 @@ TEST(Pack, EveryTruncationIsReportedNeverCrashes) {
       parse(bytes.substr(0, cut));
       ADD_FAILURE() << "a pack cut at " << cut << " of " << bytes.size() << " bytes was accepted";
     } catch (const Error& e) {
-      if (cut >= 8)
+      if (cut >= 8) {
         EXPECT_EQ(e.code(), ErrorCode::Truncated) << "cut at " << cut << ": " << e.what();
+      }
       EXPECT_EQ(e.path(), "t.plumbpack");
     }
   }
@@ -134,15 +136,61 @@ TEST(Pack, CorruptionIsDetected) {
   EXPECT_THROW(parse(extra), Error);
 }
 
-TEST(Pack, NewerVersionIsRefusedClearly) {
-  std::string bytes = bytesOf(samplePack());
-  bytes[8] = 2;
+TEST(Pack, OtherVersionsAreRefusedClearly) {
+  for (const auto& [version, says] :
+       {std::pair<int, const char*>{int(kPackFormatVersion) + 1, "newer"},
+        {1, "prepare the site again"}}) {
+    std::string bytes = bytesOf(samplePack());
+    bytes[8] = char(version);
+    try {
+      parse(bytes);
+      FAIL() << "pack version " << version << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::UnsupportedVersion);
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Pack, OpensWithOnlyWhatIsAskedAndReadsLevelsOnDemand) {
+  const Pack pack = samplePack();
+  test::TempDir dir;
+  const std::string path = dir.file("site.plumbpack");
+  const std::string hash = writePackFile(pack, path);
+  PackLoad load;
+  load.baseLevel = false;
+  load.elements = false;
+  load.coarseFeatures = false;
+  const PackFile file(path, load);
+  EXPECT_EQ(file.pack().contentSha256, hash);  // the whole content is still verified
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
+    const PackWorkspace& a = pack.workspaces[w];
+    const PackWorkspace& b = file.pack().workspaces[w];
+    EXPECT_EQ(a.probes, b.probes);
+    EXPECT_TRUE(b.level(PackLevelId::Base).points.empty());
+    EXPECT_EQ(b.level(PackLevelId::Base).voxelM, a.level(PackLevelId::Base).voxelM);
+    EXPECT_EQ(b.level(PackLevelId::Fine).points, a.level(PackLevelId::Fine).points);
+    EXPECT_EQ(b.level(PackLevelId::Fine).fpfh, a.level(PackLevelId::Fine).fpfh);
+    EXPECT_TRUE(b.level(PackLevelId::Fine).elements.empty());
+    EXPECT_EQ(b.level(PackLevelId::Coarse).points, a.level(PackLevelId::Coarse).points);
+    EXPECT_TRUE(b.level(PackLevelId::Coarse).fpfh.empty());
+    for (int l = 0; l < kPackLevelCount; ++l) {
+      const PackLevel read = file.readLevel(w, PackLevelId(l));
+      EXPECT_EQ(read.points, a.levels[l].points);
+      EXPECT_EQ(read.normals, a.levels[l].normals);
+      EXPECT_EQ(read.elements, a.levels[l].elements);
+      EXPECT_EQ(read.fpfh, a.levels[l].fpfh);
+      EXPECT_EQ(read.fpfhRadiusM, a.levels[l].fpfhRadiusM);
+    }
+  }
+  // A pack cut short after it was opened is a clear error, not garbage.
+  std::filesystem::resize_file(path, 200);
   try {
-    parse(bytes);
-    FAIL() << "a newer pack version was accepted";
+    (void)file.readLevel(pack.workspaces.size() - 1, PackLevelId::Base);
+    FAIL() << "a level past the end of the file was read";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::UnsupportedVersion);
-    EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos);
+    EXPECT_EQ(e.code(), ErrorCode::Truncated);
+    EXPECT_EQ(e.path(), path);
   }
 }
 

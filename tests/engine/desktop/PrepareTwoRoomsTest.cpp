@@ -10,6 +10,7 @@
 #include "desktop/eval/WorkspaceScore.h"
 #include "desktop/prep/SitePreparation.h"
 #include "desktop/raycast/RayScene.h"
+#include "headset/features/Fpfh.h"
 
 namespace plumb {
 namespace {
@@ -88,8 +89,9 @@ TEST_F(TwoRooms, LevelsAndFeaturesAreComplete) {
     EXPECT_EQ(coarse.fpfh.size(), coarse.points.size() * 33);
     EXPECT_FLOAT_EQ(coarse.fpfhRadiusM, 5 * 0.30f);
     double sum = 0;
-    for (int b = 0; b < 33; ++b) sum += fine.fpfh[std::size_t(b)];
-    EXPECT_NEAR(sum, 300.0, 0.1);  // three 11-bin histograms of 100 each
+    for (int b = 0; b < 33; ++b) sum += fine.fpfh[std::size_t(b)] / kFpfhQuantaPerUnit;
+    // Three 11-bin histograms of 100 each, each bin stored to within half a byte step.
+    EXPECT_NEAR(sum, 300.0, 33 * 0.5 / kFpfhQuantaPerUnit);
   }
 }
 

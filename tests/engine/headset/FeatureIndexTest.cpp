@@ -1,6 +1,6 @@
-// The FPFH index: exact in 33 dimensions without a projection; with the principal-axes
-// projection and re-ranking it finds the exact nearest descriptor for nearly every query of real
-// FPFH descriptors.
+// The FPFH index over pack (byte) descriptors: exact in 33 dimensions without a projection; with
+// the principal-axes projection and re-ranking it finds the exact nearest descriptor for nearly
+// every query of real FPFH descriptors.
 
 #include <gtest/gtest.h>
 
@@ -51,14 +51,16 @@ float bruteNearest(const std::vector<float>& data, const float* q) {
 }
 
 TEST(FeatureIndex, ExactWithoutProjectionNearlyExactWithIt) {
-  const std::vector<float> model = roomDescriptors(1), queries = roomDescriptors(2);
+  // The model side as a pack stores it (one byte per bin), the queries as a scan computes them.
+  const QuantizedFpfh model = quantizeFpfh(roomDescriptors(1));
+  const std::vector<float> modelValues = dequantizeFpfh(model), queries = roomDescriptors(2);
   const FeatureIndex exact({&model});
   const FeatureIndex projected({&model}, principalAxes({&model}, 10), 8);
   std::vector<FeatureIndex::Hit> hits;
   int exactAgree = 0, projectedAgree = 0, n = 0;
   for (std::size_t r = 0; r < queries.size() / kFpfhBins; r += 7, ++n) {
     const float* q = &queries[r * kFpfhBins];
-    const float truth = bruteNearest(model, q);
+    const float truth = bruteNearest(modelValues, q);
     const auto same = [&](float d) { return d <= truth * 1.0001f + 1e-6f; };
     exact.nearest(q, 1, 0.0f, hits);
     exactAgree += same(hits.at(0).squaredDistance) ? 1 : 0;
