@@ -62,7 +62,7 @@ SessionRegistration registerFusedScan(const RegistrationModel& model, FusedScan 
   out.fused = std::move(fused);
   out.fuseSeconds = fuseSeconds;
   progress.update("describing the scan", 0.0);
-  out.scan = prepareScan(out.fused.points, out.fused.viewpoints, model.pack().parameters);
+  out.scan = prepareScan(out.fused.points, out.fused.viewpoints, model.pack().parameters, options);
   out.result = model.registerScan(out.scan, options, progress);
   return out;
 }
@@ -80,7 +80,9 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
         {"workspace", c.workspace},
         {"name", QString::fromStdString(pack.workspaces[std::size_t(c.workspace)].name)},
         {"coarseFitness", c.coarseFitness},
-        {"fineFitness", c.fineFitness}});
+        {"fineFitness", c.fineFitness},
+        {"fineCoverage", c.fineCoverage},
+        {"fineScore", c.fineScore}});
   }
   QJsonArray missing;
   for (double h : s.fused.missingHeadingsDeg(FusionOptions{}.sectorMinPoints)) missing.append(h);

@@ -183,7 +183,8 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     const Simulation& simulated = sweep.simulation;
     const FusedScan& fused = sweep.fused;
     const auto start = std::chrono::steady_clock::now();
-    const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
+    const PreparedScan scan =
+        prepareScan(fused.points, fused.viewpoints, pack.parameters, request.options);
     const RegistrationResult r = engine.registerScan(scan, request.options);
     TrialOutcome o;
     o.milliseconds =

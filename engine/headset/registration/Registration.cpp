@@ -103,7 +103,7 @@ const char* registrationStatusName(RegistrationStatus status) {
 }
 
 PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
-                         const PackParameters& parameters) {
+                         const PackParameters& parameters, const RegistrationOptions& options) {
   const auto start = Clock::now();
   if (points.size() != viewpoints.size())
     throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per scan point is needed");
@@ -117,7 +117,8 @@ PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec
   scan.inputPoints = points.size();
   scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, false);
   scan.fine = buildFeatureCloud(p, v, float(parameters.fineM), parameters, true);
-  scan.coarse = buildFeatureCloud(p, v, float(parameters.coarseM), parameters, true);
+  scan.coarse = buildFeatureCloud(p, v, float(parameters.coarseM), parameters,
+                                  options.coarseStage && !options.coarseFromFineFeatures);
   scan.seconds = secondsSince(start);
   return scan;
 }
@@ -279,15 +280,32 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
 
   const auto fineStart = Clock::now();
 
+  // Candidates are ranked two-sided, as the final score does: the scan must lie on the room
+  // and the room around the headset must be in the scan (a partial match to a larger or
+  // emptier room explains the scan but not the other way round).
+  const float fineDistance = o.inlierFactor * float(pack_.parameters.fineM);
+  const RadiusGrid scanFineGrid(scan.fine.points, fineDistance);
+  const Vec3f scanCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
   tbb::parallel_for(std::size_t(0), toFine.size(), [&](std::size_t k) {
     const std::size_t w = toFine[k];
     const Workspace& ws = *workspaces_[w];
     fine[w] = runStage(scan.fine, matchInto(scan.fine, fineSources, *ws.fineIndex, o), *ws.fine,
-                       scan.fine.points, *ws.fineGrid, o.inlierFactor * ws.fine->voxelM,
-                       o.fineIterations, o, o.seed + 2 * w + 1);
-    candidates[w].fineFitness = fine[w].fitness;
+                       scan.fine.points, *ws.fineGrid, fineDistance, o.fineIterations, o,
+                       o.seed + 2 * w + 1);
+    RegistrationCandidate& c = candidates[w];
+    c.fineFitness = fine[w].fitness;
+    if (c.fineFitness > 0) {
+      const Eigen::Matrix4f toScan = fine[w].best.matrix().inverse();
+      std::vector<Vec3f> room(ws.fine->points.size());
+      for (std::size_t i = 0; i < room.size(); ++i)
+        room[i] = transformPoint(toScan, ws.fine->points[i]);
+      c.fineCoverage = coverageOf(room, scanFineGrid, scanCentre, o.coverageGateM, fineDistance);
+      const double sum = c.fineFitness + c.fineCoverage;
+      c.fineScore = sum > 0 ? 2 * c.fineFitness * c.fineCoverage / sum : 0.0;
+    }
   });
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    if (a.fineScore != b.fineScore) return a.fineScore > b.fineScore;
     return a.fineFitness != b.fineFitness ? a.fineFitness > b.fineFitness
                                           : a.coarseFitness > b.coarseFitness;
   });
@@ -302,7 +320,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   for (float f : o.icpRadiusFactors) icp.phases.push_back({f * baseM, o.icpIterationsPerPhase});
   const float fitDistance = o.inlierFactor * baseM;
   // The sweep centre (the headset's first position) in the levelled scan frame.
-  const Vec3f sweepCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
+  const Vec3f& sweepCentre = scanCentre;
   const float tightDistance =
       o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.back() * baseM;
   // Scores use a strided subset of the base scan (their sampling error stays under 1 %).
@@ -316,21 +334,26 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   // The dense base level of each workspace that is refined: read (when it is not in memory)
   // and gridded once per registration, before the refinements that share it.
   std::vector<std::unique_ptr<BaseLevel>> bases(count);
+  SightLineOptions sightLines;  // stepped and blocked at the base spacing
+  sightLines.stepM = sightLines.radiusM = baseM;
   const auto scoreAt = [&](int w, const Eigen::Matrix4f& pose) {
     Refined r;
     r.workspace = w;
     const BaseLevel& base = *bases[std::size_t(w)];
     r.pose = pose;
-    std::tie(r.fitness, r.rmse) = fitnessOf(scoreSource, r.pose, *base.grid, fitDistance);
+    const Fitness fit = fitnessOf(scoreSource, r.pose, *base.grid, fitDistance, tightDistance);
+    r.fitness = fit.share;
+    r.rmse = fit.rmse;
     // The score that decides between candidates is two-sided and tight: the scan must lie on
     // the model (within the last ICP radius) and the model around the headset must be seen.
-    r.tightFitness = shareWithin(scoreSource, r.pose, *base.grid, tightDistance);
+    r.tightFitness = fit.tightShare;
     std::vector<Vec3f> moved(scoreSource.size());
     for (std::size_t i = 0; i < moved.size(); ++i)
       moved[i] = transformPoint(r.pose, scoreSource[i]);
     const RadiusGrid scanGrid(moved, tightDistance);
-    r.coverage = coverageOf(base.level->points, scanGrid, transformPoint(r.pose, sweepCentre),
-                            o.coverageGateM, tightDistance);
+    r.coverage = visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
+                                 scanGrid, transformPoint(r.pose, sweepCentre), o.coverageGateM,
+                                 tightDistance, o.coverageSamples, sightLines);
     const double sum = r.tightFitness + r.coverage;
     r.score = sum > 0 ? 2 * r.tightFitness * r.coverage / sum : 0.0;
     return r;
@@ -342,6 +365,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     // fix six unknowns well); wide phases pair it with the fine model, the narrow ones with the
     // dense base model. The winner is polished afterwards with the whole base scan.
     IcpOptions wide, narrow;
+    wide.convergence = narrow.convergence = o.icpConvergence;
     for (const IcpPhase& phase : icp.phases)
       (phase.radiusM > 2.0f * baseM ? wide : narrow).phases.push_back(phase);
     Eigen::Matrix4f pose = start.matrix();
@@ -379,13 +403,62 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
                    [](const Refined& x, const Refined& y) { return x.score > y.score; });
   const Refined leader = refined.front();
 
+  // The other poses worth a look in the leader's room: RANSAC's best distinct pose there, and
+  // the leader turned about the room's centre.
+  struct Alternative {
+    YawPose start;
+    bool fromRansac = false;
+  };
+  std::vector<Alternative> alternatives;
+  const StagePose& winner = fine[std::size_t(leader.workspace)];
+  if (winner.ransac.runnerUp.inliers > 0) alternatives.push_back({winner.runnerUp, true});
+  {
+    const PackWorkspace& room = pack_.workspaces[std::size_t(leader.workspace)];
+    const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
+    // Quarter turns only matter for a room about as wide as it is deep.
+    const Vec3f extent = room.boundsMax - room.boundsMin;
+    const bool squarish =
+        std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
+    for (int quarter = 1; quarter <= 3; ++quarter) {
+      if (quarter != 2 && !squarish) continue;
+      Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+      turn.topLeftCorner<3, 3>() =
+          Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
+      turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
+      const Eigen::Matrix4f startPose = turn * leader.pose;
+      YawPose start;
+      start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
+      start.translation = startPose.topRightCorner<3, 1>();
+      alternatives.push_back({start, false});
+    }
+  }
+  // A turned start that explains less than half of what the leader explains within the widest
+  // ICP radius cannot tie with it after ICP (a symmetric room's turned pose explains nearly as
+  // much); only the others are refined.
+  const Workspace& leaderRoom = *workspaces_[std::size_t(leader.workspace)];
+  const std::vector<Vec3f> screenSource = stridedSubset(scan.fine.points, o.screenSourcePoints);
+  const float screenDistance =
+      o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.front() * baseM;
+  const double leaderShare =
+      shareWithin(screenSource, leader.pose, *leaderRoom.fineGrid, screenDistance);
+  std::vector<const Alternative*> worthRefining;
+  for (const Alternative& alternative : alternatives) {
+    if (alternative.fromRansac) {  // matched by features on its own: always refined
+      worthRefining.push_back(&alternative);
+      continue;
+    }
+    const double share =
+        shareWithin(screenSource, alternative.start.matrix(), *leaderRoom.fineGrid, screenDistance);
+    if (share >= 0.5 * leaderShare) worthRefining.push_back(&alternative);
+  }
+
   // Then, side by side: the polish of the leader (its narrow phases again with the whole base
-  // scan), the best other pose RANSAC found in its room, and the symmetry test (the leader
-  // turned by 90, 180 and 270 degrees about the room's centre: a room that looks the same
-  // turned, an empty rectangle or a square hall, must not come out confident).
+  // scan) and the alternatives (a room that looks the same turned, an empty rectangle or a
+  // square hall, must not come out confident).
   std::vector<std::function<Refined()>> tasks;
   tasks.push_back([&] {
     IcpOptions narrow;
+    narrow.convergence = o.icpConvergence;
     for (const IcpPhase& phase : icp.phases)
       if (phase.radiusM <= 2.0f * baseM)
         narrow.phases.push_back({phase.radiusM, o.polishIterationsPerPhase});
@@ -396,32 +469,8 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
                                    *base.grid, leader.pose, narrow)
                        .transform);
   });
-  const StagePose& winner = fine[std::size_t(leader.workspace)];
-  const bool hasSameRoomAlternative = winner.ransac.runnerUp.inliers > 0;
-  if (hasSameRoomAlternative)
-    tasks.push_back([&] { return refine(leader.workspace, winner.runnerUp); });
-  {
-    const PackWorkspace& room = pack_.workspaces[std::size_t(leader.workspace)];
-    const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
-    // Quarter turns only matter for a room about as wide as it is deep.
-    const Vec3f extent = room.boundsMax - room.boundsMin;
-    const bool squarish =
-        std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
-    for (int quarter = 1; quarter <= 3; ++quarter) {
-      if (quarter != 2 && !squarish) continue;
-      tasks.push_back([&, quarter, centre] {
-        Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
-        turn.topLeftCorner<3, 3>() =
-            Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
-        turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
-        const Eigen::Matrix4f startPose = turn * leader.pose;
-        YawPose start;
-        start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
-        start.translation = startPose.topRightCorner<3, 1>();
-        return refine(leader.workspace, start);
-      });
-    }
-  }
+  for (const Alternative* alternative : worthRefining)
+    tasks.push_back([&, alternative] { return refine(leader.workspace, alternative->start); });
   std::vector<Refined> outcomes(tasks.size());
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) { outcomes[i] = tasks[i](); });
 
@@ -432,11 +481,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     runner = refined[1];
     runnerKind = "other room";
   }
-  std::size_t next = 1;
-  if (hasSameRoomAlternative) {
-    Refined& same = outcomes[next++];
-    if (same.score > best.score) std::swap(same, best);
-  }
+  // RANSAC's other pose may turn out the better one once refined.
+  if (!worthRefining.empty() && worthRefining.front()->fromRansac && outcomes[1].score > best.score)
+    std::swap(outcomes[1], best);
   for (std::size_t i = 1; i < outcomes.size(); ++i) {
     const Eigen::Matrix4f delta = best.pose.inverse() * outcomes[i].pose;
     const bool distinctPose =

@@ -26,8 +26,8 @@ struct RegistrationOptions {
   bool coarseStage = true;            ///< false: the precision stage runs on every workspace.
   bool edgeAware = true;              ///< Correspondences only from points with c > edgeTau.
   float featureSearchEpsilon = 0.0f;  ///< Approximate feature search (0: exact).
-  int featureDimensions = 10;  ///< Principal axes the fine feature index searches (0: all 33).
-  int featureRerank = 8;       ///< Projected candidates re-ranked by the full 33-bin distance.
+  int featureDimensions = 8;  ///< Principal axes the fine feature index searches (0: all 33).
+  int featureRerank = 4;      ///< Projected candidates re-ranked by the full 33-bin distance.
   /// Coarse stage on fine descriptors of coarse-spaced keypoints (false: the coarse level's own
   /// descriptors, as the reference method).
   bool coarseFromFineFeatures = true;
@@ -35,11 +35,13 @@ struct RegistrationOptions {
   float edgeTau = 0.075f;
   float inlierFactor = 1.5f;  ///< RANSAC and fitness inlier distance, x level voxel.
   std::vector<float> icpRadiusFactors = {3.0f, 3.0f, 1.2f, 0.5f};  ///< x base voxel.
-  int icpIterationsPerPhase = 12;
-  int icpSourcePoints = 4000;      ///< Scan points used to refine each candidate.
-  int polishSourcePoints = 30000;  ///< Base scan points of the winner's final narrow phases.
-  int polishIterationsPerPhase = 10;
+  int icpIterationsPerPhase = 8;
+  double icpConvergence = 5e-4;    ///< An ICP phase stops when its update (rad + m) is smaller.
+  int icpSourcePoints = 2000;      ///< Scan points used to refine each candidate.
+  int polishSourcePoints = 10000;  ///< Base scan points of the winner's final narrow phases.
+  int polishIterationsPerPhase = 6;
   int scoreSourcePoints = 15000;  ///< Base scan points used for fitness.
+  int screenSourcePoints = 2000;  ///< Fine scan points that screen same-room alternatives.
   double minFitness = 0.25;       ///< Below: failed.
   /// Below: failed. Calibrated on 50 simulated apartment sweeps (seed 7): every correct pose
   /// scored 0.606 or more, every wrong one 0.585 or less.
@@ -48,6 +50,7 @@ struct RegistrationOptions {
   /// scores within 3 % of the true one; near-identical lab rooms differ by 8 %.
   double minMargin = 0.1;
   float coverageGateM = 3.5f;  ///< Model points this close (horizontally) should be seen.
+  int coverageSamples = 1000;  ///< Model points tested for visibility and coverage.
   std::uint64_t seed = 1;
 };
 
@@ -62,9 +65,10 @@ struct PreparedScan {
 Eigen::Matrix4f levelFromWorld();
 
 /// `points` and `viewpoints` (the sensor position that saw each point) in the headset's world
-/// frame.
+/// frame. The coarse level gets descriptors only when `options` uses them (the reference coarse
+/// stage); otherwise it serves for scoring alone.
 PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
-                         const PackParameters& parameters);
+                         const PackParameters& parameters, const RegistrationOptions& options = {});
 
 enum class RegistrationStatus { Registered, Ambiguous, Failed };
 const char* registrationStatusName(RegistrationStatus status);
@@ -73,6 +77,8 @@ struct RegistrationCandidate {
   int workspace = -1;
   double coarseFitness = 0;
   double fineFitness = -1;  ///< -1 when the candidate did not reach the precision stage.
+  double fineCoverage = 0;  ///< Share of the room near the headset that the scan shows.
+  double fineScore = 0;     ///< Harmonic mean of the two: the precision stage's ranking.
 };
 
 struct RegistrationStage {
@@ -87,7 +93,8 @@ struct RegistrationResult {
   Eigen::Matrix4d T_bim_from_world = Eigen::Matrix4d::Identity();
   double fitness = 0;     ///< Share of base scan points within inlierFactor x base of the model.
   double inlierRmse = 0;  ///< Metres, over those points.
-  /// Share of the model within coverageGateM of the headset that the scan shows.
+  /// Share of the model visible from the headset (within coverageGateM, facing it, not hidden
+  /// behind other surfaces) that the scan shows.
   double coverage = 0;
   /// Harmonic mean of the tight fitness (within the last ICP radius) and the coverage: what
   /// decides between candidates.

@@ -18,12 +18,14 @@ double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose
   return double(inliers) / double(points.size());
 }
 
-std::pair<double, double> fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                                    const RadiusGrid& grid, float distanceM) {
-  if (points.empty()) return {0.0, 0.0};
-  std::size_t inliers = 0;
+Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                  const RadiusGrid& grid, float distanceM, float tightDistanceM) {
+  Fitness out;
+  if (points.empty()) return out;
+  std::size_t inliers = 0, tight = 0;
   double squared = 0;
   const float r2 = distanceM * distanceM;
+  const float t2 = tightDistanceM * tightDistanceM;
   for (const Vec3f& p : points) {
     float best = r2;
     bool found = false;
@@ -36,10 +38,14 @@ std::pair<double, double> fitnessOf(const std::vector<Vec3f>& points, const Eige
     if (found) {
       ++inliers;
       squared += best;
+      tight += best <= t2 ? 1 : 0;
     }
   }
-  return {double(inliers) / double(points.size()),
-          inliers ? std::sqrt(squared / double(inliers)) : 0.0};
+  const double n = double(points.size());
+  out.share = double(inliers) / n;
+  out.rmse = inliers ? std::sqrt(squared / double(inliers)) : 0.0;
+  out.tightShare = double(tight) / n;
+  return out;
 }
 
 double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanGrid,
@@ -53,6 +59,49 @@ double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanG
     seen += scanGrid.anyWithin(q, distanceM) ? 1 : 0;
   }
   return expected ? double(seen) / double(expected) : 0.0;
+}
+
+namespace {
+
+/// True when the line from `origin` to `end` crosses a model surface facing it, between nearM
+/// from the origin and marginM before the end.
+bool lineBlocked(const Vec3f& origin, const Vec3f& end, const SurfaceCloud& model,
+                 const SightLineOptions& options) {
+  const Vec3f line = end - origin;
+  const float length = line.norm();
+  if (length <= options.nearM + options.marginM) return false;
+  const Vec3f direction = line / length;
+  bool blocked = false;
+  for (float t = options.nearM; t < length - options.marginM && !blocked; t += options.stepM) {
+    model.grid.forEachWithin(origin + t * direction, options.radiusM, [&](std::uint32_t i, float) {
+      if (std::fabs(model.normals[i].dot(direction)) >= options.minFacing) blocked = true;
+    });
+  }
+  return blocked;
+}
+
+}  // namespace
+
+double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid, const Vec3f& origin,
+                       float rangeM, float distanceM, int samples,
+                       const SightLineOptions& options) {
+  std::vector<std::uint32_t> inRange;
+  const float r2 = rangeM * rangeM;
+  for (std::uint32_t i = 0; i < model.points.size(); ++i) {
+    const Vec3f toOrigin = origin - model.points[i];
+    // In range, and its surface turned toward the sensor.
+    if (toOrigin.squaredNorm() <= r2 && model.normals[i].dot(toOrigin) > 0) inRange.push_back(i);
+  }
+  const std::size_t stride =
+      std::max<std::size_t>(1, inRange.size() / std::size_t(std::max(1, samples)));
+  std::size_t visible = 0, seen = 0;
+  for (std::size_t k = 0; k < inRange.size(); k += stride) {
+    const Vec3f& q = model.points[inRange[k]];
+    if (lineBlocked(origin, q, model, options)) continue;
+    ++visible;
+    seen += scanGrid.anyWithin(q, distanceM) ? 1 : 0;
+  }
+  return visible ? double(seen) / double(visible) : 0.0;
 }
 
 std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count) {

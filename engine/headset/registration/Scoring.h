@@ -18,15 +18,43 @@ Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p);
 double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
                    const RadiusGrid& grid, float distanceM);
 
-/// Share of `points` (moved by `pose`) with a grid point within `distanceM`, and the RMS
-/// distance of those points to their nearest grid point.
-std::pair<double, double> fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                                    const RadiusGrid& grid, float distanceM);
+struct Fitness {
+  double share = 0;       ///< Of the points with a grid point within the distance.
+  double rmse = 0;        ///< RMS distance of those to their nearest grid point, metres.
+  double tightShare = 0;  ///< Of the points with a grid point within the tight distance.
+};
+
+/// How well `points` (moved by `pose`) lie on the grid's points, within `distanceM` and within
+/// `tightDistanceM` (<= distanceM), in one pass.
+Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                  const RadiusGrid& grid, float distanceM, float tightDistanceM);
 
 /// Share of the model points within `gateM` (horizontally) of `centre` that have a moved scan
 /// point within `distanceM`: how much of what the room should show the scan did show.
 double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanGrid,
                   const Vec3f& centre, float gateM, float distanceM);
+
+/// A model surface as registration sees it: points with unit normals and a grid over them.
+struct SurfaceCloud {
+  const std::vector<Vec3f>& points;
+  const std::vector<Vec3f>& normals;
+  const RadiusGrid& grid;
+};
+
+struct SightLineOptions {
+  float stepM = 0.075f;    ///< Sampling step along a sight line (the base voxel).
+  float radiusM = 0.075f;  ///< A model point this close to a sample blocks the line.
+  float marginM = 0.25f;   ///< Surfaces this close before the line's end do not block it.
+  float nearM = 0.3f;      ///< Samples closer than this to the sensor are skipped.
+  float minFacing = 0.3f;  ///< |cos| between the line and a blocking surface's normal.
+};
+
+/// Share of the model that the sensor at `origin` could see (within `rangeM`, facing it, and
+/// with a clear line of sight past the other model surfaces) that has a scan point within
+/// `distanceM` in `scanGrid` (model frame). About `samples` model points are tested.
+double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid, const Vec3f& origin,
+                       float rangeM, float distanceM, int samples,
+                       const SightLineOptions& options = {});
 
 /// Every `stride`-th point, with the stride chosen to keep about `count` points.
 std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count);

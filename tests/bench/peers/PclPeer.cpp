@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include <sys/resource.h>
-
 #include <nlohmann/json.hpp>
+
+#include "core/ProcessMemory.h"
 
 namespace {
 
@@ -127,9 +127,7 @@ int main(int argc, char** argv) {
   out["workspace"] = bestWorkspace;
   out["seconds"] = seconds;
   out["fitness"] = bestFraction;
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  out["peak_rss_mb"] = double(usage.ru_maxrss) / 1024.0;
+  out["peak_rss_mb"] = plumb::peakRssMb();
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) out["T"].push_back(pose(r, c));
   std::printf("%s\n", out.dump().c_str());

@@ -15,7 +15,6 @@ Prints one JSON object: method, workspace, T (16 numbers, row-major, target <- s
 seconds (registration only, loading excluded).
 """
 import json
-import resource
 import sys
 import time
 
@@ -39,6 +38,15 @@ def feature(folder, prefix):
     data = np.fromfile(f"{folder}/{prefix}_fpfh.f32", dtype="<f4").reshape(-1, 33)
     f.data = data.T.astype(np.float64)
     return f
+
+
+def peak_rss_mb():
+    """VmHWM: this process's own peak (ru_maxrss would include the parent it was forked from)."""
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024
+    return 0
 
 
 def main():
@@ -80,7 +88,7 @@ def main():
     print(json.dumps({"method": method, "workspace": w,
                       "T": np.asarray(icp.transformation).reshape(-1).tolist(),
                       "fitness": icp.fitness, "seconds": seconds,
-                      "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+                      "peak_rss_mb": peak_rss_mb()}))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,100 @@
+// The measures that rank registration candidates: fitness within two distances in one pass, and
+// coverage counted only over the model the sensor could see (in range, facing it, not hidden
+// behind another surface).
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "headset/registration/Scoring.h"
+
+namespace plumb {
+namespace {
+
+struct Surface {
+  std::vector<Vec3f> points, normals;
+  void face(Vec3f origin, Vec3f a, Vec3f b, Vec3f normal, float spacing) {
+    const int na = int(a.norm() / spacing), nb = int(b.norm() / spacing);
+    for (int i = 0; i <= na; ++i)
+      for (int j = 0; j <= nb; ++j) {
+        points.push_back(origin + a * (float(i) / float(na)) + b * (float(j) / float(nb)));
+        normals.push_back(normal);
+      }
+  }
+};
+
+/// A 6 x 4 x 2.8 m room, normals inward, with a free-standing partition at x = 3 (both faces)
+/// from y = 0 to 3: behind it, seen from x = 1.5, lies a part of the room the sensor cannot see.
+Surface partitionedRoom() {
+  Surface s;
+  const float d = 0.075f;
+  s.face({0, 0, 0}, {6, 0, 0}, {0, 4, 0}, {0, 0, 1}, d);
+  s.face({0, 0, 2.8f}, {6, 0, 0}, {0, 4, 0}, {0, 0, -1}, d);
+  s.face({0, 0, 0}, {6, 0, 0}, {0, 0, 2.8f}, {0, 1, 0}, d);
+  s.face({0, 4, 0}, {6, 0, 0}, {0, 0, 2.8f}, {0, -1, 0}, d);
+  s.face({0, 0, 0}, {0, 4, 0}, {0, 0, 2.8f}, {1, 0, 0}, d);
+  s.face({6, 0, 0}, {0, 4, 0}, {0, 0, 2.8f}, {-1, 0, 0}, d);
+  s.face({2.95f, 0, 0}, {0, 3, 0}, {0, 0, 2.8f}, {-1, 0, 0}, d);
+  s.face({3.05f, 0, 0}, {0, 3, 0}, {0, 0, 2.8f}, {1, 0, 0}, d);
+  return s;
+}
+
+TEST(Scoring, FitnessCountsBothDistancesInOnePass) {
+  const Surface room = partitionedRoom();
+  const RadiusGrid grid(room.points, 0.1f);
+  // Floor samples raised by 2 cm: inside 10 cm, outside the tight 1 cm.
+  std::vector<Vec3f> scan;
+  for (std::size_t i = 0; i < room.points.size() && scan.size() < 100; i += 7)
+    if (room.points[i].z() == 0.0f) scan.push_back(room.points[i] + Vec3f(0, 0, 0.02f));
+  ASSERT_EQ(scan.size(), 100u);
+  const Fitness fit = fitnessOf(scan, Eigen::Matrix4f::Identity(), grid, 0.1f, 0.01f);
+  EXPECT_DOUBLE_EQ(fit.share, 1.0);
+  EXPECT_DOUBLE_EQ(fit.tightShare, 0.0);
+  EXPECT_NEAR(fit.rmse, 0.02, 1e-4);
+  Eigen::Matrix4f lifted = Eigen::Matrix4f::Identity();
+  lifted(2, 3) = -0.02f;  // moved back onto the floor
+  EXPECT_DOUBLE_EQ(fitnessOf(scan, lifted, grid, 0.1f, 0.01f).tightShare, 1.0);
+}
+
+TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
+  const Surface room = partitionedRoom();
+  const RadiusGrid modelGrid(room.points, 0.1125f);
+  const SurfaceCloud model{room.points, room.normals, modelGrid};
+  const Vec3f sensor(1.5f, 2.0f, 1.6f);
+  // What a perfect scan from `sensor` shows: the model points with a clear line of sight
+  // (found by marching each line densely, independently of the function under test).
+  std::vector<Vec3f> scan;
+  std::size_t hidden = 0;
+  for (std::size_t i = 0; i < room.points.size(); ++i) {
+    const Vec3f& q = room.points[i];
+    if ((q - sensor).norm() > 3.5f || room.normals[i].dot(sensor - q) <= 0) continue;
+    // The partition hides whatever lies beyond x = 3 for lines crossing it below y = 3.
+    bool blocked = false;
+    if (q.x() > 3.1f) {
+      const float t = (2.95f - sensor.x()) / (q.x() - sensor.x());
+      const Vec3f at = sensor + t * (q - sensor);
+      blocked = at.y() >= 0 && at.y() <= 3.0f && at.z() >= 0 && at.z() <= 2.8f;
+    }
+    if (blocked)
+      ++hidden;
+    else
+      scan.push_back(q);
+  }
+  ASSERT_GT(hidden, 500u) << "the partition should hide part of the room";
+  const RadiusGrid scanGrid(scan, 0.0375f);
+  SightLineOptions lines;
+  const double full = visibleCoverage(model, scanGrid, sensor, 3.5f, 0.0375f, 4000, lines);
+  EXPECT_GT(full, 0.97) << "the hidden part must not count as missed";
+
+  // A scan missing the far wall's visible part covers less, by about that part's share.
+  std::vector<Vec3f> partial;
+  for (const Vec3f& p : scan)
+    if (p.y() > 0.01f) partial.push_back(p);
+  const RadiusGrid partialGrid(partial, 0.0375f);
+  const double less = visibleCoverage(model, partialGrid, sensor, 3.5f, 0.0375f, 4000, lines);
+  EXPECT_LT(less, full - 0.05);
+  EXPECT_GT(less, 0.3);
+}
+
+}  // namespace
+}  // namespace plumb
