@@ -12,6 +12,7 @@ add_library(plumb_app_core STATIC
   core/RegistrationBench.cpp
   core/SimulateJob.cpp
   core/SynthJob.cpp
+  core/WholeBuildingAblation.cpp
 )
 target_include_directories(plumb_app_core PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(plumb_app_core PUBLIC plumb_desktop Qt5::Core)

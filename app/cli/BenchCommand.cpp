@@ -9,6 +9,7 @@
 #include "cli/Commands.h"
 #include "core/IcpAblation.h"
 #include "core/RegistrationBench.h"
+#include "headset/common/AtomicFile.h"
 
 namespace plumb::cli {
 namespace {
@@ -19,15 +20,18 @@ QCommandLineOption valueOption(const char* name, const char* help, const QString
 }
 
 void printTable(const std::vector<MethodSummary>& methods, const QJsonObject& all) {
-  std::printf("%-8s %7s %9s %10s %10s %10s %10s %9s %9s %8s %9s\n", "method", "trials", "success",
+  std::printf("%-14s %7s %9s %10s %10s %10s %10s %9s %9s %8s %9s\n", "method", "trials", "success",
               "false-conf", "med t cm", "p95 t cm", "med r deg", "med ms", "p95 ms", "RSS MB",
               "ms ratio");
-  const double plumbMs =
-      all.value(QStringLiteral("plumb")).toObject().value(QStringLiteral("median_ms")).toDouble();
+  // Ratios are to the first method: Plumb (or the ablation standing in for it).
+  const double plumbMs = all.value(QString::fromStdString(methods.front().name))
+                             .toObject()
+                             .value(QStringLiteral("median_ms"))
+                             .toDouble();
   for (const MethodSummary& m : methods) {
     const QJsonObject s = all.value(QString::fromStdString(m.name)).toObject();
     const auto v = [&](const char* key) { return s.value(QLatin1String(key)).toDouble(); };
-    std::printf("%-8s %7.0f %8.1f%% %9.1f%% %10.2f %10.2f %10.3f %9.0f %9.0f %8.0f %8.1fx\n",
+    std::printf("%-14s %7.0f %8.1f%% %9.1f%% %10.2f %10.2f %10.3f %9.0f %9.0f %8.0f %8.1fx\n",
                 m.name.c_str(), v("trials"), 100 * v("success_rate"),
                 100 * v("false_confident_rate"), 100 * v("median_t_err_m"), 100 * v("p95_t_err_m"),
                 v("median_r_err_deg"), v("median_ms"), v("p95_ms"), v("peak_rss_mb"),
@@ -73,15 +77,25 @@ int benchCommand(const QStringList& arguments) {
   const QCommandLineOption noEdges(
       QStringLiteral("no-edge-aware"),
       QStringLiteral("Correspondences from every point (regular decimation only)."));
+  const QCommandLineOption noCoarse(
+      QStringLiteral("no-coarse-stage"),
+      QStringLiteral("Single-pass RANSAC: the precision stage on every workspace."));
+  const QCommandLineOption wholeBuilding(
+      QStringLiteral("whole-building"),
+      QStringLiteral(
+          "Instead of Plumb's stages: one RANSAC over the whole building as one cloud."));
+  const QCommandLineOption csv = valueOption(
+      "csv", "Also write the summary to FILE and every trial to FILE with .trials.csv.", {});
   const QCommandLineOption icpAblation(
       QStringLiteral("icp-ablation"),
       QStringLiteral("Instead: ICP radius schedules from low, medium and high initial errors."));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
-  parser.addOptions({pack, model, trials, seed, coarse, fine, candidates, epsilon, peers,
-                     peerTrials, memoryTrials, work, coarseLevel, noEdges, icpAblation, json,
-                     quiet});
+  parser.addOptions({pack,          model,      trials,      seed,    coarse,
+                     fine,          candidates, epsilon,     peers,   peerTrials,
+                     memoryTrials,  work,       coarseLevel, noEdges, noCoarse,
+                     wholeBuilding, csv,        icpAblation, json,    quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Benchmark registration on simulated sweeps."), exitCode))
@@ -132,6 +146,8 @@ int benchCommand(const QStringList& arguments) {
         float(numberOption(parser, QStringLiteral("feature-epsilon")));
     request.options.coarseFromFineFeatures = !parser.isSet(coarseLevel);
     request.options.edgeAware = !parser.isSet(noEdges);
+    request.options.coarseStage = !parser.isSet(noCoarse);
+    request.wholeBuilding = parser.isSet(wholeBuilding);
     for (const QString& p : parser.value(peers).split(QLatin1Char(','), Qt::SkipEmptyParts)) {
       if (p != QLatin1String("open3d") && p != QLatin1String("fgr") && p != QLatin1String("pcl"))
         throw Error(ErrorCode::InvalidArgument, {}, "--peers takes open3d, fgr and pcl");
@@ -147,6 +163,11 @@ int benchCommand(const QStringList& arguments) {
         runRegistrationTrials(request, consoleProgress(parser.isSet(quiet)));
     QJsonObject all;
     for (const MethodSummary& m : methods) all.insert(QString::fromStdString(m.name), m.json());
+    if (parser.isSet(csv)) {
+      const std::string path = parser.value(csv).toStdString();
+      writeFileAtomically(path, summaryCsv(methods));
+      writeFileAtomically(path + ".trials.csv", trialsCsv(methods));
+    }
     if (parser.isSet(json))
       printJson(QJsonObject{{"methods", all}});
     else

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "core/RegisterJob.h"
+#include "core/WholeBuildingAblation.h"
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "headset/capture/ScanFusion.h"
@@ -104,6 +105,41 @@ Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack) {
 
 }  // namespace
 
+std::string summaryCsv(const std::vector<MethodSummary>& methods) {
+  std::string out =
+      "method,trials,success_rate,false_confident_rate,median_t_err_m,p95_t_err_m,"
+      "median_r_err_deg,p95_r_err_deg,median_ms,p95_ms,peak_rss_mb\n";
+  for (const MethodSummary& m : methods) {
+    const QJsonObject s = m.json();
+    out += m.name;
+    for (const char* key :
+         {"trials", "success_rate", "false_confident_rate", "median_t_err_m", "p95_t_err_m",
+          "median_r_err_deg", "p95_r_err_deg", "median_ms", "p95_ms", "peak_rss_mb"})
+      out += "," + QString::number(s.value(QLatin1String(key)).toDouble(), 'g', 8).toStdString();
+    out += "\n";
+  }
+  return out;
+}
+
+std::string trialsCsv(const std::vector<MethodSummary>& methods) {
+  std::string out =
+      "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
+      "margin\n";
+  for (const MethodSummary& m : methods) {
+    for (std::size_t k = 0; k < m.trials.size(); ++k) {
+      const TrialOutcome& o = m.trials[k];
+      out += m.name + "," + std::to_string(k) + "," + std::to_string(o.room) + "," +
+             std::to_string(o.foundRoom) + "," + o.status;
+      for (double v : {o.translationErrorM, o.rotationErrorDeg, o.milliseconds})
+        out += "," + QString::number(v, 'g', 8).toStdString();
+      out += std::string(",") + (o.success ? "1" : "0") + "," + (o.falseConfident ? "1" : "0");
+      for (double v : {o.score, o.margin}) out += "," + QString::number(v, 'g', 6).toStdString();
+      out += "\n";
+    }
+  }
+  return out;
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -167,9 +203,13 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
   // The engine as the headset holds it: features in memory, dense levels read per candidate.
   const PackFile engineFile(request.packPath.toStdString(), registrationPackLoad(request.options));
   const RegistrationModel engine(engineFile.pack(), request.options, &engineFile);
+  std::unique_ptr<WholeBuildingRegistration> wholeBuilding;
+  if (request.wholeBuilding)
+    wholeBuilding = std::make_unique<WholeBuildingRegistration>(engineFile.pack(), request.options,
+                                                                &engineFile);
   std::mt19937_64 rng(request.seed);
   std::vector<MethodSummary> methods(1);
-  methods[0].name = "plumb";
+  methods[0].name = request.wholeBuilding ? "whole-building" : "plumb";
   for (const QString& peer : request.peers) {
     methods.emplace_back();
     methods.back().name = peer.toStdString();
@@ -185,7 +225,15 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     const auto start = std::chrono::steady_clock::now();
     const PreparedScan scan =
         prepareScan(fused.points, fused.viewpoints, pack.parameters, request.options);
-    const RegistrationResult r = engine.registerScan(scan, request.options);
+    RegistrationResult r;
+    if (wholeBuilding) {
+      const WholeBuildingRegistration::Result w = wholeBuilding->registerScan(scan);
+      r.status = RegistrationStatus::Registered;  // it answers with confidence
+      r.workspace = w.workspace;
+      r.T_bim_from_world = w.T_bim_from_world;
+    } else {
+      r = engine.registerScan(scan, request.options);
+    }
     TrialOutcome o;
     o.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -204,7 +252,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     o.success = r.status == RegistrationStatus::Registered && correct;
     o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
     out.trials.push_back(o);
-    if (k < request.memoryTrials && !request.plumbExecutable.isEmpty()) {
+    if (k < request.memoryTrials && !request.plumbExecutable.isEmpty() && !wholeBuilding) {
       progress.update("engine memory", double(k) / request.trials);
       const QString session = QDir(request.workFolder).filePath(QStringLiteral("session%1").arg(k));
       writeRecording(simulated.recording, session.toStdString());

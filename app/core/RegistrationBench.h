@@ -29,6 +29,9 @@ struct RegistrationBenchRequest {
   /// The first trials' recordings are also registered by `plumb register` in a process of its
   /// own (this executable), whose peak memory is the engine's.
   int memoryTrials = 3;
+  /// Ablation: the "plumb" method is replaced by one RANSAC over the whole building's merged
+  /// fine cloud (WholeBuildingRegistration), reported as "whole-building".
+  bool wholeBuilding = false;
   QString plumbExecutable;
 };
 
@@ -68,6 +71,10 @@ struct RandomSweep {
   FusedScan fused;
 };
 RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng);
+
+/// The summary (one row per method) and the trials (one row per method and trial) as CSV.
+std::string summaryCsv(const std::vector<MethodSummary>& methods);
+std::string trialsCsv(const std::vector<MethodSummary>& methods);
 
 /// The `q` quantile of `values` (linear between neighbours), 0 when empty.
 double quantile(std::vector<double> values, double q);

@@ -213,6 +213,45 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   }
 }
 
+TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
+  const std::string site = " --pack " + dir_->file("site.plumbpack") + " --model " +
+                           dir_->file("site/model.glb") + " --trials 2 --seed 3 -q";
+  const std::string csv = dir_->file("bench.csv");
+  const Result run = plumb("bench registration" + site + " --memory-trials 1 --json --work " +
+                               dir_->file("bench-work") + " --csv " + csv,
+                           *dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const QJsonObject plumbMethod =
+      json(run.out).value("methods").toObject().value("plumb").toObject();
+  for (const char* key : {"success_rate", "false_confident_rate", "median_ms", "p95_ms",
+                          "median_t_err_m", "median_r_err_deg", "peak_rss_mb"})
+    EXPECT_TRUE(plumbMethod.contains(key)) << key;
+  EXPECT_EQ(plumbMethod.value("trials").toInt(), 2);
+  // The engine's memory comes from a `plumb register` process of its own.
+  EXPECT_GT(plumbMethod.value("peak_rss_mb").toDouble(), 1.0);
+  std::ifstream summary(csv), trials(csv + ".trials.csv");
+  std::string header, row;
+  ASSERT_TRUE(std::getline(summary, header));
+  EXPECT_EQ(header.rfind("method,trials,success_rate,", 0), 0u) << header;
+  ASSERT_TRUE(std::getline(summary, row));
+  EXPECT_EQ(row.rfind("plumb,2,", 0), 0u) << row;
+  int trialRows = 0;
+  for (std::string line; std::getline(trials, line);) trialRows += line.rfind("plumb,", 0) == 0;
+  EXPECT_EQ(trialRows, 2);
+
+  // The whole-building ablation stands in for Plumb's stages.
+  const Result whole = plumb("bench registration" + site + " --whole-building --json", *dir_);
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_EQ(json(whole.out)
+                .value("methods")
+                .toObject()
+                .value("whole-building")
+                .toObject()
+                .value("trials")
+                .toInt(),
+            2);
+}
+
 TEST_F(Cli, TruncatedRecordingIsRefusedWithTheFileName) {
   const std::string session = dir_->file("session-cut");
   ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +

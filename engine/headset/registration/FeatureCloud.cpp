@@ -8,7 +8,7 @@ namespace plumb {
 
 FeatureCloud buildFeatureCloud(const std::vector<Vec3f>& points,
                                const std::vector<Vec3f>& viewpoints, float voxelM,
-                               const PackParameters& parameters, bool withFeatures) {
+                               const PackParameters& parameters, CloudContent content) {
   FeatureCloud out;
   out.voxelM = voxelM;
   const std::vector<std::uint32_t> kept = voxelDecimate(points, voxelM);
@@ -19,13 +19,14 @@ FeatureCloud buildFeatureCloud(const std::vector<Vec3f>& points,
     out.points.push_back(points[k]);
     keptViewpoints.push_back(viewpoints[k]);
   }
+  if (content == CloudContent::Points) return out;
   NormalOptions normals;
   normals.radiusM = float(parameters.normalRadiusFactor) * voxelM;
   normals.maxNeighbors = std::size_t(parameters.normalMaxNeighbors);
   NormalEstimate estimate = estimateNormals(out.points, keptViewpoints, normals);
   out.normals = std::move(estimate.normals);
   out.surfaceVariation = std::move(estimate.surfaceVariation);
-  if (withFeatures) {
+  if (content == CloudContent::NormalsAndFpfh) {
     out.fpfh = computeFpfh(out.points, out.normals,
                            FpfhOptions{float(parameters.fpfhRadiusFactor) * voxelM});
   }

@@ -18,11 +18,15 @@ struct FeatureCloud {
   std::vector<float> surfaceVariation;  ///< Per point (scan side only).
 };
 
+/// What buildFeatureCloud computes beyond the decimated points.
+enum class CloudContent { Points, Normals, NormalsAndFpfh };
+
 /// Decimates `points` (with one viewpoint each: the sensor position that saw it) on a voxel
-/// grid of `voxelM`, estimates normals oriented toward the viewpoints with the pack's normal
-/// parameters, and, when `withFeatures`, FPFH with the pack's FPFH radius factor.
+/// grid of `voxelM`; then, as `content` asks, estimates normals (and surface variation)
+/// oriented toward the viewpoints with the pack's normal parameters, and FPFH with the pack's
+/// FPFH radius factor.
 FeatureCloud buildFeatureCloud(const std::vector<Vec3f>& points,
                                const std::vector<Vec3f>& viewpoints, float voxelM,
-                               const PackParameters& parameters, bool withFeatures);
+                               const PackParameters& parameters, CloudContent content);
 
 }  // namespace plumb

@@ -115,10 +115,14 @@ PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec
   }
   PreparedScan scan;
   scan.inputPoints = points.size();
-  scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, false);
-  scan.fine = buildFeatureCloud(p, v, float(parameters.fineM), parameters, true);
+  // The base level serves only as ICP source and for scoring: no normals needed.
+  scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, CloudContent::Points);
+  scan.fine =
+      buildFeatureCloud(p, v, float(parameters.fineM), parameters, CloudContent::NormalsAndFpfh);
   scan.coarse = buildFeatureCloud(p, v, float(parameters.coarseM), parameters,
-                                  options.coarseStage && !options.coarseFromFineFeatures);
+                                  options.coarseStage && !options.coarseFromFineFeatures
+                                      ? CloudContent::NormalsAndFpfh
+                                      : CloudContent::Points);
   scan.seconds = secondsSince(start);
   return scan;
 }
@@ -217,7 +221,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     result.reason = "the scan or the pack is empty";
     return result;
   }
-  const std::vector<std::uint32_t> coarseSources = correspondenceSources(scan.coarse, o);
+  const std::vector<std::uint32_t> coarseSources = o.coarseFromFineFeatures
+                                                       ? std::vector<std::uint32_t>{}
+                                                       : correspondenceSources(scan.coarse, o);
   const std::vector<std::uint32_t> fineSources = correspondenceSources(scan.fine, o);
   // Coarse keypoints: the fine edge points thinned to one per coarse voxel, described with the
   // fine features (the coarse-level descriptors of a partial scan, 1.5 m wide, do not match the
@@ -334,6 +340,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   // The dense base level of each workspace that is refined: read (when it is not in memory)
   // and gridded once per registration, before the refinements that share it.
   std::vector<std::unique_ptr<BaseLevel>> bases(count);
+  // The whole base scan, gridded once in its own frame, answers whether the scan shows a
+  // model point.
+  const RadiusGrid scanBaseGrid(scan.base.points, tightDistance);
   SightLineOptions sightLines;  // stepped and blocked at the base spacing
   sightLines.stepM = sightLines.radiusM = baseM;
   const auto scoreAt = [&](int w, const Eigen::Matrix4f& pose) {
@@ -347,13 +356,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     // The score that decides between candidates is two-sided and tight: the scan must lie on
     // the model (within the last ICP radius) and the model around the headset must be seen.
     r.tightFitness = fit.tightShare;
-    std::vector<Vec3f> moved(scoreSource.size());
-    for (std::size_t i = 0; i < moved.size(); ++i)
-      moved[i] = transformPoint(r.pose, scoreSource[i]);
-    const RadiusGrid scanGrid(moved, tightDistance);
-    r.coverage = visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
-                                 scanGrid, transformPoint(r.pose, sweepCentre), o.coverageGateM,
-                                 tightDistance, o.coverageSamples, sightLines);
+    r.coverage =
+        visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
+                        scanBaseGrid, r.pose.inverse(), transformPoint(r.pose, sweepCentre),
+                        o.coverageGateM, tightDistance, o.coverageSamples, sightLines);
     const double sum = r.tightFitness + r.coverage;
     r.score = sum > 0 ? 2 * r.tightFitness * r.coverage / sum : 0.0;
     return r;

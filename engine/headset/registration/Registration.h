@@ -40,7 +40,7 @@ struct RegistrationOptions {
   int icpSourcePoints = 2000;      ///< Scan points used to refine each candidate.
   int polishSourcePoints = 10000;  ///< Base scan points of the winner's final narrow phases.
   int polishIterationsPerPhase = 6;
-  int scoreSourcePoints = 15000;  ///< Base scan points used for fitness.
+  int scoreSourcePoints = 8000;   ///< Base scan points used for fitness.
   int screenSourcePoints = 2000;  ///< Fine scan points that screen same-room alternatives.
   double minFitness = 0.25;       ///< Below: failed.
   /// Below: failed. Calibrated on 50 simulated apartment sweeps (seed 7): every correct pose

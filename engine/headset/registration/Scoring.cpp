@@ -82,9 +82,9 @@ bool lineBlocked(const Vec3f& origin, const Vec3f& end, const SurfaceCloud& mode
 
 }  // namespace
 
-double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid, const Vec3f& origin,
-                       float rangeM, float distanceM, int samples,
-                       const SightLineOptions& options) {
+double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
+                       const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
+                       float distanceM, int samples, const SightLineOptions& options) {
   std::vector<std::uint32_t> inRange;
   const float r2 = rangeM * rangeM;
   for (std::uint32_t i = 0; i < model.points.size(); ++i) {
@@ -99,7 +99,7 @@ double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid, co
     const Vec3f& q = model.points[inRange[k]];
     if (lineBlocked(origin, q, model, options)) continue;
     ++visible;
-    seen += scanGrid.anyWithin(q, distanceM) ? 1 : 0;
+    seen += scanGrid.anyWithin(transformPoint(scanFromModel, q), distanceM) ? 1 : 0;
   }
   return visible ? double(seen) / double(visible) : 0.0;
 }

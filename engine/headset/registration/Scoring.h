@@ -51,10 +51,11 @@ struct SightLineOptions {
 
 /// Share of the model that the sensor at `origin` could see (within `rangeM`, facing it, and
 /// with a clear line of sight past the other model surfaces) that has a scan point within
-/// `distanceM` in `scanGrid` (model frame). About `samples` model points are tested.
-double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid, const Vec3f& origin,
-                       float rangeM, float distanceM, int samples,
-                       const SightLineOptions& options = {});
+/// `distanceM` in `scanGrid`, which is in the scan frame: `scanFromModel` maps model points
+/// into it. About `samples` model points are tested.
+double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
+                       const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
+                       float distanceM, int samples, const SightLineOptions& options = {});
 
 /// Every `stride`-th point, with the stride chosen to keep about `count` points.
 std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count);

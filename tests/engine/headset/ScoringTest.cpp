@@ -83,7 +83,8 @@ TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
   ASSERT_GT(hidden, 500u) << "the partition should hide part of the room";
   const RadiusGrid scanGrid(scan, 0.0375f);
   SightLineOptions lines;
-  const double full = visibleCoverage(model, scanGrid, sensor, 3.5f, 0.0375f, 4000, lines);
+  const double full = visibleCoverage(model, scanGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
+                                      0.0375f, 4000, lines);
   EXPECT_GT(full, 0.97) << "the hidden part must not count as missed";
 
   // A scan missing the far wall's visible part covers less, by about that part's share.
@@ -91,7 +92,8 @@ TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
   for (const Vec3f& p : scan)
     if (p.y() > 0.01f) partial.push_back(p);
   const RadiusGrid partialGrid(partial, 0.0375f);
-  const double less = visibleCoverage(model, partialGrid, sensor, 3.5f, 0.0375f, 4000, lines);
+  const double less = visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
+                                      0.0375f, 4000, lines);
   EXPECT_LT(less, full - 0.05);
   EXPECT_GT(less, 0.3);
 }
