@@ -209,6 +209,21 @@ StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& 
   return out;
 }
 
+/// The share of `room` (model points) near the headset that the scan shows in `pose`, and its
+/// harmonic mean with `fitness`: the two-sided ranking of a stage's candidates (a partial match
+/// to a larger or emptier room explains the scan, but the scan does not explain that room).
+std::pair<double, double> twoSided(double fitness, const YawPose& pose,
+                                   const std::vector<Vec3f>& room, const RadiusGrid& scanGrid,
+                                   const Vec3f& scanCentre, float gateM, float distanceM) {
+  if (fitness <= 0) return {0.0, 0.0};
+  const Eigen::Matrix4f toScan = pose.matrix().inverse();
+  std::vector<Vec3f> moved(room.size());
+  for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = transformPoint(toScan, room[i]);
+  const double coverage = coverageOf(moved, scanGrid, scanCentre, gateM, distanceM);
+  const double sum = fitness + coverage;
+  return {coverage, sum > 0 ? 2 * fitness * coverage / sum : 0.0};
+}
+
 }  // namespace
 
 RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
@@ -253,6 +268,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
                 "the coarse-level descriptors were not indexed: build the model with the same "
                 "options");
   }
+  const Vec3f scanCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
       const Workspace& ws = *workspaces_[w];
@@ -286,12 +302,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
 
   const auto fineStart = Clock::now();
 
-  // Candidates are ranked two-sided, as the final score does: the scan must lie on the room
-  // and the room around the headset must be in the scan (a partial match to a larger or
-  // emptier room explains the scan but not the other way round).
+  // Candidates are ranked two-sided, as the final score does.
   const float fineDistance = o.inlierFactor * float(pack_.parameters.fineM);
   const RadiusGrid scanFineGrid(scan.fine.points, fineDistance);
-  const Vec3f scanCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
   tbb::parallel_for(std::size_t(0), toFine.size(), [&](std::size_t k) {
     const std::size_t w = toFine[k];
     const Workspace& ws = *workspaces_[w];
@@ -300,15 +313,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
                        o.seed + 2 * w + 1);
     RegistrationCandidate& c = candidates[w];
     c.fineFitness = fine[w].fitness;
-    if (c.fineFitness > 0) {
-      const Eigen::Matrix4f toScan = fine[w].best.matrix().inverse();
-      std::vector<Vec3f> room(ws.fine->points.size());
-      for (std::size_t i = 0; i < room.size(); ++i)
-        room[i] = transformPoint(toScan, ws.fine->points[i]);
-      c.fineCoverage = coverageOf(room, scanFineGrid, scanCentre, o.coverageGateM, fineDistance);
-      const double sum = c.fineFitness + c.fineCoverage;
-      c.fineScore = sum > 0 ? 2 * c.fineFitness * c.fineCoverage / sum : 0.0;
-    }
+    std::tie(c.fineCoverage, c.fineScore) =
+        twoSided(c.fineFitness, fine[w].best, ws.fine->points, scanFineGrid, scanCentre,
+                 o.coverageGateM, fineDistance);
   });
   std::stable_sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
     if (a.fineScore != b.fineScore) return a.fineScore > b.fineScore;
