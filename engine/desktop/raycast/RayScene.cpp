@@ -37,23 +37,36 @@ Vec3f closestPointOnTriangle(const Vec3f& p, const Vec3f& a, const Vec3f& b, con
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+/// Triangles this much farther than the nearest still count as as near (coincident faces).
+constexpr float kTieM = 1e-4f;
+
 struct ClosestQueryState {
   const TriangleMesh* mesh;
   ClosestPoint* result;
+  int bestSide = 0;
+  /// Sides (+1 front, -1 back) seen among triangles within kTieM of the best so far.
+  std::vector<std::pair<float, int>> near;
 };
 
 bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   auto* state = static_cast<ClosestQueryState*>(args->userPtr);
   const Triangle& t = state->mesh->triangles[args->primID];
   const Vec3f q(args->query->x, args->query->y, args->query->z);
-  const Vec3f p = closestPointOnTriangle(q, state->mesh->vertices[t[0]],
-                                         state->mesh->vertices[t[1]], state->mesh->vertices[t[2]]);
+  const Vec3f& a = state->mesh->vertices[t[0]];
+  const Vec3f& b = state->mesh->vertices[t[1]];
+  const Vec3f& c = state->mesh->vertices[t[2]];
+  const Vec3f p = closestPointOnTriangle(q, a, b, c);
   const float d = (p - q).norm();
-  if (d < args->query->radius) {
-    args->query->radius = d;
+  if (d >= args->query->radius) return false;
+  const float along = (b - a).cross(c - a).dot(q - p);
+  const int side = along > 0 ? 1 : along < 0 ? -1 : 0;
+  state->near.emplace_back(d, side);
+  if (d < state->result->distance) {
     state->result->point = p;
     state->result->distance = d;
     state->result->triangle = args->primID;
+    state->bestSide = side;
+    args->query->radius = d + kTieM;
     return true;
   }
   return false;
@@ -158,7 +171,7 @@ bool RayScene::occluded(const Vec3f& origin, const Vec3f& direction, float maxDi
 
 ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
   ClosestPoint result;
-  ClosestQueryState state{&mesh_, &result};
+  ClosestQueryState state{&mesh_, &result, 0, {}};
   RTCPointQuery pq;
   pq.x = query.x();
   pq.y = query.y();
@@ -168,6 +181,9 @@ ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &pq, &context, nullptr, &state);
+  for (const auto& [d, side] : state.near)
+    if (d <= result.distance + kTieM && side != 0 && side != state.bestSide)
+      result.opposedTie = true;
   return result;
 }
 

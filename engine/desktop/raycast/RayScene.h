@@ -31,6 +31,9 @@ struct ClosestPoint {
   Vec3f point = Vec3f::Zero();
   float distance = std::numeric_limits<float>::infinity();
   std::uint32_t triangle = kNoTriangle;
+  /// Another triangle as near (within 0.1 mm) sees the query from its other side: coincident
+  /// faces, such as a wall standing on a slab, where the side of the query is ambiguous.
+  bool opposedTie = false;
   bool found() const { return triangle != kNoTriangle; }
 };
 

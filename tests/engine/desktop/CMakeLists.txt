@@ -7,3 +7,4 @@ plumb_test(desktop_prepare_shared_test integration SOURCES PrepareSharedModelsTe
 plumb_test(desktop_synth_test unit SOURCES synth/BuildingSynthTest.cpp synth/SynthWritersTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_prepare_synth_test integration SOURCES PrepareSynthTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_sim_test unit SOURCES sim/LongThrowModelTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_deviation_test unit SOURCES DeviationCloudCompareTest.cpp LIBS plumb_desktop)
