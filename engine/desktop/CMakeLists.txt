@@ -8,6 +8,7 @@ add_library(plumb_desktop STATIC
   eval/AdjustedRandIndex.cpp
   eval/RoomTruth.cpp
   eval/WorkspaceScore.cpp
+  deviation/ElementReview.cpp
   deviation/PointDeviation.cpp
   export/PlyExport.cpp
   import/AssimpReader.cpp
