@@ -9,6 +9,7 @@ add_library(plumb_app_core STATIC
   core/PrepareJob.cpp
   core/ProcessMemory.cpp
   core/RegisterJob.cpp
+  core/ReviewJob.cpp
   core/RegistrationBench.cpp
   core/SimulateJob.cpp
   core/SynthJob.cpp
@@ -28,6 +29,7 @@ add_executable(plumb
   cli/InspectCommand.cpp
   cli/PrepareCommand.cpp
   cli/RegisterCommand.cpp
+  cli/ReviewCommand.cpp
   cli/SimulateCommand.cpp
   cli/SynthCommand.cpp
 )

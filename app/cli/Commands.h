@@ -13,6 +13,7 @@ int exportCommand(const QStringList& arguments);
 int demoCommand(const QStringList& arguments);
 int simulateCommand(const QStringList& arguments);
 int registerCommand(const QStringList& arguments);
+int reviewCommand(const QStringList& arguments);
 int benchCommand(const QStringList& arguments);
 
 }  // namespace plumb::cli

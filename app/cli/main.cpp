@@ -23,6 +23,7 @@ void printUsage() {
       "  simulate --model M --pack P --room ID -o DIR\n"
       "                               simulate a HoloLens 2 depth sweep (StreamRecorder layout)\n"
       "  register --pack P --session DIR\n"
+      "  review --model M --pack P --session DIR [--csv F]\n"
       "                               find the room and pose of a recorded sweep\n"
       "  bench registration --pack P --model M --trials N\n"
       "                               success, errors and times on simulated sweeps\n"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
       {QStringLiteral("demo"), plumb::cli::demoCommand},
       {QStringLiteral("simulate"), plumb::cli::simulateCommand},
       {QStringLiteral("register"), plumb::cli::registerCommand},
+      {QStringLiteral("review"), plumb::cli::reviewCommand},
       {QStringLiteral("bench"), plumb::cli::benchCommand},
   };
   const auto it = commands.find(args[1]);

@@ -252,6 +252,36 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
             2);
 }
 
+TEST_F(Cli, ReviewWritesTheElementTable) {
+  const std::string session = dir_->file("review-session");
+  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
+                      dir_->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
+                  *dir_)
+                .status,
+            0);
+  const std::string csv = dir_->file("elements.csv");
+  const Result run = plumb("review --model " + dir_->file("site/model.glb") + " --pack " +
+                               dir_->file("site.plumbpack") + " --session " + session + " --csv " +
+                               csv + " --json -q",
+                           *dir_);
+  if (run.status == 2) {  // the sweep did not register: the review says so and writes nothing
+    EXPECT_NE(run.err.find("did not register"), std::string::npos) << run.err;
+    EXPECT_FALSE(std::filesystem::exists(csv));
+    return;
+  }
+  ASSERT_EQ(run.status, 0) << run.err;
+  const QJsonObject summary = json(run.out);
+  // The as-built is the model itself: observed elements are within tolerance, none flagged.
+  EXPECT_GT(summary.value("byStatus").toObject().value("within").toInt(), 0);
+  EXPECT_EQ(summary.value("flagged").toArray().size(), 0);
+  std::ifstream in(csv);
+  std::string header;
+  ASSERT_TRUE(std::getline(in, header));
+  EXPECT_EQ(header.rfind("GlobalId,type,name,storey,", 0), 0u) << header;
+  EXPECT_NE(header.find("median_signed_m"), std::string::npos);
+  EXPECT_NE(header.find(",status"), std::string::npos);
+}
+
 TEST_F(Cli, TruncatedRecordingIsRefusedWithTheFileName) {
   const std::string session = dir_->file("session-cut");
   ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +

@@ -1,0 +1,93 @@
+#include "core/ReviewJob.h"
+
+#include <QJsonArray>
+
+#include "desktop/import/ModelImporter.h"
+#include "desktop/raycast/RayScene.h"
+#include "headset/common/Error.h"
+
+namespace plumb {
+namespace {
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string number(double v, int digits = 4) {
+  return QString::number(v, 'f', digits).toStdString();
+}
+
+}  // namespace
+
+ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) {
+  ReviewOutcome out;
+  progress.update("reading model", 0.0);
+  out.model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
+  out.registration = runRegister(request.registration, progress);
+  const RegistrationResult& r = out.registration.registration.result;
+  if (r.status != RegistrationStatus::Registered) {
+    throw Error(ErrorCode::InvalidArgument, request.registration.sessionFolder.toStdString(),
+                std::string("the session did not register (") + registrationStatusName(r.status) +
+                    ": " + r.reason + "); deviations need a confident pose");
+  }
+  const FusedScan& fused = out.registration.registration.fused;
+  const auto toMesh = [&](const Vec3f& world) {
+    const Eigen::Vector4d bim = r.T_bim_from_world * world.cast<double>().homogeneous();
+    return Vec3f((bim.head<3>() - out.model.origin).cast<float>());
+  };
+  std::vector<Vec3f> points(fused.points.size()), viewpoints(fused.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    points[i] = toMesh(fused.points[i]);
+    viewpoints[i] = toMesh(fused.viewpoints[i]);
+  }
+  const RayScene scene(out.model.mesh);
+  out.elements = reviewElements(out.model, scene, points, viewpoints, request.review, progress);
+
+  QJsonObject byStatus;
+  QJsonArray flagged;
+  for (std::size_t e = 0; e < out.elements.size(); ++e) {
+    const ElementReview& er = out.elements[e];
+    const QString status = QString::fromLatin1(elementStatusName(er.status));
+    byStatus.insert(status, byStatus.value(status).toInt() + 1);
+    if (er.status == ElementStatus::OutOfTolerance || er.status == ElementStatus::Missing ||
+        er.status == ElementStatus::Uncertain) {
+      const ModelElement& m = out.model.elements[e];
+      flagged.append(QJsonObject{{"globalId", QString::fromStdString(m.globalId)},
+                                 {"type", QString::fromStdString(m.type)},
+                                 {"name", QString::fromStdString(m.name)},
+                                 {"status", status},
+                                 {"medianSignedM", er.medianSignedM},
+                                 {"toleranceM", er.toleranceM},
+                                 {"observedShare", er.observedShare}});
+    }
+  }
+  out.summary = QJsonObject{{"registration", out.registration.summary},
+                            {"elements", double(out.elements.size())},
+                            {"byStatus", byStatus},
+                            {"flagged", flagged}};
+  return out;
+}
+
+std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements) {
+  std::string out =
+      "GlobalId,type,name,storey,points,observed_share,mean_abs_m,median_abs_m,p95_abs_m,"
+      "max_abs_m,bias_m,median_signed_m,tolerance_m,status\n";
+  for (std::size_t e = 0; e < elements.size() && e < model.elements.size(); ++e) {
+    const ElementReview& r = elements[e];
+    if (r.status == ElementStatus::NotObserved && r.expectedRays == 0) continue;
+    const ModelElement& m = model.elements[e];
+    out += csvField(m.globalId) + "," + csvField(m.type) + "," + csvField(m.name) + "," +
+           csvField(m.storey) + "," + std::to_string(r.figures.points) + "," +
+           number(r.observedShare, 3) + "," + number(r.figures.meanAbsM) + "," +
+           number(r.figures.medianAbsM) + "," + number(r.figures.p95AbsM) + "," +
+           number(r.figures.maxAbsM) + "," + number(r.figures.biasM) + "," +
+           number(r.medianSignedM) + "," + number(r.toleranceM) + "," +
+           csvField(elementStatusName(r.status)) + "\n";
+  }
+  return out;
+}
+
+}  // namespace plumb
