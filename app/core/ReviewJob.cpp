@@ -44,7 +44,10 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
     viewpoints[i] = toMesh(fused.viewpoints[i]);
   }
   const RayScene scene(out.model.mesh);
-  out.elements = reviewElements(out.model, scene, points, viewpoints, request.review, progress);
+  CaptureReview review =
+      reviewCapture(out.model, scene, points, viewpoints, request.review, {}, progress);
+  out.elements = std::move(review.elements);
+  out.unexpected = std::move(review.unexpected);
 
   QJsonObject byStatus;
   QJsonArray flagged;
@@ -64,10 +67,20 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
                                  {"observedShare", er.observedShare}});
     }
   }
+  QJsonArray unexpected;
+  for (const UnexpectedCluster& c : out.unexpected) {
+    const Vec3d centre = c.centroid.cast<double>() + out.model.origin;
+    unexpected.append(QJsonObject{
+        {"points", double(c.points)},
+        {"centroidBim", QJsonArray{centre.x(), centre.y(), centre.z()}},
+        {"sizeM", QJsonArray{c.boundsMax.x() - c.boundsMin.x(), c.boundsMax.y() - c.boundsMin.y(),
+                             c.boundsMax.z() - c.boundsMin.z()}}});
+  }
   out.summary = QJsonObject{{"registration", out.registration.summary},
                             {"elements", double(out.elements.size())},
                             {"byStatus", byStatus},
-                            {"flagged", flagged}};
+                            {"flagged", flagged},
+                            {"unexpected", unexpected}};
   return out;
 }
 

@@ -22,8 +22,9 @@ struct ReviewRequest {
 struct ReviewOutcome {
   Model model;
   RegisterOutcome registration;
-  std::vector<ElementReview> elements;  ///< Indexed like model.elements.
-  QJsonObject summary;                  ///< What `plumb review --json` prints.
+  std::vector<ElementReview> elements;        ///< Indexed like model.elements.
+  std::vector<UnexpectedCluster> unexpected;  ///< Mesh frame (add model.origin for BIM).
+  QJsonObject summary;                        ///< What `plumb review --json` prints.
 };
 
 /// Throws Error when the session does not register (deviations need a confident pose).

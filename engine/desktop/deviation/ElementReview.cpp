@@ -4,7 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "headset/common/Error.h"
 
@@ -35,12 +37,63 @@ struct SightLine {
   Sight sight = Sight::None;
 };
 
+/// Connected groups of `points` over a voxel grid (26-neighbourhood), largest first.
+std::vector<UnexpectedCluster> clusterPoints(const std::vector<Vec3f>& points,
+                                             const ClusterOptions& options) {
+  using Key = std::array<int, 3>;
+  std::map<Key, std::vector<std::uint32_t>> voxels;
+  for (std::uint32_t i = 0; i < points.size(); ++i) {
+    const Vec3f v = points[i] / options.voxelM;
+    voxels[{int(std::floor(v.x())), int(std::floor(v.y())), int(std::floor(v.z()))}].push_back(i);
+  }
+  std::map<Key, int> label;
+  std::vector<UnexpectedCluster> out;
+  for (const auto& entry : voxels) {
+    const Key& seed = entry.first;
+    if (label.count(seed)) continue;
+    const int id = int(out.size());
+    out.emplace_back();
+    UnexpectedCluster& c = out.back();
+    c.boundsMin = Vec3f::Constant(1e30f);
+    c.boundsMax = Vec3f::Constant(-1e30f);
+    std::vector<Key> stack{seed};
+    label[seed] = id;
+    while (!stack.empty()) {
+      const Key k = stack.back();
+      stack.pop_back();
+      for (std::uint32_t i : voxels.at(k)) {
+        c.centroid += points[i];
+        c.boundsMin = c.boundsMin.cwiseMin(points[i]);
+        c.boundsMax = c.boundsMax.cwiseMax(points[i]);
+        ++c.points;
+      }
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const Key n = {k[0] + dx, k[1] + dy, k[2] + dz};
+            if (voxels.count(n) && !label.count(n)) {
+              label[n] = id;
+              stack.push_back(n);
+            }
+          }
+    }
+    c.centroid /= float(c.points);
+  }
+  out.erase(
+      std::remove_if(out.begin(), out.end(),
+                     [&](const UnexpectedCluster& c) { return c.points < options.minPoints; }),
+      out.end());
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.points > b.points; });
+  return out;
+}
+
 }  // namespace
 
-std::vector<ElementReview> reviewElements(const Model& model, const RayScene& scene,
-                                          const std::vector<Vec3f>& points,
-                                          const std::vector<Vec3f>& viewpoints,
-                                          const ReviewOptions& options, const Progress& progress) {
+CaptureReview reviewCapture(const Model& model, const RayScene& scene,
+                            const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
+                            const ReviewOptions& options, const ClusterOptions& clusterOptions,
+                            const Progress& progress) {
   if (points.size() != viewpoints.size())
     throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per point is needed");
   const std::size_t elementCount = model.elements.size();
@@ -71,7 +124,9 @@ std::vector<ElementReview> reviewElements(const Model& model, const RayScene& sc
   const std::vector<PointDeviation> deviations =
       pointDeviations(scene, model.triangleElement, points, nearest, progress);
 
-  std::vector<ElementReview> out(elementCount);
+  CaptureReview review;
+  std::vector<ElementReview>& out = review.elements;
+  out.resize(elementCount);
   for (const SightLine& s : lines) {
     if (s.element >= elementCount) continue;
     ElementReview& e = out[s.element];
@@ -109,7 +164,14 @@ std::vector<ElementReview> reviewElements(const Model& model, const RayScene& sc
         e.status = deviation > e.toleranceM ? ElementStatus::OutOfTolerance : ElementStatus::Within;
     }
   }
-  return out;
+  // Points with no element within the band that stood in front of the model along their
+  // sight line.
+  std::vector<Vec3f> loose;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (deviations[i].triangle == kNoTriangle && lines[i].sight != Sight::Through)
+      loose.push_back(points[i]);
+  review.unexpected = clusterPoints(loose, clusterOptions);
+  return review;
 }
 
 }  // namespace plumb

@@ -47,12 +47,28 @@ struct ElementReview {
   ElementStatus status = ElementStatus::NotObserved;
 };
 
+/// Captured points far from every element, grouped: clutter, or work the model does not show.
+struct UnexpectedCluster {
+  Vec3f centroid = Vec3f::Zero();  ///< Mesh frame.
+  Vec3f boundsMin = Vec3f::Zero(), boundsMax = Vec3f::Zero();
+  std::size_t points = 0;
+};
+
+struct CaptureReview {
+  std::vector<ElementReview> elements;        ///< Indexed like the model's elements.
+  std::vector<UnexpectedCluster> unexpected;  ///< Largest first.
+};
+
+struct ClusterOptions {
+  float voxelM = 0.10f;        ///< Points in touching voxels of this size are one cluster.
+  std::size_t minPoints = 50;  ///< Smaller groups are noise.
+};
+
 /// `points` and `viewpoints` (one per point) in the mesh frame (BIM minus Model::origin), after
-/// registration. Indexed like `model.elements`.
-std::vector<ElementReview> reviewElements(const Model& model, const RayScene& scene,
-                                          const std::vector<Vec3f>& points,
-                                          const std::vector<Vec3f>& viewpoints,
-                                          const ReviewOptions& options = {},
-                                          const Progress& progress = {});
+/// registration.
+CaptureReview reviewCapture(const Model& model, const RayScene& scene,
+                            const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
+                            const ReviewOptions& options = {}, const ClusterOptions& clusters = {},
+                            const Progress& progress = {});
 
 }  // namespace plumb

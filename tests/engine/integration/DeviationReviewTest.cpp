@@ -10,6 +10,7 @@
 
 #include "desktop/deviation/ElementReview.h"
 #include "desktop/prep/SitePreparation.h"
+#include "desktop/sim/AsBuiltScene.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "desktop/synth/BuildingSynth.h"
 #include "headset/capture/ScanFusion.h"
@@ -33,7 +34,13 @@ const Site& lab() {
   return site;
 }
 
-std::vector<ElementReview> sweepAndReview(const Site& site, int room, const DeviationSpec& spec) {
+struct Swept {
+  CaptureReview review;
+  AsBuiltScene::Summary truth;
+  Vec3d standingBim = Vec3d::Zero();
+};
+
+Swept sweep(const Site& site, int room, const DeviationSpec& spec) {
   SimulationOptions options;
   options.workspace = room;
   options.seed = 11;
@@ -51,7 +58,12 @@ std::vector<ElementReview> sweepAndReview(const Site& site, int room, const Devi
     viewpoints[i] = toMesh(fused.viewpoints[i]);
   }
   const RayScene scene(model.mesh);
-  return reviewElements(model, scene, points, viewpoints);
+  return {reviewCapture(model, scene, points, viewpoints), sim.truth.deviations,
+          sim.truth.standingBim};
+}
+
+std::vector<ElementReview> sweepAndReview(const Site& site, int room, const DeviationSpec& spec) {
+  return sweep(site, room, spec).review.elements;
 }
 
 bool flagged(const ElementReview& r) {
@@ -107,7 +119,24 @@ TEST(DeviationReview, FlagsTheChangedElementsAndNothingElse) {
   spec.move.push_back({model.elements[wall].globalId, 0.03f * wallNormal(model, wall)});
   spec.remove.push_back(model.elements[column].globalId);
   spec.move.push_back({model.elements[duct].globalId, Vec3f(0, 0, -0.10f)});
-  const std::vector<ElementReview> built = sweepAndReview(site, room, spec);
+  // A machine on the floor 1.5 to 2.5 m from the standing point (well inside the 3.5 m range
+  // gate): the clutter seed that puts it there.
+  spec.clutter.push_back({"machine", 1, Vec3f::Zero()});
+  const Swept asDesigned = sweep(site, room, {});
+  EXPECT_TRUE(asDesigned.review.unexpected.empty()) << "unexpected points in an uncluttered room";
+  const Vec3f standing = (asDesigned.standingBim - model.origin).cast<float>();
+  bool placed = false;
+  for (spec.seed = 1; spec.seed < 300 && !placed; ++spec.seed) {
+    const AsBuiltScene trial = buildAsBuiltScene(
+        model, spec, site.prep.pack.workspaces[std::size_t(room)].probes, standing);
+    if (trial.summary.clutter.empty()) continue;
+    const float d = (trial.summary.clutter[0].centreM - standing).head<2>().norm();
+    placed = d > 1.5f && d < 2.5f;
+    if (placed) break;
+  }
+  ASSERT_TRUE(placed) << "no clutter seed puts the machine near the standing point";
+  const Swept swept = sweep(site, room, spec);
+  const std::vector<ElementReview>& built = swept.review.elements;
   const std::set<std::uint32_t> changed = {wall, column, duct};
   std::size_t truePositives = 0, flags = 0;
   for (std::uint32_t e = 0; e < model.elements.size(); ++e) {
@@ -128,6 +157,25 @@ TEST(DeviationReview, FlagsTheChangedElementsAndNothingElse) {
   EXPECT_EQ(built[wall].status, ElementStatus::OutOfTolerance);
   EXPECT_NEAR(std::fabs(built[wall].medianSignedM), 0.03, 0.01);
   EXPECT_EQ(built[duct].status, ElementStatus::OutOfTolerance);
+
+  // The machine comes out as an unexpected cluster where it stands (the sensor sees its near
+  // sides, so the cluster's centre lies within its footprint, not at its centre) and as tall.
+  ASSERT_EQ(swept.truth.clutter.size(), 1u);
+  const PlacedClutter& machine = swept.truth.clutter[0];
+  ASSERT_FALSE(swept.review.unexpected.empty());
+  const UnexpectedCluster* found = nullptr;
+  for (const UnexpectedCluster& c : swept.review.unexpected)
+    if (!found || (c.centroid - machine.centreM).head<2>().norm() <
+                      (found->centroid - machine.centreM).head<2>().norm())
+      found = &c;
+  const float offset = (found->centroid - machine.centreM).head<2>().norm();
+  std::printf(
+      "%zu unexpected clusters; the machine's: %zu points, %.2f m from its centre, top "
+      "%.2f m above its base\n",
+      swept.review.unexpected.size(), found->points, offset,
+      found->boundsMax.z() - machine.centreM.z());
+  EXPECT_LT(offset, 0.5f * machine.sizeM.head<2>().norm());
+  EXPECT_NEAR(found->boundsMax.z() - machine.centreM.z(), machine.sizeM.z(), 0.2f);
 }
 
 }  // namespace
