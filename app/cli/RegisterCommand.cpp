@@ -39,10 +39,13 @@ int registerCommand(const QStringList& arguments) {
       QStringLiteral("edge-tau"),
       QStringLiteral("Surface variation threshold of the edge-aware decimation."),
       QStringLiteral("TAU"), QString::number(double(defaults.edgeTau)));
+  const QCommandLineOption record(
+      QStringLiteral("record"),
+      QStringLiteral("Append the attempt to the session's log, as the headset app does."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
   parser.addOptions(
-      {pack, session, json, threads, seed, coarse, fine, candidates, range, tau, quiet});
+      {pack, session, json, threads, seed, coarse, fine, candidates, range, tau, record, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Find the room and pose of a recorded sweep in a pack."),
@@ -63,6 +66,7 @@ int registerCommand(const QStringList& arguments) {
     request.options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
     request.options.edgeTau = float(numberOption(parser, QStringLiteral("edge-tau")));
     request.fusion.maxRangeM = float(numberOption(parser, QStringLiteral("max-range")));
+    request.recordToLog = parser.isSet(record);
     const RegisterOutcome outcome = runRegister(request, consoleProgress(parser.isSet(quiet)));
     const QJsonObject& s = outcome.summary;
     if (parser.isSet(json)) {

@@ -13,6 +13,7 @@
 
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
+#include "headset/session/SessionLog.h"
 
 namespace plumb {
 namespace {
@@ -143,6 +144,23 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   stages.insert(QStringLiteral("readRecording"), readSeconds);
   out.summary.insert(QStringLiteral("secondsPerStage"), stages);
   out.summary.insert(QStringLiteral("peakRssMb"), peakRssMb());
+  if (request.recordToLog) {
+    const RegistrationResult& r = out.registration.result;
+    nlohmann::json record = {{"type", "registration"},
+                             {"method", "geometry"},
+                             {"status", registrationStatusName(r.status)},
+                             {"workspace", r.workspace},
+                             {"workspaceName", r.workspaceName},
+                             {"fitness", r.fitness},
+                             {"inlierRmse", r.inlierRmse},
+                             {"margin", r.margin},
+                             {"reason", r.reason}};
+    for (int k = 0; k < 16; ++k)
+      record["T_bim_from_world"].push_back(r.T_bim_from_world(k / 4, k % 4));
+    SessionLogWriter(
+        QDir(request.sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString())
+        .append(std::move(record));
+  }
   if (const auto truth = readTruthPose(request.sessionFolder)) {
     out.errorToTruth = poseError(out.registration.result.T_bim_from_world, *truth);
     out.summary.insert(QStringLiteral("errorToTruth"),

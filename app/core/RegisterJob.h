@@ -18,6 +18,8 @@ struct RegisterRequest {
   RegistrationOptions options;
   FusionOptions fusion;
   int threads = 0;  ///< 0: all cores.
+  /// Append the attempt to the session's log (plumb-session.log), as the headset app does.
+  bool recordToLog = false;
 };
 
 struct PoseError {

@@ -1,10 +1,13 @@
 #include "core/ReviewJob.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 
 #include "desktop/import/ModelImporter.h"
 #include "desktop/raycast/RayScene.h"
 #include "headset/common/Error.h"
+#include "headset/session/SessionLog.h"
 
 namespace plumb {
 namespace {
@@ -76,7 +79,34 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
         {"sizeM", QJsonArray{c.boundsMax.x() - c.boundsMin.x(), c.boundsMax.y() - c.boundsMin.y(),
                              c.boundsMax.z() - c.boundsMin.z()}}});
   }
+  // The registration the headset recorded, against the desktop's.
+  QJsonObject recorded;
+  const QString logPath =
+      QDir(request.registration.sessionFolder).filePath(QString::fromLatin1(kSessionLogName));
+  if (QFileInfo::exists(logPath)) {
+    const SessionLog log = readSessionLog(logPath.toStdString());
+    recorded.insert(QStringLiteral("records"), double(log.records.size()));
+    if (!log.lost.empty())
+      recorded.insert(QStringLiteral("lost"), QString::fromStdString(log.lost));
+    for (auto it = log.records.rbegin(); it != log.records.rend(); ++it) {
+      const nlohmann::json& rec = *it;
+      if (rec.value("type", "") != "registration" || rec.value("status", "") != "registered" ||
+          !rec.contains("T_bim_from_world") || rec["T_bim_from_world"].size() != 16)
+        continue;
+      Eigen::Matrix4d t;
+      for (int k = 0; k < 16; ++k)
+        t(k / 4, k % 4) = rec["T_bim_from_world"][std::size_t(k)].get<double>();
+      const PoseError e = poseError(t, r.T_bim_from_world);
+      recorded.insert(QStringLiteral("time"), QString::fromStdString(rec.value("time", "")));
+      recorded.insert(QStringLiteral("translationM"), e.translationM);
+      recorded.insert(QStringLiteral("rotationDeg"), e.rotationDeg);
+      recorded.insert(QStringLiteral("agrees"), e.translationM <= request.agreeTranslationM &&
+                                                    e.rotationDeg <= request.agreeRotationDeg);
+      break;
+    }
+  }
   out.summary = QJsonObject{{"registration", out.registration.summary},
+                            {"recorded", recorded},
                             {"elements", double(out.elements.size())},
                             {"byStatus", byStatus},
                             {"flagged", flagged},

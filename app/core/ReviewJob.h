@@ -17,6 +17,9 @@ struct ReviewRequest {
   QString modelPath;
   RegisterRequest registration;  ///< Pack, session, engine options.
   ReviewOptions review;
+  /// The desktop's registration confirms the one the session recorded within these.
+  double agreeTranslationM = 0.02;
+  double agreeRotationDeg = 0.5;
 };
 
 struct ReviewOutcome {
@@ -27,7 +30,9 @@ struct ReviewOutcome {
   QJsonObject summary;                        ///< What `plumb review --json` prints.
 };
 
-/// Throws Error when the session does not register (deviations need a confident pose).
+/// Throws Error when the session does not register (deviations need a confident pose). When
+/// the session has a log, its last recorded registration is compared with the desktop's
+/// (summary "recorded": the difference and whether it agrees).
 ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress);
 
 /// One row per observed element: GlobalId, type, name, storey, every figure with its unit in

@@ -11,6 +11,7 @@ add_library(plumb_headset STATIC
   capture/StreamRecorderTar.cpp
   capture/ScanFusion.cpp
   common/AtomicFile.cpp
+  common/Crc32.cpp
   common/Error.cpp
   common/Sha256.cpp
   features/EdgeAwareDecimation.cpp
@@ -23,6 +24,7 @@ add_library(plumb_headset STATIC
   registration/Ransac.cpp
   registration/Registration.cpp
   registration/Scoring.cpp
+  session/SessionLog.cpp
   spatial/RadiusGrid.cpp
   spatial/VoxelDecimation.cpp
 )

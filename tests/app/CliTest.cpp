@@ -259,6 +259,11 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
                   *dir_)
                 .status,
             0);
+  // As the headset app would, the attempt is recorded in the session's log first.
+  const Result recorded = plumb(
+      "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " --record -q",
+      *dir_);
+  ASSERT_EQ(recorded.status, 0) << recorded.err;
   const std::string csv = dir_->file("elements.csv");
   const Result run = plumb("review --model " + dir_->file("site/model.glb") + " --pack " +
                                dir_->file("site.plumbpack") + " --session " + session + " --csv " +
@@ -274,6 +279,11 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   // The as-built is the model itself: observed elements are within tolerance, none flagged.
   EXPECT_GT(summary.value("byStatus").toObject().value("within").toInt(), 0);
   EXPECT_EQ(summary.value("flagged").toArray().size(), 0);
+  // The desktop's registration confirms the recorded one.
+  const QJsonObject log = summary.value("recorded").toObject();
+  EXPECT_EQ(log.value("records").toInt(), 1);
+  EXPECT_TRUE(log.value("agrees").toBool());
+  EXPECT_LT(log.value("translationM").toDouble(), 0.02);
   std::ifstream in(csv);
   std::string header;
   ASSERT_TRUE(std::getline(in, header));
