@@ -1,6 +1,7 @@
 #include <QCommandLineParser>
 #include <QJsonObject>
 #include <QStringList>
+#include <cstdio>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
@@ -69,6 +70,8 @@ int registerCommand(const QStringList& arguments) {
     request.recordToLog = parser.isSet(record);
     const RegisterOutcome outcome = runRegister(request, consoleProgress(parser.isSet(quiet)));
     const QJsonObject& s = outcome.summary;
+    for (const std::string& w : outcome.recordingWarnings)
+      std::fprintf(stderr, "plumb: warning: %s\n", w.c_str());
     if (parser.isSet(json)) {
       printJson(s);
     } else {

@@ -133,8 +133,9 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const auto fuseStart = Clock::now();
   FusedScan fused = fuseRecording(*recording, request.fusion);
   const double fuseSeconds = secondsSince(fuseStart);
-  recording.reset();
   RegisterOutcome out;
+  out.recordingWarnings = recording->warnings;
+  recording.reset();
   out.registration =
       registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);
   out.summary = registrationJson(out.registration, pack);
@@ -144,6 +145,9 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   stages.insert(QStringLiteral("readRecording"), readSeconds);
   out.summary.insert(QStringLiteral("secondsPerStage"), stages);
   out.summary.insert(QStringLiteral("peakRssMb"), peakRssMb());
+  QJsonArray warnings;
+  for (const std::string& w : out.recordingWarnings) warnings.append(QString::fromStdString(w));
+  out.summary.insert(QStringLiteral("recordingWarnings"), warnings);
   if (request.recordToLog) {
     const RegistrationResult& r = out.registration.result;
     nlohmann::json record = {{"type", "registration"},

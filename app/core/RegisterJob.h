@@ -46,6 +46,8 @@ struct RegisterOutcome {
   SessionRegistration registration;
   std::optional<PoseError> errorToTruth;  ///< When the session folder holds a truth.json.
   QJsonObject summary;                    ///< What `plumb register --json` prints.
+  /// What the recording reader tolerated (a cut archive, frames without a pose, ...).
+  std::vector<std::string> recordingWarnings;
 };
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);

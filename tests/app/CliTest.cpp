@@ -292,7 +292,7 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   EXPECT_NE(header.find(",status"), std::string::npos);
 }
 
-TEST_F(Cli, TruncatedRecordingIsRefusedWithTheFileName) {
+TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   const std::string session = dir_->file("session-cut");
   ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
                       dir_->file("site.plumbpack") + " --room 0 -o " + session + " -q",
@@ -301,11 +301,24 @@ TEST_F(Cli, TruncatedRecordingIsRefusedWithTheFileName) {
             0);
   const std::string tar = session + "/Depth Long Throw.tar";
   const std::string bytes = slurp(tar);
+  // A headset that died a third of the way through: the frames before the cut are used, and
+  // the loss is reported with the file's name.
   std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
   const Result r = plumb(
+      "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q --json",
+      *dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("Depth Long Throw.tar is cut short"), std::string::npos) << r.err;
+  const QJsonObject summary = json(r.out);
+  EXPECT_EQ(summary.value("recordingWarnings").toArray().size(), 1);
+  EXPECT_LT(summary.value("scan").toObject().value("frames").toInt(), 60);
+  EXPECT_GT(summary.value("scan").toObject().value("frames").toInt(), 10);
+  // Cut before its first complete frame there is nothing to use: a clear error naming the file.
+  std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, 1000);
+  const Result none = plumb(
       "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q", *dir_);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("Depth Long Throw.tar"), std::string::npos) << r.err;
+  EXPECT_EQ(none.status, 2);
+  EXPECT_NE(none.err.find("Depth Long Throw.tar"), std::string::npos) << none.err;
 }
 
 }  // namespace

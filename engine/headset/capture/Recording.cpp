@@ -297,8 +297,12 @@ Recording readRecording(const std::string& folder, const Progress& progress) {
 
   const std::string tarPath = joinPath(folder, kTarName);
   const std::string archive = readWholeFile(tarPath);
-  const TarIndex index = indexTar(archive, tarPath);
-  if (!index.endMarker)
+  // A recorder that died mid-frame leaves a cut archive: every complete frame is kept.
+  const TarIndex index = indexTar(archive, tarPath, /*keepCompleteEntries=*/true);
+  if (!index.truncation.empty())
+    recording.warnings.push_back(std::string(kTarName) + " is cut short (" + index.truncation +
+                                 "); the complete frames before the cut were kept");
+  if (!index.endMarker && index.truncation.empty())
     recording.warnings.push_back(std::string(kTarName) +
                                  " has no end-of-archive block (the recorder was not closed?)");
 
@@ -350,6 +354,9 @@ Recording readRecording(const std::string& folder, const Progress& progress) {
     frame.rig2world = pose->second;
     recording.frames.push_back(std::move(frame));
   }
+  if (depthFrames == 0 && !index.truncation.empty())
+    throw Error(ErrorCode::Truncated, tarPath,
+                "is cut before its first complete depth frame (" + index.truncation + ")");
   if (depthFrames == 0)
     throw Error(ErrorCode::FileUnreadable, tarPath, "holds no depth frames (<timestamp>.pgm)");
   if (recording.frames.empty())

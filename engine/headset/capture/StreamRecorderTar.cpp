@@ -120,24 +120,28 @@ void writeOctal(char* field, std::size_t width, std::uint64_t value) {
 
 }  // namespace
 
-TarIndex indexTar(std::string_view archive, const std::string& label) {
+TarIndex indexTar(std::string_view archive, const std::string& label, bool keepCompleteEntries) {
   TarIndex index;
+  // A cut archive: thrown, or noted and the listing stops.
+  const auto cut = [&](const std::string& why) {
+    if (!keepCompleteEntries) throw Error(ErrorCode::Truncated, label, why);
+    index.truncation = why;
+  };
   const Byte* bytes = reinterpret_cast<const Byte*>(archive.data());
   std::size_t pos = 0;
   std::string pendingName;  // from a GNU 'L' entry or a pax 'path' record, for the next entry
   bool pending = false;
   while (true) {
     if (pos == archive.size()) {
-      if (pending)
-        throw Error(ErrorCode::Truncated, label,
-                    "the archive ends after a long-name entry, before the entry it names");
+      if (pending) cut("the archive ends after a long-name entry, before the entry it names");
       index.endMarker = false;
       break;
     }
-    if (archive.size() - pos < kBlock)
-      throw Error(ErrorCode::Truncated, label,
-                  "the archive ends inside the header at byte " + std::to_string(pos) + " (" +
-                      std::to_string(archive.size() - pos) + " of 512 bytes)");
+    if (archive.size() - pos < kBlock) {
+      cut("the archive ends inside the header at byte " + std::to_string(pos) + " (" +
+          std::to_string(archive.size() - pos) + " of 512 bytes)");
+      break;
+    }
     const Byte* block = bytes + pos;
     if (allZero(block)) {
       index.endMarker = true;
@@ -152,11 +156,15 @@ TarIndex indexTar(std::string_view archive, const std::string& label) {
     const std::size_t dataAt = pos + kBlock;
     const std::uint64_t padded = (size + kBlock - 1) / kBlock * kBlock;
     std::string name = headerName(block);
-    if (padded > archive.size() - dataAt)
-      throw Error(ErrorCode::Truncated, label,
-                  "entry '" + name + "' at byte " + std::to_string(pos) + " declares " +
-                      std::to_string(size) + " bytes but the archive ends " +
-                      std::to_string(archive.size() - dataAt) + " bytes after its header");
+    // The data must be there; only the zero padding after the last entry may be cut.
+    const bool paddingCut = padded > archive.size() - dataAt;
+    if (size > archive.size() - dataAt) {
+      cut("entry '" + name + "' at byte " + std::to_string(pos) + " declares " +
+          std::to_string(size) + " bytes but the archive ends " +
+          std::to_string(archive.size() - dataAt) + " bytes after its header");
+      break;
+    }
+    if (paddingCut) cut("the archive ends inside the padding of entry '" + name + "'");
     const std::string_view data = archive.substr(dataAt, std::size_t(size));
     const char type = char(block[kTypeAt]);
     if (type == 'L') {
@@ -177,6 +185,7 @@ TarIndex indexTar(std::string_view archive, const std::string& label) {
       if (regular && !name.empty() && name.back() != '/')
         index.files.push_back({name, dataAt, std::size_t(size)});
     }
+    if (paddingCut) break;
     pos = dataAt + std::size_t(padded);
   }
   return index;

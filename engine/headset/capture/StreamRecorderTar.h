@@ -25,12 +25,18 @@ struct TarIndex {
   /// False when the archive ended at a block boundary without the zero end-of-archive block
   /// (as when the recorder was stopped before closing the archive).
   bool endMarker = false;
+  /// With keepCompleteEntries: why the archive stopped early (cut inside a header or an entry's
+  /// data); the entries before the cut are listed. Empty when the archive is whole.
+  std::string truncation;
 };
 
 /// Lists the regular files of the tar archive `archive`; directories, links and other entry types
-/// are skipped. `label` names the archive in errors. Throws Error(Truncated) when the archive ends
-/// inside a header or an entry's data, Error(Corrupt) for a bad checksum or header field.
-TarIndex indexTar(std::string_view archive, const std::string& label);
+/// are skipped. `label` names the archive in errors. When the archive ends inside a header or an
+/// entry's data it throws Error(Truncated), or, with `keepCompleteEntries`, stops there and says
+/// so in TarIndex::truncation (a recorder that died mid-frame). Throws Error(Corrupt) for a bad
+/// checksum or header field.
+TarIndex indexTar(std::string_view archive, const std::string& label,
+                  bool keepCompleteEntries = false);
 
 /// Builds a ustar archive in memory, entry by entry.
 class TarWriter {

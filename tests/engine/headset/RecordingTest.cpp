@@ -317,10 +317,15 @@ TEST(StreamRecorderTar, ReadsV7GnuAndLongNameHeaders) {
   EXPECT_EQ(errorOf([&] { indexTar(h, "h.tar"); }).code(), ErrorCode::Corrupt);
 }
 
-TEST_F(RecordingFiles, TruncatedTarsAreRejectedWhereverTheyAreCut) {
+TEST_F(RecordingFiles, ACutTarKeepsEveryCompleteFrameAndSaysSo) {
   const std::string tar = test::readFile(path(kTar));
   const std::size_t pgmSize = 17 + 2 * kPixels;
   const std::size_t padded = (pgmSize + 511) / 512 * 512;
+  // Where each depth image's data ends in the whole archive.
+  std::vector<std::size_t> depthEnds;
+  for (const TarEntry& e : indexTar(tar, "whole.tar").files)
+    if (!contains(e.name, "_ab")) depthEnds.push_back(e.offset + e.size);
+  ASSERT_EQ(depthEnds.size(), 3u);
   const std::vector<std::size_t> cuts = {
       100,                      // inside the first header
       511,                      // one byte short of the first header
@@ -329,15 +334,28 @@ TEST_F(RecordingFiles, TruncatedTarsAreRejectedWhereverTheyAreCut) {
       512 + 1024,               // at a block boundary inside the data
       512 + pgmSize,            // after the data, inside the padding
       512 + padded + 300,       // inside the second header
+      tar.size() / 2,           // somewhere in the middle
       tar.size() - 1024 - 100,  // inside the last entry's padding
       tar.size() - 700,         // inside the first end block
   };
   for (std::size_t cut : cuts) {
     writeBytes(path(kTar), tar.substr(0, cut));
-    const Error e = errorOf([&] { readRecording(folder_); });
-    EXPECT_EQ(e.code(), ErrorCode::Truncated) << "cut at " << cut << ": " << e.what();
-    EXPECT_EQ(e.path(), path(kTar)) << "cut at " << cut;
-    EXPECT_TRUE(contains(e.what(), kTar)) << e.what();
+    std::size_t complete = 0;
+    for (std::size_t end : depthEnds) complete += end <= cut ? 1 : 0;
+    if (complete == 0) {
+      // Nothing to recover: a clear error naming the archive.
+      const Error e = errorOf([&] { readRecording(folder_); });
+      EXPECT_EQ(e.code(), ErrorCode::Truncated) << "cut at " << cut << ": " << e.what();
+      EXPECT_EQ(e.path(), path(kTar)) << "cut at " << cut;
+      EXPECT_TRUE(contains(e.what(), kTar)) << e.what();
+      continue;
+    }
+    const Recording read = readRecording(folder_);
+    EXPECT_EQ(read.frames.size(), complete) << "cut at " << cut;
+    bool said = false;
+    for (const std::string& w : read.warnings)
+      said = said || contains(w, "cut short") || contains(w, "end-of-archive");
+    EXPECT_TRUE(said) << "cut at " << cut << ": the loss was not reported";
   }
   // Cut exactly after the last entry: readable, with a warning about the missing end blocks.
   writeBytes(path(kTar), tar.substr(0, tar.size() - 1024));
