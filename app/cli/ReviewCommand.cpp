@@ -21,10 +21,14 @@ int reviewCommand(const QStringList& arguments) {
   const QCommandLineOption csv(QStringLiteral("csv"),
                                QStringLiteral("Write one row per observed element to F."),
                                QStringLiteral("F"));
+  const QCommandLineOption ply(QStringLiteral("ply"),
+                               QStringLiteral("Write the deviation points to F (PLY, float "
+                                              "property 'deviation' in metres)."),
+                               QStringLiteral("F"));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
-  parser.addOptions({model, pack, session, csv, json, quiet});
+  parser.addOptions({model, pack, session, csv, ply, json, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Register a session and compare it with the model, element "
@@ -39,6 +43,7 @@ int reviewCommand(const QStringList& arguments) {
     request.modelPath = parser.value(model);
     request.registration.packPath = parser.value(pack);
     request.registration.sessionFolder = parser.value(session);
+    if (parser.isSet(ply)) request.plyPath = parser.value(ply);
     const ReviewOutcome outcome = runReview(request, consoleProgress(parser.isSet(quiet)));
     if (parser.isSet(csv))
       writeFileAtomically(parser.value(csv).toStdString(),

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
+#include "desktop/export/PlyExport.h"
 #include "desktop/import/ModelImporter.h"
 #include "desktop/raycast/RayScene.h"
 #include "headset/common/Error.h"
@@ -51,6 +52,20 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
       reviewCapture(out.model, scene, points, viewpoints, request.review, {}, progress);
   out.elements = std::move(review.elements);
   out.unexpected = std::move(review.unexpected);
+  if (!request.plyPath.isEmpty()) {
+    std::vector<Vec3f> kept;
+    std::vector<float> deviation;
+    std::vector<std::uint32_t> element;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (review.points[i].element == kNoElement) continue;
+      kept.push_back(points[i]);
+      deviation.push_back(review.points[i].signedM);
+      element.push_back(review.points[i].element);
+    }
+    exportDeviationPly(
+        request.plyPath.toStdString(), kept, deviation, element, out.model.origin,
+        "Plumb deviation of session " + request.registration.sessionFolder.toStdString());
+  }
 
   QJsonObject byStatus;
   QJsonArray flagged;

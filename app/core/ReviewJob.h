@@ -17,6 +17,7 @@ struct ReviewRequest {
   QString modelPath;
   RegisterRequest registration;  ///< Pack, session, engine options.
   ReviewOptions review;
+  QString plyPath;  ///< When set, the deviation points are written there (PLY).
   /// The desktop's registration confirms the one the session recorded within these.
   double agreeTranslationM = 0.02;
   double agreeRotationDeg = 0.5;

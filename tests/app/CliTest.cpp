@@ -8,6 +8,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -267,7 +268,7 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   const std::string csv = dir_->file("elements.csv");
   const Result run = plumb("review --model " + dir_->file("site/model.glb") + " --pack " +
                                dir_->file("site.plumbpack") + " --session " + session + " --csv " +
-                               csv + " --json -q",
+                               csv + " --ply " + dir_->file("deviation.ply") + " --json -q",
                            *dir_);
   if (run.status == 2) {  // the sweep did not register: the review says so and writes nothing
     EXPECT_NE(run.err.find("did not register"), std::string::npos) << run.err;
@@ -290,6 +291,25 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   EXPECT_EQ(header.rfind("GlobalId,type,name,storey,", 0), 0u) << header;
   EXPECT_NE(header.find("median_signed_m"), std::string::npos);
   EXPECT_NE(header.find(",status"), std::string::npos);
+  // The deviation points: a PLY whose float property `deviation` CloudCompare reads back.
+  const std::string ply = slurp(dir_->file("deviation.ply"));
+  EXPECT_NE(ply.find("property float deviation\n"), std::string::npos);
+  if (std::filesystem::exists("/usr/bin/CloudCompare")) {
+    const std::string command = "cd '" + dir_->path().string() +
+                                "' && QT_QPA_PLATFORM=offscreen /usr/bin/CloudCompare -SILENT "
+                                "-AUTO_SAVE OFF -C_EXPORT_FMT ASC -O deviation.ply -SAVE_CLOUDS "
+                                "FILE deviation.asc > cc.log 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    std::ifstream asc(dir_->file("deviation.asc"));
+    std::size_t rows = 0, withinBand = 0;
+    for (std::string line; std::getline(asc, line); ++rows) {
+      std::istringstream fields(line);
+      double x, y, z, d;
+      if (fields >> x >> y >> z >> d && std::fabs(d) <= 0.15) ++withinBand;
+    }
+    EXPECT_GT(rows, 1000u);
+    EXPECT_EQ(withinBand, rows);  // every row has its deviation, within the review band
+  }
 }
 
 TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {

@@ -171,6 +171,7 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
     if (deviations[i].triangle == kNoTriangle && lines[i].sight != Sight::Through)
       loose.push_back(points[i]);
   review.unexpected = clusterPoints(loose, clusterOptions);
+  review.points = deviations;
   return review;
 }
 

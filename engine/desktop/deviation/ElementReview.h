@@ -57,6 +57,7 @@ struct UnexpectedCluster {
 struct CaptureReview {
   std::vector<ElementReview> elements;        ///< Indexed like the model's elements.
   std::vector<UnexpectedCluster> unexpected;  ///< Largest first.
+  std::vector<PointDeviation> points;         ///< Per input point (none beyond bandM).
 };
 
 struct ClusterOptions {

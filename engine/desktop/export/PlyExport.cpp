@@ -69,4 +69,38 @@ std::vector<std::string> exportPackPly(const Pack& pack, const std::string& fold
   return paths;
 }
 
+void exportDeviationPly(const std::string& path, const std::vector<Vec3f>& points,
+                        const std::vector<float>& deviations,
+                        const std::vector<std::uint32_t>& elements, const Vec3d& origin,
+                        const std::string& comment) {
+  if (deviations.size() != points.size() || elements.size() != points.size())
+    throw Error(ErrorCode::InvalidArgument, path, "one deviation and element per point needed");
+  const bool wide = origin.cwiseAbs().maxCoeff() > 1000.0;
+  const char* coordinate = wide ? "double" : "float";
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment " + comment +
+                    "\ncomment BIM frame, metres; deviation: signed distance to the nearest "
+                    "model surface, positive in front of it\n";
+  out += "element vertex " + std::to_string(points.size()) + "\n";
+  for (const char* axis : {"x", "y", "z"})
+    out += std::string("property ") + coordinate + " " + axis + "\n";
+  // `deviation` is the documented property; `scalar_deviation` repeats it under the name
+  // CloudCompare's command line loads as a scalar field without asking.
+  out +=
+      "property float deviation\nproperty float scalar_deviation\nproperty uint "
+      "element\nend_header\n";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3d p = origin + points[i].cast<double>();
+    for (int k = 0; k < 3; ++k) {
+      if (wide)
+        put(out, p[k]);
+      else
+        put(out, float(p[k]));
+    }
+    put(out, deviations[i]);
+    put(out, deviations[i]);
+    put(out, elements[i]);
+  }
+  writeFileAtomically(path, out);
+}
+
 }  // namespace plumb
