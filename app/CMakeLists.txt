@@ -10,6 +10,7 @@ add_library(plumb_app_core STATIC
   core/ProcessMemory.cpp
   core/RegisterJob.cpp
   core/ReviewJob.cpp
+  core/SessionInfo.cpp
   core/RegistrationBench.cpp
   core/SimulateJob.cpp
   core/SynthJob.cpp
@@ -30,6 +31,7 @@ add_executable(plumb
   cli/PrepareCommand.cpp
   cli/RegisterCommand.cpp
   cli/ReviewCommand.cpp
+  cli/SessionCommand.cpp
   cli/SimulateCommand.cpp
   cli/SynthCommand.cpp
 )

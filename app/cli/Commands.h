@@ -14,6 +14,7 @@ int demoCommand(const QStringList& arguments);
 int simulateCommand(const QStringList& arguments);
 int registerCommand(const QStringList& arguments);
 int reviewCommand(const QStringList& arguments);
+int sessionCommand(const QStringList& arguments);
 int benchCommand(const QStringList& arguments);
 
 }  // namespace plumb::cli

@@ -23,7 +23,8 @@ void printUsage() {
       "  simulate --model M --pack P --room ID -o DIR\n"
       "                               simulate a HoloLens 2 depth sweep (StreamRecorder layout)\n"
       "  register --pack P --session DIR\n"
-      "  review --model M --pack P --session DIR [--csv F]\n"
+      "  review --model M --pack P --session DIR [--csv F] [--ply F]\n"
+      "  session info DIR [--json]\n"
       "                               find the room and pose of a recorded sweep\n"
       "  bench registration --pack P --model M --trials N\n"
       "                               success, errors and times on simulated sweeps\n"
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
       {QStringLiteral("simulate"), plumb::cli::simulateCommand},
       {QStringLiteral("register"), plumb::cli::registerCommand},
       {QStringLiteral("review"), plumb::cli::reviewCommand},
+      {QStringLiteral("session"), plumb::cli::sessionCommand},
       {QStringLiteral("bench"), plumb::cli::benchCommand},
   };
   const auto it = commands.find(args[1]);

@@ -312,6 +312,41 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   }
 }
 
+TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
+  const std::string session = dir_->file("session-info");
+  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
+                      dir_->file("site.plumbpack") + " --room 1 --seed 2 -o " + session + " -q",
+                  *dir_)
+                .status,
+            0);
+  ASSERT_EQ(plumb("register --pack " + dir_->file("site.plumbpack") + " --session " + session +
+                      " --record -q",
+                  *dir_)
+                .status,
+            0);
+  const Result whole = plumb("session info " + session + " --json -q", *dir_);
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  QJsonObject info = json(whole.out);
+  EXPECT_EQ(info.value("frames").toInt(), 60);
+  EXPECT_NEAR(info.value("durationS").toDouble(), 11.8, 0.01);  // 60 frames at 5 Hz
+  EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 1);
+  EXPECT_TRUE(info.value("complete").toBool());
+  // The headset died: the archive cut at 70 %, the log inside its record.
+  const std::string tar = session + "/Depth Long Throw.tar", log = session + "/plumb-session.log";
+  const std::string tarBytes = slurp(tar), logBytes = slurp(log);
+  std::ofstream(tar, std::ios::binary | std::ios::trunc)
+      << tarBytes.substr(0, tarBytes.size() * 7 / 10);
+  std::ofstream(log, std::ios::binary | std::ios::trunc) << logBytes.substr(0, logBytes.size() - 5);
+  const Result cut = plumb("session info " + session + " --json -q", *dir_);
+  ASSERT_EQ(cut.status, 0) << cut.err;
+  info = json(cut.out);
+  EXPECT_FALSE(info.value("complete").toBool());
+  EXPECT_GT(info.value("frames").toInt(), 35);
+  EXPECT_LT(info.value("frames").toInt(), 45);
+  EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 0);
+  EXPECT_EQ(info.value("warnings").toArray().size(), 2);
+}
+
 TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   const std::string session = dir_->file("session-cut");
   ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +

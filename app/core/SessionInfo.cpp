@@ -1,0 +1,54 @@
+#include "core/SessionInfo.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+
+#include "headset/capture/Recording.h"
+#include "headset/session/SessionLog.h"
+
+namespace plumb {
+
+QJsonObject sessionInfo(const QString& folder, const Progress& progress) {
+  const Recording recording = readRecording(folder.toStdString(), progress);
+  QJsonObject out;
+  out.insert(QStringLiteral("folder"), folder);
+  out.insert(QStringLiteral("frames"), double(recording.frames.size()));
+  out.insert(QStringLiteral("skippedFrames"), double(recording.skippedFrames));
+  double pathM = 0;
+  for (std::size_t i = 1; i < recording.frames.size(); ++i)
+    pathM += (recording.frames[i].rig2world.topRightCorner<3, 1>() -
+              recording.frames[i - 1].rig2world.topRightCorner<3, 1>())
+                 .norm();
+  const double seconds =
+      recording.frames.size() > 1
+          ? double(recording.frames.back().timestamp - recording.frames.front().timestamp) / 1e7
+          : 0.0;  // FILETIME: 100 ns units
+  out.insert(QStringLiteral("durationS"), seconds);
+  out.insert(QStringLiteral("poses"), double(recording.frames.size()));
+  out.insert(QStringLiteral("headPathM"), pathM);
+  QJsonArray warnings;
+  for (const std::string& w : recording.warnings) warnings.append(QString::fromStdString(w));
+  const QString logPath = QDir(folder).filePath(QString::fromLatin1(kSessionLogName));
+  QJsonObject log;
+  if (QFileInfo::exists(logPath)) {
+    const SessionLog read = readSessionLog(logPath.toStdString());
+    QJsonObject byType;
+    for (const nlohmann::json& r : read.records) {
+      const QString type = QString::fromStdString(r.value("type", "?"));
+      byType.insert(type, byType.value(type).toInt() + 1);
+    }
+    log.insert(QStringLiteral("records"), double(read.records.size()));
+    log.insert(QStringLiteral("byType"), byType);
+    log.insert(QStringLiteral("bytesLost"), double(read.bytesLost));
+    if (!read.lost.empty())
+      warnings.append(QStringLiteral("%1: %2").arg(QString::fromLatin1(kSessionLogName),
+                                                   QString::fromStdString(read.lost)));
+  }
+  out.insert(QStringLiteral("log"), log);
+  out.insert(QStringLiteral("warnings"), warnings);
+  out.insert(QStringLiteral("complete"), warnings.isEmpty());
+  return out;
+}
+
+}  // namespace plumb
