@@ -317,6 +317,7 @@ TEST(StreamRecorderTar, ReadsV7GnuAndLongNameHeaders) {
   EXPECT_EQ(errorOf([&] { indexTar(h, "h.tar"); }).code(), ErrorCode::Corrupt);
 }
 
+// Cut at chosen places in the tar structure, then at every 1 % of the file.
 TEST_F(RecordingFiles, ACutTarKeepsEveryCompleteFrameAndSaysSo) {
   const std::string tar = test::readFile(path(kTar));
   const std::size_t pgmSize = 17 + 2 * kPixels;
@@ -338,7 +339,10 @@ TEST_F(RecordingFiles, ACutTarKeepsEveryCompleteFrameAndSaysSo) {
       tar.size() - 1024 - 100,  // inside the last entry's padding
       tar.size() - 700,         // inside the first end block
   };
-  for (std::size_t cut : cuts) {
+  std::vector<std::size_t> everyPercent = cuts;
+  for (int percent = 1; percent < 100; ++percent)
+    everyPercent.push_back(tar.size() * std::size_t(percent) / 100);
+  for (std::size_t cut : everyPercent) {
     writeBytes(path(kTar), tar.substr(0, cut));
     std::size_t complete = 0;
     for (std::size_t end : depthEnds) complete += end <= cut ? 1 : 0;

@@ -8,6 +8,7 @@
 
 #include <set>
 
+#include "LabSite.h"
 #include "desktop/deviation/ElementReview.h"
 #include "desktop/prep/SitePreparation.h"
 #include "desktop/sim/AsBuiltScene.h"
@@ -18,21 +19,8 @@
 namespace plumb {
 namespace {
 
-struct Site {
-  SynthBuilding building;
-  SitePreparation prep;
-};
-
-const Site& lab() {
-  static const Site site = [] {
-    SynthOptions options;
-    options.kind = SynthKind::Lab;
-    Site s{synthesizeBuilding(options), {}};
-    s.prep = prepareSite(s.building.model, PackParameters{});
-    return s;
-  }();
-  return site;
-}
+using Site = test::LabSite;
+using test::lab;
 
 struct Swept {
   CaptureReview review;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "LabSite.h"
 #include "TestSupport.h"
 #include "desktop/prep/SitePreparation.h"
 #include "desktop/raycast/RayScene.h"
@@ -15,21 +16,8 @@
 namespace plumb {
 namespace {
 
-struct Site {
-  SynthBuilding building;
-  SitePreparation prep;
-};
-
-const Site& lab() {
-  static const Site site = [] {
-    SynthOptions options;
-    options.kind = SynthKind::Lab;
-    Site s{synthesizeBuilding(options), {}};
-    s.prep = prepareSite(s.building.model, PackParameters{});
-    return s;
-  }();
-  return site;
-}
+using Site = test::LabSite;
+using test::lab;
 
 double rotationDeg(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
   const Eigen::Matrix3d d = a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose();
