@@ -18,3 +18,9 @@ if(PCL_FOUND)
   target_link_libraries(bench_pcl_peer PRIVATE ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
   add_dependencies(plumb bench_pcl_peer)
 endif()
+
+# Point-to-model deviation against CloudCompare's C2M (1 M points, the sample apartment).
+add_executable(bench_deviation DeviationBench.cpp)
+target_link_libraries(bench_deviation PRIVATE plumb_desktop)
+add_test(NAME bench_deviation COMMAND bench_deviation)
+set_tests_properties(bench_deviation PROPERTIES LABELS bench TIMEOUT 900)

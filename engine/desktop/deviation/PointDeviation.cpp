@@ -16,6 +16,8 @@ Vec3f triangleNormal(const TriangleMesh& mesh, std::uint32_t t) {
   return (mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a).normalized();
 }
 
+constexpr float kNearM = 0.25f;
+
 double quantileOfSorted(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return 0;
   const double at = q * double(sorted.size() - 1);
@@ -41,7 +43,11 @@ std::vector<PointDeviation> pointDeviations(const RayScene& scene,
     for (std::size_t b = range.begin(); b != range.end(); ++b) {
       if (progress.cancelled()) return;
       for (std::size_t i = b * kBlock; i < std::min(points.size(), (b + 1) * kBlock); ++i) {
-        const ClosestPoint c = scene.closest(points[i], options.maxDistanceM);
+        // Most points lie close to a surface: a small first radius keeps the search local, and
+        // only points with nothing that near are searched again up to the limit.
+        ClosestPoint c = scene.closest(points[i], std::min(options.maxDistanceM, kNearM));
+        if (!c.found() && options.maxDistanceM > kNearM)
+          c = scene.closest(points[i], options.maxDistanceM);
         if (!c.found()) continue;
         PointDeviation& d = out[i];
         d.triangle = c.triangle;

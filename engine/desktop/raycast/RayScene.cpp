@@ -1,5 +1,8 @@
 #include "desktop/raycast/RayScene.h"
 
+#include <algorithm>
+#include <array>
+
 #include <embree3/rtcore.h>
 
 #include <string>
@@ -44,8 +47,10 @@ struct ClosestQueryState {
   const TriangleMesh* mesh;
   ClosestPoint* result;
   int bestSide = 0;
-  /// Sides (+1 front, -1 back) seen among triangles within kTieM of the best so far.
-  std::vector<std::pair<float, int>> near;
+  /// Sides (+1 front, -1 back) of the candidates met within kTieM of the best so far (a fixed
+  /// ring: no allocation per query; coincident faces are few).
+  std::array<std::pair<float, int>, 16> near{};
+  std::size_t nearCount = 0;
 };
 
 bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
@@ -60,7 +65,7 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   if (d >= args->query->radius) return false;
   const float along = (b - a).cross(c - a).dot(q - p);
   const int side = along > 0 ? 1 : along < 0 ? -1 : 0;
-  state->near.emplace_back(d, side);
+  state->near[state->nearCount++ % state->near.size()] = {d, side};
   if (d < state->result->distance) {
     state->result->point = p;
     state->result->distance = d;
@@ -171,7 +176,7 @@ bool RayScene::occluded(const Vec3f& origin, const Vec3f& direction, float maxDi
 
 ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
   ClosestPoint result;
-  ClosestQueryState state{&mesh_, &result, 0, {}};
+  ClosestQueryState state{&mesh_, &result, 0, {}, 0};
   RTCPointQuery pq;
   pq.x = query.x();
   pq.y = query.y();
@@ -181,9 +186,11 @@ ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &pq, &context, nullptr, &state);
-  for (const auto& [d, side] : state.near)
+  for (std::size_t i = 0; i < std::min(state.nearCount, state.near.size()); ++i) {
+    const auto [d, side] = state.near[i];
     if (d <= result.distance + kTieM && side != 0 && side != state.bestSide)
       result.opposedTie = true;
+  }
   return result;
 }
 
