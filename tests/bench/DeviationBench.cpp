@@ -122,7 +122,5 @@ int main(int argc, char** argv) {
               ccSeconds, ccProcessSeconds);
   std::printf("|d| agree within 1 mm on %zu of %zu points\n", agree, rows);
   std::printf("ratio (CloudCompare / Plumb, distances only): %.1fx\n", ccSeconds / plumbSeconds);
-  // The work was done when every point came back and nearly all agree (the rest are studied
-  // in the closing notes; the test-model comparison in desktop_deviation_test is exact).
-  return rows == ours.size() && agree * 100 >= rows * 99 ? 0 : fail("results disagree");
+  return rows == ours.size() && agree == rows ? 0 : fail("results disagree");
 }
