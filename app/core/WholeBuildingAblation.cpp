@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "headset/features/EdgeAwareDecimation.h"
 #include "headset/features/Fpfh.h"
 #include "headset/registration/FeatureIndex.h"
 #include "headset/registration/Icp.h"
@@ -45,11 +44,7 @@ WholeBuildingRegistration::Result WholeBuildingRegistration::registerScan(
   const Impl& m = *impl_;
   const RegistrationOptions& o = m.options;
   Result out;
-  std::vector<std::uint32_t> sources = selectEdgePoints(scan.fine.surfaceVariation, o.edgeTau);
-  if (!o.edgeAware || sources.size() < 16) {
-    sources.resize(scan.fine.points.size());
-    for (std::uint32_t i = 0; i < sources.size(); ++i) sources[i] = i;
-  }
+  const std::vector<std::uint32_t> sources = correspondenceSources(scan.fine, o);
   std::vector<Correspondence> matches;
   std::vector<FeatureIndex::Hit> hits;
   for (std::uint32_t s : sources) {

@@ -27,17 +27,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
-                                                 const RegistrationOptions& o) {
-  if (o.edgeAware) {
-    std::vector<std::uint32_t> edges = selectEdgePoints(cloud.surfaceVariation, o.edgeTau);
-    if (edges.size() >= 16) return edges;
-  }
-  std::vector<std::uint32_t> all(cloud.points.size());
-  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  return all;
-}
-
 struct StagePose {
   RansacResult ransac;
   YawPose best;
@@ -76,11 +65,26 @@ std::unique_ptr<RegistrationModel::BaseLevel> RegistrationModel::baseLevel(std::
   return out;
 }
 
+std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
+                                                 const RegistrationOptions& o) {
+  if (o.edgeAware) {
+    std::vector<std::uint32_t> edges = selectEdgePoints(cloud.surfaceVariation, o.edgeTau);
+    if (edges.size() >= 16) return edges;
+  }
+  std::vector<std::uint32_t> all(cloud.points.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+bool usesCoarseDescriptors(const RegistrationOptions& options) {
+  return options.coarseStage && !options.coarseFromFineFeatures;
+}
+
 PackLoad registrationPackLoad(const RegistrationOptions& options) {
   PackLoad load;
   load.baseLevel = false;
   load.elements = false;
-  load.coarseFeatures = options.coarseStage && !options.coarseFromFineFeatures;
+  load.coarseFeatures = usesCoarseDescriptors(options);
   return load;
 }
 
@@ -119,10 +123,9 @@ PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec
   scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, CloudContent::Points);
   scan.fine =
       buildFeatureCloud(p, v, float(parameters.fineM), parameters, CloudContent::NormalsAndFpfh);
-  scan.coarse = buildFeatureCloud(p, v, float(parameters.coarseM), parameters,
-                                  options.coarseStage && !options.coarseFromFineFeatures
-                                      ? CloudContent::NormalsAndFpfh
-                                      : CloudContent::Points);
+  scan.coarse = buildFeatureCloud(
+      p, v, float(parameters.coarseM), parameters,
+      usesCoarseDescriptors(options) ? CloudContent::NormalsAndFpfh : CloudContent::Points);
   scan.seconds = secondsSince(start);
   return scan;
 }
@@ -132,7 +135,7 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
     : pack_(pack), file_(file) {
   const auto start = Clock::now();
   workspaces_.resize(pack.workspaces.size());
-  const bool coarseDescriptorsUsed = options.coarseStage && !options.coarseFromFineFeatures;
+  const bool coarseDescriptorsUsed = usesCoarseDescriptors(options);
   // One projection per level of the pack's descriptors, shared by every workspace's index.
   std::vector<const QuantizedFpfh*> fineDescriptors, coarseDescriptors;
   for (const PackWorkspace& ws : pack.workspaces) {
@@ -220,8 +223,7 @@ std::pair<double, double> twoSided(double fitness, const YawPose& pose,
   std::vector<Vec3f> moved(room.size());
   for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = transformPoint(toScan, room[i]);
   const double coverage = coverageOf(moved, scanGrid, scanCentre, gateM, distanceM);
-  const double sum = fitness + coverage;
-  return {coverage, sum > 0 ? 2 * fitness * coverage / sum : 0.0};
+  return {coverage, harmonicMean(fitness, coverage)};
 }
 
 }  // namespace
@@ -236,9 +238,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     result.reason = "the scan or the pack is empty";
     return result;
   }
-  const std::vector<std::uint32_t> coarseSources = o.coarseFromFineFeatures
-                                                       ? std::vector<std::uint32_t>{}
-                                                       : correspondenceSources(scan.coarse, o);
+  const std::vector<std::uint32_t> coarseSources = usesCoarseDescriptors(o)
+                                                       ? correspondenceSources(scan.coarse, o)
+                                                       : std::vector<std::uint32_t>{};
   const std::vector<std::uint32_t> fineSources = correspondenceSources(scan.fine, o);
   // Coarse keypoints: the fine edge points thinned to one per coarse voxel, described with the
   // fine features (the coarse-level descriptors of a partial scan, 1.5 m wide, do not match the
@@ -263,11 +265,12 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   std::vector<StagePose> coarse(count), fine(count);
   progress.update("coarse search", 0.0);
   std::vector<std::size_t> toFine;
-  if (o.coarseStage && !o.coarseFromFineFeatures && !workspaces_.front()->coarseIndex) {
+  if (usesCoarseDescriptors(o) && !workspaces_.front()->coarseIndex) {
     throw Error(ErrorCode::InvalidArgument, {},
                 "the coarse-level descriptors were not indexed: build the model with the same "
                 "options");
   }
+  // The sweep centre (the headset's first position) in the levelled scan frame.
   const Vec3f scanCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
@@ -332,8 +335,6 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const float baseM = float(pack_.parameters.baseM);
   for (float f : o.icpRadiusFactors) icp.phases.push_back({f * baseM, o.icpIterationsPerPhase});
   const float fitDistance = o.inlierFactor * baseM;
-  // The sweep centre (the headset's first position) in the levelled scan frame.
-  const Vec3f& sweepCentre = scanCentre;
   const float tightDistance =
       o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.back() * baseM;
   // Scores use a strided subset of the base scan (their sampling error stays under 1 %).
@@ -363,12 +364,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     // The score that decides between candidates is two-sided and tight: the scan must lie on
     // the model (within the last ICP radius) and the model around the headset must be seen.
     r.tightFitness = fit.tightShare;
-    r.coverage =
-        visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
-                        scanBaseGrid, r.pose.inverse(), transformPoint(r.pose, sweepCentre),
-                        o.coverageGateM, tightDistance, o.coverageSamples, sightLines);
-    const double sum = r.tightFitness + r.coverage;
-    r.score = sum > 0 ? 2 * r.tightFitness * r.coverage / sum : 0.0;
+    r.coverage = visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
+                                 scanBaseGrid, r.pose.inverse(), transformPoint(r.pose, scanCentre),
+                                 o.coverageGateM, tightDistance, o.coverageSamples, sightLines);
+    r.score = harmonicMean(r.tightFitness, r.coverage);
     return r;
   };
   const auto refine = [&](int w, const YawPose& start) {

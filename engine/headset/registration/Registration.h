@@ -110,6 +110,15 @@ struct RegistrationResult {
   double totalSeconds = 0;
 };
 
+/// True when `options` run the reference coarse stage on the coarse level's own descriptors
+/// (otherwise the coarse stage uses fine descriptors and the coarse level only for scoring).
+bool usesCoarseDescriptors(const RegistrationOptions& options);
+
+/// The scan points that seek correspondences: with `options.edgeAware` the edge points
+/// (surface variation above edgeTau) when there are at least 16, otherwise every point.
+std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
+                                                 const RegistrationOptions& options);
+
 /// What of a pack registration keeps in memory: the fine and coarse points and the fine
 /// descriptors (the coarse ones only for the reference coarse stage); base levels are read on
 /// demand and per-point elements are not needed.

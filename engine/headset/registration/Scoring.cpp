@@ -5,6 +5,10 @@
 
 namespace plumb {
 
+double harmonicMean(double a, double b) {
+  return a + b > 0 ? 2 * a * b / (a + b) : 0.0;
+}
+
 Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p) {
   return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
 }

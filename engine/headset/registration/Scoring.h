@@ -11,6 +11,9 @@
 
 namespace plumb {
 
+/// 2ab / (a + b), 0 when both are 0: the two-sided score of a fitness and a coverage.
+double harmonicMean(double a, double b);
+
 /// `m` applied to `p` (column-vector convention).
 Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p);
 
