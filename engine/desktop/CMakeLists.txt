@@ -9,7 +9,9 @@ add_library(plumb_desktop STATIC
   eval/RoomTruth.cpp
   eval/WorkspaceScore.cpp
   deviation/ElementReview.cpp
+  deviation/ElementSurface.cpp
   deviation/PointDeviation.cpp
+  deviation/Tolerances.cpp
   export/PlyExport.cpp
   import/AssimpReader.cpp
   import/GazeboWorldReader.cpp

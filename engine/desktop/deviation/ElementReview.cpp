@@ -135,21 +135,123 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
     e.throughRays += s.sight == Sight::Through ? 1 : 0;
   }
   const std::vector<ElementDeviation> figures = elementDeviations(deviations, elementCount);
-  std::vector<std::vector<float>> signedByElement(elementCount);
-  for (const PointDeviation& d : deviations)
-    if (d.element < elementCount) signedByElement[d.element].push_back(d.signedM);
+  // Each element's points, their deviations and the normals of their nearest triangles.
+  const TriangleMesh& mesh = model.mesh;
+  const auto unitNormal = [&](std::uint32_t t) {
+    const Triangle& tri = mesh.triangles[t];
+    const Vec3f& a = mesh.vertices[tri[0]];
+    return Vec3f((mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a).normalized());
+  };
+  std::vector<std::vector<Vec3f>> elementPoints(elementCount), elementNormals(elementCount);
+  std::vector<std::vector<float>> elementSigned(elementCount);
+  // The points whose sight line meets the element first in the model: they fix its position.
+  // Points of a neighbouring surface that happen to lie near its edge do not.
+  std::vector<std::vector<Vec3f>> sightNormals(elementCount);
+  std::vector<std::vector<float>> sightSigned(elementCount);
+  std::vector<Vec3f> definedPoints, definedNormals;
+  std::vector<float> definedResiduals;
+  for (std::size_t i = 0; i < deviations.size(); ++i) {
+    const PointDeviation& d = deviations[i];
+    if (d.element >= elementCount) continue;
+    const Vec3f n = unitNormal(d.triangle);
+    elementPoints[d.element].push_back(points[i]);
+    elementNormals[d.element].push_back(n);
+    elementSigned[d.element].push_back(d.signedM);
+    // ... seen face on: at grazing incidence the Long Throw's range noise grows fourfold and
+    // depth-edge (flying) pixels pile up in front of the surface.
+    const Vec3f ray = (points[i] - viewpoints[i]).normalized();
+    if (lines[i].element == d.element && d.signDefined &&
+        std::fabs(ray.dot(n)) >= options.minIncidenceCos) {
+      sightNormals[d.element].push_back(n);
+      sightSigned[d.element].push_back(d.signedM);
+    }
+    if (d.signDefined) {
+      definedPoints.push_back(points[i]);
+      definedNormals.push_back(n);
+      definedResiduals.push_back(d.signedM);
+    }
+  }
+  review.registration = poseUncertainty(definedPoints, definedNormals, definedResiduals);
+  progress.update("measuring visible areas", 0.0);
+  const std::vector<VisibleArea> areas = visibleAreas(
+      scene, model.triangleElement, elementPoints, std::vector<bool>(elementCount, true),
+      viewpoints, options.visibleRangeM, options.areaSampleM);
+  // Element extents, for the nominal sizes of DIN 18202 Table 1.
+  std::vector<Vec3f> lo(elementCount, Vec3f::Constant(1e30f)),
+      hi(elementCount, Vec3f::Constant(-1e30f));
+  for (std::size_t t = 0; t < mesh.triangles.size() && t < model.triangleElement.size(); ++t) {
+    const std::uint32_t e = model.triangleElement[t];
+    if (e >= elementCount) continue;
+    for (std::uint32_t v : mesh.triangles[t]) {
+      lo[e] = lo[e].cwiseMin(mesh.vertices[v]);
+      hi[e] = hi[e].cwiseMax(mesh.vertices[v]);
+    }
+  }
   for (std::size_t k = 0; k < elementCount; ++k) {
     ElementReview& e = out[k];
     e.figures = figures[k];
-    std::vector<float>& v = signedByElement[k];
+    std::vector<float> v = elementSigned[k];
     if (!v.empty()) {
       std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
       e.medianSignedM = v[v.size() / 2];
     }
-    const auto tolerance = options.toleranceByType.find(model.elements[k].type);
-    e.toleranceM =
-        tolerance == options.toleranceByType.end() ? options.defaultToleranceM : tolerance->second;
-    e.observedShare = e.expectedRays ? double(e.seenRays) / double(e.expectedRays) : 0.0;
+    if (!elementPoints[k].empty()) {
+      e.displacementM = elementDisplacement(sightNormals[k], sightSigned[k]);
+      e.positionDeviationM = e.displacementM.norm();
+    }
+    // The size its position is checked over: the element's largest extent. A slab, checked in
+    // elevation, runs under many rooms and one sweep checks one room of it: for elements checked
+    // in elevation it is the extent of what the capture saw.
+    e.nominalSizeM = hi[k].x() >= lo[k].x() ? double((hi[k] - lo[k]).maxCoeff()) : 0.0;
+    if (!elementPoints[k].empty() &&
+        toleranceFor(options.tolerances, model.elements[k].type, e.nominalSizeM).positionBasis ==
+            PositionBasis::Din18202Elevation) {
+      Vec3f seenLo = Vec3f::Constant(1e30f), seenHi = Vec3f::Constant(-1e30f);
+      for (const Vec3f& p : elementPoints[k])
+        seenLo = seenLo.cwiseMin(p), seenHi = seenHi.cwiseMax(p);
+      e.nominalSizeM = double((seenHi - seenLo).maxCoeff());
+    }
+    const ElementTolerance tolerance =
+        toleranceFor(options.tolerances, model.elements[k].type, e.nominalSizeM);
+    e.toleranceM = tolerance.positionM;
+    e.toleranceBasis = tolerance.basis;
+    e.visibleAreaM2 = areas[k].visibleM2;
+    e.observedAreaM2 = areas[k].observedM2;
+    e.observedShare = e.visibleAreaM2 > 0 ? std::min(1.0, e.observedAreaM2 / e.visibleAreaM2) : 0.0;
+    if (!elementPoints[k].empty()) {
+      // Flatness is of the surface itself: points standing well off it (clutter against a
+      // wall, flying pixels at edges) are not its undulation.
+      std::vector<Vec3f> facePoints, faceNormals;
+      std::vector<float> faceSigned;
+      for (std::size_t i = 0; i < elementPoints[k].size(); ++i) {
+        if (std::fabs(elementSigned[k][i] - e.medianSignedM) > options.flatnessWindowM) continue;
+        facePoints.push_back(elementPoints[k][i]);
+        faceNormals.push_back(elementNormals[k][i]);
+        faceSigned.push_back(elementSigned[k][i]);
+      }
+      if (!facePoints.empty())
+        e.flatness =
+            straightedgeFlatness(facePoints, faceSigned, faceNormals, options.flatnessSpacingM);
+      e.flatnessLimitM = flatnessLimitM(tolerance.flatness, options.flatnessSpacingM);
+      // The uncertainty along the element's main normal, at the centre of its points.
+      std::map<std::array<int, 3>, std::size_t> normalVotes;
+      Vec3d centre = Vec3d::Zero();
+      for (std::size_t i = 0; i < elementPoints[k].size(); ++i) {
+        const Vec3f& n = elementNormals[k][i];
+        ++normalVotes[{int(std::lround(n.x() * 10)), int(std::lround(n.y() * 10)),
+                       int(std::lround(n.z() * 10))}];
+        centre += elementPoints[k][i].cast<double>();
+      }
+      centre /= double(elementPoints[k].size());
+      const auto best =
+          std::max_element(normalVotes.begin(), normalVotes.end(),
+                           [](const auto& a, const auto& b) { return a.second < b.second; });
+      const Vec3d normal = Vec3d(best->first[0], best->first[1], best->first[2]).normalized();
+      e.uncertaintyM =
+          std::max(options.minUncertaintyM, 2.0 * review.registration.sigmaAlong(centre, normal));
+    } else {
+      e.uncertaintyM = options.minUncertaintyM;
+    }
     if (e.expectedRays < options.minRays) {
       e.status = ElementStatus::NotObserved;
     } else if (double(e.throughRays) >= options.missingShare * double(e.expectedRays)) {
@@ -157,11 +259,15 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
     } else if (e.figures.points < options.minRays) {
       e.status = ElementStatus::NotObserved;  // in view, but hidden behind clutter
     } else {
-      const double deviation = std::fabs(e.medianSignedM);
-      if (std::fabs(deviation - e.toleranceM) <= options.uncertaintyM)
+      const double deviation = e.positionDeviationM;
+      const bool notFlat = e.flatnessLimitM > 0 && e.flatness.gapM > 0 &&
+                           e.flatness.gapM > e.flatnessLimitM + e.flatness.noiseM;
+      if (deviation > e.toleranceM + e.uncertaintyM || notFlat)
+        e.status = ElementStatus::OutOfTolerance;
+      else if (deviation >= e.toleranceM - e.uncertaintyM)
         e.status = ElementStatus::Uncertain;
       else
-        e.status = deviation > e.toleranceM ? ElementStatus::OutOfTolerance : ElementStatus::Within;
+        e.status = ElementStatus::Within;
     }
   }
   // Points with no element within the band that stood in front of the model along their

@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "desktop/deviation/ElementSurface.h"
 #include "desktop/deviation/PointDeviation.h"
+#include "desktop/deviation/Tolerances.h"
 
 namespace plumb {
 
@@ -25,25 +27,42 @@ struct ReviewOptions {
   float throughM = 0.10f;     ///< A point this far beyond the predicted element passed through it.
   std::size_t minRays = 30;   ///< Fewer sight lines meant for an element: not observed.
   double missingShare = 0.5;  ///< Share of its sight lines passing through it: missing.
-  /// Registration uncertainty: a deviation within this of the tolerance is uncertain.
-  double uncertaintyM = 0.005;
-  double defaultToleranceM = 0.02;
-  /// Tolerance of the robust deviation (median signed distance) by IFC type.
-  std::map<std::string, double> toleranceByType = {{"IfcWall", 0.015},
-                                                   {"IfcWallStandardCase", 0.015},
-                                                   {"IfcColumn", 0.01},
-                                                   {"IfcSlab", 0.015},
-                                                   {"IfcBeam", 0.015}};
+  /// Limits of the robust deviation (median signed distance) and of flatness, by IFC type.
+  TolerancePreset tolerances = tolerancePreset("din18202");
+  /// The registration uncertainty of an element (two standard deviations of its displacement
+  /// along its normal, from the capture's own point-to-plane information) is at least this.
+  double minUncertaintyM = 0.005;
+  /// Points seen more obliquely than this (cosine of the incidence angle) do not count toward an
+  /// element's position.
+  float minIncidenceCos = 0.4f;
+  double flatnessSpacingM = 1.0;  ///< Straightedge support spacing of the flatness figure.
+  /// Points farther than this from the element's median deviation are not part of its
+  /// surface's flatness.
+  double flatnessWindowM = 0.04;
+  float visibleRangeM = 3.5f;  ///< Sensor range for the visible area (fusion's range gate).
+  float areaSampleM = 0.1f;    ///< Surface sampling of the visible area.
 };
 
 struct ElementReview {
-  ElementDeviation figures;      ///< Of the element's points within bandM.
-  double medianSignedM = 0;      ///< The robust deviation the verdict is made on.
-  std::size_t expectedRays = 0;  ///< Sight lines whose first model element it is.
-  std::size_t seenRays = 0;      ///< Of those, ending on it.
-  std::size_t throughRays = 0;   ///< Of those, ending well beyond it.
-  double observedShare = 0;      ///< seenRays / expectedRays.
+  ElementDeviation figures;  ///< Of the element's points within bandM.
+  double medianSignedM = 0;  ///< Median signed distance of its points.
+  /// Its displacement from the design (see elementDisplacement), mesh frame.
+  Vec3d displacementM = Vec3d::Zero();
+  double positionDeviationM = 0;  ///< |displacementM|: what the position tolerance is checked on.
+  std::size_t expectedRays = 0;   ///< Sight lines whose first model element it is.
+  std::size_t seenRays = 0;       ///< Of those, ending on it.
+  std::size_t throughRays = 0;    ///< Of those, ending well beyond it.
+  double visibleAreaM2 = 0;   ///< Of its surface, what the sensor could see (in range, unoccluded).
+  double observedAreaM2 = 0;  ///< Of that, the part with captured points.
+  double observedShare = 0;   ///< observedAreaM2 / visibleAreaM2.
+  double nominalSizeM = 0;    ///< Its largest extent: the size DIN 18202 Table 1 reads.
   double toleranceM = 0;
+  std::string toleranceBasis;
+  Flatness flatness;          ///< Over flatnessSpacingM; gapM < 0 when not measured.
+  double flatnessLimitM = 0;  ///< 0: no flatness check for this type.
+  /// Two standard deviations of the element's displacement along its normal that the
+  /// registration alone could cause.
+  double uncertaintyM = 0;
   ElementStatus status = ElementStatus::NotObserved;
 };
 
@@ -58,6 +77,7 @@ struct CaptureReview {
   std::vector<ElementReview> elements;        ///< Indexed like the model's elements.
   std::vector<UnexpectedCluster> unexpected;  ///< Largest first.
   std::vector<PointDeviation> points;         ///< Per input point (none beyond bandM).
+  PoseUncertainty registration;               ///< Of the pose the capture was placed with.
 };
 
 struct ClusterOptions {

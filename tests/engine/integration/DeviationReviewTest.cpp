@@ -1,11 +1,15 @@
-// Element verdicts against the simulator's ground truth: a generated lab is swept as built with
-// a wall moved 3 cm, a column missing and a duct hung 10 cm low, and the capture (under the
-// true pose, so that registration does not blur the check) is reviewed element by element.
-// The elements flagged (out of tolerance or missing) must be the changed ones: precision and
-// recall >= 0.9; and a sweep of the unchanged building flags nothing.
+// Element verdicts against the simulator's ground truth: rooms of a generated lab are swept as
+// built in three scenarios (walls moved, a column missing or moved, a duct lowered or missing,
+// clutter), and each capture (under the true pose, so that registration does not blur the
+// check) is reviewed element by element. What is flagged (elements out of tolerance or missing,
+// unexpected clusters) must be what changed: precision and recall >= 0.9 in every scenario; and
+// the sweeps of the unchanged building flag nothing.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+#include <random>
 #include <set>
 
 #include "LabSite.h"
@@ -15,6 +19,7 @@
 #include "desktop/sim/SensorSimulator.h"
 #include "desktop/synth/BuildingSynth.h"
 #include "headset/capture/ScanFusion.h"
+#include "headset/common/Error.h"
 
 namespace plumb {
 namespace {
@@ -50,10 +55,6 @@ Swept sweep(const Site& site, int room, const DeviationSpec& spec) {
           sim.truth.standingBim};
 }
 
-std::vector<ElementReview> sweepAndReview(const Site& site, int room, const DeviationSpec& spec) {
-  return sweep(site, room, spec).review.elements;
-}
-
 bool flagged(const ElementReview& r) {
   return r.status == ElementStatus::OutOfTolerance || r.status == ElementStatus::Missing;
 }
@@ -72,98 +73,238 @@ Vec3f wallNormal(const Model& model, std::uint32_t element) {
   return Vec3f(best.x(), best.y(), 0).normalized();
 }
 
-TEST(DeviationReview, FlagsTheChangedElementsAndNothingElse) {
-  const Site& site = lab();
-  const Model& model = site.building.model;
-  // A room in which a wall, a column and a duct are all well observed as designed.
-  int room = -1;
-  std::uint32_t wall = kNoElement, column = kNoElement, duct = kNoElement;
-  std::vector<ElementReview> clean;
-  for (int w = 0; w < int(site.prep.pack.workspaces.size()) && room < 0; ++w) {
-    clean = sweepAndReview(site, w, {});
-    wall = column = duct = kNoElement;
-    std::size_t wallRays = 0;
-    for (std::uint32_t e = 0; e < model.elements.size(); ++e) {
-      if (clean[e].status != ElementStatus::Within) continue;
-      const std::string& type = model.elements[e].type;
-      if (type == "IfcWall" && clean[e].expectedRays > wallRays)
-        wall = e, wallRays = clean[e].expectedRays;
-      if (type == "IfcColumn" && column == kNoElement) column = e;
-      if (type == "IfcDuctSegment" && duct == kNoElement) duct = e;
-    }
-    if (wall != kNoElement && column != kNoElement && duct != kNoElement) room = w;
-  }
-  ASSERT_GE(room, 0) << "no lab room shows a wall, a column and a duct";
-  std::size_t observed = 0, falseFlags = 0;
-  for (const ElementReview& r : clean) {
-    observed += r.status != ElementStatus::NotObserved ? 1 : 0;
-    falseFlags += flagged(r) ? 1 : 0;
-  }
-  std::printf("room %d: %zu elements observed as designed, %zu flagged\n", room, observed,
-              falseFlags);
-  EXPECT_EQ(falseFlags, 0u);
+/// The first `count` elements of `type` that the as-designed sweep found within tolerance,
+/// best observed first.
+std::vector<std::uint32_t> wellObserved(const Model& model, const std::vector<ElementReview>& clean,
+                                        const std::string& type, std::size_t count) {
+  std::vector<std::uint32_t> found;
+  for (std::uint32_t e = 0; e < model.elements.size(); ++e)
+    if (clean[e].status == ElementStatus::Within && model.elements[e].type == type &&
+        clean[e].observedShare > 0.3)
+      found.push_back(e);
+  std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return clean[a].expectedRays > clean[b].expectedRays;
+  });
+  if (found.size() > count) found.resize(count);
+  return found;
+}
 
-  DeviationSpec spec;
-  spec.move.push_back({model.elements[wall].globalId, 0.03f * wallNormal(model, wall)});
-  spec.remove.push_back(model.elements[column].globalId);
-  spec.move.push_back({model.elements[duct].globalId, Vec3f(0, 0, -0.10f)});
-  // A machine on the floor 1.5 to 2.5 m from the standing point (well inside the 3.5 m range
-  // gate): the clutter seed that puts it there.
-  spec.clutter.push_back({"machine", 1, Vec3f::Zero()});
+struct Scenario {
+  const char* name;
+  std::vector<std::pair<std::string, std::size_t>> needs;  ///< IFC type, how many.
+  /// Turns the chosen elements (in the order of `needs`) into a deviation spec.
+  std::function<DeviationSpec(const Model&, const std::vector<std::uint32_t>&)> spec;
+  std::vector<std::uint32_t> expectMissing;  ///< Indices into the chosen elements.
+};
+
+struct Outcome {
+  double precision = 0, recall = 0;
+};
+
+/// Sweeps the room as built, and scores what the review flagged (elements out of tolerance or
+/// missing, and unexpected clusters) against what the spec changed (elements, and clutter).
+Outcome runScenario(const Site& site, int room, const Scenario& scenario,
+                    const std::vector<std::uint32_t>& chosen) {
+  const Model& model = site.building.model;
+  DeviationSpec spec = scenario.spec(model, chosen);
   const Swept asDesigned = sweep(site, room, {});
-  EXPECT_TRUE(asDesigned.review.unexpected.empty()) << "unexpected points in an uncluttered room";
   const Vec3f standing = (asDesigned.standingBim - model.origin).cast<float>();
-  bool placed = false;
-  for (spec.seed = 1; spec.seed < 300 && !placed; ++spec.seed) {
-    const AsBuiltScene trial = buildAsBuiltScene(
-        model, spec, site.prep.pack.workspaces[std::size_t(room)].probes, standing);
-    if (trial.summary.clutter.empty()) continue;
-    const float d = (trial.summary.clutter[0].centreM - standing).head<2>().norm();
-    placed = d > 1.5f && d < 2.5f;
-    if (placed) break;
+  if (!spec.clutter.empty()) {
+    // Clutter well inside the sensor's 3.5 m range: the seed that puts every item there.
+    bool placed = false;
+    for (spec.seed = 1; spec.seed < 400 && !placed; ++spec.seed) {
+      const AsBuiltScene trial = buildAsBuiltScene(
+          model, spec, site.prep.pack.workspaces[std::size_t(room)].probes, standing);
+      placed = !trial.summary.clutter.empty();
+      for (const PlacedClutter& c : trial.summary.clutter) {
+        const float d = (c.centreM - standing).head<2>().norm();
+        placed = placed && d > 1.5f && d < 2.5f;
+      }
+      if (placed) break;
+    }
+    EXPECT_TRUE(placed) << scenario.name << ": no clutter seed puts the clutter in view";
   }
-  ASSERT_TRUE(placed) << "no clutter seed puts the machine near the standing point";
   const Swept swept = sweep(site, room, spec);
   const std::vector<ElementReview>& built = swept.review.elements;
-  const std::set<std::uint32_t> changed = {wall, column, duct};
-  std::size_t truePositives = 0, flags = 0;
+  std::set<std::uint32_t> changed;
+  for (const ElementMove& m : swept.truth.moved)
+    for (std::uint32_t e : chosen)
+      if (model.elements[e].globalId == m.globalId) changed.insert(e);
+  for (const std::string& id : swept.truth.removed)
+    for (std::uint32_t e : chosen)
+      if (model.elements[e].globalId == id) changed.insert(e);
+  std::size_t elementsFound = 0, flags = 0, rightFlags = 0;
   for (std::uint32_t e = 0; e < model.elements.size(); ++e) {
     if (!flagged(built[e])) continue;
     ++flags;
-    truePositives += changed.count(e);
-    std::printf("flagged %s %s: %s, median %.3f m, %zu of %zu sight lines through\n",
-                model.elements[e].type.c_str(), model.elements[e].name.c_str(),
-                elementStatusName(built[e].status), built[e].medianSignedM, built[e].throughRays,
-                built[e].expectedRays);
+    rightFlags += changed.count(e);
+    elementsFound += changed.count(e);
+    const ElementReview& r = built[e];
+    std::printf(
+        "  flagged %s %s: %s, off by %.1f mm (tolerance %.0f, uncertainty %.1f), flatness %.1f "
+        "mm (limit %.0f, noise %.1f), %zu of %zu sight lines through, %.0f %% of %.1f m2 "
+        "observed\n",
+        model.elements[e].type.c_str(), model.elements[e].name.c_str(), elementStatusName(r.status),
+        r.positionDeviationM * 1e3, r.toleranceM * 1e3, r.uncertaintyM * 1e3, r.flatness.gapM * 1e3,
+        r.flatnessLimitM * 1e3, r.flatness.noiseM * 1e3, r.throughRays, r.expectedRays,
+        r.observedShare * 100, r.visibleAreaM2);
   }
-  const double precision = flags ? double(truePositives) / double(flags) : 0.0;
-  const double recall = double(truePositives) / double(changed.size());
-  std::printf("precision %.2f, recall %.2f\n", precision, recall);
-  EXPECT_GE(precision, 0.9);
-  EXPECT_GE(recall, 0.9);
-  EXPECT_EQ(built[column].status, ElementStatus::Missing);
-  EXPECT_EQ(built[wall].status, ElementStatus::OutOfTolerance);
-  EXPECT_NEAR(std::fabs(built[wall].medianSignedM), 0.03, 0.01);
-  EXPECT_EQ(built[duct].status, ElementStatus::OutOfTolerance);
+  // Every cluster is a flag; it is right when it lies on a clutter item's footprint, and an
+  // item is found when a cluster does.
+  std::size_t clutterFound = 0;
+  std::vector<bool> clusterRight(swept.review.unexpected.size(), false);
+  for (const PlacedClutter& c : swept.truth.clutter) {
+    bool found = false;
+    for (std::size_t k = 0; k < swept.review.unexpected.size(); ++k) {
+      const UnexpectedCluster& u = swept.review.unexpected[k];
+      if ((u.centroid - c.centreM).head<2>().norm() < 0.5f * c.sizeM.head<2>().norm() + 0.1f) {
+        clusterRight[k] = true;
+        found = true;
+      }
+    }
+    clutterFound += found ? 1 : 0;
+    std::printf("  clutter %s (%.1f m tall): %s\n", c.kind.c_str(), c.sizeM.z(),
+                found ? "found" : "not found");
+  }
+  for (bool right : clusterRight) {
+    ++flags;
+    rightFlags += right ? 1 : 0;
+  }
+  for (std::uint32_t k : scenario.expectMissing)
+    EXPECT_EQ(built[chosen[k]].status, ElementStatus::Missing)
+        << scenario.name << ": " << model.elements[chosen[k]].name;
+  Outcome o;
+  const std::size_t truths = changed.size() + swept.truth.clutter.size();
+  o.precision = flags ? double(rightFlags) / double(flags) : 0.0;
+  o.recall = truths ? double(elementsFound + clutterFound) / double(truths) : 0.0;
+  std::printf("%s, room %d: %zu changes, %zu flags, precision %.2f, recall %.2f\n", scenario.name,
+              room, truths, flags, o.precision, o.recall);
+  return o;
+}
 
-  // The machine comes out as an unexpected cluster where it stands (the sensor sees its near
-  // sides, so the cluster's centre lies within its footprint, not at its centre) and as tall.
-  ASSERT_EQ(swept.truth.clutter.size(), 1u);
-  const PlacedClutter& machine = swept.truth.clutter[0];
-  ASSERT_FALSE(swept.review.unexpected.empty());
-  const UnexpectedCluster* found = nullptr;
-  for (const UnexpectedCluster& c : swept.review.unexpected)
-    if (!found || (c.centroid - machine.centreM).head<2>().norm() <
-                      (found->centroid - machine.centreM).head<2>().norm())
-      found = &c;
-  const float offset = (found->centroid - machine.centreM).head<2>().norm();
-  std::printf(
-      "%zu unexpected clusters; the machine's: %zu points, %.2f m from its centre, top "
-      "%.2f m above its base\n",
-      swept.review.unexpected.size(), found->points, offset,
-      found->boundsMax.z() - machine.centreM.z());
-  EXPECT_LT(offset, 0.5f * machine.sizeM.head<2>().norm());
-  EXPECT_NEAR(found->boundsMax.z() - machine.centreM.z(), machine.sizeM.z(), 0.2f);
+TEST(DeviationReview, ThreeScenariosFlagWhatChangedAndTheUnchangedBuildingNothing) {
+  const Site& site = lab();
+  const Model& model = site.building.model;
+  const auto along = [&](std::uint32_t wall, float metres) {
+    return ElementMove{model.elements[wall].globalId, metres * wallNormal(model, wall)};
+  };
+  const std::vector<Scenario> scenarios = {
+      {"wall 3 cm, column missing, duct 10 cm low, a machine",
+       {{"IfcWall", 1}, {"IfcColumn", 1}, {"IfcDuctSegment", 1}},
+       [&](const Model& m, const std::vector<std::uint32_t>& e) {
+         DeviationSpec s;
+         s.move.push_back(along(e[0], 0.03f));
+         s.remove.push_back(m.elements[e[1]].globalId);
+         s.move.push_back({m.elements[e[2]].globalId, Vec3f(0, 0, -0.10f)});
+         s.clutter.push_back({"machine", 1, Vec3f::Zero()});
+         return s;
+       },
+       {1}},
+      {"two walls 5 and -4 cm, column 4 cm aside, two pallets",
+       {{"IfcWall", 2}, {"IfcColumn", 1}},
+       [&](const Model& m, const std::vector<std::uint32_t>& e) {
+         DeviationSpec s;
+         s.move.push_back(along(e[0], 0.05f));
+         s.move.push_back(along(e[1], -0.04f));
+         s.move.push_back({m.elements[e[2]].globalId, Vec3f(0.04f, 0, 0)});
+         s.clutter.push_back({"pallet", 2, Vec3f::Zero()});
+         return s;
+       },
+       {}},
+      {"duct missing, wall -3 cm, a 1 m crate",
+       {{"IfcDuctSegment", 1}, {"IfcWall", 1}},
+       [&](const Model& m, const std::vector<std::uint32_t>& e) {
+         DeviationSpec s;
+         s.remove.push_back(m.elements[e[0]].globalId);
+         s.move.push_back(along(e[1], -0.03f));
+         s.clutter.push_back({"box", 1, Vec3f(1.0f, 0.8f, 1.0f)});
+         return s;
+       },
+       {0}},
+  };
+  std::set<int> used;
+  std::size_t falseFlags = 0, roomsChecked = 0;
+  for (const Scenario& scenario : scenarios) {
+    int room = -1;
+    std::vector<std::uint32_t> chosen;
+    for (int w = 0; w < int(site.prep.pack.workspaces.size()) && room < 0; ++w) {
+      if (used.count(w)) continue;
+      const Swept clean = sweep(site, w, {});
+      ++roomsChecked;
+      for (std::uint32_t e = 0; e < model.elements.size(); ++e) {
+        if (!flagged(clean.review.elements[e])) continue;
+        ++falseFlags;
+        std::printf("  as designed, room %d: %s %s flagged %s, off by %.1f mm\n", w,
+                    model.elements[e].type.c_str(), model.elements[e].name.c_str(),
+                    elementStatusName(clean.review.elements[e].status),
+                    clean.review.elements[e].positionDeviationM * 1e3);
+      }
+      EXPECT_TRUE(clean.review.unexpected.empty()) << "unexpected points in uncluttered room " << w;
+      chosen.clear();
+      bool enough = true;
+      for (const auto& [type, count] : scenario.needs) {
+        const std::vector<std::uint32_t> found =
+            wellObserved(model, clean.review.elements, type, count);
+        enough = enough && found.size() == count;
+        chosen.insert(chosen.end(), found.begin(), found.end());
+      }
+      if (enough) room = w;
+    }
+    ASSERT_GE(room, 0) << scenario.name << ": no lab room shows what it changes";
+    used.insert(room);
+    const Outcome o = runScenario(site, room, scenario, chosen);
+    EXPECT_GE(o.precision, 0.9) << scenario.name;
+    EXPECT_GE(o.recall, 0.9) << scenario.name;
+  }
+  std::printf("as designed: %zu rooms swept, %zu elements flagged\n", roomsChecked, falseFlags);
+  EXPECT_EQ(falseFlags, 0u);
+}
+
+TEST(DeviationReview, FlatnessSeesABowedWallThatKeepsItsPosition) {
+  // Straightedge flatness on a face whose median stays on the design: a 1 m-wide bulge of 3 cm
+  // in a 4 m wall sampled every 2 cm with 2 mm noise is out of the unfinished-wall limit; the
+  // flat wall is within it.
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0, 0.002f);
+  for (const float bulge : {0.0f, 0.03f}) {
+    std::vector<Vec3f> points, normals;
+    std::vector<float> deviation;
+    for (float x = 0; x < 4.0f; x += 0.02f)
+      for (float z = 0; z < 2.5f; z += 0.02f) {
+        const float d = std::fabs(x - 2.0f) < 0.5f
+                            ? bulge * 0.5f * (1 + std::cos(float(M_PI) * (x - 2.0f) / 0.5f))
+                            : 0.0f;
+        const float measured = d + noise(rng);
+        points.emplace_back(x, measured, z);
+        normals.emplace_back(0, 1, 0);
+        deviation.push_back(measured);
+      }
+    const Flatness f = straightedgeFlatness(points, deviation, normals, 1.0);
+    const double limit = flatnessLimitM(din18202UnfinishedWalls(), 1.0);
+    std::printf(
+        "bulge %.0f mm: flatness %.1f mm over %zu placements (noise %.1f mm, limit %.0f mm)\n",
+        bulge * 1e3, f.gapM * 1e3, f.placements, f.noiseM * 1e3, limit * 1e3);
+    if (bulge == 0) {
+      EXPECT_LT(f.gapM, limit);
+    } else {
+      EXPECT_GT(f.gapM, limit + f.noiseM);
+    }
+  }
+}
+
+TEST(DeviationReview, TolerancePresetsFollowDin18202) {
+  EXPECT_DOUBLE_EQ(din18202PlanLimitM(0.8), 0.010);
+  EXPECT_DOUBLE_EQ(din18202PlanLimitM(4.0), 0.016);
+  EXPECT_DOUBLE_EQ(din18202PlanLimitM(40.0), 0.030);
+  EXPECT_DOUBLE_EQ(din18202ElevationLimitM(2.0), 0.016);
+  EXPECT_NEAR(flatnessLimitM(din18202UnfinishedWalls(), 2.5), 0.0125, 1e-9);  // between 1 and 4 m
+  const TolerancePreset high = tolerancePreset("din18202-high");
+  const ElementTolerance wall = toleranceFor(high, "IfcWallStandardCase", 5.0);
+  EXPECT_DOUBLE_EQ(wall.positionM, 0.016);
+  EXPECT_DOUBLE_EQ(flatnessLimitM(wall.flatness, 1.0), 0.003);
+  EXPECT_EQ(toleranceFor(high, "IfcSlab", 8.0).positionM, 0.020);
+  EXPECT_EQ(toleranceFor(high, "IfcDuctSegment", 8.0).positionM, 0.020);
+  EXPECT_THROW(tolerancePreset("din9999"), Error);
 }
 
 }  // namespace
