@@ -1,11 +1,13 @@
 #include "core/SimulateJob.h"
 
 #include <QDir>
+#include <QFile>
 
 #include "desktop/import/ModelImporter.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
+#include "headset/session/SessionLog.h"
 
 namespace plumb {
 
@@ -31,6 +33,17 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   out.simulation = simulateSweep(model, pack, options, progress);
   progress.update("writing recording", 1.0);
   writeRecording(out.simulation.recording, request.outputFolder.toStdString());
+  {
+    // The record a headset writes when a session starts: which device and sensor recorded it.
+    // A new session: a log left from an earlier one in the folder would describe another sweep.
+    const QString logPath =
+        QDir(request.outputFolder).filePath(QString::fromLatin1(kSessionLogName));
+    QFile::remove(logPath);
+    SessionLogWriter log(logPath.toStdString());
+    log.append({{"type", "session"},
+                {"device", "HoloLens 2 (simulated by plumb simulate)"},
+                {"sensor", "Depth Long Throw"}});
+  }
   out.truthPath = QDir(request.outputFolder).filePath(QStringLiteral("truth.json"));
   writeFileAtomically(out.truthPath.toStdString(), out.simulation.truthJson());
   const SimulationTruth& t = out.simulation.truth;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "TestSupport.h"
+#include "report/Bcf.h"
 
 namespace {
 
@@ -282,7 +283,7 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   EXPECT_EQ(summary.value("flagged").toArray().size(), 0);
   // The desktop's registration confirms the recorded one.
   const QJsonObject log = summary.value("recorded").toObject();
-  EXPECT_EQ(log.value("records").toInt(), 1);
+  EXPECT_EQ(log.value("records").toInt(), 2);  // the session's start, then the registration
   EXPECT_TRUE(log.value("agrees").toBool());
   EXPECT_LT(log.value("translationM").toDouble(), 0.02);
   std::ifstream in(csv);
@@ -312,6 +313,147 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   }
 }
 
+TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
+  const std::string model = dir_->file("site/model.glb"), pack = dir_->file("site.plumbpack");
+  const std::string clean = dir_->file("findings-clean");
+  ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack + " --room 1 --seed 4 -o " +
+                      clean + " -q",
+                  *dir_)
+                .status,
+            0);
+  const Result asDesigned = plumb(
+      "review --pack " + pack + " --model " + model + " --session " + clean + " --json -q", *dir_);
+  if (asDesigned.status == 2) GTEST_SKIP() << "the sweep did not register: " << asDesigned.err;
+  ASSERT_EQ(asDesigned.status, 0) << asDesigned.err;
+  // The best-seen element that is neither wall nor slab (registration leans on those) is moved
+  // 10 cm, and a pallet put in the room.
+  QString removed;
+  double most = 0;
+  for (const QJsonValue& v : json(asDesigned.out).value("elements").toArray()) {
+    const QJsonObject e = v.toObject();
+    const QString type = e.value("type").toString();
+    if (type.startsWith("IfcWall") || type == "IfcSlab" || e.value("status").toString() != "within")
+      continue;
+    if (e.value("points").toDouble() > most) {
+      most = e.value("points").toDouble();
+      removed = e.value("globalId").toString();
+    }
+  }
+  ASSERT_FALSE(removed.isEmpty());
+  const std::string spec = dir_->file("findings-spec.json");
+  std::ofstream(spec) << "{\"move\": [{\"globalId\": \"" << removed.toStdString()
+                      << "\", \"offsetM\": [0.1, 0.05, 0]}], \"clutter\": [{\"kind\": "
+                         "\"pallet\", \"count\": 1}], \"seed\": 5}";
+  const std::string session = dir_->file("findings-session");
+  ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack +
+                      " --room 1 --seed 4 --deviations " + spec + " -o " + session + " -q",
+                  *dir_)
+                .status,
+            0);
+  const std::string pdf = dir_->file("review.pdf"), bcf = dir_->file("review.bcf"),
+                    bcf3 = dir_->file("review3.bcf"), csv = dir_->file("review.csv");
+  const Result run =
+      plumb("review --pack " + pack + " --model " + model + " --session " + session +
+                " --tolerance din18202-finished --pdf " + pdf + " --bcf " + bcf + " --bcf3 " +
+                bcf3 + " --csv " + csv + " --author coordinator@example.com --json -q",
+            *dir_);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const QJsonObject summary = json(run.out);
+  EXPECT_EQ(summary.value("tolerancePreset").toString(), "din18202-finished");
+  bool found = false;
+  for (const QJsonValue& v : summary.value("flagged").toArray())
+    found = found || (v.toObject().value("globalId").toString() == removed &&
+                      v.toObject().value("status").toString() == "out of tolerance" &&
+                      v.toObject().value("positionDeviationM").toDouble() > 0.05);
+  EXPECT_TRUE(found) << "the moved element is not reported out of tolerance";
+  const int unexpected = summary.value("unexpected").toArray().size();
+  // Every element's figures are in the JSON, in view or not.
+  for (const QJsonValue& v : summary.value("elements").toArray())
+    for (const char* key : {"globalId", "status", "positionDeviationM", "observedShare",
+                            "toleranceM", "uncertaintyM", "p95AbsM"})
+      EXPECT_TRUE(v.toObject().contains(key)) << key;
+
+  // BCF: one topic per finding, Procore's profile met, each linked to an element.
+  const plumb::BcfArchive archive = plumb::readBcf(bcf);
+  int findings = 0;
+  for (const QJsonValue& v : summary.value("flagged").toArray())
+    findings += v.toObject().value("status").toString() != "uncertain" ? 1 : 0;
+  EXPECT_EQ(int(archive.topics.size()), findings + unexpected);
+  const std::vector<std::string> problems = plumb::procoreProblems(archive);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  bool topicForRemoved = false;
+  for (const plumb::BcfTopic& t : archive.topics) {
+    EXPECT_EQ(t.author, "coordinator@example.com");
+    ASSERT_TRUE(t.camera.has_value());
+    EXPECT_GE(t.camera->fieldOfViewDeg, 45);
+    EXPECT_LE(t.camera->fieldOfViewDeg, 60);
+    EXPECT_EQ(t.snapshotPng.substr(1, 3), "PNG");
+    topicForRemoved =
+        topicForRemoved || t.ifcGuids == std::vector<std::string>{removed.toStdString()};
+  }
+  EXPECT_TRUE(topicForRemoved);
+  EXPECT_EQ(plumb::readBcf(bcf3).versionId, "3.0");
+  const std::string schemas = plumb::test::sharedData("bcf");
+  if (!schemas.empty() && std::filesystem::exists(schemas) &&
+      std::system("command -v xmllint > /dev/null 2>&1") == 0) {
+    for (const auto& [file, folder] : {std::pair{bcf, "2.1"}, std::pair{bcf3, "3.0"}}) {
+      const std::string out = dir_->file(std::string("unzipped-") + folder);
+      ASSERT_EQ(
+          std::system(
+              ("mkdir -p '" + out + "' && cd '" + out + "' && unzip -q -o '" + file + "'").c_str()),
+          0);
+      const std::string xsd = schemas + "/" + folder;
+      for (const auto& entry : std::filesystem::recursive_directory_iterator(out)) {
+        const std::string ext = entry.path().extension().string();
+        const std::string name = entry.path().filename().string();
+        std::string schema = ext == ".bcf"              ? "markup.xsd"
+                             : ext == ".bcfv"           ? "visinfo.xsd"
+                             : ext == ".bcfp"           ? "project.xsd"
+                             : name == "bcf.version"    ? "version.xsd"
+                             : name == "extensions.xml" ? "extensions.xsd"
+                                                        : "";
+        if (schema.empty()) continue;
+        const std::string command = "xmllint --noout --schema '" + xsd + "/" + schema + "' '" +
+                                    entry.path().string() + "' > /dev/null 2>&1";
+        EXPECT_EQ(std::system(command.c_str()), 0)
+            << entry.path() << " against " << folder << "/" << schema;
+      }
+    }
+  }
+
+  // PDF: rendered to PNG by poppler, and its text names the finding.
+  ASSERT_TRUE(std::filesystem::exists(pdf));
+  if (std::system("command -v pdftoppm > /dev/null 2>&1") == 0) {
+    ASSERT_EQ(
+        std::system(
+            ("pdftoppm -r 40 -png -f 1 -l 2 '" + pdf + "' '" + dir_->file("page") + "'").c_str()),
+        0);
+    EXPECT_TRUE(std::filesystem::exists(dir_->file("page-1.png")));
+    ASSERT_EQ(std::system(("pdftotext '" + pdf + "' '" + dir_->file("review.txt") + "'").c_str()),
+              0);
+    const std::string text = slurp(dir_->file("review.txt"));
+    EXPECT_NE(text.find("Plumb deviation review"), std::string::npos);
+    EXPECT_NE(text.find("Summary by status"), std::string::npos);
+    EXPECT_NE(text.find("Deviation histogram"), std::string::npos);
+    EXPECT_NE(text.find(removed.toStdString()), std::string::npos);
+    EXPECT_NE(text.find("simulated by plumb simulate"), std::string::npos);  // the device
+  }
+  std::ifstream table(csv);
+  std::string header;
+  ASSERT_TRUE(std::getline(table, header));
+  for (const char* column : {"GlobalId,type,name,storey,", "observed_share", "flatness_gap_m",
+                             "position_deviation_m", "uncertainty_m", ",status"})
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+
+  // A tolerance preset that does not exist is refused before anything is written.
+  const Result bad = plumb("review --pack " + pack + " --model " + model + " --session " + session +
+                               " --tolerance din0000 --pdf " + dir_->file("never.pdf") + " -q",
+                           *dir_);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("din0000"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_->file("never.pdf")));
+}
+
 TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   const std::string session = dir_->file("session-info");
   ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
@@ -329,7 +471,9 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   QJsonObject info = json(whole.out);
   EXPECT_EQ(info.value("frames").toInt(), 60);
   EXPECT_NEAR(info.value("durationS").toDouble(), 11.8, 0.01);  // 60 frames at 5 Hz
-  EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 1);
+  // The simulated headset's session record, then the registration.
+  EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 2);
+  EXPECT_EQ(info.value("log").toObject().value("byType").toObject().value("session").toInt(), 1);
   EXPECT_TRUE(info.value("complete").toBool());
   // The headset died: the archive cut at 70 %, the log inside its record.
   const std::string tar = session + "/Depth Long Throw.tar", log = session + "/plumb-session.log";
@@ -343,7 +487,7 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   EXPECT_FALSE(info.value("complete").toBool());
   EXPECT_GT(info.value("frames").toInt(), 35);
   EXPECT_LT(info.value("frames").toInt(), 45);
-  EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 0);
+  EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 1);  // the registration lost
   EXPECT_EQ(info.value("warnings").toArray().size(), 2);
 }
 
