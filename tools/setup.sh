@@ -14,6 +14,8 @@ packages=(
   # app (Qt 5, VTK 9 built against Qt 5; VTK's CMake config needs MPI headers)
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5svg5-dev libvtk9-dev libvtk9-qt-dev
   libopenmpi-dev libcpp-httplib-dev libssl-dev
+  # reports: BCF archives (zip), fonts for headless PDF rendering
+  libminizip-dev fonts-dejavu-core
   # tests, references and peers
   libgtest-dev libgmock-dev libbenchmark-dev libpcl-dev python3-open3d cloudcompare
   xvfb xauth poppler-utils libxml2-utils time

@@ -1,13 +1,27 @@
 #include <QCommandLineParser>
 #include <QJsonObject>
 #include <QStringList>
+#include <QSysInfo>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "core/ReviewJob.h"
 #include "headset/common/AtomicFile.h"
+#include "report/ReviewReport.h"
 
 namespace plumb::cli {
+namespace {
+
+std::string defaultAuthor() {
+  const QString fromEnvironment = qEnvironmentVariable("PLUMB_AUTHOR");
+  if (!fromEnvironment.isEmpty()) return fromEnvironment.toStdString();
+  QString user = qEnvironmentVariable("USER");
+  if (user.isEmpty()) user = QStringLiteral("plumb");
+  return (user + QLatin1Char('@') + QSysInfo::machineHostName() + QStringLiteral(".local"))
+      .toStdString();
+}
+
+}  // namespace
 
 int reviewCommand(const QStringList& arguments) {
   QCommandLineParser parser;
@@ -25,10 +39,33 @@ int reviewCommand(const QStringList& arguments) {
                                QStringLiteral("Write the deviation points to F (PLY, float "
                                               "property 'deviation' in metres)."),
                                QStringLiteral("F"));
+  const QCommandLineOption tolerance(
+      QStringLiteral("tolerance"),
+      QStringLiteral("Tolerance preset: din18202 (default), din18202-finished, din18202-high, or a "
+                     "JSON preset file."),
+      QStringLiteral("PRESET"));
+  const QCommandLineOption pdf(QStringLiteral("pdf"), QStringLiteral("Write the PDF report to F."),
+                               QStringLiteral("F"));
+  const QCommandLineOption bcf(QStringLiteral("bcf"),
+                               QStringLiteral("Write the findings as BCF 2.1 to F."),
+                               QStringLiteral("F"));
+  const QCommandLineOption bcf3(QStringLiteral("bcf3"),
+                                QStringLiteral("Write the findings as BCF 3.0 to F."),
+                                QStringLiteral("F"));
+  const QCommandLineOption author(
+      QStringLiteral("author"),
+      QStringLiteral("E-mail address the BCF topics are created by (default: $PLUMB_AUTHOR, "
+                     "else user@host)."),
+      QStringLiteral("EMAIL"));
+  const QCommandLineOption site(QStringLiteral("site"),
+                                QStringLiteral("Site name on the reports (default: the model's "
+                                               "file name)."),
+                                QStringLiteral("NAME"));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
-  parser.addOptions({model, pack, session, csv, ply, json, quiet});
+  parser.addOptions(
+      {model, pack, session, tolerance, pdf, csv, bcf, bcf3, ply, author, site, json, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Register a session and compare it with the model, element "
@@ -37,17 +74,39 @@ int reviewCommand(const QStringList& arguments) {
     return exitCode;
   return runGuarded([&] {
     if (!parser.isSet(model) || !parser.isSet(pack) || !parser.isSet(session))
-      throw Error(ErrorCode::InvalidArgument, {},
-                  "usage: plumb review --model MODEL --pack PACK --session DIR");
+      throw Error(
+          ErrorCode::InvalidArgument, {},
+          "usage: plumb review --pack PACK --model MODEL --session DIR [--tolerance PRESET] "
+          "[--pdf F] [--csv F] [--bcf F] [--bcf3 F] [--ply F] [--json]");
     ReviewRequest request;
     request.modelPath = parser.value(model);
     request.registration.packPath = parser.value(pack);
     request.registration.sessionFolder = parser.value(session);
     if (parser.isSet(ply)) request.plyPath = parser.value(ply);
-    const ReviewOutcome outcome = runReview(request, consoleProgress(parser.isSet(quiet)));
+    if (parser.isSet(tolerance))
+      request.review.tolerances = tolerancePreset(parser.value(tolerance).toStdString());
+    const Progress progress = consoleProgress(parser.isSet(quiet));
+    const ReviewOutcome outcome = runReview(request, progress);
     if (parser.isSet(csv))
       writeFileAtomically(parser.value(csv).toStdString(),
-                          elementReviewCsv(outcome.model, outcome.elements));
+                          elementReviewCsv(outcome.model, outcome.elements, request.review));
+    ReviewReportOptions report;
+    report.modelPath = request.modelPath.toStdString();
+    report.sessionFolder = request.registration.sessionFolder.toStdString();
+    report.siteName = parser.value(site).toStdString();
+    report.author = parser.isSet(author) ? parser.value(author).toStdString() : defaultAuthor();
+    if (parser.isSet(bcf)) {
+      progress.update("writing BCF 2.1", 1.0);
+      writeReviewBcf(parser.value(bcf).toStdString(), outcome, report, BcfVersion::V2_1);
+    }
+    if (parser.isSet(bcf3)) {
+      progress.update("writing BCF 3.0", 1.0);
+      writeReviewBcf(parser.value(bcf3).toStdString(), outcome, report, BcfVersion::V3_0);
+    }
+    if (parser.isSet(pdf)) {
+      progress.update("writing PDF", 1.0);
+      writeReviewPdf(parser.value(pdf).toStdString(), outcome, report);
+    }
     if (parser.isSet(json)) {
       printJson(outcome.summary);
       return kExitOk;
@@ -63,7 +122,7 @@ int reviewCommand(const QStringList& arguments) {
                     .arg(QString::fromStdString(m.type), QString::fromStdString(m.name),
                          QString::fromStdString(m.globalId),
                          QString::fromLatin1(elementStatusName(r.status)))
-                    .arg(r.medianSignedM * 1000, 0, 'f', 1));
+                    .arg(r.positionDeviationM * 1000, 0, 'f', 1));
     }
     return kExitOk;
   });

@@ -2,10 +2,12 @@
 // Plumb Studio.
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <cstdio>
 #include <cstring>
 #include <functional>
 #include <map>
+#include <memory>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
@@ -23,7 +25,8 @@ void printUsage() {
       "  simulate --model M --pack P --room ID -o DIR\n"
       "                               simulate a HoloLens 2 depth sweep (StreamRecorder layout)\n"
       "  register --pack P --session DIR\n"
-      "  review --model M --pack P --session DIR [--csv F] [--ply F]\n"
+      "  review --pack P --model M --session DIR [--tolerance PRESET]\n"
+      "         [--pdf F] [--csv F] [--bcf F] [--bcf3 F] [--ply F] [--json]\n"
       "  session info DIR [--json]\n"
       "                               find the room and pose of a recorded sweep\n"
       "  bench registration --pack P --model M --trials N\n"
@@ -35,10 +38,21 @@ void printUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // `review` draws PDF pages and snapshots: Qt's GUI module, on the offscreen platform unless
+  // the user chose one (no display is needed).
+  const bool renders = argc > 1 && std::strcmp(argv[1], "review") == 0;
+  if (renders && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  // QGuiApplication takes options of its own out of the command line (`-session`, which
+  // `--session DIR` would be read as): it gets only the program's name, and the arguments are
+  // read from argv below.
+  int qtArgc = 1;
+  std::unique_ptr<QCoreApplication> app = renders ? std::make_unique<QGuiApplication>(qtArgc, argv)
+                                                  : std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("plumb"));
   QCoreApplication::setApplicationVersion(QStringLiteral(PLUMB_VERSION_STRING));
-  const QStringList args = QCoreApplication::arguments();
+  QStringList args;
+  for (int i = 0; i < argc; ++i) args << QString::fromLocal8Bit(argv[i]);
   if (args.size() < 2 || args[1] == QLatin1String("--help") || args[1] == QLatin1String("-h")) {
     printUsage();
     return args.size() < 2 ? plumb::cli::kExitUsage : plumb::cli::kExitOk;

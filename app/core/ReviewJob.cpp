@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <cmath>
 
 #include "desktop/export/PlyExport.h"
 #include "desktop/import/ModelImporter.h"
@@ -22,6 +23,41 @@ std::string csvField(const std::string& text) {
 
 std::string number(double v, int digits = 4) {
   return QString::number(v, 'f', digits).toStdString();
+}
+
+QJsonObject elementJson(const ModelElement& m, const ElementReview& r, double flatnessSpacingM) {
+  QJsonObject o{
+      {"globalId", QString::fromStdString(m.globalId)},
+      {"type", QString::fromStdString(m.type)},
+      {"name", QString::fromStdString(m.name)},
+      {"storey", QString::fromStdString(m.storey)},
+      {"status", QString::fromLatin1(elementStatusName(r.status))},
+      {"points", double(r.figures.points)},
+      {"visibleAreaM2", r.visibleAreaM2},
+      {"observedAreaM2", r.observedAreaM2},
+      {"observedShare", r.observedShare},
+      {"positionDeviationM", r.positionDeviationM},
+      {"displacementM", QJsonArray{r.displacementM.x(), r.displacementM.y(), r.displacementM.z()}},
+      {"medianSignedM", r.medianSignedM},
+      {"meanAbsM", r.figures.meanAbsM},
+      {"medianAbsM", r.figures.medianAbsM},
+      {"p95AbsM", r.figures.p95AbsM},
+      {"maxAbsM", r.figures.maxAbsM},
+      {"biasM", r.figures.biasM},
+      {"nominalSizeM", r.nominalSizeM},
+      {"toleranceM", r.toleranceM},
+      {"toleranceBasis", QString::fromStdString(r.toleranceBasis)},
+      {"uncertaintyM", r.uncertaintyM},
+      {"expectedSightLines", double(r.expectedRays)},
+      {"throughSightLines", double(r.throughRays)}};
+  if (r.flatness.gapM >= 0)
+    o.insert(QStringLiteral("flatness"),
+             QJsonObject{{"spacingM", flatnessSpacingM},
+                         {"gapM", r.flatness.gapM},
+                         {"noiseM", r.flatness.noiseM},
+                         {"limitM", r.flatnessLimitM},
+                         {"placements", double(r.flatness.placements)}});
+  return o;
 }
 
 }  // namespace
@@ -52,6 +88,9 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
       reviewCapture(out.model, scene, points, viewpoints, request.review, {}, progress);
   out.elements = std::move(review.elements);
   out.unexpected = std::move(review.unexpected);
+  out.registrationUncertainty = review.registration;
+  for (const Vec3f& v : viewpoints) out.sensorCentre += v;
+  if (!viewpoints.empty()) out.sensorCentre /= float(viewpoints.size());
   if (!request.plyPath.isEmpty()) {
     std::vector<Vec3f> kept;
     std::vector<float> deviation;
@@ -66,24 +105,22 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
         request.plyPath.toStdString(), kept, deviation, element, out.model.origin,
         "Plumb deviation of session " + request.registration.sessionFolder.toStdString());
   }
+  out.points = std::move(points);
+  out.deviations = std::move(review.points);
 
   QJsonObject byStatus;
-  QJsonArray flagged;
+  QJsonArray flagged, elements;
   for (std::size_t e = 0; e < out.elements.size(); ++e) {
     const ElementReview& er = out.elements[e];
+    if (!inView(er)) continue;
     const QString status = QString::fromLatin1(elementStatusName(er.status));
     byStatus.insert(status, byStatus.value(status).toInt() + 1);
+    const QJsonObject entry =
+        elementJson(out.model.elements[e], er, request.review.flatnessSpacingM);
+    elements.append(entry);
     if (er.status == ElementStatus::OutOfTolerance || er.status == ElementStatus::Missing ||
-        er.status == ElementStatus::Uncertain) {
-      const ModelElement& m = out.model.elements[e];
-      flagged.append(QJsonObject{{"globalId", QString::fromStdString(m.globalId)},
-                                 {"type", QString::fromStdString(m.type)},
-                                 {"name", QString::fromStdString(m.name)},
-                                 {"status", status},
-                                 {"medianSignedM", er.medianSignedM},
-                                 {"toleranceM", er.toleranceM},
-                                 {"observedShare", er.observedShare}});
-    }
+        er.status == ElementStatus::Uncertain)
+      flagged.append(entry);
   }
   QJsonArray unexpected;
   for (const UnexpectedCluster& c : out.unexpected) {
@@ -103,6 +140,12 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
     recorded.insert(QStringLiteral("records"), double(log.records.size()));
     if (!log.lost.empty())
       recorded.insert(QStringLiteral("lost"), QString::fromStdString(log.lost));
+    for (const nlohmann::json& rec : log.records) {
+      if (rec.value("type", "") != "session") continue;
+      out.sessionStarted = rec.value("time", "");
+      out.device = rec.value("device", "");
+      break;
+    }
     for (auto it = log.records.rbegin(); it != log.records.rend(); ++it) {
       const nlohmann::json& rec = *it;
       if (rec.value("type", "") != "registration" || rec.value("status", "") != "registered" ||
@@ -120,29 +163,58 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
       break;
     }
   }
-  out.summary = QJsonObject{{"registration", out.registration.summary},
-                            {"recorded", recorded},
-                            {"elements", double(out.elements.size())},
-                            {"byStatus", byStatus},
-                            {"flagged", flagged},
-                            {"unexpected", unexpected}};
+  const PoseUncertainty& u = out.registrationUncertainty;
+  const Eigen::Matrix3d translation = u.covariance.bottomRightCorner<3, 3>();
+  out.summary =
+      QJsonObject{{"registration", out.registration.summary},
+                  {"recorded", recorded},
+                  {"session", QJsonObject{{"started", QString::fromStdString(out.sessionStarted)},
+                                          {"device", QString::fromStdString(out.device)}}},
+                  {"tolerancePreset", QString::fromStdString(request.review.tolerances.name)},
+                  {"registrationUncertainty",
+                   QJsonObject{{"residualSigmaM", u.residualSigmaM},
+                               {"correspondences", double(u.correspondences)},
+                               {"translationSigmaM", std::sqrt(std::max(0.0, translation.trace()))},
+                               {"minimumM", request.review.minUncertaintyM}}},
+                  {"modelElements", double(out.elements.size())},
+                  {"elements", elements},
+                  {"byStatus", byStatus},
+                  {"flagged", flagged},
+                  {"unexpected", unexpected}};
   return out;
 }
 
-std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements) {
+bool inView(const ElementReview& r) {
+  return r.status != ElementStatus::NotObserved || r.expectedRays > 0 || r.visibleAreaM2 > 0;
+}
+
+std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements,
+                             const ReviewOptions& options) {
   std::string out =
-      "GlobalId,type,name,storey,points,observed_share,mean_abs_m,median_abs_m,p95_abs_m,"
-      "max_abs_m,bias_m,median_signed_m,tolerance_m,status\n";
+      "GlobalId,type,name,storey,points,visible_area_m2,observed_area_m2,observed_share,"
+      "position_deviation_m,displacement_x_m,displacement_y_m,displacement_z_m,median_signed_m,"
+      "mean_abs_m,median_abs_m,p95_abs_m,max_abs_m,bias_m,flatness_spacing_m,flatness_gap_m,"
+      "flatness_noise_m,flatness_limit_m,nominal_size_m,tolerance_m,tolerance_basis,"
+      "uncertainty_m,status\n";
   for (std::size_t e = 0; e < elements.size() && e < model.elements.size(); ++e) {
     const ElementReview& r = elements[e];
-    if (r.status == ElementStatus::NotObserved && r.expectedRays == 0) continue;
+    if (!inView(r)) continue;
     const ModelElement& m = model.elements[e];
+    const bool flat = r.flatness.gapM >= 0;
     out += csvField(m.globalId) + "," + csvField(m.type) + "," + csvField(m.name) + "," +
            csvField(m.storey) + "," + std::to_string(r.figures.points) + "," +
-           number(r.observedShare, 3) + "," + number(r.figures.meanAbsM) + "," +
-           number(r.figures.medianAbsM) + "," + number(r.figures.p95AbsM) + "," +
-           number(r.figures.maxAbsM) + "," + number(r.figures.biasM) + "," +
-           number(r.medianSignedM) + "," + number(r.toleranceM) + "," +
+           number(r.visibleAreaM2, 3) + "," + number(r.observedAreaM2, 3) + "," +
+           number(r.observedShare, 3) + "," + number(r.positionDeviationM) + "," +
+           number(r.displacementM.x()) + "," + number(r.displacementM.y()) + "," +
+           number(r.displacementM.z()) + "," + number(r.medianSignedM) + "," +
+           number(r.figures.meanAbsM) + "," + number(r.figures.medianAbsM) + "," +
+           number(r.figures.p95AbsM) + "," + number(r.figures.maxAbsM) + "," +
+           number(r.figures.biasM) + "," + number(options.flatnessSpacingM, 2) + "," +
+           (flat ? number(r.flatness.gapM) : std::string()) + "," +
+           (flat ? number(r.flatness.noiseM) : std::string()) + "," +
+           (r.flatnessLimitM > 0 ? number(r.flatnessLimitM) : std::string()) + "," +
+           number(r.nominalSizeM, 3) + "," + number(r.toleranceM) + "," +
+           csvField(r.toleranceBasis) + "," + number(r.uncertaintyM) + "," +
            csvField(elementStatusName(r.status)) + "\n";
   }
   return out;

@@ -28,7 +28,13 @@ struct ReviewOutcome {
   RegisterOutcome registration;
   std::vector<ElementReview> elements;        ///< Indexed like model.elements.
   std::vector<UnexpectedCluster> unexpected;  ///< Mesh frame (add model.origin for BIM).
-  QJsonObject summary;                        ///< What `plumb review --json` prints.
+  PoseUncertainty registrationUncertainty;
+  std::vector<Vec3f> points;               ///< The capture, registered, mesh frame.
+  std::vector<PointDeviation> deviations;  ///< Per point.
+  Vec3f sensorCentre = Vec3f::Zero();      ///< Mean sensor position, mesh frame.
+  std::string sessionStarted;              ///< From the session log, ISO 8601; may be empty.
+  std::string device;                      ///< From the session log; may be empty.
+  QJsonObject summary;                     ///< What `plumb review --json` prints.
 };
 
 /// Throws Error when the session does not register (deviations need a confident pose). When
@@ -36,8 +42,12 @@ struct ReviewOutcome {
 /// (summary "recorded": the difference and whether it agrees).
 ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress);
 
-/// One row per observed element: GlobalId, type, name, storey, every figure with its unit in
+/// One row per element in view: GlobalId, type, name, storey, every figure with its unit in
 /// the header, status.
-std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements);
+std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements,
+                             const ReviewOptions& options);
+
+/// Whether an element was in the sensor's view at all (rows of the CSV, entries of the JSON).
+bool inView(const ElementReview& review);
 
 }  // namespace plumb

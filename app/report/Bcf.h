@@ -1,0 +1,76 @@
+#pragma once
+// BIM Collaboration Format: writing review issues as BCF 2.1 (or 3.0) and reading any BCF 2.1
+// or 3.0 archive back.
+//
+// A BCF file is a zip: `bcf.version`, `project.bcfp`, (3.0) `extensions.xml`, and one folder per
+// topic GUID with `markup.bcf`, `viewpoint.bcfv` and `snapshot.png`. Elements are written in
+// schema order; coordinates are the model's own frame, metres; angles in degrees.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "desktop/model/Model.h"
+#include "report/XmlTree.h"
+
+namespace plumb {
+
+enum class BcfVersion { V2_1, V3_0 };
+
+struct BcfCamera {
+  Vec3d viewPoint = Vec3d::Zero();
+  Vec3d direction = Vec3d::UnitX();
+  Vec3d up = Vec3d::UnitZ();
+  double fieldOfViewDeg = 55;  ///< Vertical; 45 to 60 for BCF 2.1 readers.
+  double aspectRatio = 4.0 / 3.0;
+};
+
+struct BcfTopic {
+  std::string guid;  ///< UUID, lowercase.
+  std::string title, description, topicType, topicStatus;
+  std::string author;        ///< An e-mail address.
+  std::string creationDate;  ///< ISO 8601, UTC ("2026-12-16T15:00:00Z").
+  std::vector<std::string> labels;
+  std::vector<std::string> ifcGuids;  ///< Selected components (IFC GlobalIds, 22 characters).
+  std::optional<BcfCamera> camera;
+  std::string viewpointGuid;
+  std::string snapshotPng;  ///< PNG bytes; empty for none.
+};
+
+struct BcfProject {
+  std::string projectId;  ///< UUID.
+  std::string name;
+  std::string modelFilename;  ///< Header/File/Filename of every topic, when set.
+};
+
+/// Writes `topics` as a BCF archive at `path` (temporary file, then rename). Throws Error.
+void writeBcf(const std::string& path, const BcfProject& project,
+              const std::vector<BcfTopic>& topics, BcfVersion version);
+
+/// A BCF archive as read: every XML document as a tree, every other file as bytes, and the
+/// topics as Plumb understands them.
+struct BcfArchive {
+  std::string versionId;                     ///< "2.1", "3.0", ...
+  std::vector<std::string> folders;          ///< Folder entries ("<guid>/").
+  std::map<std::string, XmlNode> documents;  ///< .bcf, .bcfv, .bcfp, .version, .xml entries.
+  std::map<std::string, std::string> files;  ///< Everything else (snapshots, schemas, models).
+  std::vector<BcfTopic> topics;              ///< One per markup.bcf, in folder order.
+};
+
+/// Throws Error naming the file (and the entry) when it is not a readable BCF archive.
+BcfArchive readBcf(const std::string& path);
+/// Writes an archive read with readBcf back out, every document re-serialized.
+void writeBcfArchive(const std::string& path, const BcfArchive& archive);
+
+/// What keeps the archive from Procore's BCF import (FIELD-FACTS.md): version 2.1, and per topic
+/// Guid, Title, CreationDate, an e-mail CreationAuthor, a snapshot or viewpoint, and at least one
+/// linked element. Empty when it qualifies.
+std::vector<std::string> procoreProblems(const BcfArchive& archive);
+
+/// A name-based (version 5) UUID: the same element of the same session gets the same topic.
+std::string stableUuid(const std::string& name);
+/// The current time, ISO 8601 UTC.
+std::string isoUtcNow();
+
+}  // namespace plumb
