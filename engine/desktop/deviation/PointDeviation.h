@@ -44,6 +44,11 @@ std::vector<PointDeviation> pointDeviations(const RayScene& scene,
                                             const DeviationOptions& options = {},
                                             const Progress& progress = {});
 
+/// The nearest point of `scene` to every point, within `maxDistanceM` (not found beyond): the
+/// same answers as RayScene::closest, found cell by cell.
+std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vector<Vec3f>& points,
+                                           float maxDistanceM, const Progress& progress = {});
+
 /// Figures of one element over the points nearest to it.
 struct ElementDeviation {
   std::size_t points = 0;

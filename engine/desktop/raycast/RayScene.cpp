@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "desktop/raycast/TriangleDistance.h"
 #include "headset/common/Error.h"
 
 namespace plumb {
@@ -18,40 +19,11 @@ void reportEmbreeError(void* /*user*/, RTCError code, const char* message) {
   (void)message;
 }
 
-Vec3f closestPointOnTriangle(const Vec3f& pf, const Vec3f& af, const Vec3f& bf, const Vec3f& cf) {
-  // Ericson, Real-Time Collision Detection, 5.1.5, in double: the region tests subtract
-  // products of edge lengths, and in float they pick the wrong region of a long wall triangle
-  // (a few millimetres off, always too far).
-  using V = Eigen::Vector3d;
-  const V p = pf.cast<double>(), a = af.cast<double>(), b = bf.cast<double>(),
-          c = cf.cast<double>();
-  const auto out = [](const V& v) { return Vec3f(v.cast<float>()); };
-  const V ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return af;
-  const V bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return bf;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return out(a + ab * (d1 / (d1 - d3)));
-  const V cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return cf;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return out(a + ac * (d2 / (d2 - d6)));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return out(b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))));
-  const double denom = 1.0 / (va + vb + vc);
-  return out(a + ab * (vb * denom) + ac * (vc * denom));
-}
-
-/// Triangles this much farther than the nearest still count as as near (coincident faces).
-constexpr float kTieM = 1e-4f;
-
 struct ClosestQueryState {
   const TriangleMesh* mesh;
   ClosestPoint* result;
+  /// When set, every triangle within the query radius is collected here and the radius kept.
+  std::vector<std::pair<std::uint32_t, float>>* collect = nullptr;
   int bestSide = 0;
   /// Sides (+1 front, -1 back) of the candidates met within kTieM of the best so far (a fixed
   /// ring: no allocation per query; coincident faces are few).
@@ -69,6 +41,10 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   const Vec3f p = closestPointOnTriangle(q, a, b, c);
   const float d = (p - q).norm();
   if (d >= args->query->radius) return false;
+  if (state->collect != nullptr) {
+    state->collect->emplace_back(args->primID, d);
+    return false;
+  }
   const float along = (b - a).cross(c - a).dot(q - p);
   const int side = along > 0 ? 1 : along < 0 ? -1 : 0;
   state->near[state->nearCount++ % state->near.size()] = {d, side};
@@ -182,7 +158,7 @@ bool RayScene::occluded(const Vec3f& origin, const Vec3f& direction, float maxDi
 
 ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
   ClosestPoint result;
-  ClosestQueryState state{&mesh_, &result, 0, {}, 0};
+  ClosestQueryState state{&mesh_, &result, nullptr, 0, {}, 0};
   RTCPointQuery pq;
   pq.x = query.x();
   pq.y = query.y();
@@ -198,6 +174,22 @@ ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
       result.opposedTie = true;
   }
   return result;
+}
+
+void RayScene::trianglesWithin(const Vec3f& query, float radius,
+                               std::vector<std::pair<std::uint32_t, float>>& out) const {
+  out.clear();
+  ClosestPoint unused;
+  ClosestQueryState state{&mesh_, &unused, &out, 0, {}, 0};
+  RTCPointQuery pq;
+  pq.x = query.x();
+  pq.y = query.y();
+  pq.z = query.z();
+  pq.time = 0.0f;
+  pq.radius = radius;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene, &pq, &context, nullptr, &state);
 }
 
 }  // namespace plumb
