@@ -22,8 +22,6 @@ void reportEmbreeError(void* /*user*/, RTCError code, const char* message) {
 struct ClosestQueryState {
   const TriangleMesh* mesh;
   ClosestPoint* result;
-  /// When set, every triangle within the query radius is collected here and the radius kept.
-  std::vector<std::pair<std::uint32_t, float>>* collect = nullptr;
   int bestSide = 0;
   /// Sides (+1 front, -1 back) of the candidates met within kTieM of the best so far (a fixed
   /// ring: no allocation per query; coincident faces are few).
@@ -41,10 +39,6 @@ bool closestPointCallback(RTCPointQueryFunctionArguments* args) {
   const Vec3f p = closestPointOnTriangle(q, a, b, c);
   const float d = (p - q).norm();
   if (d >= args->query->radius) return false;
-  if (state->collect != nullptr) {
-    state->collect->emplace_back(args->primID, d);
-    return false;
-  }
   const float along = (b - a).cross(c - a).dot(q - p);
   const int side = along > 0 ? 1 : along < 0 ? -1 : 0;
   state->near[state->nearCount++ % state->near.size()] = {d, side};
@@ -158,7 +152,7 @@ bool RayScene::occluded(const Vec3f& origin, const Vec3f& direction, float maxDi
 
 ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
   ClosestPoint result;
-  ClosestQueryState state{&mesh_, &result, nullptr, 0, {}, 0};
+  ClosestQueryState state{&mesh_, &result, 0, {}, 0};
   RTCPointQuery pq;
   pq.x = query.x();
   pq.y = query.y();
@@ -174,22 +168,6 @@ ClosestPoint RayScene::closest(const Vec3f& query, float maxDistance) const {
       result.opposedTie = true;
   }
   return result;
-}
-
-void RayScene::trianglesWithin(const Vec3f& query, float radius,
-                               std::vector<std::pair<std::uint32_t, float>>& out) const {
-  out.clear();
-  ClosestPoint unused;
-  ClosestQueryState state{&mesh_, &unused, &out, 0, {}, 0};
-  RTCPointQuery pq;
-  pq.x = query.x();
-  pq.y = query.y();
-  pq.z = query.z();
-  pq.time = 0.0f;
-  pq.radius = radius;
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(impl_->scene, &pq, &context, nullptr, &state);
 }
 
 }  // namespace plumb

@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include "desktop/model/Model.h"
@@ -54,10 +53,6 @@ class RayScene {
   /// The nearest point of the mesh within `maxDistance` of `query`.
   ClosestPoint closest(const Vec3f& query,
                        float maxDistance = std::numeric_limits<float>::infinity()) const;
-
-  /// Every triangle within `radius` of `query`, with its distance, in no particular order.
-  void trianglesWithin(const Vec3f& query, float radius,
-                       std::vector<std::pair<std::uint32_t, float>>& out) const;
 
   /// Rays cast so far, for throughput figures. intersect and occluded do not count (a counter
   /// touched on every ray costs ~10 % of Embree's throughput); callers add their rays in bulk.
