@@ -189,7 +189,6 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
   });
   std::vector<ClosestPoint> found(points.size());
   std::vector<std::uint8_t> beyond(points.size(), 0);
-  std::atomic<std::size_t> done{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 64), [&](const auto& r) {
     if (progress.cancelled()) return;
     std::vector<QuickBounds> local;
@@ -274,8 +273,6 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
         found[at] = best;
       }
     }
-    done += r.size();
-    progress.update("measuring deviations", double(done) / double(cells.size()));
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16384), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
