@@ -13,6 +13,7 @@ add_library(plumb_app_core STATIC
   core/RegisterJob.cpp
   core/ReviewJob.cpp
   core/SessionInfo.cpp
+  core/SessionReplay.cpp
   core/RegistrationBench.cpp
   core/SimulateJob.cpp
   core/SynthJob.cpp

@@ -99,4 +99,34 @@ double numberOption(const QCommandLineParser& parser, const QString& name) {
   return value;
 }
 
+QList<QCommandLineOption> engineOptions() {
+  const RegistrationOptions defaults;
+  return {
+      {QStringLiteral("seed"), QStringLiteral("RANSAC seed."), QStringLiteral("S"),
+       QString::number(defaults.seed)},
+      {QStringLiteral("coarse-iterations"),
+       QStringLiteral("RANSAC iterations per workspace, coarse stage."), QStringLiteral("N"),
+       QString::number(defaults.coarseIterations)},
+      {QStringLiteral("fine-iterations"),
+       QStringLiteral("RANSAC iterations per candidate, precision stage."), QStringLiteral("N"),
+       QString::number(defaults.fineIterations)},
+      {QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."),
+       QStringLiteral("N"), QString::number(defaults.fineCandidates)},
+      {QStringLiteral("max-range"), QStringLiteral("Range gate of the fusion (m)."),
+       QStringLiteral("M"), QString::number(double(FusionOptions{}.maxRangeM))},
+      {QStringLiteral("edge-tau"),
+       QStringLiteral("Surface variation threshold of the edge-aware decimation."),
+       QStringLiteral("TAU"), QString::number(double(defaults.edgeTau))}};
+}
+
+void readEngineOptions(const QCommandLineParser& parser, RegistrationOptions& options,
+                       FusionOptions& fusion) {
+  options.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
+  options.coarseIterations = int(numberOption(parser, QStringLiteral("coarse-iterations")));
+  options.fineIterations = int(numberOption(parser, QStringLiteral("fine-iterations")));
+  options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
+  options.edgeTau = float(numberOption(parser, QStringLiteral("edge-tau")));
+  fusion.maxRangeM = float(numberOption(parser, QStringLiteral("max-range")));
+}
+
 }  // namespace plumb::cli

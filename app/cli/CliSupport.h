@@ -8,7 +8,9 @@
 #include <atomic>
 #include <functional>
 
+#include "headset/capture/ScanFusion.h"
 #include "headset/common/Progress.h"
+#include "headset/registration/Registration.h"
 
 namespace plumb::cli {
 
@@ -35,5 +37,12 @@ void printLine(const QString& text);
 
 /// Reads a double/int option, failing with a clear message when it is not a number.
 double numberOption(const QCommandLineParser& parser, const QString& name);
+
+/// The registration engine's options that `register` and `session replay` share: --seed,
+/// --coarse-iterations, --fine-iterations, --candidates, --max-range, --edge-tau.
+QList<QCommandLineOption> engineOptions();
+/// Reads them (defaults where not given) into `options` and `fusion`.
+void readEngineOptions(const QCommandLineParser& parser, RegistrationOptions& options,
+                       FusionOptions& fusion);
 
 }  // namespace plumb::cli

@@ -22,31 +22,13 @@ int registerCommand(const QStringList& arguments) {
   const QCommandLineOption threads(QStringLiteral("threads"),
                                    QStringLiteral("Worker threads (0: all cores)."),
                                    QStringLiteral("N"), QStringLiteral("0"));
-  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("RANSAC seed."),
-                                QStringLiteral("S"), QStringLiteral("1"));
-  const QCommandLineOption coarse(QStringLiteral("coarse-iterations"),
-                                  QStringLiteral("RANSAC iterations per workspace, coarse stage."),
-                                  QStringLiteral("N"), QString::number(defaults.coarseIterations));
-  const QCommandLineOption fine(QStringLiteral("fine-iterations"),
-                                QStringLiteral("RANSAC iterations per candidate, precision stage."),
-                                QStringLiteral("N"), QString::number(defaults.fineIterations));
-  const QCommandLineOption candidates(
-      QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."),
-      QStringLiteral("N"), QString::number(defaults.fineCandidates));
-  const QCommandLineOption range(
-      QStringLiteral("max-range"), QStringLiteral("Range gate of the fusion (m)."),
-      QStringLiteral("M"), QString::number(double(FusionOptions{}.maxRangeM)));
-  const QCommandLineOption tau(
-      QStringLiteral("edge-tau"),
-      QStringLiteral("Surface variation threshold of the edge-aware decimation."),
-      QStringLiteral("TAU"), QString::number(double(defaults.edgeTau)));
   const QCommandLineOption record(
       QStringLiteral("record"),
       QStringLiteral("Append the attempt to the session's log, as the headset app does."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
-  parser.addOptions(
-      {pack, session, json, threads, seed, coarse, fine, candidates, range, tau, record, quiet});
+  parser.addOptions({pack, session, json, threads, record, quiet});
+  parser.addOptions(engineOptions());
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("Find the room and pose of a recorded sweep in a pack."),
@@ -60,13 +42,7 @@ int registerCommand(const QStringList& arguments) {
     request.packPath = parser.value(pack);
     request.sessionFolder = parser.value(session);
     request.threads = int(numberOption(parser, QStringLiteral("threads")));
-    request.options.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
-    request.options.coarseIterations =
-        int(numberOption(parser, QStringLiteral("coarse-iterations")));
-    request.options.fineIterations = int(numberOption(parser, QStringLiteral("fine-iterations")));
-    request.options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
-    request.options.edgeTau = float(numberOption(parser, QStringLiteral("edge-tau")));
-    request.fusion.maxRangeM = float(numberOption(parser, QStringLiteral("max-range")));
+    readEngineOptions(parser, request.options, request.fusion);
     request.recordToLog = parser.isSet(record);
     const RegisterOutcome outcome = runRegister(request, consoleProgress(parser.isSet(quiet)));
     const QJsonObject& s = outcome.summary;

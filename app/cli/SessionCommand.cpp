@@ -6,17 +6,32 @@
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "core/SessionInfo.h"
+#include "core/SessionReplay.h"
 
 namespace plumb::cli {
 
 int sessionCommand(const QStringList& arguments) {
   QCommandLineParser parser;
-  parser.addPositionalArgument(QStringLiteral("info"), QStringLiteral("What to do: info."));
+  parser.addPositionalArgument(QStringLiteral("info|replay"),
+                               QStringLiteral("What to do: info, or replay (needs --pack)."));
   parser.addPositionalArgument(QStringLiteral("DIR"), QStringLiteral("The session folder."));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
-  parser.addOptions({json, quiet});
+  const QCommandLineOption pack(QStringLiteral("pack"),
+                                QStringLiteral("replay: the pack to register against."),
+                                QStringLiteral("PACK"));
+  const QCommandLineOption first(QStringLiteral("first-frame"),
+                                 QStringLiteral("replay: start at this frame."),
+                                 QStringLiteral("N"), QStringLiteral("0"));
+  const QCommandLineOption last(QStringLiteral("last-frame"),
+                                QStringLiteral("replay: stop at this frame (-1: the last)."),
+                                QStringLiteral("N"), QStringLiteral("-1"));
+  const QCommandLineOption step(QStringLiteral("step"),
+                                QStringLiteral("replay: frames between registrations."),
+                                QStringLiteral("N"), QStringLiteral("10"));
+  parser.addOptions({json, quiet, pack, first, last, step});
+  parser.addOptions(engineOptions());
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
                       QStringLiteral("What a recorded session holds and what was recovered."),
@@ -24,8 +39,54 @@ int sessionCommand(const QStringList& arguments) {
     return exitCode;
   return runGuarded([&] {
     const QStringList args = parser.positionalArguments();
+    if (args.size() == 2 && args[0] == QLatin1String("replay")) {
+      if (!parser.isSet(pack))
+        throw Error(ErrorCode::InvalidArgument, {},
+                    "usage: plumb session replay DIR --pack PACK [--first-frame N] "
+                    "[--last-frame N] [--step N] [engine options] [--json]");
+      ReplayRequest request;
+      request.packPath = parser.value(pack);
+      request.sessionFolder = args[1];
+      request.firstFrame = int(numberOption(parser, QStringLiteral("first-frame")));
+      request.lastFrame = int(numberOption(parser, QStringLiteral("last-frame")));
+      request.step = int(numberOption(parser, QStringLiteral("step")));
+      readEngineOptions(parser, request.options, request.fusion);
+      const QJsonObject replay = replaySession(request, consoleProgress(parser.isSet(quiet)));
+      if (parser.isSet(json)) {
+        printJson(replay);
+      } else {
+        for (const QJsonValue& v : replay.value(QStringLiteral("steps")).toArray()) {
+          const QJsonObject st = v.toObject();
+          const QJsonObject toRecorded = st.value(QStringLiteral("toRecorded")).toObject();
+          printLine(
+              QStringLiteral("frame %1 (%2 s): %3 %4%5")
+                  .arg(st.value(QStringLiteral("frame")).toInt(), 3)
+                  .arg(st.value(QStringLiteral("timeS")).toDouble(), 5, 'f', 1)
+                  .arg(st.value(QStringLiteral("status")).toString(),
+                       st.value(QStringLiteral("workspaceName")).toString(),
+                       toRecorded.isEmpty()
+                           ? QString()
+                           : QStringLiteral(", %1 cm / %2 deg from the recorded pose")
+                                 .arg(toRecorded.value(QStringLiteral("translationM")).toDouble() *
+                                          100,
+                                      0, 'f', 2)
+                                 .arg(toRecorded.value(QStringLiteral("rotationDeg")).toDouble(), 0,
+                                      'f', 3)));
+        }
+        if (replay.contains(QStringLiteral("agrees")))
+          printLine(
+              replay.value(QStringLiteral("agrees")).toBool()
+                  ? QStringLiteral("The desktop confirms the recorded registration.")
+                  : QStringLiteral("DISAGREEMENT: the desktop's registration differs from the "
+                                   "recorded one beyond tolerance."));
+        else
+          printLine(QStringLiteral("The session records no registration to compare with."));
+      }
+      return kExitOk;
+    }
     if (args.size() != 2 || args[0] != QLatin1String("info"))
-      throw Error(ErrorCode::InvalidArgument, {}, "usage: plumb session info DIR [--json]");
+      throw Error(ErrorCode::InvalidArgument, {},
+                  "usage: plumb session info DIR [--json] | plumb session replay DIR --pack PACK");
     const QJsonObject info = sessionInfo(args[1], consoleProgress(parser.isSet(quiet)));
     if (parser.isSet(json)) {
       printJson(info);

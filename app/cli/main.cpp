@@ -27,7 +27,7 @@ void printUsage() {
       "  register --pack P --session DIR\n"
       "  review --pack P --model M --session DIR [--tolerance PRESET]\n"
       "         [--pdf F] [--csv F] [--bcf F] [--bcf3 F] [--ply F] [--json]\n"
-      "  session info DIR [--json]\n"
+      "  session info DIR [--json] | session replay DIR --pack P\n"
       "                               find the room and pose of a recorded sweep\n"
       "  bench registration --pack P --model M --trials N\n"
       "                               success, errors and times on simulated sweeps\n"

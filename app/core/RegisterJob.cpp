@@ -31,7 +31,9 @@ QJsonArray rowMajor(const Eigen::Matrix4d& m) {
   return a;
 }
 
-std::optional<Eigen::Matrix4d> readTruthPose(const QString& folder) {
+}  // namespace
+
+std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder) {
   QFile file(QDir(folder).filePath(QStringLiteral("truth.json")));
   if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
   const QJsonArray a = QJsonDocument::fromJson(file.readAll())
@@ -43,8 +45,6 @@ std::optional<Eigen::Matrix4d> readTruthPose(const QString& folder) {
   for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = a[k].toDouble();
   return m;
 }
-
-}  // namespace
 
 PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth) {
   PoseError e;
@@ -165,7 +165,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
         QDir(request.sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString())
         .append(std::move(record));
   }
-  if (const auto truth = readTruthPose(request.sessionFolder)) {
+  if (const auto truth = sessionTruthPose(request.sessionFolder)) {
     out.errorToTruth = poseError(out.registration.result.T_bim_from_world, *truth);
     out.summary.insert(QStringLiteral("errorToTruth"),
                        QJsonObject{{"translationM", out.errorToTruth->translationM},

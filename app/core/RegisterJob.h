@@ -27,6 +27,9 @@ struct PoseError {
   double rotationDeg = 0;
 };
 
+/// The simulator's true pose of a session (its truth.json), when the folder has one.
+std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder);
+
 /// The error of `estimate` against `truth` (both T_bim_from_world).
 PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth);
 

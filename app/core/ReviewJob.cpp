@@ -1,5 +1,7 @@
 #include "core/ReviewJob.h"
 
+#include "core/SessionInfo.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -146,22 +148,14 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
       out.device = rec.value("device", "");
       break;
     }
-    for (auto it = log.records.rbegin(); it != log.records.rend(); ++it) {
-      const nlohmann::json& rec = *it;
-      if (rec.value("type", "") != "registration" || rec.value("status", "") != "registered" ||
-          !rec.contains("T_bim_from_world") || rec["T_bim_from_world"].size() != 16)
-        continue;
-      Eigen::Matrix4d t;
-      for (int k = 0; k < 16; ++k)
-        t(k / 4, k % 4) = rec["T_bim_from_world"][std::size_t(k)].get<double>();
-      const PoseError e = poseError(t, r.T_bim_from_world);
-      recorded.insert(QStringLiteral("time"), QString::fromStdString(rec.value("time", "")));
-      recorded.insert(QStringLiteral("translationM"), e.translationM);
-      recorded.insert(QStringLiteral("rotationDeg"), e.rotationDeg);
-      recorded.insert(QStringLiteral("agrees"), e.translationM <= request.agreeTranslationM &&
-                                                    e.rotationDeg <= request.agreeRotationDeg);
-      break;
-    }
+  }
+  if (const auto rec = recordedRegistration(request.registration.sessionFolder)) {
+    const PoseError e = poseError(rec->T_bim_from_world, r.T_bim_from_world);
+    recorded.insert(QStringLiteral("time"), QString::fromStdString(rec->time));
+    recorded.insert(QStringLiteral("translationM"), e.translationM);
+    recorded.insert(QStringLiteral("rotationDeg"), e.rotationDeg);
+    recorded.insert(QStringLiteral("agrees"), e.translationM <= request.agreeTranslationM &&
+                                                  e.rotationDeg <= request.agreeRotationDeg);
   }
   const PoseUncertainty& u = out.registrationUncertainty;
   const Eigen::Matrix3d translation = u.covariance.bottomRightCorner<3, 3>();

@@ -9,6 +9,29 @@
 
 namespace plumb {
 
+std::optional<RecordedRegistration> recordedRegistration(const QString& folder) {
+  const QString logPath = QDir(folder).filePath(QString::fromLatin1(kSessionLogName));
+  if (!QFileInfo::exists(logPath)) return std::nullopt;
+  const SessionLog log = readSessionLog(logPath.toStdString());
+  for (auto it = log.records.rbegin(); it != log.records.rend(); ++it) {
+    const nlohmann::json& rec = *it;
+    if (rec.value("type", "") != "registration" || rec.value("status", "") != "registered" ||
+        !rec.contains("T_bim_from_world") || !rec["T_bim_from_world"].is_array() ||
+        rec["T_bim_from_world"].size() != 16)
+      continue;
+    RecordedRegistration r;
+    for (std::size_t k = 0; k < 16; ++k) {
+      if (!rec["T_bim_from_world"][k].is_number()) return std::nullopt;
+      r.T_bim_from_world(int(k / 4), int(k % 4)) = rec["T_bim_from_world"][k].get<double>();
+    }
+    r.time = rec.value("time", "");
+    r.method = rec.value("method", "");
+    r.workspaceName = rec.value("workspaceName", "");
+    return r;
+  }
+  return std::nullopt;
+}
+
 QJsonObject sessionInfo(const QString& folder, const Progress& progress) {
   const Recording recording = readRecording(folder.toStdString(), progress);
   QJsonObject out;

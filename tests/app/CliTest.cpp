@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "TestSupport.h"
+#include "headset/session/SessionLog.h"
 #include "report/Bcf.h"
 
 namespace {
@@ -452,6 +453,65 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("din0000"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir_->file("never.pdf")));
+}
+
+TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
+  const std::string session = dir_->file("replay-session"), pack = dir_->file("site.plumbpack");
+  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + pack +
+                      " --room 1 --seed 4 -o " + session + " -q",
+                  *dir_)
+                .status,
+            0);
+  const Result recorded =
+      plumb("register --pack " + pack + " --session " + session + " --record --json -q", *dir_);
+  ASSERT_EQ(recorded.status, 0) << recorded.err;
+  if (json(recorded.out).value("status").toString() != "registered")
+    GTEST_SKIP() << "the sweep did not register";
+  // Frame by frame, from the start: the last step is the recorded pose, found again.
+  const Result replay =
+      plumb("session replay " + session + " --pack " + pack + " --step 20 --json -q", *dir_);
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  QJsonObject r = json(replay.out);
+  const QJsonArray steps = r.value("steps").toArray();
+  ASSERT_EQ(steps.size(), 3);  // frames 19, 39, 59
+  EXPECT_EQ(steps[2].toObject().value("frame").toInt(), 59);
+  EXPECT_TRUE(r.value("agrees").toBool());
+  EXPECT_LT(
+      r.value("final").toObject().value("toRecorded").toObject().value("translationM").toDouble(),
+      0.01);
+  EXPECT_LT(
+      r.value("final").toObject().value("toTruth").toObject().value("translationM").toDouble(),
+      0.03);
+  // From a later start and another seed: still the same pose.
+  const Result later = plumb("session replay " + session + " --pack " + pack +
+                                 " --first-frame 30 --step 30 --seed 9 --json -q",
+                             *dir_);
+  ASSERT_EQ(later.status, 0) << later.err;
+  r = json(later.out);
+  EXPECT_EQ(r.value("firstFrame").toInt(), 30);
+  EXPECT_EQ(r.value("steps").toArray().size(), 1);
+  // A headset that recorded a pose 10 cm off: the replay says so.
+  Eigen::Matrix4d wrong = Eigen::Matrix4d::Identity();
+  const QJsonArray pose = json(recorded.out).value("T_bim_from_world").toArray();
+  for (int k = 0; k < 16; ++k) wrong(k / 4, k % 4) = pose[k].toDouble();
+  wrong(0, 3) += 0.10;
+  {
+    plumb::SessionLogWriter log(session + "/plumb-session.log");
+    nlohmann::json record = {
+        {"type", "registration"}, {"method", "geometry"}, {"status", "registered"}};
+    for (int k = 0; k < 16; ++k) record["T_bim_from_world"].push_back(wrong(k / 4, k % 4));
+    log.append(record);
+  }
+  const Result disagree =
+      plumb("session replay " + session + " --pack " + pack + " --step 60 -q", *dir_);
+  ASSERT_EQ(disagree.status, 0) << disagree.err;
+  EXPECT_NE(disagree.out.find("DISAGREEMENT"), std::string::npos) << disagree.out;
+  EXPECT_NE(disagree.out.find("10.0"), std::string::npos) << disagree.out;  // cm off
+  // A frame range outside the recording is refused.
+  const Result outside =
+      plumb("session replay " + session + " --pack " + pack + " --first-frame 70 -q", *dir_);
+  EXPECT_EQ(outside.status, 2);
+  EXPECT_NE(outside.err.find("60 frames"), std::string::npos) << outside.err;
 }
 
 TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
