@@ -185,12 +185,12 @@ QImage planHeatmap(const ReviewOutcome& review, const ReviewReportOptions& optio
 void drawElementTable(Pages& pages, const ReviewOutcome& review) {
   QPainter& p = pages.painter();
   const std::vector<std::pair<QString, double>> columns = {
-      {"GlobalId", 92}, {"Type", 70},    {"Name", 110},   {"Obs. %", 30},  {"Dev. mm", 34},
-      {"Tol. mm", 30},  {"Unc. mm", 30}, {"p95 |d|", 32}, {"Flat mm", 34}, {"Status", 49}};
+      {"GlobalId", 100}, {"Type", 60}, {"Name", 95}, {"Obs %", 26},    {"Dev", 30},
+      {"Tol", 26},       {"Unc", 26},  {"p95", 30},  {"Flat/lim", 40}, {"Status", 78}};
   const auto header = [&] {
     pages.ensure(28);
     QFont f = p.font();
-    f.setPointSizeF(7);
+    f.setPointSizeF(6.5);
     f.setBold(true);
     p.setFont(f);
     double x = kMargin;
@@ -349,6 +349,12 @@ void writeReviewPdf(const std::string& path, const ReviewOutcome& review,
 
     pages.newPage();
     pages.heading(QStringLiteral("Elements in view"), 12);
+    pages.body(7.5);
+    pages.paragraph(QStringLiteral(
+        "In millimetres: Dev, the position deviation (the element's displacement); Tol, its "
+        "tolerance; Unc, the registration uncertainty; p95, the 95th percentile of |deviation| "
+        "of its points; Flat/lim, the gap under a straightedge with 1 m supports and its limit. "
+        "Obs %: the observed share of its visible area."));
     drawElementTable(pages, review);
 
     const std::vector<ReviewFinding> findings = reviewFindings(review);

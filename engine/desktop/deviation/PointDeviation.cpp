@@ -191,14 +191,10 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
   std::vector<std::uint8_t> beyond(points.size(), 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 64), [&](const auto& r) {
     if (progress.cancelled()) return;
-    std::vector<QuickBounds> local;
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const std::uint32_t cell = cells[k];
       const std::uint32_t* list = candidates.data() + candidateStart[cell];
       const std::uint32_t listSize = candidateStart[cell + 1] - candidateStart[cell];
-      // The cell's candidates side by side: every point of the cell reads them from cache.
-      local.resize(listSize);
-      for (std::uint32_t j = 0; j < listSize; ++j) local[j] = quick[list[j]];
       std::uint32_t previous = kNoTriangle;  // where in the list the last point's answer is
       for (std::uint32_t at = pointStart[cell]; at < pointStart[cell + 1]; ++at) {
         const Vec3f& q = sorted[at];
@@ -210,7 +206,7 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
         std::uint32_t bestAt = kNoTriangle;
         const auto test = [&](std::uint32_t j) {
           const std::uint32_t t = list[j];
-          const QuickBounds& qb = local[j];
+          const QuickBounds& qb = quick[t];
           // A first look in float (with a margin for its rounding), then in double. The
           // triangle lies on its plane and inside its edges' planes: the distance to it is at
           // least that to the half-plane beyond the edge the point lies farthest outside of.
