@@ -1,8 +1,12 @@
 // plumb: the command line of Plumb. Each subcommand calls the same app/core functions as
 // Plumb Studio.
 
+#include <unistd.h>
 #include <QCoreApplication>
+#include <QDir>
+#include <QFile>
 #include <QGuiApplication>
+
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -43,6 +47,16 @@ int main(int argc, char** argv) {
   const bool renders = argc > 1 && std::strcmp(argv[1], "review") == 0;
   if (renders && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
     qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Qt wants a runtime folder even offscreen; where the session has none (a service, a
+  // container, CI) it gets a private one rather than a warning on every run.
+  if (renders && qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+    const QByteArray runtime =
+        QDir::tempPath().toLocal8Bit() + "/plumb-runtime-" + QByteArray::number(getuid());
+    QDir().mkpath(QString::fromLocal8Bit(runtime));
+    QFile::setPermissions(QString::fromLocal8Bit(runtime),
+                          QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+    qputenv("XDG_RUNTIME_DIR", runtime);
+  }
   // QGuiApplication takes options of its own out of the command line (`-session`, which
   // `--session DIR` would be read as): it gets only the program's name, and the arguments are
   // read from argv below.
