@@ -1,8 +1,9 @@
 // Benchmark of point-to-model deviation (C2M) on the 94-room sample apartment: Plumb's signed
 // distances for 1 M points near its surfaces against CloudCompare 2.11.3's `-C2M_DIST` on the
-// same points and mesh, in the same run, with the ratio. Both timings are of the distance
-// computation alone (CloudCompare prints its own; file loading is left out of both). It checks
-// that both did the work and agree; it never asserts a timing.
+// same points and mesh, in the same run, with the ratios. Both timings are of the distance
+// computation alone (CloudCompare prints its own, for its approximate pass and its exact one;
+// file loading is left out of both). It checks that both did the work and agree; it never
+// asserts a timing.
 
 #include <unistd.h>
 #include <chrono>
@@ -97,12 +98,16 @@ int main(int argc, char** argv) {
   const auto ccStart = Clock::now();
   if (std::system(command.c_str()) != 0) return fail("CloudCompare failed");
   const double ccProcessSeconds = std::chrono::duration<double>(Clock::now() - ccStart).count();
-  double ccSeconds = -1;
+  // CloudCompare's C2M is two passes: approximate distances (to choose its octree level),
+  // then the exact ones; it times each.
+  double ccSeconds = -1, ccApproxSeconds = 0;
   {
     std::ifstream log(dir / "cc.log");
     for (std::string line; std::getline(log, line);) {
       const auto at = line.find("[ComputeDistances] Time: ");
       if (at != std::string::npos) ccSeconds = std::atof(line.c_str() + at + 25);
+      const auto approx = line.find("[computeApproxDistances] Time: ");
+      if (approx != std::string::npos) ccApproxSeconds = std::atof(line.c_str() + approx + 31);
     }
   }
   std::size_t rows = 0, agree = 0;
@@ -118,9 +123,12 @@ int main(int argc, char** argv) {
   }
   std::filesystem::remove_all(dir);
   if (ccSeconds <= 0) return fail("CloudCompare printed no distance time");
-  std::printf("CloudCompare 2.11.3 -C2M_DIST: %.3f s for the distances (%.1f s with loading)\n",
-              ccSeconds, ccProcessSeconds);
+  std::printf(
+      "CloudCompare 2.11.3 -C2M_DIST: %.3f s for the exact distances, %.3f s with its "
+      "approximate pass (%.1f s with loading)\n",
+      ccSeconds, ccSeconds + ccApproxSeconds, ccProcessSeconds);
   std::printf("|d| agree within 1 mm on %zu of %zu points\n", agree, rows);
-  std::printf("ratio (CloudCompare / Plumb, distances only): %.1fx\n", ccSeconds / plumbSeconds);
+  std::printf("ratio (CloudCompare / Plumb, distances only): %.1fx exact pass, %.1fx both passes\n",
+              ccSeconds / plumbSeconds, (ccSeconds + ccApproxSeconds) / plumbSeconds);
   return rows == ours.size() && agree == rows ? 0 : fail("results disagree");
 }
