@@ -5,11 +5,14 @@
 #include "cli/Commands.h"
 #include "core/PrepareJob.h"
 #include "core/RegisterJob.h"
+#include "core/ReviewJob.h"
 #include "core/SimulateJob.h"
 #include "core/SynthJob.h"
 #include "desktop/eval/WorkspaceScore.h"
 #include "desktop/export/PlyExport.h"
+#include "headset/common/AtomicFile.h"
 #include "headset/pack/PackReader.h"
+#include "report/ReviewReport.h"
 
 namespace plumb::cli {
 
@@ -79,9 +82,33 @@ int demoCommand(const QStringList& arguments) {
     RegisterRequest registration;
     registration.packPath = request.packPath;
     registration.sessionFolder = simulate.outputFolder;
+    registration.recordToLog = true;  // as the headset app does
     const RegisterOutcome registered = runRegister(registration, progress);
     const RegistrationResult& r = registered.registration.result;
     const double registerMs = (registered.registration.scan.seconds + r.totalSeconds) * 1000;
+
+    // The coordinator's side: the recorded session reviewed against the model.
+    QJsonObject reviewSummary;
+    const QString pdfPath = dir.filePath(QStringLiteral("review.pdf"));
+    const QString csvPath = dir.filePath(QStringLiteral("elements.csv"));
+    if (r.status == RegistrationStatus::Registered) {
+      if (!quiet) printLine(QStringLiteral("5. Reviewing the session against the model..."));
+      ReviewRequest review;
+      review.modelPath = site.modelPath;
+      review.registration = registration;
+      review.registration.recordToLog = false;
+      const ReviewOutcome reviewed = runReview(review, progress);
+      writeFileAtomically(csvPath.toStdString(),
+                          elementReviewCsv(reviewed.model, reviewed.elements, review.review));
+      ReviewReportOptions report;
+      report.modelPath = site.modelPath.toStdString();
+      report.sessionFolder = simulate.outputFolder.toStdString();
+      report.siteName = "Plumb sample apartment";
+      writeReviewPdf(pdfPath.toStdString(), reviewed, report);
+      reviewSummary = QJsonObject{{"pdf", pdfPath},
+                                  {"csv", csvPath},
+                                  {"byStatus", reviewed.summary.value(QStringLiteral("byStatus"))}};
+    }
 
     const QJsonObject summary{
         {"session", simulate.outputFolder},
@@ -97,6 +124,7 @@ int demoCommand(const QStringList& arguments) {
         {"adjustedRandIndex", score.adjustedRand},
         {"prepareSeconds", prepared.totalSeconds},
         {"packVerified", pack.contentSha256 == prepared.contentSha256},
+        {"review", reviewSummary},
     };
     if (quiet) {
       printJson(summary);
@@ -123,6 +151,9 @@ int demoCommand(const QStringList& arguments) {
             .arg(site.modelPath, site.truthPath, request.packPath, request.probesCsvPath, plyDir)
             .arg(plys.size())
             .arg(simulate.outputFolder));
+    if (!reviewSummary.isEmpty())
+      printLine(
+          QStringLiteral("  review:  %1 (PDF), %2 (one row per element)").arg(pdfPath, csvPath));
     return kExitOk;
   });
 }

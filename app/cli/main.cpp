@@ -42,9 +42,10 @@ void printUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // `review` draws PDF pages and snapshots: Qt's GUI module, on the offscreen platform unless
-  // the user chose one (no display is needed).
-  const bool renders = argc > 1 && std::strcmp(argv[1], "review") == 0;
+  // `review` and `demo` draw PDF pages and snapshots: Qt's GUI module, on the offscreen platform
+  // unless the user chose one (no display is needed).
+  const bool renders =
+      argc > 1 && (std::strcmp(argv[1], "review") == 0 || std::strcmp(argv[1], "demo") == 0);
   if (renders && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
     qputenv("QT_QPA_PLATFORM", "offscreen");
   // Qt wants a runtime folder even offscreen; where the session has none (a service, a
