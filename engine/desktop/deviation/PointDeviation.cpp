@@ -38,6 +38,25 @@ double quantileOfSorted(const std::vector<double>& sorted, double q) {
   return sorted[lo] + (sorted[hi] - sorted[lo]) * (at - double(lo));
 }
 
+/// For `n` triangles whose float bounds are laid out component by component in `soa` (16
+/// rows of n: plane normal and offset, then each edge plane's normal and offset), the squared
+/// distance from `q` to the half-plane beyond the edge it lies farthest outside of: the
+/// triangle lies on its plane and inside its edges' planes, so it is at least that far.
+void lowerBounds(const float* __restrict soa, std::uint32_t n, const Vec3f& q,
+                 float* __restrict out) {
+  const float x = q.x(), y = q.y(), z = q.z();
+  const float* __restrict row[16];
+  for (std::size_t c = 0; c < 16; ++c) row[c] = soa + c * n;
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const float above = row[0][j] * x + row[1][j] * y + row[2][j] * z - row[3][j];
+    const float e0 = row[4][j] * x + row[5][j] * y + row[6][j] * z - row[7][j];
+    const float e1 = row[8][j] * x + row[9][j] * y + row[10][j] * z - row[11][j];
+    const float e2 = row[12][j] * x + row[13][j] * y + row[14][j] * z - row[15][j];
+    const float outside = std::max(std::max(0.0f, e0), std::max(e1, e2));
+    out[j] = above * above + outside * outside;
+  }
+}
+
 }  // namespace
 
 std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vector<Vec3f>& points,
@@ -191,14 +210,22 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
   std::vector<std::uint8_t> beyond(points.size(), 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 64), [&](const auto& r) {
     if (progress.cancelled()) return;
+    // The cell's candidate bounds component by component, and each point's squared lower
+    // bound to every candidate: a loop without branches, which the compiler vectorises.
+    std::vector<float> soa, below;
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
       const std::uint32_t cell = cells[k];
       const std::uint32_t* list = candidates.data() + candidateStart[cell];
       const std::uint32_t listSize = candidateStart[cell + 1] - candidateStart[cell];
+      soa.resize(16 * std::size_t(listSize));
+      below.resize(listSize);
+      for (std::uint32_t j = 0; j < listSize; ++j)
+        for (std::size_t c = 0; c < 16; ++c) soa[c * listSize + j] = quick[list[j]][c];
       std::uint32_t previous = kNoTriangle;  // where in the list the last point's answer is
       for (std::uint32_t at = pointStart[cell]; at < pointStart[cell + 1]; ++at) {
         const Vec3f& q = sorted[at];
         const Vec3d qd = q.cast<double>();
+        lowerBounds(soa.data(), listSize, q, below.data());
         ClosestPoint best;
         int bestSide = 0;
         std::array<std::pair<float, int>, 16> near;  // only the first nearCount are read
@@ -206,19 +233,9 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
         std::uint32_t bestAt = kNoTriangle;
         const auto test = [&](std::uint32_t j) {
           const std::uint32_t t = list[j];
-          const QuickBounds& qb = quick[t];
-          // A first look in float (with a margin for its rounding), then in double. The
-          // triangle lies on its plane and inside its edges' planes: the distance to it is at
-          // least that to the half-plane beyond the edge the point lies farthest outside of.
+          // A first look in float (with a margin for its rounding), then in double.
           const float quickLimit = best.distance + kTieM + kFloatMarginM;
-          const float quickAbove = qb[0] * q.x() + qb[1] * q.y() + qb[2] * q.z() - qb[3];
-          if (std::fabs(quickAbove) > quickLimit) return;
-          float quickOutside = 0;
-          for (std::size_t e = 0; e < 3; ++e)
-            quickOutside = std::max(quickOutside, qb[4 + 4 * e] * q.x() + qb[5 + 4 * e] * q.y() +
-                                                      qb[6 + 4 * e] * q.z() - qb[7 + 4 * e]);
-          if (quickAbove * quickAbove + quickOutside * quickOutside > quickLimit * quickLimit)
-            return;
+          if (below[j] > quickLimit * quickLimit) return;
           const Bounds& bounds = planes[t];
           const double limit = double(best.distance + kTieM);
           const double above = bounds.normal.dot(qd) - bounds.offset;
