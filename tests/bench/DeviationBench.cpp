@@ -6,6 +6,8 @@
 // asserts a timing.
 
 #include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,12 +65,22 @@ int main(int argc, char** argv) {
   const double buildSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   plumb::DeviationOptions options;
   options.maxDistanceM = 100;  // as CloudCompare: every point gets its distance
-  const auto measure = Clock::now();
-  const std::vector<plumb::PointDeviation> ours =
-      plumb::pointDeviations(scene, model.triangleElement, points, options);
-  const double plumbSeconds = std::chrono::duration<double>(Clock::now() - measure).count();
-  std::printf("plumb: %zu points against %zu triangles in %.3f s (+ %.3f s BVH build)\n",
-              points.size(), mesh.triangles.size(), plumbSeconds, buildSeconds);
+  // Five runs: the median is the figure (a shared machine's timings scatter by +-15 %).
+  std::vector<double> runs;
+  std::vector<plumb::PointDeviation> ours;
+  for (int run = 0; run < 5; ++run) {
+    const auto measure = Clock::now();
+    ours = plumb::pointDeviations(scene, model.triangleElement, points, options);
+    runs.push_back(std::chrono::duration<double>(Clock::now() - measure).count());
+  }
+  const double firstRun = runs.front();  // cold: threads started, memory touched for the first time
+  std::sort(runs.begin(), runs.end());
+  const double plumbSeconds = runs[runs.size() / 2];
+  std::printf(
+      "plumb: %zu points against %zu triangles in %.3f s (median of 5 runs, %.3f to %.3f s; "
+      "the first %.3f s; + %.3f s BVH build)\n",
+      points.size(), mesh.triangles.size(), plumbSeconds, runs.front(), runs.back(), firstRun,
+      buildSeconds);
 
   const char* cc = "/usr/bin/CloudCompare";
   if (!std::filesystem::exists(cc)) {
@@ -128,7 +140,10 @@ int main(int argc, char** argv) {
       "approximate pass (%.1f s with loading)\n",
       ccSeconds, ccSeconds + ccApproxSeconds, ccProcessSeconds);
   std::printf("|d| agree within 1 mm on %zu of %zu points\n", agree, rows);
-  std::printf("ratio (CloudCompare / Plumb, distances only): %.1fx exact pass, %.1fx both passes\n",
-              ccSeconds / plumbSeconds, (ccSeconds + ccApproxSeconds) / plumbSeconds);
+  std::printf(
+      "ratio (CloudCompare / Plumb, distances only): %.1fx exact pass, %.1fx both passes "
+      "(against Plumb's first run: %.1fx, %.1fx)\n",
+      ccSeconds / plumbSeconds, (ccSeconds + ccApproxSeconds) / plumbSeconds, ccSeconds / firstRun,
+      (ccSeconds + ccApproxSeconds) / firstRun);
   return rows == ours.size() && agree == rows ? 0 : fail("results disagree");
 }

@@ -3,11 +3,13 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <memory>
 
 #include "desktop/raycast/TriangleDistance.h"
 
@@ -71,8 +73,18 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
     out[i] = scene.closest(points[i], std::min(maxDistanceM, kReachM));
     if (!out[i].found() && maxDistanceM > kReachM) out[i] = scene.closest(points[i], maxDistanceM);
   };
-  Vec3f lo = points[0], hi = points[0];
-  for (const Vec3f& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  using Box = std::pair<Vec3f, Vec3f>;
+  const Box box = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, points.size(), 65536), Box{points[0], points[0]},
+      [&](const auto& r, Box b) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+          b = {b.first.cwiseMin(points[i]), b.second.cwiseMax(points[i])};
+        return b;
+      },
+      [](const Box& a, const Box& b) {
+        return Box{a.first.cwiseMin(b.first), a.second.cwiseMax(b.second)};
+      });
+  const Vec3f lo = box.first, hi = box.second;
   const Eigen::Vector3i dims = ((hi - lo) / kCellM).cast<int>() + Eigen::Vector3i::Ones();
   const double cellCount = double(dims.x()) * double(dims.y()) * double(dims.z());
   if (cellCount > kMaxCells) {
@@ -206,8 +218,16 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16384), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) sorted[k] = points[order[k]];
   });
-  std::vector<ClosestPoint> found(points.size());
-  std::vector<std::uint8_t> beyond(points.size(), 0);
+  // The answers in cell order, in storage that is not cleared first (each slot written is
+  // marked in `state`): 1 found, 2 beyond the reach.
+  struct Hit {
+    Vec3f point;
+    float distance;
+    std::uint32_t triangle;
+    bool opposedTie;
+  };
+  const std::unique_ptr<Hit[]> found(new Hit[points.size()]);
+  std::vector<std::uint8_t> state(points.size(), 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size(), 64), [&](const auto& r) {
     if (progress.cancelled()) return;
     // The cell's candidate bounds component by component, and each point's squared lower
@@ -274,7 +294,7 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
         for (std::uint32_t j = 0; j < listSize; ++j)
           if (j != previous) test(j);
         if (!(best.distance <= reach)) {
-          beyond[at] = 1;  // the answer, if any, lies beyond the reach
+          state[at] = 2;  // the answer, if any, lies beyond the reach
           continue;
         }
         previous = bestAt;
@@ -283,16 +303,22 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
           if (near[n].first <= best.distance + kTieM && near[n].second != 0 &&
               near[n].second != bestSide)
             best.opposedTie = true;
-        found[at] = best;
+        found[at] = {best.point, best.distance, best.triangle, best.opposedTie};
+        state[at] = 1;
       }
     }
   });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16384), [&](const auto& r) {
     for (std::size_t k = r.begin(); k != r.end(); ++k) {
-      if (beyond[k] && maxDistanceM > reach)
+      if (state[k] == 2 && maxDistanceM > reach) {
         byEmbree(order[k]);
-      else
-        out[order[k]] = found[k];
+      } else if (state[k] == 1) {
+        ClosestPoint& c = out[order[k]];
+        c.point = found[k].point;
+        c.distance = found[k].distance;
+        c.triangle = found[k].triangle;
+        c.opposedTie = found[k].opposedTie;
+      }
     }
   });
   return out;
