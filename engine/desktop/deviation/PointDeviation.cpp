@@ -129,11 +129,14 @@ std::vector<ClosestPoint> closestTriangles(const RayScene& scene, const std::vec
     std::array<Vec3d, 3> edgeNormal;
     std::array<double, 3> edgeOffset;
     /// How far `q` must at least be from the triangle.
+    /// The distance to the half-plane (on the triangle's plane) beyond the edge `q` lies
+    /// farthest outside of: the triangle lies inside it.
     double below(const Vec3d& q) const {
-      double d = std::fabs(normal.dot(q) - offset);
+      const double above = normal.dot(q) - offset;
+      double outside = 0;
       for (int e = 0; e < 3; ++e)
-        d = std::max(d, edgeNormal[std::size_t(e)].dot(q) - edgeOffset[std::size_t(e)]);
-      return d;
+        outside = std::max(outside, edgeNormal[std::size_t(e)].dot(q) - edgeOffset[std::size_t(e)]);
+      return std::sqrt(above * above + outside * outside);
     }
   };
   std::vector<Bounds> planes(mesh.triangles.size());
