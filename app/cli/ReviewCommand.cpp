@@ -124,6 +124,15 @@ int reviewCommand(const QStringList& arguments) {
                          QString::fromLatin1(elementStatusName(r.status)))
                     .arg(r.positionDeviationM * 1000, 0, 'f', 1));
     }
+    for (const UnexpectedCluster& c : outcome.unexpected) {
+      const Vec3d centre = c.centroid.cast<double>() + outcome.model.origin;
+      printLine(QStringLiteral("  unexpected object: %1 points, %2 m tall, at (%3, %4, %5)")
+                    .arg(c.points)
+                    .arg(c.boundsMax.z() - c.boundsMin.z(), 0, 'f', 2)
+                    .arg(centre.x(), 0, 'f', 2)
+                    .arg(centre.y(), 0, 'f', 2)
+                    .arg(centre.z(), 0, 'f', 2));
+    }
     return kExitOk;
   });
 }

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <set>
@@ -305,6 +307,37 @@ TEST(DeviationReview, TolerancePresetsFollowDin18202) {
   EXPECT_EQ(toleranceFor(high, "IfcSlab", 8.0).positionM, 0.020);
   EXPECT_EQ(toleranceFor(high, "IfcDuctSegment", 8.0).positionM, 0.020);
   EXPECT_THROW(tolerancePreset("din9999"), Error);
+}
+
+TEST(DeviationReview, CustomTolerancePresetsAreReadAndCheckedFromJson) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string good = (dir / "plumb-preset-good.json").string();
+  std::ofstream(good) << R"({"name": "strict walls",
+    "rules": [{"type": "IfcWall", "positionM": 0.008, "flatness": [[1, 0.004], [0.1, 0.002]]},
+              {"type": "IfcSlab", "position": "din18202-elevation"}],
+    "default": {"positionM": 0.03}})";
+  const TolerancePreset p = tolerancePreset(good);
+  EXPECT_EQ(p.name, "strict walls");
+  const ElementTolerance wall = toleranceFor(p, "IfcWallStandardCase", 5.0);
+  EXPECT_DOUBLE_EQ(wall.positionM, 0.008);
+  EXPECT_NEAR(flatnessLimitM(wall.flatness, 0.55), 0.003, 1e-12);  // rows sorted, interpolated
+  EXPECT_DOUBLE_EQ(toleranceFor(p, "IfcSlab", 2.0).positionM, 0.016);
+  EXPECT_DOUBLE_EQ(toleranceFor(p, "IfcDoor", 2.0).positionM, 0.03);
+  // Bad presets name the file and the problem.
+  for (const char* text :
+       {"not json", R"({"rules": {}})", R"({"rules": [{"positionM": -1}]})",
+        R"({"rules": [{"position": "din4108"}]})", R"({"rules": [{"flatness": [[1]]}]})"}) {
+    const std::string bad = (dir / "plumb-preset-bad.json").string();
+    std::ofstream(bad, std::ios::trunc) << text;
+    try {
+      tolerancePreset(bad);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.path(), bad) << text;
+    }
+  }
+  std::filesystem::remove(good);
+  std::filesystem::remove(dir / "plumb-preset-bad.json");
 }
 
 }  // namespace
