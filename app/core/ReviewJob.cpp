@@ -50,6 +50,7 @@ QJsonObject elementJson(const ModelElement& m, const ElementReview& r, double fl
       {"toleranceM", r.toleranceM},
       {"toleranceBasis", QString::fromStdString(r.toleranceBasis)},
       {"uncertaintyM", r.uncertaintyM},
+      {"absorbedShare", r.absorbedShare},
       {"expectedSightLines", double(r.expectedRays)},
       {"throughSightLines", double(r.throughRays)}};
   if (r.flatness.gapM >= 0)
@@ -189,7 +190,7 @@ std::string elementReviewCsv(const Model& model, const std::vector<ElementReview
       "position_deviation_m,displacement_x_m,displacement_y_m,displacement_z_m,median_signed_m,"
       "mean_abs_m,median_abs_m,p95_abs_m,max_abs_m,bias_m,flatness_spacing_m,flatness_gap_m,"
       "flatness_noise_m,flatness_limit_m,nominal_size_m,tolerance_m,tolerance_basis,"
-      "uncertainty_m,status\n";
+      "uncertainty_m,absorbed_share,status\n";
   for (std::size_t e = 0; e < elements.size() && e < model.elements.size(); ++e) {
     const ElementReview& r = elements[e];
     if (!inView(r)) continue;
@@ -209,7 +210,7 @@ std::string elementReviewCsv(const Model& model, const std::vector<ElementReview
            (r.flatnessLimitM > 0 ? number(r.flatnessLimitM) : std::string()) + "," +
            number(r.nominalSizeM, 3) + "," + number(r.toleranceM) + "," +
            csvField(r.toleranceBasis) + "," + number(r.uncertaintyM) + "," +
-           csvField(elementStatusName(r.status)) + "\n";
+           number(r.absorbedShare, 3) + "," + csvField(elementStatusName(r.status)) + "\n";
   }
   return out;
 }

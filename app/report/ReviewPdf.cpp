@@ -291,19 +291,20 @@ void writeReviewPdf(const std::string& path, const ReviewOutcome& review,
               .arg(recorded.value(QStringLiteral("translationM")).toDouble() * 1000, 0, 'f', 1)
               .arg(recorded.value(QStringLiteral("rotationDeg")).toDouble(), 0, 'f', 2));
     const PoseUncertainty& u = review.registrationUncertainty;
-    pages.field(
-        QStringLiteral("Registration uncertainty"),
-        QStringLiteral("residual scatter %1 mm over %2 correspondences; per element two standard "
-                       "deviations of its displacement, at least %3 mm. A verdict within it of "
-                       "the tolerance is 'uncertain'.")
-            .arg(u.residualSigmaM * 1000, 0, 'f', 1)
-            .arg(u.correspondences)
-            .arg(review.summary.value(QStringLiteral("registrationUncertainty"))
-                         .toObject()
-                         .value(QStringLiteral("minimumM"))
-                         .toDouble() *
-                     1000,
-                 0, 'f', 1));
+    pages.field(QStringLiteral("Registration uncertainty"),
+                QStringLiteral(
+                    "residual scatter %1 mm over %2 correspondences; per element two standard "
+                    "deviations of its displacement, at least %3 mm. A verdict within it of "
+                    "the tolerance is 'uncertain', and so is an element that alone fixes the "
+                    "pose along its normal (its own deviation would have moved the registration).")
+                    .arg(u.residualSigmaM * 1000, 0, 'f', 1)
+                    .arg(u.correspondences)
+                    .arg(review.summary.value(QStringLiteral("registrationUncertainty"))
+                                 .toObject()
+                                 .value(QStringLiteral("minimumM"))
+                                 .toDouble() *
+                             1000,
+                         0, 'f', 1));
     pages.field(QStringLiteral("Tolerances"),
                 review.summary.value(QStringLiteral("tolerancePreset")).toString());
     pages.field(

@@ -279,9 +279,19 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   }
   ASSERT_EQ(run.status, 0) << run.err;
   const QJsonObject summary = json(run.out);
-  // The as-built is the model itself: observed elements are within tolerance, none flagged.
+  // The as-built is the model itself: nothing is out of tolerance or missing. What the sweep
+  // cannot confirm (a wall that alone fixes the pose along its normal) is uncertain, and says
+  // why.
   EXPECT_GT(summary.value("byStatus").toObject().value("within").toInt(), 0);
-  EXPECT_EQ(summary.value("flagged").toArray().size(), 0);
+  for (const QJsonValue& v : summary.value("flagged").toArray()) {
+    const QJsonObject e = v.toObject();
+    EXPECT_EQ(e.value("status").toString(), "uncertain")
+        << e.value("name").toString().toStdString();
+    EXPECT_TRUE(e.value("absorbedShare").toDouble() > 0.65 ||
+                std::fabs(e.value("positionDeviationM").toDouble() -
+                          e.value("toleranceM").toDouble()) <= e.value("uncertaintyM").toDouble())
+        << e.value("name").toString().toStdString();
+  }
   // The desktop's registration confirms the recorded one.
   const QJsonObject log = summary.value("recorded").toObject();
   EXPECT_EQ(log.value("records").toInt(), 2);  // the session's start, then the registration

@@ -150,6 +150,7 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
   std::vector<std::vector<float>> sightSigned(elementCount);
   std::vector<Vec3f> definedPoints, definedNormals;
   std::vector<float> definedResiduals;
+  std::vector<std::uint32_t> definedElements;
   for (std::size_t i = 0; i < deviations.size(); ++i) {
     const PointDeviation& d = deviations[i];
     if (d.element >= elementCount) continue;
@@ -169,9 +170,11 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
       definedPoints.push_back(points[i]);
       definedNormals.push_back(n);
       definedResiduals.push_back(d.signedM);
+      definedElements.push_back(d.element);
     }
   }
-  review.registration = poseUncertainty(definedPoints, definedNormals, definedResiduals);
+  review.registration =
+      poseUncertainty(definedPoints, definedNormals, definedResiduals, definedElements);
   progress.update("measuring visible areas", 0.0);
   const std::vector<VisibleArea> areas = visibleAreas(
       scene, model.triangleElement, elementPoints, std::vector<bool>(elementCount, true),
@@ -249,6 +252,7 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
       const Vec3d normal = Vec3d(best->first[0], best->first[1], best->first[2]).normalized();
       e.uncertaintyM =
           std::max(options.minUncertaintyM, 2.0 * review.registration.sigmaAlong(centre, normal));
+      e.absorbedShare = review.registration.absorbedShare(std::uint32_t(k), centre, normal);
     } else {
       e.uncertaintyM = options.minUncertaintyM;
     }
@@ -264,8 +268,9 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
                            e.flatness.gapM > e.flatnessLimitM + e.flatness.noiseM;
       if (deviation > e.toleranceM + e.uncertaintyM || notFlat)
         e.status = ElementStatus::OutOfTolerance;
-      else if (deviation >= e.toleranceM - e.uncertaintyM)
-        e.status = ElementStatus::Uncertain;
+      else if (deviation >= e.toleranceM - e.uncertaintyM ||
+               e.absorbedShare > options.maxAbsorbedShare)
+        e.status = ElementStatus::Uncertain;  // near the limit, or it fixes the pose itself
       else
         e.status = ElementStatus::Within;
     }

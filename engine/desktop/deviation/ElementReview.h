@@ -32,6 +32,9 @@ struct ReviewOptions {
   /// The registration uncertainty of an element (two standard deviations of its displacement
   /// along its normal, from the capture's own point-to-plane information) is at least this.
   double minUncertaintyM = 0.005;
+  /// An element that carries more than this share of the pose along its normal cannot be
+  /// confirmed in place: a deviation of its own would have moved the registration with it.
+  double maxAbsorbedShare = 0.65;
   /// Points seen more obliquely than this (cosine of the incidence angle) do not count toward an
   /// element's position.
   float minIncidenceCos = 0.4f;
@@ -63,6 +66,9 @@ struct ElementReview {
   /// Two standard deviations of the element's displacement along its normal that the
   /// registration alone could cause.
   double uncertaintyM = 0;
+  /// Of a displacement of this element along its normal, the share the registration would
+  /// take up itself (see PoseUncertainty::absorbedShare).
+  double absorbedShare = 0;
   ElementStatus status = ElementStatus::NotObserved;
 };
 

@@ -170,8 +170,21 @@ double PoseUncertainty::sigmaAlong(const Vec3d& at, const Vec3d& normal) const {
   return std::sqrt(std::max(0.0, double(j.transpose() * covariance * j)));
 }
 
+double PoseUncertainty::absorbedShare(std::uint32_t element, const Vec3d& at,
+                                      const Vec3d& normal) const {
+  const auto sum = elementJacobians.find(element);
+  if (sum == elementJacobians.end()) return 0;
+  Eigen::Matrix<double, 6, 1> j;
+  j.head<3>() = (at - centre).cross(normal);
+  j.tail<3>() = normal;
+  // A unit shift of the element's correspondences moves the fitted pose by I^+ b; the element's
+  // own surface then moves with it by j . I^+ b.
+  return std::clamp(double(j.transpose() * inverseInformation * sum->second), 0.0, 1.0);
+}
+
 PoseUncertainty poseUncertainty(const std::vector<Vec3f>& points, const std::vector<Vec3f>& normals,
-                                const std::vector<float>& residualsM, float voxelM) {
+                                const std::vector<float>& residualsM,
+                                const std::vector<std::uint32_t>& elements, float voxelM) {
   PoseUncertainty out;
   std::unordered_set<CellKey, CellHash> taken;
   std::vector<std::size_t> chosen;
@@ -196,15 +209,25 @@ PoseUncertainty poseUncertainty(const std::vector<Vec3f>& points, const std::vec
     j.head<3>() = (points[i].cast<double>() - out.centre).cross(n);
     j.tail<3>() = n;
     information += j * j.transpose();
+    if (i < elements.size()) {
+      auto [at, inserted] =
+          out.elementJacobians.try_emplace(elements[i], Eigen::Matrix<double, 6, 1>::Zero());
+      at->second += j;
+    }
   }
   out.correspondences = chosen.size();
   // A direction the correspondences do not constrain (a scan of one flat wall slides along it)
   // has no information: its variance is left huge rather than inverted from noise.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(information);
   const Eigen::Matrix<double, 6, 1> values = eigen.eigenvalues();
-  Eigen::Matrix<double, 6, 1> inverse;
-  for (int k = 0; k < 6; ++k)
-    inverse[k] = values[k] > 1e-9 * values.maxCoeff() ? 1.0 / values[k] : 1e6;
+  Eigen::Matrix<double, 6, 1> inverse, pseudoInverse;
+  for (int k = 0; k < 6; ++k) {
+    const bool constrained = values[k] > 1e-9 * values.maxCoeff();
+    inverse[k] = constrained ? 1.0 / values[k] : 1e6;
+    pseudoInverse[k] = constrained ? 1.0 / values[k] : 0.0;
+  }
+  out.inverseInformation =
+      eigen.eigenvectors() * pseudoInverse.asDiagonal() * eigen.eigenvectors().transpose();
   out.covariance = out.residualSigmaM * out.residualSigmaM * eigen.eigenvectors() *
                    inverse.asDiagonal() * eigen.eigenvectors().transpose();
   return out;

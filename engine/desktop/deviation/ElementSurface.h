@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "desktop/raycast/RayScene.h"
@@ -41,15 +42,27 @@ Vec3d elementDisplacement(const std::vector<Vec3f>& normals, const std::vector<f
 /// samples of one surface are not independent).
 struct PoseUncertainty {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
+  /// The pseudo-inverse of the information (zero along unconstrained directions).
+  Eigen::Matrix<double, 6, 6> inverseInformation = Eigen::Matrix<double, 6, 6>::Zero();
   Vec3d centre = Vec3d::Zero();
   double residualSigmaM = 0;
   std::size_t correspondences = 0;
+  /// Per element (when elements were given), the sum of its correspondences' Jacobians.
+  std::unordered_map<std::uint32_t, Eigen::Matrix<double, 6, 1>> elementJacobians;
   /// Standard deviation of the displacement, along `normal`, of a surface at `at`.
   double sigmaAlong(const Vec3d& at, const Vec3d& normal) const;
+  /// How much of a displacement of `element` (a surface at `at` facing `normal`) a fit of the
+  /// pose to these correspondences would take up itself: 0 when other surfaces fix that
+  /// direction, near 1 when the element alone does (its deviation would move the pose, and it
+  /// would look in place).
+  double absorbedShare(std::uint32_t element, const Vec3d& at, const Vec3d& normal) const;
 };
 
+/// `elements` (one per point, or empty) names the element of each correspondence.
 PoseUncertainty poseUncertainty(const std::vector<Vec3f>& points, const std::vector<Vec3f>& normals,
-                                const std::vector<float>& residualsM, float voxelM = 0.1f);
+                                const std::vector<float>& residualsM,
+                                const std::vector<std::uint32_t>& elements = {},
+                                float voxelM = 0.1f);
 
 /// Of an element's surface, the area a sensor at `viewpoints` could see within `rangeM` (line of
 /// sight clear of the model), and the part of it with a captured point within `sampleM`.

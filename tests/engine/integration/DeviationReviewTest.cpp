@@ -294,6 +294,41 @@ TEST(DeviationReview, FlatnessSeesABowedWallThatKeepsItsPosition) {
   }
 }
 
+TEST(DeviationReview, AnElementThatAloneFixesADirectionWouldAbsorbItsOwnDeviation) {
+  // A room seen on its floor, its ceiling, both walls across x but only one wall across y:
+  // that wall alone fixes the pose along y (a deviation of it would move the registration),
+  // the x walls share x, and the floor and ceiling share z.
+  std::vector<Vec3f> points, normals;
+  std::vector<float> residuals;
+  std::vector<std::uint32_t> elements;
+  const auto face = [&](std::uint32_t element, const Vec3f& normal, const Vec3f& origin,
+                        const Vec3f& u, const Vec3f& v) {
+    for (float a = 0; a < 1; a += 0.02f)
+      for (float b = 0; b < 1; b += 0.02f) {
+        points.push_back(origin + a * u + b * v);
+        normals.push_back(normal);
+        residuals.push_back(0.003f * std::sin(float(points.size())));
+        elements.push_back(element);
+      }
+  };
+  face(0, Vec3f(0, 0, 1), Vec3f(0, 0, 0), Vec3f(4, 0, 0), Vec3f(0, 3, 0));      // floor
+  face(1, Vec3f(0, 0, -1), Vec3f(0, 0, 2.5f), Vec3f(4, 0, 0), Vec3f(0, 3, 0));  // ceiling
+  face(2, Vec3f(1, 0, 0), Vec3f(0, 0, 0), Vec3f(0, 3, 0), Vec3f(0, 0, 2.5f));   // wall at x = 0
+  face(3, Vec3f(-1, 0, 0), Vec3f(4, 0, 0), Vec3f(0, 3, 0), Vec3f(0, 0, 2.5f));  // wall at x = 4
+  face(4, Vec3f(0, 1, 0), Vec3f(0, 0, 0), Vec3f(4, 0, 0), Vec3f(0, 0, 2.5f));   // wall at y = 0
+  const PoseUncertainty u = poseUncertainty(points, normals, residuals, elements);
+  const double lone = u.absorbedShare(4, Vec3d(2, 0, 1.25), Vec3d(0, 1, 0));
+  const double shared = u.absorbedShare(2, Vec3d(0, 1.5, 1.25), Vec3d(1, 0, 0));
+  const double floor = u.absorbedShare(0, Vec3d(2, 1.5, 0), Vec3d(0, 0, 1));
+  std::printf("absorbed: lone y wall %.2f, one of two x walls %.2f, floor %.2f\n", lone, shared,
+              floor);
+  EXPECT_GT(lone, 0.9);
+  EXPECT_NEAR(shared, 0.5, 0.1);
+  EXPECT_NEAR(floor, 0.5, 0.1);
+  EXPECT_GT(lone, ReviewOptions{}.maxAbsorbedShare);
+  EXPECT_LT(shared, ReviewOptions{}.maxAbsorbedShare);
+}
+
 TEST(DeviationReview, TolerancePresetsFollowDin18202) {
   EXPECT_DOUBLE_EQ(din18202PlanLimitM(0.8), 0.010);
   EXPECT_DOUBLE_EQ(din18202PlanLimitM(4.0), 0.016);
