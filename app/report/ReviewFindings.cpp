@@ -4,7 +4,6 @@
 #include <QFileInfo>
 #include <cmath>
 
-#include "desktop/raycast/RayScene.h"
 #include "report/ReviewReport.h"
 #include "report/Snapshot.h"
 
@@ -85,16 +84,13 @@ std::vector<ReviewFinding> reviewFindings(const ReviewOutcome& review) {
     f.targetMesh = elementTarget(review, e);
     out.push_back(std::move(f));
   }
-  const RayScene scene(review.model.mesh);
   for (std::size_t k = 0; k < review.unexpected.size(); ++k) {
     const UnexpectedCluster& c = review.unexpected[k];
     ReviewFinding f;
     f.kind = ReviewFinding::Kind::Unexpected;
     f.cluster = k;
-    // Linked to the element it stands on or against: the one nearest its lowest point.
-    const Vec3f base(c.centroid.x(), c.centroid.y(), c.boundsMin.z());
-    const ClosestPoint nearest = scene.closest(base, 5.0f);
-    f.element = nearest.found() ? review.model.triangleElement[nearest.triangle] : 0;
+    // A topic needs a linked element (Procore): the one the object stands on or against.
+    f.element = c.nearestElement < review.model.elements.size() ? c.nearestElement : 0;
     const Vec3f size = c.boundsMax - c.boundsMin;
     const ModelElement& m = review.model.elements[f.element];
     const Vec3d centre = c.centroid.cast<double>() + review.model.origin;
@@ -143,19 +139,15 @@ QImage findingSnapshot(const ReviewOutcome& review, const ReviewFinding& finding
   view.fieldOfViewDeg = c.fieldOfViewDeg;
   view.width = options.snapshotWidth;
   view.height = options.snapshotHeight;
-  std::vector<Vec3f> points;
-  std::vector<float> deviation;
-  for (std::size_t i = 0; i < review.points.size(); ++i) {
-    points.push_back(review.points[i]);
-    // Points far from every element are clutter: drawn beyond the scale (grey).
-    deviation.push_back(review.deviations[i].element == kNoElement ? 1e3f
-                                                                   : review.deviations[i].signedM);
-  }
+  // Points far from every element are clutter: drawn beyond the scale (grey).
+  std::vector<float> deviation(review.points.size());
+  for (std::size_t i = 0; i < deviation.size(); ++i)
+    deviation[i] = review.deviations[i].element == kNoElement ? 1e3f : review.deviations[i].signedM;
   SnapshotLayers layers;
   layers.mesh = &review.model.mesh;
   layers.triangleElement = &review.model.triangleElement;
   layers.highlight = finding.kind == ReviewFinding::Kind::Element ? finding.element : kNoElement;
-  layers.points = &points;
+  layers.points = &review.points;
   layers.deviationM = &deviation;
   layers.colourRangeM = options.colourRangeM;
   layers.pointSizePx = 3;

@@ -30,6 +30,9 @@ const char* elementStatusName(ElementStatus status) {
 
 namespace {
 
+/// How far an unexpected cluster's linked element may lie.
+constexpr float kNearestElementM = 5.0f;
+
 enum class Sight : std::uint8_t { None, Seen, Through, Short };
 
 struct SightLine {
@@ -121,7 +124,7 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
   scene.countRays(points.size());
   DeviationOptions nearest;
   nearest.maxDistanceM = options.bandM;
-  const std::vector<PointDeviation> deviations =
+  std::vector<PointDeviation> deviations =
       pointDeviations(scene, model.triangleElement, points, nearest, progress);
 
   CaptureReview review;
@@ -131,17 +134,11 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
     if (s.element >= elementCount) continue;
     ElementReview& e = out[s.element];
     ++e.expectedRays;
-    e.seenRays += s.sight == Sight::Seen ? 1 : 0;
     e.throughRays += s.sight == Sight::Through ? 1 : 0;
   }
   const std::vector<ElementDeviation> figures = elementDeviations(deviations, elementCount);
   // Each element's points, their deviations and the normals of their nearest triangles.
   const TriangleMesh& mesh = model.mesh;
-  const auto unitNormal = [&](std::uint32_t t) {
-    const Triangle& tri = mesh.triangles[t];
-    const Vec3f& a = mesh.vertices[tri[0]];
-    return Vec3f((mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a).normalized());
-  };
   std::vector<std::vector<Vec3f>> elementPoints(elementCount), elementNormals(elementCount);
   std::vector<std::vector<float>> elementSigned(elementCount);
   // The points whose sight line meets the element first in the model: they fix its position.
@@ -154,7 +151,7 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
   for (std::size_t i = 0; i < deviations.size(); ++i) {
     const PointDeviation& d = deviations[i];
     if (d.element >= elementCount) continue;
-    const Vec3f n = unitNormal(d.triangle);
+    const Vec3f& n = scene.unitNormal(d.triangle);
     elementPoints[d.element].push_back(points[i]);
     elementNormals[d.element].push_back(n);
     elementSigned[d.element].push_back(d.signedM);
@@ -176,9 +173,9 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
   review.registration =
       poseUncertainty(definedPoints, definedNormals, definedResiduals, definedElements);
   progress.update("measuring visible areas", 0.0);
-  const std::vector<VisibleArea> areas = visibleAreas(
-      scene, model.triangleElement, elementPoints, std::vector<bool>(elementCount, true),
-      viewpoints, options.visibleRangeM, options.areaSampleM);
+  const std::vector<VisibleArea> areas =
+      visibleAreas(scene, model.triangleElement, elementPoints, viewpoints, options.visibleRangeM,
+                   options.areaSampleM);
   // Element extents, for the nominal sizes of DIN 18202 Table 1.
   std::vector<Vec3f> lo(elementCount, Vec3f::Constant(1e30f)),
       hi(elementCount, Vec3f::Constant(-1e30f));
@@ -206,16 +203,15 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
     // elevation, runs under many rooms and one sweep checks one room of it: for elements checked
     // in elevation it is the extent of what the capture saw.
     e.nominalSizeM = hi[k].x() >= lo[k].x() ? double((hi[k] - lo[k]).maxCoeff()) : 0.0;
-    if (!elementPoints[k].empty() &&
-        toleranceFor(options.tolerances, model.elements[k].type, e.nominalSizeM).positionBasis ==
-            PositionBasis::Din18202Elevation) {
+    ElementTolerance tolerance =
+        toleranceFor(options.tolerances, model.elements[k].type, e.nominalSizeM);
+    if (!elementPoints[k].empty() && tolerance.positionBasis == PositionBasis::Din18202Elevation) {
       Vec3f seenLo = Vec3f::Constant(1e30f), seenHi = Vec3f::Constant(-1e30f);
       for (const Vec3f& p : elementPoints[k])
         seenLo = seenLo.cwiseMin(p), seenHi = seenHi.cwiseMax(p);
       e.nominalSizeM = double((seenHi - seenLo).maxCoeff());
+      tolerance = toleranceFor(options.tolerances, model.elements[k].type, e.nominalSizeM);
     }
-    const ElementTolerance tolerance =
-        toleranceFor(options.tolerances, model.elements[k].type, e.nominalSizeM);
     e.toleranceM = tolerance.positionM;
     e.toleranceBasis = tolerance.basis;
     e.visibleAreaM2 = areas[k].visibleM2;
@@ -282,7 +278,13 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
     if (deviations[i].triangle == kNoTriangle && lines[i].sight != Sight::Through)
       loose.push_back(points[i]);
   review.unexpected = clusterPoints(loose, clusterOptions);
-  review.points = deviations;
+  for (UnexpectedCluster& c : review.unexpected) {
+    const ClosestPoint nearest =
+        scene.closest(Vec3f(c.centroid.x(), c.centroid.y(), c.boundsMin.z()), kNearestElementM);
+    if (nearest.found() && nearest.triangle < model.triangleElement.size())
+      c.nearestElement = model.triangleElement[nearest.triangle];
+  }
+  review.points = std::move(deviations);
   return review;
 }
 

@@ -53,7 +53,6 @@ struct ElementReview {
   Vec3d displacementM = Vec3d::Zero();
   double positionDeviationM = 0;  ///< |displacementM|: what the position tolerance is checked on.
   std::size_t expectedRays = 0;   ///< Sight lines whose first model element it is.
-  std::size_t seenRays = 0;       ///< Of those, ending on it.
   std::size_t throughRays = 0;    ///< Of those, ending well beyond it.
   double visibleAreaM2 = 0;   ///< Of its surface, what the sensor could see (in range, unoccluded).
   double observedAreaM2 = 0;  ///< Of that, the part with captured points.
@@ -77,6 +76,9 @@ struct UnexpectedCluster {
   Vec3f centroid = Vec3f::Zero();  ///< Mesh frame.
   Vec3f boundsMin = Vec3f::Zero(), boundsMax = Vec3f::Zero();
   std::size_t points = 0;
+  /// The element nearest its lowest point (what it stands on or against); kNoElement if none
+  /// lies within 5 m.
+  std::uint32_t nearestElement = kNoElement;
 };
 
 struct CaptureReview {

@@ -236,7 +236,6 @@ PoseUncertainty poseUncertainty(const std::vector<Vec3f>& points, const std::vec
 std::vector<VisibleArea> visibleAreas(const RayScene& scene,
                                       const std::vector<std::uint32_t>& triangleElement,
                                       const std::vector<std::vector<Vec3f>>& elementPoints,
-                                      const std::vector<bool>& wanted,
                                       const std::vector<Vec3f>& viewpoints, float rangeM,
                                       float sampleM) {
   const TriangleMesh& mesh = scene.mesh();
@@ -255,12 +254,10 @@ std::vector<VisibleArea> visibleAreas(const RayScene& scene,
   }
   std::vector<std::unordered_set<CellKey, CellHash>> occupied(elementPoints.size());
   for (std::size_t e = 0; e < elementPoints.size(); ++e)
-    if (wanted[e])
-      for (const Vec3f& p : elementPoints[e]) occupied[e].insert(cellOf(p, sampleM));
+    for (const Vec3f& p : elementPoints[e]) occupied[e].insert(cellOf(p, sampleM));
   std::vector<std::uint32_t> triangles;
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
-    if (t < triangleElement.size() && triangleElement[t] < wanted.size() &&
-        wanted[triangleElement[t]])
+    if (t < triangleElement.size() && triangleElement[t] < elementPoints.size())
       triangles.push_back(t);
   std::vector<double> visible(triangles.size(), 0.0), observed(triangles.size(), 0.0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, triangles.size(), 16), [&](const auto& r) {

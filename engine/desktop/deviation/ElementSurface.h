@@ -71,12 +71,11 @@ struct VisibleArea {
   double observedM2 = 0;
 };
 
-/// `elementPoints[e]`: the captured points given to element e. Computed for the elements with
-/// `wanted[e]` set; the surfaces are sampled every `sampleM`.
+/// `elementPoints[e]`: the captured points given to element e (one entry per element of the
+/// model). The surfaces are sampled every `sampleM`.
 std::vector<VisibleArea> visibleAreas(const RayScene& scene,
                                       const std::vector<std::uint32_t>& triangleElement,
                                       const std::vector<std::vector<Vec3f>>& elementPoints,
-                                      const std::vector<bool>& wanted,
                                       const std::vector<Vec3f>& viewpoints, float rangeM,
                                       float sampleM = 0.1f);
 

@@ -16,12 +16,6 @@
 namespace plumb {
 namespace {
 
-Vec3f triangleNormal(const TriangleMesh& mesh, std::uint32_t t) {
-  const Triangle& tri = mesh.triangles[t];
-  const Vec3f& a = mesh.vertices[tri[0]];
-  return (mesh.vertices[tri[1]] - a).cross(mesh.vertices[tri[2]] - a).normalized();
-}
-
 /// Points are searched cell by cell: one candidate list per cell of this size serves all its
 /// points (a scan's points come in dense patches).
 constexpr float kCellM = 0.35f;
@@ -336,7 +330,6 @@ std::vector<PointDeviation> pointDeviations(const RayScene& scene,
   const std::vector<ClosestPoint> nearest =
       closestTriangles(scene, points, options.maxDistanceM, progress);
   std::vector<PointDeviation> out(points.size());
-  const TriangleMesh& mesh = scene.mesh();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16384), [&](const auto& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const ClosestPoint& c = nearest[i];
@@ -345,7 +338,7 @@ std::vector<PointDeviation> pointDeviations(const RayScene& scene,
       d.triangle = c.triangle;
       d.element = c.triangle < triangleElement.size() ? triangleElement[c.triangle] : kNoElement;
       const Vec3f offset = points[i] - c.point;
-      const float along = offset.dot(triangleNormal(mesh, c.triangle));
+      const float along = offset.dot(scene.unitNormal(c.triangle));
       d.signedM = along < 0 ? -c.distance : c.distance;
       d.signDefined = !c.opposedTie &&
                       (c.distance < 1e-6f || std::fabs(along) >= options.signedCos * offset.norm());

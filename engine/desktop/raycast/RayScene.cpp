@@ -101,6 +101,10 @@ RayScene::RayScene(const TriangleMesh& mesh) : mesh_(mesh), impl_(std::make_uniq
 
 RayScene::~RayScene() = default;
 
+const Vec3f& RayScene::unitNormal(std::uint32_t t) const {
+  return impl_->unitNormals[t];
+}
+
 RayHit RayScene::intersect(const Vec3f& origin, const Vec3f& direction, float maxDistance) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -59,6 +59,8 @@ class RayScene {
   std::uint64_t raysCast() const { return raysCast_.load(std::memory_order_relaxed); }
   void countRays(std::uint64_t rays) const { raysCast_.fetch_add(rays, std::memory_order_relaxed); }
   const TriangleMesh& mesh() const { return mesh_; }
+  /// Unit normal of triangle `t` (counter-clockwise front), as RayHit::normal gives it.
+  const Vec3f& unitNormal(std::uint32_t t) const;
 
  private:
   struct Impl;
