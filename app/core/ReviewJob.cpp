@@ -149,14 +149,14 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
       out.device = rec.value("device", "");
       break;
     }
-  }
-  if (const auto rec = recordedRegistration(request.registration.sessionFolder)) {
-    const PoseError e = poseError(rec->T_bim_from_world, r.T_bim_from_world);
-    recorded.insert(QStringLiteral("time"), QString::fromStdString(rec->time));
-    recorded.insert(QStringLiteral("translationM"), e.translationM);
-    recorded.insert(QStringLiteral("rotationDeg"), e.rotationDeg);
-    recorded.insert(QStringLiteral("agrees"), e.translationM <= request.agreeTranslationM &&
-                                                  e.rotationDeg <= request.agreeRotationDeg);
+    if (const auto rec = recordedRegistration(log)) {
+      const PoseError e = poseError(rec->T_bim_from_world, r.T_bim_from_world);
+      recorded.insert(QStringLiteral("time"), QString::fromStdString(rec->time));
+      recorded.insert(QStringLiteral("translationM"), e.translationM);
+      recorded.insert(QStringLiteral("rotationDeg"), e.rotationDeg);
+      recorded.insert(QStringLiteral("agrees"), e.translationM <= request.agreeTranslationM &&
+                                                    e.rotationDeg <= request.agreeRotationDeg);
+    }
   }
   const PoseUncertainty& u = out.registrationUncertainty;
   const Eigen::Matrix3d translation = u.covariance.bottomRightCorner<3, 3>();

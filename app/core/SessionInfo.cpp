@@ -12,7 +12,10 @@ namespace plumb {
 std::optional<RecordedRegistration> recordedRegistration(const QString& folder) {
   const QString logPath = QDir(folder).filePath(QString::fromLatin1(kSessionLogName));
   if (!QFileInfo::exists(logPath)) return std::nullopt;
-  const SessionLog log = readSessionLog(logPath.toStdString());
+  return recordedRegistration(readSessionLog(logPath.toStdString()));
+}
+
+std::optional<RecordedRegistration> recordedRegistration(const SessionLog& log) {
   for (auto it = log.records.rbegin(); it != log.records.rend(); ++it) {
     const nlohmann::json& rec = *it;
     if (rec.value("type", "") != "registration" || rec.value("status", "") != "registered" ||

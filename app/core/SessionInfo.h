@@ -9,6 +9,7 @@
 #include <string>
 
 #include "headset/common/Progress.h"
+#include "headset/session/SessionLog.h"
 
 namespace plumb {
 
@@ -19,6 +20,7 @@ struct RecordedRegistration {
 };
 /// Reads the folder's log; nullopt when there is no log or no successful registration in it.
 std::optional<RecordedRegistration> recordedRegistration(const QString& folder);
+std::optional<RecordedRegistration> recordedRegistration(const SessionLog& log);
 
 /// Frames, duration, poses, path length, log records by type, and every warning of the
 /// readers. Throws Error when the folder holds no readable recording.
