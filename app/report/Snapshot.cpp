@@ -161,15 +161,16 @@ QImage renderSnapshot(const SnapshotLayers& layers, const SnapshotView& view) {
       // Clip against the near plane (a polygon of up to four corners), then fan it.
       std::array<Vec3d, 3> c;
       for (int k = 0; k < 3; ++k) c[std::size_t(k)] = camera.toCamera(world[std::size_t(k)]);
-      std::vector<Vec3d> polygon;
+      std::array<Vec3d, 4> polygon;  // a triangle cut by one plane keeps at most four corners
+      std::size_t corners = 0;
       for (int k = 0; k < 3; ++k) {
         const Vec3d& a = c[std::size_t(k)];
         const Vec3d& b = c[std::size_t((k + 1) % 3)];
         const bool aIn = camera.ortho || a.z() >= kNearM, bIn = camera.ortho || b.z() >= kNearM;
-        if (aIn) polygon.push_back(a);
-        if (aIn != bIn) polygon.push_back(a + (b - a) * ((kNearM - a.z()) / (b.z() - a.z())));
+        if (aIn) polygon[corners++] = a;
+        if (aIn != bIn) polygon[corners++] = a + (b - a) * ((kNearM - a.z()) / (b.z() - a.z()));
       }
-      for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+      for (std::size_t k = 1; k + 1 < corners; ++k)
         rasterize(target,
                   {camera.project(polygon[0]), camera.project(polygon[k]),
                    camera.project(polygon[k + 1])},
