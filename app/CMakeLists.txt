@@ -1,4 +1,4 @@
-find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Network)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET minizip)
 
@@ -37,11 +37,40 @@ add_library(plumb_report STATIC
 target_link_libraries(plumb_report PUBLIC plumb_app_core Qt5::Gui PRIVATE PkgConfig::MINIZIP)
 plumb_set_warnings(plumb_report)
 
+# plumb-headset: the headset app's behaviour (pack activation, status, scripted sessions) behind
+# an emulated Windows Device Portal. httplib and OpenSSL stay inside service/.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(OpenSSL REQUIRED)
+add_library(plumb_service STATIC
+  service/DeviceCertificate.cpp
+  service/HeadsetApp.cpp
+  service/LocalStatePath.cpp
+  service/PortalServer.cpp
+)
+target_link_libraries(plumb_service PUBLIC plumb_app_core PRIVATE PkgConfig::HTTPLIB OpenSSL::SSL
+                      OpenSSL::Crypto)
+plumb_set_warnings(plumb_service)
+add_executable(plumb-headset service/main.cpp)
+target_link_libraries(plumb-headset PRIVATE plumb_service)
+plumb_set_warnings(plumb-headset)
+install(TARGETS plumb-headset RUNTIME DESTINATION bin)
+
+# The desktop's side of the link to a headset: device profiles, the Device Portal client (Qt
+# Network, TLS pinned by fingerprint), and push / pull / sessions on top of it.
+add_library(plumb_device STATIC
+  device/DeviceLink.cpp
+  device/DeviceProfiles.cpp
+  device/PortalClient.cpp
+)
+target_link_libraries(plumb_device PUBLIC plumb_app_core Qt5::Network)
+plumb_set_warnings(plumb_device)
+
 add_executable(plumb
   cli/main.cpp
   cli/BenchCommand.cpp
   cli/CliSupport.cpp
   cli/DemoCommand.cpp
+  cli/DeviceCommand.cpp
   cli/ExportCommand.cpp
   cli/InspectCommand.cpp
   cli/PrepareCommand.cpp
@@ -51,7 +80,7 @@ add_executable(plumb
   cli/SimulateCommand.cpp
   cli/SynthCommand.cpp
 )
-target_link_libraries(plumb PRIVATE plumb_app_core plumb_report)
+target_link_libraries(plumb PRIVATE plumb_app_core plumb_report plumb_device)
 target_compile_definitions(plumb PRIVATE
   PLUMB_PEER_SCRIPT="${PROJECT_SOURCE_DIR}/tests/bench/peers/open3d_registration.py"
   PLUMB_PCL_PEER="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_pcl_peer")

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/ErrorText.h"
+#include "device/DeviceError.h"
 
 namespace plumb::cli {
 namespace {
@@ -72,6 +73,9 @@ int runGuarded(const std::function<int()>& body) {
   } catch (const Error& error) {
     std::fprintf(stderr, "\nplumb: %s\n", qPrintable(userMessage(error)));
     return error.code() == ErrorCode::Cancelled ? kExitCancelled : kExitFailed;
+  } catch (const device::DeviceError& error) {
+    std::fprintf(stderr, "\nplumb: %s\n", qPrintable(error.message()));
+    return error.kind() == device::DeviceError::Kind::Cancelled ? kExitCancelled : kExitFailed;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "\nplumb: out of memory\n");
     return kExitFailed;

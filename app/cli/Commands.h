@@ -16,5 +16,10 @@ int registerCommand(const QStringList& arguments);
 int reviewCommand(const QStringList& arguments);
 int sessionCommand(const QStringList& arguments);
 int benchCommand(const QStringList& arguments);
+int deviceCommand(const QStringList& arguments);
+int pushCommand(const QStringList& arguments);
+int sessionsCommand(const QStringList& arguments);
+int pullCommand(const QStringList& arguments);
+int recordCommand(const QStringList& arguments);
 
 }  // namespace plumb::cli

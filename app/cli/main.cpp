@@ -35,6 +35,14 @@ void printUsage() {
       "                               find the room and pose of a recorded sweep\n"
       "  bench registration --pack P --model M --trials N\n"
       "                               success, errors and times on simulated sweeps\n"
+      "  device add NAME --url URL --user U [--trust-on-first-use] | device list | device remove NAME\n"
+      "                               the headsets Plumb talks to (Windows Device Portal)\n"
+      "  push PACK --device NAME      push a pack and wait until the headset activates it\n"
+      "  sessions --device NAME [--json] [--delete SESSION]\n"
+      "  pull SESSION --device NAME -o DIR [--delete-after]\n"
+      "                               copy a recorded session and verify it\n"
+      "  record --device NAME [--workspace N]\n"
+      "                               emulator only: a scripted session on plumb-headset\n"
       "  demo                         run the whole pipeline on the bundled sample site\n\n"
       "Run 'plumb <command> --help' for a command's options.\n");
 }
@@ -87,6 +95,11 @@ int main(int argc, char** argv) {
       {QStringLiteral("review"), plumb::cli::reviewCommand},
       {QStringLiteral("session"), plumb::cli::sessionCommand},
       {QStringLiteral("bench"), plumb::cli::benchCommand},
+      {QStringLiteral("device"), plumb::cli::deviceCommand},
+      {QStringLiteral("push"), plumb::cli::pushCommand},
+      {QStringLiteral("sessions"), plumb::cli::sessionsCommand},
+      {QStringLiteral("pull"), plumb::cli::pullCommand},
+      {QStringLiteral("record"), plumb::cli::recordCommand},
   };
   const auto it = commands.find(args[1]);
   if (it == commands.end()) {

@@ -25,6 +25,7 @@ add_library(plumb_headset STATIC
   registration/Registration.cpp
   registration/Scoring.cpp
   session/SessionLog.cpp
+  session/SessionManifest.cpp
   spatial/RadiusGrid.cpp
   spatial/VoxelDecimation.cpp
 )

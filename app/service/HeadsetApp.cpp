@@ -1,0 +1,293 @@
+#include "service/HeadsetApp.h"
+
+#include <sys/stat.h>
+
+#include <ctime>
+#include <fstream>
+
+#include "core/ErrorText.h"
+#include "core/RegisterJob.h"
+#include "core/SimulateJob.h"
+#include "headset/common/AtomicFile.h"
+#include "headset/common/Error.h"
+#include "headset/pack/PackReader.h"
+#include "headset/session/SessionLog.h"
+#include "headset/session/SessionManifest.h"
+
+namespace plumb::service {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr std::size_t kPackHistory = 20;
+
+std::string message(const std::exception& e) {
+  if (const auto* error = dynamic_cast<const Error*>(&e))
+    return userMessage(*error).toStdString();
+  return e.what();
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// "size:mtime" of a file: what the app has already looked at.
+std::string fileStamp(const fs::path& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) return {};
+  return std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec);
+}
+
+std::string sessionStamp() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d-%H%M%S", &utc);
+  return text;
+}
+
+void copyDurably(const fs::path& from, const fs::path& to) {
+  std::ifstream in(from, std::ios::binary);
+  std::ofstream out(to, std::ios::binary | std::ios::trunc);
+  if (!in) throw Error(ErrorCode::FileNotFound, from.string(), "cannot open the upload");
+  out << in.rdbuf();
+  out.flush();
+  if (!out) throw Error(ErrorCode::WriteFailed, to.string(), "cannot copy the pack");
+}
+
+}  // namespace
+
+HeadsetApp::HeadsetApp(HeadsetAppConfig config) : config_(std::move(config)) {
+  for (const char* folder : {"packs", "sessions", "requests", "active"})
+    fs::create_directories(config_.localState / folder);
+  fs::create_directories(config_.workFolder);
+  // The status of the last run, when its active pack is still there and intact.
+  status_ = {{"app", "Plumb"},
+             {"version", PLUMB_VERSION_STRING},
+             {"activePack", nullptr},
+             {"lastSession", nullptr},
+             {"packs", json::array()},
+             {"engine", {{"state", "idle"}}},
+             {"scriptedSessions", !config_.sceneModel.isEmpty()}};
+  try {
+    std::ifstream in(config_.localState / kStatusFileName);
+    if (in) {
+      const json previous = json::parse(in);
+      const json& active = previous.value("activePack", json());
+      if (active.is_object() &&
+          sha256OfFile((config_.localState / "active" / active.value("file", "")).string()) ==
+              active.value("sha256", "")) {
+        status_["activePack"] = active;
+      }
+      status_["lastSession"] = previous.value("lastSession", json());
+      status_["packs"] = previous.value("packs", json::array());
+    }
+  } catch (const std::exception&) {
+    // A damaged status file: start with no active pack rather than trust it.
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    writeStatus();
+    queue_.push_back(config_.localState / "packs");
+    queue_.push_back(config_.localState / "requests");
+  }
+  worker_ = std::thread([this] { run(); });
+}
+
+HeadsetApp::~HeadsetApp() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+void HeadsetApp::filesChanged(const fs::path& folder) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(folder);
+  }
+  wake_.notify_all();
+}
+
+void HeadsetApp::waitUntilIdle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return queue_.empty() && !busy_; });
+}
+
+json HeadsetApp::status() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return status_;
+}
+
+void HeadsetApp::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+    if (stopping_) return;
+    const fs::path folder = queue_.front();
+    queue_.pop_front();
+    busy_ = true;
+    lock.unlock();
+    if (folder == config_.localState / "packs") scanPacks();
+    if (folder == config_.localState / "requests") scanRequests();
+    lock.lock();
+    busy_ = false;
+    if (queue_.empty()) idle_.notify_all();
+  }
+}
+
+void HeadsetApp::scanPacks() {
+  std::vector<fs::path> uploads;
+  for (const auto& entry : fs::directory_iterator(config_.localState / "packs")) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || endsWith(name, kPackUploadSuffix)) continue;
+    const std::string stamp = fileStamp(entry.path());
+    if (seenPacks_[name] == stamp) continue;
+    seenPacks_[name] = stamp;
+    uploads.push_back(entry.path());
+  }
+  for (const fs::path& upload : uploads) activate(upload);
+}
+
+void HeadsetApp::activate(const fs::path& upload) {
+  setEngineState("validating pack");
+  const std::string name = upload.filename().string();
+  json verdict = {{"file", name}, {"at", utcNow()}};
+  const fs::path activeFolder = config_.localState / "active";
+  const fs::path copy = activeFolder / (".incoming-" + name);
+  try {
+    // Verify the app's own copy, not the upload (which a later upload may replace meanwhile).
+    copyDurably(upload, copy);
+    const std::string sha256 = sha256OfFile(copy.string());
+    verdict["sha256"] = sha256;
+    const Pack pack = readPackFile(copy.string());  // format, version, every hash
+    const std::string activeName = sha256.substr(0, 16) + ".plumbpack";
+    fs::rename(copy, activeFolder / activeName);
+    json active = {{"file", activeName},
+                   {"uploadedAs", name},
+                   {"sha256", sha256},
+                   {"contentSha256", pack.contentSha256},
+                   {"source", pack.sourceName},
+                   {"workspaces", pack.workspaces.size()},
+                   {"activatedAt", utcNow()}};
+    verdict["verdict"] = "active";
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_["activePack"] = active;
+    status_["packs"].push_back(verdict);
+    writeStatus();
+    // Only now, with status.json naming the new pack, do older copies go.
+    for (const auto& entry : fs::directory_iterator(activeFolder))
+      if (entry.path().filename() != activeName) fs::remove(entry.path());
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    fs::remove(copy, ec);
+    verdict["verdict"] = "refused";
+    verdict["reason"] = message(e);
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_["packs"].push_back(verdict);
+    writeStatus();
+  }
+  setEngineState("idle");
+}
+
+void HeadsetApp::scanRequests() {
+  std::vector<fs::path> requests;
+  for (const auto& entry : fs::directory_iterator(config_.localState / "requests"))
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      requests.push_back(entry.path());
+  std::sort(requests.begin(), requests.end());
+  for (const fs::path& request : requests) recordSession(request);
+}
+
+void HeadsetApp::recordSession(const fs::path& requestPath) {
+  json request;
+  try {
+    std::ifstream in(requestPath);
+    request = json::parse(in);
+  } catch (const std::exception&) {
+    request = json::object();  // an unreadable request fails below with its name
+  }
+  std::error_code ec;
+  fs::remove(requestPath, ec);
+
+  std::string name = sessionStamp();
+  for (int n = 2; fs::exists(config_.localState / "sessions" / name) ||
+                  fs::exists(config_.workFolder / name);
+       ++n)
+    name = sessionStamp() + "-" + std::to_string(n);
+  json outcome = {{"name", name},
+                  {"request", requestPath.filename().string()},
+                  {"started", utcNow()}};
+  const fs::path work = config_.workFolder / name;
+  try {
+    if (config_.sceneModel.isEmpty())
+      throw Error(ErrorCode::InvalidArgument, requestPath.string(),
+                  "scripted sessions need plumb-headset --scene MODEL");
+    if (!request.is_object() || !request.contains("workspace"))
+      throw Error(ErrorCode::FileUnreadable, requestPath.string(),
+                  "a session request is JSON with a \"workspace\" number");
+    json active;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      active = status_["activePack"];
+    }
+    if (!active.is_object())
+      throw Error(ErrorCode::InvalidArgument, requestPath.string(), "no pack is active");
+    const QString packPath = QString::fromStdString(
+        (config_.localState / "active" / active.value("file", "")).string());
+
+    setEngineState("capturing");
+    SimulateRequest simulate;
+    simulate.modelPath = config_.sceneModel;
+    simulate.packPath = packPath;
+    simulate.deviationsPath = config_.deviationsPath;
+    simulate.outputFolder = QString::fromStdString(work.string());
+    simulate.options.workspace = request.value("workspace", 0);
+    simulate.options.seed = request.value("seed", std::uint64_t(1));
+    fs::create_directories(work);
+    runSimulate(simulate, Progress{});
+
+    setEngineState("registering");
+    RegisterRequest registration;
+    registration.packPath = packPath;
+    registration.sessionFolder = simulate.outputFolder;
+    registration.recordToLog = true;
+    const RegisterOutcome registered = runRegister(registration, Progress{});
+
+    writeSessionManifest(work.string(), name, std::string("Plumb ") + PLUMB_VERSION_STRING);
+    fs::rename(work, config_.localState / "sessions" / name);
+    const RegistrationResult& r = registered.registration.result;
+    outcome["recorded"] = true;
+    outcome["registration"] = registrationStatusName(r.status);
+    outcome["workspace"] = r.workspace;
+    outcome["pack"] = active.value("sha256", "");
+  } catch (const std::exception& e) {
+    fs::remove_all(work, ec);
+    outcome["recorded"] = false;
+    outcome["error"] = message(e);
+  }
+  outcome["finished"] = utcNow();
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_["lastSession"] = outcome;
+  status_["engine"] = {{"state", "idle"}};
+  writeStatus();
+}
+
+void HeadsetApp::setEngineState(const std::string& state) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  status_["engine"] = {{"state", state}};
+  writeStatus();
+}
+
+void HeadsetApp::writeStatus() {
+  json& packs = status_["packs"];
+  while (packs.size() > kPackHistory) packs.erase(packs.begin());
+  writeFileAtomically((config_.localState / kStatusFileName).string(), status_.dump(1));
+}
+
+}  // namespace plumb::service
