@@ -18,7 +18,7 @@ packages=(
   libminizip-dev fonts-dejavu-core
   # tests, references and peers
   libgtest-dev libgmock-dev libbenchmark-dev libpcl-dev python3-open3d cloudcompare
-  xvfb xauth poppler-utils libxml2-utils unzip time
+  xvfb xauth poppler-utils libxml2-utils unzip time curl
 )
 
 missing=()

@@ -38,6 +38,11 @@ auto withRetries(const LinkOptions& options, int& attempts, Step step) {
   }
 }
 
+void throwIfCancelled(const Progress& progress, const QString& what) {
+  if (progress.cancelled())
+    throw DeviceError(Kind::Cancelled, QStringLiteral("%1 cancelled by the user").arg(what));
+}
+
 QString sessionFolder(const QString& session) {
   return QString::fromLatin1(kSessionsFolder) + QLatin1Char('\\') + session;
 }
@@ -82,7 +87,19 @@ PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progre
     for (const QJsonValue& v : headsetStatus(client, options).value(QStringLiteral("packs")).toArray())
       earlier.insert(verdictKey(v.toObject()));
     // Under a name the app ignores, then renamed: the app never sees a partial pack.
-    withRetries(options, out.attempts, [&] { client.upload(packs, uploading, packPath, progress); });
+    try {
+      withRetries(options, out.attempts, [&] { client.upload(packs, uploading, packPath, progress); });
+      throwIfCancelled(progress, QStringLiteral("the push of %1").arg(name));
+    } catch (const DeviceError& e) {
+      // Cancelled: what may have arrived is never renamed, so never activated; it goes.
+      if (e.kind() == Kind::Cancelled) {
+        try {
+          client.remove(packs, uploading);
+        } catch (const DeviceError&) {
+        }
+      }
+      throw;
+    }
     int steps = 0;
     withRetries(options, steps, [&] {
       try {
@@ -130,7 +147,7 @@ PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progre
                                          "uploaded there)")
                               .arg(client.profile().name, name)
                               .arg(options.activationTimeoutSeconds));
-      progress.throwIfCancelled();
+      throwIfCancelled(progress, QStringLiteral("the push of %1").arg(name));
       if (!damaged) QThread::msleep(100);
     }
     if (cycle >= options.retries)
@@ -185,51 +202,56 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
       manifestBytes.toStdString(), QStringLiteral("%1 of %2").arg(kSessionManifestName, session).toStdString());
 
   const QString partial = QDir::cleanPath(QDir(folder).absolutePath()) + QStringLiteral(".partial");
-  QDir(partial).removeRecursively();
-  QDir().mkpath(partial);
   PullOutcome out;
-  qint64 total = 0, done = 0;
-  for (const SessionManifestFile& f : manifest.files) total += qint64(f.size);
-  for (const SessionManifestFile& f : manifest.files) {
-    const QString name = QString::fromStdString(f.name);
-    const QString local = QDir(partial).filePath(name);
-    QDir().mkpath(QFileInfo(local).absolutePath());
-    QString remoteFolder = sessionFolder(session);
-    const int slash = name.lastIndexOf(QLatin1Char('/'));
-    if (slash >= 0) remoteFolder += QLatin1Char('\\') + QString(name.left(slash)).replace(QLatin1Char('/'), QLatin1Char('\\'));
-    const QString remoteName = name.mid(slash + 1);
-    Progress fileProgress;
-    fileProgress.cancel = progress.cancel;
-    if (progress.report)
-      fileProgress.report = [&](const std::string&, double fraction) {
-        progress.report("pulling " + session.toStdString(),
-                        total > 0 ? (double(done) + fraction * double(f.size)) / double(total) : 1.0);
-      };
-    const int before = attempts;
-    withRetries(options, attempts, [&] {
-      const qint64 size = client.download(remoteFolder, remoteName, local, fileProgress);
-      if (quint64(size) != f.size || sha256OfFile(local.toStdString()) != f.sha256)
-        throw DeviceError(Kind::Verification,
-                          QStringLiteral("%1 of session %2 does not match its manifest").arg(name, session));
-    });
-    out.retries += attempts - before - 1;
-    done += qint64(f.size);
+  try {
+    QDir(partial).removeRecursively();
+    QDir().mkpath(partial);
+    qint64 total = 0, done = 0;
+    for (const SessionManifestFile& f : manifest.files) total += qint64(f.size);
+    for (const SessionManifestFile& f : manifest.files) {
+      const QString name = QString::fromStdString(f.name);
+      const QString local = QDir(partial).filePath(name);
+      QDir().mkpath(QFileInfo(local).absolutePath());
+      QString remoteFolder = sessionFolder(session);
+      const int slash = name.lastIndexOf(QLatin1Char('/'));
+      if (slash >= 0) remoteFolder += QLatin1Char('\\') + QString(name.left(slash)).replace(QLatin1Char('/'), QLatin1Char('\\'));
+      const QString remoteName = name.mid(slash + 1);
+      Progress fileProgress;
+      fileProgress.cancel = progress.cancel;
+      if (progress.report)
+        fileProgress.report = [&](const std::string&, double fraction) {
+          progress.report("pulling " + session.toStdString(),
+                          total > 0 ? (double(done) + fraction * double(f.size)) / double(total) : 1.0);
+        };
+      const int before = attempts;
+      withRetries(options, attempts, [&] {
+        const qint64 size = client.download(remoteFolder, remoteName, local, fileProgress);
+        if (quint64(size) != f.size || sha256OfFile(local.toStdString()) != f.sha256)
+          throw DeviceError(Kind::Verification,
+                            QStringLiteral("%1 of session %2 does not match its manifest").arg(name, session));
+      });
+      out.retries += attempts - before - 1;
+      done += qint64(f.size);
+      ++out.files;
+      out.bytes += qint64(f.size);
+    }
+    QFile manifestCopy(QDir(partial).filePath(QString::fromLatin1(kSessionManifestName)));
+    if (!manifestCopy.open(QIODevice::WriteOnly) || manifestCopy.write(manifestBytes) != manifestBytes.size())
+      throw DeviceError(Kind::Refused, QStringLiteral("cannot write %1").arg(manifestCopy.fileName()));
+    manifestCopy.close();
     ++out.files;
-    out.bytes += qint64(f.size);
-  }
-  QFile manifestCopy(QDir(partial).filePath(QString::fromLatin1(kSessionManifestName)));
-  if (!manifestCopy.open(QIODevice::WriteOnly) || manifestCopy.write(manifestBytes) != manifestBytes.size())
-    throw DeviceError(Kind::Refused, QStringLiteral("cannot write %1").arg(manifestCopy.fileName()));
-  manifestCopy.close();
-  ++out.files;
-  // The log's own checksums too: every record complete and intact.
-  const QString logPath = QDir(partial).filePath(QString::fromLatin1(kSessionLogName));
-  if (QFileInfo::exists(logPath)) {
-    const SessionLog log = readSessionLog(logPath.toStdString());
-    if (!log.lost.empty())
-      throw DeviceError(Kind::Verification,
-                        QStringLiteral("the log of session %1 is damaged: %2")
-                            .arg(session, QString::fromStdString(log.lost)));
+    // The log's own checksums too: every record complete and intact.
+    const QString logPath = QDir(partial).filePath(QString::fromLatin1(kSessionLogName));
+    if (QFileInfo::exists(logPath)) {
+      const SessionLog log = readSessionLog(logPath.toStdString());
+      if (!log.lost.empty())
+        throw DeviceError(Kind::Verification,
+                          QStringLiteral("the log of session %1 is damaged: %2")
+                              .arg(session, QString::fromStdString(log.lost)));
+    }
+  } catch (...) {
+    QDir(partial).removeRecursively();  // nothing half-pulled stays behind
+    throw;
   }
   if (target.exists()) QDir().rmdir(folder);
   std::error_code ec;

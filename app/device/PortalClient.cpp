@@ -195,7 +195,8 @@ struct PortalClient::Impl {
       const qint64 declared = reply->header(QNetworkRequest::ContentLengthHeader).toLongLong();
       reply->deleteLater();
 
-      if (cancelled) throw DeviceError(Kind::Cancelled, QStringLiteral("cancelled by the user"));
+      if (cancelled)
+        throw DeviceError(Kind::Cancelled, QStringLiteral("%1 cancelled by the user").arg(what.isEmpty() ? path : what));
       if (!certificateProblem.isEmpty())
         throw DeviceError(profile.fingerprint.isEmpty() ? Kind::UntrustedCertificate
                                                         : Kind::CertificateChanged,

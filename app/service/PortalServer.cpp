@@ -452,8 +452,11 @@ struct PortalServer::Impl {
                [this](const httplib::Request& req, httplib::Response& res) { download(req, res); });
     server.Delete(kFilesPattern,
                   [this](const httplib::Request& req, httplib::Response& res) { remove(req, res); });
+    // A content-reader handler, so that a POST without a body (curl -X POST, which sends no
+    // Content-Length) is answered rather than refused for its missing length.
     server.Post("/api/filesystem/apps/rename",
-                [this](const httplib::Request& req, httplib::Response& res) { rename(req, res); });
+                [this](const httplib::Request& req, httplib::Response& res,
+                       const httplib::ContentReader&) { rename(req, res); });
     server.Post(kFilesPattern, [this](const httplib::Request& req, httplib::Response& res,
                                       const httplib::ContentReader& reader) {
       upload(req, res, reader);

@@ -9,20 +9,11 @@
 #include "desktop/import/GazeboWorldReader.h"
 #include "desktop/import/IfcReader.h"
 #include "headset/common/Sha256.h"
+#include "headset/session/SessionManifest.h"
 
 namespace plumb {
 
-std::string fileSha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorCode::FileNotFound, path, "cannot open the file");
-  Sha256 hash;
-  std::vector<char> buffer(1 << 20);
-  while (in) {
-    in.read(buffer.data(), std::streamsize(buffer.size()));
-    hash.update(buffer.data(), std::size_t(in.gcount()));
-  }
-  return Sha256::toHex(hash.finish());
-}
+std::string fileSha256(const std::string& path) { return sha256OfFile(path); }
 
 std::string syntheticGlobalId(const std::string& seedText) {
   static const char* kAlphabet = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
