@@ -134,6 +134,9 @@ struct PortalServer::Impl {
   // --- security -------------------------------------------------------------------------
 
   bool authorized(const httplib::Request& req) {
+    // A request without credentials is how every browser starts (it asks after the 401); only
+    // wrong credentials count as a failed attempt.
+    if (!req.has_header("Authorization")) return false;
     const bool ok = equalInConstantTime(basicCredentials(req.get_header_value("Authorization")),
                                         config.user + ":" + config.password);
     int failed = 0;

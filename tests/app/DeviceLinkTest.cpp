@@ -475,7 +475,8 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 3; ++i)
     EXPECT_EQ(curlStatus("-u coordinator:guess" + std::to_string(i) + " " + headset.url() + "/api/app/packagemanager/packages", work), "401");
-  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.4);
+  // Failures 3, 4 and 5 from this address: answered at once, after 0.5 s, after 1 s.
+  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.5);
   EXPECT_EQ(curlStatus(auth + headset.url() + "/api/app/packagemanager/packages", work), "200");
   // CSRF: missing, stale (another device's), forged (cookie and header agree but never issued).
   EXPECT_EQ(curlStatus(auth + upload + "&path=%5CLocalState%5Cpacks&extract=false'", work), "403");
