@@ -94,7 +94,9 @@ Connection connect(const QString& name, bool trustOnFirstUse = false) {
   return c;
 }
 
-QString megabytes(qint64 bytes) { return QString::number(double(bytes) / 1e6, 'f', 1) + " MB"; }
+QString megabytes(qint64 bytes) {
+  return QString::number(double(bytes) / 1e6, 'f', 1) + " MB";
+}
 
 QCommandLineOption deviceOption() {
   return {QStringLiteral("device"), QStringLiteral("The device (see plumb device list)."),
@@ -108,24 +110,29 @@ QString requiredDevice(const QCommandLineParser& parser, const char* usage) {
 }
 
 int addDevice(const QCommandLineParser& parser, const QStringList& args) {
-  if (args.size() != 2 || !parser.isSet(QStringLiteral("url")) || !parser.isSet(QStringLiteral("user")))
+  if (args.size() != 2 || !parser.isSet(QStringLiteral("url")) ||
+      !parser.isSet(QStringLiteral("user")))
     throw Error(ErrorCode::InvalidArgument, {},
                 "usage: plumb device add NAME --url URL --user U [--trust-on-first-use]");
-  DeviceProfile profile{args[1], parser.value(QStringLiteral("url")), parser.value(QStringLiteral("user")),
-                        {}};
+  DeviceProfile profile{
+      args[1], parser.value(QStringLiteral("url")), parser.value(QStringLiteral("user")), {}};
   const QUrl url(profile.url);
-  const bool loopback = url.host() == QLatin1String("127.0.0.1") || url.host() == QLatin1String("localhost");
-  if (!url.isValid() || (url.scheme() != QLatin1String("https") && url.scheme() != QLatin1String("http")))
+  const bool loopback =
+      url.host() == QLatin1String("127.0.0.1") || url.host() == QLatin1String("localhost");
+  if (!url.isValid() ||
+      (url.scheme() != QLatin1String("https") && url.scheme() != QLatin1String("http")))
     throw Error(ErrorCode::InvalidArgument, {}, "--url wants https://ADDRESS[:PORT]");
   if (url.scheme() == QLatin1String("http") && !loopback)
-    throw Error(ErrorCode::InvalidArgument, {},
-                "plain HTTP only reaches a headset over USB (127.0.0.1); use https:// on a network");
+    throw Error(
+        ErrorCode::InvalidArgument, {},
+        "plain HTTP only reaches a headset over USB (127.0.0.1); use https:// on a network");
   // Connect once: checks the address and the credentials, and trusts the certificate.
   PortalClient client(profile, devicePassword(profile),
                       trustPrompt(parser.isSet(QStringLiteral("trust-on-first-use"))));
   const QString package = client.packageFullName();
   device::saveProfile(client.profile());
-  printLine(QStringLiteral("Added %1 (%2): the Plumb app is %3").arg(profile.name, profile.url, package));
+  printLine(
+      QStringLiteral("Added %1 (%2): the Plumb app is %3").arg(profile.name, profile.url, package));
   if (!client.profile().fingerprint.isEmpty())
     printLine(QStringLiteral("Certificate SHA-256 %1 (pinned)").arg(client.profile().fingerprint));
   return kExitOk;
@@ -156,26 +163,32 @@ int deviceCommand(const QStringList& arguments) {
     if (!args.isEmpty() && args[0] == QLatin1String("add")) return addDevice(parser, args);
     if (args.size() == 2 && args[0] == QLatin1String("remove")) {
       if (!device::removeProfile(args[1]))
-        throw DeviceError(DeviceError::Kind::NotFound, QStringLiteral("no device named '%1'").arg(args[1]));
+        throw DeviceError(DeviceError::Kind::NotFound,
+                          QStringLiteral("no device named '%1'").arg(args[1]));
       printLine(QStringLiteral("Removed %1").arg(args[1]));
       return kExitOk;
     }
     if (args.size() == 1 && args[0] == QLatin1String("list")) {
       QJsonArray list;
       for (const DeviceProfile& p : device::loadProfiles()) {
-        list.append(QJsonObject{{"name", p.name}, {"url", p.url}, {"user", p.user},
+        list.append(QJsonObject{{"name", p.name},
+                                {"url", p.url},
+                                {"user", p.user},
                                 {"certificateSha256", p.fingerprint}});
         if (!parser.isSet(json))
-          printLine(QStringLiteral("%1  %2  user %3  %4")
-                        .arg(p.name, p.url, p.user,
-                             p.fingerprint.isEmpty() ? QStringLiteral("(certificate not trusted yet)")
-                                                     : QStringLiteral("certificate ") + p.fingerprint.left(23) + "..."));
+          printLine(
+              QStringLiteral("%1  %2  user %3  %4")
+                  .arg(p.name, p.url, p.user,
+                       p.fingerprint.isEmpty()
+                           ? QStringLiteral("(certificate not trusted yet)")
+                           : QStringLiteral("certificate ") + p.fingerprint.left(23) + "..."));
       }
       if (parser.isSet(json)) printJson(QJsonObject{{"devices", list}});
       return kExitOk;
     }
-    throw Error(ErrorCode::InvalidArgument, {},
-                "usage: plumb device add NAME --url URL --user U | device list | device remove NAME");
+    throw Error(
+        ErrorCode::InvalidArgument, {},
+        "usage: plumb device add NAME --url URL --user U | device list | device remove NAME");
   });
 }
 
@@ -188,7 +201,8 @@ int pushCommand(const QStringList& arguments) {
   parser.addOptions({deviceOption(), json, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
-                      QStringLiteral("Push a pack to a headset and wait until it is active."), exitCode))
+                      QStringLiteral("Push a pack to a headset and wait until it is active."),
+                      exitCode))
     return exitCode;
   return runGuarded([&] {
     const QString name = requiredDevice(parser, "plumb push PACK --device NAME");
@@ -199,13 +213,18 @@ int pushCommand(const QStringList& arguments) {
                                                      consoleProgress(parser.isSet(quiet)));
     c.save();
     if (parser.isSet(json)) {
-      printJson({{"device", name}, {"pack", parser.positionalArguments()[0]}, {"sha256", out.sha256},
-                 {"contentSha256", out.contentSha256}, {"bytes", double(out.bytes)},
-                 {"attempts", out.attempts}, {"active", true}});
+      printJson({{"device", name},
+                 {"pack", parser.positionalArguments()[0]},
+                 {"sha256", out.sha256},
+                 {"contentSha256", out.contentSha256},
+                 {"bytes", double(out.bytes)},
+                 {"attempts", out.attempts},
+                 {"active", true}});
     } else {
-      printLine(QStringLiteral("%1 is active on %2 (SHA-256 %3, %4, %5 attempt(s))")
-                    .arg(parser.positionalArguments()[0], name, out.sha256.left(16), megabytes(out.bytes))
-                    .arg(out.attempts));
+      printLine(
+          QStringLiteral("%1 is active on %2 (SHA-256 %3, %4, %5 attempt(s))")
+              .arg(parser.positionalArguments()[0], name, out.sha256.left(16), megabytes(out.bytes))
+              .arg(out.attempts));
     }
     return kExitOk;
   });
@@ -219,10 +238,12 @@ int sessionsCommand(const QStringList& arguments) {
                                   QStringLiteral("SESSION"));
   parser.addOptions({deviceOption(), json, remove});
   int exitCode = 0;
-  if (!parseArguments(parser, arguments, QStringLiteral("The sessions recorded on a headset."), exitCode))
+  if (!parseArguments(parser, arguments, QStringLiteral("The sessions recorded on a headset."),
+                      exitCode))
     return exitCode;
   return runGuarded([&] {
-    const QString name = requiredDevice(parser, "plumb sessions --device NAME [--json] [--delete SESSION]");
+    const QString name =
+        requiredDevice(parser, "plumb sessions --device NAME [--json] [--delete SESSION]");
     Connection c = connect(name);
     if (parser.isSet(remove)) {
       device::deleteSession(*c.client, parser.value(remove));
@@ -234,16 +255,21 @@ int sessionsCommand(const QStringList& arguments) {
     c.save();
     QJsonArray list;
     for (const device::SessionEntry& s : sessions) {
-      list.append(QJsonObject{{"name", s.name}, {"files", s.files}, {"bytes", double(s.bytes)},
+      list.append(QJsonObject{{"name", s.name},
+                              {"files", s.files},
+                              {"bytes", double(s.bytes)},
                               {"complete", s.complete}});
       if (!parser.isSet(json))
-        printLine(QStringLiteral("%1  %2 files  %3%4")
-                      .arg(s.name)
-                      .arg(s.files)
-                      .arg(megabytes(s.bytes), s.complete ? QString() : QStringLiteral("  (recording)")));
+        printLine(
+            QStringLiteral("%1  %2 files  %3%4")
+                .arg(s.name)
+                .arg(s.files)
+                .arg(megabytes(s.bytes), s.complete ? QString() : QStringLiteral("  (recording)")));
     }
-    if (parser.isSet(json)) printJson({{"device", name}, {"sessions", list}});
-    else if (sessions.isEmpty()) printLine(QStringLiteral("No sessions on %1").arg(name));
+    if (parser.isSet(json))
+      printJson({{"device", name}, {"sessions", list}});
+    else if (sessions.isEmpty())
+      printLine(QStringLiteral("No sessions on %1").arg(name));
     return kExitOk;
   });
 }
@@ -262,7 +288,8 @@ int pullCommand(const QStringList& arguments) {
   parser.addOptions({deviceOption(), output, removeAfter, json, quiet});
   int exitCode = 0;
   if (!parseArguments(parser, arguments,
-                      QStringLiteral("Copy a recorded session from a headset and verify it."), exitCode))
+                      QStringLiteral("Copy a recorded session from a headset and verify it."),
+                      exitCode))
     return exitCode;
   return runGuarded([&] {
     const char* usage = "plumb pull SESSION --device NAME -o DIR [--delete-after]";
@@ -276,8 +303,13 @@ int pullCommand(const QStringList& arguments) {
     if (parser.isSet(removeAfter)) device::deleteSession(*c.client, session);
     c.save();
     if (parser.isSet(json)) {
-      printJson({{"device", name}, {"session", session}, {"folder", out.folder}, {"files", out.files},
-                 {"bytes", double(out.bytes)}, {"retries", out.retries}, {"verified", true},
+      printJson({{"device", name},
+                 {"session", session},
+                 {"folder", out.folder},
+                 {"files", out.files},
+                 {"bytes", double(out.bytes)},
+                 {"retries", out.retries},
+                 {"verified", true},
                  {"deletedFromDevice", parser.isSet(removeAfter)}});
     } else {
       printLine(QStringLiteral("Pulled %1 into %2: %3 files, %4, verified")
@@ -306,13 +338,15 @@ int recordCommand(const QStringList& arguments) {
                       exitCode))
     return exitCode;
   return runGuarded([&] {
-    const QString name = requiredDevice(parser, "plumb record --device NAME [--workspace N] [--seed S]");
+    const QString name =
+        requiredDevice(parser, "plumb record --device NAME [--workspace N] [--seed S]");
     Connection c = connect(name);
     const QJsonObject session = device::recordScriptedSession(
         *c.client, int(numberOption(parser, QStringLiteral("workspace"))),
         quint64(numberOption(parser, QStringLiteral("seed"))));
     c.save();
-    if (parser.isSet(json)) printJson(session);
+    if (parser.isSet(json))
+      printJson(session);
     else
       printLine(QStringLiteral("Recorded session %1 (registration %2, workspace %3)")
                     .arg(session.value(QStringLiteral("name")).toString(),

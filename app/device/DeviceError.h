@@ -9,13 +9,13 @@ namespace plumb::device {
 class DeviceError : public std::runtime_error {
  public:
   enum class Kind {
-    Unreachable,         ///< No connection, or it was cut (a retry may help).
-    Unauthorized,        ///< 401: wrong user or password.
+    Unreachable,           ///< No connection, or it was cut (a retry may help).
+    Unauthorized,          ///< 401: wrong user or password.
     UntrustedCertificate,  ///< Not pinned yet, and the user did not trust it.
-    CertificateChanged,  ///< Differs from the pinned one.
-    Refused,             ///< Any other HTTP error answer.
-    NotFound,            ///< 404.
-    Verification,        ///< The data arrived but does not check out.
+    CertificateChanged,    ///< Differs from the pinned one.
+    Refused,               ///< Any other HTTP error answer.
+    NotFound,              ///< 404.
+    Verification,          ///< The data arrived but does not check out.
     Cancelled,
   };
   DeviceError(Kind kind, const QString& message, int httpStatus = 0)

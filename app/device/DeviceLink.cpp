@@ -64,9 +64,9 @@ QJsonObject headsetStatus(PortalClient& client, const LinkOptions& options) {
   QJsonParseError error{};
   const QJsonDocument document = QJsonDocument::fromJson(bytes, &error);
   if (!document.isObject())
-    throw DeviceError(Kind::Verification,
-                      QStringLiteral("the headset's status.json is not readable (%1)")
-                          .arg(error.errorString()));
+    throw DeviceError(
+        Kind::Verification,
+        QStringLiteral("the headset's status.json is not readable (%1)").arg(error.errorString()));
   return document.object();
 }
 
@@ -84,11 +84,13 @@ PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progre
 
   for (int cycle = 0;; ++cycle) {
     QSet<QString> earlier;
-    for (const QJsonValue& v : headsetStatus(client, options).value(QStringLiteral("packs")).toArray())
+    for (const QJsonValue& v :
+         headsetStatus(client, options).value(QStringLiteral("packs")).toArray())
       earlier.insert(verdictKey(v.toObject()));
     // Under a name the app ignores, then renamed: the app never sees a partial pack.
     try {
-      withRetries(options, out.attempts, [&] { client.upload(packs, uploading, packPath, progress); });
+      withRetries(options, out.attempts,
+                  [&] { client.upload(packs, uploading, packPath, progress); });
       throwIfCancelled(progress, QStringLiteral("the push of %1").arg(name));
     } catch (const DeviceError& e) {
       // Cancelled: what may have arrived is never renamed, so never activated; it goes.
@@ -167,7 +169,8 @@ QVector<SessionEntry> listSessions(PortalClient& client, const LinkOptions& opti
     if (!item.folder) continue;
     SessionEntry entry;
     entry.name = item.name;
-    const auto files = withRetries(options, attempts, [&] { return client.list(sessionFolder(item.name)); });
+    const auto files =
+        withRetries(options, attempts, [&] { return client.list(sessionFolder(item.name)); });
     for (const PortalItem& file : files) {
       if (file.folder) continue;
       ++entry.files;
@@ -183,13 +186,15 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
                         const Progress& progress, const LinkOptions& options) {
   QDir target(folder);
   if (target.exists() && !target.isEmpty())
-    throw DeviceError(Kind::Refused,
-                      QStringLiteral("%1 exists and is not empty; choose another folder").arg(folder));
+    throw DeviceError(
+        Kind::Refused,
+        QStringLiteral("%1 exists and is not empty; choose another folder").arg(folder));
   int attempts = 0;
   QByteArray manifestBytes;
   try {
     manifestBytes = withRetries(options, attempts, [&] {
-      return client.downloadBytes(sessionFolder(session), QString::fromLatin1(kSessionManifestName));
+      return client.downloadBytes(sessionFolder(session),
+                                  QString::fromLatin1(kSessionManifestName));
     });
   } catch (const DeviceError& e) {
     if (e.kind() != Kind::NotFound) throw;
@@ -199,7 +204,8 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
                           .arg(client.profile().name, session));
   }
   const SessionManifest manifest = parseSessionManifest(
-      manifestBytes.toStdString(), QStringLiteral("%1 of %2").arg(kSessionManifestName, session).toStdString());
+      manifestBytes.toStdString(),
+      QStringLiteral("%1 of %2").arg(kSessionManifestName, session).toStdString());
 
   const QString partial = QDir::cleanPath(QDir(folder).absolutePath()) + QStringLiteral(".partial");
   PullOutcome out;
@@ -214,21 +220,25 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
       QDir().mkpath(QFileInfo(local).absolutePath());
       QString remoteFolder = sessionFolder(session);
       const int slash = name.lastIndexOf(QLatin1Char('/'));
-      if (slash >= 0) remoteFolder += QLatin1Char('\\') + QString(name.left(slash)).replace(QLatin1Char('/'), QLatin1Char('\\'));
+      if (slash >= 0)
+        remoteFolder += QLatin1Char('\\') +
+                        QString(name.left(slash)).replace(QLatin1Char('/'), QLatin1Char('\\'));
       const QString remoteName = name.mid(slash + 1);
       Progress fileProgress;
       fileProgress.cancel = progress.cancel;
       if (progress.report)
         fileProgress.report = [&](const std::string&, double fraction) {
-          progress.report("pulling " + session.toStdString(),
-                          total > 0 ? (double(done) + fraction * double(f.size)) / double(total) : 1.0);
+          progress.report(
+              "pulling " + session.toStdString(),
+              total > 0 ? (double(done) + fraction * double(f.size)) / double(total) : 1.0);
         };
       const int before = attempts;
       withRetries(options, attempts, [&] {
         const qint64 size = client.download(remoteFolder, remoteName, local, fileProgress);
         if (quint64(size) != f.size || sha256OfFile(local.toStdString()) != f.sha256)
-          throw DeviceError(Kind::Verification,
-                            QStringLiteral("%1 of session %2 does not match its manifest").arg(name, session));
+          throw DeviceError(
+              Kind::Verification,
+              QStringLiteral("%1 of session %2 does not match its manifest").arg(name, session));
       });
       out.retries += attempts - before - 1;
       done += qint64(f.size);
@@ -236,8 +246,10 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
       out.bytes += qint64(f.size);
     }
     QFile manifestCopy(QDir(partial).filePath(QString::fromLatin1(kSessionManifestName)));
-    if (!manifestCopy.open(QIODevice::WriteOnly) || manifestCopy.write(manifestBytes) != manifestBytes.size())
-      throw DeviceError(Kind::Refused, QStringLiteral("cannot write %1").arg(manifestCopy.fileName()));
+    if (!manifestCopy.open(QIODevice::WriteOnly) ||
+        manifestCopy.write(manifestBytes) != manifestBytes.size())
+      throw DeviceError(Kind::Refused,
+                        QStringLiteral("cannot write %1").arg(manifestCopy.fileName()));
     manifestCopy.close();
     ++out.files;
     // The log's own checksums too: every record complete and intact.
@@ -245,9 +257,8 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
     if (QFileInfo::exists(logPath)) {
       const SessionLog log = readSessionLog(logPath.toStdString());
       if (!log.lost.empty())
-        throw DeviceError(Kind::Verification,
-                          QStringLiteral("the log of session %1 is damaged: %2")
-                              .arg(session, QString::fromStdString(log.lost)));
+        throw DeviceError(Kind::Verification, QStringLiteral("the log of session %1 is damaged: %2")
+                                                  .arg(session, QString::fromStdString(log.lost)));
     }
   } catch (...) {
     QDir(partial).removeRecursively();  // nothing half-pulled stays behind
@@ -281,13 +292,15 @@ void deleteSession(PortalClient& client, const QString& session, const LinkOptio
     }
   };
   removeFolder(sessionFolder(session));
-  withRetries(options, attempts, [&] { client.remove(QString::fromLatin1(kSessionsFolder), session); });
+  withRetries(options, attempts,
+              [&] { client.remove(QString::fromLatin1(kSessionsFolder), session); });
 }
 
 QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 seed,
                                   double timeoutSeconds) {
-  const QString request = QStringLiteral("session-%1.json")
-                              .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddHHmmsszzz")));
+  const QString request =
+      QStringLiteral("session-%1.json")
+          .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddHHmmsszzz")));
   const QJsonObject body{{"workspace", workspace}, {"seed", double(seed)}};
   client.uploadBytes(QString::fromLatin1(kRequestsFolder), request, QJsonDocument(body).toJson());
   QElapsedTimer waited;
@@ -302,10 +315,9 @@ QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 s
                                                 last.value(QStringLiteral("error")).toString()));
     return last;
   }
-  throw DeviceError(Kind::Unreachable,
-                    QStringLiteral("%1 did not record the session within %2 s")
-                        .arg(client.profile().name)
-                        .arg(timeoutSeconds));
+  throw DeviceError(Kind::Unreachable, QStringLiteral("%1 did not record the session within %2 s")
+                                           .arg(client.profile().name)
+                                           .arg(timeoutSeconds));
 }
 
 }  // namespace plumb::device

@@ -17,7 +17,7 @@ constexpr const char* kRequestsFolder = "\\LocalState\\requests";
 constexpr const char* kStateFolder = "\\LocalState";
 
 struct LinkOptions {
-  int retries = 4;                ///< Further attempts after a cut connection.
+  int retries = 4;                 ///< Further attempts after a cut connection.
   double retryDelaySeconds = 0.5;  ///< Doubles after each failed attempt.
   double activationTimeoutSeconds = 120;
 };

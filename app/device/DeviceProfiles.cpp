@@ -17,10 +17,8 @@ namespace {
 void writeProfiles(const QVector<DeviceProfile>& profiles) {
   QJsonArray list;
   for (const DeviceProfile& p : profiles)
-    list.append(QJsonObject{{"name", p.name},
-                            {"url", p.url},
-                            {"user", p.user},
-                            {"certificateSha256", p.fingerprint}});
+    list.append(QJsonObject{
+        {"name", p.name}, {"url", p.url}, {"user", p.user}, {"certificateSha256", p.fingerprint}});
   const QString path = profilesPath();
   QDir().mkpath(QFileInfo(path).absolutePath());
   try {

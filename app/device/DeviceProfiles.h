@@ -14,7 +14,7 @@ namespace plumb::device {
 
 struct DeviceProfile {
   QString name;
-  QString url;          ///< "https://192.168.1.40" or "http://127.0.0.1:10080"
+  QString url;  ///< "https://192.168.1.40" or "http://127.0.0.1:10080"
   QString user;
   QString fingerprint;  ///< SHA-256 of the certificate, "AB:CD:..."; empty until trusted.
 };

@@ -30,7 +30,10 @@ using Kind = DeviceError::Kind;
 class MultipartSource : public QIODevice {
  public:
   MultipartSource(QByteArray head, QIODevice* content, qint64 contentSize, QByteArray tail)
-      : head_(std::move(head)), content_(content), contentSize_(contentSize), tail_(std::move(tail)) {
+      : head_(std::move(head)),
+        content_(content),
+        contentSize_(contentSize),
+        tail_(std::move(tail)) {
     open(QIODevice::ReadOnly | QIODevice::Unbuffered);
   }
   bool isSequential() const override { return false; }
@@ -87,7 +90,9 @@ struct PortalClient::Impl {
     QByteArray body;
   };
 
-  bool https() const { return profile.url.startsWith(QLatin1String("https:"), Qt::CaseInsensitive); }
+  bool https() const {
+    return profile.url.startsWith(QLatin1String("https:"), Qt::CaseInsensitive);
+  }
 
   QUrl url(const QString& path, const QUrlQuery& query) const {
     QUrl u(profile.url);
@@ -113,30 +118,32 @@ struct PortalClient::Impl {
         profile.fingerprint = fingerprint;
         return {};
       }
-      return QStringLiteral("the certificate of %1 (SHA-256 %2) is not trusted; add the device "
-                            "again and trust it")
+      return QStringLiteral(
+                 "the certificate of %1 (SHA-256 %2) is not trusted; add the device "
+                 "again and trust it")
           .arg(device(), fingerprint);
     }
     if (fingerprint != profile.fingerprint)
-      return QStringLiteral("the certificate of %1 has changed: it was %2 and is now %3. If the "
-                            "headset was reset this is expected (remove and add the device "
-                            "again); otherwise someone may be intercepting the connection. "
-                            "Nothing was sent.")
+      return QStringLiteral(
+                 "the certificate of %1 has changed: it was %2 and is now %3. If the "
+                 "headset was reset this is expected (remove and add the device "
+                 "again); otherwise someone may be intercepting the connection. "
+                 "Nothing was sent.")
           .arg(device(), profile.fingerprint, fingerprint);
     return {};
   }
 
   Answer send(const QByteArray& verb, const QString& path, const QUrlQuery& query,
               QIODevice* body = nullptr, const QByteArray& contentType = {},
-              QIODevice* sink = nullptr, const Progress& progress = {},
-              const QString& what = {}) {
+              QIODevice* sink = nullptr, const Progress& progress = {}, const QString& what = {}) {
     const bool needsToken = https() && verb != "GET";
     for (int attempt = 0;; ++attempt) {
       if (needsToken && csrfToken().isEmpty()) refreshToken();
       QNetworkRequest request(url(path, query));
       request.setRawHeader("Authorization", authorization);
       if (needsToken) request.setRawHeader("X-CSRF-Token", csrfToken());
-      if (!contentType.isEmpty()) request.setHeader(QNetworkRequest::ContentTypeHeader, contentType);
+      if (!contentType.isEmpty())
+        request.setHeader(QNetworkRequest::ContentTypeHeader, contentType);
       if (body) {
         body->seek(0);
         request.setHeader(QNetworkRequest::ContentLengthHeader, body->size());
@@ -196,21 +203,23 @@ struct PortalClient::Impl {
       reply->deleteLater();
 
       if (cancelled)
-        throw DeviceError(Kind::Cancelled, QStringLiteral("%1 cancelled by the user").arg(what.isEmpty() ? path : what));
+        throw DeviceError(
+            Kind::Cancelled,
+            QStringLiteral("%1 cancelled by the user").arg(what.isEmpty() ? path : what));
       if (!certificateProblem.isEmpty())
-        throw DeviceError(profile.fingerprint.isEmpty() ? Kind::UntrustedCertificate
-                                                        : Kind::CertificateChanged,
-                          certificateProblem);
+        throw DeviceError(
+            profile.fingerprint.isEmpty() ? Kind::UntrustedCertificate : Kind::CertificateChanged,
+            certificateProblem);
       if (answer.status == 0 || (error != QNetworkReply::NoError && answer.status == 200))
-        throw DeviceError(Kind::Unreachable,
-                          QStringLiteral("the connection to %1 failed: %2").arg(device(), errorText));
+        throw DeviceError(
+            Kind::Unreachable,
+            QStringLiteral("the connection to %1 failed: %2").arg(device(), errorText));
       if (answer.status == 401)
-        throw DeviceError(Kind::Unauthorized,
-                          QStringLiteral("%1 refused the user '%2' or the password")
-                              .arg(device(), profile.user),
-                          401);
-      if (answer.status == 403 && needsToken && attempt == 0 &&
-          answer.body.contains("CSRF")) {
+        throw DeviceError(
+            Kind::Unauthorized,
+            QStringLiteral("%1 refused the user '%2' or the password").arg(device(), profile.user),
+            401);
+      if (answer.status == 403 && needsToken && attempt == 0 && answer.body.contains("CSRF")) {
         manager.setCookieJar(new QNetworkCookieJar);  // a stale token: fetch a fresh one
         continue;
       }
@@ -239,9 +248,9 @@ struct PortalClient::Impl {
   void refreshToken() {
     send("GET", QStringLiteral("/api/filesystem/apps/knownfolders"), {});
     if (csrfToken().isEmpty())
-      throw DeviceError(Kind::Refused,
-                        QStringLiteral("%1 set no CSRF-Token cookie; is it a Device Portal?")
-                            .arg(device()));
+      throw DeviceError(
+          Kind::Refused,
+          QStringLiteral("%1 set no CSRF-Token cookie; is it a Device Portal?").arg(device()));
   }
 
   QUrlQuery fileQuery(const QString& folder, const QString& name = {}) {
@@ -258,9 +267,12 @@ struct PortalClient::Impl {
 
   QString packageName() {
     if (!packageFullName.isEmpty()) return packageFullName;
-    const QByteArray body = send("GET", QStringLiteral("/api/app/packagemanager/packages"), {}).body;
-    for (const QJsonValue& v :
-         QJsonDocument::fromJson(body).object().value(QStringLiteral("InstalledPackages")).toArray()) {
+    const QByteArray body =
+        send("GET", QStringLiteral("/api/app/packagemanager/packages"), {}).body;
+    for (const QJsonValue& v : QJsonDocument::fromJson(body)
+                                   .object()
+                                   .value(QStringLiteral("InstalledPackages"))
+                                   .toArray()) {
       const QJsonObject p = v.toObject();
       if (p.value(QStringLiteral("Name")).toString() == QLatin1String("Plumb") ||
           p.value(QStringLiteral("PackageFullName")).toString().startsWith(QLatin1String("Plumb.")))
@@ -274,7 +286,8 @@ struct PortalClient::Impl {
               const Progress& progress) {
     const QByteArray boundary =
         "plumb" + QByteArray::number(QRandomGenerator::global()->generate64(), 16);
-    QByteArray head = "--" + boundary + "\r\nContent-Disposition: form-data; name=\"file\"; filename=\"" +
+    QByteArray head = "--" + boundary +
+                      "\r\nContent-Disposition: form-data; name=\"file\"; filename=\"" +
                       remoteName.toUtf8() + "\"\r\nContent-Type: application/octet-stream\r\n\r\n";
     MultipartSource source(head, &content, size, "\r\n--" + boundary + "--\r\n");
     QUrlQuery query = fileQuery(folder);
@@ -290,27 +303,34 @@ PortalClient::PortalClient(DeviceProfile profile, QString password, TrustPrompt 
     : impl_(std::make_unique<Impl>()) {
   impl_->profile = std::move(profile);
   impl_->trust = std::move(trust);
-  impl_->authorization = "Basic " + (impl_->profile.user + QLatin1Char(':') + password).toUtf8().toBase64();
+  impl_->authorization =
+      "Basic " + (impl_->profile.user + QLatin1Char(':') + password).toUtf8().toBase64();
   impl_->manager.setRedirectPolicy(QNetworkRequest::ManualRedirectPolicy);
 }
 
 PortalClient::~PortalClient() = default;
 
-const DeviceProfile& PortalClient::profile() const { return impl_->profile; }
+const DeviceProfile& PortalClient::profile() const {
+  return impl_->profile;
+}
 
-void PortalClient::setStallTimeout(int seconds) { impl_->stallMs = seconds * 1000; }
+void PortalClient::setStallTimeout(int seconds) {
+  impl_->stallMs = seconds * 1000;
+}
 
-QString PortalClient::packageFullName() { return impl_->packageName(); }
+QString PortalClient::packageFullName() {
+  return impl_->packageName();
+}
 
 QJsonObject PortalClient::getJson(const QString& path) {
   return QJsonDocument::fromJson(impl_->send("GET", path, {}).body).object();
 }
 
 QVector<PortalItem> PortalClient::list(const QString& folder) {
-  const QByteArray body =
-      impl_->send("GET", QStringLiteral("/api/filesystem/apps/files"), impl_->fileQuery(folder), nullptr,
-                  {}, nullptr, {}, folder)
-          .body;
+  const QByteArray body = impl_
+                              ->send("GET", QStringLiteral("/api/filesystem/apps/files"),
+                                     impl_->fileQuery(folder), nullptr, {}, nullptr, {}, folder)
+                              .body;
   QVector<PortalItem> out;
   for (const QJsonValue& v :
        QJsonDocument::fromJson(body).object().value(QStringLiteral("Items")).toArray()) {
@@ -349,8 +369,9 @@ qint64 PortalClient::download(const QString& folder, const QString& name, const 
   std::error_code ec;
   std::filesystem::rename(partial.toStdString(), localPath.toStdString(), ec);
   if (ec)
-    throw DeviceError(Kind::Refused,
-                      QStringLiteral("cannot write %1: %2").arg(localPath, QString::fromStdString(ec.message())));
+    throw DeviceError(
+        Kind::Refused,
+        QStringLiteral("cannot write %1: %2").arg(localPath, QString::fromStdString(ec.message())));
   return size;
 }
 
@@ -379,8 +400,8 @@ void PortalClient::rename(const QString& folder, const QString& name, const QStr
   QUrlQuery query = impl_->fileQuery(folder, name);
   query.addQueryItem(QStringLiteral("newfilename"),
                      QString::fromLatin1(QUrl::toPercentEncoding(newName)));
-  impl_->send("POST", QStringLiteral("/api/filesystem/apps/rename"), query, nullptr, {}, nullptr, {},
-              folder + QLatin1Char('\\') + name);
+  impl_->send("POST", QStringLiteral("/api/filesystem/apps/rename"), query, nullptr, {}, nullptr,
+              {}, folder + QLatin1Char('\\') + name);
 }
 
 }  // namespace plumb::device

@@ -23,13 +23,13 @@ using nlohmann::json;
 constexpr std::size_t kPackHistory = 20;
 
 std::string message(const std::exception& e) {
-  if (const auto* error = dynamic_cast<const Error*>(&e))
-    return userMessage(*error).toStdString();
+  if (const auto* error = dynamic_cast<const Error*>(&e)) return userMessage(*error).toStdString();
   return e.what();
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // "size:mtime" of a file: what the app has already looked at.
@@ -168,12 +168,9 @@ void HeadsetApp::activate(const fs::path& upload) {
     const Pack pack = readPackFile(copy.string());  // format, version, every hash
     const std::string activeName = sha256.substr(0, 16) + ".plumbpack";
     fs::rename(copy, activeFolder / activeName);
-    json active = {{"file", activeName},
-                   {"uploadedAs", name},
-                   {"sha256", sha256},
-                   {"contentSha256", pack.contentSha256},
-                   {"source", pack.sourceName},
-                   {"workspaces", pack.workspaces.size()},
+    json active = {{"file", activeName},        {"uploadedAs", name},
+                   {"sha256", sha256},          {"contentSha256", pack.contentSha256},
+                   {"source", pack.sourceName}, {"workspaces", pack.workspaces.size()},
                    {"activatedAt", utcNow()}};
     verdict["verdict"] = "active";
     std::lock_guard<std::mutex> lock(mutex_);
@@ -216,13 +213,12 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
   fs::remove(requestPath, ec);
 
   std::string name = sessionStamp();
-  for (int n = 2; fs::exists(config_.localState / "sessions" / name) ||
-                  fs::exists(config_.workFolder / name);
+  for (int n = 2;
+       fs::exists(config_.localState / "sessions" / name) || fs::exists(config_.workFolder / name);
        ++n)
     name = sessionStamp() + "-" + std::to_string(n);
-  json outcome = {{"name", name},
-                  {"request", requestPath.filename().string()},
-                  {"started", utcNow()}};
+  json outcome = {
+      {"name", name}, {"request", requestPath.filename().string()}, {"started", utcNow()}};
   const fs::path work = config_.workFolder / name;
   try {
     if (config_.sceneModel.isEmpty())
@@ -238,8 +234,8 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     }
     if (!active.is_object())
       throw Error(ErrorCode::InvalidArgument, requestPath.string(), "no pack is active");
-    const QString packPath = QString::fromStdString(
-        (config_.localState / "active" / active.value("file", "")).string());
+    const QString packPath =
+        QString::fromStdString((config_.localState / "active" / active.value("file", "")).string());
 
     setEngineState("capturing");
     SimulateRequest simulate;

@@ -17,8 +17,7 @@ std::string upper(std::string s) {
 bool isDeviceName(const std::string& name) {
   // Windows reserves these names with any extension ("NUL.txt" is the null device too).
   const std::string stem = upper(name.substr(0, name.find('.')));
-  static const std::array<const char*, 6> plain = {"CON", "PRN", "AUX", "NUL", "CONIN$",
-                                                    "CONOUT$"};
+  static const std::array<const char*, 6> plain = {"CON", "PRN", "AUX", "NUL", "CONIN$", "CONOUT$"};
   for (const char* p : plain)
     if (stem == p) return true;
   return stem.size() == 4 && (stem.rfind("COM", 0) == 0 || stem.rfind("LPT", 0) == 0) &&

@@ -31,21 +31,30 @@ constexpr const char* kFilesPattern = "/api/filesystem/apps/file";
 
 const char* statusText(int status) {
   switch (status) {
-    case 400: return "Bad Request";
-    case 401: return "Unauthorized";
-    case 403: return "Forbidden";
-    case 404: return "Not Found";
-    case 409: return "Conflict";
-    case 413: return "Payload Too Large";
-    default: return "Internal Server Error";
+    case 400:
+      return "Bad Request";
+    case 401:
+      return "Unauthorized";
+    case 403:
+      return "Forbidden";
+    case 404:
+      return "Not Found";
+    case 409:
+      return "Conflict";
+    case 413:
+      return "Payload Too Large";
+    default:
+      return "Internal Server Error";
   }
 }
 
 // What the device answers on an error: a JSON body with the reason.
 void fail(httplib::Response& res, int status, const std::string& reason) {
   res.status = status;
-  res.set_content(json{{"Code", status}, {"CodeText", statusText(status)},
-                       {"Reason", reason}, {"Success", false}}
+  res.set_content(json{{"Code", status},
+                       {"CodeText", statusText(status)},
+                       {"Reason", reason},
+                       {"Success", false}}
                       .dump(),
                   "application/json");
 }
@@ -84,9 +93,9 @@ std::string basicCredentials(const std::string& header) {
   while (!encoded.empty() && encoded.back() == ' ') encoded.pop_back();
   if (encoded.empty() || encoded.size() % 4 != 0 || encoded.size() > 4096) return {};
   std::string decoded(encoded.size() / 4 * 3, '\0');
-  const int size = EVP_DecodeBlock(reinterpret_cast<unsigned char*>(decoded.data()),
-                                   reinterpret_cast<const unsigned char*>(encoded.data()),
-                                   int(encoded.size()));
+  const int size =
+      EVP_DecodeBlock(reinterpret_cast<unsigned char*>(decoded.data()),
+                      reinterpret_cast<const unsigned char*>(encoded.data()), int(encoded.size()));
   if (size < 0) return {};
   std::size_t padding = 0;
   while (padding < 2 && encoded[encoded.size() - 1 - padding] == '=') ++padding;
@@ -127,7 +136,7 @@ struct PortalServer::Impl {
   std::map<std::string, int> failures;  ///< By remote address.
   std::mutex csrfMutex;
   std::map<std::string, Clock::time_point> csrfTokens;  ///< Issued by this run.
-  std::mutex writeMutex;                                 ///< One change to LocalState at a time.
+  std::mutex writeMutex;                                ///< One change to LocalState at a time.
 
   explicit Impl(PortalConfig c) : config(std::move(c)) {}
 
@@ -237,8 +246,8 @@ struct PortalServer::Impl {
       return std::nullopt;
     }
     std::string why;
-    auto file = confineFile(config.root, req.get_param_value("path"), req.get_param_value(name),
-                            why);
+    auto file =
+        confineFile(config.root, req.get_param_value("path"), req.get_param_value(name), why);
     if (!file) fail(res, 403, std::string(name) + " refused: " + why);
     return file;
   }
@@ -247,8 +256,8 @@ struct PortalServer::Impl {
 
   void packages(httplib::Response& res) const {
     const std::string family = config.packageFullName.substr(0, config.packageFullName.find('_')) +
-                               "_" + config.packageFullName.substr(
-                                         config.packageFullName.rfind('_') + 1);
+                               "_" +
+                               config.packageFullName.substr(config.packageFullName.rfind('_') + 1);
     json package = {{"Name", config.packageName},
                     {"PackageFamilyName", family},
                     {"PackageFullName", config.packageFullName},
@@ -257,8 +266,7 @@ struct PortalServer::Impl {
                     {"Publisher", "CN=Plumb"},
                     {"CanUninstall", true},
                     {"IsXAP", false}};
-    res.set_content(json{{"InstalledPackages", json::array({package})}}.dump(),
-                    "application/json");
+    res.set_content(json{{"InstalledPackages", json::array({package})}}.dump(), "application/json");
   }
 
   void listFiles(const httplib::Request& req, httplib::Response& res) {
@@ -267,9 +275,13 @@ struct PortalServer::Impl {
     json items = json::array();
     if (path.find_first_not_of("\\/") == std::string::npos) {
       // The package folder itself: only LocalState is served.
-      items.push_back({{"CurrentDir", ""}, {"DateCreated", fileTime(config.root / "LocalState")},
-                       {"FileSize", 0}, {"Id", "LocalState"}, {"Name", "LocalState"},
-                       {"SubPath", "\\LocalState"}, {"Type", 16}});
+      items.push_back({{"CurrentDir", ""},
+                       {"DateCreated", fileTime(config.root / "LocalState")},
+                       {"FileSize", 0},
+                       {"Id", "LocalState"},
+                       {"Name", "LocalState"},
+                       {"SubPath", "\\LocalState"},
+                       {"Type", 16}});
       res.set_content(json{{"Items", items}}.dump(), "application/json");
       return;
     }
@@ -281,8 +293,9 @@ struct PortalServer::Impl {
     std::vector<fs::directory_entry> entries;
     for (fs::directory_iterator it(folder->path, ec), end; !ec && it != end; it.increment(ec))
       entries.push_back(*it);
-    std::sort(entries.begin(), entries.end(),
-              [](const auto& a, const auto& b) { return a.path().filename() < b.path().filename(); });
+    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+      return a.path().filename() < b.path().filename();
+    });
     for (const fs::directory_entry& entry : entries) {
       const std::string name = entry.path().filename().string();
       const bool isFolder = entry.is_directory(ec);
@@ -369,8 +382,8 @@ struct PortalServer::Impl {
     const std::uint64_t declared =
         std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10);
     if (declared > free)
-      return fail(res, 413, "the upload exceeds the storage quota (" + std::to_string(free) +
-                                " bytes free)");
+      return fail(res, 413,
+                  "the upload exceeds the storage quota (" + std::to_string(free) + " bytes free)");
 
     struct Part {
       fs::path temporary, target;
@@ -383,8 +396,8 @@ struct PortalServer::Impl {
     const bool complete = reader(
         [&](const httplib::MultipartFormData& header) {
           std::string why;
-          const auto target = confineFile(config.root, req.get_param_value("path"),
-                                          header.filename, why);
+          const auto target =
+              confineFile(config.root, req.get_param_value("path"), header.filename, why);
           if (!target) {
             refused = "filename refused: " + why;
             return false;
@@ -426,8 +439,9 @@ struct PortalServer::Impl {
     if (!stored) {
       if (!refused.empty()) return fail(res, 403, refused);
       if (overQuota)
-        return fail(res, 413, "the upload exceeds the storage quota (" + std::to_string(free) +
-                                  " bytes free)");
+        return fail(
+            res, 413,
+            "the upload exceeds the storage quota (" + std::to_string(free) + " bytes free)");
       if (parts.empty() && complete) return fail(res, 400, "the body holds no file");
       return fail(res, 400, "the upload was incomplete; nothing was stored");
     }
@@ -436,43 +450,41 @@ struct PortalServer::Impl {
   }
 
   void routes(httplib::Server& server, bool overHttps) {
-    server.set_pre_routing_handler([this, overHttps](const httplib::Request& req,
-                                                     httplib::Response& res) {
-      return guard(req, res, overHttps);
-    });
+    server.set_pre_routing_handler(
+        [this, overHttps](const httplib::Request& req, httplib::Response& res) {
+          return guard(req, res, overHttps);
+        });
     server.Get("/api/app/packagemanager/packages",
                [this](const httplib::Request&, httplib::Response& res) { packages(res); });
-    server.Get("/api/filesystem/apps/knownfolders",
-               [](const httplib::Request&, httplib::Response& res) {
-                 res.set_content(json{{"KnownFolders", {"LocalAppData"}}}.dump(),
-                                 "application/json");
-               });
-    server.Get("/api/filesystem/apps/files", [this](const httplib::Request& req,
-                                                    httplib::Response& res) {
-      listFiles(req, res);
-    });
+    server.Get(
+        "/api/filesystem/apps/knownfolders", [](const httplib::Request&, httplib::Response& res) {
+          res.set_content(json{{"KnownFolders", {"LocalAppData"}}}.dump(), "application/json");
+        });
+    server.Get(
+        "/api/filesystem/apps/files",
+        [this](const httplib::Request& req, httplib::Response& res) { listFiles(req, res); });
     server.Get(kFilesPattern,
                [this](const httplib::Request& req, httplib::Response& res) { download(req, res); });
-    server.Delete(kFilesPattern,
-                  [this](const httplib::Request& req, httplib::Response& res) { remove(req, res); });
+    server.Delete(kFilesPattern, [this](const httplib::Request& req, httplib::Response& res) {
+      remove(req, res);
+    });
     // A content-reader handler, so that a POST without a body (curl -X POST, which sends no
     // Content-Length) is answered rather than refused for its missing length.
     server.Post("/api/filesystem/apps/rename",
                 [this](const httplib::Request& req, httplib::Response& res,
                        const httplib::ContentReader&) { rename(req, res); });
-    server.Post(kFilesPattern, [this](const httplib::Request& req, httplib::Response& res,
-                                      const httplib::ContentReader& reader) {
-      upload(req, res, reader);
-    });
+    server.Post(kFilesPattern,
+                [this](const httplib::Request& req, httplib::Response& res,
+                       const httplib::ContentReader& reader) { upload(req, res, reader); });
     server.set_payload_max_length(std::size_t(config.quotaBytes) + (1u << 20));
     server.set_read_timeout(30, 0);
     server.set_write_timeout(30, 0);
   }
 
   int start(httplib::Server& server, const std::string& host, int port) {
-    const int bound = port == 0 ? server.bind_to_any_port(host) : server.bind_to_port(host, port)
-                                                                      ? port
-                                                                      : -1;
+    const int bound = port == 0                         ? server.bind_to_any_port(host)
+                      : server.bind_to_port(host, port) ? port
+                                                        : -1;
     if (bound <= 0)
       throw Error(ErrorCode::InvalidArgument, "",
                   "cannot listen on " + host + ":" + std::to_string(port));
@@ -488,7 +500,9 @@ PortalServer::PortalServer(PortalConfig config) : impl_(std::make_unique<Impl>(s
   if (ec) throw Error(ErrorCode::WriteFailed, impl_->config.uploadFolder.string(), ec.message());
 }
 
-PortalServer::~PortalServer() { stop(); }
+PortalServer::~PortalServer() {
+  stop();
+}
 
 int PortalServer::startHttps(const std::string& host, int port,
                              const DeviceCertificate& certificate) {

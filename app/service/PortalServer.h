@@ -23,7 +23,7 @@
 namespace plumb::service {
 
 struct PortalConfig {
-  std::filesystem::path root;  ///< The app's LocalAppData folder (it holds LocalState).
+  std::filesystem::path root;          ///< The app's LocalAppData folder (it holds LocalState).
   std::filesystem::path uploadFolder;  ///< Temporary files, outside LocalState, same disk.
   std::string packageName = "Plumb";
   std::string packageFullName;

@@ -18,10 +18,13 @@
 
 namespace {
 
-constexpr const char* kPackageFullName = "Plumb.Headset_" PLUMB_VERSION_STRING ".0_arm64__p1umbh0l0s2e7";
+constexpr const char* kPackageFullName =
+    "Plumb.Headset_" PLUMB_VERSION_STRING ".0_arm64__p1umbh0l0s2e7";
 
 volatile sig_atomic_t stopRequested = 0;
-void onSignal(int) { stopRequested = 1; }
+void onSignal(int) {
+  stopRequested = 1;
+}
 
 int fail(const QString& text) {
   std::fprintf(stderr, "plumb-headset: %s\n", qPrintable(text));
@@ -109,7 +112,8 @@ int main(int argc, char** argv) {
     plumb::service::PortalServer server(config);
     const int httpsPort = server.startHttps(host, port, certificate);
     std::printf("plumb-headset %s: %s certificate SHA-256 %s\n", PLUMB_VERSION_STRING,
-                certificate.created ? "made a new" : "kept its", certificate.sha256Fingerprint.c_str());
+                certificate.created ? "made a new" : "kept its",
+                certificate.sha256Fingerprint.c_str());
     std::printf("package %s, LocalState %s\n", kPackageFullName,
                 (packageFolder / "LocalState").c_str());
     std::printf("listening on https://%s:%d\n", host.c_str(), httpsPort);

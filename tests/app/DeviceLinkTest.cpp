@@ -62,9 +62,15 @@ class Headset {
     pid_ = fork();
     if (pid_ == 0) {
       std::freopen(log.c_str(), "w", stdout);
-      std::vector<std::string> args = {PLUMB_HEADSET, "--root", root.string(), "--user", "coordinator",
-                                       "--password-file", root.string() + ".password",
-                                       "--http-port", "0"};
+      std::vector<std::string> args = {PLUMB_HEADSET,
+                                       "--root",
+                                       root.string(),
+                                       "--user",
+                                       "coordinator",
+                                       "--password-file",
+                                       root.string() + ".password",
+                                       "--http-port",
+                                       "0"};
       args.insert(args.end(), extra.begin(), extra.end());
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
@@ -214,9 +220,10 @@ std::map<std::string, std::string> tree(const fs::path& folder) {
   std::map<std::string, std::string> out;
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
     const std::string stamp =
-        entry.is_directory() ? "folder"
-                             : std::to_string(entry.file_size()) + "@" +
-                                   std::to_string(entry.last_write_time().time_since_epoch().count());
+        entry.is_directory()
+            ? "folder"
+            : std::to_string(entry.file_size()) + "@" +
+                  std::to_string(entry.last_write_time().time_since_epoch().count());
     out[fs::relative(entry.path(), folder).string()] = stamp;
   }
   return out;
@@ -237,9 +244,10 @@ class DeviceLink : public ::testing::Test {
     const std::string cli = PLUMB_CLI;
     ASSERT_EQ(run(cli + " synth lab --rooms 4 --seed 3 -o " + dir_->file("site"), *dir_).status, 0);
     for (const char* seed : {"1", "2"}) {
-      const Result prep = run(cli + " prepare " + dir_->file("site/model.glb") + " -q -o " +
-                                  dir_->file(std::string("site-") + seed + ".plumbpack") + " --seed " + seed,
-                              *dir_);
+      const Result prep =
+          run(cli + " prepare " + dir_->file("site/model.glb") + " -q -o " +
+                  dir_->file(std::string("site-") + seed + ".plumbpack") + " --seed " + seed,
+              *dir_);
       ASSERT_EQ(prep.status, 0) << prep.err;
     }
   }
@@ -258,18 +266,22 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   const plumb::test::TempDir work;
   Headset headset(work.path() / "device", {"--scene", dir_->file("site/model.glb")});
   ASSERT_GT(headset.port, 0);
-  const std::string env = "PLUMB_CONFIG_DIR=" + work.file("config") + " PLUMB_DEVICE_PASSWORD=s3cret ";
+  const std::string env =
+      "PLUMB_CONFIG_DIR=" + work.file("config") + " PLUMB_DEVICE_PASSWORD=s3cret ";
   const std::string cli = env + PLUMB_CLI;
 
   Result r = run(cli + " device add hl2 --url " + headset.url() + " --user coordinator", work);
   EXPECT_NE(r.status, 0) << "an unknown certificate is not trusted without being asked";
   EXPECT_NE(r.err.find("not trusted"), std::string::npos) << r.err;
-  r = run(cli + " device add hl2 --url " + headset.url() + " --user coordinator --trust-on-first-use", work);
+  r = run(
+      cli + " device add hl2 --url " + headset.url() + " --user coordinator --trust-on-first-use",
+      work);
   ASSERT_EQ(r.status, 0) << r.err;
   r = run(cli + " device list --json", work);
   const QJsonObject device = json(r.out).value("devices").toArray().at(0).toObject();
   EXPECT_EQ(device.value("certificateSha256").toString().toStdString(), headset.fingerprint);
-  EXPECT_EQ(plumb::test::readFile(work.file("config/devices.json")).find("s3cret"), std::string::npos)
+  EXPECT_EQ(plumb::test::readFile(work.file("config/devices.json")).find("s3cret"),
+            std::string::npos)
       << "the password is never written";
 
   r = run(cli + " push " + pack(1) + " --device hl2 --json -q", work);
@@ -290,7 +302,8 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   EXPECT_EQ(sessions.at(0).toObject().value("name").toString().toStdString(), session);
   EXPECT_TRUE(sessions.at(0).toObject().value("complete").toBool());
 
-  r = run(cli + " pull " + session + " --device hl2 -o " + work.file("pulled") + " --json -q", work);
+  r = run(cli + " pull " + session + " --device hl2 -o " + work.file("pulled") + " --json -q",
+          work);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(json(r.out).value("verified").toBool());
   EXPECT_TRUE(fs::exists(work.file("pulled/plumb-session.log")));
@@ -303,7 +316,8 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
           work);
   ASSERT_EQ(r.status, 0) << r.err;
   const QJsonObject review = json(r.out);
-  EXPECT_EQ(review.value("registration").toObject().value("workspace").toInt(), 1) << r.out.substr(0, 400);
+  EXPECT_EQ(review.value("registration").toObject().value("workspace").toInt(), 1)
+      << r.out.substr(0, 400);
   EXPECT_GT(review.value("elements").toArray().size(), 3);
 
   r = run(cli + " sessions --device hl2 --delete " + session, work);
@@ -319,7 +333,8 @@ TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
   plumb::device::LinkOptions options;
   options.retryDelaySeconds = 0.02;
   ASSERT_NO_THROW(plumb::device::pushPack(direct, qpack(1), {}, options));
-  const QString session = plumb::device::recordScriptedSession(direct, 1, 3).value("name").toString();
+  const QString session =
+      plumb::device::recordScriptedSession(direct, 1, 3).value("name").toString();
   const std::uint64_t packBytes = fs::file_size(pack(1));
   const std::uint64_t sessionBytes = plumb::device::listSessions(direct).at(0).bytes;
 
@@ -331,8 +346,8 @@ TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
   for (int i = 0; i < 200; ++i) {
     options.retries = i % 5 == 0 ? 0 : 4;  // some transfers must fail, and say so
     const bool push = i % 2 == 0;
-    const std::uint64_t after = std::uniform_int_distribution<std::uint64_t>(
-        0, push ? packBytes : sessionBytes)(random);
+    const std::uint64_t after =
+        std::uniform_int_distribution<std::uint64_t>(0, push ? packBytes : sessionBytes)(random);
     proxy.arm(push ? CuttingProxy::Upstream : CuttingProxy::Downstream, after);
     const int which = (i / 2) % 2;
     bool pushVerified = false;
@@ -378,7 +393,8 @@ TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
   EXPECT_GT(verified, 100);
   EXPECT_GT(failedClearly, 0);
   for (const auto& entry : fs::directory_iterator(headset.localState / "packs"))
-    EXPECT_EQ(entry.path().extension(), ".plumbpack") << "a partial upload is visible: " << entry.path();
+    EXPECT_EQ(entry.path().extension(), ".plumbpack")
+        << "a partial upload is visible: " << entry.path();
 }
 
 TEST_F(DeviceLink, HeadsetRefusesACorruptPackAndKeepsThePreviousOne) {
@@ -404,8 +420,9 @@ TEST_F(DeviceLink, HeadsetRefusesACorruptPackAndKeepsThePreviousOne) {
             plumb::sha256OfFile(pack(1)));
   // A damaged pack is not even sent.
   std::ofstream(work.file("damaged.plumbpack"), std::ios::binary) << bytes;
-  EXPECT_THROW(plumb::device::pushPack(direct, QString::fromStdString(work.file("damaged.plumbpack")), {}),
-               plumb::Error);
+  EXPECT_THROW(
+      plumb::device::pushPack(direct, QString::fromStdString(work.file("damaged.plumbpack")), {}),
+      plumb::Error);
 }
 
 TEST_F(DeviceLink, CancelledPushStopsAndLeavesThePreviousPackActive) {
@@ -429,8 +446,12 @@ TEST_F(DeviceLink, CancelledPushStopsAndLeavesThePreviousPackActive) {
   }
   EXPECT_GT(reported, 0.2);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  EXPECT_EQ(plumb::device::headsetStatus(direct).value("activePack").toObject().value("sha256")
-                .toString().toStdString(),
+  EXPECT_EQ(plumb::device::headsetStatus(direct)
+                .value("activePack")
+                .toObject()
+                .value("sha256")
+                .toString()
+                .toStdString(),
             plumb::sha256OfFile(pack(1)));
   EXPECT_TRUE(fs::is_empty(work.path() / "device" / "DevicePortal" / "uploads"));
   EXPECT_FALSE(fs::exists(headset.localState / "packs" / "site-2.plumbpack"));
@@ -444,12 +465,17 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
   ASSERT_GT(headset.port, 0);
   ASSERT_GT(other.port, 0);
   const std::string pfn = "Plumb.Headset_" PLUMB_VERSION_STRING ".0_arm64__p1umbh0l0s2e7";
-  const std::string files = headset.url() + "/api/filesystem/apps/file?knownfolderid=LocalAppData&packagefullname=" + pfn;
+  const std::string files =
+      headset.url() + "/api/filesystem/apps/file?knownfolderid=LocalAppData&packagefullname=" + pfn;
   const std::string auth = " -u coordinator:s3cret ";
   std::ofstream(work.file("payload.bin")) << "payload";
   // A valid CSRF token for this server, and one for another.
-  run("curl -sk" + auth + "-c " + work.file("jar") + " " + headset.url() + "/api/filesystem/apps/knownfolders", work);
-  run("curl -sk" + auth + "-c " + work.file("other-jar") + " " + other.url() + "/api/filesystem/apps/knownfolders", work);
+  run("curl -sk" + auth + "-c " + work.file("jar") + " " + headset.url() +
+          "/api/filesystem/apps/knownfolders",
+      work);
+  run("curl -sk" + auth + "-c " + work.file("other-jar") + " " + other.url() +
+          "/api/filesystem/apps/knownfolders",
+      work);
   auto token = [&](const std::string& jar) {
     std::ifstream in(work.file(jar));
     std::string line, last;
@@ -469,44 +495,84 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
   const std::string upload = "-F 'file=@" + work.file("payload.bin") + "' '" + files;
   // Credentials.
   EXPECT_EQ(curlStatus(headset.url() + "/api/app/packagemanager/packages", work), "401");
-  EXPECT_EQ(curlStatus("-u coordinator:wrong " + headset.url() + "/api/app/packagemanager/packages", work), "401");
-  EXPECT_EQ(curlStatus("-u coordinator:wrong " + csrf + upload + "&path=%5CLocalState%5Cpacks&extract=false'", work), "401");
+  EXPECT_EQ(curlStatus("-u coordinator:wrong " + headset.url() + "/api/app/packagemanager/packages",
+                       work),
+            "401");
+  EXPECT_EQ(curlStatus("-u coordinator:wrong " + csrf + upload +
+                           "&path=%5CLocalState%5Cpacks&extract=false'",
+                       work),
+            "401");
   // Repeated failures are answered more and more slowly (a lower bound: no flakiness).
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 3; ++i)
-    EXPECT_EQ(curlStatus("-u coordinator:guess" + std::to_string(i) + " " + headset.url() + "/api/app/packagemanager/packages", work), "401");
+    EXPECT_EQ(curlStatus("-u coordinator:guess" + std::to_string(i) + " " + headset.url() +
+                             "/api/app/packagemanager/packages",
+                         work),
+              "401");
   // Failures 3, 4 and 5 from this address: answered at once, after 0.5 s, after 1 s.
   EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.5);
   EXPECT_EQ(curlStatus(auth + headset.url() + "/api/app/packagemanager/packages", work), "200");
   // CSRF: missing, stale (another device's), forged (cookie and header agree but never issued).
   EXPECT_EQ(curlStatus(auth + upload + "&path=%5CLocalState%5Cpacks&extract=false'", work), "403");
-  EXPECT_EQ(curlStatus(auth + "-b CSRF-Token=" + stale + " -H 'X-CSRF-Token: " + stale + "' " + upload +
-                           "&path=%5CLocalState%5Cpacks&extract=false'", work), "403");
+  EXPECT_EQ(curlStatus(auth + "-b CSRF-Token=" + stale + " -H 'X-CSRF-Token: " + stale + "' " +
+                           upload + "&path=%5CLocalState%5Cpacks&extract=false'",
+                       work),
+            "403");
   const std::string forged(64, 'a');
-  EXPECT_EQ(curlStatus(auth + "-b CSRF-Token=" + forged + " -H 'X-CSRF-Token: " + forged + "' -X DELETE '" +
-                           files + "&path=%5CLocalState&filename=status.json'", work), "403");
+  EXPECT_EQ(curlStatus(auth + "-b CSRF-Token=" + forged + " -H 'X-CSRF-Token: " + forged +
+                           "' -X DELETE '" + files + "&path=%5CLocalState&filename=status.json'",
+                       work),
+            "403");
   // Path traversal in `path` and in `filename` (query and multipart).
-  for (const char* path : {"%5CLocalState%5C..%5C..%5C..", "..%5C..", "C:%5CWindows", "%5C%5Cserver%5Cshare",
-                           "%5CLocalState%5Cpacks%5Clink", "%2Fetc", "%5CLocalState%5CCON"}) {
-    EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=" + path + "&extract=false'", work), "403") << path;
-    EXPECT_EQ(curlStatus(auth + "'" + headset.url() + "/api/filesystem/apps/files?knownfolderid=LocalAppData&packagefullname=" +
-                             pfn + "&path=" + path + "'", work), "403") << path;
+  for (const char* path :
+       {"%5CLocalState%5C..%5C..%5C..", "..%5C..", "C:%5CWindows", "%5C%5Cserver%5Cshare",
+        "%5CLocalState%5Cpacks%5Clink", "%2Fetc", "%5CLocalState%5CCON"}) {
+    EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=" + path + "&extract=false'", work), "403")
+        << path;
+    EXPECT_EQ(
+        curlStatus(auth + "'" + headset.url() +
+                       "/api/filesystem/apps/files?knownfolderid=LocalAppData&packagefullname=" +
+                       pfn + "&path=" + path + "'",
+                   work),
+        "403")
+        << path;
   }
-  for (const char* name : {"..%5C..%5Cevil", "..%2F..%2Fevil", "%2Fetc%2Fpasswd", "NUL", "x%3Astream", "link"}) {
-    EXPECT_EQ(curlStatus(auth + "'" + files + "&path=%5CLocalState%5Cpacks&filename=" + name + "'", work), "403") << name;
-    EXPECT_EQ(curlStatus(auth + csrf + "-X DELETE '" + files + "&path=%5CLocalState%5Cpacks&filename=" + name + "'", work), "403") << name;
+  for (const char* name :
+       {"..%5C..%5Cevil", "..%2F..%2Fevil", "%2Fetc%2Fpasswd", "NUL", "x%3Astream", "link"}) {
+    EXPECT_EQ(
+        curlStatus(auth + "'" + files + "&path=%5CLocalState%5Cpacks&filename=" + name + "'", work),
+        "403")
+        << name;
+    EXPECT_EQ(curlStatus(auth + csrf + "-X DELETE '" + files +
+                             "&path=%5CLocalState%5Cpacks&filename=" + name + "'",
+                         work),
+              "403")
+        << name;
   }
   for (const char* name : {"../../evil", "..\\\\..\\\\evil", "/tmp/evil", "CON"})
-    EXPECT_EQ(curlStatus(auth + csrf + "-F 'file=@" + work.file("payload.bin") + ";filename=" + name + "' '" + files +
-                             "&path=%5CLocalState%5Cpacks&extract=false'", work), "403") << name;
-  EXPECT_EQ(curlStatus(auth + csrf + "-X POST '" + headset.url() + "/api/filesystem/apps/rename?knownfolderid=LocalAppData&packagefullname=" +
-                           pfn + "&path=%5CLocalState&filename=status.json&newfilename=..%5C..%5Cstatus.json'", work), "403");
+    EXPECT_EQ(curlStatus(auth + csrf + "-F 'file=@" + work.file("payload.bin") + ";filename=" +
+                             name + "' '" + files + "&path=%5CLocalState%5Cpacks&extract=false'",
+                         work),
+              "403")
+        << name;
+  EXPECT_EQ(
+      curlStatus(
+          auth + csrf + "-X POST '" + headset.url() +
+              "/api/filesystem/apps/rename?knownfolderid=LocalAppData&packagefullname=" + pfn +
+              "&path=%5CLocalState&filename=status.json&newfilename=..%5C..%5Cstatus.json'",
+          work),
+      "403");
   // Oversized uploads beyond the quota (1 MB here), with and without a declared length.
   std::ofstream(work.file("big.bin")) << std::string(3 << 20, 'x');
   EXPECT_EQ(curlStatus(auth + csrf + "-F 'file=@" + work.file("big.bin") + "' '" + files +
-                           "&path=%5CLocalState%5Cpacks&extract=false'", work), "413");
-  EXPECT_EQ(curlStatus(auth + csrf + "-H 'Transfer-Encoding: chunked' -F 'file=@" + work.file("big.bin") + "' '" +
-                           files + "&path=%5CLocalState%5Cpacks&extract=false'", work), "413");
+                           "&path=%5CLocalState%5Cpacks&extract=false'",
+                       work),
+            "413");
+  EXPECT_EQ(
+      curlStatus(auth + csrf + "-H 'Transfer-Encoding: chunked' -F 'file=@" + work.file("big.bin") +
+                     "' '" + files + "&path=%5CLocalState%5Cpacks&extract=false'",
+                 work),
+      "413");
   // No extraction flag: the device's own answer.
   EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=%5CLocalState%5Cpacks'", work), "400");
 
@@ -544,8 +610,11 @@ TEST_F(DeviceLink, ClientWrittenFromThePublicDocumentationWorksUnchanged) {
   Headset headset(work.path() / "device");
   ASSERT_GT(headset.port, 0);
   const std::string script = std::string(PLUMB_SOURCE_DIR) + "/tests/app/wdp_curl_client.sh";
-  for (const std::string& url : {headset.url(), "http://127.0.0.1:" + std::to_string(headset.httpPort)}) {
-    const Result r = run("bash " + script + " " + url + " coordinator s3cret " + work.file("curl-" + std::to_string(url.size())), work);
+  for (const std::string& url :
+       {headset.url(), "http://127.0.0.1:" + std::to_string(headset.httpPort)}) {
+    const Result r = run("bash " + script + " " + url + " coordinator s3cret " +
+                             work.file("curl-" + std::to_string(url.size())),
+                         work);
     EXPECT_EQ(r.status, 0) << url << "\n" << r.out << r.err;
     EXPECT_NE(r.out.find("all WDP calls behaved as documented"), std::string::npos) << r.out;
   }

@@ -58,11 +58,13 @@ SessionManifest parseSessionManifest(const std::string& bytes, const std::string
       // A name from the network: no absolute paths, no way up.
       if (file.name.empty() || file.name[0] == '/' || file.name.find("..") != std::string::npos ||
           file.name.find('\\') != std::string::npos || file.name.find(':') != std::string::npos)
-        throw Error(ErrorCode::FileUnreadable, label, "a file name that leaves the session: " + file.name);
+        throw Error(ErrorCode::FileUnreadable, label,
+                    "a file name that leaves the session: " + file.name);
       manifest.files.push_back(std::move(file));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorCode::FileUnreadable, label, std::string("not a session manifest: ") + e.what());
+    throw Error(ErrorCode::FileUnreadable, label,
+                std::string("not a session manifest: ") + e.what());
   }
   return manifest;
 }

@@ -24,9 +24,11 @@ TEST(LocalStatePath, AcceptsFoldersAndFilesInsideLocalState) {
   folder = confineFolder(root, "localstate/packs/", why);
   ASSERT_TRUE(folder) << why;
   EXPECT_EQ(folder->path, root / "LocalState" / "packs");
-  auto file = confineFile(root, "\\LocalState\\sessions\\2026-12-16-101500", "plumb-session.log", why);
+  auto file =
+      confineFile(root, "\\LocalState\\sessions\\2026-12-16-101500", "plumb-session.log", why);
   ASSERT_TRUE(file) << why;
-  EXPECT_EQ(file->path, root / "LocalState" / "sessions" / "2026-12-16-101500" / "plumb-session.log");
+  EXPECT_EQ(file->path,
+            root / "LocalState" / "sessions" / "2026-12-16-101500" / "plumb-session.log");
 }
 
 TEST(LocalStatePath, RefusesEveryWayOut) {
@@ -54,7 +56,8 @@ TEST(LocalStatePath, RefusesPathsThroughLinks) {
   std::filesystem::create_directories(root / "LocalState" / "packs");
   std::filesystem::create_directories(dir.path() / "outside");
   std::filesystem::create_directory_symlink(dir.path() / "outside", root / "LocalState" / "link");
-  std::filesystem::create_symlink(dir.path() / "outside" / "f", root / "LocalState" / "packs" / "f");
+  std::filesystem::create_symlink(dir.path() / "outside" / "f",
+                                  root / "LocalState" / "packs" / "f");
   std::string why;
   EXPECT_FALSE(confineFolder(root, "\\LocalState\\link", why));
   EXPECT_FALSE(confineFile(root, "\\LocalState\\link", "x", why));
