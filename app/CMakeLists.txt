@@ -87,3 +87,44 @@ target_compile_definitions(plumb PRIVATE
 
 plumb_set_warnings(plumb)
 install(TARGETS plumb RUNTIME DESTINATION bin)
+
+# plumb-studio: the desktop application (Qt Widgets + VTK). Its code is a library so that the
+# GUI tests drive the real main window.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets LinguistTools)
+find_package(VTK 9 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingAnnotation
+             RenderingFreeType InteractionStyle FiltersGeneral CommonCore CommonDataModel
+             IOImage)
+set(PLUMB_TRANSLATIONS
+  ${PROJECT_SOURCE_DIR}/translations/plumb_es.ts
+  ${PROJECT_SOURCE_DIR}/translations/plumb_de.ts)
+set_source_files_properties(${PLUMB_TRANSLATIONS} PROPERTIES OUTPUT_LOCATION
+                            ${CMAKE_CURRENT_BINARY_DIR}/translations)
+qt5_add_translation(PLUMB_QM_FILES ${PLUMB_TRANSLATIONS})
+set(PLUMB_QM_QRC ${CMAKE_CURRENT_BINARY_DIR}/translations.qrc)
+file(WRITE ${PLUMB_QM_QRC} "<RCC><qresource prefix=\"/\">\n")
+foreach(qm plumb_es.qm plumb_de.qm)
+  file(APPEND ${PLUMB_QM_QRC} "  <file>translations/${qm}</file>\n")
+endforeach()
+file(APPEND ${PLUMB_QM_QRC} "</qresource></RCC>\n")
+set_source_files_properties(${PLUMB_QM_QRC} PROPERTIES OBJECT_DEPENDS "${PLUMB_QM_FILES}")
+qt5_add_resources(PLUMB_STUDIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/plumb.qrc ${PLUMB_QM_QRC})
+
+add_library(plumb_studio STATIC
+  studio/BackgroundTask.cpp
+  studio/Dialogs.cpp
+  studio/MainWindow.cpp
+  studio/Panels.cpp
+  studio/SceneView.cpp
+  ${PLUMB_STUDIO_RESOURCES}
+)
+set_target_properties(plumb_studio PROPERTIES AUTOMOC ON)
+target_link_libraries(plumb_studio PUBLIC plumb_report plumb_device Qt5::Widgets ${VTK_LIBRARIES})
+plumb_set_warnings(plumb_studio)
+vtk_module_autoinit(TARGETS plumb_studio MODULES ${VTK_LIBRARIES})
+add_executable(plumb-studio studio/main.cpp)
+target_link_libraries(plumb-studio PRIVATE plumb_studio)
+plumb_set_warnings(plumb-studio)
+install(TARGETS plumb-studio RUNTIME DESTINATION bin)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/plumb-studio.desktop DESTINATION share/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/plumb.svg
+        DESTINATION share/icons/hicolor/scalable/apps RENAME plumb-studio.svg)

@@ -94,22 +94,12 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
   out.registrationUncertainty = review.registration;
   for (const Vec3f& v : viewpoints) out.sensorCentre += v;
   if (!viewpoints.empty()) out.sensorCentre /= float(viewpoints.size());
-  if (!request.plyPath.isEmpty()) {
-    std::vector<Vec3f> kept;
-    std::vector<float> deviation;
-    std::vector<std::uint32_t> element;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (review.points[i].element == kNoElement) continue;
-      kept.push_back(points[i]);
-      deviation.push_back(review.points[i].signedM);
-      element.push_back(review.points[i].element);
-    }
-    exportDeviationPly(
-        request.plyPath.toStdString(), kept, deviation, element, out.model.origin,
-        "Plumb deviation of session " + request.registration.sessionFolder.toStdString());
-  }
   out.points = std::move(points);
   out.deviations = std::move(review.points);
+  if (!request.plyPath.isEmpty())
+    writeReviewPly(
+        request.plyPath.toStdString(), out,
+        "Plumb deviation of session " + request.registration.sessionFolder.toStdString());
 
   QJsonObject byStatus;
   QJsonArray flagged, elements;
@@ -181,6 +171,20 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
 
 bool inView(const ElementReview& r) {
   return r.status != ElementStatus::NotObserved || r.expectedRays > 0 || r.visibleAreaM2 > 0;
+}
+
+void writeReviewPly(const std::string& path, const ReviewOutcome& review,
+                    const std::string& comment) {
+  std::vector<Vec3f> kept;
+  std::vector<float> deviation;
+  std::vector<std::uint32_t> element;
+  for (std::size_t i = 0; i < review.points.size(); ++i) {
+    if (review.deviations[i].element == kNoElement) continue;
+    kept.push_back(review.points[i]);
+    deviation.push_back(review.deviations[i].signedM);
+    element.push_back(review.deviations[i].element);
+  }
+  exportDeviationPly(path, kept, deviation, element, review.model.origin, comment);
 }
 
 std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements,

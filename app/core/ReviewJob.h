@@ -42,6 +42,10 @@ struct ReviewOutcome {
 /// (summary "recorded": the difference and whether it agrees).
 ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress);
 
+/// The deviation points that belong to an element as a PLY (see exportDeviationPly).
+void writeReviewPly(const std::string& path, const ReviewOutcome& review,
+                    const std::string& comment);
+
 /// One row per element in view: GlobalId, type, name, storey, every figure with its unit in
 /// the header, status.
 std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements,

@@ -6,3 +6,21 @@ plumb_test(app_service_path_test unit SOURCES service/LocalStatePathTest.cpp LIB
 plumb_test(app_device_link_test integration SOURCES DeviceLinkTest.cpp LIBS plumb_device)
 add_dependencies(app_device_link_test plumb plumb-headset)
 target_compile_definitions(app_device_link_test PRIVATE PLUMB_HEADSET="$<TARGET_FILE:plumb-headset>")
+
+# Plumb Studio's GUI tests: the real main window under Xvfb (VTK cannot render on Qt's
+# offscreen platform). Screenshots go to test-artifacts/studio in the build folder.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+add_executable(app_studio_test studio/StudioTest.cpp)
+set_target_properties(app_studio_test PROPERTIES AUTOMOC ON)
+target_link_libraries(app_studio_test PRIVATE plumb_studio Qt5::Test)
+target_compile_definitions(app_studio_test PRIVATE
+  PLUMB_CLI="$<TARGET_FILE:plumb>"
+  PLUMB_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-artifacts/studio")
+plumb_set_warnings(app_studio_test)
+add_dependencies(app_studio_test plumb)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME app_studio_test
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:app_studio_test>)
+set_tests_properties(app_studio_test PROPERTIES LABELS gui TIMEOUT 900)
+add_test(NAME app_translations_test COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-translations.sh)
+set_tests_properties(app_translations_test PROPERTIES LABELS unit)

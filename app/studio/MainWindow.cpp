@@ -1,0 +1,431 @@
+#include "studio/MainWindow.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSortFilterProxyModel>
+#include <QStatusBar>
+
+#include "desktop/import/ModelImporter.h"
+#include "headset/common/AtomicFile.h"
+#include "headset/pack/PackReader.h"
+#include "report/ReviewReport.h"
+#include "studio/BackgroundTask.h"
+#include "studio/Panels.h"
+#include "studio/SceneView.h"
+
+// Resources compiled into the static studio library are registered by hand.
+static void initStudioResources() {
+  Q_INIT_RESOURCE(plumb);
+  Q_INIT_RESOURCE(translations);
+}
+
+namespace plumb::studio {
+MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
+    : QMainWindow(parent),
+      dialogs_(std::move(dialogs)),
+      scene_(new SceneView(this)),
+      tree_(new ModelTreePanel(this)),
+      pack_(new PackPanel(this)),
+      review_(new ReviewPanel(this)),
+      status_(new QLabel(tr("Open a model to start (File > Open Model)."), this)),
+      progress_(new QProgressBar(this)) {
+  initStudioResources();
+  setWindowTitle(tr("Plumb Studio"));
+  setWindowIcon(QIcon(QStringLiteral(":/icons/plumb.svg")));
+  setCentralWidget(scene_);
+  const auto dock = [this](QWidget* panel, const QString& title, const char* name,
+                           Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(QString::fromLatin1(name));
+    d->setWidget(panel);
+    addDockWidget(area, d);
+    return d;
+  };
+  QDockWidget* treeDock = dock(tree_, tr("Model"), "modelDock", Qt::LeftDockWidgetArea);
+  QDockWidget* packDock = dock(pack_, tr("Pack"), "packDock", Qt::RightDockWidgetArea);
+  QDockWidget* reviewDock = dock(review_, tr("Review"), "reviewDock", Qt::BottomDockWidgetArea);
+  // Long texts must not resize anything (which would render the 3D view again).
+  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(220);
+  progress_->hide();
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  createActions();
+  QMenu* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"));
+  for (QDockWidget* d : {treeDock, packDock, reviewDock}) view->addAction(d->toggleViewAction());
+
+  connect(tree_, &ModelTreePanel::elementSelected, this, &MainWindow::selectElement);
+  connect(scene_, &SceneView::elementPicked, this, [this](int e) {
+    tree_->selectElement(e);
+    scene_->highlightElement(e);
+  });
+  connect(review_, &ReviewPanel::elementActivated, this, [this](int e) {
+    tree_->selectElement(e);
+    scene_->flyToElement(e);
+  });
+  connect(pack_, &PackPanel::buildRequested, this, [this] {
+    const QString path =
+        dialogs_->saveFileName(this, tr("Save pack as"), tr("Plumb packs (*.plumbpack)"));
+    if (!path.isEmpty()) buildPack(path);
+  });
+  connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
+
+  QSettings settings;
+  resize(1400, 900);
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
+    resizeDocks({reviewDock}, {320}, Qt::Vertical);
+    resizeDocks({treeDock, packDock}, {280, 340}, Qt::Horizontal);
+  }
+  updateActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  openModel_ = file->addAction(tr("Open &Model..."), this, [this] {
+    const QString path = dialogs_->openFileName(
+        this, tr("Open a building model"),
+        tr("Building models (*.ifc *.glb *.gltf *.fbx *.obj *.dae *.world);;All files (*)"));
+    if (!path.isEmpty()) openModel(path);
+  });
+  openModel_->setShortcut(QKeySequence::Open);
+  openPack_ = file->addAction(tr("Open &Pack..."), this, [this] {
+    const QString path =
+        dialogs_->openFileName(this, tr("Open a pack"), tr("Plumb packs (*.plumbpack)"));
+    if (!path.isEmpty()) openPack(path);
+  });
+  openSession_ = file->addAction(tr("Open &Session..."), this, [this] {
+    const QString folder = dialogs_->existingFolder(this, tr("Open a recorded session"));
+    if (!folder.isEmpty()) openSession(folder);
+  });
+  openSession_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  file->addSeparator();
+  exportReport_ = file->addAction(tr("&Export Report..."), this, [this] {
+    const QString path = dialogs_->saveFileName(
+        this, tr("Export the review"),
+        tr("PDF report (*.pdf);;Element table (*.csv);;BCF 2.1 (*.bcf);;BCF 3.0 (*.bcfzip);;"
+           "Deviation points (*.ply)"));
+    if (!path.isEmpty()) exportReport(path);
+  });
+  exportReport_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(tr("&Find Element"), this, [this] { tree_->searchField()->setFocus(); })
+      ->setShortcut(QKeySequence::Find);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->setObjectName(QStringLiteral("viewMenu"));
+  view->addAction(tr("&Reset Camera"), this, [this] { scene_->resetCamera(); })
+      ->setShortcut(QKeySequence(Qt::Key_Home));
+  view->addAction(tr("&Hide Points"), this, [this] { scene_->clearOverlay(); });
+  view->addSeparator();
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  buildPack_ = tools->addAction(tr("&Build Pack..."), pack_, &PackPanel::buildRequested);
+  buildPack_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
+  cancel_ = tools->addAction(tr("&Cancel Task"), this, [this] {
+    if (task_) task_->cancel();
+  });
+  cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
+  QMenu* language = tools->addMenu(tr("&Language"));
+  auto* languages = new QActionGroup(this);
+  const QString current =
+      QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString();
+  for (const auto& [code, name] : std::vector<std::pair<QString, QString>>{
+           {QStringLiteral("en"), QStringLiteral("English")},
+           {QStringLiteral("es"), QStringLiteral("Español")},
+           {QStringLiteral("de"), QStringLiteral("Deutsch")}}) {
+    QAction* a = language->addAction(name);
+    a->setCheckable(true);
+    a->setChecked(code == current);
+    languages->addAction(a);
+    connect(a, &QAction::triggered, this, [this, code = code] {
+      QSettings().setValue(QStringLiteral("language"), code);
+      status_->setText(tr("The language changes when Plumb Studio starts again."));
+    });
+  }
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
+}
+
+void MainWindow::about() {
+  QMessageBox::about(
+      this, tr("About Plumb Studio"),
+      tr("<h3>Plumb Studio %1</h3><p>Prepares construction sites for mixed reality and reviews "
+         "what a HoloLens 2 recorded against the building model.</p><p>Qt %2, VTK 9.</p>")
+          .arg(QStringLiteral(PLUMB_VERSION_STRING), QString::fromLatin1(qVersion())));
+}
+
+bool MainWindow::busy() const {
+  return task_ != nullptr;
+}
+
+void MainWindow::runTask(const QString& what, std::function<void(const Progress&)> work,
+                         std::function<void()> done) {
+  if (task_) {
+    dialogs_->error(this, tr("Busy"),
+                    tr("Wait for %1 to finish, or cancel it (Esc).").arg(taskName_));
+    return;
+  }
+  taskName_ = what;
+  task_ = new BackgroundTask(std::move(work), this);
+  status_->setText(what + QStringLiteral("..."));
+  progress_->setValue(0);
+  progress_->show();
+  pack_->setRunning(true);
+  updateActions();
+  connect(task_, &BackgroundTask::progressed, this, [this](const QString& stage, double fraction) {
+    status_->setText(taskName_ + QStringLiteral(": ") + stage);
+    progress_->setValue(int(fraction * 1000));
+    pack_->setProgress(stage, fraction);
+  });
+  connect(task_, &BackgroundTask::finished, this,
+          [this, what, done = std::move(done)](const QString& error, bool cancelled) {
+            task_->deleteLater();
+            task_ = nullptr;
+            progress_->hide();
+            pack_->setRunning(false);
+            pack_->setProgress(QString(), 0);
+            if (cancelled) {
+              status_->setText(tr("%1: cancelled, nothing was written.").arg(what));
+            } else if (!error.isEmpty()) {
+              status_->setText(tr("%1 failed.").arg(what));
+              dialogs_->error(this, tr("%1 failed").arg(what), error);
+            } else {
+              done();
+            }
+            updateActions();
+            emit taskFinished(what, cancelled ? tr("cancelled") : error);
+          });
+  task_->start();
+}
+
+void MainWindow::updateActions() {
+  const bool idle = task_ == nullptr;
+  openModel_->setEnabled(idle);
+  openPack_->setEnabled(idle);
+  buildPack_->setEnabled(idle && model_ != nullptr);
+  pack_->buildButton()->setEnabled(idle && model_ != nullptr);
+  openSession_->setEnabled(idle && model_ && !packPath_.isEmpty());
+  exportReport_->setEnabled(idle && reviewed_ != nullptr);
+  cancel_->setEnabled(!idle);
+}
+
+void MainWindow::selectElement(int element) {
+  scene_->highlightElement(element);
+  if (model_ && element >= 0 && std::size_t(element) < model_->elements.size()) {
+    const ModelElement& e = model_->elements[std::size_t(element)];
+    status_->setText(QStringLiteral("%1  %2  %3")
+                         .arg(QString::fromStdString(e.type), QString::fromStdString(e.name),
+                              QString::fromStdString(e.globalId)));
+  }
+}
+
+void MainWindow::openModel(const QString& path) {
+  auto result = std::make_shared<Model>();
+  const std::string file = path.toStdString();
+  runTask(
+      tr("Opening %1").arg(QFileInfo(path).fileName()),
+      [result, file](const Progress& progress) {
+        *result = importModel(file, ImportOptions{}, progress);
+      },
+      [this, result, path] {
+        model_ = result;
+        modelPath_ = path;
+        reviewed_.reset();
+        scene_->showModel(model_);
+        tree_->showModel(*model_);
+        status_->setText(tr("%1: %2 elements, %3 triangles.")
+                             .arg(QFileInfo(path).fileName())
+                             .arg(model_->elements.size())
+                             .arg(model_->mesh.triangles.size()));
+        if (!pendingSession_.isEmpty()) {
+          const QString session = pendingSession_;
+          pendingSession_.clear();
+          QMetaObject::invokeMethod(
+              this, [this, session] { openSession(session); }, Qt::QueuedConnection);
+        }
+      });
+}
+
+void MainWindow::openPack(const QString& path) {
+  auto pack = std::make_shared<Pack>();
+  const std::string file = path.toStdString();
+  runTask(
+      tr("Reading the pack %1").arg(QFileInfo(path).fileName()),
+      [pack, file](const Progress&) { *pack = readPackFile(file); },
+      [this, pack, path] {
+        packPath_ = path;
+        pack_->setSummary(tr("%1: %2 workspaces, verified (SHA-256 %3).")
+                              .arg(QFileInfo(path).fileName())
+                              .arg(pack->workspaces.size())
+                              .arg(QString::fromStdString(pack->contentSha256).left(16)));
+      });
+}
+
+void MainWindow::buildPack(const QString& packPath) {
+  if (!model_) return;
+  auto outcome = std::make_shared<PrepareOutcome>();
+  PrepareRequest request;
+  request.modelPath = modelPath_;
+  request.packPath = packPath;
+  try {
+    request.parameters = pack_->parameters();
+  } catch (const Error& e) {
+    dialogs_->error(this, tr("Invalid parameter"), QString::fromStdString(e.detail()));
+    return;
+  }
+  runTask(
+      tr("Building the pack"),
+      [outcome, request](const Progress& progress) { *outcome = runPrepare(request, progress); },
+      [this, outcome, packPath] {
+        packPath_ = packPath;
+        const SitePreparation& prep = outcome->preparation;
+        std::vector<Vec3f> probes;
+        std::vector<int> workspace;
+        for (std::size_t i = 0; i < prep.probes.positions.size(); ++i) {
+          if (prep.workspaceOfProbe[i] < 0) continue;
+          probes.push_back(prep.probes.positions[i]);
+          workspace.push_back(prep.workspaceOfProbe[i]);
+        }
+        scene_->showProbes(probes, workspace);
+        std::size_t base = 0, fine = 0, coarse = 0;
+        for (const PackWorkspace& w : prep.pack.workspaces) {
+          base += w.levels[0].points.size();
+          fine += w.levels[1].points.size();
+          coarse += w.levels[2].points.size();
+        }
+        pack_->setSummary(tr("%1 workspaces; points base %2, fine %3, coarse %4; %5 MB, "
+                             "built in %6 s.")
+                              .arg(prep.pack.workspaces.size())
+                              .arg(base)
+                              .arg(fine)
+                              .arg(coarse)
+                              .arg(double(outcome->packBytes) / 1e6, 0, 'f', 1)
+                              .arg(outcome->totalSeconds, 0, 'f', 1));
+        status_->setText(tr("Pack written to %1.").arg(packPath));
+      });
+}
+
+void MainWindow::openSession(const QString& folder) {
+  if (!model_ || packPath_.isEmpty()) {
+    dialogs_->error(this, tr("Open a session"),
+                    tr("A review needs the model and its pack: open or build the pack first."));
+    return;
+  }
+  auto outcome = std::make_shared<ReviewOutcome>();
+  ReviewRequest request;
+  request.modelPath = modelPath_;
+  request.registration.packPath = packPath_;
+  request.registration.sessionFolder = folder;
+  try {
+    request.review.tolerances = tolerancePreset(review_->tolerancePreset().toStdString());
+  } catch (const Error& e) {
+    dialogs_->error(this, tr("Tolerances"), QString::fromStdString(e.detail()));
+    return;
+  }
+  runTask(
+      tr("Reviewing %1").arg(QFileInfo(folder).fileName()),
+      [outcome, request](const Progress& progress) { *outcome = runReview(request, progress); },
+      [this, outcome, folder] {
+        reviewed_ = outcome;
+        sessionFolder_ = folder;
+        std::vector<float> signedM(outcome->deviations.size());
+        for (std::size_t i = 0; i < signedM.size(); ++i)
+          signedM[i] = outcome->deviations[i].signedM;
+        scene_->showDeviations(outcome->points, signedM, 0.05);
+        const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
+        review_->showReview(
+            outcome->model, outcome->elements,
+            tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
+               "uncertainty %5 mm.")
+                .arg(r.value(QStringLiteral("workspaceName")).toString())
+                .arg(r.value(QStringLiteral("fitness")).toDouble(), 0, 'f', 3)
+                .arg(r.value(QStringLiteral("inlierRmse")).toDouble() * 1000, 0, 'f', 1)
+                .arg(r.value(QStringLiteral("margin")).toDouble(), 0, 'f', 3)
+                .arg(outcome->summary.value(QStringLiteral("registrationUncertainty"))
+                             .toObject()
+                             .value(QStringLiteral("translationSigmaM"))
+                             .toDouble() *
+                         1000,
+                     0, 'f', 1));
+        status_->setText(tr("Session %1 reviewed: %2 elements in view.")
+                             .arg(QFileInfo(folder).fileName())
+                             .arg(review_->rows()->rowCount()));
+      });
+}
+
+void MainWindow::exportReport(const QString& path) {
+  if (!reviewed_) return;
+  const auto review = reviewed_;
+  ReviewReportOptions options;
+  options.modelPath = modelPath_.toStdString();
+  options.sessionFolder = sessionFolder_.toStdString();
+  options.author =
+      qEnvironmentVariable("PLUMB_AUTHOR", QStringLiteral("coordinator@example.com")).toStdString();
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  const std::string file = path.toStdString();
+  ReviewOptions tolerances;
+  runTask(
+      tr("Exporting %1").arg(QFileInfo(path).fileName()),
+      [review, options, suffix, file, tolerances](const Progress&) {
+        if (suffix == QLatin1String("csv"))
+          writeFileAtomically(file, elementReviewCsv(review->model, review->elements, tolerances));
+        else if (suffix == QLatin1String("bcf"))
+          writeReviewBcf(file, *review, options, BcfVersion::V2_1);
+        else if (suffix == QLatin1String("bcfzip"))
+          writeReviewBcf(file, *review, options, BcfVersion::V3_0);
+        else if (suffix == QLatin1String("ply"))
+          writeReviewPly(file, *review, "Plumb deviation, exported by Plumb Studio");
+        else
+          writeReviewPdf(file, *review, options);
+      },
+      [this, path] { status_->setText(tr("Exported %1.").arg(path)); });
+}
+
+void MainWindow::openDemo(const QString& folder) {
+  const QDir dir(folder);
+  const QString model = dir.filePath(QStringLiteral("site/model.glb"));
+  const QString pack = dir.filePath(QStringLiteral("site.plumbpack"));
+  const QString session = dir.filePath(QStringLiteral("session"));
+  if (!QFileInfo::exists(model) || !QFileInfo::exists(pack) || !QFileInfo::exists(session)) {
+    dialogs_->error(this, tr("Demo"),
+                    tr("The sample site is not in %1 yet. Run 'plumb demo -o %1' first (it "
+                       "generates the site, its pack and a recorded session).")
+                        .arg(folder));
+    return;
+  }
+  packPath_ = pack;
+  pendingSession_ = session;
+  openModel(model);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (task_) task_->cancel();
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  event->accept();
+}
+
+}  // namespace plumb::studio

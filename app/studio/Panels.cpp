@@ -1,0 +1,245 @@
+#include "studio/Panels.h"
+
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSortFilterProxyModel>
+#include <QStandardItemModel>
+#include <QTableView>
+#include <QTreeView>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "core/ParameterCatalog.h"
+#include "core/ReviewJob.h"
+
+namespace plumb::studio {
+namespace {
+
+constexpr int kElementRole = Qt::UserRole + 1;
+constexpr int kSortRole = Qt::UserRole + 2;
+
+QString text(const std::string& s, const QString& fallback) {
+  return s.empty() ? fallback : QString::fromStdString(s);
+}
+
+}  // namespace
+
+ModelTreePanel::ModelTreePanel(QWidget* parent)
+    : QWidget(parent),
+      search_(new QLineEdit(this)),
+      tree_(new QTreeView(this)),
+      items_(new QStandardItemModel(this)),
+      filter_(new QSortFilterProxyModel(this)) {
+  search_->setPlaceholderText(tr("Search elements (name, type, GlobalId)"));
+  search_->setClearButtonEnabled(true);
+  filter_->setSourceModel(items_);
+  filter_->setRecursiveFilteringEnabled(true);
+  filter_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+  filter_->setFilterKeyColumn(-1);
+  tree_->setModel(filter_);
+  tree_->setHeaderHidden(false);
+  tree_->setUniformRowHeights(true);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(search_);
+  layout->addWidget(tree_);
+  connect(search_, &QLineEdit::textChanged, filter_, &QSortFilterProxyModel::setFilterFixedString);
+  connect(tree_->selectionModel(), &QItemSelectionModel::currentChanged, this,
+          [this](const QModelIndex& current) {
+            const QVariant e = current.siblingAtColumn(0).data(kElementRole);
+            if (e.isValid()) emit elementSelected(e.toInt());
+          });
+}
+
+void ModelTreePanel::showModel(const Model& model) {
+  items_->clear();
+  itemOfElement_.clear();
+  items_->setHorizontalHeaderLabels({tr("Element"), tr("GlobalId")});
+  std::map<QString, QStandardItem*> storeys;
+  std::map<std::pair<QString, QString>, QStandardItem*> types;
+  for (std::size_t e = 0; e < model.elements.size(); ++e) {
+    const ModelElement& element = model.elements[e];
+    const QString storey = text(element.storey, tr("(no storey)"));
+    const QString type = text(element.type, tr("(no type)"));
+    QStandardItem*& s = storeys[storey];
+    if (!s) {
+      s = new QStandardItem(storey);
+      items_->appendRow({s, new QStandardItem});
+    }
+    QStandardItem*& t = types[{storey, type}];
+    if (!t) {
+      t = new QStandardItem(type);
+      s->appendRow({t, new QStandardItem});
+    }
+    auto* item = new QStandardItem(text(element.name, tr("(unnamed)")));
+    item->setData(int(e), kElementRole);
+    t->appendRow({item, new QStandardItem(QString::fromStdString(element.globalId))});
+    itemOfElement_[int(e)] = item;
+  }
+  tree_->expandToDepth(0);
+  tree_->resizeColumnToContents(0);
+}
+
+void ModelTreePanel::selectElement(int element) {
+  const auto it = itemOfElement_.find(element);
+  if (it == itemOfElement_.end()) return;
+  const QModelIndex index = filter_->mapFromSource(it->second->index());
+  if (!index.isValid()) return;
+  tree_->setCurrentIndex(index);
+  tree_->scrollTo(index);
+}
+
+int ModelTreePanel::selectedElement() const {
+  const QVariant e = tree_->currentIndex().siblingAtColumn(0).data(kElementRole);
+  return e.isValid() ? e.toInt() : -1;
+}
+
+PackPanel::PackPanel(QWidget* parent)
+    : QWidget(parent),
+      build_(new QPushButton(tr("Build pack..."), this)),
+      cancel_(new QPushButton(tr("Cancel"), this)),
+      bar_(new QProgressBar(this)),
+      stage_(new QLabel(this)),
+      summary_(new QLabel(this)) {
+  auto* form = new QFormLayout;
+  const PackParameters defaults;
+  for (const ParameterSpec& spec : packParameterSpecs()) {
+    auto* field = new QDoubleSpinBox(this);
+    const bool whole = spec.integer || spec.count;
+    field->setDecimals(whole ? 0 : 3);
+    field->setRange(spec.minimum, spec.maximum);
+    field->setSingleStep(whole ? 1 : 0.025);
+    field->setValue(parameterValue(defaults, spec));
+    if (*spec.unit) field->setSuffix(QStringLiteral(" ") + QString::fromUtf8(spec.unit));
+    field->setToolTip(QCoreApplication::translate("ParameterCatalog", spec.description));
+    form->addRow(QString::fromLatin1(spec.option), field);
+    fields_[QString::fromLatin1(spec.option)] = field;
+  }
+  build_->setToolTip(tr("Prepare the pack with these parameters (Ctrl+B)"));
+  cancel_->setEnabled(false);
+  bar_->setRange(0, 1000);
+  bar_->setValue(0);
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  stage_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  // The parameters scroll; the buttons, progress and summary stay in view.
+  auto* parameters = new QWidget;
+  parameters->setLayout(form);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(parameters);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(scroll, 1);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(build_);
+  buttons->addWidget(cancel_);
+  layout->addLayout(buttons);
+  layout->addWidget(bar_);
+  layout->addWidget(stage_);
+  layout->addWidget(summary_);
+  connect(build_, &QPushButton::clicked, this, &PackPanel::buildRequested);
+  connect(cancel_, &QPushButton::clicked, this, &PackPanel::cancelRequested);
+}
+
+PackParameters PackPanel::parameters() const {
+  PackParameters p;
+  for (const ParameterSpec& spec : packParameterSpecs())
+    setParameterValue(p, spec, fields_.at(QString::fromLatin1(spec.option))->value());
+  return p;
+}
+
+QDoubleSpinBox* PackPanel::field(const QString& option) const {
+  const auto it = fields_.find(option);
+  return it == fields_.end() ? nullptr : it->second;
+}
+
+void PackPanel::setRunning(bool running) {
+  build_->setEnabled(!running);
+  cancel_->setEnabled(running);
+  for (auto& [name, field] : fields_) field->setEnabled(!running);
+  if (running) bar_->setValue(0);
+}
+
+void PackPanel::setProgress(const QString& stage, double fraction) {
+  stage_->setText(stage);
+  bar_->setValue(int(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
+}
+
+void PackPanel::setSummary(const QString& text) {
+  summary_->setText(text);
+}
+
+ReviewPanel::ReviewPanel(QWidget* parent)
+    : QWidget(parent),
+      summary_(new QLabel(tr("Open a session to review it (File > Open Session)."), this)),
+      tolerance_(new QComboBox(this)),
+      table_(new QTableView(this)),
+      items_(new QStandardItemModel(this)),
+      rows_(new QSortFilterProxyModel(this)) {
+  summary_->setWordWrap(true);
+  tolerance_->addItem(tr("DIN 18202 (structure)"), QStringLiteral("din18202"));
+  tolerance_->addItem(tr("DIN 18202 (finished surfaces)"), QStringLiteral("din18202-finished"));
+  tolerance_->addItem(tr("DIN 18202 (high requirements)"), QStringLiteral("din18202-high"));
+  tolerance_->setToolTip(tr("Tolerance preset for the next review"));
+  rows_->setSourceModel(items_);
+  rows_->setSortRole(kSortRole);
+  table_->setModel(rows_);
+  table_->setSortingEnabled(true);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->verticalHeader()->hide();
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Tolerances"), tolerance_);
+  layout->addWidget(summary_);
+  layout->addLayout(form);
+  layout->addWidget(table_);
+  connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
+    emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
+  });
+}
+
+void ReviewPanel::showReview(const Model& model, const std::vector<ElementReview>& elements,
+                             const QString& registrationSummary) {
+  summary_->setText(registrationSummary);
+  items_->clear();
+  items_->setHorizontalHeaderLabels({tr("Element"), tr("Type"), tr("Storey"), tr("Status"),
+                                     tr("Median |d| (mm)"), tr("p95 |d| (mm)"),
+                                     tr("Displacement (mm)"), tr("Observed (%)")});
+  for (std::size_t e = 0; e < elements.size() && e < model.elements.size(); ++e) {
+    const ElementReview& r = elements[e];
+    if (!inView(r)) continue;
+    const ModelElement& m = model.elements[e];
+    auto cell = [](const QString& shown, const QVariant& sortBy) {
+      auto* item = new QStandardItem(shown);
+      item->setData(sortBy, kSortRole);
+      return item;
+    };
+    auto number = [&](double v) { return cell(QString::number(v, 'f', 1), v); };
+    auto* name = cell(QString::fromStdString(m.name), QString::fromStdString(m.name));
+    name->setData(int(e), kElementRole);
+    const QString status = QString::fromLatin1(elementStatusName(r.status));
+    items_->appendRow({name, cell(QString::fromStdString(m.type), QString::fromStdString(m.type)),
+                       cell(QString::fromStdString(m.storey), QString::fromStdString(m.storey)),
+                       cell(status, int(r.status)), number(r.figures.medianAbsM * 1000),
+                       number(r.figures.p95AbsM * 1000), number(r.positionDeviationM * 1000),
+                       number(r.observedShare * 100)});
+  }
+  table_->resizeColumnsToContents();
+}
+
+QString ReviewPanel::tolerancePreset() const {
+  return tolerance_->currentData().toString();
+}
+
+}  // namespace plumb::studio

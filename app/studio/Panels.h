@@ -1,0 +1,99 @@
+#pragma once
+// The dock panels of Plumb Studio's main window: the model tree, the pack builder and the
+// review. Each shows state and emits what the user asked for; the main window runs the work
+// (the same app/core functions as the CLI).
+
+#include <QWidget>
+#include <map>
+#include <memory>
+
+#include "desktop/deviation/ElementReview.h"
+#include "desktop/model/Model.h"
+#include "headset/pack/Pack.h"
+
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSortFilterProxyModel;
+class QStandardItem;
+class QStandardItemModel;
+class QTableView;
+class QTreeView;
+class QComboBox;
+
+namespace plumb::studio {
+
+/// Storey, then type, then element, with a search field.
+class ModelTreePanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ModelTreePanel(QWidget* parent = nullptr);
+  void showModel(const Model& model);
+  void selectElement(int element);
+  int selectedElement() const;
+  QLineEdit* searchField() const { return search_; }
+  QTreeView* tree() const { return tree_; }
+
+ signals:
+  void elementSelected(int element);
+
+ private:
+  QLineEdit* search_;
+  QTreeView* tree_;
+  QStandardItemModel* items_;
+  QSortFilterProxyModel* filter_;
+  std::map<int, QStandardItem*> itemOfElement_;
+};
+
+/// Every preparation parameter (from the parameter catalogue), Build and Cancel, progress.
+class PackPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PackPanel(QWidget* parent = nullptr);
+  PackParameters parameters() const;
+  /// The field of a parameter by its CLI option name ("probe").
+  QDoubleSpinBox* field(const QString& option) const;
+  void setRunning(bool running);
+  void setProgress(const QString& stage, double fraction);
+  void setSummary(const QString& text);
+  QPushButton* buildButton() const { return build_; }
+  QPushButton* cancelButton() const { return cancel_; }
+
+ signals:
+  void buildRequested();
+  void cancelRequested();
+
+ private:
+  std::map<QString, QDoubleSpinBox*> fields_;
+  QPushButton* build_;
+  QPushButton* cancel_;
+  QProgressBar* bar_;
+  QLabel* stage_;
+  QLabel* summary_;
+};
+
+/// The registration summary, the tolerance preset, and the element table (sortable).
+class ReviewPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ReviewPanel(QWidget* parent = nullptr);
+  void showReview(const Model& model, const std::vector<ElementReview>& elements,
+                  const QString& registrationSummary);
+  QString tolerancePreset() const;
+  QTableView* table() const { return table_; }
+  QSortFilterProxyModel* rows() const { return rows_; }
+
+ signals:
+  void elementActivated(int element);
+
+ private:
+  QLabel* summary_;
+  QComboBox* tolerance_;
+  QTableView* table_;
+  QStandardItemModel* items_;
+  QSortFilterProxyModel* rows_;
+};
+
+}  // namespace plumb::studio

@@ -1,0 +1,320 @@
+#include "studio/SceneView.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellPicker.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVertexGlyphFilter.h>
+#include <vtkWindowToImageFilter.h>
+#include <QMouseEvent>
+#include <QVBoxLayout>
+
+#include <cstring>
+#include <functional>
+
+#include "report/Snapshot.h"
+
+namespace plumb::studio {
+namespace {
+
+template <typename T>
+using Ptr = vtkSmartPointer<T>;
+
+// A calm colour per element type (walls light, slabs darker, openings warm).
+std::array<unsigned char, 3> typeColour(const std::string& type) {
+  if (type.find("Wall") != std::string::npos) return {215, 215, 210};
+  if (type.find("Slab") != std::string::npos || type.find("Floor") != std::string::npos)
+    return {170, 170, 165};
+  if (type.find("Door") != std::string::npos) return {181, 140, 100};
+  if (type.find("Window") != std::string::npos) return {150, 190, 215};
+  if (type.find("Column") != std::string::npos || type.find("Beam") != std::string::npos)
+    return {190, 180, 160};
+  const std::size_t h = std::hash<std::string>{}(type);
+  return {static_cast<unsigned char>(150 + h % 80), static_cast<unsigned char>(150 + (h >> 8) % 80),
+          static_cast<unsigned char>(150 + (h >> 16) % 80)};
+}
+
+std::array<unsigned char, 3> workspaceColour(int workspace) {
+  if (workspace < 0) return {90, 90, 90};
+  // Golden-angle hues: neighbours differ.
+  const QColor c = QColor::fromHsvF(std::fmod(0.618034 * workspace, 1.0), 0.75, 0.95);
+  return {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+          static_cast<unsigned char>(c.blue())};
+}
+
+Ptr<vtkPolyData> pointCloud(
+    const std::vector<Vec3f>& points,
+    const std::function<std::array<unsigned char, 3>(std::size_t)>& colour) {
+  auto vertices = Ptr<vtkPoints>::New();
+  vertices->SetDataTypeToFloat();
+  vertices->SetNumberOfPoints(vtkIdType(points.size()));
+  auto colours = Ptr<vtkUnsignedCharArray>::New();
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(vtkIdType(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    vertices->SetPoint(vtkIdType(i), points[i].x(), points[i].y(), points[i].z());
+    const auto c = colour(i);
+    colours->SetTypedTuple(vtkIdType(i), c.data());
+  }
+  auto cloud = Ptr<vtkPolyData>::New();
+  cloud->SetPoints(vertices);
+  auto glyphs = Ptr<vtkVertexGlyphFilter>::New();
+  glyphs->SetInputData(cloud);
+  glyphs->Update();
+  Ptr<vtkPolyData> out = glyphs->GetOutput();
+  out->GetPointData()->SetScalars(colours);
+  return out;
+}
+
+}  // namespace
+
+struct SceneView::Impl {
+  QVTKOpenGLNativeWidget* widget = nullptr;
+  Ptr<vtkGenericOpenGLRenderWindow> window = Ptr<vtkGenericOpenGLRenderWindow>::New();
+  Ptr<vtkRenderer> renderer = Ptr<vtkRenderer>::New();
+  Ptr<vtkActor> modelActor, highlightActor, overlayActor;
+  Ptr<vtkScalarBarActor> legend;
+  std::shared_ptr<const Model> model;
+  QPoint pressedAt;
+
+  void render() { window->Render(); }
+
+  Ptr<vtkPolyData> elementMesh(int element, bool onlyElement) const {
+    const TriangleMesh& mesh = model->mesh;
+    auto points = Ptr<vtkPoints>::New();
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(vtkIdType(mesh.vertices.size()));
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+      points->SetPoint(vtkIdType(i), mesh.vertices[i].x(), mesh.vertices[i].y(),
+                       mesh.vertices[i].z());
+    auto triangles = Ptr<vtkCellArray>::New();
+    auto colours = Ptr<vtkUnsignedCharArray>::New();
+    colours->SetNumberOfComponents(3);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const std::uint32_t e = model->triangleElement[t];
+      if (onlyElement && int(e) != element) continue;
+      const vtkIdType ids[3] = {mesh.triangles[t][0], mesh.triangles[t][1], mesh.triangles[t][2]};
+      triangles->InsertNextCell(3, ids);
+      const auto c = e < model->elements.size() ? typeColour(model->elements[e].type)
+                                                : std::array<unsigned char, 3>{200, 200, 200};
+      colours->InsertNextTypedTuple(c.data());
+    }
+    auto poly = Ptr<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(triangles);
+    if (!onlyElement) poly->GetCellData()->SetScalars(colours);
+    return poly;
+  }
+
+  void setOverlay(Ptr<vtkPolyData> cloud, float pointSize) {
+    if (overlayActor) renderer->RemoveActor(overlayActor);
+    overlayActor = nullptr;
+    if (!cloud) return;
+    auto mapper = Ptr<vtkPolyDataMapper>::New();
+    mapper->SetInputData(cloud);
+    overlayActor = Ptr<vtkActor>::New();
+    overlayActor->SetMapper(mapper);
+    overlayActor->GetProperty()->SetPointSize(pointSize);
+    renderer->AddActor(overlayActor);
+  }
+
+  std::array<double, 6> elementBounds(int element) const {
+    std::array<double, 6> b = {1e30, -1e30, 1e30, -1e30, 1e30, -1e30};
+    for (std::size_t t = 0; t < model->mesh.triangles.size(); ++t) {
+      if (int(model->triangleElement[t]) != element) continue;
+      for (std::uint32_t v : model->mesh.triangles[t])
+        for (int k = 0; k < 3; ++k) {
+          b[std::size_t(2 * k)] =
+              std::min(b[std::size_t(2 * k)], double(model->mesh.vertices[v][k]));
+          b[std::size_t(2 * k + 1)] =
+              std::max(b[std::size_t(2 * k + 1)], double(model->mesh.vertices[v][k]));
+        }
+    }
+    return b;
+  }
+};
+
+SceneView::SceneView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  impl_->widget = new QVTKOpenGLNativeWidget(this);
+  impl_->widget->setRenderWindow(impl_->window);
+  impl_->window->AddRenderer(impl_->renderer);
+  impl_->renderer->SetBackground(0.17, 0.19, 0.22);
+  impl_->renderer->SetBackground2(0.32, 0.35, 0.40);
+  impl_->renderer->GradientBackgroundOn();
+  impl_->widget->installEventFilter(this);
+  layout->addWidget(impl_->widget);
+  setMinimumSize(320, 240);
+}
+
+SceneView::~SceneView() = default;
+
+void SceneView::showModel(std::shared_ptr<const Model> model) {
+  impl_->model = std::move(model);
+  if (impl_->modelActor) impl_->renderer->RemoveActor(impl_->modelActor);
+  highlightElement(-1);
+  clearOverlay();
+  auto mapper = Ptr<vtkPolyDataMapper>::New();
+  mapper->SetInputData(impl_->elementMesh(-1, false));
+  mapper->SetScalarModeToUseCellData();
+  impl_->modelActor = Ptr<vtkActor>::New();
+  impl_->modelActor->SetMapper(mapper);
+  impl_->renderer->AddActor(impl_->modelActor);
+  resetCamera();
+}
+
+void SceneView::highlightElement(int element) {
+  if (impl_->highlightActor) impl_->renderer->RemoveActor(impl_->highlightActor);
+  impl_->highlightActor = nullptr;
+  if (impl_->model && element >= 0) {
+    auto mapper = Ptr<vtkPolyDataMapper>::New();
+    mapper->SetInputData(impl_->elementMesh(element, true));
+    mapper->ScalarVisibilityOff();
+    impl_->highlightActor = Ptr<vtkActor>::New();
+    impl_->highlightActor->SetMapper(mapper);
+    impl_->highlightActor->GetProperty()->SetColor(1.0, 0.62, 0.1);
+    impl_->highlightActor->GetProperty()->SetEdgeVisibility(true);
+    impl_->highlightActor->GetProperty()->SetEdgeColor(0.9, 0.35, 0.0);
+    impl_->renderer->AddActor(impl_->highlightActor);
+  }
+  impl_->render();
+}
+
+void SceneView::flyToElement(int element) {
+  if (!impl_->model || element < 0) return;
+  const auto b = impl_->elementBounds(element);
+  if (b[0] > b[1]) return;
+  vtkCamera* camera = impl_->renderer->GetActiveCamera();
+  const double centre[3] = {(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
+  const double size = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1.0});
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0] - 1.2 * size, centre[1] - 1.6 * size, centre[2] + 1.1 * size);
+  camera->SetViewUp(0, 0, 1);
+  impl_->renderer->ResetCameraClippingRange();
+  highlightElement(element);
+}
+
+void SceneView::showProbes(const std::vector<Vec3f>& points, const std::vector<int>& workspace) {
+  highlightElement(-1);  // an opaque highlight would hide the probes behind it
+  if (impl_->legend) impl_->renderer->RemoveViewProp(impl_->legend);
+  impl_->legend = nullptr;
+  impl_->setOverlay(
+      pointCloud(points, [&](std::size_t i) { return workspaceColour(workspace[i]); }), 4);
+  if (impl_->modelActor) impl_->modelActor->GetProperty()->SetOpacity(0.25);
+  impl_->render();
+}
+
+void SceneView::showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
+                               double rangeM) {
+  highlightElement(-1);
+  impl_->setOverlay(pointCloud(points,
+                               [&](std::size_t i) {
+                                 const QColor c = deviationColour(signedM[i], rangeM);
+                                 return std::array<unsigned char, 3>{
+                                     static_cast<unsigned char>(c.red()),
+                                     static_cast<unsigned char>(c.green()),
+                                     static_cast<unsigned char>(c.blue())};
+                               }),
+                    2.5f);
+  if (impl_->modelActor) impl_->modelActor->GetProperty()->SetOpacity(0.35);
+  // The legend uses the same colours as the reports.
+  auto table = Ptr<vtkLookupTable>::New();
+  table->SetNumberOfTableValues(64);
+  table->SetTableRange(-rangeM * 1000, rangeM * 1000);
+  for (int i = 0; i < 64; ++i) {
+    const QColor c = deviationColour((i / 63.0 * 2 - 1) * rangeM, rangeM);
+    table->SetTableValue(i, c.redF(), c.greenF(), c.blueF(), 1.0);
+  }
+  table->Build();
+  if (impl_->legend) impl_->renderer->RemoveViewProp(impl_->legend);
+  impl_->legend = Ptr<vtkScalarBarActor>::New();
+  impl_->legend->SetLookupTable(table);
+  impl_->legend->SetTitle(tr("Deviation (mm)").toUtf8().constData());
+  impl_->legend->SetNumberOfLabels(5);
+  impl_->legend->SetWidth(0.08);
+  impl_->legend->SetHeight(0.5);
+  impl_->legend->SetPosition(0.9, 0.25);
+  impl_->legend->GetTitleTextProperty()->SetFontSize(12);
+  impl_->renderer->AddViewProp(impl_->legend);
+  impl_->render();
+}
+
+void SceneView::clearOverlay() {
+  impl_->setOverlay(nullptr, 1);
+  if (impl_->legend) impl_->renderer->RemoveViewProp(impl_->legend);
+  impl_->legend = nullptr;
+  if (impl_->modelActor) impl_->modelActor->GetProperty()->SetOpacity(1.0);
+  impl_->render();
+}
+
+void SceneView::resetCamera() {
+  vtkCamera* camera = impl_->renderer->GetActiveCamera();
+  camera->SetPosition(-1, -1.3, 1.2);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  impl_->renderer->ResetCamera();
+  impl_->render();
+}
+
+QImage SceneView::snapshot() {
+  impl_->render();
+  auto grab = Ptr<vtkWindowToImageFilter>::New();
+  grab->SetInput(impl_->window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  QImage out(dims[0], dims[1], QImage::Format_RGB888);
+  const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)  // VTK's rows run bottom-up
+    std::memcpy(out.scanLine(dims[1] - 1 - y), pixels + std::size_t(y) * std::size_t(dims[0]) * 3,
+                std::size_t(dims[0]) * 3);
+  return out;
+}
+
+bool SceneView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == impl_->widget && impl_->model) {
+    if (event->type() == QEvent::MouseButtonPress)
+      impl_->pressedAt = static_cast<QMouseEvent*>(event)->pos();
+    if (event->type() == QEvent::MouseButtonRelease) {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (mouse->button() == Qt::LeftButton &&
+          (mouse->pos() - impl_->pressedAt).manhattanLength() < 4) {
+        // A click, not a drag: pick the element under the cursor.
+        auto picker = Ptr<vtkCellPicker>::New();
+        picker->SetTolerance(0.0005);
+        picker->PickFromListOn();
+        picker->AddPickList(impl_->modelActor);
+        const double ratio = impl_->widget->devicePixelRatioF();
+        const int x = int(mouse->pos().x() * ratio);
+        const int y = int((impl_->widget->height() - mouse->pos().y()) * ratio);
+        if (picker->Pick(x, y, 0, impl_->renderer) && picker->GetCellId() >= 0) {
+          const std::size_t triangle = std::size_t(picker->GetCellId());
+          if (triangle < impl_->model->triangleElement.size())
+            emit elementPicked(int(impl_->model->triangleElement[triangle]));
+        }
+      }
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace plumb::studio

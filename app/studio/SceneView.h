@@ -1,0 +1,47 @@
+#pragma once
+// The 3D view of Plumb Studio (VTK in a Qt widget): the model coloured by element type, one
+// element highlighted, and an overlay of points (probes coloured by workspace, or captured
+// points coloured by their deviation, with a colour legend). Picking an element emits its
+// index. VTK stays behind this header.
+
+#include <QImage>
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+#include "desktop/model/Model.h"
+
+namespace plumb::studio {
+
+class SceneView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SceneView(QWidget* parent = nullptr);
+  ~SceneView() override;
+
+  void showModel(std::shared_ptr<const Model> model);
+  /// -1: none.
+  void highlightElement(int element);
+  void flyToElement(int element);
+  /// Points in the model's mesh frame, one colour per workspace.
+  void showProbes(const std::vector<Vec3f>& points, const std::vector<int>& workspace);
+  /// Points in the mesh frame coloured by signed deviation, -range blue .. +range red.
+  void showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
+                      double rangeM);
+  void clearOverlay();
+  void resetCamera();
+  /// What the view shows now, rendered offscreen at the widget's size.
+  QImage snapshot();
+
+ signals:
+  void elementPicked(int element);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace plumb::studio

@@ -1,0 +1,59 @@
+// plumb-studio: Plumb's desktop application (Qt Widgets + VTK).
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QLibraryInfo>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QTranslator>
+
+#include "studio/MainWindow.h"
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName(QStringLiteral("Plumb"));
+  QCoreApplication::setApplicationName(QStringLiteral("Plumb Studio"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(PLUMB_VERSION_STRING));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("Plumb Studio: prepare sites, review sessions."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption demo(QStringLiteral("demo"),
+                                QStringLiteral("Open the sample site that 'plumb demo' wrote (in "
+                                               "the folder given, else plumb-demo), ready to "
+                                               "review."));
+  const QCommandLineOption language(QStringLiteral("language"),
+                                    QStringLiteral("en, es or de (default: the setting)."),
+                                    QStringLiteral("CODE"));
+  parser.addOptions({demo, language});
+  parser.addPositionalArgument(QStringLiteral("MODEL|DIR"),
+                               QStringLiteral("A model to open (with --demo: the demo folder)."));
+  parser.process(app);
+
+  const QString code =
+      parser.isSet(language)
+          ? parser.value(language)
+          : QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString();
+  QTranslator ours, qt;
+  if (code != QLatin1String("en")) {
+    if (ours.load(QStringLiteral(":/translations/plumb_") + code)) app.installTranslator(&ours);
+    if (qt.load(QStringLiteral("qtbase_") + code,
+                QLibraryInfo::location(QLibraryInfo::TranslationsPath)))
+      app.installTranslator(&qt);
+  }
+
+  plumb::studio::MainWindow window(plumb::studio::systemDialogs());
+  window.show();
+  const QStringList models = parser.positionalArguments();
+  if (parser.isSet(demo)) {
+    const QString folder = models.isEmpty() ? QStringLiteral("plumb-demo") : models.first();
+    QTimer::singleShot(0, &window, [&window, folder] { window.openDemo(folder); });
+  } else if (!models.isEmpty())
+    QTimer::singleShot(0, &window, [&window, models] { window.openModel(models.first()); });
+  return app.exec();
+}

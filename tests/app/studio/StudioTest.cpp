@@ -1,0 +1,261 @@
+// Plumb Studio's main window driven as a user would, under Xvfb: open a model, select in the
+// tree and in 3D, change the probe spacing, build a pack (and cancel one), open a recorded
+// session, sort the element table, export the reports, switch the language. Each main view is
+// saved as a screenshot artifact and checked for content; the longest event-loop stall during
+// the pack build and the review is measured and printed.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSortFilterProxyModel>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QTranslator>
+#include <QTreeView>
+#include <deque>
+
+#include "report/Snapshot.h"
+#include "studio/MainWindow.h"
+#include "studio/Panels.h"
+#include "studio/SceneView.h"
+
+namespace {
+
+using plumb::studio::MainWindow;
+
+// Answers the file dialogs in advance and collects error dialogs instead of showing them.
+class PresetDialogs : public plumb::studio::Dialogs {
+ public:
+  std::deque<QString>* next;
+  QStringList* errors;
+  PresetDialogs(std::deque<QString>* n, QStringList* e) : next(n), errors(e) {}
+  QString take() {
+    if (next->empty()) return {};
+    QString s = next->front();
+    next->pop_front();
+    return s;
+  }
+  QString openFileName(QWidget*, const QString&, const QString&) override { return take(); }
+  QString saveFileName(QWidget*, const QString&, const QString&) override { return take(); }
+  QString existingFolder(QWidget*, const QString&) override { return take(); }
+  void error(QWidget*, const QString& title, const QString& text) override {
+    errors->append(title + QStringLiteral(": ") + text);
+  }
+};
+
+// The longest gap between ticks of a 5 ms timer: how long the event loop was blocked.
+class StallMeter : public QObject {
+ public:
+  StallMeter() {
+    connect(&timer_, &QTimer::timeout, this, [this] {
+      if (clock_.isValid()) {
+        const qint64 gap = clock_.restart();
+        longest_ = std::max(longest_, gap);
+      } else {
+        clock_.start();
+      }
+    });
+    timer_.start(5);
+  }
+  qint64 longestMs() const { return longest_; }
+
+ private:
+  QTimer timer_;
+  QElapsedTimer clock_;
+  qint64 longest_ = 0;
+};
+
+// Pixels whose colour lies on the deviation colour scale (saturated; the model is grey).
+int heatmapPixels(const QImage& image) {
+  std::vector<QColor> scale;
+  for (int i = 0; i <= 32; ++i)
+    scale.push_back(plumb::deviationColour((i / 16.0 - 1) * 0.05, 0.05));
+  int count = 0;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2) {
+      const QColor c = image.pixelColor(x, y);
+      if (c.saturation() < 120) continue;
+      for (const QColor& s : scale)
+        if (std::abs(c.red() - s.red()) + std::abs(c.green() - s.green()) +
+                std::abs(c.blue() - s.blue()) <
+            30) {
+          ++count;
+          break;
+        }
+    }
+  return count;
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 3)
+    for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
+  return colours.size();
+}
+
+}  // namespace
+
+class StudioTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir dir_;
+  QString artifacts_ = QStringLiteral(PLUMB_ARTIFACT_DIR);
+  std::deque<QString> answers_;
+  QStringList errors_;
+  std::unique_ptr<MainWindow> window_;
+
+  QString file(const QString& name) const { return QDir(dir_.path()).filePath(name); }
+  bool waitFor(const QString& what, int timeoutMs = 240000) {
+    QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
+    if (!spy.wait(timeoutMs)) return false;
+    const QString error = spy.at(0).at(1).toString();
+    if (!error.isEmpty()) qWarning("%s: %s", qPrintable(what), qPrintable(error));
+    return error.isEmpty();
+  }
+  void screenshot(const QString& name) {
+    QDir().mkpath(artifacts_);
+    QVERIFY(window_->grab().save(QDir(artifacts_).filePath(name + QStringLiteral("-window.png"))));
+    const QImage view = window_->sceneView()->snapshot();
+    QVERIFY(view.save(QDir(artifacts_).filePath(name + QStringLiteral("-3d.png"))));
+    QVERIFY2(distinctColours(view) > 20,
+             qPrintable(name + QStringLiteral(": the 3D view is blank")));
+  }
+  void plumbCli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(PLUMB_CLI), args);
+    QVERIFY(p.waitForFinished(300000));
+    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QStandardPaths::setTestModeEnabled(true);  // settings of its own, not the user's
+    QSettings().clear();
+    plumbCli({QStringLiteral("synth"), QStringLiteral("lab"), QStringLiteral("--rooms"),
+              QStringLiteral("4"), QStringLiteral("--seed"), QStringLiteral("3"),
+              QStringLiteral("-o"), file(QStringLiteral("site"))});
+    window_ = std::make_unique<MainWindow>(std::make_unique<PresetDialogs>(&answers_, &errors_));
+    window_->resize(1400, 900);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+
+  void opensTheModelAndSelectsInTreeAndView() {
+    window_->openModel(file(QStringLiteral("site/model.glb")));
+    QVERIFY(waitFor(QStringLiteral("open model")));
+    auto* tree = window_->modelTree();
+    QVERIFY(tree->tree()->model()->rowCount() > 0);
+    tree->searchField()->setText(QStringLiteral("Wall"));
+    QVERIFY(tree->tree()->model()->rowCount() > 0);
+    tree->searchField()->clear();
+    // Picking in 3D selects in the tree.
+    auto* vtk = window_->sceneView()->findChild<QVTKOpenGLNativeWidget*>();
+    QVERIFY(vtk);
+    const QPoint centre(vtk->width() / 2, vtk->height() / 2);
+    QTest::mousePress(vtk, Qt::LeftButton, Qt::NoModifier, centre);
+    QTest::mouseRelease(vtk, Qt::LeftButton, Qt::NoModifier, centre);
+    QTRY_VERIFY(tree->selectedElement() >= 0);
+    screenshot(QStringLiteral("1-site"));
+  }
+
+  void buildsAPackWithTheChangedProbeSpacing() {
+    QDoubleSpinBox* probe = window_->packPanel()->field(QStringLiteral("probe"));
+    QVERIFY(probe);
+    probe->setValue(0.6);
+    answers_.push_back(file(QStringLiteral("gui.plumbpack")));
+    StallMeter stalls;
+    QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
+    QVERIFY(waitFor(QStringLiteral("build pack")));
+    std::printf("longest event-loop stall while building the pack: %lld ms\n", stalls.longestMs());
+    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QVERIFY(QFileInfo(file(QStringLiteral("gui.plumbpack"))).size() > 0);
+    screenshot(QStringLiteral("2-workspaces"));
+  }
+
+  void cancelsAPackBuildAndWritesNothing() {
+    answers_.push_back(file(QStringLiteral("cancelled.plumbpack")));
+    QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
+    QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
+    QTRY_VERIFY(window_->packPanel()->cancelButton()->isEnabled());
+    QTest::mouseClick(window_->packPanel()->cancelButton(), Qt::LeftButton);
+    QVERIFY(spy.wait(120000));
+    QCOMPARE(spy.at(0).at(1).toString(), QStringLiteral("cancelled"));
+    QVERIFY(!QFileInfo::exists(file(QStringLiteral("cancelled.plumbpack"))));
+    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+  }
+
+  void reviewsARecordedSessionAndExportsTheReports() {
+    plumbCli({QStringLiteral("simulate"), QStringLiteral("--model"),
+              file(QStringLiteral("site/model.glb")), QStringLiteral("--pack"),
+              file(QStringLiteral("gui.plumbpack")), QStringLiteral("--room"), QStringLiteral("1"),
+              QStringLiteral("-o"), file(QStringLiteral("session"))});
+    {
+      StallMeter stalls;
+      window_->openSession(file(QStringLiteral("session")));
+      QVERIFY(waitFor(QStringLiteral("review")));
+      std::printf("longest event-loop stall while reviewing: %lld ms\n", stalls.longestMs());
+    }
+    QTableView* table = window_->reviewPanel()->table();
+    QVERIFY(table->model()->rowCount() > 3);
+    // Sorted by median deviation, largest first, as a click on the header does.
+    table->sortByColumn(4, Qt::DescendingOrder);
+    const auto median = [&](int row) { return table->model()->index(row, 4).data().toDouble(); };
+    for (int row = 1; row < table->model()->rowCount(); ++row)
+      QVERIFY(median(row - 1) >= median(row));
+    // A click on a row flies to the element and selects it in the tree.
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      table->visualRect(table->model()->index(0, 0)).center());
+    QTRY_VERIFY(window_->modelTree()->selectedElement() >= 0);
+    window_->sceneView()->resetCamera();
+    screenshot(QStringLiteral("3-review"));
+    const QImage heatmap = window_->sceneView()->snapshot();
+    const int coloured = heatmapPixels(heatmap);
+    std::printf("review view: %d sampled pixels on the deviation colour scale\n", coloured);
+    QVERIFY2(coloured > 200, "no heatmap colours in the review view");
+
+    for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
+      answers_.push_back(file(QString::fromLatin1(name)));
+      window_->exportReport(file(QString::fromLatin1(name)));
+      QVERIFY(waitFor(QString::fromLatin1(name)));
+      QVERIFY2(QFileInfo(file(QString::fromLatin1(name))).size() > 100, name);
+    }
+    QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
+  }
+
+  void refusesBadInputWithADialogNotACrash() {
+    QFile broken(file(QStringLiteral("broken.glb")));
+    QVERIFY(broken.open(QIODevice::WriteOnly));
+    broken.write("glTF not really");
+    broken.close();
+    window_->openModel(file(QStringLiteral("broken.glb")));
+    QVERIFY(!waitFor(QStringLiteral("broken model")));
+    QVERIFY(!errors_.isEmpty());
+    QVERIFY(errors_.last().contains(QStringLiteral("broken.glb")));
+    errors_.clear();
+  }
+
+  void translationsAreBuiltIn() {
+    for (const char* code : {"es", "de"}) {
+      QTranslator translator;
+      QVERIFY(translator.load(QStringLiteral(":/translations/plumb_") + QString::fromLatin1(code)));
+      const QString file = translator.translate("plumb::studio::MainWindow", "&File");
+      QVERIFY2(!file.isEmpty() && file != QLatin1String("&File"), code);
+    }
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+};
+
+QTEST_MAIN(StudioTest)
+#include "StudioTest.moc"

@@ -1,0 +1,418 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>ParameterCatalog</name>
+    <message>
+        <source>Coarse cell size for the geometry-presence filter</source>
+        <translation>Grobe Zellgröße des Geometrie-Filters</translation>
+    </message>
+    <message>
+        <source>Probe lattice spacing</source>
+        <translation>Abstand des Sondenrasters</translation>
+    </message>
+    <message>
+        <source>Rays cast per probe for the inner shell</source>
+        <translation>Strahlen je Sonde für die Innenhülle</translation>
+    </message>
+    <message>
+        <source>Base voxel size (ICP level)</source>
+        <translation>Basis-Voxelgröße (ICP-Ebene)</translation>
+    </message>
+    <message>
+        <source>Fine voxel size (precision RANSAC level)</source>
+        <translation>Feine Voxelgröße (Präzisions-RANSAC-Ebene)</translation>
+    </message>
+    <message>
+        <source>Coarse voxel size (room search level)</source>
+        <translation>Grobe Voxelgröße (Raumsuch-Ebene)</translation>
+    </message>
+    <message>
+        <source>Normal radius as a multiple of the level&apos;s voxel</source>
+        <translation>Normalenradius als Vielfaches des Voxels der Ebene</translation>
+    </message>
+    <message>
+        <source>Nearest points used for a normal</source>
+        <translation>Nächste Punkte für eine Normale</translation>
+    </message>
+    <message>
+        <source>FPFH radius as a multiple of the level&apos;s voxel</source>
+        <translation>FPFH-Radius als Vielfaches des Voxels der Ebene</translation>
+    </message>
+    <message>
+        <source>Probes closer than this to a surface are dropped</source>
+        <translation>Sonden, die einer Fläche näher sind, werden verworfen</translation>
+    </message>
+    <message>
+        <source>Probes higher above the floor join the room below them</source>
+        <translation>Höhere Sonden über dem Boden gehören zum Raum darunter</translation>
+    </message>
+    <message>
+        <source>Longest probe-to-probe sight line tested</source>
+        <translation>Längste geprüfte Sichtlinie zwischen Sonden</translation>
+    </message>
+    <message>
+        <source>Sight lines sampled per probe</source>
+        <translation>Abgetastete Sichtlinien je Sonde</translation>
+    </message>
+    <message>
+        <source>Share of sight lines seen between two clusters to merge them</source>
+        <translation>Anteil sichtbarer Linien zwischen zwei Gruppen, um sie zu vereinen</translation>
+    </message>
+    <message>
+        <source>Modularity resolution of the room clustering (higher: smaller rooms)</source>
+        <translation>Modularitätsauflösung der Raumgruppierung (höher: kleinere Räume)</translation>
+    </message>
+    <message>
+        <source>Smaller clusters join a neighbour or are dropped</source>
+        <translation>Kleinere Gruppen schließen sich einem Nachbarn an oder werden verworfen</translation>
+    </message>
+    <message>
+        <source>Longest shell ray kept (0 = no limit)</source>
+        <translation>Längster behaltener Hüllstrahl (0 = keine Grenze)</translation>
+    </message>
+    <message>
+        <source>Random seed for ray directions and sight lines</source>
+        <translation>Zufallsstartwert für Strahlrichtungen und Sichtlinien</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::MainWindow</name>
+    <message>
+        <source>Open a model to start (File &gt; Open Model).</source>
+        <translation>Öffnen Sie ein Modell, um zu beginnen (Datei &gt; Modell öffnen).</translation>
+    </message>
+    <message>
+        <source>Plumb Studio</source>
+        <translation>Plumb Studio</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modell</translation>
+    </message>
+    <message>
+        <source>Pack</source>
+        <translation>Paket</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Prüfung</translation>
+    </message>
+    <message>
+        <source>Save pack as</source>
+        <translation>Paket speichern unter</translation>
+    </message>
+    <message>
+        <source>Plumb packs (*.plumbpack)</source>
+        <translation>Plumb-Pakete (*.plumbpack)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>Open &amp;Model...</source>
+        <translation>&amp;Modell öffnen...</translation>
+    </message>
+    <message>
+        <source>Open a building model</source>
+        <translation>Gebäudemodell öffnen</translation>
+    </message>
+    <message>
+        <source>Building models (*.ifc *.glb *.gltf *.fbx *.obj *.dae *.world);;All files (*)</source>
+        <translation>Gebäudemodelle (*.ifc *.glb *.gltf *.fbx *.obj *.dae *.world);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Pack...</source>
+        <translation>&amp;Paket öffnen...</translation>
+    </message>
+    <message>
+        <source>Open a pack</source>
+        <translation>Paket öffnen</translation>
+    </message>
+    <message>
+        <source>Open &amp;Session...</source>
+        <translation>&amp;Sitzung öffnen...</translation>
+    </message>
+    <message>
+        <source>Open a recorded session</source>
+        <translation>Aufgezeichnete Sitzung öffnen</translation>
+    </message>
+    <message>
+        <source>&amp;Export Report...</source>
+        <translation>Bericht &amp;exportieren...</translation>
+    </message>
+    <message>
+        <source>Export the review</source>
+        <translation>Prüfung exportieren</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf);;Element table (*.csv);;BCF 2.1 (*.bcf);;BCF 3.0 (*.bcfzip);;Deviation points (*.ply)</source>
+        <translation>PDF-Bericht (*.pdf);;Bauteiltabelle (*.csv);;BCF 2.1 (*.bcf);;BCF 3.0 (*.bcfzip);;Abweichungspunkte (*.ply)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Find Element</source>
+        <translation>Bauteil &amp;suchen</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Camera</source>
+        <translation>Kamera &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <source>&amp;Hide Points</source>
+        <translation>Punkte &amp;ausblenden</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <source>&amp;Build Pack...</source>
+        <translation>Paket &amp;erstellen...</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel Task</source>
+        <translation>Aufgabe &amp;abbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>The language changes when Plumb Studio starts again.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von Plumb Studio.</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About Plumb Studio</source>
+        <translation>Ü&amp;ber Plumb Studio</translation>
+    </message>
+    <message>
+        <source>About Plumb Studio</source>
+        <translation>Über Plumb Studio</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Qt %2, VTK 9.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Bereitet Baustellen für Mixed Reality vor und prüft, was eine HoloLens 2 aufgezeichnet hat, gegen das Gebäudemodell.&lt;/p&gt;&lt;p&gt;Qt %2, VTK 9.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Busy</source>
+        <translation>Beschäftigt</translation>
+    </message>
+    <message>
+        <source>Wait for %1 to finish, or cancel it (Esc).</source>
+        <translation>Warten Sie, bis %1 fertig ist, oder brechen Sie ab (Esc).</translation>
+    </message>
+    <message>
+        <source>%1: cancelled, nothing was written.</source>
+        <translation>%1: abgebrochen, nichts wurde geschrieben.</translation>
+    </message>
+    <message>
+        <source>%1 failed.</source>
+        <translation>%1 ist fehlgeschlagen.</translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation>%1 fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>Opening %1</source>
+        <translation>Öffne %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 elements, %3 triangles.</source>
+        <translation>%1: %2 Bauteile, %3 Dreiecke.</translation>
+    </message>
+    <message>
+        <source>Reading the pack %1</source>
+        <translation>Lese das Paket %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 workspaces, verified (SHA-256 %3).</source>
+        <translation>%1: %2 Arbeitsbereiche, geprüft (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>Invalid parameter</source>
+        <translation>Ungültiger Parameter</translation>
+    </message>
+    <message>
+        <source>Building the pack</source>
+        <translation>Erstelle das Paket</translation>
+    </message>
+    <message>
+        <source>%1 workspaces; points base %2, fine %3, coarse %4; %5 MB, built in %6 s.</source>
+        <translation>%1 Arbeitsbereiche; Punkte Basis %2, fein %3, grob %4; %5 MB, erstellt in %6 s.</translation>
+    </message>
+    <message>
+        <source>Pack written to %1.</source>
+        <translation>Paket nach %1 geschrieben.</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <source>A review needs the model and its pack: open or build the pack first.</source>
+        <translation>Eine Prüfung braucht das Modell und sein Paket: Öffnen oder erstellen Sie zuerst das Paket.</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Toleranzen</translation>
+    </message>
+    <message>
+        <source>Reviewing %1</source>
+        <translation>Prüfe %1</translation>
+    </message>
+    <message>
+        <source>Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; uncertainty %5 mm.</source>
+        <translation>Registriert in %1: Übereinstimmung %2, RMSE %3 mm, Abstand zum Zweitbesten %4; Unsicherheit %5 mm.</translation>
+    </message>
+    <message>
+        <source>Session %1 reviewed: %2 elements in view.</source>
+        <translation>Sitzung %1 geprüft: %2 Bauteile im Blick.</translation>
+    </message>
+    <message>
+        <source>Exporting %1</source>
+        <translation>Exportiere %1</translation>
+    </message>
+    <message>
+        <source>Exported %1.</source>
+        <translation>%1 exportiert.</translation>
+    </message>
+    <message>
+        <source>Demo</source>
+        <translation>Demo</translation>
+    </message>
+    <message>
+        <source>The sample site is not in %1 yet. Run &apos;plumb demo -o %1&apos; first (it generates the site, its pack and a recorded session).</source>
+        <translation>Die Beispielbaustelle liegt noch nicht in %1. Führen Sie zuerst &apos;plumb demo -o %1&apos; aus (es erzeugt die Baustelle, ihr Paket und eine aufgezeichnete Sitzung).</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::ModelTreePanel</name>
+    <message>
+        <source>Search elements (name, type, GlobalId)</source>
+        <translation>Bauteile suchen (Name, Typ, GlobalId)</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Bauteil</translation>
+    </message>
+    <message>
+        <source>GlobalId</source>
+        <translation>GlobalId</translation>
+    </message>
+    <message>
+        <source>(no storey)</source>
+        <translation>(kein Geschoss)</translation>
+    </message>
+    <message>
+        <source>(no type)</source>
+        <translation>(kein Typ)</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>(ohne Namen)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::PackPanel</name>
+    <message>
+        <source>Build pack...</source>
+        <translation>Paket erstellen...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Prepare the pack with these parameters (Ctrl+B)</source>
+        <translation>Das Paket mit diesen Parametern vorbereiten (Strg+B)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::ReviewPanel</name>
+    <message>
+        <source>Open a session to review it (File &gt; Open Session).</source>
+        <translation>Öffnen Sie eine Sitzung, um sie zu prüfen (Datei &gt; Sitzung öffnen).</translation>
+    </message>
+    <message>
+        <source>DIN 18202 (structure)</source>
+        <translation>DIN 18202 (Rohbau)</translation>
+    </message>
+    <message>
+        <source>DIN 18202 (finished surfaces)</source>
+        <translation>DIN 18202 (fertige Oberflächen)</translation>
+    </message>
+    <message>
+        <source>DIN 18202 (high requirements)</source>
+        <translation>DIN 18202 (erhöhte Anforderungen)</translation>
+    </message>
+    <message>
+        <source>Tolerance preset for the next review</source>
+        <translation>Toleranzvorgabe für die nächste Prüfung</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Toleranzen</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Bauteil</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Typ</translation>
+    </message>
+    <message>
+        <source>Storey</source>
+        <translation>Geschoss</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Median |d| (mm)</source>
+        <translation>Median |d| (mm)</translation>
+    </message>
+    <message>
+        <source>p95 |d| (mm)</source>
+        <translation>p95 |d| (mm)</translation>
+    </message>
+    <message>
+        <source>Displacement (mm)</source>
+        <translation>Versatz (mm)</translation>
+    </message>
+    <message>
+        <source>Observed (%)</source>
+        <translation>Erfasst (%)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::SceneView</name>
+    <message>
+        <source>Deviation (mm)</source>
+        <translation>Abweichung (mm)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,418 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es_ES">
+<context>
+    <name>ParameterCatalog</name>
+    <message>
+        <source>Coarse cell size for the geometry-presence filter</source>
+        <translation>Tamaño de celda gruesa del filtro de presencia de geometría</translation>
+    </message>
+    <message>
+        <source>Probe lattice spacing</source>
+        <translation>Separación de la rejilla de sondas</translation>
+    </message>
+    <message>
+        <source>Rays cast per probe for the inner shell</source>
+        <translation>Rayos lanzados por sonda para la envolvente interior</translation>
+    </message>
+    <message>
+        <source>Base voxel size (ICP level)</source>
+        <translation>Tamaño de vóxel base (nivel ICP)</translation>
+    </message>
+    <message>
+        <source>Fine voxel size (precision RANSAC level)</source>
+        <translation>Tamaño de vóxel fino (nivel RANSAC de precisión)</translation>
+    </message>
+    <message>
+        <source>Coarse voxel size (room search level)</source>
+        <translation>Tamaño de vóxel grueso (nivel de búsqueda de sala)</translation>
+    </message>
+    <message>
+        <source>Normal radius as a multiple of the level&apos;s voxel</source>
+        <translation>Radio de normales como múltiplo del vóxel del nivel</translation>
+    </message>
+    <message>
+        <source>Nearest points used for a normal</source>
+        <translation>Puntos más cercanos usados para una normal</translation>
+    </message>
+    <message>
+        <source>FPFH radius as a multiple of the level&apos;s voxel</source>
+        <translation>Radio FPFH como múltiplo del vóxel del nivel</translation>
+    </message>
+    <message>
+        <source>Probes closer than this to a surface are dropped</source>
+        <translation>Se descartan las sondas más cercanas a una superficie</translation>
+    </message>
+    <message>
+        <source>Probes higher above the floor join the room below them</source>
+        <translation>Las sondas más altas sobre el suelo se unen a la sala de debajo</translation>
+    </message>
+    <message>
+        <source>Longest probe-to-probe sight line tested</source>
+        <translation>Línea de visión más larga probada entre sondas</translation>
+    </message>
+    <message>
+        <source>Sight lines sampled per probe</source>
+        <translation>Líneas de visión muestreadas por sonda</translation>
+    </message>
+    <message>
+        <source>Share of sight lines seen between two clusters to merge them</source>
+        <translation>Proporción de líneas de visión entre dos grupos para unirlos</translation>
+    </message>
+    <message>
+        <source>Modularity resolution of the room clustering (higher: smaller rooms)</source>
+        <translation>Resolución de modularidad del agrupamiento de salas (mayor: salas más pequeñas)</translation>
+    </message>
+    <message>
+        <source>Smaller clusters join a neighbour or are dropped</source>
+        <translation>Los grupos más pequeños se unen a un vecino o se descartan</translation>
+    </message>
+    <message>
+        <source>Longest shell ray kept (0 = no limit)</source>
+        <translation>Rayo de envolvente más largo que se conserva (0 = sin límite)</translation>
+    </message>
+    <message>
+        <source>Random seed for ray directions and sight lines</source>
+        <translation>Semilla aleatoria de direcciones de rayos y líneas de visión</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::MainWindow</name>
+    <message>
+        <source>Open a model to start (File &gt; Open Model).</source>
+        <translation>Abra un modelo para empezar (Archivo &gt; Abrir modelo).</translation>
+    </message>
+    <message>
+        <source>Plumb Studio</source>
+        <translation>Plumb Studio</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Modelo</translation>
+    </message>
+    <message>
+        <source>Pack</source>
+        <translation>Paquete</translation>
+    </message>
+    <message>
+        <source>Review</source>
+        <translation>Revisión</translation>
+    </message>
+    <message>
+        <source>Save pack as</source>
+        <translation>Guardar paquete como</translation>
+    </message>
+    <message>
+        <source>Plumb packs (*.plumbpack)</source>
+        <translation>Paquetes Plumb (*.plumbpack)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Archivo</translation>
+    </message>
+    <message>
+        <source>Open &amp;Model...</source>
+        <translation>Abrir &amp;modelo...</translation>
+    </message>
+    <message>
+        <source>Open a building model</source>
+        <translation>Abrir un modelo de edificio</translation>
+    </message>
+    <message>
+        <source>Building models (*.ifc *.glb *.gltf *.fbx *.obj *.dae *.world);;All files (*)</source>
+        <translation>Modelos de edificio (*.ifc *.glb *.gltf *.fbx *.obj *.dae *.world);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Open &amp;Pack...</source>
+        <translation>Abrir &amp;paquete...</translation>
+    </message>
+    <message>
+        <source>Open a pack</source>
+        <translation>Abrir un paquete</translation>
+    </message>
+    <message>
+        <source>Open &amp;Session...</source>
+        <translation>Abrir &amp;sesión...</translation>
+    </message>
+    <message>
+        <source>Open a recorded session</source>
+        <translation>Abrir una sesión grabada</translation>
+    </message>
+    <message>
+        <source>&amp;Export Report...</source>
+        <translation>&amp;Exportar informe...</translation>
+    </message>
+    <message>
+        <source>Export the review</source>
+        <translation>Exportar la revisión</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf);;Element table (*.csv);;BCF 2.1 (*.bcf);;BCF 3.0 (*.bcfzip);;Deviation points (*.ply)</source>
+        <translation>Informe PDF (*.pdf);;Tabla de elementos (*.csv);;BCF 2.1 (*.bcf);;BCF 3.0 (*.bcfzip);;Puntos de desviación (*.ply)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Salir</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Edición</translation>
+    </message>
+    <message>
+        <source>&amp;Find Element</source>
+        <translation>&amp;Buscar elemento</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ver</translation>
+    </message>
+    <message>
+        <source>&amp;Reset Camera</source>
+        <translation>&amp;Restablecer cámara</translation>
+    </message>
+    <message>
+        <source>&amp;Hide Points</source>
+        <translation>&amp;Ocultar puntos</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Herramientas</translation>
+    </message>
+    <message>
+        <source>&amp;Build Pack...</source>
+        <translation>&amp;Crear paquete...</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel Task</source>
+        <translation>&amp;Cancelar tarea</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Idioma</translation>
+    </message>
+    <message>
+        <source>The language changes when Plumb Studio starts again.</source>
+        <translation>El idioma cambia cuando Plumb Studio se vuelve a iniciar.</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>A&amp;yuda</translation>
+    </message>
+    <message>
+        <source>&amp;About Plumb Studio</source>
+        <translation>&amp;Acerca de Plumb Studio</translation>
+    </message>
+    <message>
+        <source>About Plumb Studio</source>
+        <translation>Acerca de Plumb Studio</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Qt %2, VTK 9.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepara obras para la realidad mixta y compara lo que grabó unas HoloLens 2 con el modelo del edificio.&lt;/p&gt;&lt;p&gt;Qt %2, VTK 9.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Busy</source>
+        <translation>Ocupado</translation>
+    </message>
+    <message>
+        <source>Wait for %1 to finish, or cancel it (Esc).</source>
+        <translation>Espere a que termine %1 o cancélelo (Esc).</translation>
+    </message>
+    <message>
+        <source>%1: cancelled, nothing was written.</source>
+        <translation>%1: cancelado, no se escribió nada.</translation>
+    </message>
+    <message>
+        <source>%1 failed.</source>
+        <translation>%1 falló.</translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation>%1 falló</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+    <message>
+        <source>Opening %1</source>
+        <translation>Abriendo %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 elements, %3 triangles.</source>
+        <translation>%1: %2 elementos, %3 triángulos.</translation>
+    </message>
+    <message>
+        <source>Reading the pack %1</source>
+        <translation>Leyendo el paquete %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 workspaces, verified (SHA-256 %3).</source>
+        <translation>%1: %2 espacios de trabajo, verificado (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>Invalid parameter</source>
+        <translation>Parámetro no válido</translation>
+    </message>
+    <message>
+        <source>Building the pack</source>
+        <translation>Creando el paquete</translation>
+    </message>
+    <message>
+        <source>%1 workspaces; points base %2, fine %3, coarse %4; %5 MB, built in %6 s.</source>
+        <translation>%1 espacios de trabajo; puntos base %2, fino %3, grueso %4; %5 MB, creado en %6 s.</translation>
+    </message>
+    <message>
+        <source>Pack written to %1.</source>
+        <translation>Paquete escrito en %1.</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>Abrir una sesión</translation>
+    </message>
+    <message>
+        <source>A review needs the model and its pack: open or build the pack first.</source>
+        <translation>Una revisión necesita el modelo y su paquete: abra o cree primero el paquete.</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Tolerancias</translation>
+    </message>
+    <message>
+        <source>Reviewing %1</source>
+        <translation>Revisando %1</translation>
+    </message>
+    <message>
+        <source>Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; uncertainty %5 mm.</source>
+        <translation>Registrado en %1: ajuste %2, RMSE %3 mm, margen sobre el segundo candidato %4; incertidumbre %5 mm.</translation>
+    </message>
+    <message>
+        <source>Session %1 reviewed: %2 elements in view.</source>
+        <translation>Sesión %1 revisada: %2 elementos a la vista.</translation>
+    </message>
+    <message>
+        <source>Exporting %1</source>
+        <translation>Exportando %1</translation>
+    </message>
+    <message>
+        <source>Exported %1.</source>
+        <translation>%1 exportado.</translation>
+    </message>
+    <message>
+        <source>Demo</source>
+        <translation>Demostración</translation>
+    </message>
+    <message>
+        <source>The sample site is not in %1 yet. Run &apos;plumb demo -o %1&apos; first (it generates the site, its pack and a recorded session).</source>
+        <translation>La obra de ejemplo aún no está en %1. Ejecute primero &apos;plumb demo -o %1&apos; (genera la obra, su paquete y una sesión grabada).</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::ModelTreePanel</name>
+    <message>
+        <source>Search elements (name, type, GlobalId)</source>
+        <translation>Buscar elementos (nombre, tipo, GlobalId)</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Elemento</translation>
+    </message>
+    <message>
+        <source>GlobalId</source>
+        <translation>GlobalId</translation>
+    </message>
+    <message>
+        <source>(no storey)</source>
+        <translation>(sin planta)</translation>
+    </message>
+    <message>
+        <source>(no type)</source>
+        <translation>(sin tipo)</translation>
+    </message>
+    <message>
+        <source>(unnamed)</source>
+        <translation>(sin nombre)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::PackPanel</name>
+    <message>
+        <source>Build pack...</source>
+        <translation>Crear paquete...</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Prepare the pack with these parameters (Ctrl+B)</source>
+        <translation>Preparar el paquete con estos parámetros (Ctrl+B)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::ReviewPanel</name>
+    <message>
+        <source>Open a session to review it (File &gt; Open Session).</source>
+        <translation>Abra una sesión para revisarla (Archivo &gt; Abrir sesión).</translation>
+    </message>
+    <message>
+        <source>DIN 18202 (structure)</source>
+        <translation>DIN 18202 (estructura)</translation>
+    </message>
+    <message>
+        <source>DIN 18202 (finished surfaces)</source>
+        <translation>DIN 18202 (superficies acabadas)</translation>
+    </message>
+    <message>
+        <source>DIN 18202 (high requirements)</source>
+        <translation>DIN 18202 (requisitos elevados)</translation>
+    </message>
+    <message>
+        <source>Tolerance preset for the next review</source>
+        <translation>Tolerancias para la próxima revisión</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Tolerancias</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Elemento</translation>
+    </message>
+    <message>
+        <source>Type</source>
+        <translation>Tipo</translation>
+    </message>
+    <message>
+        <source>Storey</source>
+        <translation>Planta</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Median |d| (mm)</source>
+        <translation>Mediana |d| (mm)</translation>
+    </message>
+    <message>
+        <source>p95 |d| (mm)</source>
+        <translation>p95 |d| (mm)</translation>
+    </message>
+    <message>
+        <source>Displacement (mm)</source>
+        <translation>Desplazamiento (mm)</translation>
+    </message>
+    <message>
+        <source>Observed (%)</source>
+        <translation>Observado (%)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::SceneView</name>
+    <message>
+        <source>Deviation (mm)</source>
+        <translation>Desviación (mm)</translation>
+    </message>
+</context>
+</TS>
