@@ -22,6 +22,7 @@
 #include <vtkVertexGlyphFilter.h>
 #include <vtkWindowToImageFilter.h>
 #include <QMouseEvent>
+#include <QSurfaceFormat>
 #include <QVBoxLayout>
 
 #include <cstring>
@@ -148,6 +149,10 @@ struct SceneView::Impl {
     return b;
   }
 };
+
+void SceneView::useVtkSurfaceFormat() {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+}
 
 SceneView::SceneView(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   auto* layout = new QVBoxLayout(this);

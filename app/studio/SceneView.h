@@ -16,6 +16,9 @@ namespace plumb::studio {
 class SceneView : public QWidget {
   Q_OBJECT
  public:
+  /// The OpenGL surface format VTK needs; call before the QApplication is made.
+  static void useVtkSurfaceFormat();
+
   explicit SceneView(QWidget* parent = nullptr);
   ~SceneView() override;
 

@@ -1,19 +1,18 @@
 // plumb-studio: Plumb's desktop application (Qt Widgets + VTK).
 
-#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QLibraryInfo>
 #include <QSettings>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <QTranslator>
 
 #include "studio/MainWindow.h"
+#include "studio/SceneView.h"
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  plumb::studio::SceneView::useVtkSurfaceFormat();
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("Plumb"));
   QCoreApplication::setApplicationName(QStringLiteral("Plumb Studio"));
