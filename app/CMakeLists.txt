@@ -16,6 +16,7 @@ add_library(plumb_app_core STATIC
   core/SessionReplay.cpp
   core/RegistrationBench.cpp
   core/SimulateJob.cpp
+  core/SiteProject.cpp
   core/SynthJob.cpp
   core/WholeBuildingAblation.cpp
 )
@@ -111,6 +112,7 @@ qt5_add_resources(PLUMB_STUDIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/plumb.q
 
 add_library(plumb_studio STATIC
   studio/BackgroundTask.cpp
+  studio/DevicesPanel.cpp
   studio/Dialogs.cpp
   studio/MainWindow.cpp
   studio/Panels.cpp

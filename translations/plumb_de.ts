@@ -77,6 +77,116 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>Add a headset</source>
+        <translation>Headset hinzufügen</translation>
+    </message>
+    <message>
+        <source>The Device Portal address: https://IP on Wi-Fi, http://127.0.0.1:10080 over USB</source>
+        <translation>Die Device-Portal-Adresse: https://IP über WLAN, http://127.0.0.1:10080 über USB</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>Adresse</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Benutzer</translation>
+    </message>
+    <message>
+        <source>Device Portal password</source>
+        <translation>Device-Portal-Passwort</translation>
+    </message>
+    <message>
+        <source>Password for %1 (kept only while Plumb Studio runs):</source>
+        <translation>Passwort für %1 (nur gespeichert, solange Plumb Studio läuft):</translation>
+    </message>
+    <message>
+        <source>Trust this headset?</source>
+        <translation>Diesem Headset vertrauen?</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;%1 presents a certificate Plumb has not seen before.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Compare it with the fingerprint the headset shows (Device Portal, Security). Trust it and remember it?&lt;/p&gt;</source>
+        <translation>&lt;p&gt;%1 zeigt ein Zertifikat, das Plumb noch nicht kennt.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Vergleichen Sie es mit dem Fingerabdruck, den das Headset zeigt (Device Portal, Sicherheit). Vertrauen und merken?&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::DevicesPanel</name>
+    <message>
+        <source>No headset yet: add one.</source>
+        <translation>Noch kein Headset: Fügen Sie eines hinzu.</translation>
+    </message>
+    <message>
+        <source>Add...</source>
+        <translation>Hinzufügen...</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>Push pack</source>
+        <translation>Paket senden</translation>
+    </message>
+    <message>
+        <source>Pull...</source>
+        <translation>Holen...</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>Files</source>
+        <translation>Dateien</translation>
+    </message>
+    <message>
+        <source>Size (MB)</source>
+        <translation>Größe (MB)</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>Add a headset by its Device Portal address</source>
+        <translation>Ein Headset über seine Device-Portal-Adresse hinzufügen</translation>
+    </message>
+    <message>
+        <source>Connect and list the sessions recorded on the headset</source>
+        <translation>Verbinden und die auf dem Headset aufgezeichneten Sitzungen auflisten</translation>
+    </message>
+    <message>
+        <source>Send the current pack and wait until the headset activates it</source>
+        <translation>Das aktuelle Paket senden und warten, bis das Headset es aktiviert</translation>
+    </message>
+    <message>
+        <source>Copy the selected session here, verified file by file</source>
+        <translation>Die gewählte Sitzung hierher kopieren, Datei für Datei geprüft</translation>
+    </message>
+    <message>
+        <source>Delete the selected session from the headset</source>
+        <translation>Die gewählte Sitzung vom Headset löschen</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>wird aufgezeichnet</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::MainWindow</name>
     <message>
         <source>Open a model to start (File &gt; Open Model).</source>
@@ -305,6 +415,106 @@
     <message>
         <source>The sample site is not in %1 yet. Run &apos;plumb demo -o %1&apos; first (it generates the site, its pack and a recorded session).</source>
         <translation>Die Beispielbaustelle liegt noch nicht in %1. Führen Sie zuerst &apos;plumb demo -o %1&apos; aus (es erzeugt die Baustelle, ihr Paket und eine aufgezeichnete Sitzung).</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Geräte</translation>
+    </message>
+    <message>
+        <source>Pull the session into</source>
+        <translation>Sitzung holen nach</translation>
+    </message>
+    <message>
+        <source>Open P&amp;roject...</source>
+        <translation>P&amp;rojekt öffnen...</translation>
+    </message>
+    <message>
+        <source>Open a project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>Plumb projects (*.plumbsite)</source>
+        <translation>Plumb-Projekte (*.plumbsite)</translation>
+    </message>
+    <message>
+        <source>Recent Projects</source>
+        <translation>Zuletzt geöffnete Projekte</translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation>Projekt &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Save the project as</source>
+        <translation>Projekt speichern unter</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As...</source>
+        <translation>Projekt speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <source>%1: done.</source>
+        <translation>%1: fertig.</translation>
+    </message>
+    <message>
+        <source>The model has changed</source>
+        <translation>Das Modell hat sich geändert</translation>
+    </message>
+    <message>
+        <source>%1 is not the file the project was saved with (its SHA-256 differs). Build the pack again before pushing it.</source>
+        <translation>%1 ist nicht die Datei, mit der das Projekt gespeichert wurde (ihr SHA-256 weicht ab). Erstellen Sie das Paket neu, bevor Sie es senden.</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Projekt speichern</translation>
+    </message>
+    <message>
+        <source>Project saved to %1.</source>
+        <translation>Projekt in %1 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation>Verbinde mit %1</translation>
+    </message>
+    <message>
+        <source>%1 added: the Plumb app is %2.</source>
+        <translation>%1 hinzugefügt: Die Plumb-App ist %2.</translation>
+    </message>
+    <message>
+        <source>Listing the sessions on %1</source>
+        <translation>Liste die Sitzungen auf %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1: %2 sessions.</source>
+        <translation>Mit %1 verbunden: %2 Sitzungen.</translation>
+    </message>
+    <message>
+        <source>Pushing %1 to %2</source>
+        <translation>Sende %1 an %2</translation>
+    </message>
+    <message>
+        <source>%1 is active on %2 (SHA-256 %3).</source>
+        <translation>%1 ist auf %2 aktiv (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>Pulling %1</source>
+        <translation>Hole %1</translation>
+    </message>
+    <message>
+        <source>%1 pulled into %2: %3 files, verified.</source>
+        <translation>%1 nach %2 geholt: %3 Dateien, geprüft.</translation>
+    </message>
+    <message>
+        <source>Delete a session</source>
+        <translation>Sitzung löschen</translation>
+    </message>
+    <message>
+        <source>Delete %1 from %2? This cannot be undone.</source>
+        <translation>%1 von %2 löschen? Das lässt sich nicht rückgängig machen.</translation>
+    </message>
+    <message>
+        <source>Deleting %1</source>
+        <translation>Lösche %1</translation>
     </message>
 </context>
 <context>

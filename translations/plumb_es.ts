@@ -77,6 +77,116 @@
     </message>
 </context>
 <context>
+    <name>QObject</name>
+    <message>
+        <source>Add a headset</source>
+        <translation>Añadir unas gafas</translation>
+    </message>
+    <message>
+        <source>The Device Portal address: https://IP on Wi-Fi, http://127.0.0.1:10080 over USB</source>
+        <translation>La dirección del Device Portal: https://IP por Wi-Fi, http://127.0.0.1:10080 por USB</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>Dirección</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Usuario</translation>
+    </message>
+    <message>
+        <source>Device Portal password</source>
+        <translation>Contraseña del Device Portal</translation>
+    </message>
+    <message>
+        <source>Password for %1 (kept only while Plumb Studio runs):</source>
+        <translation>Contraseña de %1 (se guarda solo mientras Plumb Studio está abierto):</translation>
+    </message>
+    <message>
+        <source>Trust this headset?</source>
+        <translation>¿Confiar en estas gafas?</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;%1 presents a certificate Plumb has not seen before.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Compare it with the fingerprint the headset shows (Device Portal, Security). Trust it and remember it?&lt;/p&gt;</source>
+        <translation>&lt;p&gt;%1 presenta un certificado que Plumb no ha visto antes.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Compárelo con la huella que muestran las gafas (Device Portal, Seguridad). ¿Confiar en él y recordarlo?&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::DevicesPanel</name>
+    <message>
+        <source>No headset yet: add one.</source>
+        <translation>Aún no hay gafas: añada unas.</translation>
+    </message>
+    <message>
+        <source>Add...</source>
+        <translation>Añadir...</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Conectar</translation>
+    </message>
+    <message>
+        <source>Push pack</source>
+        <translation>Enviar paquete</translation>
+    </message>
+    <message>
+        <source>Pull...</source>
+        <translation>Traer...</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Eliminar</translation>
+    </message>
+    <message>
+        <source>Session</source>
+        <translation>Sesión</translation>
+    </message>
+    <message>
+        <source>Files</source>
+        <translation>Archivos</translation>
+    </message>
+    <message>
+        <source>Size (MB)</source>
+        <translation>Tamaño (MB)</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Add a headset by its Device Portal address</source>
+        <translation>Añadir unas gafas por su dirección del Device Portal</translation>
+    </message>
+    <message>
+        <source>Connect and list the sessions recorded on the headset</source>
+        <translation>Conectar y listar las sesiones grabadas en las gafas</translation>
+    </message>
+    <message>
+        <source>Send the current pack and wait until the headset activates it</source>
+        <translation>Enviar el paquete actual y esperar a que las gafas lo activen</translation>
+    </message>
+    <message>
+        <source>Copy the selected session here, verified file by file</source>
+        <translation>Copiar aquí la sesión seleccionada, verificada archivo por archivo</translation>
+    </message>
+    <message>
+        <source>Delete the selected session from the headset</source>
+        <translation>Eliminar la sesión seleccionada de las gafas</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>terminada</translation>
+    </message>
+    <message>
+        <source>recording</source>
+        <translation>grabando</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::MainWindow</name>
     <message>
         <source>Open a model to start (File &gt; Open Model).</source>
@@ -305,6 +415,106 @@
     <message>
         <source>The sample site is not in %1 yet. Run &apos;plumb demo -o %1&apos; first (it generates the site, its pack and a recorded session).</source>
         <translation>La obra de ejemplo aún no está en %1. Ejecute primero &apos;plumb demo -o %1&apos; (genera la obra, su paquete y una sesión grabada).</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Dispositivos</translation>
+    </message>
+    <message>
+        <source>Pull the session into</source>
+        <translation>Traer la sesión a</translation>
+    </message>
+    <message>
+        <source>Open P&amp;roject...</source>
+        <translation>Abrir p&amp;royecto...</translation>
+    </message>
+    <message>
+        <source>Open a project</source>
+        <translation>Abrir un proyecto</translation>
+    </message>
+    <message>
+        <source>Plumb projects (*.plumbsite)</source>
+        <translation>Proyectos Plumb (*.plumbsite)</translation>
+    </message>
+    <message>
+        <source>Recent Projects</source>
+        <translation>Proyectos recientes</translation>
+    </message>
+    <message>
+        <source>&amp;Save Project</source>
+        <translation>&amp;Guardar proyecto</translation>
+    </message>
+    <message>
+        <source>Save the project as</source>
+        <translation>Guardar el proyecto como</translation>
+    </message>
+    <message>
+        <source>Save Project &amp;As...</source>
+        <translation>Guardar proyecto &amp;como...</translation>
+    </message>
+    <message>
+        <source>%1: done.</source>
+        <translation>%1: hecho.</translation>
+    </message>
+    <message>
+        <source>The model has changed</source>
+        <translation>El modelo ha cambiado</translation>
+    </message>
+    <message>
+        <source>%1 is not the file the project was saved with (its SHA-256 differs). Build the pack again before pushing it.</source>
+        <translation>%1 no es el archivo con el que se guardó el proyecto (su SHA-256 es distinto). Vuelva a crear el paquete antes de enviarlo.</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Guardar el proyecto</translation>
+    </message>
+    <message>
+        <source>Project saved to %1.</source>
+        <translation>Proyecto guardado en %1.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation>Conectando con %1</translation>
+    </message>
+    <message>
+        <source>%1 added: the Plumb app is %2.</source>
+        <translation>%1 añadidas: la aplicación Plumb es %2.</translation>
+    </message>
+    <message>
+        <source>Listing the sessions on %1</source>
+        <translation>Listando las sesiones de %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1: %2 sessions.</source>
+        <translation>Conectado con %1: %2 sesiones.</translation>
+    </message>
+    <message>
+        <source>Pushing %1 to %2</source>
+        <translation>Enviando %1 a %2</translation>
+    </message>
+    <message>
+        <source>%1 is active on %2 (SHA-256 %3).</source>
+        <translation>%1 está activo en %2 (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>Pulling %1</source>
+        <translation>Trayendo %1</translation>
+    </message>
+    <message>
+        <source>%1 pulled into %2: %3 files, verified.</source>
+        <translation>%1 traída a %2: %3 archivos, verificados.</translation>
+    </message>
+    <message>
+        <source>Delete a session</source>
+        <translation>Eliminar una sesión</translation>
+    </message>
+    <message>
+        <source>Delete %1 from %2? This cannot be undone.</source>
+        <translation>¿Eliminar %1 de %2? No se puede deshacer.</translation>
+    </message>
+    <message>
+        <source>Deleting %1</source>
+        <translation>Eliminando %1</translation>
     </message>
 </context>
 <context>

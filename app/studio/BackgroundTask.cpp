@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QMetaObject>
 #include <QPointer>
+#include <QThread>
 #include <thread>
 
 #include "core/ErrorText.h"
@@ -28,7 +29,9 @@ void BackgroundTask::start() {
   QPointer<BackgroundTask> self(this);
   auto cancel = cancel_;
   auto work = work_;
-  std::thread([self, cancel, work] {
+  // A QThread (not a bare std::thread): Qt's timers, which the Device Portal client's stall
+  // timeout and cancel polling use, only run in threads Qt started.
+  QThread* thread = QThread::create([self, cancel, work] {
     QElapsedTimer sinceReport;
     sinceReport.start();
     Progress progress;
@@ -69,7 +72,9 @@ void BackgroundTask::start() {
           emit self->finished(cancelled ? QString() : error, cancelled);
         },
         Qt::QueuedConnection);
-  }).detach();
+  });
+  QObject::connect(thread, &QThread::finished, thread, &QObject::deleteLater);
+  thread->start();
 }
 
 void BackgroundTask::cancel() {

@@ -1,6 +1,11 @@
 #include "studio/Dialogs.h"
 
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QFileDialog>
+#include <QFormLayout>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 
 namespace plumb::studio {
@@ -19,6 +24,45 @@ class SystemDialogs : public Dialogs {
   }
   void error(QWidget* parent, const QString& title, const QString& text) override {
     QMessageBox::critical(parent, title, text);
+  }
+  bool confirm(QWidget* parent, const QString& title, const QString& text) override {
+    return QMessageBox::question(parent, title, text) == QMessageBox::Yes;
+  }
+  std::optional<NewDevice> newDevice(QWidget* parent) override {
+    QDialog dialog(parent);
+    dialog.setWindowTitle(QObject::tr("Add a headset"));
+    auto* name = new QLineEdit(&dialog);
+    auto* url = new QLineEdit(QStringLiteral("https://"), &dialog);
+    auto* user = new QLineEdit(&dialog);
+    url->setToolTip(
+        QObject::tr("The Device Portal address: https://IP on Wi-Fi, "
+                    "http://127.0.0.1:10080 over USB"));
+    auto* form = new QFormLayout(&dialog);
+    form->addRow(QObject::tr("Name"), name);
+    form->addRow(QObject::tr("Address"), url);
+    form->addRow(QObject::tr("User"), user);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addRow(buttons);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted || name->text().trimmed().isEmpty()) return std::nullopt;
+    return NewDevice{name->text().trimmed(), url->text().trimmed(), user->text().trimmed()};
+  }
+  QString password(QWidget* parent, const QString& device) override {
+    return QInputDialog::getText(
+        parent, QObject::tr("Device Portal password"),
+        QObject::tr("Password for %1 (kept only while Plumb Studio runs):").arg(device),
+        QLineEdit::Password);
+  }
+  bool trustCertificate(QWidget* parent, const QString& device,
+                        const QString& fingerprint) override {
+    return QMessageBox::question(
+               parent, QObject::tr("Trust this headset?"),
+               QObject::tr(
+                   "<p>%1 presents a certificate Plumb has not seen before.</p><p>SHA-256:<br>"
+                   "<tt>%2</tt></p><p>Compare it with the fingerprint the headset shows "
+                   "(Device Portal, Security). Trust it and remember it?</p>")
+                   .arg(device.toHtmlEscaped(), fingerprint)) == QMessageBox::Yes;
   }
 };
 

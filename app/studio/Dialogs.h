@@ -4,6 +4,7 @@
 
 #include <QString>
 #include <memory>
+#include <optional>
 
 class QWidget;
 
@@ -17,6 +18,18 @@ class Dialogs {
   virtual QString existingFolder(QWidget* parent, const QString& title) = 0;
   /// What happened and what to do about it.
   virtual void error(QWidget* parent, const QString& title, const QString& text) = 0;
+  virtual bool confirm(QWidget* parent, const QString& title, const QString& text) = 0;
+
+  struct NewDevice {
+    QString name, url, user;
+  };
+  /// Asks for a headset's name, Device Portal address and user; nothing when cancelled.
+  virtual std::optional<NewDevice> newDevice(QWidget* parent) = 0;
+  /// The Device Portal password of `device` (kept in memory only); empty when cancelled.
+  virtual QString password(QWidget* parent, const QString& device) = 0;
+  /// Trust on first use: shows the certificate's fingerprint; true trusts and pins it.
+  virtual bool trustCertificate(QWidget* parent, const QString& device,
+                                const QString& fingerprint) = 0;
 };
 
 /// The real dialogs (QFileDialog, QMessageBox).

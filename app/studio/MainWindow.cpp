@@ -18,11 +18,15 @@
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
 
+#include "core/ErrorText.h"
+#include "core/SiteProject.h"
 #include "desktop/import/ModelImporter.h"
+#include "device/DeviceError.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/pack/PackReader.h"
 #include "report/ReviewReport.h"
 #include "studio/BackgroundTask.h"
+#include "studio/DevicesPanel.h"
 #include "studio/Panels.h"
 #include "studio/SceneView.h"
 
@@ -40,6 +44,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
       tree_(new ModelTreePanel(this)),
       pack_(new PackPanel(this)),
       review_(new ReviewPanel(this)),
+      devices_(new DevicesPanel(this)),
       status_(new QLabel(tr("Open a model to start (File > Open Model)."), this)),
       progress_(new QProgressBar(this)) {
   initStudioResources();
@@ -57,6 +62,9 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   QDockWidget* treeDock = dock(tree_, tr("Model"), "modelDock", Qt::LeftDockWidgetArea);
   QDockWidget* packDock = dock(pack_, tr("Pack"), "packDock", Qt::RightDockWidgetArea);
   QDockWidget* reviewDock = dock(review_, tr("Review"), "reviewDock", Qt::BottomDockWidgetArea);
+  QDockWidget* devicesDock = dock(devices_, tr("Devices"), "devicesDock", Qt::RightDockWidgetArea);
+  tabifyDockWidget(packDock, devicesDock);
+  packDock->raise();
   // Long texts must not resize anything (which would render the 3D view again).
   status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   progress_->setRange(0, 1000);
@@ -66,7 +74,8 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   statusBar()->addPermanentWidget(progress_);
   createActions();
   QMenu* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"));
-  for (QDockWidget* d : {treeDock, packDock, reviewDock}) view->addAction(d->toggleViewAction());
+  for (QDockWidget* d : {treeDock, packDock, devicesDock, reviewDock})
+    view->addAction(d->toggleViewAction());
 
   connect(tree_, &ModelTreePanel::elementSelected, this, &MainWindow::selectElement);
   connect(scene_, &SceneView::elementPicked, this, [this](int e) {
@@ -83,6 +92,15 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     if (!path.isEmpty()) buildPack(path);
   });
   connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
+  connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
+  connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
+  connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
+  connect(devices_, &DevicesPanel::deleteRequested, this, &MainWindow::deleteFromDevice);
+  connect(devices_, &DevicesPanel::pullRequested, this, [this](const QString& session) {
+    const QString folder = dialogs_->existingFolder(this, tr("Pull the session into"));
+    if (!folder.isEmpty()) pullFromDevice(session, folder);
+  });
+  showDevices();
 
   QSettings settings;
   resize(1400, 900);
@@ -98,6 +116,26 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("Open P&roject..."), this, [this] {
+    const QString path =
+        dialogs_->openFileName(this, tr("Open a project"), tr("Plumb projects (*.plumbsite)"));
+    if (!path.isEmpty()) openProject(path);
+  });
+  recent_ = file->addMenu(tr("Recent Projects"));
+  QAction* save = file->addAction(tr("&Save Project"), this, [this] {
+    QString path = projectPath_;
+    if (path.isEmpty())
+      path = dialogs_->saveFileName(this, tr("Save the project as"),
+                                    tr("Plumb projects (*.plumbsite)"));
+    if (!path.isEmpty()) saveProject(path);
+  });
+  save->setShortcut(QKeySequence::Save);
+  file->addAction(tr("Save Project &As..."), this, [this] {
+    const QString path =
+        dialogs_->saveFileName(this, tr("Save the project as"), tr("Plumb projects (*.plumbsite)"));
+    if (!path.isEmpty()) saveProject(path);
+  });
+  file->addSeparator();
   openModel_ = file->addAction(tr("Open &Model..."), this, [this] {
     const QString path = dialogs_->openFileName(
         this, tr("Open a building model"),
@@ -164,6 +202,7 @@ void MainWindow::createActions() {
     });
   }
 
+  updateRecentMenu();
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
 }
@@ -212,6 +251,7 @@ void MainWindow::runTask(const QString& what, std::function<void(const Progress&
               status_->setText(tr("%1 failed.").arg(what));
               dialogs_->error(this, tr("%1 failed").arg(what), error);
             } else {
+              status_->setText(tr("%1: done.").arg(what));
               done();
             }
             updateActions();
@@ -229,6 +269,7 @@ void MainWindow::updateActions() {
   openSession_->setEnabled(idle && model_ && !packPath_.isEmpty());
   exportReport_->setEnabled(idle && reviewed_ != nullptr);
   cancel_->setEnabled(!idle);
+  devices_->setBusy(!idle, !packPath_.isEmpty());
 }
 
 void MainWindow::selectElement(int element) {
@@ -255,6 +296,13 @@ void MainWindow::openModel(const QString& path) {
         reviewed_.reset();
         scene_->showModel(model_);
         tree_->showModel(*model_);
+        if (!expectedModelSha_.isEmpty() &&
+            expectedModelSha_ != QString::fromStdString(model_->sha256))
+          dialogs_->error(this, tr("The model has changed"),
+                          tr("%1 is not the file the project was saved with (its SHA-256 "
+                             "differs). Build the pack again before pushing it.")
+                              .arg(path));
+        expectedModelSha_.clear();
         status_->setText(tr("%1: %2 elements, %3 triangles.")
                              .arg(QFileInfo(path).fileName())
                              .arg(model_->elements.size())
@@ -418,6 +466,206 @@ void MainWindow::openDemo(const QString& folder) {
   packPath_ = pack;
   pendingSession_ = session;
   openModel(model);
+}
+
+void MainWindow::saveProject(const QString& path) {
+  SiteProject project;
+  project.modelPath = modelPath_;
+  project.modelSha256 = model_ ? QString::fromStdString(model_->sha256) : QString();
+  project.packPath = packPath_;
+  try {
+    project.parameters = pack_->parameters();
+    for (const device::DeviceProfile& d : device::loadProfiles()) project.devices << d.name;
+    project.sessions = sessionsReviewed_;
+    saveSiteProject(project, path);
+  } catch (const Error& e) {
+    dialogs_->error(this, tr("Save the project"), userMessage(e));
+    return;
+  } catch (const device::DeviceError& e) {
+    dialogs_->error(this, tr("Save the project"), e.message());
+    return;
+  }
+  projectPath_ = path;
+  rememberRecent(path);
+  setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  status_->setText(tr("Project saved to %1.").arg(path));
+}
+
+void MainWindow::openProject(const QString& path) {
+  SiteProject project;
+  try {
+    project = loadSiteProject(path);
+  } catch (const Error& e) {
+    dialogs_->error(this, tr("Open a project"), userMessage(e));
+    return;
+  }
+  projectPath_ = path;
+  rememberRecent(path);
+  setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  pack_->setParameters(project.parameters);
+  packPath_ = QFileInfo::exists(project.packPath) ? project.packPath : QString();
+  sessionsReviewed_ = project.sessions;
+  expectedModelSha_ = project.modelSha256;
+  if (!project.modelPath.isEmpty()) openModel(project.modelPath);
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentProjects")).toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue(QStringLiteral("recentProjects"), recent);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recent_->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("recentProjects")).toStringList();
+  for (const QString& path : recent)
+    recent_->addAction(QFileInfo(path).fileName(), this, [this, path] { openProject(path); })
+        ->setToolTip(path);
+  recent_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::showDevices() {
+  try {
+    devices_->setDevices(device::loadProfiles(), devices_->currentDevice());
+  } catch (const device::DeviceError& e) {
+    devices_->setState(e.message());
+  }
+}
+
+std::optional<std::pair<device::DeviceProfile, QString>> MainWindow::deviceAndPassword() {
+  const QString name = devices_->currentDevice();
+  std::optional<device::DeviceProfile> profile;
+  try {
+    profile = device::findProfile(name);
+  } catch (const device::DeviceError& e) {
+    dialogs_->error(this, tr("Devices"), e.message());
+    return std::nullopt;
+  }
+  if (!profile) return std::nullopt;
+  QString password = passwords_.value(name);
+  if (password.isEmpty()) password = dialogs_->password(this, name);
+  if (password.isEmpty()) return std::nullopt;
+  return std::make_pair(*profile, password);
+}
+
+void MainWindow::runOnDevice(const QString& what,
+                             std::function<void(device::PortalClient&, const Progress&)> work,
+                             std::function<void()> done) {
+  const auto chosen = deviceAndPassword();
+  if (!chosen) return;
+  const auto [profile, password] = *chosen;
+  // The certificate question goes to the GUI thread, which waits on nothing meanwhile.
+  const device::TrustPrompt trust = [this](const QString& name, const QString& fingerprint) {
+    bool answer = false;
+    QMetaObject::invokeMethod(
+        this, [&] { answer = dialogs_->trustCertificate(this, name, fingerprint); },
+        Qt::BlockingQueuedConnection);
+    return answer;
+  };
+  runTask(
+      what,
+      [profile = profile, password = password, trust, work](const Progress& progress) {
+        device::PortalClient client(profile, password, trust);
+        work(client, progress);
+        if (client.profile().fingerprint != profile.fingerprint)
+          device::saveProfile(client.profile());  // trusted just now: pinned from here on
+      },
+      [this, name = profile.name, password = password, done] {
+        passwords_.insert(name, password);
+        done();
+      });
+}
+
+void MainWindow::addDevice() {
+  const std::optional<Dialogs::NewDevice> entry = dialogs_->newDevice(this);
+  if (!entry) return;
+  const QString password = dialogs_->password(this, entry->name);
+  if (password.isEmpty()) return;
+  const device::DeviceProfile profile{entry->name, entry->url, entry->user, {}};
+  const device::TrustPrompt trust = [this](const QString& name, const QString& fingerprint) {
+    bool answer = false;
+    QMetaObject::invokeMethod(
+        this, [&] { answer = dialogs_->trustCertificate(this, name, fingerprint); },
+        Qt::BlockingQueuedConnection);
+    return answer;
+  };
+  auto package = std::make_shared<QString>();
+  runTask(
+      tr("Connecting to %1").arg(profile.name),
+      [profile, password, trust, package](const Progress&) {
+        device::PortalClient client(profile, password, trust);
+        *package = client.packageFullName();  // checks the address, the credentials, the app
+        device::saveProfile(client.profile());
+      },
+      [this, profile, password, package] {
+        passwords_.insert(profile.name, password);
+        devices_->setDevices(device::loadProfiles(), profile.name);
+        devices_->setState(tr("%1 added: the Plumb app is %2.").arg(profile.name, *package));
+        updateActions();
+      });
+}
+
+void MainWindow::refreshSessions() {
+  auto sessions = std::make_shared<QVector<device::SessionEntry>>();
+  const QString name = devices_->currentDevice();
+  runOnDevice(
+      tr("Listing the sessions on %1").arg(name),
+      [sessions](device::PortalClient& client, const Progress&) {
+        *sessions = device::listSessions(client);
+      },
+      [this, sessions, name] {
+        devices_->setSessions(*sessions);
+        devices_->setState(tr("Connected to %1: %2 sessions.").arg(name).arg(sessions->size()));
+      });
+}
+
+void MainWindow::pushToDevice() {
+  if (packPath_.isEmpty()) return;
+  auto outcome = std::make_shared<device::PushOutcome>();
+  const QString pack = packPath_, name = devices_->currentDevice();
+  runOnDevice(
+      tr("Pushing %1 to %2").arg(QFileInfo(pack).fileName(), name),
+      [outcome, pack](device::PortalClient& client, const Progress& progress) {
+        *outcome = device::pushPack(client, pack, progress);
+      },
+      [this, outcome, pack, name] {
+        devices_->setState(tr("%1 is active on %2 (SHA-256 %3).")
+                               .arg(QFileInfo(pack).fileName(), name, outcome->sha256.left(16)));
+      });
+}
+
+void MainWindow::pullFromDevice(const QString& session, const QString& intoFolder) {
+  const QString folder = QDir(intoFolder).filePath(session);
+  auto outcome = std::make_shared<device::PullOutcome>();
+  runOnDevice(
+      tr("Pulling %1").arg(session),
+      [outcome, session, folder](device::PortalClient& client, const Progress& progress) {
+        *outcome = device::pullSession(client, session, folder, progress);
+      },
+      [this, outcome, session] {
+        devices_->setState(tr("%1 pulled into %2: %3 files, verified.")
+                               .arg(session, outcome->folder)
+                               .arg(outcome->files));
+      });
+}
+
+void MainWindow::deleteFromDevice(const QString& session) {
+  if (!dialogs_->confirm(
+          this, tr("Delete a session"),
+          tr("Delete %1 from %2? This cannot be undone.").arg(session, devices_->currentDevice())))
+    return;
+  runOnDevice(
+      tr("Deleting %1").arg(session),
+      [session](device::PortalClient& client, const Progress&) {
+        device::deleteSession(client, session);
+      },
+      [this] {
+        QMetaObject::invokeMethod(this, &MainWindow::refreshSessions, Qt::QueuedConnection);
+      });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -4,8 +4,11 @@
 // building a pack, reviewing a session, exporting) runs on a worker thread through the same
 // app/core and report functions as the command line, with progress and Cancel.
 
+#include <QHash>
 #include <QMainWindow>
 #include <memory>
+
+#include "device/DeviceLink.h"
 
 #include "core/PrepareJob.h"
 #include "core/ReviewJob.h"
@@ -18,6 +21,7 @@ class QProgressBar;
 namespace plumb::studio {
 
 class BackgroundTask;
+class DevicesPanel;
 class ModelTreePanel;
 class PackPanel;
 class ReviewPanel;
@@ -35,9 +39,22 @@ class MainWindow : public QMainWindow {
   void buildPack(const QString& packPath);
   void openSession(const QString& folder);
   void exportReport(const QString& path);  ///< By extension: .pdf, .csv, .bcf, .bcfzip, .ply
+  /// The project file (.plumbsite): model, parameters, pack, devices, sessions reviewed.
+  void saveProject(const QString& path);
+  void openProject(const QString& path);
+  QString projectPath() const { return projectPath_; }
   /// Opens `folder` as written by `plumb demo` (site/model.glb, site.plumbpack, session/).
   void openDemo(const QString& folder);
   bool busy() const;
+
+  /// The Devices dock's work: add a headset (asks its details, password, trust), list its
+  /// sessions, push the current pack, pull a session into `folder`/SESSION, delete one.
+  void addDevice();
+  void refreshSessions();
+  void pushToDevice();
+  void pullFromDevice(const QString& session, const QString& intoFolder);
+  void deleteFromDevice(const QString& session);
+  DevicesPanel* devicesPanel() const { return devices_; }
 
   SceneView* sceneView() const { return scene_; }
   ModelTreePanel* modelTree() const { return tree_; }
@@ -59,12 +76,21 @@ class MainWindow : public QMainWindow {
   void updateActions();
   void selectElement(int element);
   void about();
+  /// The chosen device and its password (asked once per run); nothing when cancelled.
+  std::optional<std::pair<device::DeviceProfile, QString>> deviceAndPassword();
+  /// Runs `work` with a client of the chosen device on the worker thread.
+  void runOnDevice(const QString& what,
+                   std::function<void(device::PortalClient&, const Progress&)> work,
+                   std::function<void()> done);
+  void showDevices();
 
   std::unique_ptr<Dialogs> dialogs_;
   SceneView* scene_;
   ModelTreePanel* tree_;
   PackPanel* pack_;
   ReviewPanel* review_;
+  DevicesPanel* devices_;
+  QHash<QString, QString> passwords_;  ///< By device name; memory only, never written.
   QLabel* status_;
   QProgressBar* progress_;
   BackgroundTask* task_ = nullptr;
@@ -75,6 +101,12 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ReviewOutcome> reviewed_;
   QString pendingSession_;  ///< Opened once the demo's model is in.
+  QString projectPath_;
+  QString expectedModelSha_;  ///< From the project: the model it was saved with.
+  QStringList sessionsReviewed_;
+  QMenu* recent_ = nullptr;
+  void rememberRecent(const QString& path);
+  void updateRecentMenu();
 };
 
 }  // namespace plumb::studio

@@ -157,6 +157,11 @@ PackParameters PackPanel::parameters() const {
   return p;
 }
 
+void PackPanel::setParameters(const PackParameters& parameters) {
+  for (const ParameterSpec& spec : packParameterSpecs())
+    fields_.at(QString::fromLatin1(spec.option))->setValue(parameterValue(parameters, spec));
+}
+
 QDoubleSpinBox* PackPanel::field(const QString& option) const {
   const auto it = fields_.find(option);
   return it == fields_.end() ? nullptr : it->second;

@@ -53,6 +53,7 @@ class PackPanel : public QWidget {
  public:
   explicit PackPanel(QWidget* parent = nullptr);
   PackParameters parameters() const;
+  void setParameters(const PackParameters& parameters);
   /// The field of a parameter by its CLI option name ("probe").
   QDoubleSpinBox* field(const QString& option) const;
   void setRunning(bool running);

@@ -15,12 +15,14 @@ set_target_properties(app_studio_test PROPERTIES AUTOMOC ON)
 target_link_libraries(app_studio_test PRIVATE plumb_studio Qt5::Test)
 target_compile_definitions(app_studio_test PRIVATE
   PLUMB_CLI="$<TARGET_FILE:plumb>"
+  PLUMB_HEADSET="$<TARGET_FILE:plumb-headset>"
   PLUMB_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-artifacts/studio")
 plumb_set_warnings(app_studio_test)
-add_dependencies(app_studio_test plumb)
+add_dependencies(app_studio_test plumb plumb-headset)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME app_studio_test
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:app_studio_test>)
 set_tests_properties(app_studio_test PROPERTIES LABELS gui TIMEOUT 900)
 add_test(NAME app_translations_test COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-translations.sh)
 set_tests_properties(app_translations_test PROPERTIES LABELS unit)
+plumb_test(app_site_project_test unit SOURCES SiteProjectTest.cpp LIBS plumb_app_core)

@@ -21,7 +21,11 @@
 #include <QTimer>
 #include <QTranslator>
 #include <QTreeView>
+#include <QTreeWidget>
 #include <deque>
+
+#include "device/DeviceLink.h"
+#include "studio/DevicesPanel.h"
 
 #include "report/Snapshot.h"
 #include "studio/MainWindow.h"
@@ -49,6 +53,18 @@ class PresetDialogs : public plumb::studio::Dialogs {
   QString existingFolder(QWidget*, const QString&) override { return take(); }
   void error(QWidget*, const QString& title, const QString& text) override {
     errors->append(title + QStringLiteral(": ") + text);
+  }
+  bool confirm(QWidget*, const QString&, const QString&) override {
+    return take() == QLatin1String("yes");
+  }
+  std::optional<NewDevice> newDevice(QWidget*) override {
+    const QStringList fields = take().split(QLatin1Char(' '));
+    if (fields.size() != 3) return std::nullopt;
+    return NewDevice{fields[0], fields[1], fields[2]};
+  }
+  QString password(QWidget*, const QString&) override { return take(); }
+  bool trustCertificate(QWidget*, const QString&, const QString&) override {
+    return take() == QLatin1String("yes");
   }
 };
 
@@ -138,6 +154,8 @@ class StudioTest : public QObject {
   }
 
  private slots:
+  void init() { answers_.clear(); }
+
   void initTestCase() {
     QVERIFY(dir_.isValid());
     QStandardPaths::setTestModeEnabled(true);  // settings of its own, not the user's
@@ -225,11 +243,95 @@ class StudioTest : public QObject {
     QVERIFY2(coloured > 200, "no heatmap colours in the review view");
 
     for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
-      answers_.push_back(file(QString::fromLatin1(name)));
       window_->exportReport(file(QString::fromLatin1(name)));
       QVERIFY(waitFor(QString::fromLatin1(name)));
       QVERIFY2(QFileInfo(file(QString::fromLatin1(name))).size() > 100, name);
     }
+    QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
+  }
+
+  void pushesThePackAndPullsASessionThroughTheDevicesDock() {
+    // The emulated headset, on loopback, with its own storage and a device list of the test's.
+    qputenv("PLUMB_CONFIG_DIR", file(QStringLiteral("config")).toLocal8Bit());
+    QFile secret(file(QStringLiteral("password")));
+    QVERIFY(secret.open(QIODevice::WriteOnly));
+    secret.write("s3cret\n");
+    secret.close();
+    QProcess headset;
+    headset.setProcessChannelMode(QProcess::MergedChannels);
+    headset.start(QStringLiteral(PLUMB_HEADSET),
+                  {QStringLiteral("--root"), file(QStringLiteral("device")),
+                   QStringLiteral("--user"), QStringLiteral("coordinator"),
+                   QStringLiteral("--password-file"), file(QStringLiteral("password")),
+                   QStringLiteral("--scene"), file(QStringLiteral("site/model.glb"))});
+    QString url, fingerprint;
+    QElapsedTimer waited;
+    waited.start();
+    QByteArray out;
+    while (url.isEmpty() && waited.elapsed() < 20000) {
+      headset.waitForReadyRead(200);
+      out += headset.readAll();
+      for (const QString& line : QString::fromUtf8(out).split(QLatin1Char('\n'))) {
+        if (line.contains(QLatin1String("SHA-256 ")))
+          fingerprint = line.section(QStringLiteral("SHA-256 "), 1).trimmed();
+        if (line.startsWith(QLatin1String("listening on https://"))) url = line.mid(13).trimmed();
+      }
+    }
+    QVERIFY2(!url.isEmpty(), out.constData());
+
+    answers_.push_back(QStringLiteral("hl2 ") + url + QStringLiteral(" coordinator"));
+    answers_.push_back(QStringLiteral("s3cret"));
+    answers_.push_back(QStringLiteral("yes"));  // trust the certificate shown
+    window_->addDevice();
+    QVERIFY(waitFor(QStringLiteral("add device")));
+    QCOMPARE(window_->devicesPanel()->currentDevice(), QStringLiteral("hl2"));
+    QCOMPARE(plumb::device::findProfile(QStringLiteral("hl2"))->fingerprint, fingerprint);
+
+    window_->pushToDevice();
+    QVERIFY(waitFor(QStringLiteral("push")));
+    // A session recorded on the headset (the emulator's scripted session), then listed.
+    {
+      plumb::device::PortalClient client(*plumb::device::findProfile(QStringLiteral("hl2")),
+                                         QStringLiteral("s3cret"), nullptr);
+      QVERIFY(plumb::device::recordScriptedSession(client, 1, 1)
+                  .value(QStringLiteral("recorded"))
+                  .toBool());
+    }
+    window_->refreshSessions();
+    QVERIFY(waitFor(QStringLiteral("sessions")));
+    QCOMPARE(window_->devicesPanel()->sessions()->topLevelItemCount(), 1);
+    const QString session = window_->devicesPanel()->selectedSession();
+    QDir().mkpath(file(QStringLiteral("pulled")));
+    window_->pullFromDevice(session, file(QStringLiteral("pulled")));
+    QVERIFY(waitFor(QStringLiteral("pull")));
+    QVERIFY(QFileInfo::exists(
+        file(QStringLiteral("pulled/") + session + QStringLiteral("/plumb-session.log"))));
+    window_->devicesPanel()->parentWidget()->raise();
+    screenshot(QStringLiteral("4-devices"));
+    answers_.push_back(QStringLiteral("yes"));  // confirm the deletion
+    window_->deleteFromDevice(session);
+    QVERIFY(waitFor(QStringLiteral("delete")));
+    QVERIFY(waitFor(QStringLiteral("sessions after delete")));
+    QCOMPARE(window_->devicesPanel()->sessions()->topLevelItemCount(), 0);
+    headset.terminate();
+    headset.waitForFinished(10000);
+    QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
+  }
+
+  void savesAndReopensTheProject() {
+    const QString project = file(QStringLiteral("site.plumbsite"));
+    window_->saveProject(project);
+    QVERIFY(QFileInfo::exists(project));
+    QFile saved(project);
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    const QByteArray text = saved.readAll();
+    QVERIFY(!text.contains("s3cret"));
+    QVERIFY(text.contains("hl2"));
+    window_->packPanel()->field(QStringLiteral("probe"))->setValue(0.5);
+    window_->openProject(project);
+    QVERIFY(waitFor(QStringLiteral("reopen project")));
+    QCOMPARE(window_->packPanel()->field(QStringLiteral("probe"))->value(), 0.6);
+    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 

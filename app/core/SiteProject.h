@@ -1,0 +1,28 @@
+#pragma once
+// A Plumb Studio project (.plumbsite, JSON): the model (path and SHA-256), the preparation
+// parameters, the pack, the device profiles' names (never passwords) and the sessions reviewed.
+// Saved atomically; read with errors that name the file and the problem.
+
+#include <QString>
+#include <QStringList>
+
+#include "headset/pack/Pack.h"
+
+namespace plumb {
+
+struct SiteProject {
+  QString modelPath;
+  QString modelSha256;
+  QString packPath;
+  PackParameters parameters;
+  QStringList devices;
+  QStringList sessions;  ///< Folders reviewed, oldest first.
+};
+
+/// Paths are stored relative to the project file's folder when they lie under it.
+void saveSiteProject(const SiteProject& project, const QString& path);
+/// Throws Error(FileNotFound / FileUnreadable / UnsupportedVersion / InvalidArgument) naming
+/// the file.
+SiteProject loadSiteProject(const QString& path);
+
+}  // namespace plumb
