@@ -116,6 +116,17 @@
     </message>
 </context>
 <context>
+    <name>plumb::studio::DeviationHistogram</name>
+    <message>
+        <source>Signed deviation of the captured points, -50 to +50 mm</source>
+        <translation>Vorzeichenbehaftete Abweichung der erfassten Punkte, -50 bis +50 mm</translation>
+    </message>
+    <message>
+        <source>%1 points, mm</source>
+        <translation>%1 Punkte, mm</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::DevicesPanel</name>
     <message>
         <source>No headset yet: add one.</source>
@@ -515,6 +526,38 @@
     <message>
         <source>Deleting %1</source>
         <translation>Lösche %1</translation>
+    </message>
+    <message>
+        <source>Distance: %1 m</source>
+        <translation>Abstand: %1 m</translation>
+    </message>
+    <message>
+        <source>&amp;Section</source>
+        <translation>&amp;Schnitt</translation>
+    </message>
+    <message>
+        <source>Cut the model away above the section height</source>
+        <translation>Das Modell oberhalb der Schnitthöhe wegschneiden</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>Section height (model frame)</source>
+        <translation>Schnitthöhe (Modellsystem)</translation>
+    </message>
+    <message>
+        <source>&amp;Measure</source>
+        <translation>&amp;Messen</translation>
+    </message>
+    <message>
+        <source>Measure: click two points on the model.</source>
+        <translation>Messen: Klicken Sie zwei Punkte am Modell an.</translation>
+    </message>
+    <message>
+        <source>Measure the distance between two points on the model (M)</source>
+        <translation>Den Abstand zweier Punkte am Modell messen (M)</translation>
     </message>
 </context>
 <context>

@@ -116,6 +116,17 @@
     </message>
 </context>
 <context>
+    <name>plumb::studio::DeviationHistogram</name>
+    <message>
+        <source>Signed deviation of the captured points, -50 to +50 mm</source>
+        <translation>Desviación con signo de los puntos capturados, de -50 a +50 mm</translation>
+    </message>
+    <message>
+        <source>%1 points, mm</source>
+        <translation>%1 puntos, mm</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::DevicesPanel</name>
     <message>
         <source>No headset yet: add one.</source>
@@ -515,6 +526,38 @@
     <message>
         <source>Deleting %1</source>
         <translation>Eliminando %1</translation>
+    </message>
+    <message>
+        <source>Distance: %1 m</source>
+        <translation>Distancia: %1 m</translation>
+    </message>
+    <message>
+        <source>&amp;Section</source>
+        <translation>&amp;Sección</translation>
+    </message>
+    <message>
+        <source>Cut the model away above the section height</source>
+        <translation>Cortar el modelo por encima de la altura de sección</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Vista</translation>
+    </message>
+    <message>
+        <source>Section height (model frame)</source>
+        <translation>Altura de sección (sistema del modelo)</translation>
+    </message>
+    <message>
+        <source>&amp;Measure</source>
+        <translation>&amp;Medir</translation>
+    </message>
+    <message>
+        <source>Measure: click two points on the model.</source>
+        <translation>Medir: haga clic en dos puntos del modelo.</translation>
+    </message>
+    <message>
+        <source>Measure the distance between two points on the model (M)</source>
+        <translation>Medir la distancia entre dos puntos del modelo (M)</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QJsonObject>
 #include <QLabel>
@@ -17,6 +18,7 @@
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
+#include <QToolBar>
 
 #include "core/ErrorText.h"
 #include "core/SiteProject.h"
@@ -78,6 +80,9 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     view->addAction(d->toggleViewAction());
 
   connect(tree_, &ModelTreePanel::elementSelected, this, &MainWindow::selectElement);
+  connect(tree_, &ModelTreePanel::visibilityChanged, scene_, &SceneView::setElementVisibility);
+  connect(scene_, &SceneView::measured, this,
+          [this](double metres) { status_->setText(tr("Distance: %1 m").arg(metres, 0, 'f', 3)); });
   connect(scene_, &SceneView::elementPicked, this, [this](int e) {
     tree_->selectElement(e);
     scene_->highlightElement(e);
@@ -175,6 +180,34 @@ void MainWindow::createActions() {
   view->addAction(tr("&Reset Camera"), this, [this] { scene_->resetCamera(); })
       ->setShortcut(QKeySequence(Qt::Key_Home));
   view->addAction(tr("&Hide Points"), this, [this] { scene_->clearOverlay(); });
+  // A horizontal section, as a plan cut: everything above the height is cut away.
+  section_ = view->addAction(tr("&Section"), this, [this](bool on) {
+    scene_->setSection(on ? std::optional<double>(sectionHeight_->value()) : std::nullopt);
+  });
+  section_->setCheckable(true);
+  section_->setShortcut(QKeySequence(Qt::Key_S));
+  section_->setToolTip(tr("Cut the model away above the section height"));
+  QToolBar* toolbar = addToolBar(tr("View"));
+  toolbar->setObjectName(QStringLiteral("viewToolbar"));
+  toolbar->addAction(section_);
+  sectionHeight_ = new QDoubleSpinBox(toolbar);
+  sectionHeight_->setRange(-1000, 1000);
+  sectionHeight_->setDecimals(2);
+  sectionHeight_->setSingleStep(0.1);
+  sectionHeight_->setSuffix(QStringLiteral(" m"));
+  sectionHeight_->setValue(1.2);
+  sectionHeight_->setToolTip(tr("Section height (model frame)"));
+  toolbar->addWidget(sectionHeight_);
+  connect(sectionHeight_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double h) {
+    if (section_->isChecked()) scene_->setSection(h);
+  });
+  QAction* measure = toolbar->addAction(tr("&Measure"), this, [this] {
+    scene_->startMeasuring();
+    status_->setText(tr("Measure: click two points on the model."));
+  });
+  measure->setShortcut(QKeySequence(Qt::Key_M));
+  measure->setToolTip(tr("Measure the distance between two points on the model (M)"));
+  view->addAction(measure);
   view->addSeparator();
 
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
@@ -402,6 +435,7 @@ void MainWindow::openSession(const QString& folder) {
         for (std::size_t i = 0; i < signedM.size(); ++i)
           signedM[i] = outcome->deviations[i].signedM;
         scene_->showDeviations(outcome->points, signedM, 0.05);
+        review_->setDeviations(signedM);
         const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
         review_->showReview(
             outcome->model, outcome->elements,

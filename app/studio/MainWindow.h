@@ -15,6 +15,7 @@
 #include "studio/Dialogs.h"
 
 class QAction;
+class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 
@@ -61,6 +62,7 @@ class MainWindow : public QMainWindow {
   PackPanel* packPanel() const { return pack_; }
   ReviewPanel* reviewPanel() const { return review_; }
   QString packPath() const { return packPath_; }
+  QAction* sectionAction() const { return section_; }
 
  signals:
   /// `error` is empty on success.
@@ -95,6 +97,8 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_;
   BackgroundTask* task_ = nullptr;
   QString taskName_;
+  QAction* section_ = nullptr;
+  QDoubleSpinBox* sectionHeight_ = nullptr;
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
   QString modelPath_, packPath_, sessionFolder_;

@@ -7,6 +7,8 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -19,6 +21,7 @@
 
 #include "core/ParameterCatalog.h"
 #include "core/ReviewJob.h"
+#include "report/Snapshot.h"
 
 namespace plumb::studio {
 namespace {
@@ -52,6 +55,9 @@ ModelTreePanel::ModelTreePanel(QWidget* parent)
   layout->addWidget(search_);
   layout->addWidget(tree_);
   connect(search_, &QLineEdit::textChanged, filter_, &QSortFilterProxyModel::setFilterFixedString);
+  connect(items_, &QStandardItemModel::itemChanged, this, [this](QStandardItem*) {
+    if (!updating_) emitVisibility();
+  });
   connect(tree_->selectionModel(), &QItemSelectionModel::currentChanged, this,
           [this](const QModelIndex& current) {
             const QVariant e = current.siblingAtColumn(0).data(kElementRole);
@@ -60,6 +66,8 @@ ModelTreePanel::ModelTreePanel(QWidget* parent)
 }
 
 void ModelTreePanel::showModel(const Model& model) {
+  updating_ = true;
+  elementCount_ = model.elements.size();
   items_->clear();
   itemOfElement_.clear();
   items_->setHorizontalHeaderLabels({tr("Element"), tr("GlobalId")});
@@ -69,23 +77,46 @@ void ModelTreePanel::showModel(const Model& model) {
     const ModelElement& element = model.elements[e];
     const QString storey = text(element.storey, tr("(no storey)"));
     const QString type = text(element.type, tr("(no type)"));
+    const auto checkable = [](QStandardItem* item) {
+      item->setCheckable(true);
+      item->setCheckState(Qt::Checked);
+      return item;
+    };
     QStandardItem*& s = storeys[storey];
     if (!s) {
-      s = new QStandardItem(storey);
+      s = checkable(new QStandardItem(storey));
       items_->appendRow({s, new QStandardItem});
     }
     QStandardItem*& t = types[{storey, type}];
     if (!t) {
-      t = new QStandardItem(type);
+      t = checkable(new QStandardItem(type));
       s->appendRow({t, new QStandardItem});
     }
-    auto* item = new QStandardItem(text(element.name, tr("(unnamed)")));
+    auto* item = checkable(new QStandardItem(text(element.name, tr("(unnamed)"))));
     item->setData(int(e), kElementRole);
     t->appendRow({item, new QStandardItem(QString::fromStdString(element.globalId))});
     itemOfElement_[int(e)] = item;
   }
   tree_->expandToDepth(0);
   tree_->resizeColumnToContents(0);
+  updating_ = false;
+}
+
+void ModelTreePanel::setShown(const QString& storeyOrType, bool shown) {
+  const QList<QStandardItem*> found =
+      items_->findItems(storeyOrType, Qt::MatchExactly | Qt::MatchRecursive, 0);
+  for (QStandardItem* item : found) item->setCheckState(shown ? Qt::Checked : Qt::Unchecked);
+}
+
+void ModelTreePanel::emitVisibility() {
+  std::vector<bool> shown(elementCount_, true);
+  for (const auto& [element, item] : itemOfElement_) {
+    bool on = item->checkState() == Qt::Checked;
+    for (const QStandardItem* p = item->parent(); p && on; p = p->parent())
+      on = p->checkState() == Qt::Checked;
+    shown[std::size_t(element)] = on;
+  }
+  emit visibilityChanged(shown);
 }
 
 void ModelTreePanel::selectElement(int element) {
@@ -183,10 +214,50 @@ void PackPanel::setSummary(const QString& text) {
   summary_->setText(text);
 }
 
+DeviationHistogram::DeviationHistogram(QWidget* parent) : QWidget(parent), bins_(50, 0) {
+  setMinimumHeight(90);
+  setToolTip(tr("Signed deviation of the captured points, -50 to +50 mm"));
+}
+
+void DeviationHistogram::setDeviations(const std::vector<float>& signedM) {
+  std::fill(bins_.begin(), bins_.end(), 0);
+  total_ = 0;
+  for (float d : signedM) {
+    const int bin = int(std::floor((d + 0.05f) / 0.002f));
+    if (bin < 0 || bin >= int(bins_.size())) continue;
+    ++bins_[std::size_t(bin)];
+    ++total_;
+  }
+  update();
+}
+
+void DeviationHistogram::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), palette().base());
+  const std::size_t most = *std::max_element(bins_.begin(), bins_.end());
+  const QRectF area = QRectF(rect()).adjusted(8, 6, -8, -20);
+  const double width = area.width() / double(bins_.size());
+  for (std::size_t b = 0; b < bins_.size() && most > 0; ++b) {
+    const double h = area.height() * double(bins_[b]) / double(most);
+    const double centre = -0.05 + (double(b) + 0.5) * 0.002;
+    painter.fillRect(QRectF(area.left() + double(b) * width, area.bottom() - h, width - 1, h),
+                     deviationColour(centre, 0.05));
+  }
+  painter.setPen(palette().text().color());
+  for (int mm : {-50, -25, 0, 25, 50}) {
+    const double x = area.left() + area.width() * (mm + 50) / 100.0;
+    painter.drawText(QRectF(x - 20, area.bottom() + 2, 40, 16), Qt::AlignCenter,
+                     QString::number(mm));
+  }
+  painter.drawText(area, Qt::AlignTop | Qt::AlignRight,
+                   tr("%1 points, mm").arg(QLocale().toString(qulonglong(total_))));
+}
+
 ReviewPanel::ReviewPanel(QWidget* parent)
     : QWidget(parent),
       summary_(new QLabel(tr("Open a session to review it (File > Open Session)."), this)),
       tolerance_(new QComboBox(this)),
+      histogram_(new DeviationHistogram(this)),
       table_(new QTableView(this)),
       items_(new QStandardItemModel(this)),
       rows_(new QSortFilterProxyModel(this)) {
@@ -208,7 +279,8 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   form->addRow(tr("Tolerances"), tolerance_);
   layout->addWidget(summary_);
   layout->addLayout(form);
-  layout->addWidget(table_);
+  layout->addWidget(histogram_);
+  layout->addWidget(table_, 1);
   connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
     emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
   });

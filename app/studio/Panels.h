@@ -35,11 +35,18 @@ class ModelTreePanel : public QWidget {
   int selectedElement() const;
   QLineEdit* searchField() const { return search_; }
   QTreeView* tree() const { return tree_; }
+  /// Shows or hides a storey, a type within it, or an element, as its check box does.
+  void setShown(const QString& storeyOrType, bool shown);
 
  signals:
   void elementSelected(int element);
+  /// Per element: whether it is shown (its box and its type's and storey's are checked).
+  void visibilityChanged(const std::vector<bool>& shown);
 
  private:
+  void emitVisibility();
+  bool updating_ = false;
+  std::size_t elementCount_ = 0;
   QLineEdit* search_;
   QTreeView* tree_;
   QStandardItemModel* items_;
@@ -75,7 +82,23 @@ class PackPanel : public QWidget {
   QLabel* summary_;
 };
 
-/// The registration summary, the tolerance preset, and the element table (sortable).
+/// The distribution of signed deviations, -50..50 mm in 2 mm bins, in the reports' colours.
+class DeviationHistogram : public QWidget {
+  Q_OBJECT
+ public:
+  explicit DeviationHistogram(QWidget* parent = nullptr);
+  void setDeviations(const std::vector<float>& signedM);
+  QSize sizeHint() const override { return {420, 110}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  std::vector<std::size_t> bins_;
+  std::size_t total_ = 0;
+};
+
+/// The registration summary, the tolerance preset, the histogram and the element table.
 class ReviewPanel : public QWidget {
   Q_OBJECT
  public:
@@ -83,8 +106,10 @@ class ReviewPanel : public QWidget {
   void showReview(const Model& model, const std::vector<ElementReview>& elements,
                   const QString& registrationSummary);
   QString tolerancePreset() const;
+  void setDeviations(const std::vector<float>& signedM) { histogram_->setDeviations(signedM); }
   QTableView* table() const { return table_; }
   QSortFilterProxyModel* rows() const { return rows_; }
+  DeviationHistogram* histogram() const { return histogram_; }
 
  signals:
   void elementActivated(int element);
@@ -92,6 +117,7 @@ class ReviewPanel : public QWidget {
  private:
   QLabel* summary_;
   QComboBox* tolerance_;
+  DeviationHistogram* histogram_;
   QTableView* table_;
   QStandardItemModel* items_;
   QSortFilterProxyModel* rows_;

@@ -9,6 +9,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkLookupTable.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -25,6 +26,7 @@
 #include <QSurfaceFormat>
 #include <QVBoxLayout>
 
+#include <cmath>
 #include <cstring>
 #include <functional>
 
@@ -92,6 +94,12 @@ struct SceneView::Impl {
   Ptr<vtkScalarBarActor> legend;
   std::shared_ptr<const Model> model;
   QPoint pressedAt;
+  std::vector<bool> visible;              ///< Per element; empty: all.
+  std::vector<std::size_t> cellTriangle;  ///< The model actor's cells -> mesh triangles.
+  std::optional<double> section;
+  bool measuring = false;
+  std::vector<std::array<double, 3>> measurePoints;
+  Ptr<vtkActor> measureActor;
 
   void render() { window->Render(); }
 
@@ -106,9 +114,14 @@ struct SceneView::Impl {
     auto triangles = Ptr<vtkCellArray>::New();
     auto colours = Ptr<vtkUnsignedCharArray>::New();
     colours->SetNumberOfComponents(3);
+    std::vector<std::size_t>* cells =
+        onlyElement ? nullptr : &const_cast<Impl*>(this)->cellTriangle;
+    if (cells) cells->clear();
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
       const std::uint32_t e = model->triangleElement[t];
       if (onlyElement && int(e) != element) continue;
+      if (!onlyElement && e < visible.size() && !visible[e]) continue;
+      if (cells) cells->push_back(t);
       const vtkIdType ids[3] = {mesh.triangles[t][0], mesh.triangles[t][1], mesh.triangles[t][2]};
       triangles->InsertNextCell(3, ids);
       const auto c = e < model->elements.size() ? typeColour(model->elements[e].type)
@@ -122,6 +135,17 @@ struct SceneView::Impl {
     return poly;
   }
 
+  void clip(vtkActor* actor) const {
+    if (!actor) return;
+    vtkMapper* mapper = actor->GetMapper();
+    mapper->RemoveAllClippingPlanes();
+    if (!section) return;
+    auto plane = Ptr<vtkPlane>::New();
+    plane->SetOrigin(0, 0, *section);
+    plane->SetNormal(0, 0, -1);  // keeps what lies below the height
+    mapper->AddClippingPlane(plane);
+  }
+
   void setOverlay(Ptr<vtkPolyData> cloud, float pointSize) {
     if (overlayActor) renderer->RemoveActor(overlayActor);
     overlayActor = nullptr;
@@ -131,6 +155,7 @@ struct SceneView::Impl {
     overlayActor = Ptr<vtkActor>::New();
     overlayActor->SetMapper(mapper);
     overlayActor->GetProperty()->SetPointSize(pointSize);
+    clip(overlayActor);
     renderer->AddActor(overlayActor);
   }
 
@@ -172,16 +197,47 @@ SceneView::~SceneView() = default;
 
 void SceneView::showModel(std::shared_ptr<const Model> model) {
   impl_->model = std::move(model);
-  if (impl_->modelActor) impl_->renderer->RemoveActor(impl_->modelActor);
+  impl_->visible.clear();
   highlightElement(-1);
   clearOverlay();
+  rebuildModel();
+  resetCamera();
+}
+
+void SceneView::rebuildModel() {
+  const double opacity = impl_->modelActor ? impl_->modelActor->GetProperty()->GetOpacity() : 1.0;
+  if (impl_->modelActor) impl_->renderer->RemoveActor(impl_->modelActor);
   auto mapper = Ptr<vtkPolyDataMapper>::New();
   mapper->SetInputData(impl_->elementMesh(-1, false));
   mapper->SetScalarModeToUseCellData();
   impl_->modelActor = Ptr<vtkActor>::New();
   impl_->modelActor->SetMapper(mapper);
+  impl_->modelActor->GetProperty()->SetOpacity(opacity);
+  impl_->clip(impl_->modelActor);
   impl_->renderer->AddActor(impl_->modelActor);
-  resetCamera();
+  impl_->render();
+}
+
+void SceneView::setElementVisibility(const std::vector<bool>& visible) {
+  if (!impl_->model) return;
+  impl_->visible = visible;
+  rebuildModel();
+}
+
+void SceneView::setSection(std::optional<double> heightM) {
+  impl_->section = heightM;
+  impl_->clip(impl_->modelActor);
+  impl_->clip(impl_->overlayActor);
+  impl_->clip(impl_->highlightActor);
+  impl_->render();
+}
+
+void SceneView::startMeasuring() {
+  impl_->measuring = true;
+  impl_->measurePoints.clear();
+  if (impl_->measureActor) impl_->renderer->RemoveActor(impl_->measureActor);
+  impl_->measureActor = nullptr;
+  impl_->render();
 }
 
 void SceneView::highlightElement(int element) {
@@ -196,6 +252,7 @@ void SceneView::highlightElement(int element) {
     impl_->highlightActor->GetProperty()->SetColor(1.0, 0.62, 0.1);
     impl_->highlightActor->GetProperty()->SetEdgeVisibility(true);
     impl_->highlightActor->GetProperty()->SetEdgeColor(0.9, 0.35, 0.0);
+    impl_->clip(impl_->highlightActor);
     impl_->renderer->AddActor(impl_->highlightActor);
   }
   impl_->render();
@@ -295,6 +352,53 @@ QImage SceneView::snapshot() {
   return out;
 }
 
+void SceneView::clickAt(const QPoint& pixel) {
+  if (!impl_->model || !impl_->modelActor) return;
+  auto picker = Ptr<vtkCellPicker>::New();
+  picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  picker->AddPickList(impl_->modelActor);
+  const double ratio = impl_->widget->devicePixelRatioF();
+  const int x = int(pixel.x() * ratio);
+  const int y = int((impl_->widget->height() - pixel.y()) * ratio);
+  if (!picker->Pick(x, y, 0, impl_->renderer) || picker->GetCellId() < 0) return;
+  const std::size_t cell = std::size_t(picker->GetCellId());
+  if (cell >= impl_->cellTriangle.size()) return;
+  if (impl_->measuring) {
+    std::array<double, 3> at{};
+    picker->GetPickPosition(at.data());
+    impl_->measurePoints.push_back(at);
+    if (impl_->measurePoints.size() == 2) {
+      impl_->measuring = false;
+      const auto& a = impl_->measurePoints[0];
+      const auto& b = impl_->measurePoints[1];
+      auto points = Ptr<vtkPoints>::New();
+      points->InsertNextPoint(a.data());
+      points->InsertNextPoint(b.data());
+      auto line = Ptr<vtkCellArray>::New();
+      const vtkIdType ids[2] = {0, 1};
+      line->InsertNextCell(2, ids);
+      auto poly = Ptr<vtkPolyData>::New();
+      poly->SetPoints(points);
+      poly->SetLines(line);
+      auto mapper = Ptr<vtkPolyDataMapper>::New();
+      mapper->SetInputData(poly);
+      impl_->measureActor = Ptr<vtkActor>::New();
+      impl_->measureActor->SetMapper(mapper);
+      impl_->measureActor->GetProperty()->SetColor(1.0, 0.9, 0.2);
+      impl_->measureActor->GetProperty()->SetLineWidth(3);
+      impl_->renderer->AddActor(impl_->measureActor);
+      impl_->render();
+      emit measured(std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                              (a[2] - b[2]) * (a[2] - b[2])));
+    }
+    return;
+  }
+  const std::size_t triangle = impl_->cellTriangle[cell];
+  if (triangle < impl_->model->triangleElement.size())
+    emit elementPicked(int(impl_->model->triangleElement[triangle]));
+}
+
 bool SceneView::eventFilter(QObject* watched, QEvent* event) {
   if (watched == impl_->widget && impl_->model) {
     if (event->type() == QEvent::MouseButtonPress)
@@ -303,19 +407,7 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event) {
       auto* mouse = static_cast<QMouseEvent*>(event);
       if (mouse->button() == Qt::LeftButton &&
           (mouse->pos() - impl_->pressedAt).manhattanLength() < 4) {
-        // A click, not a drag: pick the element under the cursor.
-        auto picker = Ptr<vtkCellPicker>::New();
-        picker->SetTolerance(0.0005);
-        picker->PickFromListOn();
-        picker->AddPickList(impl_->modelActor);
-        const double ratio = impl_->widget->devicePixelRatioF();
-        const int x = int(mouse->pos().x() * ratio);
-        const int y = int((impl_->widget->height() - mouse->pos().y()) * ratio);
-        if (picker->Pick(x, y, 0, impl_->renderer) && picker->GetCellId() >= 0) {
-          const std::size_t triangle = std::size_t(picker->GetCellId());
-          if (triangle < impl_->model->triangleElement.size())
-            emit elementPicked(int(impl_->model->triangleElement[triangle]));
-        }
+        clickAt(mouse->pos());  // a click, not a drag
       }
     }
   }

@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QWidget>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "desktop/model/Model.h"
@@ -32,17 +33,32 @@ class SceneView : public QWidget {
   void showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
                       double rangeM);
   void clearOverlay();
+  /// Per element of the model: whether it is drawn (and pickable).
+  void setElementVisibility(const std::vector<bool>& visible);
+  /// A horizontal section: everything above `heightM` (mesh frame Z) is cut away; nothing:
+  /// no section.
+  void setSection(std::optional<double> heightM);
+  /// The next two clicks on the model measure the distance between the points picked.
+  void startMeasuring();
   void resetCamera();
   /// What the view shows now, rendered offscreen at the widget's size.
   QImage snapshot();
 
  signals:
   void elementPicked(int element);
+  /// A measurement ended: the straight distance between the two points, metres.
+  void measured(double distanceM);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
+ public:
+  /// What a click at `pixel` (widget coordinates) does: pick an element, or a point of a
+  /// measurement.
+  void clickAt(const QPoint& pixel);
+
  private:
+  void rebuildModel();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

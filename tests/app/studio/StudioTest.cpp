@@ -5,6 +5,7 @@
 // the pack build and the review is measured and printed.
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QAction>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -187,6 +188,32 @@ class StudioTest : public QObject {
     screenshot(QStringLiteral("1-site"));
   }
 
+  void hidesTypesCutsASectionAndMeasures() {
+    plumb::studio::SceneView* scene = window_->sceneView();
+    const QImage whole = scene->snapshot();
+    // The roof hidden by its type's check box: the view changes.
+    window_->modelTree()->setShown(QStringLiteral("IfcSlab"), false);
+    const QImage open = scene->snapshot();
+    QVERIFY(open != whole);
+    window_->sectionAction()->trigger();
+    QVERIFY(window_->sectionAction()->isChecked());
+    screenshot(QStringLiteral("1b-section"));
+    window_->sectionAction()->trigger();
+    window_->modelTree()->setShown(QStringLiteral("IfcSlab"), true);
+    // Two clicks on the model measure the distance between them.
+    QSignalSpy measured(scene, &plumb::studio::SceneView::measured);
+    scene->startMeasuring();
+    auto* vtk = scene->findChild<QVTKOpenGLNativeWidget*>();
+    const QPoint a(vtk->width() / 2 - 60, vtk->height() / 2),
+        b(vtk->width() / 2 + 60, vtk->height() / 2 + 20);
+    scene->clickAt(a);
+    scene->clickAt(b);
+    QCOMPARE(measured.count(), 1);
+    const double metres = measured.at(0).at(0).toDouble();
+    std::printf("measured %.3f m between two clicks\n", metres);
+    QVERIFY(metres > 0.1 && metres < 100);
+  }
+
   void buildsAPackWithTheChangedProbeSpacing() {
     QDoubleSpinBox* probe = window_->packPanel()->field(QStringLiteral("probe"));
     QVERIFY(probe);
@@ -241,6 +268,10 @@ class StudioTest : public QObject {
     const int coloured = heatmapPixels(heatmap);
     std::printf("review view: %d sampled pixels on the deviation colour scale\n", coloured);
     QVERIFY2(coloured > 200, "no heatmap colours in the review view");
+    const QImage histogram =
+        window_->reviewPanel()->histogram()->grab().toImage();
+    histogram.save(QDir(artifacts_).filePath(QStringLiteral("3-review-histogram.png")));
+    QVERIFY2(heatmapPixels(histogram) > 20, "the histogram has no bars");
 
     for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
       window_->exportReport(file(QString::fromLatin1(name)));
