@@ -12,6 +12,12 @@
 #include "studio/SceneView.h"
 
 int main(int argc, char** argv) {
+  // --help and --version answer without a display.
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "--help" || a == "-h" || a == "--version" || a == "-v")
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
   plumb::studio::SceneView::useVtkSurfaceFormat();
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("Plumb"));

@@ -268,8 +268,7 @@ class StudioTest : public QObject {
     const int coloured = heatmapPixels(heatmap);
     std::printf("review view: %d sampled pixels on the deviation colour scale\n", coloured);
     QVERIFY2(coloured > 200, "no heatmap colours in the review view");
-    const QImage histogram =
-        window_->reviewPanel()->histogram()->grab().toImage();
+    const QImage histogram = window_->reviewPanel()->histogram()->grab().toImage();
     histogram.save(QDir(artifacts_).filePath(QStringLiteral("3-review-histogram.png")));
     QVERIFY2(heatmapPixels(histogram) > 20, "the histogram has no bars");
 
@@ -364,6 +363,25 @@ class StudioTest : public QObject {
     QCOMPARE(window_->packPanel()->field(QStringLiteral("probe"))->value(), 0.6);
     QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
+  }
+
+  void opensTheDemoFolderReadyToReview() {
+    // The layout `plumb demo` writes: site/model.glb, site.plumbpack, session/.
+    const QString demo = file(QStringLiteral("demo"));
+    QDir().mkpath(demo + QStringLiteral("/site"));
+    QVERIFY(QFile::copy(file(QStringLiteral("site/model.glb")),
+                        demo + QStringLiteral("/site/model.glb")));
+    QVERIFY(QFile::copy(file(QStringLiteral("gui.plumbpack")),
+                        demo + QStringLiteral("/site.plumbpack")));
+    QDir().mkpath(demo + QStringLiteral("/session"));
+    for (const QString& name : QDir(file(QStringLiteral("session"))).entryList(QDir::Files))
+      QVERIFY(QFile::copy(file(QStringLiteral("session/") + name),
+                          demo + QStringLiteral("/session/") + name));
+    window_->openDemo(demo);
+    QVERIFY(waitFor(QStringLiteral("demo model")));
+    QVERIFY(waitFor(QStringLiteral("demo review")));
+    QVERIFY(window_->reviewPanel()->table()->model()->rowCount() > 3);
+    QCOMPARE(window_->packPath(), demo + QStringLiteral("/site.plumbpack"));
   }
 
   void refusesBadInputWithADialogNotACrash() {
