@@ -559,6 +559,10 @@
         <source>Measure the distance between two points on the model (M)</source>
         <translation>Den Abstand zweier Punkte am Modell messen (M)</translation>
     </message>
+    <message>
+        <source>%1: %2 points at %3 cm.</source>
+        <translation>%1: %2 Punkte bei %3 cm.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -600,6 +604,30 @@
     <message>
         <source>Prepare the pack with these parameters (Ctrl+B)</source>
         <translation>Das Paket mit diesen Parametern vorbereiten (Strg+B)</translation>
+    </message>
+    <message>
+        <source>Base level</source>
+        <translation>Basisebene</translation>
+    </message>
+    <message>
+        <source>Fine level</source>
+        <translation>Feine Ebene</translation>
+    </message>
+    <message>
+        <source>Coarse level</source>
+        <translation>Grobe Ebene</translation>
+    </message>
+    <message>
+        <source>Base level by element</source>
+        <translation>Basisebene nach Bauteil</translation>
+    </message>
+    <message>
+        <source>Which inner-shell points to preview, and how to colour them</source>
+        <translation>Welche Punkte der Innenhülle gezeigt und wie sie eingefärbt werden</translation>
+    </message>
+    <message>
+        <source>Click a workspace to preview its inner shell</source>
+        <translation>Klicken Sie auf einen Arbeitsbereich, um seine Innenhülle zu sehen</translation>
     </message>
 </context>
 <context>

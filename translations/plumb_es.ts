@@ -559,6 +559,10 @@
         <source>Measure the distance between two points on the model (M)</source>
         <translation>Medir la distancia entre dos puntos del modelo (M)</translation>
     </message>
+    <message>
+        <source>%1: %2 points at %3 cm.</source>
+        <translation>%1: %2 puntos a %3 cm.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -600,6 +604,30 @@
     <message>
         <source>Prepare the pack with these parameters (Ctrl+B)</source>
         <translation>Preparar el paquete con estos parámetros (Ctrl+B)</translation>
+    </message>
+    <message>
+        <source>Base level</source>
+        <translation>Nivel base</translation>
+    </message>
+    <message>
+        <source>Fine level</source>
+        <translation>Nivel fino</translation>
+    </message>
+    <message>
+        <source>Coarse level</source>
+        <translation>Nivel grueso</translation>
+    </message>
+    <message>
+        <source>Base level by element</source>
+        <translation>Nivel base por elemento</translation>
+    </message>
+    <message>
+        <source>Which inner-shell points to preview, and how to colour them</source>
+        <translation>Qué puntos de la envolvente interior mostrar y cómo colorearlos</translation>
+    </message>
+    <message>
+        <source>Click a workspace to preview its inner shell</source>
+        <translation>Haga clic en un espacio de trabajo para ver su envolvente interior</translation>
     </message>
 </context>
 <context>

@@ -97,6 +97,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     if (!path.isEmpty()) buildPack(path);
   });
   connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
+  connect(pack_, &PackPanel::shellRequested, this, &MainWindow::showShell);
   connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
   connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
   connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
@@ -357,6 +358,7 @@ void MainWindow::openPack(const QString& path) {
       [pack, file](const Progress&) { *pack = readPackFile(file); },
       [this, pack, path] {
         packPath_ = path;
+        setPack(pack);
         pack_->setSummary(tr("%1: %2 workspaces, verified (SHA-256 %3).")
                               .arg(QFileInfo(path).fileName())
                               .arg(pack->workspaces.size())
@@ -382,6 +384,7 @@ void MainWindow::buildPack(const QString& packPath) {
       [this, outcome, packPath] {
         packPath_ = packPath;
         const SitePreparation& prep = outcome->preparation;
+        setPack(std::make_shared<Pack>(prep.pack));
         std::vector<Vec3f> probes;
         std::vector<int> workspace;
         for (std::size_t i = 0; i < prep.probes.positions.size(); ++i) {
@@ -500,6 +503,48 @@ void MainWindow::openDemo(const QString& folder) {
   packPath_ = pack;
   pendingSession_ = session;
   openModel(model);
+}
+
+void MainWindow::setPack(std::shared_ptr<const Pack> pack) {
+  pack_data_ = std::move(pack);
+  QStringList names;
+  for (const PackWorkspace& w : pack_data_->workspaces) {
+    QString name = QString::fromStdString(w.name);
+    if (!w.spaces.empty())
+      name +=
+          QStringLiteral(" (") + QString::fromStdString(w.spaces.front().name) + QLatin1Char(')');
+    names << name;
+  }
+  pack_->setWorkspaces(names);
+}
+
+void MainWindow::showShell(int workspace) {
+  if (!pack_data_ || !model_ || workspace < 0 ||
+      std::size_t(workspace) >= pack_data_->workspaces.size())
+    return;
+  const PackWorkspace& w = pack_data_->workspaces[std::size_t(workspace)];
+  const int colouring = pack_->shellColouring();
+  const PackLevel& level = w.levels[std::size_t(colouring == 3 ? 0 : colouring)];
+  // Pack coordinates are relative to the pack's origin, the view's to the model's.
+  const Vec3f shift = (pack_data_->origin - model_->origin).cast<float>();
+  static const std::array<std::array<unsigned char, 3>, 3> levelColour = {
+      {{90, 170, 255}, {255, 170, 60}, {240, 80, 80}}};
+  std::vector<Vec3f> points;
+  std::vector<std::array<unsigned char, 3>> colours;
+  points.reserve(level.points.size());
+  for (std::size_t i = 0; i < level.points.size(); ++i) {
+    points.push_back(level.points[i] + shift);
+    if (colouring == 3 && i < level.elements.size() &&
+        level.elements[i] < pack_data_->elements.size())
+      colours.push_back(SceneView::typeColour(pack_data_->elements[level.elements[i]].type));
+    else
+      colours.push_back(levelColour[std::size_t(colouring == 3 ? 0 : colouring)]);
+  }
+  scene_->showColouredPoints(points, colours, 3);
+  status_->setText(tr("%1: %2 points at %3 cm.")
+                       .arg(QString::fromStdString(w.name))
+                       .arg(points.size())
+                       .arg(double(level.voxelM) * 100, 0, 'f', 1));
 }
 
 void MainWindow::saveProject(const QString& path) {

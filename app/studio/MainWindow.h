@@ -104,6 +104,9 @@ class MainWindow : public QMainWindow {
   QString modelPath_, packPath_, sessionFolder_;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ReviewOutcome> reviewed_;
+  std::shared_ptr<const Pack> pack_data_;  ///< The pack built or opened, for the preview.
+  void setPack(std::shared_ptr<const Pack> pack);
+  void showShell(int workspace);
   QString pendingSession_;  ///< Opened once the demo's model is in.
   QString projectPath_;
   QString expectedModelSha_;  ///< From the project: the model it was saved with.

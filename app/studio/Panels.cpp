@@ -7,11 +7,13 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QLocale>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSortFilterProxyModel>
 #include <QStandardItemModel>
 #include <QTableView>
@@ -139,7 +141,9 @@ PackPanel::PackPanel(QWidget* parent)
       cancel_(new QPushButton(tr("Cancel"), this)),
       bar_(new QProgressBar(this)),
       stage_(new QLabel(this)),
-      summary_(new QLabel(this)) {
+      summary_(new QLabel(this)),
+      workspaces_(new QListWidget(this)),
+      colouring_(new QComboBox(this)) {
   auto* form = new QFormLayout;
   const PackParameters defaults;
   for (const ParameterSpec& spec : packParameterSpecs()) {
@@ -177,6 +181,21 @@ PackPanel::PackPanel(QWidget* parent)
   layout->addWidget(bar_);
   layout->addWidget(stage_);
   layout->addWidget(summary_);
+  colouring_->addItem(tr("Base level"));
+  colouring_->addItem(tr("Fine level"));
+  colouring_->addItem(tr("Coarse level"));
+  colouring_->addItem(tr("Base level by element"));
+  colouring_->setToolTip(tr("Which inner-shell points to preview, and how to colour them"));
+  workspaces_->setToolTip(tr("Click a workspace to preview its inner shell"));
+  workspaces_->setMaximumHeight(140);
+  layout->addWidget(colouring_);
+  layout->addWidget(workspaces_);
+  connect(workspaces_, &QListWidget::currentRowChanged, this, [this](int row) {
+    if (row >= 0) emit shellRequested(row);
+  });
+  connect(colouring_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    if (workspaces_->currentRow() >= 0) emit shellRequested(workspaces_->currentRow());
+  });
   connect(build_, &QPushButton::clicked, this, &PackPanel::buildRequested);
   connect(cancel_, &QPushButton::clicked, this, &PackPanel::cancelRequested);
 }
@@ -212,6 +231,16 @@ void PackPanel::setProgress(const QString& stage, double fraction) {
 
 void PackPanel::setSummary(const QString& text) {
   summary_->setText(text);
+}
+
+void PackPanel::setWorkspaces(const QStringList& names) {
+  const QSignalBlocker quiet(workspaces_);
+  workspaces_->clear();
+  workspaces_->addItems(names);
+}
+
+int PackPanel::shellColouring() const {
+  return colouring_->currentIndex();
 }
 
 DeviationHistogram::DeviationHistogram(QWidget* parent) : QWidget(parent), bins_(50, 0) {

@@ -14,6 +14,7 @@
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QSortFilterProxyModel;
@@ -66,12 +67,19 @@ class PackPanel : public QWidget {
   void setRunning(bool running);
   void setProgress(const QString& stage, double fraction);
   void setSummary(const QString& text);
+  /// The pack's workspaces, for the shell preview.
+  void setWorkspaces(const QStringList& names);
+  QListWidget* workspaces() const { return workspaces_; }
+  /// 0 base, 1 fine, 2 coarse level coloured by level; 3 base level coloured by element.
+  int shellColouring() const;
   QPushButton* buildButton() const { return build_; }
   QPushButton* cancelButton() const { return cancel_; }
 
  signals:
   void buildRequested();
   void cancelRequested();
+  /// Show workspace `index`'s inner shell (see shellColouring).
+  void shellRequested(int index);
 
  private:
   std::map<QString, QDoubleSpinBox*> fields_;
@@ -80,6 +88,8 @@ class PackPanel : public QWidget {
   QProgressBar* bar_;
   QLabel* stage_;
   QLabel* summary_;
+  QListWidget* workspaces_;
+  QComboBox* colouring_;
 };
 
 /// The distribution of signed deviations, -50..50 mm in 2 mm bins, in the reports' colours.

@@ -38,8 +38,10 @@ namespace {
 template <typename T>
 using Ptr = vtkSmartPointer<T>;
 
+}  // namespace
+
 // A calm colour per element type (walls light, slabs darker, openings warm).
-std::array<unsigned char, 3> typeColour(const std::string& type) {
+std::array<unsigned char, 3> SceneView::typeColour(const std::string& type) {
   if (type.find("Wall") != std::string::npos) return {215, 215, 210};
   if (type.find("Slab") != std::string::npos || type.find("Floor") != std::string::npos)
     return {170, 170, 165};
@@ -51,6 +53,8 @@ std::array<unsigned char, 3> typeColour(const std::string& type) {
   return {static_cast<unsigned char>(150 + h % 80), static_cast<unsigned char>(150 + (h >> 8) % 80),
           static_cast<unsigned char>(150 + (h >> 16) % 80)};
 }
+
+namespace {
 
 std::array<unsigned char, 3> workspaceColour(int workspace) {
   if (workspace < 0) return {90, 90, 90};
@@ -124,7 +128,7 @@ struct SceneView::Impl {
       if (cells) cells->push_back(t);
       const vtkIdType ids[3] = {mesh.triangles[t][0], mesh.triangles[t][1], mesh.triangles[t][2]};
       triangles->InsertNextCell(3, ids);
-      const auto c = e < model->elements.size() ? typeColour(model->elements[e].type)
+      const auto c = e < model->elements.size() ? SceneView::typeColour(model->elements[e].type)
                                                 : std::array<unsigned char, 3>{200, 200, 200};
       colours->InsertNextTypedTuple(c.data());
     }
@@ -282,6 +286,17 @@ void SceneView::showProbes(const std::vector<Vec3f>& points, const std::vector<i
   impl_->render();
 }
 
+void SceneView::showColouredPoints(const std::vector<Vec3f>& points,
+                                   const std::vector<std::array<unsigned char, 3>>& colours,
+                                   float size) {
+  highlightElement(-1);
+  if (impl_->legend) impl_->renderer->RemoveViewProp(impl_->legend);
+  impl_->legend = nullptr;
+  impl_->setOverlay(pointCloud(points, [&](std::size_t i) { return colours[i]; }), size);
+  if (impl_->modelActor) impl_->modelActor->GetProperty()->SetOpacity(0.25);
+  impl_->render();
+}
+
 void SceneView::showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
                                double rangeM) {
   highlightElement(-1);
@@ -319,6 +334,8 @@ void SceneView::showDeviations(const std::vector<Vec3f>& points, const std::vect
 
 void SceneView::clearOverlay() {
   impl_->setOverlay(nullptr, 1);
+  if (impl_->measureActor) impl_->renderer->RemoveActor(impl_->measureActor);
+  impl_->measureActor = nullptr;
   if (impl_->legend) impl_->renderer->RemoveViewProp(impl_->legend);
   impl_->legend = nullptr;
   if (impl_->modelActor) impl_->modelActor->GetProperty()->SetOpacity(1.0);

@@ -6,6 +6,7 @@
 
 #include <QImage>
 #include <QWidget>
+#include <array>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -29,6 +30,11 @@ class SceneView : public QWidget {
   void flyToElement(int element);
   /// Points in the model's mesh frame, one colour per workspace.
   void showProbes(const std::vector<Vec3f>& points, const std::vector<int>& workspace);
+  /// Points in the mesh frame, each with its colour (RGB).
+  void showColouredPoints(const std::vector<Vec3f>& points,
+                          const std::vector<std::array<unsigned char, 3>>& colours, float size);
+  /// A calm colour per element type, as the model is drawn.
+  static std::array<unsigned char, 3> typeColour(const std::string& type);
   /// Points in the mesh frame coloured by signed deviation, -range blue .. +range red.
   void showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
                       double rangeM);

@@ -6,10 +6,12 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -226,6 +228,15 @@ class StudioTest : public QObject {
     QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY(QFileInfo(file(QStringLiteral("gui.plumbpack"))).size() > 0);
     screenshot(QStringLiteral("2-workspaces"));
+    // Each workspace's inner shell, previewed from the pack.
+    QListWidget* workspaces = window_->packPanel()->workspaces();
+    QVERIFY(workspaces->count() >= 2);
+    workspaces->setCurrentRow(1);
+    screenshot(QStringLiteral("2b-shell-base"));
+    const QImage base = window_->sceneView()->snapshot();
+    window_->packPanel()->findChild<QComboBox*>()->setCurrentIndex(3);  // by element
+    screenshot(QStringLiteral("2c-shell-elements"));
+    QVERIFY(window_->sceneView()->snapshot() != base);
   }
 
   void cancelsAPackBuildAndWritesNothing() {
