@@ -688,6 +688,18 @@
         <source>Observed (%)</source>
         <translation>Erfasst (%)</translation>
     </message>
+    <message>
+        <source>Frame</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <source>Scrub through the recording: the headset&apos;s frustum and what it saw</source>
+        <translation>Durch die Aufzeichnung blättern: der Sichtkegel des Headsets und was es sah</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 von %2</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>

@@ -688,6 +688,18 @@
         <source>Observed (%)</source>
         <translation>Observado (%)</translation>
     </message>
+    <message>
+        <source>Frame</source>
+        <translation>Fotograma</translation>
+    </message>
+    <message>
+        <source>Scrub through the recording: the headset&apos;s frustum and what it saw</source>
+        <translation>Recorrer la grabación: el campo de visión de las gafas y lo que vieron</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 de %2</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>

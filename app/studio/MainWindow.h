@@ -104,7 +104,11 @@ class MainWindow : public QMainWindow {
   QString modelPath_, packPath_, sessionFolder_;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ReviewOutcome> reviewed_;
-  std::shared_ptr<const Pack> pack_data_;  ///< The pack built or opened, for the preview.
+  std::shared_ptr<const Pack> pack_data_;
+  /// The reviewed session's recording, for the timeline: frames and world -> mesh frame.
+  struct SessionFrames;
+  std::shared_ptr<const SessionFrames> frames_;
+  void showFrame(int frame);  ///< The pack built or opened, for the preview.
   void setPack(std::shared_ptr<const Pack> pack);
   void showShell(int workspace);
   QString pendingSession_;  ///< Opened once the demo's model is in.

@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
+#include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QStandardItemModel>
 #include <QTableView>
@@ -285,6 +286,8 @@ void DeviationHistogram::paintEvent(QPaintEvent*) {
 ReviewPanel::ReviewPanel(QWidget* parent)
     : QWidget(parent),
       summary_(new QLabel(tr("Open a session to review it (File > Open Session)."), this)),
+      timeline_(new QSlider(Qt::Horizontal, this)),
+      frame_(new QLabel(this)),
       tolerance_(new QComboBox(this)),
       histogram_(new DeviationHistogram(this)),
       table_(new QTableView(this)),
@@ -306,6 +309,16 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   form->addRow(tr("Tolerances"), tolerance_);
+  auto* timeline = new QHBoxLayout;
+  timeline->addWidget(timeline_, 1);
+  timeline->addWidget(frame_);
+  form->addRow(tr("Frame"), timeline);
+  timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
+  setFrameCount(0);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
+    frame_->setText(tr("%1 of %2").arg(frame + 1).arg(timeline_->maximum() + 1));
+    emit frameChosen(frame);
+  });
   layout->addWidget(summary_);
   layout->addLayout(form);
   layout->addWidget(histogram_);
@@ -342,6 +355,14 @@ void ReviewPanel::showReview(const Model& model, const std::vector<ElementReview
                        number(r.observedShare * 100)});
   }
   table_->resizeColumnsToContents();
+}
+
+void ReviewPanel::setFrameCount(int frames) {
+  const QSignalBlocker quiet(timeline_);
+  timeline_->setRange(0, std::max(0, frames - 1));
+  timeline_->setValue(0);
+  timeline_->setEnabled(frames > 0);
+  frame_->setText(frames > 0 ? tr("%1 of %2").arg(1).arg(frames) : QString());
 }
 
 QString ReviewPanel::tolerancePreset() const {

@@ -15,6 +15,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
+class QSlider;
 class QProgressBar;
 class QPushButton;
 class QSortFilterProxyModel;
@@ -117,15 +118,21 @@ class ReviewPanel : public QWidget {
                   const QString& registrationSummary);
   QString tolerancePreset() const;
   void setDeviations(const std::vector<float>& signedM) { histogram_->setDeviations(signedM); }
+  /// The recording's frames for the timeline (0: none).
+  void setFrameCount(int frames);
+  QSlider* timeline() const { return timeline_; }
   QTableView* table() const { return table_; }
   QSortFilterProxyModel* rows() const { return rows_; }
   DeviationHistogram* histogram() const { return histogram_; }
 
  signals:
   void elementActivated(int element);
+  void frameChosen(int frame);
 
  private:
   QLabel* summary_;
+  QSlider* timeline_;
+  QLabel* frame_;
   QComboBox* tolerance_;
   DeviationHistogram* histogram_;
   QTableView* table_;

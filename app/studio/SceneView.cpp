@@ -24,6 +24,7 @@
 #include <vtkWindowToImageFilter.h>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -103,9 +104,35 @@ struct SceneView::Impl {
   std::optional<double> section;
   bool measuring = false;
   std::vector<std::array<double, 3>> measurePoints;
-  Ptr<vtkActor> measureActor;
+  Ptr<vtkActor> measureActor, pathActor, frustumActor, frameActor;
 
-  void render() { window->Render(); }
+  void replace(Ptr<vtkActor>& slot, Ptr<vtkPolyData> data, const std::array<double, 3>& colour,
+               float width) {
+    if (slot) renderer->RemoveActor(slot);
+    slot = nullptr;
+    if (!data) return;
+    auto mapper = Ptr<vtkPolyDataMapper>::New();
+    mapper->SetInputData(data);
+    mapper->ScalarVisibilityOff();
+    slot = Ptr<vtkActor>::New();
+    slot->SetMapper(mapper);
+    slot->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    slot->GetProperty()->SetLineWidth(width);
+    slot->GetProperty()->SetPointSize(width);
+    renderer->AddActor(slot);
+  }
+
+  bool renderPending = false;
+  // Renders once the current event has been handled: the several changes one action makes
+  // (a new overlay, no highlight, a path) cost one frame, not one each.
+  void render() {
+    if (renderPending) return;
+    renderPending = true;
+    QTimer::singleShot(0, widget, [this] {
+      renderPending = false;
+      window->Render();
+    });
+  }
 
   Ptr<vtkPolyData> elementMesh(int element, bool onlyElement) const {
     const TriangleMesh& mesh = model->mesh;
@@ -201,6 +228,8 @@ SceneView::~SceneView() = default;
 
 void SceneView::showModel(std::shared_ptr<const Model> model) {
   impl_->model = std::move(model);
+  for (Ptr<vtkActor>* slot : {&impl_->pathActor, &impl_->frustumActor, &impl_->frameActor})
+    impl_->replace(*slot, nullptr, {}, 1);
   impl_->visible.clear();
   highlightElement(-1);
   clearOverlay();
@@ -286,6 +315,48 @@ void SceneView::showProbes(const std::vector<Vec3f>& points, const std::vector<i
   impl_->render();
 }
 
+namespace {
+
+// Lines through consecutive points of `chain` (or one segment per pair when `pairs`).
+Ptr<vtkPolyData> lines(const std::vector<Vec3f>& points, bool pairs) {
+  auto vertices = Ptr<vtkPoints>::New();
+  for (const Vec3f& p : points) vertices->InsertNextPoint(p.x(), p.y(), p.z());
+  auto cells = Ptr<vtkCellArray>::New();
+  for (std::size_t i = 0; i + 1 < points.size(); i += pairs ? 2 : 1) {
+    const vtkIdType ids[2] = {vtkIdType(i), vtkIdType(i + 1)};
+    cells->InsertNextCell(2, ids);
+  }
+  auto poly = Ptr<vtkPolyData>::New();
+  poly->SetPoints(vertices);
+  poly->SetLines(cells);
+  return poly;
+}
+
+}  // namespace
+
+void SceneView::showPath(const std::vector<Vec3f>& positions) {
+  impl_->replace(impl_->pathActor, positions.size() > 1 ? lines(positions, false) : nullptr,
+                 {1.0, 0.85, 0.3}, 3);
+  impl_->render();
+}
+
+void SceneView::showFrame(const Vec3f& eye, const std::array<Vec3f, 4>& corners,
+                          const std::vector<Vec3f>& points) {
+  std::vector<Vec3f> edges;
+  for (std::size_t k = 0; k < 4; ++k) {
+    edges.insert(edges.end(), {eye, corners[k]});
+    edges.insert(edges.end(), {corners[k], corners[(k + 1) % 4]});
+  }
+  impl_->replace(impl_->frustumActor, lines(edges, true), {1.0, 1.0, 1.0}, 2);
+  impl_->replace(impl_->frameActor,
+                 pointCloud(points,
+                            [](std::size_t) {
+                              return std::array<unsigned char, 3>{0, 220, 255};
+                            }),
+                 {0.0, 0.86, 1.0}, 2);
+  impl_->render();
+}
+
 void SceneView::showColouredPoints(const std::vector<Vec3f>& points,
                                    const std::vector<std::array<unsigned char, 3>>& colours,
                                    float size) {
@@ -300,6 +371,8 @@ void SceneView::showColouredPoints(const std::vector<Vec3f>& points,
 void SceneView::showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
                                double rangeM) {
   highlightElement(-1);
+  if (impl_->measureActor) impl_->renderer->RemoveActor(impl_->measureActor);
+  impl_->measureActor = nullptr;
   impl_->setOverlay(pointCloud(points,
                                [&](std::size_t i) {
                                  const QColor c = deviationColour(signedM[i], rangeM);
@@ -352,7 +425,8 @@ void SceneView::resetCamera() {
 }
 
 QImage SceneView::snapshot() {
-  impl_->render();
+  impl_->renderPending = false;
+  impl_->window->Render();
   auto grab = Ptr<vtkWindowToImageFilter>::New();
   grab->SetInput(impl_->window);
   grab->SetInputBufferTypeToRGB();

@@ -39,6 +39,11 @@ class SceneView : public QWidget {
   void showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
                       double rangeM);
   void clearOverlay();
+  /// The headset's path (mesh frame) as a line.
+  void showPath(const std::vector<Vec3f>& positions);
+  /// One depth frame: the sensor's frustum (its eye and the far corners) and what it saw.
+  void showFrame(const Vec3f& eye, const std::array<Vec3f, 4>& corners,
+                 const std::vector<Vec3f>& points);
   /// Per element of the model: whether it is drawn (and pickable).
   void setElementVisibility(const std::vector<bool>& visible);
   /// A horizontal section: everything above `heightM` (mesh frame Z) is cut away; nothing:

@@ -16,6 +16,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QStandardPaths>
 #include <QTableView>
@@ -282,6 +283,15 @@ class StudioTest : public QObject {
     const QImage histogram = window_->reviewPanel()->histogram()->grab().toImage();
     histogram.save(QDir(artifacts_).filePath(QStringLiteral("3-review-histogram.png")));
     QVERIFY2(heatmapPixels(histogram) > 20, "the histogram has no bars");
+
+    // The timeline: the frustum and what the headset saw at a frame.
+    QSlider* timeline = window_->reviewPanel()->timeline();
+    QVERIFY(timeline->isEnabled());
+    QVERIFY(timeline->maximum() > 10);
+    const QImage before = window_->sceneView()->snapshot();
+    timeline->setValue(timeline->maximum() / 2);
+    screenshot(QStringLiteral("3b-timeline"));
+    QVERIFY(window_->sceneView()->snapshot() != before);
 
     for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
       window_->exportReport(file(QString::fromLatin1(name)));
