@@ -563,6 +563,10 @@
         <source>%1: %2 points at %3 cm.</source>
         <translation>%1: %2 Punkte bei %3 cm.</translation>
     </message>
+    <message>
+        <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
+        <translation>Von Hand ausgerichtet in %1 (Engine: Übereinstimmung %2, RMSE %3 mm, Abstand %4); Unsicherheit %5 mm.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -699,6 +703,38 @@
     <message>
         <source>%1 of %2</source>
         <translation>%1 von %2</translation>
+    </message>
+    <message>
+        <source>Apply nudge</source>
+        <translation>Korrektur anwenden</translation>
+    </message>
+    <message>
+        <source>Re-register</source>
+        <translation>Neu registrieren</translation>
+    </message>
+    <message>
+        <source>Nudge step: metres along x, y, z; tenths of a degree per centimetre for yaw</source>
+        <translation>Korrekturschritt: Meter in x, y, z; Zehntelgrad je Zentimeter für die Drehung</translation>
+    </message>
+    <message>
+        <source>Review again with the nudged pose; it is recorded in the session&apos;s log</source>
+        <translation>Erneut mit der korrigierten Pose prüfen; sie wird im Sitzungsprotokoll vermerkt</translation>
+    </message>
+    <message>
+        <source>Register the session again with the engine, from scratch</source>
+        <translation>Die Sitzung mit der Engine neu registrieren, von vorn</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>as registered</source>
+        <translation>wie registriert</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3 mm; yaw %4 deg</source>
+        <translation>%1, %2, %3 mm; Drehung %4°</translation>
     </message>
 </context>
 <context>

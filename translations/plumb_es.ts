@@ -563,6 +563,10 @@
         <source>%1: %2 points at %3 cm.</source>
         <translation>%1: %2 puntos a %3 cm.</translation>
     </message>
+    <message>
+        <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
+        <translation>Alineado a mano en %1 (motor: ajuste %2, RMSE %3 mm, margen %4); incertidumbre %5 mm.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -699,6 +703,38 @@
     <message>
         <source>%1 of %2</source>
         <translation>%1 de %2</translation>
+    </message>
+    <message>
+        <source>Apply nudge</source>
+        <translation>Aplicar ajuste</translation>
+    </message>
+    <message>
+        <source>Re-register</source>
+        <translation>Volver a registrar</translation>
+    </message>
+    <message>
+        <source>Nudge step: metres along x, y, z; tenths of a degree per centimetre for yaw</source>
+        <translation>Paso de ajuste: metros en x, y, z; décimas de grado por centímetro para el giro</translation>
+    </message>
+    <message>
+        <source>Review again with the nudged pose; it is recorded in the session&apos;s log</source>
+        <translation>Revisar de nuevo con la pose ajustada; queda registrada en el registro de la sesión</translation>
+    </message>
+    <message>
+        <source>Register the session again with the engine, from scratch</source>
+        <translation>Registrar de nuevo la sesión con el motor, desde cero</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>as registered</source>
+        <translation>como se registró</translation>
+    </message>
+    <message>
+        <source>%1, %2, %3 mm; yaw %4 deg</source>
+        <translation>%1, %2, %3 mm; giro %4°</translation>
     </message>
 </context>
 <context>

@@ -65,11 +65,57 @@ QJsonObject elementJson(const ModelElement& m, const ElementReview& r, double fl
 
 }  // namespace
 
+Eigen::Matrix4d nudgedPose(const Eigen::Matrix4d& pose, const Vec3d& translationM, double yawDeg,
+                           const Vec3d& pivot) {
+  Eigen::Matrix4d turn = Eigen::Matrix4d::Identity();
+  turn.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Vec3d::UnitZ()).toRotationMatrix();
+  turn.topRightCorner<3, 1>() = pivot - turn.topLeftCorner<3, 3>() * pivot + translationM;
+  return turn * pose;
+}
+
+namespace {
+
+// The pose set by hand replaces the engine's; the summary and, when asked, the log say so.
+void applyManualPose(const ReviewRequest& request, RegisterOutcome& registration) {
+  RegistrationResult& r = registration.registration.result;
+  r.T_bim_from_world = *request.manualPose;
+  r.status = RegistrationStatus::Registered;
+  QJsonArray pose;
+  for (int k = 0; k < 16; ++k) pose.append(r.T_bim_from_world(k / 4, k % 4));
+  registration.summary.insert(QStringLiteral("method"), QStringLiteral("manual"));
+  registration.summary.insert(QStringLiteral("status"), QStringLiteral("registered"));
+  registration.summary.insert(QStringLiteral("T_bim_from_world"), pose);
+  if (const auto truth = sessionTruthPose(request.registration.sessionFolder)) {
+    registration.errorToTruth = poseError(r.T_bim_from_world, *truth);
+    registration.summary.insert(
+        QStringLiteral("errorToTruth"),
+        QJsonObject{{"translationM", registration.errorToTruth->translationM},
+                    {"rotationDeg", registration.errorToTruth->rotationDeg}});
+  }
+  if (request.recordManualPose) {
+    nlohmann::json record = {{"type", "registration"},
+                             {"method", "manual"},
+                             {"status", "registered"},
+                             {"workspace", r.workspace},
+                             {"workspaceName", r.workspaceName}};
+    for (int k = 0; k < 16; ++k)
+      record["T_bim_from_world"].push_back(r.T_bim_from_world(k / 4, k % 4));
+    SessionLogWriter(QDir(request.registration.sessionFolder)
+                         .filePath(QString::fromLatin1(kSessionLogName))
+                         .toStdString())
+        .append(std::move(record));
+  }
+}
+
+}  // namespace
+
 ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) {
   ReviewOutcome out;
   progress.update("reading model", 0.0);
   out.model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
   out.registration = runRegister(request.registration, progress);
+  if (request.manualPose) applyManualPose(request, out.registration);
   const RegistrationResult& r = out.registration.registration.result;
   if (r.status != RegistrationStatus::Registered) {
     throw Error(ErrorCode::InvalidArgument, request.registration.sessionFolder.toStdString(),

@@ -4,6 +4,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ struct ReviewRequest {
   RegisterRequest registration;  ///< Pack, session, engine options.
   ReviewOptions review;
   QString plyPath;  ///< When set, the deviation points are written there (PLY).
+  /// Manual alignment: this T_bim_from_world instead of the engine's (which still fuses the
+  /// scan). With `recordManualPose` it is appended to the session's log as a registration
+  /// record of method "manual".
+  std::optional<Eigen::Matrix4d> manualPose;
+  bool recordManualPose = false;
   /// The desktop's registration confirms the one the session recorded within these.
   double agreeTranslationM = 0.02;
   double agreeRotationDeg = 0.5;
@@ -41,6 +47,11 @@ struct ReviewOutcome {
 /// the session has a log, its last recorded registration is compared with the desktop's
 /// (summary "recorded": the difference and whether it agrees).
 ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress);
+
+/// `pose` (T_bim_from_world) moved by hand in the BIM frame: turned by `yawDeg` about the
+/// vertical through `pivot` (BIM frame), then shifted by `translationM`.
+Eigen::Matrix4d nudgedPose(const Eigen::Matrix4d& pose, const Vec3d& translationM, double yawDeg,
+                           const Vec3d& pivot);
 
 /// The deviation points that belong to an element as a PLY (see exportDeviationPly).
 void writeReviewPly(const std::string& path, const ReviewOutcome& review,

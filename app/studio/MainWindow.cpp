@@ -106,6 +106,15 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
   connect(pack_, &PackPanel::shellRequested, this, &MainWindow::showShell);
   connect(review_, &ReviewPanel::frameChosen, this, &MainWindow::showFrame);
+  connect(review_, &ReviewPanel::reregisterRequested, this, [this] {
+    if (!sessionFolder_.isEmpty()) openSession(sessionFolder_);
+  });
+  connect(review_, &ReviewPanel::applyNudgeRequested, this, [this] {
+    if (!reviewed_) return;
+    const Vec3d pivot = reviewed_->sensorCentre.cast<double>() + reviewed_->model.origin;
+    openSession(sessionFolder_, nudgedPose(reviewPose(), review_->nudgeTranslation(),
+                                           review_->nudgeYawDeg(), pivot));
+  });
   connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
   connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
   connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
@@ -419,7 +428,12 @@ void MainWindow::buildPack(const QString& packPath) {
       });
 }
 
-void MainWindow::openSession(const QString& folder) {
+Eigen::Matrix4d MainWindow::reviewPose() const {
+  return reviewed_ ? reviewed_->registration.registration.result.T_bim_from_world
+                   : Eigen::Matrix4d::Identity();
+}
+
+void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose) {
   if (!model_ || packPath_.isEmpty()) {
     dialogs_->error(this, tr("Open a session"),
                     tr("A review needs the model and its pack: open or build the pack first."));
@@ -430,6 +444,8 @@ void MainWindow::openSession(const QString& folder) {
   request.modelPath = modelPath_;
   request.registration.packPath = packPath_;
   request.registration.sessionFolder = folder;
+  request.manualPose = manualPose;
+  request.recordManualPose = manualPose.has_value();
   try {
     request.review.tolerances = tolerancePreset(review_->tolerancePreset().toStdString());
   } catch (const Error& e) {
@@ -457,6 +473,7 @@ void MainWindow::openSession(const QString& folder) {
       [this, outcome, folder, frames] {
         reviewed_ = outcome;
         sessionFolder_ = folder;
+        review_->resetNudge();
         std::vector<float> signedM(outcome->deviations.size());
         for (std::size_t i = 0; i < signedM.size(); ++i)
           signedM[i] = outcome->deviations[i].signedM;
@@ -468,8 +485,11 @@ void MainWindow::openSession(const QString& folder) {
         const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
         review_->showReview(
             outcome->model, outcome->elements,
-            tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
-               "uncertainty %5 mm.")
+            (r.value(QStringLiteral("method")).toString() == QLatin1String("manual")
+                 ? tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
+                      "uncertainty %5 mm.")
+                 : tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
+                      "uncertainty %5 mm."))
                 .arg(r.value(QStringLiteral("workspaceName")).toString())
                 .arg(r.value(QStringLiteral("fitness")).toDouble(), 0, 'f', 3)
                 .arg(r.value(QStringLiteral("inlierRmse")).toDouble() * 1000, 0, 'f', 1)

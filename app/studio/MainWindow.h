@@ -38,7 +38,11 @@ class MainWindow : public QMainWindow {
   void openModel(const QString& path);
   void openPack(const QString& path);
   void buildPack(const QString& packPath);
-  void openSession(const QString& folder);
+  /// With `manualPose`: the review uses that T_bim_from_world (manual alignment) and records it
+  /// in the session's log.
+  void openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose = std::nullopt);
+  /// The pose of the current review (T_bim_from_world); identity when none.
+  Eigen::Matrix4d reviewPose() const;
   void exportReport(const QString& path);  ///< By extension: .pdf, .csv, .bcf, .bcfzip, .ply
   /// The project file (.plumbsite): model, parameters, pack, devices, sessions reviewed.
   void saveProject(const QString& path);

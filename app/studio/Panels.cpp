@@ -288,6 +288,10 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       summary_(new QLabel(tr("Open a session to review it (File > Open Session)."), this)),
       timeline_(new QSlider(Qt::Horizontal, this)),
       frame_(new QLabel(this)),
+      step_(new QDoubleSpinBox(this)),
+      nudgeLabel_(new QLabel(this)),
+      applyNudge_(new QPushButton(tr("Apply nudge"), this)),
+      reregister_(new QPushButton(tr("Re-register"), this)),
       tolerance_(new QComboBox(this)),
       histogram_(new DeviationHistogram(this)),
       table_(new QTableView(this)),
@@ -313,6 +317,40 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   timeline->addWidget(timeline_, 1);
   timeline->addWidget(frame_);
   form->addRow(tr("Frame"), timeline);
+  // Manual alignment: nudge the pose a step at a time, then review with it.
+  step_->setRange(0.001, 0.5);
+  step_->setDecimals(3);
+  step_->setValue(0.01);
+  step_->setSuffix(QStringLiteral(" m"));
+  step_->setToolTip(
+      tr("Nudge step: metres along x, y, z; tenths of a degree per centimetre for yaw"));
+  auto* nudges = new QHBoxLayout;
+  nudges->addWidget(step_);
+  const char* labels[4] = {"x", "y", "z", "yaw"};
+  for (int axis = 0; axis < 4; ++axis) {
+    for (int direction : {-1, 1}) {
+      auto* button =
+          new QPushButton(QString::fromLatin1(labels[axis]) +
+                              (direction < 0 ? QStringLiteral("-") : QStringLiteral("+")),
+                          this);
+      button->setObjectName(QStringLiteral("nudge-%1%2")
+                                .arg(QString::fromLatin1(labels[axis]), direction < 0 ? "-" : "+"));
+      button->setMaximumWidth(48);
+      connect(button, &QPushButton::clicked, this,
+              [this, axis, direction] { nudge(axis, direction); });
+      nudges->addWidget(button);
+    }
+  }
+  nudges->addWidget(nudgeLabel_, 1);
+  nudges->addWidget(applyNudge_);
+  nudges->addWidget(reregister_);
+  applyNudge_->setToolTip(
+      tr("Review again with the nudged pose; it is recorded in the session's log"));
+  reregister_->setToolTip(tr("Register the session again with the engine, from scratch"));
+  form->addRow(tr("Pose"), nudges);
+  resetNudge();
+  connect(applyNudge_, &QPushButton::clicked, this, &ReviewPanel::applyNudgeRequested);
+  connect(reregister_, &QPushButton::clicked, this, &ReviewPanel::reregisterRequested);
   timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
   setFrameCount(0);
   connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
@@ -355,6 +393,26 @@ void ReviewPanel::showReview(const Model& model, const std::vector<ElementReview
                        number(r.observedShare * 100)});
   }
   table_->resizeColumnsToContents();
+}
+
+void ReviewPanel::resetNudge() {
+  nudge_ = Vec3d::Zero();
+  nudgeYaw_ = 0;
+  nudgeLabel_->setText(tr("as registered"));
+  applyNudge_->setEnabled(false);
+}
+
+void ReviewPanel::nudge(int axis, int direction) {
+  if (axis < 3)
+    nudge_[axis] += direction * step_->value();
+  else
+    nudgeYaw_ += direction * step_->value() * 10;  // 1 cm of step: 0.1 degree
+  nudgeLabel_->setText(tr("%1, %2, %3 mm; yaw %4 deg")
+                           .arg(nudge_.x() * 1000, 0, 'f', 0)
+                           .arg(nudge_.y() * 1000, 0, 'f', 0)
+                           .arg(nudge_.z() * 1000, 0, 'f', 0)
+                           .arg(nudgeYaw_, 0, 'f', 2));
+  applyNudge_->setEnabled(true);
 }
 
 void ReviewPanel::setFrameCount(int frames) {

@@ -120,6 +120,13 @@ class ReviewPanel : public QWidget {
   void setDeviations(const std::vector<float>& signedM) { histogram_->setDeviations(signedM); }
   /// The recording's frames for the timeline (0: none).
   void setFrameCount(int frames);
+  /// The nudge asked so far (BIM frame): metres and degrees of yaw.
+  Vec3d nudgeTranslation() const { return nudge_; }
+  double nudgeYawDeg() const { return nudgeYaw_; }
+  void resetNudge();
+  /// Adds one step along an axis (0 x, 1 y, 2 z, 3 yaw) in a direction (+1 or -1).
+  void nudge(int axis, int direction);
+  QPushButton* applyNudgeButton() const { return applyNudge_; }
   QSlider* timeline() const { return timeline_; }
   QTableView* table() const { return table_; }
   QSortFilterProxyModel* rows() const { return rows_; }
@@ -128,11 +135,21 @@ class ReviewPanel : public QWidget {
  signals:
   void elementActivated(int element);
   void frameChosen(int frame);
+  /// Review again with the pose nudged by nudgeTranslation() and nudgeYawDeg().
+  void applyNudgeRequested();
+  /// Register again from scratch with the engine.
+  void reregisterRequested();
 
  private:
   QLabel* summary_;
   QSlider* timeline_;
   QLabel* frame_;
+  QDoubleSpinBox* step_;
+  QLabel* nudgeLabel_;
+  QPushButton* applyNudge_;
+  QPushButton* reregister_;
+  Vec3d nudge_ = Vec3d::Zero();
+  double nudgeYaw_ = 0;
   QComboBox* tolerance_;
   DeviationHistogram* histogram_;
   QTableView* table_;

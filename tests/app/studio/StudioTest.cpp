@@ -29,6 +29,7 @@
 #include <deque>
 
 #include "device/DeviceLink.h"
+#include "headset/session/SessionLog.h"
 #include "studio/DevicesPanel.h"
 
 #include "report/Snapshot.h"
@@ -292,6 +293,26 @@ class StudioTest : public QObject {
     timeline->setValue(timeline->maximum() / 2);
     screenshot(QStringLiteral("3b-timeline"));
     QVERIFY(window_->sceneView()->snapshot() != before);
+
+    // Manual alignment: two nudges of 1 cm along x, applied, move the pose by 2 cm and are
+    // recorded in the session's log; Re-register goes back to the engine's pose.
+    const Eigen::Matrix4d engine = window_->reviewPose();
+    window_->reviewPanel()->nudge(0, +1);
+    window_->reviewPanel()->nudge(0, +1);
+    QTest::mouseClick(window_->reviewPanel()->applyNudgeButton(), Qt::LeftButton);
+    QVERIFY(waitFor(QStringLiteral("nudged review")));
+    const Eigen::Vector3d moved =
+        window_->reviewPose().topRightCorner<3, 1>() - engine.topRightCorner<3, 1>();
+    QVERIFY2(
+        std::abs(moved.x() - 0.02) < 1e-9 && moved.tail<2>().norm() < 1e-9,
+        qPrintable(QStringLiteral("moved %1 %2 %3").arg(moved.x()).arg(moved.y()).arg(moved.z())));
+    const plumb::SessionLog log =
+        plumb::readSessionLog(file(QStringLiteral("session/plumb-session.log")).toStdString());
+    QCOMPARE(QString::fromStdString(log.records.back().value("method", "")),
+             QStringLiteral("manual"));
+    window_->openSession(file(QStringLiteral("session")));
+    QVERIFY(waitFor(QStringLiteral("re-registered review")));
+    QVERIFY((window_->reviewPose() - engine).norm() < 1e-3);
 
     for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
       window_->exportReport(file(QString::fromLatin1(name)));
