@@ -157,10 +157,6 @@
         <translation>Sitzung</translation>
     </message>
     <message>
-        <source>Files</source>
-        <translation>Dateien</translation>
-    </message>
-    <message>
         <source>Size (MB)</source>
         <translation>Größe (MB)</translation>
     </message>
@@ -195,6 +191,22 @@
     <message>
         <source>recording</source>
         <translation>wird aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Registration</source>
+        <translation>Registrierung</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Übereinstimmung</translation>
+    </message>
+    <message>
+        <source>Started %1</source>
+        <translation>Begonnen %1</translation>
     </message>
 </context>
 <context>

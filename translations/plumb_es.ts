@@ -157,10 +157,6 @@
         <translation>Sesión</translation>
     </message>
     <message>
-        <source>Files</source>
-        <translation>Archivos</translation>
-    </message>
-    <message>
         <source>Size (MB)</source>
         <translation>Tamaño (MB)</translation>
     </message>
@@ -195,6 +191,22 @@
     <message>
         <source>recording</source>
         <translation>grabando</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Sala</translation>
+    </message>
+    <message>
+        <source>Registration</source>
+        <translation>Registro</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Ajuste</translation>
+    </message>
+    <message>
+        <source>Started %1</source>
+        <translation>Iniciada %1</translation>
     </message>
 </context>
 <context>

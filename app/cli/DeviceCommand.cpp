@@ -258,13 +258,21 @@ int sessionsCommand(const QStringList& arguments) {
       list.append(QJsonObject{{"name", s.name},
                               {"files", s.files},
                               {"bytes", double(s.bytes)},
-                              {"complete", s.complete}});
+                              {"complete", s.complete},
+                              {"started", s.started},
+                              {"room", s.room},
+                              {"registration", s.registration},
+                              {"fitness", s.fitness}});
       if (!parser.isSet(json))
-        printLine(
-            QStringLiteral("%1  %2 files  %3%4")
-                .arg(s.name)
-                .arg(s.files)
-                .arg(megabytes(s.bytes), s.complete ? QString() : QStringLiteral("  (recording)")));
+        printLine(QStringLiteral("%1  %2 files  %3%4%5")
+                      .arg(s.name)
+                      .arg(s.files)
+                      .arg(megabytes(s.bytes),
+                           s.complete ? QString() : QStringLiteral("  (recording)"),
+                           s.registration.isEmpty() ? QString()
+                                                    : QStringLiteral("  %1 in %2 (fitness %3)")
+                                                          .arg(s.registration, s.room)
+                                                          .arg(s.fitness, 0, 'f', 3)));
     }
     if (parser.isSet(json))
       printJson({{"device", name}, {"sessions", list}});

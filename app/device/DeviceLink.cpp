@@ -160,6 +160,35 @@ PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progre
   }
 }
 
+namespace {
+
+// The start and the last registration of a session, from its log (a few hundred bytes).
+void readSessionSummary(PortalClient& client, const LinkOptions& options, SessionEntry& entry) {
+  int attempts = 0;
+  QByteArray bytes;
+  try {
+    bytes = withRetries(options, attempts, [&] {
+      return client.downloadBytes(sessionFolder(entry.name), QString::fromLatin1(kSessionLogName));
+    });
+  } catch (const DeviceError& e) {
+    if (e.kind() == Kind::NotFound) return;  // a recording without Plumb's log
+    throw;
+  }
+  const SessionLog log = parseSessionLog(bytes.toStdString(), entry.name.toStdString());
+  for (const nlohmann::json& record : log.records) {
+    const std::string type = record.value("type", "");
+    if (type == "session") entry.started = QString::fromStdString(record.value("time", ""));
+    if (type != "registration") continue;
+    const std::string method = record.value("method", "");
+    entry.registration =
+        QString::fromStdString(method == "manual" ? method : record.value("status", ""));
+    entry.room = QString::fromStdString(record.value("workspaceName", ""));
+    entry.fitness = record.value("fitness", 0.0);
+  }
+}
+
+}  // namespace
+
 QVector<SessionEntry> listSessions(PortalClient& client, const LinkOptions& options) {
   int attempts = 0;
   QVector<SessionEntry> out;
@@ -177,6 +206,7 @@ QVector<SessionEntry> listSessions(PortalClient& client, const LinkOptions& opti
       entry.bytes += file.size;
       if (file.name == QLatin1String(kSessionManifestName)) entry.complete = true;
     }
+    if (entry.complete) readSessionSummary(client, options, entry);
     out.push_back(entry);
   }
   return out;

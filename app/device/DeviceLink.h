@@ -44,6 +44,11 @@ struct SessionEntry {
   int files = 0;
   qint64 bytes = 0;
   bool complete = false;  ///< Its manifest is there (the recording is finished).
+  /// From the session's log (finished sessions): when it started, and its last registration.
+  QString started;
+  QString room;
+  QString registration;  ///< "registered", "ambiguous", "failed", or "manual"; empty: none.
+  double fitness = 0;
 };
 
 QVector<SessionEntry> listSessions(PortalClient& client, const LinkOptions& options = {});

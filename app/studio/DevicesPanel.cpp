@@ -22,7 +22,8 @@ DevicesPanel::DevicesPanel(QWidget* parent)
       delete_(new QPushButton(tr("Delete"), this)) {
   state_->setWordWrap(true);
   state_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  sessions_->setHeaderLabels({tr("Session"), tr("Files"), tr("Size (MB)"), tr("State")});
+  sessions_->setHeaderLabels(
+      {tr("Session"), tr("Room"), tr("Registration"), tr("Fitness"), tr("Size (MB)"), tr("State")});
   sessions_->setRootIsDecorated(false);
   sessions_->header()->setStretchLastSection(true);
   add_->setToolTip(tr("Add a headset by its Device Portal address"));
@@ -76,9 +77,12 @@ void DevicesPanel::setSessions(const QVector<device::SessionEntry>& sessions) {
   for (const device::SessionEntry& s : sessions) {
     auto* item = new QTreeWidgetItem(sessions_);
     item->setText(0, s.name);
-    item->setText(1, QString::number(s.files));
-    item->setText(2, QString::number(double(s.bytes) / 1e6, 'f', 1));
-    item->setText(3, s.complete ? tr("finished") : tr("recording"));
+    item->setText(1, s.room);
+    item->setText(2, s.registration);
+    item->setText(3, s.registration.isEmpty() ? QString() : QString::number(s.fitness, 'f', 3));
+    item->setText(4, QString::number(double(s.bytes) / 1e6, 'f', 1));
+    item->setText(5, s.complete ? tr("finished") : tr("recording"));
+    item->setToolTip(0, s.started.isEmpty() ? s.name : tr("Started %1").arg(s.started));
   }
   for (int c = 0; c < sessions_->columnCount(); ++c) sessions_->resizeColumnToContents(c);
   if (sessions_->topLevelItemCount() > 0) sessions_->setCurrentItem(sessions_->topLevelItem(0));

@@ -701,20 +701,24 @@ std::optional<std::pair<device::DeviceProfile, QString>> MainWindow::deviceAndPa
   return std::make_pair(*profile, password);
 }
 
-void MainWindow::runOnDevice(const QString& what,
-                             std::function<void(device::PortalClient&, const Progress&)> work,
-                             std::function<void()> done) {
-  const auto chosen = deviceAndPassword();
-  if (!chosen) return;
-  const auto [profile, password] = *chosen;
-  // The certificate question goes to the GUI thread, which waits on nothing meanwhile.
-  const device::TrustPrompt trust = [this](const QString& name, const QString& fingerprint) {
+device::TrustPrompt MainWindow::trustPrompt() {
+  // Asked on the worker thread, answered on the GUI thread (which waits on nothing meanwhile).
+  return [this](const QString& name, const QString& fingerprint) {
     bool answer = false;
     QMetaObject::invokeMethod(
         this, [&] { answer = dialogs_->trustCertificate(this, name, fingerprint); },
         Qt::BlockingQueuedConnection);
     return answer;
   };
+}
+
+void MainWindow::runOnDevice(const QString& what,
+                             std::function<void(device::PortalClient&, const Progress&)> work,
+                             std::function<void()> done) {
+  const auto chosen = deviceAndPassword();
+  if (!chosen) return;
+  const auto [profile, password] = *chosen;
+  const device::TrustPrompt trust = trustPrompt();
   runTask(
       what,
       [profile = profile, password = password, trust, work](const Progress& progress) {
@@ -735,13 +739,7 @@ void MainWindow::addDevice() {
   const QString password = dialogs_->password(this, entry->name);
   if (password.isEmpty()) return;
   const device::DeviceProfile profile{entry->name, entry->url, entry->user, {}};
-  const device::TrustPrompt trust = [this](const QString& name, const QString& fingerprint) {
-    bool answer = false;
-    QMetaObject::invokeMethod(
-        this, [&] { answer = dialogs_->trustCertificate(this, name, fingerprint); },
-        Qt::BlockingQueuedConnection);
-    return answer;
-  };
+  const device::TrustPrompt trust = trustPrompt();
   auto package = std::make_shared<QString>();
   runTask(
       tr("Connecting to %1").arg(profile.name),

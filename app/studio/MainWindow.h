@@ -89,6 +89,8 @@ class MainWindow : public QMainWindow {
                    std::function<void(device::PortalClient&, const Progress&)> work,
                    std::function<void()> done);
   void showDevices();
+  /// The trust-on-first-use question, for a client on a worker thread.
+  device::TrustPrompt trustPrompt();
 
   std::unique_ptr<Dialogs> dialogs_;
   SceneView* scene_;

@@ -301,6 +301,10 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   ASSERT_EQ(sessions.size(), 1);
   EXPECT_EQ(sessions.at(0).toObject().value("name").toString().toStdString(), session);
   EXPECT_TRUE(sessions.at(0).toObject().value("complete").toBool());
+  EXPECT_EQ(sessions.at(0).toObject().value("registration").toString().toStdString(), "registered");
+  EXPECT_FALSE(sessions.at(0).toObject().value("room").toString().isEmpty());
+  EXPECT_GT(sessions.at(0).toObject().value("fitness").toDouble(), 0.3);
+  EXPECT_FALSE(sessions.at(0).toObject().value("started").toString().isEmpty());
 
   r = run(cli + " pull " + session + " --device hl2 -o " + work.file("pulled") + " --json -q",
           work);

@@ -74,6 +74,11 @@ SessionLog readSessionLog(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorCode::FileNotFound, path, "cannot open the session log");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parseSessionLog(bytes, path);
+}
+
+SessionLog parseSessionLog(const std::string& bytes, const std::string& label) {
+  const std::string& path = label;
   if (!bytes.empty() && std::memcmp(bytes.data(), kMagic, std::min<std::size_t>(4, bytes.size())))
     throw Error(ErrorCode::FileUnreadable, path, "not a Plumb session log");
   SessionLog log;

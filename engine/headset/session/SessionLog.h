@@ -50,6 +50,8 @@ struct SessionLog {
 /// Error(FileUnreadable) when it is not a session log at all; a cut or damaged tail is reported
 /// in SessionLog::lost, never thrown.
 SessionLog readSessionLog(const std::string& path);
+/// The same for a log's bytes (copied from a headset, say); `label` names it in errors.
+SessionLog parseSessionLog(const std::string& bytes, const std::string& label);
 
 /// Now, as ISO 8601 UTC with milliseconds ("2026-12-16T14:05:09.123Z").
 std::string utcNow();
