@@ -18,6 +18,7 @@ add_library(plumb_app_core STATIC
   core/SimulateJob.cpp
   core/SiteProject.cpp
   core/SynthJob.cpp
+  core/WorkspaceEdits.cpp
   core/WholeBuildingAblation.cpp
 )
 target_include_directories(plumb_app_core PUBLIC ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/engine)

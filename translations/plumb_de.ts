@@ -579,6 +579,38 @@
         <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
         <translation>Von Hand ausgerichtet in %1 (Engine: Übereinstimmung %2, RMSE %3 mm, Abstand %4); Unsicherheit %5 mm.</translation>
     </message>
+    <message>
+        <source>Rename workspace to %1</source>
+        <translation>Arbeitsbereich in %1 umbenennen</translation>
+    </message>
+    <message>
+        <source>Include workspace</source>
+        <translation>Arbeitsbereich aufnehmen</translation>
+    </message>
+    <message>
+        <source>Leave out workspace</source>
+        <translation>Arbeitsbereich weglassen</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <source>Workspaces</source>
+        <translation>Arbeitsbereiche</translation>
+    </message>
+    <message>
+        <source>Writing the pack with the edits</source>
+        <translation>Schreibe das Paket mit den Änderungen</translation>
+    </message>
+    <message>
+        <source>%1 workspaces written to %2 (SHA-256 %3).</source>
+        <translation>%1 Arbeitsbereiche nach %2 geschrieben (SHA-256 %3).</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -644,6 +676,14 @@
     <message>
         <source>Click a workspace to preview its inner shell</source>
         <translation>Klicken Sie auf einen Arbeitsbereich, um seine Innenhülle zu sehen</translation>
+    </message>
+    <message>
+        <source>Write pack with edits</source>
+        <translation>Paket mit Änderungen schreiben</translation>
+    </message>
+    <message>
+        <source>Rewrite the pack with the renamed and left-out workspaces (no recomputation: each workspace&apos;s shell is its own)</source>
+        <translation>Das Paket mit umbenannten und weggelassenen Arbeitsbereichen neu schreiben (ohne Neuberechnung: jede Hülle gehört ihrem Bereich)</translation>
     </message>
 </context>
 <context>

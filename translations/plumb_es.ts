@@ -579,6 +579,38 @@
         <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
         <translation>Alineado a mano en %1 (motor: ajuste %2, RMSE %3 mm, margen %4); incertidumbre %5 mm.</translation>
     </message>
+    <message>
+        <source>Rename workspace to %1</source>
+        <translation>Renombrar el espacio de trabajo a %1</translation>
+    </message>
+    <message>
+        <source>Include workspace</source>
+        <translation>Incluir el espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Leave out workspace</source>
+        <translation>Excluir el espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rehacer</translation>
+    </message>
+    <message>
+        <source>Workspaces</source>
+        <translation>Espacios de trabajo</translation>
+    </message>
+    <message>
+        <source>Writing the pack with the edits</source>
+        <translation>Escribiendo el paquete con los cambios</translation>
+    </message>
+    <message>
+        <source>%1 workspaces written to %2 (SHA-256 %3).</source>
+        <translation>%1 espacios de trabajo escritos en %2 (SHA-256 %3).</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -644,6 +676,14 @@
     <message>
         <source>Click a workspace to preview its inner shell</source>
         <translation>Haga clic en un espacio de trabajo para ver su envolvente interior</translation>
+    </message>
+    <message>
+        <source>Write pack with edits</source>
+        <translation>Escribir paquete con cambios</translation>
+    </message>
+    <message>
+        <source>Rewrite the pack with the renamed and left-out workspaces (no recomputation: each workspace&apos;s shell is its own)</source>
+        <translation>Reescribir el paquete con los espacios renombrados y excluidos (sin recalcular: la envolvente de cada espacio es propia)</translation>
     </message>
 </context>
 <context>

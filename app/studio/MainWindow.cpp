@@ -19,10 +19,12 @@
 #include <QSortFilterProxyModel>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 
 #include "core/ErrorText.h"
 #include "core/SiteProject.h"
 #include "desktop/import/ModelImporter.h"
+#include "desktop/pack/PackWriter.h"
 #include "device/DeviceError.h"
 #include "headset/capture/Recording.h"
 #include "headset/common/AtomicFile.h"
@@ -57,6 +59,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
       status_(new QLabel(tr("Open a model to start (File > Open Model)."), this)),
       progress_(new QProgressBar(this)) {
   initStudioResources();
+  undo_ = new QUndoStack(this);
   setWindowTitle(tr("Plumb Studio"));
   setWindowIcon(QIcon(QStringLiteral(":/icons/plumb.svg")));
   setCentralWidget(scene_);
@@ -105,6 +108,20 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   });
   connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
   connect(pack_, &PackPanel::shellRequested, this, &MainWindow::showShell);
+  connect(pack_, &PackPanel::renameRequested, this, [this](int index, const QString& name) {
+    WorkspaceEdits next = edits_;
+    next.names[index] = name.toStdString();
+    editWorkspaces(tr("Rename workspace to %1").arg(name), next);
+  });
+  connect(pack_, &PackPanel::includeRequested, this, [this](int index, bool included) {
+    WorkspaceEdits next = edits_;
+    if (included)
+      next.excluded.erase(index);
+    else
+      next.excluded.insert(index);
+    editWorkspaces(included ? tr("Include workspace") : tr("Leave out workspace"), next);
+  });
+  connect(pack_, &PackPanel::writeEditsRequested, this, &MainWindow::writeEditedPack);
   connect(review_, &ReviewPanel::frameChosen, this, &MainWindow::showFrame);
   connect(review_, &ReviewPanel::reregisterRequested, this, [this] {
     if (!sessionFolder_.isEmpty()) openSession(sessionFolder_);
@@ -190,6 +207,13 @@ void MainWindow::createActions() {
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
   edit->addAction(tr("&Find Element"), this, [this] { tree_->searchField()->setFocus(); })
       ->setShortcut(QKeySequence::Find);
 
@@ -577,15 +601,83 @@ void MainWindow::showFrame(int frame) {
 
 void MainWindow::setPack(std::shared_ptr<const Pack> pack) {
   pack_data_ = std::move(pack);
+  edits_ = {};
+  undo_->clear();
+  showWorkspaces();
+}
+
+void MainWindow::showWorkspaces() {
   QStringList names;
-  for (const PackWorkspace& w : pack_data_->workspaces) {
-    QString name = QString::fromStdString(w.name);
-    if (!w.spaces.empty())
+  QVector<bool> included;
+  for (std::size_t i = 0; i < pack_data_->workspaces.size(); ++i) {
+    const PackWorkspace& w = pack_data_->workspaces[i];
+    const auto renamed = edits_.names.find(int(i));
+    QString name = QString::fromStdString(renamed != edits_.names.end() ? renamed->second : w.name);
+    if (renamed == edits_.names.end() && !w.spaces.empty())
       name +=
           QStringLiteral(" (") + QString::fromStdString(w.spaces.front().name) + QLatin1Char(')');
     names << name;
+    included << (edits_.excluded.count(int(i)) == 0);
   }
-  pack_->setWorkspaces(names);
+  pack_->setWorkspaces(names, included);
+  pack_->writeEditsButton()->setEnabled(!edits_.empty() && !packPath_.isEmpty());
+}
+
+namespace {
+
+// One change of the workspace edits, undoable: it swaps the edits before and after.
+class EditWorkspacesCommand : public QUndoCommand {
+ public:
+  EditWorkspacesCommand(const QString& text, WorkspaceEdits before, WorkspaceEdits after,
+                        std::function<void(const WorkspaceEdits&)> apply)
+      : QUndoCommand(text),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        apply_(std::move(apply)) {}
+  void redo() override { apply_(after_); }
+  void undo() override { apply_(before_); }
+
+ private:
+  WorkspaceEdits before_, after_;
+  std::function<void(const WorkspaceEdits&)> apply_;
+};
+
+}  // namespace
+
+void MainWindow::editWorkspaces(const QString& text, const WorkspaceEdits& edits) {
+  if (!pack_data_) return;
+  try {
+    applyWorkspaceEdits(*pack_data_, edits);  // refuses an impossible edit before it is made
+  } catch (const Error& e) {
+    dialogs_->error(this, tr("Workspaces"), QString::fromStdString(e.detail()));
+    showWorkspaces();
+    return;
+  }
+  undo_->push(new EditWorkspacesCommand(text, edits_, edits, [this](const WorkspaceEdits& e) {
+    edits_ = e;
+    showWorkspaces();
+  }));
+}
+
+void MainWindow::writeEditedPack() {
+  if (!pack_data_ || edits_.empty() || packPath_.isEmpty()) return;
+  auto edited = std::make_shared<Pack>();
+  const auto source = pack_data_;
+  const WorkspaceEdits edits = edits_;
+  const std::string path = packPath_.toStdString();
+  runTask(
+      tr("Writing the pack with the edits"),
+      [edited, source, edits, path](const Progress&) {
+        writePackFile(applyWorkspaceEdits(*source, edits), path);
+        *edited = readPackFile(path);  // what was written, verified
+      },
+      [this, edited] {
+        setPack(edited);
+        pack_->setSummary(tr("%1 workspaces written to %2 (SHA-256 %3).")
+                              .arg(edited->workspaces.size())
+                              .arg(packPath_)
+                              .arg(QString::fromStdString(edited->contentSha256).left(16)));
+      });
 }
 
 void MainWindow::showShell(int workspace) {

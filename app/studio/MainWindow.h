@@ -12,10 +12,12 @@
 
 #include "core/PrepareJob.h"
 #include "core/ReviewJob.h"
+#include "core/WorkspaceEdits.h"
 #include "studio/Dialogs.h"
 
 class QAction;
 class QDoubleSpinBox;
+class QUndoStack;
 class QLabel;
 class QProgressBar;
 
@@ -67,6 +69,9 @@ class MainWindow : public QMainWindow {
   ReviewPanel* reviewPanel() const { return review_; }
   QString packPath() const { return packPath_; }
   QAction* sectionAction() const { return section_; }
+  QUndoStack* undoStack() const { return undo_; }
+  /// Rewrites the current pack with the workspace edits (a background task).
+  void writeEditedPack();
 
  signals:
   /// `error` is empty on success.
@@ -116,6 +121,11 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const SessionFrames> frames_;
   void showFrame(int frame);  ///< The pack built or opened, for the preview.
   void setPack(std::shared_ptr<const Pack> pack);
+  void showWorkspaces();
+  /// Changes the edits through the undo stack.
+  void editWorkspaces(const QString& text, const WorkspaceEdits& edits);
+  WorkspaceEdits edits_;
+  QUndoStack* undo_ = nullptr;
   void showShell(int workspace);
   QString pendingSession_;  ///< Opened once the demo's model is in.
   QString projectPath_;

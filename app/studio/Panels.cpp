@@ -144,7 +144,8 @@ PackPanel::PackPanel(QWidget* parent)
       stage_(new QLabel(this)),
       summary_(new QLabel(this)),
       workspaces_(new QListWidget(this)),
-      colouring_(new QComboBox(this)) {
+      colouring_(new QComboBox(this)),
+      writeEdits_(new QPushButton(tr("Write pack with edits"), this)) {
   auto* form = new QFormLayout;
   const PackParameters defaults;
   for (const ParameterSpec& spec : packParameterSpecs()) {
@@ -191,6 +192,20 @@ PackPanel::PackPanel(QWidget* parent)
   workspaces_->setMaximumHeight(140);
   layout->addWidget(colouring_);
   layout->addWidget(workspaces_);
+  writeEdits_->setToolTip(
+      tr("Rewrite the pack with the renamed and left-out workspaces (no "
+         "recomputation: each workspace's shell is its own)"));
+  writeEdits_->setEnabled(false);
+  layout->addWidget(writeEdits_);
+  connect(writeEdits_, &QPushButton::clicked, this, &PackPanel::writeEditsRequested);
+  connect(workspaces_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+    const int row = workspaces_->row(item);
+    const bool included = item->checkState() == Qt::Checked;
+    if (included != item->data(Qt::UserRole + 1).toBool())
+      emit includeRequested(row, included);
+    else if (item->text() != item->data(Qt::UserRole + 2).toString() && !item->text().isEmpty())
+      emit renameRequested(row, item->text());
+  });
   connect(workspaces_, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row >= 0) emit shellRequested(row);
   });
@@ -234,10 +249,18 @@ void PackPanel::setSummary(const QString& text) {
   summary_->setText(text);
 }
 
-void PackPanel::setWorkspaces(const QStringList& names) {
+void PackPanel::setWorkspaces(const QStringList& names, const QVector<bool>& included) {
   const QSignalBlocker quiet(workspaces_);
+  const int current = workspaces_->currentRow();
   workspaces_->clear();
-  workspaces_->addItems(names);
+  for (int i = 0; i < names.size(); ++i) {
+    auto* item = new QListWidgetItem(names[i], workspaces_);
+    item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
+    item->setCheckState(included.value(i, true) ? Qt::Checked : Qt::Unchecked);
+    item->setData(Qt::UserRole + 1, included.value(i, true));  // what the edits say now
+    item->setData(Qt::UserRole + 2, names[i]);
+  }
+  if (current >= 0 && current < names.size()) workspaces_->setCurrentRow(current);
 }
 
 int PackPanel::shellColouring() const {

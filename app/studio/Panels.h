@@ -3,6 +3,7 @@
 // review. Each shows state and emits what the user asked for; the main window runs the work
 // (the same app/core functions as the CLI).
 
+#include <QVector>
 #include <QWidget>
 #include <map>
 #include <memory>
@@ -68,8 +69,10 @@ class PackPanel : public QWidget {
   void setRunning(bool running);
   void setProgress(const QString& stage, double fraction);
   void setSummary(const QString& text);
-  /// The pack's workspaces, for the shell preview.
-  void setWorkspaces(const QStringList& names);
+  /// The pack's workspaces, for the shell preview and the edits: a name can be edited in
+  /// place, a check box leaves a workspace in or out.
+  void setWorkspaces(const QStringList& names, const QVector<bool>& included);
+  QPushButton* writeEditsButton() const { return writeEdits_; }
   QListWidget* workspaces() const { return workspaces_; }
   /// 0 base, 1 fine, 2 coarse level coloured by level; 3 base level coloured by element.
   int shellColouring() const;
@@ -81,6 +84,9 @@ class PackPanel : public QWidget {
   void cancelRequested();
   /// Show workspace `index`'s inner shell (see shellColouring).
   void shellRequested(int index);
+  void renameRequested(int index, const QString& name);
+  void includeRequested(int index, bool included);
+  void writeEditsRequested();
 
  private:
   std::map<QString, QDoubleSpinBox*> fields_;
@@ -91,6 +97,7 @@ class PackPanel : public QWidget {
   QLabel* summary_;
   QListWidget* workspaces_;
   QComboBox* colouring_;
+  QPushButton* writeEdits_;
 };
 
 /// The distribution of signed deviations, -50..50 mm in 2 mm bins, in the reports' colours.

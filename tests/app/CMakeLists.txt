@@ -27,3 +27,4 @@ add_test(NAME app_translations_test COMMAND bash ${PROJECT_SOURCE_DIR}/tools/che
 set_tests_properties(app_translations_test PROPERTIES LABELS unit)
 plumb_test(app_site_project_test unit SOURCES SiteProjectTest.cpp LIBS plumb_app_core)
 plumb_test(app_nudged_pose_test unit SOURCES NudgedPoseTest.cpp LIBS plumb_app_core)
+plumb_test(app_workspace_edits_test unit SOURCES WorkspaceEditsTest.cpp LIBS plumb_app_core)

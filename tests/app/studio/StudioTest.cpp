@@ -26,9 +26,11 @@
 #include <QTranslator>
 #include <QTreeView>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <deque>
 
 #include "device/DeviceLink.h"
+#include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "studio/DevicesPanel.h"
 
@@ -239,6 +241,23 @@ class StudioTest : public QObject {
     window_->packPanel()->findChild<QComboBox*>()->setCurrentIndex(3);  // by element
     screenshot(QStringLiteral("2c-shell-elements"));
     QVERIFY(window_->sceneView()->snapshot() != base);
+    // Workspace edits, undoable: a rename, the last workspace left out (undone, redone),
+    // written. (The session below stands in workspace 1, which stays.)
+    const int rooms = workspaces->count();
+    workspaces->item(0)->setText(QStringLiteral("Lobby"));
+    workspaces->item(rooms - 1)->setCheckState(Qt::Unchecked);
+    QCOMPARE(window_->undoStack()->count(), 2);
+    window_->undoStack()->undo();
+    QCOMPARE(workspaces->item(rooms - 1)->checkState(), Qt::Checked);
+    window_->undoStack()->redo();
+    QCOMPARE(workspaces->item(rooms - 1)->checkState(), Qt::Unchecked);
+    QTest::mouseClick(window_->packPanel()->writeEditsButton(), Qt::LeftButton);
+    QVERIFY(waitFor(QStringLiteral("write edited pack")));
+    const plumb::Pack edited =
+        plumb::readPackFile(file(QStringLiteral("gui.plumbpack")).toStdString());
+    QCOMPARE(int(edited.workspaces.size()), rooms - 1);
+    QCOMPARE(QString::fromStdString(edited.workspaces[0].name), QStringLiteral("Lobby"));
+    QCOMPARE(workspaces->count(), rooms - 1);
   }
 
   void cancelsAPackBuildAndWritesNothing() {
