@@ -340,10 +340,6 @@
         <translation>Über Plumb Studio</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Qt %2, VTK 9.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Bereitet Baustellen für Mixed Reality vor und prüft, was eine HoloLens 2 aufgezeichnet hat, gegen das Gebäudemodell.&lt;/p&gt;&lt;p&gt;Qt %2, VTK 9.&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Busy</source>
         <translation>Beschäftigt</translation>
     </message>
@@ -610,6 +606,10 @@
     <message>
         <source>%1 workspaces written to %2 (SHA-256 %3).</source>
         <translation>%1 Arbeitsbereiche nach %2 geschrieben (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Qt %2, VTK %3.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Bereitet Baustellen für Mixed Reality vor und prüft, was eine HoloLens 2 aufgezeichnet hat, gegen das Gebäudemodell.&lt;/p&gt;&lt;p&gt;Qt %2, VTK %3.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>

@@ -286,8 +286,9 @@ void MainWindow::about() {
   QMessageBox::about(
       this, tr("About Plumb Studio"),
       tr("<h3>Plumb Studio %1</h3><p>Prepares construction sites for mixed reality and reviews "
-         "what a HoloLens 2 recorded against the building model.</p><p>Qt %2, VTK 9.</p>")
-          .arg(QStringLiteral(PLUMB_VERSION_STRING), QString::fromLatin1(qVersion())));
+         "what a HoloLens 2 recorded against the building model.</p><p>Qt %2, VTK %3.</p>")
+          .arg(QStringLiteral(PLUMB_VERSION_STRING), QString::fromLatin1(qVersion()),
+               SceneView::vtkVersion()));
 }
 
 bool MainWindow::busy() const {
@@ -506,6 +507,7 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
         frames_ = frames;
         scene_->showPath(frames->path);
         review_->setFrameCount(int(frames->recording.frames.size()));
+        showFrame(0);
         const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
         review_->showReview(
             outcome->model, outcome->elements,

@@ -20,6 +20,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVersion.h>
 #include <vtkVertexGlyphFilter.h>
 #include <vtkWindowToImageFilter.h>
 #include <QMouseEvent>
@@ -205,6 +206,10 @@ struct SceneView::Impl {
     return b;
   }
 };
+
+QString SceneView::vtkVersion() {
+  return QString::fromLatin1(vtkVersion::GetVTKVersion());
+}
 
 void SceneView::useVtkSurfaceFormat() {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());

@@ -20,6 +20,8 @@ class SceneView : public QWidget {
  public:
   /// The OpenGL surface format VTK needs; call before the QApplication is made.
   static void useVtkSurfaceFormat();
+  /// The VTK version in use, for the About box.
+  static QString vtkVersion();
 
   explicit SceneView(QWidget* parent = nullptr);
   ~SceneView() override;
