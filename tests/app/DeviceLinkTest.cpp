@@ -577,6 +577,10 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
                      "' '" + files + "&path=%5CLocalState%5Cpacks&extract=false'",
                  work),
       "413");
+  // Uploads do not create folders.
+  EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=%5CLocalState%5Cnew-folder&extract=false'", work),
+            "404");
+  EXPECT_FALSE(fs::exists(headset.localState / "new-folder"));
   // No extraction flag: the device's own answer.
   EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=%5CLocalState%5Cpacks'", work), "400");
 
