@@ -268,7 +268,9 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   ASSERT_GT(headset.port, 0);
   const std::string env =
       "PLUMB_CONFIG_DIR=" + work.file("config") + " PLUMB_DEVICE_PASSWORD=s3cret ";
-  const std::string cli = env + PLUMB_CLI;
+  // setsid: no controlling terminal, so that the CLI's questions (trust, password) are never
+  // asked of whoever runs the tests; it must then refuse or use the environment.
+  const std::string cli = env + "setsid -w " + PLUMB_CLI;
 
   Result r = run(cli + " device add hl2 --url " + headset.url() + " --user coordinator", work);
   EXPECT_NE(r.status, 0) << "an unknown certificate is not trusted without being asked";
