@@ -15,6 +15,7 @@ add_library(plumb_app_core STATIC
   core/SessionInfo.cpp
   core/SessionReplay.cpp
   core/RegistrationBench.cpp
+  core/SessionTimeline.cpp
   core/SimulateJob.cpp
   core/SiteProject.cpp
   core/SynthJob.cpp

@@ -135,6 +135,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const double fuseSeconds = secondsSince(fuseStart);
   RegisterOutcome out;
   out.recordingWarnings = recording->warnings;
+  if (request.keepRecording) out.recording = std::move(recording);
   recording.reset();
   out.registration =
       registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);

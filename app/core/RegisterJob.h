@@ -4,6 +4,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <memory>
 #include <optional>
 
 #include "headset/capture/Recording.h"
@@ -20,6 +21,9 @@ struct RegisterRequest {
   int threads = 0;  ///< 0: all cores.
   /// Append the attempt to the session's log (plumb-session.log), as the headset app does.
   bool recordToLog = false;
+  /// Keep the recording in the outcome (for a timeline); by default it is dropped once fused,
+  /// as the headset does.
+  bool keepRecording = false;
 };
 
 struct PoseError {
@@ -51,6 +55,8 @@ struct RegisterOutcome {
   QJsonObject summary;                    ///< What `plumb register --json` prints.
   /// What the recording reader tolerated (a cut archive, frames without a pose, ...).
   std::vector<std::string> recordingWarnings;
+  /// The recording itself, when RegisterRequest::keepRecording.
+  std::shared_ptr<const Recording> recording;
 };
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);

@@ -22,11 +22,11 @@
 #include <QUndoStack>
 
 #include "core/ErrorText.h"
+#include "core/SessionTimeline.h"
 #include "core/SiteProject.h"
 #include "desktop/import/ModelImporter.h"
 #include "desktop/pack/PackWriter.h"
 #include "device/DeviceError.h"
-#include "headset/capture/Recording.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/pack/PackReader.h"
 #include "report/ReviewReport.h"
@@ -43,11 +43,6 @@ static void initStudioResources() {
 
 namespace plumb::studio {
 
-struct MainWindow::SessionFrames {
-  Recording recording;
-  Eigen::Matrix4d meshFromWorld = Eigen::Matrix4d::Identity();
-  std::vector<Vec3f> path;  ///< Sensor positions, mesh frame.
-};
 MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     : QMainWindow(parent),
       dialogs_(std::move(dialogs)),
@@ -477,25 +472,11 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
     dialogs_->error(this, tr("Tolerances"), QString::fromStdString(e.detail()));
     return;
   }
-  auto frames = std::make_shared<SessionFrames>();
+  request.registration.keepRecording = true;  // for the timeline
   runTask(
       tr("Reviewing %1").arg(QFileInfo(folder).fileName()),
-      [outcome, request, frames](const Progress& progress) {
-        *outcome = runReview(request, progress);
-        // The frames for the timeline, placed with the registration just made.
-        frames->recording =
-            readRecording(request.registration.sessionFolder.toStdString(), progress);
-        Eigen::Matrix4d meshFromBim = Eigen::Matrix4d::Identity();
-        meshFromBim.topRightCorner<3, 1>() = -outcome->model.origin;
-        frames->meshFromWorld =
-            meshFromBim * outcome->registration.registration.result.T_bim_from_world;
-        for (std::size_t f = 0; f < frames->recording.frames.size(); ++f) {
-          const Eigen::Vector4d eye =
-              frames->meshFromWorld * frames->recording.cameraToWorld(f).col(3);
-          frames->path.push_back(eye.head<3>().cast<float>());
-        }
-      },
-      [this, outcome, folder, frames] {
+      [outcome, request](const Progress& progress) { *outcome = runReview(request, progress); },
+      [this, outcome, folder] {
         reviewed_ = outcome;
         sessionFolder_ = folder;
         review_->resetNudge();
@@ -504,9 +485,11 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
           signedM[i] = outcome->deviations[i].signedM;
         scene_->showDeviations(outcome->points, signedM, 0.05);
         review_->setDeviations(signedM);
-        frames_ = frames;
-        scene_->showPath(frames->path);
-        review_->setFrameCount(int(frames->recording.frames.size()));
+        timeline_ = std::make_shared<SessionTimeline>(
+            outcome->registration.recording,
+            outcome->registration.registration.result.T_bim_from_world, outcome->model.origin);
+        scene_->showPath(timeline_->path());
+        review_->setFrameCount(int(timeline_->frames()));
         showFrame(0);
         const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
         review_->showReview(
@@ -578,27 +561,9 @@ void MainWindow::openDemo(const QString& folder) {
 }
 
 void MainWindow::showFrame(int frame) {
-  if (!frames_ || frame < 0 || std::size_t(frame) >= frames_->recording.frames.size()) return;
-  const Recording& r = frames_->recording;
-  const Eigen::Matrix4d meshFromCamera =
-      frames_->meshFromWorld * r.cameraToWorld(std::size_t(frame));
-  const auto place = [&](const Eigen::Vector3f& cameraPoint) {
-    return (meshFromCamera * Eigen::Vector4d(cameraPoint.x(), cameraPoint.y(), cameraPoint.z(), 1))
-        .head<3>()
-        .cast<float>()
-        .eval();
-  };
-  const DepthFrame& d = r.frames[std::size_t(frame)];
-  std::vector<Vec3f> points;
-  for (std::size_t i = 0; i < d.depthMm.size() && i < r.lut.size(); i += 2)
-    if (d.depthMm[i] > 0) points.push_back(place(r.lut[i] * (float(d.depthMm[i]) / 1000.0f)));
-  // The Long Throw image is 320 x 288; its corner rays, 3.5 m out, draw the frustum.
-  const std::array<std::size_t, 4> corners = {0, 319, 288 * 320 - 1, 287 * 320};
-  std::array<Vec3f, 4> far;
-  for (std::size_t k = 0; k < 4; ++k)
-    far[k] = corners[k] < r.lut.size() ? place(r.lut[corners[k]] * 3.5f)
-                                       : place(Eigen::Vector3f::Zero());
-  scene_->showFrame(place(Eigen::Vector3f::Zero()), far, points);
+  if (!timeline_ || frame < 0 || std::size_t(frame) >= timeline_->frames()) return;
+  const TimelineFrame f = timeline_->frame(std::size_t(frame));
+  scene_->showFrame(f.eye, f.farCorners, f.points);
 }
 
 void MainWindow::setPack(std::shared_ptr<const Pack> pack) {

@@ -12,6 +12,7 @@
 
 #include "core/PrepareJob.h"
 #include "core/ReviewJob.h"
+#include "core/SessionTimeline.h"
 #include "core/WorkspaceEdits.h"
 #include "studio/Dialogs.h"
 
@@ -116,10 +117,8 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ReviewOutcome> reviewed_;
   std::shared_ptr<const Pack> pack_data_;
-  /// The reviewed session's recording, for the timeline: frames and world -> mesh frame.
-  struct SessionFrames;
-  std::shared_ptr<const SessionFrames> frames_;
-  void showFrame(int frame);  ///< The pack built or opened, for the preview.
+  std::shared_ptr<const SessionTimeline> timeline_;  ///< The reviewed session's frames.
+  void showFrame(int frame);                         ///< The pack built or opened, for the preview.
   void setPack(std::shared_ptr<const Pack> pack);
   void showWorkspaces();
   /// Changes the edits through the undo stack.
