@@ -117,6 +117,7 @@ add_library(plumb_studio STATIC
   studio/DevicesPanel.cpp
   studio/Dialogs.cpp
   studio/MainWindow.cpp
+  studio/MainWindowDevices.cpp
   studio/Panels.cpp
   studio/SceneView.cpp
   ${PLUMB_STUDIO_RESOURCES}
