@@ -9,9 +9,12 @@
 #include <QSet>
 #include <QThread>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "device/DeviceError.h"
 #include "headset/common/Error.h"
+#include "headset/common/Sha256.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "headset/session/SessionManifest.h"
@@ -41,6 +44,12 @@ auto withRetries(const LinkOptions& options, int& attempts, Step step) {
 void throwIfCancelled(const Progress& progress, const QString& what) {
   if (progress.cancelled())
     throw DeviceError(Kind::Cancelled, QStringLiteral("%1 cancelled by the user").arg(what));
+}
+
+std::string readWholeFile(const QString& path) {
+  std::ifstream in(path.toStdString(), std::ios::binary);
+  if (!in) throw Error(ErrorCode::FileNotFound, path.toStdString(), "cannot open the pack");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 QString sessionFolder(const QString& session) {
@@ -73,11 +82,14 @@ QJsonObject headsetStatus(PortalClient& client, const LinkOptions& options) {
 PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progress& progress,
                      const LinkOptions& options) {
   progress.update("verifying pack", 0.0);
-  const Pack pack = readPackFile(packPath.toStdString());  // never push a damaged pack
+  // One read: the file's hash, and the whole pack verified (never push a damaged one).
+  const std::string bytes = readWholeFile(packPath);
+  const Pack pack = readPackBytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(),
+                                  packPath.toStdString());
   PushOutcome out;
-  out.sha256 = QString::fromStdString(sha256OfFile(packPath.toStdString()));
+  out.sha256 = QString::fromStdString(Sha256::toHex(Sha256::of(bytes.data(), bytes.size())));
   out.contentSha256 = QString::fromStdString(pack.contentSha256);
-  out.bytes = QFileInfo(packPath).size();
+  out.bytes = qint64(bytes.size());
   const QString name = QFileInfo(packPath).fileName();
   const QString uploading = name + QStringLiteral(".uploading");
   const QString packs = QString::fromLatin1(kPacksFolder);

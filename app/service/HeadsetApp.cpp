@@ -10,6 +10,7 @@
 #include "core/SimulateJob.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
+#include "headset/common/Sha256.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "headset/session/SessionManifest.h"
@@ -49,13 +50,22 @@ std::string sessionStamp() {
   return text;
 }
 
-void copyDurably(const fs::path& from, const fs::path& to) {
+// Copies `from` to `to` and returns the hex SHA-256 of the bytes written, in one pass.
+std::string copyHashing(const fs::path& from, const fs::path& to) {
   std::ifstream in(from, std::ios::binary);
-  std::ofstream out(to, std::ios::binary | std::ios::trunc);
   if (!in) throw Error(ErrorCode::FileNotFound, from.string(), "cannot open the upload");
-  out << in.rdbuf();
+  std::ofstream out(to, std::ios::binary | std::ios::trunc);
+  Sha256 hash;
+  std::vector<char> buffer(1 << 20);
+  while (in && out) {
+    in.read(buffer.data(), std::streamsize(buffer.size()));
+    const std::size_t got = std::size_t(in.gcount());
+    hash.update(buffer.data(), got);
+    out.write(buffer.data(), std::streamsize(got));
+  }
   out.flush();
-  if (!out) throw Error(ErrorCode::WriteFailed, to.string(), "cannot copy the pack");
+  if (!out || in.bad()) throw Error(ErrorCode::WriteFailed, to.string(), "cannot copy the pack");
+  return Sha256::toHex(hash.finish());
 }
 
 }  // namespace
@@ -162,8 +172,7 @@ void HeadsetApp::activate(const fs::path& upload) {
   const fs::path copy = activeFolder / (".incoming-" + name);
   try {
     // Verify the app's own copy, not the upload (which a later upload may replace meanwhile).
-    copyDurably(upload, copy);
-    const std::string sha256 = sha256OfFile(copy.string());
+    const std::string sha256 = copyHashing(upload, copy);
     verdict["sha256"] = sha256;
     const Pack pack = readPackFile(copy.string());  // format, version, every hash
     const std::string activeName = sha256.substr(0, 16) + ".plumbpack";
