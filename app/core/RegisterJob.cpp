@@ -24,13 +24,6 @@ double secondsSince(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-QJsonArray rowMajor(const Eigen::Matrix4d& m) {
-  QJsonArray a;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) a.append(m(r, c));
-  return a;
-}
-
 }  // namespace
 
 std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder) {
@@ -110,6 +103,41 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
   };
 }
 
+QJsonArray rowMajor(const Eigen::Matrix4d& m) {
+  QJsonArray a;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) a.append(m(r, c));
+  return a;
+}
+
+void recordRegistration(const QString& sessionFolder, const RegistrationResult& r,
+                        const std::string& method) {
+  nlohmann::json record = {{"type", "registration"},
+                           {"method", method},
+                           {"status", registrationStatusName(r.status)},
+                           {"workspace", r.workspace},
+                           {"workspaceName", r.workspaceName}};
+  if (method == "geometry") {
+    record["fitness"] = r.fitness;
+    record["inlierRmse"] = r.inlierRmse;
+    record["margin"] = r.margin;
+    record["reason"] = r.reason;
+  }
+  for (int k = 0; k < 16; ++k)
+    record["T_bim_from_world"].push_back(r.T_bim_from_world(k / 4, k % 4));
+  SessionLogWriter(QDir(sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString())
+      .append(std::move(record));
+}
+
+void compareWithTruth(const QString& sessionFolder, RegisterOutcome& outcome) {
+  const auto truth = sessionTruthPose(sessionFolder);
+  if (!truth) return;
+  outcome.errorToTruth = poseError(outcome.registration.result.T_bim_from_world, *truth);
+  outcome.summary.insert(QStringLiteral("errorToTruth"),
+                         QJsonObject{{"translationM", outcome.errorToTruth->translationM},
+                                     {"rotationDeg", outcome.errorToTruth->rotationDeg}});
+}
+
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress) {
   std::unique_ptr<tbb::global_control> threads;
   if (request.threads > 0)
@@ -149,29 +177,9 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   QJsonArray warnings;
   for (const std::string& w : out.recordingWarnings) warnings.append(QString::fromStdString(w));
   out.summary.insert(QStringLiteral("recordingWarnings"), warnings);
-  if (request.recordToLog) {
-    const RegistrationResult& r = out.registration.result;
-    nlohmann::json record = {{"type", "registration"},
-                             {"method", "geometry"},
-                             {"status", registrationStatusName(r.status)},
-                             {"workspace", r.workspace},
-                             {"workspaceName", r.workspaceName},
-                             {"fitness", r.fitness},
-                             {"inlierRmse", r.inlierRmse},
-                             {"margin", r.margin},
-                             {"reason", r.reason}};
-    for (int k = 0; k < 16; ++k)
-      record["T_bim_from_world"].push_back(r.T_bim_from_world(k / 4, k % 4));
-    SessionLogWriter(
-        QDir(request.sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString())
-        .append(std::move(record));
-  }
-  if (const auto truth = sessionTruthPose(request.sessionFolder)) {
-    out.errorToTruth = poseError(out.registration.result.T_bim_from_world, *truth);
-    out.summary.insert(QStringLiteral("errorToTruth"),
-                       QJsonObject{{"translationM", out.errorToTruth->translationM},
-                                   {"rotationDeg", out.errorToTruth->rotationDeg}});
-  }
+  if (request.recordToLog)
+    recordRegistration(request.sessionFolder, out.registration.result, "geometry");
+  compareWithTruth(request.sessionFolder, out);
   return out;
 }
 

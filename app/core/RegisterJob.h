@@ -2,6 +2,7 @@
 // `plumb register` as a function: a recorded (or simulated) sweep against a pack. The headset
 // service and Plumb Studio's replay call the same engine functions.
 
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QString>
 #include <memory>
@@ -60,6 +61,19 @@ struct RegisterOutcome {
 };
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);
+
+/// A pose (T_bim_from_world) as the JSON summaries write it: 16 numbers, row-major.
+QJsonArray rowMajor(const Eigen::Matrix4d& m);
+
+/// Appends a registration record to the session's log (plumb-session.log): method, status,
+/// room and T_bim_from_world, and for the engine's own ("geometry") its fitness, RMSE, margin
+/// and reason.
+void recordRegistration(const QString& sessionFolder, const RegistrationResult& result,
+                        const std::string& method);
+
+/// When the folder has the simulator's truth.json: the outcome's error to it, in the outcome
+/// and its summary.
+void compareWithTruth(const QString& sessionFolder, RegisterOutcome& outcome);
 
 /// The JSON of a result (status, workspace, T_bim_from_world as 16 numbers row-major, ...).
 QJsonObject registrationJson(const SessionRegistration& registration, const Pack& pack);

@@ -81,31 +81,11 @@ void applyManualPose(const ReviewRequest& request, RegisterOutcome& registration
   RegistrationResult& r = registration.registration.result;
   r.T_bim_from_world = *request.manualPose;
   r.status = RegistrationStatus::Registered;
-  QJsonArray pose;
-  for (int k = 0; k < 16; ++k) pose.append(r.T_bim_from_world(k / 4, k % 4));
   registration.summary.insert(QStringLiteral("method"), QStringLiteral("manual"));
   registration.summary.insert(QStringLiteral("status"), QStringLiteral("registered"));
-  registration.summary.insert(QStringLiteral("T_bim_from_world"), pose);
-  if (const auto truth = sessionTruthPose(request.registration.sessionFolder)) {
-    registration.errorToTruth = poseError(r.T_bim_from_world, *truth);
-    registration.summary.insert(
-        QStringLiteral("errorToTruth"),
-        QJsonObject{{"translationM", registration.errorToTruth->translationM},
-                    {"rotationDeg", registration.errorToTruth->rotationDeg}});
-  }
-  if (request.recordManualPose) {
-    nlohmann::json record = {{"type", "registration"},
-                             {"method", "manual"},
-                             {"status", "registered"},
-                             {"workspace", r.workspace},
-                             {"workspaceName", r.workspaceName}};
-    for (int k = 0; k < 16; ++k)
-      record["T_bim_from_world"].push_back(r.T_bim_from_world(k / 4, k % 4));
-    SessionLogWriter(QDir(request.registration.sessionFolder)
-                         .filePath(QString::fromLatin1(kSessionLogName))
-                         .toStdString())
-        .append(std::move(record));
-  }
+  registration.summary.insert(QStringLiteral("T_bim_from_world"), rowMajor(r.T_bim_from_world));
+  compareWithTruth(request.registration.sessionFolder, registration);
+  if (request.recordManualPose) recordRegistration(request.registration.sessionFolder, r, "manual");
 }
 
 }  // namespace
