@@ -90,6 +90,21 @@ Ptr<vtkPolyData> pointCloud(
   return out;
 }
 
+// Lines through consecutive points of `chain` (or one segment per pair when `pairs`).
+Ptr<vtkPolyData> lines(const std::vector<Vec3f>& points, bool pairs) {
+  auto vertices = Ptr<vtkPoints>::New();
+  for (const Vec3f& p : points) vertices->InsertNextPoint(p.x(), p.y(), p.z());
+  auto cells = Ptr<vtkCellArray>::New();
+  for (std::size_t i = 0; i + 1 < points.size(); i += pairs ? 2 : 1) {
+    const vtkIdType ids[2] = {vtkIdType(i), vtkIdType(i + 1)};
+    cells->InsertNextCell(2, ids);
+  }
+  auto poly = Ptr<vtkPolyData>::New();
+  poly->SetPoints(vertices);
+  poly->SetLines(cells);
+  return poly;
+}
+
 }  // namespace
 
 struct SceneView::Impl {
@@ -104,7 +119,7 @@ struct SceneView::Impl {
   std::vector<std::size_t> cellTriangle;  ///< The model actor's cells -> mesh triangles.
   std::optional<double> section;
   bool measuring = false;
-  std::vector<std::array<double, 3>> measurePoints;
+  std::vector<Vec3d> measurePoints;
   Ptr<vtkActor> measureActor, pathActor, frustumActor, frameActor;
 
   void replace(Ptr<vtkActor>& slot, Ptr<vtkPolyData> data, const std::array<double, 3>& colour,
@@ -320,25 +335,6 @@ void SceneView::showProbes(const std::vector<Vec3f>& points, const std::vector<i
   impl_->render();
 }
 
-namespace {
-
-// Lines through consecutive points of `chain` (or one segment per pair when `pairs`).
-Ptr<vtkPolyData> lines(const std::vector<Vec3f>& points, bool pairs) {
-  auto vertices = Ptr<vtkPoints>::New();
-  for (const Vec3f& p : points) vertices->InsertNextPoint(p.x(), p.y(), p.z());
-  auto cells = Ptr<vtkCellArray>::New();
-  for (std::size_t i = 0; i + 1 < points.size(); i += pairs ? 2 : 1) {
-    const vtkIdType ids[2] = {vtkIdType(i), vtkIdType(i + 1)};
-    cells->InsertNextCell(2, ids);
-  }
-  auto poly = Ptr<vtkPolyData>::New();
-  poly->SetPoints(vertices);
-  poly->SetLines(cells);
-  return poly;
-}
-
-}  // namespace
-
 void SceneView::showPath(const std::vector<Vec3f>& positions) {
   impl_->replace(impl_->pathActor, positions.size() > 1 ? lines(positions, false) : nullptr,
                  {1.0, 0.85, 0.3}, 3);
@@ -461,32 +457,17 @@ void SceneView::clickAt(const QPoint& pixel) {
   const std::size_t cell = std::size_t(picker->GetCellId());
   if (cell >= impl_->cellTriangle.size()) return;
   if (impl_->measuring) {
-    std::array<double, 3> at{};
+    Vec3d at;
     picker->GetPickPosition(at.data());
     impl_->measurePoints.push_back(at);
     if (impl_->measurePoints.size() == 2) {
       impl_->measuring = false;
-      const auto& a = impl_->measurePoints[0];
-      const auto& b = impl_->measurePoints[1];
-      auto points = Ptr<vtkPoints>::New();
-      points->InsertNextPoint(a.data());
-      points->InsertNextPoint(b.data());
-      auto line = Ptr<vtkCellArray>::New();
-      const vtkIdType ids[2] = {0, 1};
-      line->InsertNextCell(2, ids);
-      auto poly = Ptr<vtkPolyData>::New();
-      poly->SetPoints(points);
-      poly->SetLines(line);
-      auto mapper = Ptr<vtkPolyDataMapper>::New();
-      mapper->SetInputData(poly);
-      impl_->measureActor = Ptr<vtkActor>::New();
-      impl_->measureActor->SetMapper(mapper);
-      impl_->measureActor->GetProperty()->SetColor(1.0, 0.9, 0.2);
-      impl_->measureActor->GetProperty()->SetLineWidth(3);
-      impl_->renderer->AddActor(impl_->measureActor);
+      const Vec3d& a = impl_->measurePoints[0];
+      const Vec3d& b = impl_->measurePoints[1];
+      impl_->replace(impl_->measureActor, lines({a.cast<float>(), b.cast<float>()}, true),
+                     {1.0, 0.9, 0.2}, 3);
       impl_->render();
-      emit measured(std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                              (a[2] - b[2]) * (a[2] - b[2])));
+      emit measured((a - b).norm());
     }
     return;
   }
