@@ -23,6 +23,7 @@ add_library(plumb_desktop STATIC
   prep/ProbeField.cpp
   prep/ShellSampler.cpp
   prep/SitePreparation.cpp
+  prep/SitePreparer.cpp
   prep/SpaceContainment.cpp
   prep/SphereDirections.cpp
   prep/VisibilityGraph.cpp

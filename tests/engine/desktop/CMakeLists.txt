@@ -1,7 +1,7 @@
 plumb_test(desktop_ray_scene_test unit SOURCES RaySceneTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_louvain_test unit SOURCES LouvainTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_pack_test unit SOURCES PackRoundTripTest.cpp LIBS plumb_desktop)
-plumb_test(desktop_prepare_two_rooms_test unit SOURCES PrepareTwoRoomsTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_prepare_two_rooms_test unit SOURCES PrepareTwoRoomsTest.cpp SitePreparerTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_import_test integration SOURCES ImportTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_prepare_shared_test integration SOURCES PrepareSharedModelsTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_synth_test unit SOURCES synth/BuildingSynthTest.cpp synth/SynthWritersTest.cpp LIBS plumb_desktop)
