@@ -16,6 +16,7 @@ add_library(plumb_app_core STATIC
   core/SessionReplay.cpp
   core/RegistrationBench.cpp
   core/SessionTimeline.cpp
+  core/AlignmentFeedback.cpp
   core/SimulateJob.cpp
   core/SiteProject.cpp
   core/SynthJob.cpp
@@ -118,6 +119,7 @@ add_library(plumb_studio STATIC
   studio/Dialogs.cpp
   studio/MainWindow.cpp
   studio/MainWindowDevices.cpp
+  studio/MainWindowWorkspaces.cpp
   studio/Panels.cpp
   studio/SceneView.cpp
   ${PLUMB_STUDIO_RESOURCES}

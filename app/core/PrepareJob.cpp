@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "desktop/pack/PackWriter.h"
+#include "desktop/prep/SitePreparer.h"
 #include "headset/common/AtomicFile.h"
 
 namespace plumb {
@@ -23,16 +24,15 @@ void writeProbesCsv(const SitePreparation& preparation, const Vec3d& origin, con
   writeFileAtomically(path.toStdString(), csv);
 }
 
-PrepareOutcome runPrepare(const PrepareRequest& request, const Progress& progress) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  PrepareOutcome outcome;
-  const Model model = importModel(request.modelPath.toStdString(), request.import, progress);
-  const double importSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-  outcome.warnings = model.warnings;
-  outcome.preparation = prepareSite(model, request.parameters, progress);
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The preparation (already run) written as a pack, with the summary.
+PrepareOutcome writePrepared(PrepareOutcome outcome, const Model& model,
+                             const PrepareRequest& request, Clock::time_point start,
+                             const Progress& progress) {
   SitePreparation& prep = outcome.preparation;
-  prep.stages.insert(prep.stages.begin(), StageTime{"import", importSeconds});
   prep.pack.createdBy = std::string("plumb ") + PLUMB_VERSION_STRING;
 
   progress.update("writing pack", 0.0);
@@ -86,6 +86,29 @@ PrepareOutcome runPrepare(const PrepareRequest& request, const Progress& progres
       {"warnings", warnings},
   };
   return outcome;
+}
+
+}  // namespace
+
+PrepareOutcome runPrepare(const PrepareRequest& request, const Progress& progress) {
+  const auto start = Clock::now();
+  PrepareOutcome outcome;
+  const Model model = importModel(request.modelPath.toStdString(), request.import, progress);
+  const double importSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  outcome.warnings = model.warnings;
+  outcome.preparation = prepareSite(model, request.parameters, progress);
+  outcome.preparation.stages.insert(outcome.preparation.stages.begin(),
+                                    StageTime{"import", importSeconds});
+  return writePrepared(std::move(outcome), model, request, start, progress);
+}
+
+PrepareOutcome runPrepare(const PrepareRequest& request, SitePreparer& preparer,
+                          const Progress& progress) {
+  const auto start = Clock::now();
+  PrepareOutcome outcome;
+  outcome.warnings = preparer.model().warnings;
+  outcome.preparation = preparer.prepare(request.parameters, progress);
+  return writePrepared(std::move(outcome), preparer.model(), request, start, progress);
 }
 
 }  // namespace plumb

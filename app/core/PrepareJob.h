@@ -10,6 +10,8 @@
 
 namespace plumb {
 
+class SitePreparer;
+
 struct PrepareRequest {
   QString modelPath;
   QString packPath;
@@ -30,6 +32,11 @@ struct PrepareOutcome {
 /// Imports, prepares and writes the pack (and the probes CSV). Nothing is written when it
 /// throws (Error, including Cancelled).
 PrepareOutcome runPrepare(const PrepareRequest& request, const Progress& progress);
+
+/// The same with the model already open in `preparer` (request.modelPath only names it): the
+/// stages whose parameters did not change since its last run are not recomputed.
+PrepareOutcome runPrepare(const PrepareRequest& request, SitePreparer& preparer,
+                          const Progress& progress);
 
 /// Writes "x,y,z,workspace" per candidate probe, BIM frame, -1 for discarded probes.
 void writeProbesCsv(const SitePreparation& preparation, const Vec3d& origin, const QString& path);

@@ -168,6 +168,13 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   out.registration =
       registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);
   out.summary = registrationJson(out.registration, pack);
+  out.packOrigin = pack.origin;
+  out.packParameters = pack.parameters;
+  out.options = request.options;
+  const int registered = out.registration.result.workspace;
+  if (request.keepRegisteredWorkspace && registered >= 0)
+    out.registeredBase = std::make_shared<const PackLevel>(
+        file.readLevel(std::size_t(registered), PackLevelId::Base));
   QJsonObject stages = out.summary.value(QStringLiteral("secondsPerStage")).toObject();
   stages.insert(QStringLiteral("readPack"), packSeconds);
   stages.insert(QStringLiteral("modelIndex"), model.buildSeconds());

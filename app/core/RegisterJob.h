@@ -25,6 +25,8 @@ struct RegisterRequest {
   /// Keep the recording in the outcome (for a timeline); by default it is dropped once fused,
   /// as the headset does.
   bool keepRecording = false;
+  /// Keep the registered workspace's base level (for live alignment feedback).
+  bool keepRegisteredWorkspace = false;
 };
 
 struct PoseError {
@@ -58,6 +60,12 @@ struct RegisterOutcome {
   std::vector<std::string> recordingWarnings;
   /// The recording itself, when RegisterRequest::keepRecording.
   std::shared_ptr<const Recording> recording;
+  /// The registered workspace's base level (pack frame), when
+  /// RegisterRequest::keepRegisteredWorkspace and a workspace was found.
+  std::shared_ptr<const PackLevel> registeredBase;
+  Vec3d packOrigin = Vec3d::Zero();
+  PackParameters packParameters;
+  RegistrationOptions options;  ///< The options the registration ran with.
 };
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);

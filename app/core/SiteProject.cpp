@@ -32,6 +32,59 @@ QJsonArray array(const QStringList& list) {
   return out;
 }
 
+QJsonObject editsToJson(const WorkspaceEdits& edits) {
+  QJsonArray regroupings;
+  for (const WorkspaceRegrouping& step : edits.regroupings) {
+    if (step.kind == WorkspaceRegrouping::Kind::Merge)
+      regroupings.append(QJsonObject{{"merge", QJsonArray{step.first, step.second}}});
+    else
+      regroupings.append(QJsonObject{{"split", step.first}});
+  }
+  QJsonObject names;
+  for (const auto& [index, name] : edits.names)
+    names.insert(QString::number(index), QString::fromStdString(name));
+  QJsonArray excluded;
+  for (int index : edits.excluded) excluded.append(index);
+  return {{"regroupings", regroupings}, {"names", names}, {"excluded", excluded}};
+}
+
+WorkspaceEdits editsFromJson(const QJsonObject& json, const QString& path) {
+  const auto bad = [&](const std::string& what) {
+    return Error(ErrorCode::InvalidArgument, path.toStdString(), "workspace edits: " + what);
+  };
+  const auto index = [&](const QJsonValue& v) {
+    if (!v.isDouble() || v.toDouble() < 0 || v.toDouble() != double(v.toInt()))
+      throw bad("a workspace index is not a whole number >= 0");
+    return v.toInt();
+  };
+  WorkspaceEdits edits;
+  for (const QJsonValue& v : json.value(QStringLiteral("regroupings")).toArray()) {
+    const QJsonObject step = v.toObject();
+    if (step.contains(QStringLiteral("merge"))) {
+      const QJsonArray pair = step.value(QStringLiteral("merge")).toArray();
+      if (pair.size() != 2) throw bad("a merge names two workspaces");
+      edits.regroupings.push_back(
+          {WorkspaceRegrouping::Kind::Merge, index(pair[0]), index(pair[1])});
+    } else if (step.contains(QStringLiteral("split"))) {
+      edits.regroupings.push_back(
+          {WorkspaceRegrouping::Kind::Split, index(step.value(QStringLiteral("split"))), 0});
+    } else {
+      throw bad("a regrouping is neither a merge nor a split");
+    }
+  }
+  const QJsonObject names = json.value(QStringLiteral("names")).toObject();
+  for (auto it = names.begin(); it != names.end(); ++it) {
+    bool ok = false;
+    const int at = it.key().toInt(&ok);
+    if (!ok || at < 0 || !it.value().isString() || it.value().toString().isEmpty())
+      throw bad("a name is not a workspace index with a text");
+    edits.names[at] = it.value().toString().toStdString();
+  }
+  for (const QJsonValue& v : json.value(QStringLiteral("excluded")).toArray())
+    edits.excluded.insert(index(v));
+  return edits;
+}
+
 }  // namespace
 
 void saveSiteProject(const SiteProject& project, const QString& path) {
@@ -46,6 +99,7 @@ void saveSiteProject(const SiteProject& project, const QString& path) {
                                                {"sha256", project.modelSha256}}},
                          {"pack", relativeTo(base, project.packPath)},
                          {"parameters", parameters},
+                         {"workspaceEdits", editsToJson(project.edits)},
                          {"devices", array(project.devices)},
                          {"sessions", array(sessions)}};
   writeFileAtomically(path.toStdString(), QJsonDocument(root).toJson().toStdString());
@@ -83,6 +137,7 @@ SiteProject loadSiteProject(const QString& path) {
       throw Error(ErrorCode::InvalidArgument, path.toStdString(), e.detail());
     }
   }
+  project.edits = editsFromJson(root.value(QStringLiteral("workspaceEdits")).toObject(), path);
   for (const QJsonValue& v : root.value(QStringLiteral("devices")).toArray())
     project.devices << v.toString();
   for (const QJsonValue& v : root.value(QStringLiteral("sessions")).toArray())

@@ -1,11 +1,13 @@
 #pragma once
 // A Plumb Studio project (.plumbsite, JSON): the model (path and SHA-256), the preparation
-// parameters, the pack, the device profiles' names (never passwords) and the sessions reviewed.
-// Saved atomically; read with errors that name the file and the problem.
+// parameters, the pack and the edits of its workspaces, the device profiles' names (never
+// passwords) and the sessions reviewed. Saved atomically; read with errors that name the file and
+// the problem.
 
 #include <QString>
 #include <QStringList>
 
+#include "core/WorkspaceEdits.h"
 #include "headset/pack/Pack.h"
 
 namespace plumb {
@@ -15,6 +17,7 @@ struct SiteProject {
   QString modelSha256;
   QString packPath;
   PackParameters parameters;
+  WorkspaceEdits edits;  ///< Of the pack's workspaces, replayed on opening.
   QStringList devices;
   QStringList sessions;  ///< Folders reviewed, oldest first.
 };

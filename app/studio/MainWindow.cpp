@@ -11,6 +11,7 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -117,16 +118,21 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     editWorkspaces(included ? tr("Include workspace") : tr("Leave out workspace"), next);
   });
   connect(pack_, &PackPanel::writeEditsRequested, this, &MainWindow::writeEditedPack);
+  connect(pack_, &PackPanel::previewRequested, this, &MainWindow::previewWorkspaces);
+  connect(pack_, &PackPanel::mergeRequested, this, [this](int first, int second) {
+    regroupWorkspaces({WorkspaceRegrouping::Kind::Merge, first, second});
+  });
+  connect(pack_, &PackPanel::splitRequested, this, [this](int index) {
+    regroupWorkspaces({WorkspaceRegrouping::Kind::Split, index, 0});
+  });
   connect(review_, &ReviewPanel::frameChosen, this, &MainWindow::showFrame);
   connect(review_, &ReviewPanel::reregisterRequested, this, [this] {
     if (!sessionFolder_.isEmpty()) openSession(sessionFolder_);
   });
   connect(review_, &ReviewPanel::applyNudgeRequested, this, [this] {
-    if (!reviewed_) return;
-    const Vec3d pivot = reviewed_->sensorCentre.cast<double>() + reviewed_->model.origin;
-    openSession(sessionFolder_, nudgedPose(reviewPose(), review_->nudgeTranslation(),
-                                           review_->nudgeYawDeg(), pivot));
+    if (reviewed_) openSession(sessionFolder_, nudgedReviewPose());
   });
+  connect(review_, &ReviewPanel::nudged, this, &MainWindow::showAlignmentFeedback);
   connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
   connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
   connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
@@ -238,6 +244,23 @@ void MainWindow::createActions() {
   connect(sectionHeight_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double h) {
     if (section_->isChecked()) scene_->setSection(h);
   });
+  // A section box, as in a coordination viewer: only what lies around the selection is kept.
+  sectionBox_ = view->addAction(tr("Section &Box Around Selection"), this, [this](bool on) {
+    std::optional<std::array<double, 6>> box;
+    if (on) box = selectionBox();
+    if (on && !box) {
+      sectionBox_->setChecked(false);
+      status_->setText(tr("Select an element or a workspace first."));
+      return;
+    }
+    scene_->setSectionBox(box);
+  });
+  sectionBox_->setCheckable(true);
+  sectionBox_->setShortcut(QKeySequence(Qt::Key_B));
+  sectionBox_->setToolTip(
+      tr("Keep only what lies within a box around the selected element, or else the selected "
+         "workspace, with a margin (B)"));
+  toolbar->addAction(sectionBox_);
   QAction* measure = toolbar->addAction(tr("&Measure"), this, [this] {
     scene_->startMeasuring();
     status_->setText(tr("Measure: click two points on the model."));
@@ -331,6 +354,25 @@ void MainWindow::runTask(const QString& what, std::function<void(const Progress&
   task_->start();
 }
 
+std::optional<std::array<double, 6>> MainWindow::selectionBox() const {
+  constexpr double kMarginM = 0.5;
+  std::optional<std::array<double, 6>> box = scene_->elementBounds(tree_->selectedElement());
+  const int workspace = pack_->workspaces()->currentRow();
+  if (!box && regrouped_ && model_ && workspace >= 0 &&
+      std::size_t(workspace) < regrouped_->workspaces.size()) {
+    const PackWorkspace& w = regrouped_->workspaces[std::size_t(workspace)];
+    const Vec3d shift = regrouped_->origin - model_->origin;
+    box = std::array<double, 6>{};
+    for (int k = 0; k < 3; ++k) {
+      (*box)[std::size_t(2 * k)] = double(w.boundsMin[k]) + shift[k];
+      (*box)[std::size_t(2 * k + 1)] = double(w.boundsMax[k]) + shift[k];
+    }
+  }
+  if (box)
+    for (std::size_t k = 0; k < 6; ++k) (*box)[k] += (k % 2 ? kMarginM : -kMarginM);
+  return box;
+}
+
 void MainWindow::updateActions() {
   const bool idle = task_ == nullptr;
   openModel_->setEnabled(idle);
@@ -355,14 +397,20 @@ void MainWindow::selectElement(int element) {
 
 void MainWindow::openModel(const QString& path) {
   auto result = std::make_shared<Model>();
+  auto preparer = std::make_shared<std::shared_ptr<SitePreparer>>();
   const std::string file = path.toStdString();
   runTask(
       tr("Opening %1").arg(QFileInfo(path).fileName()),
-      [result, file](const Progress& progress) {
+      [result, preparer, file](const Progress& progress) {
         *result = importModel(file, ImportOptions{}, progress);
+        progress.update("indexing the model for ray casting", 1.0);
+        *preparer = makePreparer(result);
       },
-      [this, result, path] {
+      [this, result, preparer, path] {
         model_ = result;
+        preparer_ = *preparer;
+        pack_->setModelOpen(true);
+        if (regrouped_) showWorkspaces();
         modelPath_ = path;
         reviewed_.reset();
         scene_->showModel(model_);
@@ -378,7 +426,11 @@ void MainWindow::openModel(const QString& path) {
                              .arg(QFileInfo(path).fileName())
                              .arg(model_->elements.size())
                              .arg(model_->mesh.triangles.size()));
-        if (!pendingSession_.isEmpty()) {
+        if (pendingEdits_ && !packPath_.isEmpty()) {
+          const QString pack = packPath_;
+          QMetaObject::invokeMethod(
+              this, [this, pack] { openPack(pack); }, Qt::QueuedConnection);
+        } else if (!pendingSession_.isEmpty()) {
           const QString session = pendingSession_;
           pendingSession_.clear();
           QMetaObject::invokeMethod(
@@ -400,11 +452,18 @@ void MainWindow::openPack(const QString& path) {
                               .arg(QFileInfo(path).fileName())
                               .arg(pack->workspaces.size())
                               .arg(QString::fromStdString(pack->contentSha256).left(16)));
+        if (pendingEdits_) {
+          const WorkspaceEdits edits = *pendingEdits_;
+          pendingEdits_.reset();
+          QMetaObject::invokeMethod(
+              this, [this, edits] { applyProjectEdits(edits); }, Qt::QueuedConnection);
+        }
       });
 }
 
 void MainWindow::buildPack(const QString& packPath) {
-  if (!model_) return;
+  if (!model_ || !preparer_) return;
+  const auto preparer = preparer_;
   auto outcome = std::make_shared<PrepareOutcome>();
   PrepareRequest request;
   request.modelPath = modelPath_;
@@ -417,7 +476,9 @@ void MainWindow::buildPack(const QString& packPath) {
   }
   runTask(
       tr("Building the pack"),
-      [outcome, request](const Progress& progress) { *outcome = runPrepare(request, progress); },
+      [outcome, request, preparer](const Progress& progress) {
+        *outcome = runPrepare(request, *preparer, progress);
+      },
       [this, outcome, packPath] {
         packPath_ = packPath;
         SitePreparation& prep = outcome->preparation;
@@ -448,6 +509,31 @@ void MainWindow::buildPack(const QString& packPath) {
       });
 }
 
+Eigen::Matrix4d MainWindow::nudgedReviewPose() const {
+  if (!reviewed_) return reviewPose();
+  const Vec3d pivot = reviewed_->sensorCentre.cast<double>() + reviewed_->model.origin;
+  return nudgedPose(reviewPose(), review_->nudgeTranslation(), review_->nudgeYawDeg(), pivot);
+}
+
+std::optional<Fitness> MainWindow::liveAlignment() const {
+  if (!alignment_) return std::nullopt;
+  return alignment_->at(nudgedReviewPose());
+}
+
+void MainWindow::showAlignmentFeedback() {
+  if (!alignment_) {
+    review_->setAlignmentFeedback(QString());
+    return;
+  }
+  const Fitness now = alignment_->at(nudgedReviewPose());
+  const Fitness reviewed = alignment_->at(reviewPose());
+  review_->setAlignmentFeedback(tr("fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)")
+                                    .arg(now.share, 0, 'f', 3)
+                                    .arg(now.rmse * 1000, 0, 'f', 1)
+                                    .arg(reviewed.share, 0, 'f', 3)
+                                    .arg(reviewed.rmse * 1000, 0, 'f', 1));
+}
+
 Eigen::Matrix4d MainWindow::reviewPose() const {
   return reviewed_ ? reviewed_->registration.registration.result.T_bim_from_world
                    : Eigen::Matrix4d::Identity();
@@ -460,6 +546,7 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
     return;
   }
   auto outcome = std::make_shared<ReviewOutcome>();
+  auto feedback = std::make_shared<std::shared_ptr<const AlignmentFeedback>>();
   ReviewRequest request;
   request.modelPath = modelPath_;
   request.registration.packPath = packPath_;
@@ -472,12 +559,17 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
     dialogs_->error(this, tr("Tolerances"), QString::fromStdString(e.detail()));
     return;
   }
-  request.registration.keepRecording = true;  // for the timeline
+  request.registration.keepRecording = true;            // for the timeline
+  request.registration.keepRegisteredWorkspace = true;  // for the live alignment feedback
   runTask(
       tr("Reviewing %1").arg(QFileInfo(folder).fileName()),
-      [outcome, request](const Progress& progress) { *outcome = runReview(request, progress); },
-      [this, outcome, folder] {
+      [outcome, feedback, request](const Progress& progress) {
+        *outcome = runReview(request, progress);
+        *feedback = std::make_shared<const AlignmentFeedback>(outcome->registration);
+      },
+      [this, outcome, feedback, folder] {
         reviewed_ = outcome;
+        alignment_ = *feedback;
         sessionFolder_ = folder;
         review_->resetNudge();
         std::vector<float> signedM(outcome->deviations.size());
@@ -566,116 +658,6 @@ void MainWindow::showFrame(int frame) {
   scene_->showFrame(f.eye, f.farCorners, f.points);
 }
 
-void MainWindow::setPack(std::shared_ptr<const Pack> pack) {
-  pack_data_ = std::move(pack);
-  edits_ = {};
-  undo_->clear();
-  showWorkspaces();
-}
-
-void MainWindow::showWorkspaces() {
-  QStringList names;
-  QVector<bool> included;
-  for (std::size_t i = 0; i < pack_data_->workspaces.size(); ++i) {
-    const PackWorkspace& w = pack_data_->workspaces[i];
-    const auto renamed = edits_.names.find(int(i));
-    QString name = QString::fromStdString(renamed != edits_.names.end() ? renamed->second : w.name);
-    if (renamed == edits_.names.end() && !w.spaces.empty())
-      name +=
-          QStringLiteral(" (") + QString::fromStdString(w.spaces.front().name) + QLatin1Char(')');
-    names << name;
-    included << (edits_.excluded.count(int(i)) == 0);
-  }
-  pack_->setWorkspaces(names, included);
-  pack_->writeEditsButton()->setEnabled(!edits_.empty() && !packPath_.isEmpty());
-}
-
-namespace {
-
-// One change of the workspace edits, undoable: it swaps the edits before and after.
-class EditWorkspacesCommand : public QUndoCommand {
- public:
-  EditWorkspacesCommand(const QString& text, WorkspaceEdits before, WorkspaceEdits after,
-                        std::function<void(const WorkspaceEdits&)> apply)
-      : QUndoCommand(text),
-        before_(std::move(before)),
-        after_(std::move(after)),
-        apply_(std::move(apply)) {}
-  void redo() override { apply_(after_); }
-  void undo() override { apply_(before_); }
-
- private:
-  WorkspaceEdits before_, after_;
-  std::function<void(const WorkspaceEdits&)> apply_;
-};
-
-}  // namespace
-
-void MainWindow::editWorkspaces(const QString& text, const WorkspaceEdits& edits) {
-  if (!pack_data_) return;
-  try {
-    applyWorkspaceEdits(*pack_data_, edits);  // refuses an impossible edit before it is made
-  } catch (const Error& e) {
-    dialogs_->error(this, tr("Workspaces"), QString::fromStdString(e.detail()));
-    showWorkspaces();
-    return;
-  }
-  undo_->push(new EditWorkspacesCommand(text, edits_, edits, [this](const WorkspaceEdits& e) {
-    edits_ = e;
-    showWorkspaces();
-  }));
-}
-
-void MainWindow::writeEditedPack() {
-  if (!pack_data_ || edits_.empty() || packPath_.isEmpty()) return;
-  auto edited = std::make_shared<Pack>();
-  const auto source = pack_data_;
-  const WorkspaceEdits edits = edits_;
-  const std::string path = packPath_.toStdString();
-  runTask(
-      tr("Writing the pack with the edits"),
-      [edited, source, edits, path](const Progress&) {
-        writePackFile(applyWorkspaceEdits(*source, edits), path);
-        *edited = readPackFile(path);  // what was written, verified
-      },
-      [this, edited] {
-        setPack(edited);
-        pack_->setSummary(tr("%1 workspaces written to %2 (SHA-256 %3).")
-                              .arg(edited->workspaces.size())
-                              .arg(packPath_)
-                              .arg(QString::fromStdString(edited->contentSha256).left(16)));
-      });
-}
-
-void MainWindow::showShell(int workspace) {
-  if (!pack_data_ || !model_ || workspace < 0 ||
-      std::size_t(workspace) >= pack_data_->workspaces.size())
-    return;
-  const PackWorkspace& w = pack_data_->workspaces[std::size_t(workspace)];
-  const int colouring = pack_->shellColouring();
-  const PackLevel& level = w.levels[std::size_t(colouring == 3 ? 0 : colouring)];
-  // Pack coordinates are relative to the pack's origin, the view's to the model's.
-  const Vec3f shift = (pack_data_->origin - model_->origin).cast<float>();
-  static const std::array<std::array<unsigned char, 3>, 3> levelColour = {
-      {{90, 170, 255}, {255, 170, 60}, {240, 80, 80}}};
-  std::vector<Vec3f> points;
-  std::vector<std::array<unsigned char, 3>> colours;
-  points.reserve(level.points.size());
-  for (std::size_t i = 0; i < level.points.size(); ++i) {
-    points.push_back(level.points[i] + shift);
-    if (colouring == 3 && i < level.elements.size() &&
-        level.elements[i] < pack_data_->elements.size())
-      colours.push_back(SceneView::typeColour(pack_data_->elements[level.elements[i]].type));
-    else
-      colours.push_back(levelColour[std::size_t(colouring == 3 ? 0 : colouring)]);
-  }
-  scene_->showColouredPoints(points, colours, 3);
-  status_->setText(tr("%1: %2 points at %3 cm.")
-                       .arg(QString::fromStdString(w.name))
-                       .arg(points.size())
-                       .arg(double(level.voxelM) * 100, 0, 'f', 1));
-}
-
 void MainWindow::saveProject(const QString& path) {
   SiteProject project;
   project.modelPath = modelPath_;
@@ -685,6 +667,7 @@ void MainWindow::saveProject(const QString& path) {
     project.parameters = pack_->parameters();
     for (const device::DeviceProfile& d : device::loadProfiles()) project.devices << d.name;
     project.sessions = sessionsReviewed_;
+    project.edits = edits_;
     saveSiteProject(project, path);
   } catch (const Error& e) {
     dialogs_->error(this, tr("Save the project"), userMessage(e));
@@ -714,6 +697,8 @@ void MainWindow::openProject(const QString& path) {
   packPath_ = QFileInfo::exists(project.packPath) ? project.packPath : QString();
   sessionsReviewed_ = project.sessions;
   expectedModelSha_ = project.modelSha256;
+  pendingEdits_.reset();
+  if (!project.edits.empty()) pendingEdits_ = project.edits;
   if (!project.modelPath.isEmpty()) openModel(project.modelPath);
 }
 

@@ -10,6 +10,7 @@
 
 #include "device/DeviceLink.h"
 
+#include "core/AlignmentFeedback.h"
 #include "core/PrepareJob.h"
 #include "core/ReviewJob.h"
 #include "core/SessionTimeline.h"
@@ -21,6 +22,10 @@ class QDoubleSpinBox;
 class QUndoStack;
 class QLabel;
 class QProgressBar;
+
+namespace plumb {
+class SitePreparer;
+}
 
 namespace plumb::studio {
 
@@ -46,6 +51,11 @@ class MainWindow : public QMainWindow {
   void openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose = std::nullopt);
   /// The pose of the current review (T_bim_from_world); identity when none.
   Eigen::Matrix4d reviewPose() const;
+  std::shared_ptr<const ReviewOutcome> reviewed() const { return reviewed_; }
+  /// reviewPose() moved by the review panel's nudge.
+  Eigen::Matrix4d nudgedReviewPose() const;
+  /// Fitness and RMSE of the reviewed scan at nudgedReviewPose(); nothing without a review.
+  std::optional<Fitness> liveAlignment() const;
   void exportReport(const QString& path);  ///< By extension: .pdf, .csv, .bcf, .bcfzip, .ply
   /// The project file (.plumbsite): model, parameters, pack, devices, sessions reviewed.
   void saveProject(const QString& path);
@@ -70,9 +80,22 @@ class MainWindow : public QMainWindow {
   ReviewPanel* reviewPanel() const { return review_; }
   QString packPath() const { return packPath_; }
   QAction* sectionAction() const { return section_; }
+  QAction* sectionBoxAction() const { return sectionBox_; }
+  /// The box (mesh frame) around the selected element, or else the selected workspace, with
+  /// a margin; nothing when neither is selected.
+  std::optional<std::array<double, 6>> selectionBox() const;
   QUndoStack* undoStack() const { return undo_; }
   /// Rewrites the current pack with the workspace edits (a background task).
   void writeEditedPack();
+  /// Shows the cells, probes, sight lines and workspaces of the parameters in the pack panel
+  /// (a background task recomputing only the stages whose parameters changed).
+  void previewWorkspaces();
+  /// Merges or splits workspaces of the current pack (a background task rebuilding only the
+  /// workspaces it changes), through the undo stack.
+  void regroupWorkspaces(const WorkspaceRegrouping& step);
+  /// The current pack with its merges and splits (names and exclusions are in the edits).
+  std::shared_ptr<const Pack> regroupedPack() const { return regrouped_; }
+  const WorkspaceEdits& workspaceEdits() const { return edits_; }
 
  signals:
   /// `error` is empty on success.
@@ -110,20 +133,32 @@ class MainWindow : public QMainWindow {
   BackgroundTask* task_ = nullptr;
   QString taskName_;
   QAction* section_ = nullptr;
+  QAction* sectionBox_ = nullptr;
   QDoubleSpinBox* sectionHeight_ = nullptr;
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
   QString modelPath_, packPath_, sessionFolder_;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ReviewOutcome> reviewed_;
+  std::shared_ptr<const AlignmentFeedback> alignment_;  ///< Of reviewed_.
+  void showAlignmentFeedback();
   std::shared_ptr<const Pack> pack_data_;
   std::shared_ptr<const SessionTimeline> timeline_;  ///< The reviewed session's frames.
   void showFrame(int frame);                         ///< The pack built or opened, for the preview.
   void setPack(std::shared_ptr<const Pack> pack);
   void showWorkspaces();
-  /// Changes the edits through the undo stack.
+  /// Changes the names and exclusions through the undo stack.
   void editWorkspaces(const QString& text, const WorkspaceEdits& edits);
+  void pushWorkspaceEdit(const QString& text, const WorkspaceEdits& edits,
+                         std::shared_ptr<const Pack> regrouped);
+  /// Replays a project's edits on the pack just opened.
+  void applyProjectEdits(const WorkspaceEdits& edits);
+  bool canRegroup() const;
+  static std::shared_ptr<SitePreparer> makePreparer(std::shared_ptr<const Model> model);
   WorkspaceEdits edits_;
+  std::shared_ptr<const Pack> regrouped_;       ///< pack_data_ with the edits' regroupings.
+  std::shared_ptr<SitePreparer> preparer_;      ///< The open model's, for every preparation.
+  std::optional<WorkspaceEdits> pendingEdits_;  ///< From a project, once its pack is open.
   QUndoStack* undo_ = nullptr;
   void showShell(int workspace);
   QString pendingSession_;  ///< Opened once the demo's model is in.

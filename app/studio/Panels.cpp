@@ -1,5 +1,6 @@
 #include "studio/Panels.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
@@ -18,6 +19,7 @@
 #include <QSortFilterProxyModel>
 #include <QStandardItemModel>
 #include <QTableView>
+#include <QTimer>
 #include <QTreeView>
 #include <QVBoxLayout>
 #include <cmath>
@@ -145,7 +147,12 @@ PackPanel::PackPanel(QWidget* parent)
       summary_(new QLabel(this)),
       workspaces_(new QListWidget(this)),
       colouring_(new QComboBox(this)),
-      writeEdits_(new QPushButton(tr("Write pack with edits"), this)) {
+      writeEdits_(new QPushButton(tr("Write pack with edits"), this)),
+      merge_(new QPushButton(tr("Merge"), this)),
+      split_(new QPushButton(tr("Split"), this)),
+      preview_(new QPushButton(tr("Preview workspaces"), this)),
+      live_(new QCheckBox(tr("Live"), this)),
+      liveTimer_(new QTimer(this)) {
   auto* form = new QFormLayout;
   const PackParameters defaults;
   for (const ParameterSpec& spec : packParameterSpecs()) {
@@ -159,6 +166,9 @@ PackPanel::PackPanel(QWidget* parent)
     field->setToolTip(QCoreApplication::translate("ParameterCatalog", spec.description));
     form->addRow(QString::fromLatin1(spec.option), field);
     fields_[QString::fromLatin1(spec.option)] = field;
+    connect(field, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
+      if (live_->isChecked() && preview_->isEnabled()) liveTimer_->start();
+    });
   }
   build_->setToolTip(tr("Prepare the pack with these parameters (Ctrl+B)"));
   cancel_->setEnabled(false);
@@ -176,6 +186,22 @@ PackPanel::PackPanel(QWidget* parent)
   scroll->setFrameShape(QFrame::NoFrame);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(scroll, 1);
+  auto* previewRow = new QHBoxLayout;
+  previewRow->addWidget(preview_);
+  previewRow->addWidget(live_);
+  layout->addLayout(previewRow);
+  preview_->setToolTip(
+      tr("Show the grid cells kept, the probes, the sight lines between them "
+         "and the workspaces they form, without casting the shells"));
+  live_->setToolTip(
+      tr("Preview again whenever a parameter changes (only the stages it "
+         "affects are recomputed)"));
+  live_->setChecked(true);
+  preview_->setEnabled(false);
+  liveTimer_->setSingleShot(true);
+  liveTimer_->setInterval(600);
+  connect(liveTimer_, &QTimer::timeout, this, &PackPanel::previewRequested);
+  connect(preview_, &QPushButton::clicked, this, &PackPanel::previewRequested);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(build_);
   buttons->addWidget(cancel_);
@@ -196,7 +222,28 @@ PackPanel::PackPanel(QWidget* parent)
       tr("Rewrite the pack with the renamed and left-out workspaces (no "
          "recomputation: each workspace's shell is its own)"));
   writeEdits_->setEnabled(false);
+  workspaces_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  merge_->setToolTip(
+      tr("Merge the two selected workspaces into one (a room the grouping cut "
+         "in two); only the merged workspace is rebuilt"));
+  split_->setToolTip(
+      tr("Split the selected workspace in two (two rooms the grouping joined), "
+         "by its own sight lines; only its halves are rebuilt"));
+  auto* regroup = new QHBoxLayout;
+  regroup->addWidget(merge_);
+  regroup->addWidget(split_);
+  layout->addLayout(regroup);
   layout->addWidget(writeEdits_);
+  updateRegroupButtons();
+  connect(workspaces_, &QListWidget::itemSelectionChanged, this, &PackPanel::updateRegroupButtons);
+  connect(merge_, &QPushButton::clicked, this, [this] {
+    const QVector<int> rows = selectedWorkspaces();
+    if (rows.size() == 2) emit mergeRequested(rows[0], rows[1]);
+  });
+  connect(split_, &QPushButton::clicked, this, [this] {
+    const QVector<int> rows = selectedWorkspaces();
+    if (rows.size() == 1) emit splitRequested(rows[0]);
+  });
   connect(writeEdits_, &QPushButton::clicked, this, &PackPanel::writeEditsRequested);
   connect(workspaces_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
     const int row = workspaces_->row(item);
@@ -224,8 +271,11 @@ PackParameters PackPanel::parameters() const {
 }
 
 void PackPanel::setParameters(const PackParameters& parameters) {
-  for (const ParameterSpec& spec : packParameterSpecs())
-    fields_.at(QString::fromLatin1(spec.option))->setValue(parameterValue(parameters, spec));
+  for (const ParameterSpec& spec : packParameterSpecs()) {
+    QDoubleSpinBox* field = fields_.at(QString::fromLatin1(spec.option));
+    const QSignalBlocker quiet(field);  // set by the program: no live preview
+    field->setValue(parameterValue(parameters, spec));
+  }
 }
 
 QDoubleSpinBox* PackPanel::field(const QString& option) const {
@@ -237,6 +287,9 @@ void PackPanel::setRunning(bool running) {
   build_->setEnabled(!running);
   cancel_->setEnabled(running);
   for (auto& [name, field] : fields_) field->setEnabled(!running);
+  merge_->setEnabled(!running && regroupingPossible_ && selectedWorkspaces().size() == 2);
+  split_->setEnabled(!running && regroupingPossible_ && selectedWorkspaces().size() == 1);
+  preview_->setEnabled(!running && modelOpen_);
   if (running) bar_->setValue(0);
 }
 
@@ -247,6 +300,10 @@ void PackPanel::setProgress(const QString& stage, double fraction) {
 
 void PackPanel::setSummary(const QString& text) {
   summary_->setText(text);
+}
+
+QString PackPanel::summary() const {
+  return summary_->text();
 }
 
 void PackPanel::setWorkspaces(const QStringList& names, const QVector<bool>& included) {
@@ -261,6 +318,39 @@ void PackPanel::setWorkspaces(const QStringList& names, const QVector<bool>& inc
     item->setData(Qt::UserRole + 2, names[i]);
   }
   if (current >= 0 && current < names.size()) workspaces_->setCurrentRow(current);
+}
+
+bool PackPanel::livePreview() const {
+  return live_->isChecked();
+}
+
+QVector<int> PackPanel::selectedWorkspaces() const {
+  QVector<int> rows;
+  for (const QModelIndex& index : workspaces_->selectionModel()->selectedRows())
+    rows << index.row();
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+void PackPanel::setRegroupingPossible(bool possible) {
+  regroupingPossible_ = possible;
+  updateRegroupButtons();
+}
+
+void PackPanel::setModelOpen(bool open) {
+  modelOpen_ = open;
+  preview_->setEnabled(open);
+}
+
+void PackPanel::updateRegroupButtons() {
+  const int selected = workspaces_->selectionModel()->selectedRows().size();
+  merge_->setEnabled(regroupingPossible_ && selected == 2);
+  split_->setEnabled(regroupingPossible_ && selected == 1);
+  if (!regroupingPossible_) {
+    const QString why = tr("Open the model the pack was prepared from to merge or split");
+    merge_->setStatusTip(why);
+    split_->setStatusTip(why);
+  }
 }
 
 int PackPanel::shellColouring() const {
@@ -313,6 +403,7 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       frame_(new QLabel(this)),
       step_(new QDoubleSpinBox(this)),
       nudgeLabel_(new QLabel(this)),
+      feedback_(new QLabel(this)),
       applyNudge_(new QPushButton(tr("Apply nudge"), this)),
       reregister_(new QPushButton(tr("Re-register"), this)),
       tolerance_(new QComboBox(this)),
@@ -364,7 +455,11 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       nudges->addWidget(button);
     }
   }
-  nudges->addWidget(nudgeLabel_, 1);
+  nudges->addWidget(nudgeLabel_);
+  nudges->addWidget(feedback_, 1);
+  feedback_->setToolTip(
+      tr("How well the scan lies on the workspace at the nudged pose, "
+         "measured as the registration measures it"));
   nudges->addWidget(applyNudge_);
   nudges->addWidget(reregister_);
   applyNudge_->setToolTip(
@@ -423,6 +518,15 @@ void ReviewPanel::resetNudge() {
   nudgeYaw_ = 0;
   nudgeLabel_->setText(tr("as registered"));
   applyNudge_->setEnabled(false);
+  emit nudged();
+}
+
+void ReviewPanel::setAlignmentFeedback(const QString& text) {
+  feedback_->setText(text);
+}
+
+QString ReviewPanel::alignmentFeedback() const {
+  return feedback_->text();
 }
 
 void ReviewPanel::nudge(int axis, int direction) {
@@ -436,6 +540,7 @@ void ReviewPanel::nudge(int axis, int direction) {
                            .arg(nudge_.z() * 1000, 0, 'f', 0)
                            .arg(nudgeYaw_, 0, 'f', 2));
   applyNudge_->setEnabled(true);
+  emit nudged();
 }
 
 void ReviewPanel::setFrameCount(int frames) {

@@ -25,6 +25,8 @@ class QStandardItemModel;
 class QTableView;
 class QTreeView;
 class QComboBox;
+class QCheckBox;
+class QTimer;
 
 namespace plumb::studio {
 
@@ -69,10 +71,22 @@ class PackPanel : public QWidget {
   void setRunning(bool running);
   void setProgress(const QString& stage, double fraction);
   void setSummary(const QString& text);
+  QString summary() const;
   /// The pack's workspaces, for the shell preview and the edits: a name can be edited in
   /// place, a check box leaves a workspace in or out.
   void setWorkspaces(const QStringList& names, const QVector<bool>& included);
   QPushButton* writeEditsButton() const { return writeEdits_; }
+  QPushButton* mergeButton() const { return merge_; }
+  QPushButton* splitButton() const { return split_; }
+  QPushButton* previewButton() const { return preview_; }
+  /// Whether a parameter change previews the workspaces by itself.
+  bool livePreview() const;
+  /// The selected workspaces, in list order.
+  QVector<int> selectedWorkspaces() const;
+  /// Merge and split need the model the pack was prepared from.
+  void setRegroupingPossible(bool possible);
+  /// The preview needs a model.
+  void setModelOpen(bool open);
   QListWidget* workspaces() const { return workspaces_; }
   /// 0 base, 1 fine, 2 coarse level coloured by level; 3 base level coloured by element.
   int shellColouring() const;
@@ -87,6 +101,11 @@ class PackPanel : public QWidget {
   void renameRequested(int index, const QString& name);
   void includeRequested(int index, bool included);
   void writeEditsRequested();
+  /// Merge the second workspace into the first / split one in two.
+  void mergeRequested(int first, int second);
+  void splitRequested(int index);
+  /// Show the cells, probes, sight lines and workspaces these parameters make.
+  void previewRequested();
 
  private:
   std::map<QString, QDoubleSpinBox*> fields_;
@@ -98,6 +117,14 @@ class PackPanel : public QWidget {
   QListWidget* workspaces_;
   QComboBox* colouring_;
   QPushButton* writeEdits_;
+  void updateRegroupButtons();
+  bool regroupingPossible_ = false;
+  bool modelOpen_ = false;
+  QPushButton* merge_;
+  QPushButton* split_;
+  QPushButton* preview_;
+  QCheckBox* live_;
+  QTimer* liveTimer_;
 };
 
 /// The distribution of signed deviations, -50..50 mm in 2 mm bins, in the reports' colours.
@@ -131,6 +158,9 @@ class ReviewPanel : public QWidget {
   Vec3d nudgeTranslation() const { return nudge_; }
   double nudgeYawDeg() const { return nudgeYaw_; }
   void resetNudge();
+  /// The live fitness and RMSE at the nudged pose.
+  void setAlignmentFeedback(const QString& text);
+  QString alignmentFeedback() const;
   /// Adds one step along an axis (0 x, 1 y, 2 z, 3 yaw) in a direction (+1 or -1).
   void nudge(int axis, int direction);
   QPushButton* applyNudgeButton() const { return applyNudge_; }
@@ -146,6 +176,8 @@ class ReviewPanel : public QWidget {
   void applyNudgeRequested();
   /// Register again from scratch with the engine.
   void reregisterRequested();
+  /// The nudge changed (or was reset).
+  void nudged();
 
  private:
   QLabel* summary_;
@@ -153,6 +185,7 @@ class ReviewPanel : public QWidget {
   QLabel* frame_;
   QDoubleSpinBox* step_;
   QLabel* nudgeLabel_;
+  QLabel* feedback_;
   QPushButton* applyNudge_;
   QPushButton* reregister_;
   Vec3d nudge_ = Vec3d::Zero();

@@ -118,6 +118,8 @@ struct SceneView::Impl {
   std::vector<bool> visible;              ///< Per element; empty: all.
   std::vector<std::size_t> cellTriangle;  ///< The model actor's cells -> mesh triangles.
   std::optional<double> section;
+  std::optional<std::array<double, 6>> sectionBox;
+  Ptr<vtkActor> cellsActor, linksActor;
   bool measuring = false;
   std::vector<Vec3d> measurePoints;
   Ptr<vtkActor> measureActor, pathActor, frustumActor, frameActor;
@@ -186,11 +188,29 @@ struct SceneView::Impl {
     if (!actor) return;
     vtkMapper* mapper = actor->GetMapper();
     mapper->RemoveAllClippingPlanes();
-    if (!section) return;
-    auto plane = Ptr<vtkPlane>::New();
-    plane->SetOrigin(0, 0, *section);
-    plane->SetNormal(0, 0, -1);  // keeps what lies below the height
-    mapper->AddClippingPlane(plane);
+    const auto keep = [&](double x, double y, double z, double nx, double ny, double nz) {
+      auto plane = Ptr<vtkPlane>::New();
+      plane->SetOrigin(x, y, z);
+      plane->SetNormal(nx, ny, nz);  // keeps the side the normal points to
+      mapper->AddClippingPlane(plane);
+    };
+    if (section) keep(0, 0, *section, 0, 0, -1);  // what lies below the height
+    if (sectionBox) {
+      const std::array<double, 6>& b = *sectionBox;
+      keep(b[0], 0, 0, 1, 0, 0);
+      keep(b[1], 0, 0, -1, 0, 0);
+      keep(0, b[2], 0, 0, 1, 0);
+      keep(0, b[3], 0, 0, -1, 0);
+      keep(0, 0, b[4], 0, 0, 1);
+      keep(0, 0, b[5], 0, 0, -1);
+    }
+  }
+
+  void clipAll() {
+    for (vtkActor* actor : {modelActor.Get(), overlayActor.Get(), highlightActor.Get(),
+                            cellsActor.Get(), linksActor.Get()})
+      clip(actor);
+    render();
   }
 
   void setOverlay(Ptr<vtkPolyData> cloud, float pointSize) {
@@ -248,7 +268,8 @@ SceneView::~SceneView() = default;
 
 void SceneView::showModel(std::shared_ptr<const Model> model) {
   impl_->model = std::move(model);
-  for (Ptr<vtkActor>* slot : {&impl_->pathActor, &impl_->frustumActor, &impl_->frameActor})
+  for (Ptr<vtkActor>* slot : {&impl_->pathActor, &impl_->frustumActor, &impl_->frameActor,
+                              &impl_->cellsActor, &impl_->linksActor})
     impl_->replace(*slot, nullptr, {}, 1);
   impl_->visible.clear();
   highlightElement(-1);
@@ -279,9 +300,42 @@ void SceneView::setElementVisibility(const std::vector<bool>& visible) {
 
 void SceneView::setSection(std::optional<double> heightM) {
   impl_->section = heightM;
-  impl_->clip(impl_->modelActor);
-  impl_->clip(impl_->overlayActor);
-  impl_->clip(impl_->highlightActor);
+  impl_->clipAll();
+}
+
+void SceneView::setSectionBox(std::optional<std::array<double, 6>> box) {
+  impl_->sectionBox = box;
+  impl_->clipAll();
+}
+
+std::optional<std::array<double, 6>> SceneView::elementBounds(int element) const {
+  if (!impl_->model || element < 0 || std::size_t(element) >= impl_->model->elements.size())
+    return std::nullopt;
+  const std::array<double, 6> b = impl_->elementBounds(element);
+  if (b[0] > b[1]) return std::nullopt;  // an element without triangles
+  return b;
+}
+
+void SceneView::showLayout(const std::vector<Vec3f>& cellCorners, float cellM,
+                           const std::vector<Vec3f>& sightLines) {
+  std::vector<Vec3f> edges;
+  edges.reserve(cellCorners.size() * 24);
+  for (const Vec3f& c : cellCorners) {
+    const auto corner = [&](int k) {
+      return Vec3f(c.x() + (k & 1 ? cellM : 0), c.y() + (k & 2 ? cellM : 0),
+                   c.z() + (k & 4 ? cellM : 0));
+    };
+    for (int k = 0; k < 8; ++k)
+      for (int axis : {1, 2, 4})
+        if (!(k & axis)) edges.insert(edges.end(), {corner(k), corner(k | axis)});
+  }
+  impl_->replace(impl_->cellsActor, edges.empty() ? nullptr : lines(edges, true), {0.55, 0.6, 0.7},
+                 1);
+  impl_->replace(impl_->linksActor, sightLines.empty() ? nullptr : lines(sightLines, true),
+                 {1.0, 0.95, 0.75}, 1);
+  if (impl_->linksActor) impl_->linksActor->GetProperty()->SetOpacity(0.25);
+  impl_->clip(impl_->cellsActor);
+  impl_->clip(impl_->linksActor);
   impl_->render();
 }
 
@@ -372,6 +426,8 @@ void SceneView::showColouredPoints(const std::vector<Vec3f>& points,
 void SceneView::showDeviations(const std::vector<Vec3f>& points, const std::vector<float>& signedM,
                                double rangeM) {
   highlightElement(-1);
+  impl_->replace(impl_->cellsActor, nullptr, {}, 1);  // the preparation's layout gives way
+  impl_->replace(impl_->linksActor, nullptr, {}, 1);
   if (impl_->measureActor) impl_->renderer->RemoveActor(impl_->measureActor);
   impl_->measureActor = nullptr;
   impl_->setOverlay(pointCloud(points,

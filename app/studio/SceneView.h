@@ -32,6 +32,11 @@ class SceneView : public QWidget {
   void flyToElement(int element);
   /// Points in the model's mesh frame, one colour per workspace.
   void showProbes(const std::vector<Vec3f>& points, const std::vector<int>& workspace);
+  /// The preparation's layout: the kept grid cells (lowest corners, edge `cellM`) as
+  /// wireframe boxes, and the visible sight lines between probes (pairs of points), drawn
+  /// with the probes (showProbes). Empty vectors clear them.
+  void showLayout(const std::vector<Vec3f>& cellCorners, float cellM,
+                  const std::vector<Vec3f>& sightLines);
   /// Points in the mesh frame, each with its colour (RGB).
   void showColouredPoints(const std::vector<Vec3f>& points,
                           const std::vector<std::array<unsigned char, 3>>& colours, float size);
@@ -51,6 +56,11 @@ class SceneView : public QWidget {
   /// A horizontal section: everything above `heightM` (mesh frame Z) is cut away; nothing:
   /// no section.
   void setSection(std::optional<double> heightM);
+  /// A section box (mesh frame: xmin, xmax, ymin, ymax, zmin, zmax): everything outside is
+  /// cut away; nothing: no box. It combines with the horizontal section.
+  void setSectionBox(std::optional<std::array<double, 6>> box);
+  /// The bounds of an element in the mesh frame (xmin, xmax, ...); nothing for none.
+  std::optional<std::array<double, 6>> elementBounds(int element) const;
   /// The next two clicks on the model measure the distance between the points picked.
   void startMeasuring();
   void resetCamera();

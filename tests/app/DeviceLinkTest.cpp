@@ -580,8 +580,9 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
                  work),
       "413");
   // Uploads do not create folders.
-  EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=%5CLocalState%5Cnew-folder&extract=false'", work),
-            "404");
+  EXPECT_EQ(
+      curlStatus(auth + csrf + upload + "&path=%5CLocalState%5Cnew-folder&extract=false'", work),
+      "404");
   EXPECT_FALSE(fs::exists(headset.localState / "new-folder"));
   // No extraction flag: the device's own answer.
   EXPECT_EQ(curlStatus(auth + csrf + upload + "&path=%5CLocalState%5Cpacks'", work), "400");

@@ -17,9 +17,11 @@ TEST(NudgedPose, TurnsAboutThePivotThenShifts) {
   const Eigen::Matrix4d delta = turned * pose.inverse();
   EXPECT_LT((delta * pivot.homogeneous() - pivot.homogeneous()).norm(), 1e-12);
   const plumb::Vec3d east = pivot + plumb::Vec3d::UnitX();
-  EXPECT_LT(((delta * east.homogeneous()).head<3>() - (pivot + plumb::Vec3d::UnitY())).norm(), 1e-12);
+  EXPECT_LT(((delta * east.homogeneous()).head<3>() - (pivot + plumb::Vec3d::UnitY())).norm(),
+            1e-12);
   // Shift only: every point moves by the translation.
-  const Eigen::Matrix4d shifted = plumb::nudgedPose(pose, plumb::Vec3d(0.02, -0.01, 0.005), 0, pivot);
+  const Eigen::Matrix4d shifted =
+      plumb::nudgedPose(pose, plumb::Vec3d(0.02, -0.01, 0.005), 0, pivot);
   EXPECT_LT((shifted.topRightCorner<3, 1>() - pose.topRightCorner<3, 1>() -
              plumb::Vec3d(0.02, -0.01, 0.005))
                 .norm(),

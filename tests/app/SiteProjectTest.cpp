@@ -23,6 +23,10 @@ TEST(SiteProject, RoundTripsWithPathsRelativeToTheProject) {
   project.parameters.probeM = 0.6;
   project.parameters.rays = 321;
   project.devices = QStringList{"hl2", "spare"};
+  project.edits.regroupings = {{plumb::WorkspaceRegrouping::Kind::Merge, 0, 2},
+                               {plumb::WorkspaceRegrouping::Kind::Split, 1, 0}};
+  project.edits.names = {{0, "Kitchen"}, {3, "Hall"}};
+  project.edits.excluded = {2};
   project.sessions = QStringList{base + "/sessions/2026-12-16-101500"};
   const QString path = base + "/site.plumbsite";
   plumb::saveSiteProject(project, path);
@@ -36,6 +40,9 @@ TEST(SiteProject, RoundTripsWithPathsRelativeToTheProject) {
   EXPECT_EQ(back.parameters.rays, 321);
   EXPECT_EQ(back.devices, project.devices);
   EXPECT_EQ(back.sessions, project.sessions);
+  EXPECT_EQ(back.edits.regroupings, project.edits.regroupings);
+  EXPECT_EQ(back.edits.names, project.edits.names);
+  EXPECT_EQ(back.edits.excluded, project.edits.excluded);
 }
 
 TEST(SiteProject, RefusesBadFilesNamingThem) {
@@ -55,6 +62,12 @@ TEST(SiteProject, RefusesBadFilesNamingThem) {
   expectError("{\"something\": 1}", plumb::ErrorCode::FileUnreadable);
   expectError("{\"plumbSite\": 99}", plumb::ErrorCode::UnsupportedVersion);
   expectError("{\"plumbSite\": 1, \"parameters\": {\"probe\": -3}}",
+              plumb::ErrorCode::InvalidArgument);
+  expectError("{\"plumbSite\": 1, \"workspaceEdits\": {\"regroupings\": [{\"merge\": [1]}]}}",
+              plumb::ErrorCode::InvalidArgument);
+  expectError("{\"plumbSite\": 1, \"workspaceEdits\": {\"excluded\": [-2]}}",
+              plumb::ErrorCode::InvalidArgument);
+  expectError("{\"plumbSite\": 1, \"workspaceEdits\": {\"names\": {\"x\": \"Hall\"}}}",
               plumb::ErrorCode::InvalidArgument);
   EXPECT_THROW(plumb::loadSiteProject(QString::fromStdString(dir.file("absent.plumbsite"))),
                plumb::Error);

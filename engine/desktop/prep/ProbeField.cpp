@@ -87,7 +87,13 @@ ProbeField placeProbes(const TriangleMesh& mesh, const RayScene& scene,
         for (int x = cellOf(tlo.x(), 0); x <= cellOf(thi.x(), 0); ++x)
           occupied[cellIndex(x, y, z)] = 1;
   }
-  for (std::uint8_t o : occupied) field.cellsKept += o;
+  field.cellM = float(parameters.gridM);
+  for (int z = 0; z < cells.z(); ++z)
+    for (int y = 0; y < cells.y(); ++y)
+      for (int x = 0; x < cells.x(); ++x)
+        if (occupied[cellIndex(x, y, z)])
+          field.keptCellCorners.push_back(lo + Vec3f(float(x), float(y), float(z)) * field.cellM);
+  field.cellsKept = field.keptCellCorners.size();
 
   // Probes on the vertices of the fine lattice, inside kept cells.
   const Eigen::Vector3i steps = (extent.array() / float(parameters.probeM)).floor().cast<int>() + 1;

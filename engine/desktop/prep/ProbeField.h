@@ -24,7 +24,9 @@ struct ProbeField {
   std::vector<ProbeStatus> status;
   std::vector<Eigen::Vector3i> lattice;  ///< Integer lattice coordinates of each candidate.
   std::size_t cellsTotal = 0;
-  std::size_t cellsKept = 0;  ///< Coarse cells that hold geometry.
+  std::size_t cellsKept = 0;           ///< Coarse cells that hold geometry.
+  std::vector<Vec3f> keptCellCorners;  ///< The lowest corner of each kept cell.
+  float cellM = 0;                     ///< The edge of a cell (the grid).
 
   std::size_t navigableCount() const;
 };

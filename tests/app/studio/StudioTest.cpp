@@ -29,6 +29,7 @@
 #include <QUndoStack>
 #include <deque>
 
+#include "desktop/import/ModelImporter.h"
 #include "device/DeviceLink.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
@@ -146,6 +147,7 @@ class StudioTest : public QObject {
     return error.isEmpty();
   }
   void screenshot(const QString& name) {
+    QTest::qWait(100);  // the view renders once the events of the change are handled
     QDir().mkpath(artifacts_);
     QVERIFY(window_->grab().save(QDir(artifacts_).filePath(name + QStringLiteral("-window.png"))));
     const QImage view = window_->sceneView()->snapshot();
@@ -206,6 +208,25 @@ class StudioTest : public QObject {
     screenshot(QStringLiteral("1b-section"));
     window_->sectionAction()->trigger();
     window_->modelTree()->setShown(QStringLiteral("IfcSlab"), true);
+    // A section box around one wall keeps that wall and what is near it.
+    const plumb::Model model =
+        plumb::importModel(file(QStringLiteral("site/model.glb")).toStdString());
+    int wall = -1;
+    for (std::size_t e = 0; e < model.elements.size() && wall < 0; ++e)
+      if (model.elements[e].type == "IfcWall") wall = int(e);
+    QVERIFY(wall >= 0);
+    window_->modelTree()->selectElement(wall);
+    QCOMPARE(window_->modelTree()->selectedElement(), wall);
+    const QImage unboxed = scene->snapshot();
+    window_->sectionBoxAction()->trigger();
+    QVERIFY(window_->sectionBoxAction()->isChecked());
+    const std::optional<std::array<double, 6>> box = window_->selectionBox();
+    QVERIFY(box.has_value());
+    QVERIFY((*box)[1] - (*box)[0] < 30 && (*box)[3] - (*box)[2] < 30);
+    screenshot(QStringLiteral("1c-section-box"));
+    QVERIFY(scene->snapshot() != unboxed);
+    window_->sectionBoxAction()->trigger();
+    QVERIFY(!window_->sectionBoxAction()->isChecked());
     // Two clicks on the model measure the distance between them.
     QSignalSpy measured(scene, &plumb::studio::SceneView::measured);
     scene->startMeasuring();
@@ -258,6 +279,59 @@ class StudioTest : public QObject {
     QCOMPARE(int(edited.workspaces.size()), rooms - 1);
     QCOMPARE(QString::fromStdString(edited.workspaces[0].name), QStringLiteral("Lobby"));
     QCOMPARE(workspaces->count(), rooms - 1);
+  }
+
+  void previewsTheLayoutAndMergesAndSplitsWorkspaces() {
+    auto* panel = window_->packPanel();
+    // A parameter change previews the layout by itself (live), recomputing what it affects.
+    QVERIFY(panel->livePreview());
+    panel->field(QStringLiteral("cluster-resolution"))->setValue(1.05);
+    QVERIFY(waitFor(QStringLiteral("live preview")));
+    const QString summary = panel->summary();
+    QVERIFY2(summary.contains(QStringLiteral("sight lines")), qPrintable(summary));
+    QVERIFY2(summary.contains(QStringLiteral("probes and sight lines reused")),
+             qPrintable(summary));
+    screenshot(QStringLiteral("2d-layout-preview"));
+    panel->field(QStringLiteral("cluster-resolution"))->setValue(1.0);
+    QVERIFY(waitFor(QStringLiteral("live preview back")));
+
+    // Merge two workspaces, undo, redo; split the merged one; undo both.
+    QListWidget* workspaces = panel->workspaces();
+    const int rooms = workspaces->count();
+    QVERIFY(rooms >= 2);
+    QVERIFY(!panel->mergeButton()->isEnabled());
+    workspaces->clearSelection();
+    workspaces->item(0)->setSelected(true);
+    workspaces->item(1)->setSelected(true);
+    QVERIFY(panel->mergeButton()->isEnabled());
+    const std::size_t probes0 = window_->regroupedPack()->workspaces[0].probes.size() +
+                                window_->regroupedPack()->workspaces[1].probes.size();
+    StallMeter stalls;
+    QTest::mouseClick(panel->mergeButton(), Qt::LeftButton);
+    QVERIFY(waitFor(QStringLiteral("merge")));
+    std::printf("longest event-loop stall while merging: %lld ms\n", stalls.longestMs());
+    QCOMPARE(workspaces->count(), rooms - 1);
+    QCOMPARE(window_->regroupedPack()->workspaces[0].probes.size(), probes0);
+    QVERIFY2(panel->summary().contains(QStringLiteral("0 shell rays cast anew")),
+             qPrintable(panel->summary()));
+    workspaces->setCurrentRow(0);
+    screenshot(QStringLiteral("2e-merged-shell"));
+    window_->undoStack()->undo();
+    QCOMPARE(workspaces->count(), rooms);
+    window_->undoStack()->redo();
+    QCOMPARE(workspaces->count(), rooms - 1);
+    workspaces->clearSelection();
+    workspaces->item(0)->setSelected(true);
+    QVERIFY(panel->splitButton()->isEnabled());
+    QTest::mouseClick(panel->splitButton(), Qt::LeftButton);
+    QVERIFY(waitFor(QStringLiteral("split")));
+    QCOMPARE(workspaces->count(), rooms);
+    QCOMPARE(window_->workspaceEdits().regroupings.size(), std::size_t(2));
+    window_->undoStack()->undo();
+    window_->undoStack()->undo();
+    QCOMPARE(workspaces->count(), rooms);
+    QVERIFY(window_->workspaceEdits().regroupings.empty());
+    QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 
   void cancelsAPackBuildAndWritesNothing() {
@@ -316,6 +390,29 @@ class StudioTest : public QObject {
     // Manual alignment: two nudges of 1 cm along x, applied, move the pose by 2 cm and are
     // recorded in the session's log; Re-register goes back to the engine's pose.
     const Eigen::Matrix4d engine = window_->reviewPose();
+    // Live feedback: at the pose as registered it is the engine's own fitness and RMSE; a
+    // turn of 3 degrees makes both worse; turned back, they are as before.
+    const std::optional<plumb::Fitness> registered = window_->liveAlignment();
+    QVERIFY(registered.has_value());
+    const plumb::RegistrationResult& result = window_->reviewed()->registration.registration.result;
+    QVERIFY2(std::abs(registered->share - result.fitness) < 0.002 &&
+                 std::abs(registered->rmse - result.inlierRmse) < 0.0005,
+             qPrintable(QStringLiteral("live %1 / %2 m, engine %3 / %4 m")
+                            .arg(registered->share)
+                            .arg(registered->rmse)
+                            .arg(result.fitness)
+                            .arg(result.inlierRmse)));
+    for (int i = 0; i < 30; ++i) window_->reviewPanel()->nudge(3, +1);
+    const std::optional<plumb::Fitness> turned = window_->liveAlignment();
+    QVERIFY(window_->reviewPanel()->alignmentFeedback().contains(QStringLiteral("fitness")));
+    std::printf(
+        "live alignment: fitness %.3f, RMSE %.1f mm as registered; %.3f, %.1f mm turned "
+        "3 degrees\n",
+        registered->share, registered->rmse * 1000, turned->share, turned->rmse * 1000);
+    QVERIFY(turned->share < registered->share - 0.05);
+    QVERIFY(turned->tightShare < registered->tightShare);
+    for (int i = 0; i < 30; ++i) window_->reviewPanel()->nudge(3, -1);
+    QVERIFY(std::abs(window_->liveAlignment()->share - registered->share) < 1e-6);
     window_->reviewPanel()->nudge(0, +1);
     window_->reviewPanel()->nudge(0, +1);
     QTest::mouseClick(window_->reviewPanel()->applyNudgeButton(), Qt::LeftButton);
