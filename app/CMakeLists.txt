@@ -120,6 +120,7 @@ add_library(plumb_studio STATIC
   studio/MainWindow.cpp
   studio/MainWindowDevices.cpp
   studio/MainWindowWorkspaces.cpp
+  studio/Language.cpp
   studio/Panels.cpp
   studio/SceneView.cpp
   ${PLUMB_STUDIO_RESOURCES}

@@ -324,10 +324,6 @@
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <source>The language changes when Plumb Studio starts again.</source>
-        <translation>Die Sprache wechselt beim nächsten Start von Plumb Studio.</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -608,8 +604,72 @@
         <translation>%1 Arbeitsbereiche nach %2 geschrieben (SHA-256 %3).</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Qt %2, VTK %3.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Bereitet Baustellen für Mixed Reality vor und prüft, was eine HoloLens 2 aufgezeichnet hat, gegen das Gebäudemodell.&lt;/p&gt;&lt;p&gt;Qt %2, VTK %3.&lt;/p&gt;</translation>
+        <source>Section &amp;Box Around Selection</source>
+        <translation>Schnitt&amp;box um die Auswahl</translation>
+    </message>
+    <message>
+        <source>Select an element or a workspace first.</source>
+        <translation>Wählen Sie zuerst ein Element oder einen Arbeitsbereich.</translation>
+    </message>
+    <message>
+        <source>Keep only what lies within a box around the selected element, or else the selected workspace, with a margin (B)</source>
+        <translation>Nur zeigen, was in einer Box um das gewählte Element, sonst um den gewählten Arbeitsbereich liegt, mit Rand (B)</translation>
+    </message>
+    <message>
+        <source>Plumb Studio speaks the new language from its next start.</source>
+        <translation>Plumb Studio verwendet die neue Sprache ab dem nächsten Start.</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Built with %2.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Bereitet Baustellen für Mixed Reality vor und prüft, was eine HoloLens 2 aufgezeichnet hat, gegen das Gebäudemodell.&lt;/p&gt;&lt;p&gt;Erstellt mit %2.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)</source>
+        <translation>Fitness %1, RMSE %2 mm (geprüfte Pose: %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>Previewing the workspaces</source>
+        <translation>Vorschau der Arbeitsbereiche</translation>
+    </message>
+    <message>
+        <source>Preview: %1 cells kept, %2 of %3 probes in %4 workspaces, %5 of %6 sight lines visible (%7).</source>
+        <translation>Vorschau: %1 Zellen behalten, %2 von %3 Sonden in %4 Arbeitsbereichen, %5 von %6 Sichtlinien frei (%7).</translation>
+    </message>
+    <message>
+        <source>probes and sight lines reused</source>
+        <translation>Sonden und Sichtlinien wiederverwendet</translation>
+    </message>
+    <message>
+        <source>probes reused, sight lines tested again</source>
+        <translation>Sonden wiederverwendet, Sichtlinien neu geprüft</translation>
+    </message>
+    <message>
+        <source>all computed</source>
+        <translation>alles berechnet</translation>
+    </message>
+    <message>
+        <source>Merge workspaces %1 and %2</source>
+        <translation>Arbeitsbereiche %1 und %2 zusammenführen</translation>
+    </message>
+    <message>
+        <source>Split workspace %1</source>
+        <translation>Arbeitsbereich %1 teilen</translation>
+    </message>
+    <message>
+        <source>%1: %2 workspaces; %3 rebuilt, %4 shell rays cast anew for %5 probes (%6 probes reused).</source>
+        <translation>%1: %2 Arbeitsbereiche; %3 neu erstellt, %4 Hüllstrahlen neu für %5 Sonden geworfen (%6 Sonden wiederverwendet).</translation>
+    </message>
+    <message>
+        <source>Edits of the project</source>
+        <translation>Änderungen des Projekts</translation>
+    </message>
+    <message>
+        <source>The project merges or splits workspaces, which needs the model the pack was prepared from. Open that model, then the project again.</source>
+        <translation>Das Projekt führt Arbeitsbereiche zusammen oder teilt sie; dazu braucht es das Modell, aus dem das Paket erstellt wurde. Öffnen Sie dieses Modell und dann das Projekt erneut.</translation>
+    </message>
+    <message>
+        <source>Applying the project&apos;s workspace edits</source>
+        <translation>Arbeitsbereichsänderungen des Projekts werden angewendet</translation>
     </message>
 </context>
 <context>
@@ -682,8 +742,44 @@
         <translation>Paket mit Änderungen schreiben</translation>
     </message>
     <message>
-        <source>Rewrite the pack with the renamed and left-out workspaces (no recomputation: each workspace&apos;s shell is its own)</source>
-        <translation>Das Paket mit umbenannten und weggelassenen Arbeitsbereichen neu schreiben (ohne Neuberechnung: jede Hülle gehört ihrem Bereich)</translation>
+        <source>Merge</source>
+        <translation>Zusammenführen</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Teilen</translation>
+    </message>
+    <message>
+        <source>Preview workspaces</source>
+        <translation>Arbeitsbereiche vorschauen</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>Live</translation>
+    </message>
+    <message>
+        <source>Show the grid cells kept, the probes, the sight lines between them and the workspaces they form, without casting the shells</source>
+        <translation>Die behaltenen Rasterzellen, die Sonden, die Sichtlinien zwischen ihnen und die daraus gebildeten Arbeitsbereiche zeigen, ohne die Hüllen zu berechnen</translation>
+    </message>
+    <message>
+        <source>Preview again whenever a parameter changes (only the stages it affects are recomputed)</source>
+        <translation>Bei jeder Parameteränderung neu vorschauen (nur die betroffenen Stufen werden neu berechnet)</translation>
+    </message>
+    <message>
+        <source>Merge the two selected workspaces into one (a room the grouping cut in two); only the merged workspace is rebuilt</source>
+        <translation>Die zwei gewählten Arbeitsbereiche zu einem zusammenführen (ein Raum, den die Gruppierung geteilt hat); nur der zusammengeführte wird neu erstellt</translation>
+    </message>
+    <message>
+        <source>Split the selected workspace in two (two rooms the grouping joined), by its own sight lines; only its halves are rebuilt</source>
+        <translation>Den gewählten Arbeitsbereich in zwei teilen (zwei Räume, die die Gruppierung verbunden hat), nach seinen eigenen Sichtlinien; nur seine Hälften werden neu erstellt</translation>
+    </message>
+    <message>
+        <source>Open the model the pack was prepared from to merge or split</source>
+        <translation>Öffnen Sie das Modell, aus dem das Paket erstellt wurde, um zusammenzuführen oder zu teilen</translation>
+    </message>
+    <message>
+        <source>Rewrite the pack with the edited workspaces: renamed, left out, merged or split</source>
+        <translation>Das Paket mit den geänderten Arbeitsbereichen neu schreiben: umbenannt, ausgelassen, zusammengeführt oder geteilt</translation>
     </message>
 </context>
 <context>
@@ -787,6 +883,10 @@
     <message>
         <source>%1, %2, %3 mm; yaw %4 deg</source>
         <translation>%1, %2, %3 mm; Drehung %4°</translation>
+    </message>
+    <message>
+        <source>How well the scan lies on the workspace at the nudged pose, measured as the registration measures it</source>
+        <translation>Wie gut der Scan in der verschobenen Pose auf dem Arbeitsbereich liegt, gemessen wie bei der Registrierung</translation>
     </message>
 </context>
 <context>

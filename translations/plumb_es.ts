@@ -324,10 +324,6 @@
         <translation>&amp;Idioma</translation>
     </message>
     <message>
-        <source>The language changes when Plumb Studio starts again.</source>
-        <translation>El idioma cambia cuando Plumb Studio se vuelve a iniciar.</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>A&amp;yuda</translation>
     </message>
@@ -608,8 +604,72 @@
         <translation>%1 espacios de trabajo escritos en %2 (SHA-256 %3).</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Qt %2, VTK %3.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepara obras para la realidad mixta y compara lo que grabaron unas HoloLens 2 con el modelo del edificio.&lt;/p&gt;&lt;p&gt;Qt %2, VTK %3.&lt;/p&gt;</translation>
+        <source>Section &amp;Box Around Selection</source>
+        <translation>Caja de sección alrededor de la &amp;selección</translation>
+    </message>
+    <message>
+        <source>Select an element or a workspace first.</source>
+        <translation>Seleccione antes un elemento o un espacio de trabajo.</translation>
+    </message>
+    <message>
+        <source>Keep only what lies within a box around the selected element, or else the selected workspace, with a margin (B)</source>
+        <translation>Mostrar solo lo que está dentro de una caja alrededor del elemento seleccionado, o si no del espacio de trabajo seleccionado, con un margen (B)</translation>
+    </message>
+    <message>
+        <source>Plumb Studio speaks the new language from its next start.</source>
+        <translation>Plumb Studio usará el nuevo idioma a partir del próximo inicio.</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Built with %2.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepara obras para la realidad mixta y revisa lo que grabó un HoloLens 2 frente al modelo del edificio.&lt;/p&gt;&lt;p&gt;Compilado con %2.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)</source>
+        <translation>ajuste %1, RMSE %2 mm (pose revisada: %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>Previewing the workspaces</source>
+        <translation>Vista previa de los espacios de trabajo</translation>
+    </message>
+    <message>
+        <source>Preview: %1 cells kept, %2 of %3 probes in %4 workspaces, %5 of %6 sight lines visible (%7).</source>
+        <translation>Vista previa: %1 celdas conservadas, %2 de %3 sondas en %4 espacios de trabajo, %5 de %6 líneas de visión visibles (%7).</translation>
+    </message>
+    <message>
+        <source>probes and sight lines reused</source>
+        <translation>sondas y líneas de visión reutilizadas</translation>
+    </message>
+    <message>
+        <source>probes reused, sight lines tested again</source>
+        <translation>sondas reutilizadas, líneas de visión comprobadas de nuevo</translation>
+    </message>
+    <message>
+        <source>all computed</source>
+        <translation>todo calculado</translation>
+    </message>
+    <message>
+        <source>Merge workspaces %1 and %2</source>
+        <translation>Unir los espacios de trabajo %1 y %2</translation>
+    </message>
+    <message>
+        <source>Split workspace %1</source>
+        <translation>Dividir el espacio de trabajo %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 workspaces; %3 rebuilt, %4 shell rays cast anew for %5 probes (%6 probes reused).</source>
+        <translation>%1: %2 espacios de trabajo; %3 reconstruidos, %4 rayos de envolvente lanzados de nuevo para %5 sondas (%6 sondas reutilizadas).</translation>
+    </message>
+    <message>
+        <source>Edits of the project</source>
+        <translation>Ediciones del proyecto</translation>
+    </message>
+    <message>
+        <source>The project merges or splits workspaces, which needs the model the pack was prepared from. Open that model, then the project again.</source>
+        <translation>El proyecto une o divide espacios de trabajo, lo que necesita el modelo con el que se preparó el paquete. Abra ese modelo y luego el proyecto de nuevo.</translation>
+    </message>
+    <message>
+        <source>Applying the project&apos;s workspace edits</source>
+        <translation>Aplicando las ediciones de espacios de trabajo del proyecto</translation>
     </message>
 </context>
 <context>
@@ -682,8 +742,44 @@
         <translation>Escribir paquete con cambios</translation>
     </message>
     <message>
-        <source>Rewrite the pack with the renamed and left-out workspaces (no recomputation: each workspace&apos;s shell is its own)</source>
-        <translation>Reescribir el paquete con los espacios renombrados y excluidos (sin recalcular: la envolvente de cada espacio es propia)</translation>
+        <source>Merge</source>
+        <translation>Unir</translation>
+    </message>
+    <message>
+        <source>Split</source>
+        <translation>Dividir</translation>
+    </message>
+    <message>
+        <source>Preview workspaces</source>
+        <translation>Vista previa de espacios</translation>
+    </message>
+    <message>
+        <source>Live</source>
+        <translation>En vivo</translation>
+    </message>
+    <message>
+        <source>Show the grid cells kept, the probes, the sight lines between them and the workspaces they form, without casting the shells</source>
+        <translation>Mostrar las celdas de la cuadrícula conservadas, las sondas, las líneas de visión entre ellas y los espacios de trabajo que forman, sin lanzar las envolventes</translation>
+    </message>
+    <message>
+        <source>Preview again whenever a parameter changes (only the stages it affects are recomputed)</source>
+        <translation>Repetir la vista previa cada vez que cambia un parámetro (solo se recalculan las etapas afectadas)</translation>
+    </message>
+    <message>
+        <source>Merge the two selected workspaces into one (a room the grouping cut in two); only the merged workspace is rebuilt</source>
+        <translation>Unir los dos espacios de trabajo seleccionados en uno (una sala que la agrupación partió en dos); solo se reconstruye el espacio unido</translation>
+    </message>
+    <message>
+        <source>Split the selected workspace in two (two rooms the grouping joined), by its own sight lines; only its halves are rebuilt</source>
+        <translation>Dividir el espacio de trabajo seleccionado en dos (dos salas que la agrupación unió), según sus propias líneas de visión; solo se reconstruyen sus mitades</translation>
+    </message>
+    <message>
+        <source>Open the model the pack was prepared from to merge or split</source>
+        <translation>Abra el modelo con el que se preparó el paquete para unir o dividir</translation>
+    </message>
+    <message>
+        <source>Rewrite the pack with the edited workspaces: renamed, left out, merged or split</source>
+        <translation>Reescribir el paquete con los espacios de trabajo editados: renombrados, excluidos, unidos o divididos</translation>
     </message>
 </context>
 <context>
@@ -787,6 +883,10 @@
     <message>
         <source>%1, %2, %3 mm; yaw %4 deg</source>
         <translation>%1, %2, %3 mm; giro %4°</translation>
+    </message>
+    <message>
+        <source>How well the scan lies on the workspace at the nudged pose, measured as the registration measures it</source>
+        <translation>Cuánto se ajusta el escaneo al espacio de trabajo en la pose desplazada, medido como lo mide el registro</translation>
     </message>
 </context>
 <context>

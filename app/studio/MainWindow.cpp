@@ -25,6 +25,7 @@
 #include "core/ErrorText.h"
 #include "core/SessionTimeline.h"
 #include "core/SiteProject.h"
+#include "desktop/LibraryVersions.h"
 #include "desktop/import/ModelImporter.h"
 #include "desktop/pack/PackWriter.h"
 #include "device/DeviceError.h"
@@ -33,6 +34,7 @@
 #include "report/ReviewReport.h"
 #include "studio/BackgroundTask.h"
 #include "studio/DevicesPanel.h"
+#include "studio/Language.h"
 #include "studio/Panels.h"
 #include "studio/SceneView.h"
 
@@ -279,8 +281,7 @@ void MainWindow::createActions() {
   cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
   QMenu* language = tools->addMenu(tr("&Language"));
   auto* languages = new QActionGroup(this);
-  const QString current =
-      QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString();
+  const QString current = languageSetting();
   for (const auto& [code, name] : std::vector<std::pair<QString, QString>>{
            {QStringLiteral("en"), QStringLiteral("English")},
            {QStringLiteral("es"), QStringLiteral("Español")},
@@ -289,9 +290,10 @@ void MainWindow::createActions() {
     a->setCheckable(true);
     a->setChecked(code == current);
     languages->addAction(a);
+    a->setObjectName(QStringLiteral("language-") + code);
     connect(a, &QAction::triggered, this, [this, code = code] {
-      QSettings().setValue(QStringLiteral("language"), code);
-      status_->setText(tr("The language changes when Plumb Studio starts again."));
+      setLanguageSetting(code);
+      status_->setText(tr("Plumb Studio speaks the new language from its next start."));
     });
   }
 
@@ -300,13 +302,19 @@ void MainWindow::createActions() {
   help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
 }
 
+QString MainWindow::aboutText() const {
+  QStringList libraries{QStringLiteral("Qt ") + QString::fromLatin1(qVersion()),
+                        QStringLiteral("VTK ") + SceneView::vtkVersion()};
+  for (const auto& [name, version] : desktopLibraryVersions())
+    libraries << QString::fromStdString(name + " " + version);
+  return tr("<h3>Plumb Studio %1</h3><p>Prepares construction sites for mixed reality and "
+            "reviews what a HoloLens 2 recorded against the building model.</p><p>Built with "
+            "%2.</p>")
+      .arg(QStringLiteral(PLUMB_VERSION_STRING), libraries.join(QStringLiteral(", ")));
+}
+
 void MainWindow::about() {
-  QMessageBox::about(
-      this, tr("About Plumb Studio"),
-      tr("<h3>Plumb Studio %1</h3><p>Prepares construction sites for mixed reality and reviews "
-         "what a HoloLens 2 recorded against the building model.</p><p>Qt %2, VTK %3.</p>")
-          .arg(QStringLiteral(PLUMB_VERSION_STRING), QString::fromLatin1(qVersion()),
-               SceneView::vtkVersion()));
+  QMessageBox::about(this, tr("About Plumb Studio"), aboutText());
 }
 
 bool MainWindow::busy() const {

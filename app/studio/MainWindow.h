@@ -64,6 +64,8 @@ class MainWindow : public QMainWindow {
   /// Opens `folder` as written by `plumb demo` (site/model.glb, site.plumbpack, session/).
   void openDemo(const QString& folder);
   bool busy() const;
+  /// The About box's text: the version and the libraries' versions.
+  QString aboutText() const;
 
   /// The Devices dock's work: add a headset (asks its details, password, trust), list its
   /// sessions, push the current pack, pull a session into `folder`/SESSION, delete one.

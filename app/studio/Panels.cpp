@@ -219,8 +219,7 @@ PackPanel::PackPanel(QWidget* parent)
   layout->addWidget(colouring_);
   layout->addWidget(workspaces_);
   writeEdits_->setToolTip(
-      tr("Rewrite the pack with the renamed and left-out workspaces (no "
-         "recomputation: each workspace's shell is its own)"));
+      tr("Rewrite the pack with the edited workspaces: renamed, left out, merged or split"));
   writeEdits_->setEnabled(false);
   workspaces_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   merge_->setToolTip(

@@ -3,11 +3,10 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
-#include <QLibraryInfo>
 #include <QSettings>
 #include <QTimer>
-#include <QTranslator>
 
+#include "studio/Language.h"
 #include "studio/MainWindow.h"
 #include "studio/SceneView.h"
 
@@ -40,17 +39,9 @@ int main(int argc, char** argv) {
                                QStringLiteral("A model to open (with --demo: the demo folder)."));
   parser.process(app);
 
-  const QString code =
-      parser.isSet(language)
-          ? parser.value(language)
-          : QSettings().value(QStringLiteral("language"), QStringLiteral("en")).toString();
-  QTranslator ours, qt;
-  if (code != QLatin1String("en")) {
-    if (ours.load(QStringLiteral(":/translations/plumb_") + code)) app.installTranslator(&ours);
-    if (qt.load(QStringLiteral("qtbase_") + code,
-                QLibraryInfo::location(QLibraryInfo::TranslationsPath)))
-      app.installTranslator(&qt);
-  }
+  plumb::studio::Language translation;
+  translation.install(parser.isSet(language) ? parser.value(language)
+                                             : plumb::studio::languageSetting());
 
   plumb::studio::MainWindow window(plumb::studio::systemDialogs());
   window.show();

@@ -12,6 +12,7 @@ add_library(plumb_desktop STATIC
   deviation/ElementSurface.cpp
   deviation/PointDeviation.cpp
   deviation/Tolerances.cpp
+  LibraryVersions.cpp
   export/PlyExport.cpp
   import/AssimpReader.cpp
   import/GazeboWorldReader.cpp

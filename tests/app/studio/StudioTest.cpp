@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
 #include <QSettings>
@@ -34,6 +35,7 @@
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "studio/DevicesPanel.h"
+#include "studio/Language.h"
 
 #include "report/Snapshot.h"
 #include "studio/MainWindow.h"
@@ -552,6 +554,33 @@ class StudioTest : public QObject {
     QVERIFY(!errors_.isEmpty());
     QVERIFY(errors_.last().contains(QStringLiteral("broken.glb")));
     errors_.clear();
+  }
+
+  void switchesTheLanguageForTheNextStart() {
+    // Tools > Language > Deutsch stores the setting; a window made with the setting's
+    // language installed (as Plumb Studio starts) speaks German; back to English.
+    auto* german = window_->findChild<QAction*>(QStringLiteral("language-de"));
+    QVERIFY(german);
+    german->trigger();
+    QCOMPARE(plumb::studio::languageSetting(), QStringLiteral("de"));
+    {
+      plumb::studio::Language language;
+      QVERIFY(language.install(plumb::studio::languageSetting()));
+      MainWindow restarted(std::make_unique<PresetDialogs>(&answers_, &errors_));
+      const QString file = restarted.menuBar()->actions().at(0)->text();
+      QCOMPARE(file, QStringLiteral("&Datei"));
+      QVERIFY(restarted.packPanel()->buildButton()->text() != QStringLiteral("Build pack..."));
+    }
+    window_->findChild<QAction*>(QStringLiteral("language-en"))->trigger();
+    QCOMPARE(plumb::studio::languageSetting(), QStringLiteral("en"));
+    MainWindow english(std::make_unique<PresetDialogs>(&answers_, &errors_));
+    QCOMPARE(english.menuBar()->actions().at(0)->text(), QStringLiteral("&File"));
+  }
+
+  void aboutNamesTheVersions() {
+    const QString text = window_->aboutText();
+    for (const char* library : {"Qt 5.15", "VTK 9", "Eigen 3.4", "Embree 3", "assimp 5"})
+      QVERIFY2(text.contains(QLatin1String(library)), qPrintable(text));
   }
 
   void translationsAreBuiltIn() {
