@@ -17,6 +17,7 @@ add_library(plumb_app_core STATIC
   core/RegistrationBench.cpp
   core/SessionTimeline.cpp
   core/AlignmentFeedback.cpp
+  core/PackMarkers.cpp
   core/SimulateJob.cpp
   core/SiteProject.cpp
   core/SynthJob.cpp
@@ -32,6 +33,8 @@ plumb_set_warnings(plumb_app_core)
 # snapshots both carry. Needs Qt's GUI module but no display (the offscreen platform).
 add_library(plumb_report STATIC
   report/Bcf.cpp
+  report/AtomicPdf.cpp
+  report/MarkerSheet.cpp
   report/ReviewFindings.cpp
   report/ReviewPdf.cpp
   report/Snapshot.cpp
@@ -77,6 +80,7 @@ add_executable(plumb
   cli/DeviceCommand.cpp
   cli/ExportCommand.cpp
   cli/InspectCommand.cpp
+  cli/MarkersCommand.cpp
   cli/PrepareCommand.cpp
   cli/RegisterCommand.cpp
   cli/ReviewCommand.cpp

@@ -21,5 +21,6 @@ int pushCommand(const QStringList& arguments);
 int sessionsCommand(const QStringList& arguments);
 int pullCommand(const QStringList& arguments);
 int recordCommand(const QStringList& arguments);
+int markersCommand(const QStringList& arguments);
 
 }  // namespace plumb::cli

@@ -43,6 +43,8 @@ void printUsage() {
       "                               copy a recorded session and verify it\n"
       "  record --device NAME [--workspace N]\n"
       "                               emulator only: a scripted session on plumb-headset\n"
+      "  markers add|list|remove|sheet PACK ...\n"
+      "                               QR markers on the model, and their printable sheet\n"
       "  demo                         run the whole pipeline on the bundled sample site\n\n"
       "Run 'plumb <command> --help' for a command's options.\n");
 }
@@ -100,6 +102,7 @@ int main(int argc, char** argv) {
       {QStringLiteral("sessions"), plumb::cli::sessionsCommand},
       {QStringLiteral("pull"), plumb::cli::pullCommand},
       {QStringLiteral("record"), plumb::cli::recordCommand},
+      {QStringLiteral("markers"), plumb::cli::markersCommand},
   };
   const auto it = commands.find(args[1]);
   if (it == commands.end()) {

@@ -1,6 +1,5 @@
 // The PDF report of a review, drawn with QPainter on a QPdfWriter: A4 portrait, in points.
 
-#include <unistd.h>
 #include <QDateTime>
 #include <QFileInfo>
 #include <QPageLayout>
@@ -8,10 +7,10 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <cmath>
-#include <filesystem>
 #include <map>
 
 #include "headset/common/Error.h"
+#include "report/AtomicPdf.h"
 #include "report/ReviewReport.h"
 #include "report/Snapshot.h"
 
@@ -246,14 +245,10 @@ void drawElementTable(Pages& pages, const ReviewOutcome& review) {
 
 void writeReviewPdf(const std::string& path, const ReviewOutcome& review,
                     const ReviewReportOptions& options) {
-  const std::string temporary = path + ".partial-" + std::to_string(getpid());
-  {
-    QPdfWriter writer(qs(temporary));
+  writePdfAtomically(path, [&](QPdfWriter& writer) {
     writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
     writer.setResolution(72);
     writer.setTitle(QStringLiteral("Plumb deviation review"));
-    writer.setCreator(QStringLiteral("Plumb"));
     QPainter painter;
     if (!painter.begin(&writer)) throw Error(ErrorCode::WriteFailed, path, "cannot start the PDF");
     Pages pages(writer, painter);
@@ -379,17 +374,7 @@ void writeReviewPdf(const std::string& path, const ReviewOutcome& review,
       pages.y += 8;
     }
     if (!painter.end()) throw Error(ErrorCode::WriteFailed, path, "cannot finish the PDF");
-  }
-  std::error_code ec;
-  if (!std::filesystem::exists(temporary) || std::filesystem::file_size(temporary) == 0) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(ErrorCode::WriteFailed, path, "the PDF could not be written");
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(ErrorCode::WriteFailed, path, ec.message());
-  }
+  });
 }
 
 }  // namespace plumb

@@ -3,6 +3,7 @@
 # interface (import/ModelImporter.h, raycast/RayScene.h).
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc objdetect calib3d wechat_qrcode)
 
 add_library(plumb_desktop STATIC
   eval/AdjustedRandIndex.cpp
@@ -13,6 +14,8 @@ add_library(plumb_desktop STATIC
   deviation/PointDeviation.cpp
   deviation/Tolerances.cpp
   LibraryVersions.cpp
+  markers/MarkerPlacement.cpp
+  markers/QrCode.cpp
   export/PlyExport.cpp
   import/AssimpReader.cpp
   import/GazeboWorldReader.cpp
@@ -42,7 +45,7 @@ add_library(plumb_desktop STATIC
   synth/SynthRandom.cpp
   synth/TruthWriter.cpp
 )
-target_link_libraries(plumb_desktop PUBLIC plumb_headset PRIVATE embree assimp::assimp)
+target_link_libraries(plumb_desktop PUBLIC plumb_headset PRIVATE embree assimp::assimp ${OpenCV_LIBS})
 target_compile_definitions(plumb_desktop PRIVATE
   PLUMB_SOURCE_IFC_EXPORTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/import/ifc")
 plumb_set_warnings(plumb_desktop)

@@ -17,6 +17,8 @@ add_library(plumb_headset STATIC
   features/EdgeAwareDecimation.cpp
   features/Fpfh.cpp
   features/Normals.cpp
+  markers/Marker.cpp
+  markers/MarkerPose.cpp
   pack/PackReader.cpp
   registration/FeatureCloud.cpp
   registration/FeatureIndex.cpp

@@ -29,3 +29,4 @@ plumb_test(app_site_project_test unit SOURCES SiteProjectTest.cpp LIBS plumb_app
 plumb_test(app_nudged_pose_test unit SOURCES NudgedPoseTest.cpp LIBS plumb_app_core)
 plumb_test(app_workspace_edits_test unit SOURCES WorkspaceEditsTest.cpp LIBS plumb_app_core)
 plumb_test(app_session_timeline_test unit SOURCES SessionTimelineTest.cpp LIBS plumb_app_core)
+plumb_test(app_markers_test unit SOURCES MarkersTest.cpp LIBS plumb_report)

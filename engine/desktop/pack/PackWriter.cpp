@@ -133,6 +133,19 @@ std::string serializePack(const Pack& pack, std::string& bytes) {
       {"points", {{"base", totals[0]}, {"fine", totals[1]}, {"coarse", totals[2]}}}};
   manifest["elements"] = elements;
   manifest["workspaces"] = workspaces;
+  validateMarkers(pack.markers, pack.elements.size());
+  json markers = json::array();
+  for (const PackMarker& m : pack.markers) {
+    json pose = json::array();
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) pose.push_back(m.T_bim_from_marker(r, c));
+    markers.push_back({{"id", m.id},
+                       {"element", m.element},
+                       {"workspace", m.workspace},
+                       {"sizeM", m.sizeM},
+                       {"T_bim_from_marker", pose}});
+  }
+  manifest["markers"] = markers;
 
   // Rebase offsets: the blob starts after the u64 size, the manifest and its padding. The
   // manifest's own length depends on the offsets' digits, so iterate until it is stable.

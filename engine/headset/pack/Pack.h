@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "headset/geometry/PointCloud.h"
+#include "headset/markers/Marker.h"
 
 namespace plumb {
 
@@ -89,7 +90,8 @@ struct Pack {
   PackParameters parameters;
   std::vector<PackElement> elements;
   std::vector<PackWorkspace> workspaces;
-  std::string manifestJson;  ///< The manifest as stored (filled by the reader).
+  std::vector<PackMarker> markers;  ///< QR markers placed on the model (may be empty).
+  std::string manifestJson;         ///< The manifest as stored (filled by the reader).
 };
 
 }  // namespace plumb

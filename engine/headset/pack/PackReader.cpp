@@ -231,6 +231,32 @@ ParsedPack parseManifest(const ContentSource& source, std::uint64_t contentSize,
                              e[2].get<std::string>(), e[3].get<std::string>()});
   }
 
+  if (root.contains("markers")) {  // packs made before markers have none
+    const json& markers = root["markers"];
+    if (!markers.is_array()) m.fail("'markers' is not an array");
+    for (const json& j : markers) {
+      PackMarker marker;
+      marker.id = m.text(j, "id");
+      marker.element = std::uint32_t(m.count(j, "element"));
+      const json& workspace = m.member(j, "workspace");
+      if (!workspace.is_number_integer()) m.fail("a marker's workspace is not an integer");
+      marker.workspace = workspace.get<int>();
+      marker.sizeM = m.number(j, "sizeM");
+      const json& pose = m.member(j, "T_bim_from_marker");
+      if (!pose.is_array() || pose.size() != 16) m.fail("a marker's pose is not 16 numbers");
+      for (int k = 0; k < 16; ++k) {
+        if (!pose[std::size_t(k)].is_number()) m.fail("a marker's pose is not 16 numbers");
+        marker.T_bim_from_marker(k / 4, k % 4) = pose[std::size_t(k)].get<double>();
+      }
+      pack.markers.push_back(marker);
+    }
+    try {
+      validateMarkers(pack.markers, pack.elements.size());
+    } catch (const Error& e) {
+      m.fail(e.detail());
+    }
+  }
+
   const json& workspaces = m.member(root, "workspaces");
   if (!workspaces.is_array()) m.fail("'workspaces' is not an array");
   for (const json& w : workspaces) {

@@ -49,6 +49,14 @@ Pack samplePack() {
     }
     pack.workspaces.push_back(ws);
   }
+  PackMarker marker;
+  marker.id = "M01";
+  marker.element = 0;
+  marker.workspace = 1;
+  marker.sizeM = 0.15;
+  marker.T_bim_from_marker =
+      markerFrameOnSurface(pack.origin + Vec3d(1.25, -2.5, 1.5), Vec3d(0, 1, 0), 0.15);
+  pack.markers.push_back(marker);
   return pack;
 }
 
@@ -75,6 +83,11 @@ TEST(Pack, RoundTripKeepsEverything) {
   EXPECT_EQ(read.sourceName, pack.sourceName);
   ASSERT_EQ(read.elements.size(), 2u);
   EXPECT_EQ(read.elements[0].globalId, pack.elements[0].globalId);
+  ASSERT_EQ(read.markers.size(), 1u);
+  EXPECT_EQ(read.markers[0].id, "M01");
+  EXPECT_EQ(read.markers[0].workspace, 1);
+  EXPECT_EQ(read.markers[0].sizeM, 0.15);
+  EXPECT_EQ(read.markers[0].T_bim_from_marker, pack.markers[0].T_bim_from_marker);
   ASSERT_EQ(read.workspaces.size(), pack.workspaces.size());
   for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
     const PackWorkspace& a = pack.workspaces[w];
@@ -98,6 +111,23 @@ TEST(Pack, RoundTripKeepsEverything) {
     ++files;
   }
   EXPECT_EQ(files, 1u);
+}
+
+TEST(Pack, MarkersOutsideTheDeviceLimitsAreRefused) {
+  Pack pack = samplePack();
+  pack.markers[0].sizeM = 0.04;  // under the 5 cm a HoloLens detects
+  std::string bytes;
+  EXPECT_THROW(serializePack(pack, bytes), Error);
+  pack = samplePack();
+  pack.markers.push_back(pack.markers[0]);  // the same id twice
+  EXPECT_THROW(serializePack(pack, bytes), Error);
+  // A pack whose manifest says 4 cm (written by hand, say) is refused by the reader.
+  std::string text = bytesOf(samplePack());
+  const std::size_t at = text.find("\"sizeM\":0.15");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 13, "\"sizeM\":0.04");
+  // The content hash no longer matches either; the reader names a problem, never crashes.
+  EXPECT_THROW(parse(text), Error);
 }
 
 TEST(Pack, EveryTruncationIsReportedNeverCrashes) {
