@@ -431,17 +431,23 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     const Vec3f extent = room.boundsMax - room.boundsMin;
     const bool squarish =
         std::min(extent.x(), extent.y()) > 0.8f * std::max(extent.x(), extent.y());
-    for (int quarter = 1; quarter <= 3; ++quarter) {
-      if (quarter != 2 && !squarish) continue;
-      Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
-      turn.topLeftCorner<3, 3>() =
-          Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
-      turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
-      const Eigen::Matrix4f startPose = turn * leader.pose;
-      YawPose start;
-      start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
-      start.translation = startPose.topRightCorner<3, 1>();
-      alternatives.push_back({start, false});
+    // Turned about the room's centre: the leader, and RANSAC's other pose (which may prove the
+    // better one once refined, and then its turns are the ones that could tie with it).
+    std::vector<Eigen::Matrix4f> turnedFrom = {leader.pose};
+    if (winner.ransac.runnerUp.inliers > 0) turnedFrom.push_back(winner.runnerUp.matrix());
+    for (const Eigen::Matrix4f& from : turnedFrom) {
+      for (int quarter = 1; quarter <= 3; ++quarter) {
+        if (quarter != 2 && !squarish) continue;
+        Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+        turn.topLeftCorner<3, 3>() =
+            Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
+        turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
+        const Eigen::Matrix4f startPose = turn * from;
+        YawPose start;
+        start.yawRad = std::atan2(startPose(1, 0), startPose(0, 0));
+        start.translation = startPose.topRightCorner<3, 1>();
+        alternatives.push_back({start, false});
+      }
     }
   }
   // A turned start that explains less than half of what the leader explains within the widest
