@@ -15,6 +15,7 @@ add_library(plumb_desktop STATIC
   deviation/Tolerances.cpp
   LibraryVersions.cpp
   markers/MarkerPlacement.cpp
+  markers/MarkerDetector.cpp
   markers/QrCode.cpp
   export/PlyExport.cpp
   import/AssimpReader.cpp
@@ -36,6 +37,7 @@ add_library(plumb_desktop STATIC
   sim/AsBuiltScene.cpp
   sim/LongThrowLut.cpp
   sim/LongThrowNoise.cpp
+  sim/PvRenderer.cpp
   sim/SensorSimulator.cpp
   sim/SweepTrajectory.cpp
   synth/BuildingSynth.cpp

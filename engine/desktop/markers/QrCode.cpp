@@ -139,30 +139,110 @@ std::vector<FoundQr> detectQrCodes(const GreyImage& image) {
   return out;
 }
 
+namespace {
+
+Eigen::Matrix4d toMatrix(const cv::Vec3d& rvec, const cv::Vec3d& tvec) {
+  cv::Matx33d r;
+  cv::Rodrigues(rvec, r);
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
+    m(i, 3) = tvec[i];
+  }
+  return m;
+}
+
+/// Points of the code's own pattern that are sharp corners in the image, in module units of
+/// the code frame: the outer and inner corners of its three finder patterns.
+std::vector<cv::Point2f> finderCorners(int side) {
+  std::vector<cv::Point2f> out;
+  for (const cv::Point2f& at :
+       {cv::Point2f(0, 0), cv::Point2f(float(side - 7), 0), cv::Point2f(0, float(side - 7))})
+    for (float inset : {0.0f, 1.0f, 2.0f})  // the dark ring, the light ring, the dark centre
+      for (const cv::Point2f& c :
+           {cv::Point2f(0, 0), cv::Point2f(1, 0), cv::Point2f(1, 1), cv::Point2f(0, 1)})
+        out.push_back(at + cv::Point2f(inset, inset) + c * (7 - 2 * inset));
+  return out;
+}
+
+}  // namespace
+
 std::optional<Eigen::Matrix4d> codePoseInCamera(const FoundQr& code, double sizeM,
-                                                const PinholeCamera& camera) {
-  // IPPE_SQUARE's object points: the square centred on its origin, x right, y up.
+                                                const PinholeCamera& camera,
+                                                const GreyImage* image) {
+  // IPPE_SQUARE on the four corners: both planar solutions (a square seen nearly face on
+  // has two that fit almost equally well).
   const float h = float(sizeM / 2);
-  const std::vector<cv::Point3f> object = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+  const std::vector<cv::Point3f> square = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
   std::vector<cv::Point2f> pixels;
   for (const Eigen::Vector2d& c : code.corners) pixels.emplace_back(float(c.x()), float(c.y()));
   const cv::Matx33d k(camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
-  cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(object, pixels, k, cv::noArray(), rvec, tvec, false, cv::SOLVEPNP_IPPE_SQUARE))
+  std::vector<cv::Mat> rvecs, tvecs;
+  try {
+    cv::solvePnPGeneric(square, pixels, k, cv::noArray(), rvecs, tvecs, false,
+                        cv::SOLVEPNP_IPPE_SQUARE);
+  } catch (const cv::Exception&) {
     return std::nullopt;
-  cv::Matx33d r;
-  cv::Rodrigues(rvec, r);
-  Eigen::Matrix4d cameraFromSquare = Eigen::Matrix4d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) cameraFromSquare(i, j) = r(i, j);
-    cameraFromSquare(i, 3) = tvec[i];
   }
+  if (rvecs.empty()) return std::nullopt;
   // The HoloLens code frame in the square's: origin at the top-left corner, y down, z into
   // the paper (the square's frame has y up and z out of it).
   Eigen::Matrix4d squareFromCode = Eigen::Matrix4d::Identity();
   squareFromCode.topLeftCorner<3, 3>() = Eigen::Vector3d(1, -1, -1).asDiagonal();
   squareFromCode.topRightCorner<3, 1>() = Eigen::Vector3d(-sizeM / 2, sizeM / 2, 0);
-  return Eigen::Matrix4d(cameraFromSquare * squareFromCode);
+  std::vector<Eigen::Matrix4d> solutions;
+  for (std::size_t i = 0; i < rvecs.size(); ++i)
+    solutions.push_back(toMatrix(cv::Vec3d(rvecs[i]), cv::Vec3d(tvecs[i])) * squareFromCode);
+  if (!image || code.text.empty()) return solutions.front();
+
+  // With the image: the finder patterns' corners, predicted from the four corners, located to
+  // a fraction of a pixel, and every planar solution refined on all of them; the one that
+  // reprojects best wins.
+  const int side = encodeQr(code.text).side;
+  const double moduleM = sizeM / side;
+  const cv::Mat grey(image->height, image->width, CV_8UC1,
+                     const_cast<std::uint8_t*>(image->pixels.data()));
+  const std::vector<cv::Point2f> codeUnits = {
+      {0, 0}, {float(side), 0}, {float(side), float(side)}, {0, float(side)}};
+  const cv::Mat homography = cv::getPerspectiveTransform(codeUnits, pixels);
+  const std::vector<cv::Point2f> pattern = finderCorners(side);
+  std::vector<cv::Point2f> predicted;
+  cv::perspectiveTransform(pattern, predicted, homography);
+  const double modulePx = cv::norm(pixels[1] - pixels[0]) / side;
+  if (modulePx < 2.5) return solutions.front();  // too small to locate corners reliably
+  std::vector<cv::Point2f> located = predicted;
+  const int window = std::max(2, int(0.4 * modulePx));
+  cv::cornerSubPix(grey, located, cv::Size(window, window), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+  std::vector<cv::Point3f> object;
+  std::vector<cv::Point2f> observed;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (cv::norm(located[i] - predicted[i]) > 0.5 * modulePx) continue;  // not that corner
+    object.emplace_back(float(pattern[i].x * moduleM), float(pattern[i].y * moduleM), 0.0f);
+    observed.push_back(located[i]);
+  }
+  if (object.size() < 8) return solutions.front();
+  double bestError = 1e30;
+  Eigen::Matrix4d best = solutions.front();
+  for (const Eigen::Matrix4d& start : solutions) {
+    cv::Matx33d r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = start(i, j);
+    cv::Vec3d rvec, tvec(start(0, 3), start(1, 3), start(2, 3));
+    cv::Rodrigues(r, rvec);
+    if (!cv::solvePnP(object, observed, k, cv::noArray(), rvec, tvec, true, cv::SOLVEPNP_ITERATIVE))
+      continue;
+    std::vector<cv::Point2f> reprojected;
+    cv::projectPoints(object, rvec, tvec, k, cv::noArray(), reprojected);
+    double error = 0;
+    for (std::size_t i = 0; i < observed.size(); ++i)
+      error += std::pow(cv::norm(reprojected[i] - observed[i]), 2);
+    if (error < bestError) {
+      bestError = error;
+      best = toMatrix(rvec, tvec);
+    }
+  }
+  return best;
 }
 
 }  // namespace plumb

@@ -43,8 +43,12 @@ struct PinholeCamera {
 
 /// The code's frame (HoloLens convention: origin top-left, +x along the top, +y down the left
 /// edge, +z into the paper) in the camera frame (OpenCV: x right, y down, z forward), from its
-/// corners and printed side, by solvePnP with IPPE_SQUARE. Nothing when PnP fails.
+/// corners and printed side, by solvePnP with IPPE_SQUARE. With the image it was found in, the
+/// corners of the code's finder patterns are located to a fraction of a pixel and both of
+/// IPPE's planar solutions are refined on them (iterative PnP); the one that reprojects best is
+/// kept. Nothing when PnP fails.
 std::optional<Eigen::Matrix4d> codePoseInCamera(const FoundQr& code, double sizeM,
-                                                const PinholeCamera& camera);
+                                                const PinholeCamera& camera,
+                                                const GreyImage* image = nullptr);
 
 }  // namespace plumb

@@ -9,3 +9,4 @@ plumb_test(desktop_prepare_synth_test integration SOURCES PrepareSynthTest.cpp L
 plumb_test(desktop_sim_test unit SOURCES sim/LongThrowModelTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_deviation_test unit SOURCES DeviationCloudCompareTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_closest_triangles_test unit SOURCES ClosestTrianglesTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_marker_view_test unit SOURCES MarkerViewTest.cpp LIBS plumb_desktop)

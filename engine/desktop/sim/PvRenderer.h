@@ -1,0 +1,38 @@
+#pragma once
+// The HoloLens 2 photo/video (PV) camera, simulated: a grey image of what the camera sees,
+// the printed QR markers included, with the optics' blur and the sensor's noise, so that
+// marker detection can be run and checked against a known pose.
+//
+// Camera frame: OpenCV's (x right, y down, z forward). The scene is ray cast (Embree) for
+// occlusion and shading; markers are printed paper on their surfaces (white paper, black
+// modules, a quiet zone of 4 modules).
+
+#include <cstdint>
+#include <vector>
+
+#include "desktop/markers/QrCode.h"
+#include "desktop/raycast/RayScene.h"
+#include "headset/markers/Marker.h"
+
+namespace plumb {
+
+struct PvCamera {
+  int width = 1280, height = 720;
+  PinholeCamera intrinsics{1000, 1000, 640, 360};  ///< About 65 degrees across.
+};
+
+struct PvRenderOptions {
+  int supersample = 3;       ///< Rays per pixel along each axis (anti-aliasing).
+  double blurSigmaPx = 0.9;  ///< Optics and focus: Gaussian blur, pixels.
+  double noiseGrey = 2.5;    ///< Sensor noise, grey levels (of 255), one sigma.
+  std::uint64_t seed = 1;
+};
+
+/// `scene` (mesh frame: BIM minus `origin`) may be null: the markers then hang in front of a
+/// grey background. `T_bim_from_camera` places the camera.
+GreyImage renderPvFrame(const RayScene* scene, const Vec3d& origin,
+                        const std::vector<PackMarker>& markers,
+                        const Eigen::Matrix4d& T_bim_from_camera, const PvCamera& camera,
+                        const PvRenderOptions& options = {});
+
+}  // namespace plumb
