@@ -19,6 +19,7 @@ add_library(plumb_headset STATIC
   features/Normals.cpp
   markers/Marker.cpp
   markers/MarkerPose.cpp
+  markers/HybridRegistration.cpp
   pack/PackReader.cpp
   registration/FeatureCloud.cpp
   registration/FeatureIndex.cpp

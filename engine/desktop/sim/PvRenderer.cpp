@@ -1,8 +1,11 @@
 #include "desktop/sim/PvRenderer.h"
 
+#include "desktop/markers/MarkerDetector.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 
@@ -55,6 +58,21 @@ void blur(std::vector<float>& image, int width, int height, double sigma) {
 }
 
 }  // namespace
+
+Eigen::Matrix4d pvCameraFacing(const PackMarker& marker, double distanceM, double angleDeg) {
+  const Vec3d target = marker.centreBim();
+  const Vec3d normal = -marker.T_bim_from_marker.block<3, 1>(0, 2);  // out of the wall
+  const Vec3d away = Eigen::AngleAxisd(angleDeg * M_PI / 180, Vec3d::UnitZ()) * normal;
+  const Vec3d eye = target + distanceM * away;
+  const Vec3d forward = (target - eye).normalized();
+  const Vec3d right = forward.cross(Vec3d::UnitZ()).normalized();
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 1>(0, 0) = right;
+  m.block<3, 1>(0, 1) = forward.cross(right);
+  m.block<3, 1>(0, 2) = forward;
+  m.topRightCorner<3, 1>() = eye;
+  return m;
+}
 
 GreyImage renderPvFrame(const RayScene* scene, const Vec3d& origin,
                         const std::vector<PackMarker>& markers,
@@ -118,6 +136,19 @@ GreyImage renderPvFrame(const RayScene* scene, const Vec3d& origin,
   out.pixels.resize(image.size());
   for (std::size_t i = 0; i < image.size(); ++i)
     out.pixels[i] = std::uint8_t(std::clamp(std::lround(image[i] + noise(rng)), 0l, 255l));
+  return out;
+}
+
+MarkerSighting sightMarker(const RayScene* scene, const Vec3d& origin,
+                           const std::vector<PackMarker>& markers, const PackMarker& looked,
+                           const Eigen::Matrix4d& T_bim_from_world, double distanceM,
+                           double angleDeg, const PvCamera& camera,
+                           const PvRenderOptions& options) {
+  MarkerSighting out;
+  const Eigen::Matrix4d T_bim_from_camera = pvCameraFacing(looked, distanceM, angleDeg);
+  out.T_world_from_camera = T_bim_from_world.inverse() * T_bim_from_camera;
+  out.frame = renderPvFrame(scene, origin, markers, T_bim_from_camera, camera, options);
+  out.detections = detectMarkers(out.frame, camera.intrinsics, out.T_world_from_camera, markers);
   return out;
 }
 

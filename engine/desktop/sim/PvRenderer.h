@@ -12,7 +12,7 @@
 
 #include "desktop/markers/QrCode.h"
 #include "desktop/raycast/RayScene.h"
-#include "headset/markers/Marker.h"
+#include "headset/markers/MarkerPose.h"
 
 namespace plumb {
 
@@ -28,11 +28,30 @@ struct PvRenderOptions {
   std::uint64_t seed = 1;
 };
 
+/// The camera of someone looking at `marker`'s centre from `distanceM` away, turned
+/// `angleDeg` about the vertical from the code's normal (positive: to the code's left as one
+/// faces it), level (OpenCV axes, BIM frame).
+Eigen::Matrix4d pvCameraFacing(const PackMarker& marker, double distanceM, double angleDeg);
+
 /// `scene` (mesh frame: BIM minus `origin`) may be null: the markers then hang in front of a
 /// grey background. `T_bim_from_camera` places the camera.
 GreyImage renderPvFrame(const RayScene* scene, const Vec3d& origin,
                         const std::vector<PackMarker>& markers,
                         const Eigen::Matrix4d& T_bim_from_camera, const PvCamera& camera,
                         const PvRenderOptions& options = {});
+
+/// Someone in the headset's world (`T_bim_from_world`) looks at `looked` from `distanceM`
+/// and `angleDeg` (see pvCameraFacing): the PV frame rendered with every marker of
+/// `markers`, and what replay's detection makes of it, in the world frame.
+struct MarkerSighting {
+  GreyImage frame;
+  Eigen::Matrix4d T_world_from_camera = Eigen::Matrix4d::Identity();
+  std::vector<MarkerDetection> detections;
+};
+MarkerSighting sightMarker(const RayScene* scene, const Vec3d& origin,
+                           const std::vector<PackMarker>& markers, const PackMarker& looked,
+                           const Eigen::Matrix4d& T_bim_from_world, double distanceM,
+                           double angleDeg, const PvCamera& camera = {},
+                           const PvRenderOptions& options = {});
 
 }  // namespace plumb

@@ -66,4 +66,17 @@ inline Model twoRoomModel(bool hiddenPipe) {
   return m;
 }
 
+/// A closed, empty rectangular room of 6 x 4 x 2.8 m: turned by 180 degrees it looks the same.
+inline Model symmetricRoomModel() {
+  ModelBuilder b;
+  const double t = 0.2, h = 2.8, w = 6, d = 4;
+  addBoxElement(b, "IfcSlab", "Floor", {-t, -t, -t}, {w + t, d + t, 0});
+  addBoxElement(b, "IfcSlab", "Roof", {-t, -t, h}, {w + t, d + t, h + t});
+  addBoxElement(b, "IfcWall", "South", {-t, -t, 0}, {w + t, 0, h});
+  addBoxElement(b, "IfcWall", "North", {-t, d, 0}, {w + t, d + t, h});
+  addBoxElement(b, "IfcWall", "West", {-t, 0, 0}, {0, d, h});
+  addBoxElement(b, "IfcWall", "East", {w, 0, 0}, {w + t, d, h});
+  return b.build("symmetric-room", "synthetic");
+}
+
 }  // namespace plumb::test

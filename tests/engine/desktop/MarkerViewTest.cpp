@@ -11,22 +11,6 @@
 namespace plumb {
 namespace {
 
-/// A camera `distanceM` from `target`, turned `angleDeg` about the vertical from the wall's
-/// normal `normal`, looking at the target (OpenCV axes: x right, y down, z forward).
-Eigen::Matrix4d cameraLookingAt(const Vec3d& target, const Vec3d& normal, double distanceM,
-                                double angleDeg) {
-  const Vec3d away = Eigen::AngleAxisd(angleDeg * M_PI / 180, Vec3d::UnitZ()) * normal.normalized();
-  const Vec3d eye = target + distanceM * away;
-  const Vec3d forward = (target - eye).normalized();
-  const Vec3d right = forward.cross(Vec3d::UnitZ()).normalized();
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<3, 1>(0, 0) = right;
-  m.block<3, 1>(0, 1) = forward.cross(right);
-  m.block<3, 1>(0, 2) = forward;
-  m.topRightCorner<3, 1>() = eye;
-  return m;
-}
-
 TEST(MarkerView, ARenderedMarkerGivesThePoseItWasSeenFrom) {
   PackMarker marker;
   marker.id = "M07";
@@ -36,7 +20,7 @@ TEST(MarkerView, ARenderedMarkerGivesThePoseItWasSeenFrom) {
   const PvCamera camera;
   for (double angle : {0.0, 45.0}) {
     for (double distance : {0.6, 1.5}) {
-      const Eigen::Matrix4d T_bim_from_camera = cameraLookingAt(centre, normal, distance, angle);
+      const Eigen::Matrix4d T_bim_from_camera = pvCameraFacing(marker, distance, angle);
       PvRenderOptions options;
       options.seed = std::uint64_t(angle * 10 + distance * 100);
       const GreyImage frame =

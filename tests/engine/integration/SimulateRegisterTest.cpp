@@ -6,11 +6,15 @@
 
 #include "LabSite.h"
 #include "TestSupport.h"
+#include "desktop/markers/MarkerPlacement.h"
 #include "desktop/prep/SitePreparation.h"
 #include "desktop/raycast/RayScene.h"
+#include "desktop/sim/PvRenderer.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "desktop/synth/BuildingSynth.h"
+#include "engine/desktop/BoxModels.h"
 #include "headset/capture/ScanFusion.h"
+#include "headset/markers/HybridRegistration.h"
 #include "headset/registration/Registration.h"
 
 namespace plumb {
@@ -90,34 +94,8 @@ TEST(SimulateRegister, NeverConfidentlyWrongAndPreciseWhenRegistered) {
   std::printf("%d of 4 lab rooms registered\n", registered);
 }
 
-/// A closed, empty rectangular room: turned by 180 degrees it looks the same.
-Model symmetricRoom() {
-  ModelBuilder b;
-  const double t = 0.2, h = 2.8, w = 6, d = 4;
-  const auto box = [&](const char* type, const char* name, Vec3d lo, Vec3d hi) {
-    ModelElement e;
-    e.type = type;
-    e.name = name;
-    e.globalId = std::string("sym-") + name;
-    const std::uint32_t id = b.addElement(e);
-    const std::vector<Vec3d> v = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()},
-                                  {lo.x(), hi.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
-                                  {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
-                                  {lo.x(), hi.y(), hi.z()}, {hi.x(), hi.y(), hi.z()}};
-    b.addTriangles(id, v, {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
-                           2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5});
-  };
-  box("IfcSlab", "Floor", {-t, -t, -t}, {w + t, d + t, 0});
-  box("IfcSlab", "Roof", {-t, -t, h}, {w + t, d + t, h + t});
-  box("IfcWall", "South", {-t, -t, 0}, {w + t, 0, h});
-  box("IfcWall", "North", {-t, d, 0}, {w + t, d + t, h});
-  box("IfcWall", "West", {-t, 0, 0}, {0, d, h});
-  box("IfcWall", "East", {w, 0, 0}, {w + t, d, h});
-  return b.build("symmetric-room", "synthetic");
-}
-
 TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
-  const Model model = symmetricRoom();
+  const Model model = test::symmetricRoomModel();
   const SitePreparation prep = prepareSite(model, PackParameters{});
   ASSERT_EQ(prep.pack.workspaces.size(), 1u);
   const RegistrationModel engine(prep.pack, RegistrationOptions{});
@@ -126,6 +104,57 @@ TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
     EXPECT_NE(t.result.status, RegistrationStatus::Registered);
     EXPECT_EQ(t.result.runnerUpKind, "same room");
   }
+}
+
+/// The error of content placed `leverM` ahead of where the headset stood (horizontal and
+/// vertical parts), with `estimate` in place of `truth`.
+std::pair<double, double> contentError(const Eigen::Matrix4d& estimate,
+                                       const Eigen::Matrix4d& truth, double leverM) {
+  const Vec3d target = truth.topRightCorner<3, 1>() + Vec3d(leverM, 0, 0);
+  const Vec3d placed = (estimate * truth.inverse() * target.homogeneous()).head<3>();
+  const Vec3d off = placed - target;
+  return {off.head<2>().norm(), std::abs(off.z())};
+}
+
+TEST(SimulateRegister, AMarkerResolvesTheSymmetricRoomAndTheGeometryCorrectsItsPitch) {
+  const Model model = test::symmetricRoomModel();
+  SitePreparation prep = prepareSite(model, PackParameters{});
+  ASSERT_EQ(prep.pack.workspaces.size(), 1u);
+  AutoMarkerOptions one;
+  one.count = 1;
+  prep.pack.markers = placeMarkersAutomatically(prep.pack, one);
+  const RegistrationModel engine(prep.pack, RegistrationOptions{});
+  const RayScene scene(model.mesh);
+  SimulationOptions options;
+  options.workspace = 0;
+  options.seed = 1;
+  const Simulation sim = simulateSweep(model, prep.pack, options);
+  const FusedScan fused = fuseRecording(sim.recording);
+  const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, prep.pack.parameters);
+  const RegistrationResult geometry = engine.registerScan(scan, RegistrationOptions{});
+  ASSERT_NE(geometry.status, RegistrationStatus::Registered);  // it looks the same turned
+
+  // The code seen face on from 1.5 m: its pitch is the least certain.
+  const MarkerSighting sighting =
+      sightMarker(&scene, model.origin, prep.pack.markers, prep.pack.markers[0],
+                  sim.truth.T_bim_from_world, 1.5, 0.0);
+  ASSERT_EQ(sighting.detections.size(), 1u);
+  const MarkerPose qr = poseFromMarkers(prep.pack.markers, sighting.detections);
+  ASSERT_TRUE(qr.found) << qr.reason;
+  const HybridPose hybrid = combineWithMarkers(prep.pack, scan, geometry, qr);
+  EXPECT_EQ(hybrid.method, PoseMethod::Hybrid) << hybrid.reason;
+  const auto [qrLateral, qrVertical] =
+      contentError(qr.T_bim_from_world, sim.truth.T_bim_from_world, 10);
+  const auto [lateral, vertical] =
+      contentError(hybrid.T_bim_from_world, sim.truth.T_bim_from_world, 10);
+  std::printf(
+      "symmetric room, 10 m ahead: QR only %.1f cm lateral, %.1f cm vertical; hybrid %.1f "
+      "cm, %.1f cm (%s)\n",
+      qrLateral * 100, qrVertical * 100, lateral * 100, vertical * 100, hybrid.reason.c_str());
+  EXPECT_LT(rotationDeg(hybrid.T_bim_from_world, sim.truth.T_bim_from_world), 0.3);
+  EXPECT_LT(lateral, 0.05);
+  EXPECT_LT(vertical, 0.05);
+  EXPECT_LT(vertical + lateral, qrVertical + qrLateral);
 }
 
 }  // namespace

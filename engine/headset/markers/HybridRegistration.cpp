@@ -1,0 +1,129 @@
+#include "headset/markers/HybridRegistration.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "headset/registration/Icp.h"
+#include "headset/registration/Scoring.h"
+#include "headset/spatial/RadiusGrid.h"
+
+namespace plumb {
+namespace {
+
+double angleDeg(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
+  const Eigen::Matrix3d delta = a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>();
+  return Eigen::AngleAxisd(delta).angle() * 180 / M_PI;
+}
+
+double distanceM(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
+  return (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
+}
+
+std::string metres(double m) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f m", m);
+  return buffer;
+}
+
+}  // namespace
+
+const char* poseMethodName(PoseMethod method) {
+  switch (method) {
+    case PoseMethod::Geometry:
+      return "geometry";
+    case PoseMethod::Markers:
+      return "markers";
+    case PoseMethod::Hybrid:
+      return "hybrid";
+    case PoseMethod::None:
+      break;
+  }
+  return "none";
+}
+
+HybridPose combineWithMarkers(const Pack& pack, const PreparedScan& scan,
+                              const RegistrationResult& geometry, const MarkerPose& markers,
+                              const RegistrationOptions& options, const HybridOptions& hybrid) {
+  HybridPose out;
+  const bool geometryRegistered = geometry.status == RegistrationStatus::Registered;
+  if (!markers.found) {
+    if (geometryRegistered) {
+      out.method = PoseMethod::Geometry;
+      out.T_bim_from_world = geometry.T_bim_from_world;
+      out.workspace = geometry.workspace;
+      out.fitness = geometry.fitness;
+      out.inlierRmse = geometry.inlierRmse;
+      out.reason = "no marker pose (" + markers.reason + "); geometry registered";
+    } else {
+      out.reason = "no marker pose (" + markers.reason + ") and geometry is " +
+                   registrationStatusName(geometry.status) + ": " + geometry.reason;
+    }
+    return out;
+  }
+  out.method = PoseMethod::Markers;
+  out.T_bim_from_world = markers.T_bim_from_world;
+  // The room of the markers seen (the first one with a workspace), else the geometry's.
+  for (const MarkerResidual& r : markers.residuals)
+    for (const PackMarker& m : pack.markers)
+      if (m.id == r.id && !r.rejected && m.workspace >= 0 && out.workspace < 0)
+        out.workspace = m.workspace;
+  if (out.workspace < 0) out.workspace = geometry.workspace;
+  if (out.workspace < 0 || std::size_t(out.workspace) >= pack.workspaces.size() ||
+      pack.workspaces[std::size_t(out.workspace)].level(PackLevelId::Base).points.empty()) {
+    out.reason = "marker pose; no workspace to check it against";
+    return out;
+  }
+
+  // Multi-scale ICP from the marker pose against the markers' workspace (levelled scan ->
+  // pack frame, as registration works).
+  const PackLevel& base = pack.workspaces[std::size_t(out.workspace)].level(PackLevelId::Base);
+  const float baseM = float(pack.parameters.baseM);
+  Eigen::Matrix4d packFromBim = Eigen::Matrix4d::Identity();
+  packFromBim.topRightCorner<3, 1>() = -pack.origin;
+  const Eigen::Matrix4d levelToWorld = levelFromWorld().cast<double>().inverse();
+  const Eigen::Matrix4f start =
+      (packFromBim * markers.T_bim_from_world * levelToWorld).cast<float>();
+  IcpOptions icp;
+  icp.convergence = options.icpConvergence;
+  for (float f : options.icpRadiusFactors)
+    icp.phases.push_back({f * baseM, options.polishIterationsPerPhase});
+  const float largest = icp.phases.empty() ? 3 * baseM : icp.phases.front().radiusM;
+  const RadiusGrid icpGrid(base.points, largest);
+  const std::vector<Vec3f> source = stridedSubset(scan.base.points, options.polishSourcePoints);
+  const Eigen::Matrix4f refined =
+      icpPointToPlane(source, base.points, base.normals, icpGrid, start, icp).transform;
+  const float fitDistance = options.inlierFactor * baseM;
+  const float tightDistance =
+      options.icpRadiusFactors.empty() ? fitDistance : options.icpRadiusFactors.back() * baseM;
+  const RadiusGrid fitGrid(base.points, fitDistance);
+  const Fitness fit = fitnessOf(stridedSubset(scan.base.points, options.scoreSourcePoints), refined,
+                                fitGrid, fitDistance, tightDistance);
+  const Eigen::Matrix4d corrected =
+      packFromBim.inverse() * refined.cast<double>() * levelFromWorld().cast<double>();
+  const double moved = distanceM(corrected, markers.T_bim_from_world);
+  const double turned = angleDeg(corrected, markers.T_bim_from_world);
+  if (fit.share < hybrid.minFitness || moved > hybrid.correctionM ||
+      turned > hybrid.correctionDeg) {
+    const Fitness atMarker = fitnessOf(stridedSubset(scan.base.points, options.scoreSourcePoints),
+                                       start, fitGrid, fitDistance, tightDistance);
+    out.fitness = atMarker.share;
+    out.inlierRmse = atMarker.rmse;
+    out.reason = "marker pose; the geometry did not confirm it (fitness " +
+                 std::to_string(fit.share).substr(0, 5) + ", moved " + metres(moved) + ")";
+    return out;
+  }
+  out.method = PoseMethod::Hybrid;
+  out.T_bim_from_world = corrected;
+  out.fitness = fit.share;
+  out.inlierRmse = fit.rmse;
+  out.reason = "marker pose refined by the geometry (moved " + metres(moved) + ", turned " +
+               std::to_string(turned).substr(0, 4) + " deg)";
+  if (geometry.status != RegistrationStatus::Failed &&
+      distanceM(geometry.T_bim_from_world, corrected) > hybrid.correctionM)
+    out.reason += std::string("; geometry alone was ") + registrationStatusName(geometry.status) +
+                  " at a pose " + metres(distanceM(geometry.T_bim_from_world, corrected)) +
+                  " away: the marker decided";
+  return out;
+}
+
+}  // namespace plumb
