@@ -24,3 +24,11 @@ add_executable(bench_deviation DeviationBench.cpp)
 target_link_libraries(bench_deviation PRIVATE plumb_desktop)
 add_test(NAME bench_deviation COMMAND bench_deviation)
 set_tests_properties(bench_deviation PROPERTIES LABELS bench TIMEOUT 900)
+
+# Fallback registration: QR markers alone against angle and distance, and geometry, QR and
+# hybrid on the same simulated sweeps.
+add_executable(bench_markers MarkerBench.cpp)
+target_link_libraries(bench_markers PRIVATE plumb_desktop)
+target_include_directories(bench_markers PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_test(NAME bench_markers COMMAND bench_markers)
+set_tests_properties(bench_markers PROPERTIES LABELS bench TIMEOUT 900)

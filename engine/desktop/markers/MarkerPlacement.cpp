@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -73,6 +74,45 @@ SurfacePatch patchAt(const Pack& pack, std::uint32_t element, const Vec3d& at, d
   return patch;
 }
 
+/// Whether the code's square (and its quiet zone) lies wholly on `element`, with nothing in
+/// front of it: each corner has a point of the element near it, and no point of any element
+/// stands out of the plane into the room over the square.
+bool squareIsClear(const Pack& pack, std::uint32_t element, const Eigen::Matrix4d& frame,
+                   double sizeM, std::string& why) {
+  const Eigen::Matrix3d r = frame.topLeftCorner<3, 3>();
+  const Vec3d corner = frame.topRightCorner<3, 1>();
+  const double quiet = 4 * sizeM / 21;  // four modules of the smallest code
+  const double reach = 0.06;            // base points lie a voxel apart
+  std::array<bool, 4> covered = {false, false, false, false};
+  const std::array<Vec3d, 4> corners = {Vec3d(-quiet, -quiet, 0), Vec3d(sizeM + quiet, -quiet, 0),
+                                        Vec3d(sizeM + quiet, sizeM + quiet, 0),
+                                        Vec3d(-quiet, sizeM + quiet, 0)};
+  for (const PackWorkspace& ws : pack.workspaces) {
+    const PackLevel& base = ws.level(PackLevelId::Base);
+    for (std::size_t i = 0; i < base.points.size(); ++i) {
+      const Vec3d local = r.transpose() * (pack.origin + base.points[i].cast<double>() - corner);
+      if (local.x() < -quiet - reach || local.y() < -quiet - reach ||
+          local.x() > sizeM + quiet + reach || local.y() > sizeM + quiet + reach ||
+          local.z() < -0.5 || local.z() > 0.05)
+        continue;
+      const bool over = local.x() > -quiet && local.y() > -quiet && local.x() < sizeM + quiet &&
+                        local.y() < sizeM + quiet;
+      if (over && local.z() < -kFlatM * 1.5) {  // +z is into the wall: this stands out of it
+        why = "something stands in front of the wall there (a corner, a column, a fitting)";
+        return false;
+      }
+      if (base.elements[i] != element || std::abs(local.z()) > kFlatM) continue;
+      for (std::size_t c = 0; c < 4; ++c)
+        if ((local - corners[c]).head<2>().norm() < reach) covered[c] = true;
+    }
+  }
+  if (!(covered[0] && covered[1] && covered[2] && covered[3])) {
+    why = "the code would reach past the edge of the element's surface";
+    return false;
+  }
+  return true;
+}
+
 std::string numberedId(const std::string& prefix, int n) {
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "%02d", n);
@@ -109,6 +149,9 @@ PackMarker placeMarker(const Pack& pack, const MarkerRequest& request) {
   marker.workspace = patch.workspace;
   marker.sizeM = request.sizeM;
   marker.T_bim_from_marker = markerFrameOnSurface(patch.centre, patch.normal, request.sizeM);
+  std::string why;
+  if (!squareIsClear(pack, element, marker.T_bim_from_marker, request.sizeM, why))
+    fail("it cannot go there: " + why);
   return marker;
 }
 

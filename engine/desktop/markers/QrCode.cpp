@@ -100,15 +100,33 @@ std::vector<FoundQr> detectQrCodes(const GreyImage& image) {
                     const_cast<std::uint8_t*>(image.pixels.data()));
   // QRCodeDetector finds the codes' corners (what PnP needs). Debian builds OpenCV without its
   // decoder (quirc), so each code found is straightened and read by OpenCV's WeChat decoder.
+  // The detector looks for the finder patterns' 1:1:3:1:1 runs: a small code (a few pixels
+  // per module) is found in the image enlarged, and a code seen from the side (squeezed
+  // across) in the image stretched across. What is found there is mapped back.
   std::vector<std::array<cv::Point2f, 4>> quads;
   cv::QRCodeDetector detector;
-  std::vector<cv::Point2f> points;
-  if (detector.detectMulti(mat, points))
-    for (std::size_t q = 0; q + 3 < points.size(); q += 4)
-      quads.push_back({points[q], points[q + 1], points[q + 2], points[q + 3]});
-  points.clear();
-  if (detector.detect(mat, points) && points.size() == 4)
-    quads.push_back({points[0], points[1], points[2], points[3]});
+  const std::array<std::pair<float, float>, 5> scales = {
+      {{1.0f, 1.0f}, {2.0f, 2.0f}, {1.6f, 1.0f}, {2.2f, 1.0f}, {3.2f, 2.0f}}};
+  constexpr double kLargestScaledPixels = 6e6;  // enlarging a large image finds nothing more
+  for (const auto& [across, down] : scales) {
+    if ((across != 1.0f || down != 1.0f) &&
+        double(mat.cols) * across * mat.rows * down > kLargestScaledPixels)
+      continue;
+    cv::Mat view = mat;
+    if (across != 1.0f || down != 1.0f)
+      cv::resize(mat, view, cv::Size(), across, down, cv::INTER_LINEAR);
+    const auto back = [&](const cv::Point2f& p) {
+      return cv::Point2f((p.x + 0.5f) / across - 0.5f, (p.y + 0.5f) / down - 0.5f);
+    };
+    std::vector<cv::Point2f> points;
+    if (detector.detectMulti(view, points))
+      for (std::size_t q = 0; q + 3 < points.size(); q += 4)
+        quads.push_back(
+            {back(points[q]), back(points[q + 1]), back(points[q + 2]), back(points[q + 3])});
+    points.clear();
+    if (detector.detect(view, points) && points.size() == 4)
+      quads.push_back({back(points[0]), back(points[1]), back(points[2]), back(points[3])});
+  }
   cv::wechat_qrcode::WeChatQRCode decoder;
   std::vector<FoundQr> out;
   constexpr int kSide = 240, kMargin = 48;

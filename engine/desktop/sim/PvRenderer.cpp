@@ -147,6 +147,13 @@ MarkerSighting sightMarker(const RayScene* scene, const Vec3d& origin,
   MarkerSighting out;
   const Eigen::Matrix4d T_bim_from_camera = pvCameraFacing(looked, distanceM, angleDeg);
   out.T_world_from_camera = T_bim_from_world.inverse() * T_bim_from_camera;
+  if (scene) {
+    const Vec3d eye = T_bim_from_camera.topRightCorner<3, 1>();
+    const Vec3d toCode = looked.centreBim() - eye;
+    const RayHit hit =
+        scene->intersect((eye - origin).cast<float>(), toCode.normalized().cast<float>());
+    out.inSight = !hit.hit() || hit.distance > toCode.norm() - 0.02;
+  }
   out.frame = renderPvFrame(scene, origin, markers, T_bim_from_camera, camera, options);
   out.detections = detectMarkers(out.frame, camera.intrinsics, out.T_world_from_camera, markers);
   return out;

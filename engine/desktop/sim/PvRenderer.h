@@ -44,6 +44,7 @@ GreyImage renderPvFrame(const RayScene* scene, const Vec3d& origin,
 /// and `angleDeg` (see pvCameraFacing): the PV frame rendered with every marker of
 /// `markers`, and what replay's detection makes of it, in the world frame.
 struct MarkerSighting {
+  bool inSight = true;  ///< The line from the camera to the code's centre is clear.
   GreyImage frame;
   Eigen::Matrix4d T_world_from_camera = Eigen::Matrix4d::Identity();
   std::vector<MarkerDetection> detections;
