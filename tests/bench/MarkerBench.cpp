@@ -8,6 +8,7 @@
 // It checks that the work was done (codes decoded, poses produced); it never asserts a figure.
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -88,6 +89,7 @@ void qrOnly() {
   const int trials = 6;
   std::printf("| angle \\ distance | 0.5 m | 1.0 m | 1.5 m | 2.0 m |\n|---|---|---|---|---|\n");
   double sumLateral = 0, sumVertical = 0;
+  std::vector<double> allLateral, allVertical;
   int decoded = 0, total = 0;
   PvRenderOptions render;
   render.supersample = 2;
@@ -113,6 +115,8 @@ void qrOnly() {
             contentError(pose.T_bim_from_world, truth, standing, along, walkDrift(rng, standing));
         lateral += e.lateral;
         vertical += e.vertical;
+        allLateral.push_back(e.lateral);
+        allVertical.push_back(e.vertical);
       }
       decoded += seen;
       sumLateral += lateral;
