@@ -18,6 +18,7 @@ add_library(plumb_app_core STATIC
   core/SessionTimeline.cpp
   core/AlignmentFeedback.cpp
   core/PackMarkers.cpp
+  core/MarkerReplay.cpp
   core/SimulateJob.cpp
   core/SiteProject.cpp
   core/SynthJob.cpp

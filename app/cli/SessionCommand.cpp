@@ -5,15 +5,18 @@
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
+#include "core/MarkerReplay.h"
 #include "core/SessionInfo.h"
 #include "core/SessionReplay.h"
+#include "headset/pack/PackReader.h"
 
 namespace plumb::cli {
 
 int sessionCommand(const QStringList& arguments) {
   QCommandLineParser parser;
-  parser.addPositionalArgument(QStringLiteral("info|replay"),
-                               QStringLiteral("What to do: info, or replay (needs --pack)."));
+  parser.addPositionalArgument(
+      QStringLiteral("info|replay|markers"),
+      QStringLiteral("What to do: info, or replay or markers (both need --pack)."));
   parser.addPositionalArgument(QStringLiteral("DIR"), QStringLiteral("The session folder."));
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print JSON."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
@@ -84,9 +87,39 @@ int sessionCommand(const QStringList& arguments) {
       }
       return kExitOk;
     }
+    if (args.size() == 2 && args[0] == QLatin1String("markers")) {
+      if (!parser.isSet(pack))
+        throw Error(ErrorCode::InvalidArgument, {}, "usage: plumb session markers DIR --pack PACK");
+      const Pack markersPack = readPackFile(parser.value(pack).toStdString());
+      const MarkerReplay replay =
+          replayMarkers(args[1], markersPack.markers, consoleProgress(parser.isSet(quiet)));
+      if (parser.isSet(json)) {
+        printJson(replay.summary);
+        return kExitOk;
+      }
+      printLine(QStringLiteral("%1 PV frames, %2 marker detections.")
+                    .arg(replay.pvFrames)
+                    .arg(replay.detections.size()));
+      for (const MarkerResidual& r : replay.pose.residuals)
+        printLine(QStringLiteral("  %1: %2 mm from the combined pose%3")
+                      .arg(QString::fromStdString(r.id))
+                      .arg(r.residualM * 1000, 0, 'f', 1)
+                      .arg(r.rejected ? QStringLiteral(", rejected") : QString()));
+      if (replay.pose.found)
+        printLine(QStringLiteral("Marker pose from %1 detection(s).").arg(replay.pose.used));
+      else
+        printLine(
+            QStringLiteral("No marker pose: %1").arg(QString::fromStdString(replay.pose.reason)));
+      if (replay.toDeviceM)
+        printLine(QStringLiteral("Against the device's QR pose: %1 mm, %2 deg.")
+                      .arg(*replay.toDeviceM * 1000, 0, 'f', 1)
+                      .arg(*replay.toDeviceDeg, 0, 'f', 2));
+      return kExitOk;
+    }
     if (args.size() != 2 || args[0] != QLatin1String("info"))
       throw Error(ErrorCode::InvalidArgument, {},
-                  "usage: plumb session info DIR [--json] | plumb session replay DIR --pack PACK");
+                  "usage: plumb session info DIR [--json] | plumb session replay DIR --pack PACK "
+                  "| plumb session markers DIR --pack PACK");
     const QJsonObject info = sessionInfo(args[1], consoleProgress(parser.isSet(quiet)));
     if (parser.isSet(json)) {
       printJson(info);

@@ -41,7 +41,11 @@ int simulateCommand(const QStringList& arguments) {
   const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print a JSON summary."));
   const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
                                  QStringLiteral("No progress output."));
-  parser.addOptions({model, pack, room, pose, heading, deviations, lut, seed, out, json, quiet});
+  const QCommandLineOption noPv(QStringLiteral("no-pv"),
+                                QStringLiteral("Write no PV stream, even when the pack's markers "
+                                               "are in view."));
+  parser.addOptions(
+      {model, pack, room, pose, heading, deviations, lut, seed, out, json, quiet, noPv});
   int exitCode = 0;
   if (!parseArguments(
           parser, arguments,
@@ -60,6 +64,7 @@ int simulateCommand(const QStringList& arguments) {
     request.deviationsPath = parser.value(deviations);
     request.lutPath = parser.value(lut);
     request.outputFolder = parser.value(out);
+    request.renderMarkers = !parser.isSet(noPv);
     request.options.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
     if (parser.isSet(room)) {
       request.options.workspace = int(numberOption(parser, QStringLiteral("room")));

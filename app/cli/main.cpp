@@ -35,7 +35,8 @@ void printUsage() {
       "                               find the room and pose of a recorded sweep\n"
       "  bench registration --pack P --model M --trials N\n"
       "                               success, errors and times on simulated sweeps\n"
-      "  device add NAME --url URL --user U [--trust-on-first-use] | device list | device remove NAME\n"
+      "  device add NAME --url URL --user U [--trust-on-first-use] | device list | device remove "
+      "NAME\n"
       "                               the headsets Plumb talks to (Windows Device Portal)\n"
       "  push PACK --device NAME      push a pack and wait until the headset activates it\n"
       "  sessions --device NAME [--json] [--delete SESSION]\n"
@@ -52,10 +53,11 @@ void printUsage() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // `review` and `demo` draw PDF pages and snapshots: Qt's GUI module, on the offscreen platform
-  // unless the user chose one (no display is needed).
+  // `review`, `demo` and `markers` (its sheet) draw PDF pages and snapshots: Qt's GUI module,
+  // on the offscreen platform unless the user chose one (no display is needed).
   const bool renders =
-      argc > 1 && (std::strcmp(argv[1], "review") == 0 || std::strcmp(argv[1], "demo") == 0);
+      argc > 1 && (std::strcmp(argv[1], "review") == 0 || std::strcmp(argv[1], "demo") == 0 ||
+                   std::strcmp(argv[1], "markers") == 0);
   if (renders && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
     qputenv("QT_QPA_PLATFORM", "offscreen");
   // Qt wants a runtime folder even offscreen; where the session has none (a service, a

@@ -1,5 +1,8 @@
 #include "core/RegisterJob.h"
 
+#include "core/MarkerReplay.h"
+#include "headset/markers/HybridRegistration.h"
+
 #include "core/ProcessMemory.h"
 
 #include <QDir>
@@ -167,7 +170,39 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   recording.reset();
   out.registration =
       registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);
+  std::string method = "geometry";
+  if (request.useMarkers && !pack.markers.empty()) {
+    const MarkerReplay markers = replayMarkers(request.sessionFolder, pack.markers, progress);
+    if (markers.pose.found) {
+      RegistrationResult& r = out.registration.result;
+      HybridRoom room;
+      room.workspace = markerWorkspace(pack.markers, markers.pose);
+      if (room.workspace < 0) room.workspace = r.workspace;
+      std::optional<PackLevel> base;
+      if (room.workspace >= 0) {
+        base = file.readLevel(std::size_t(room.workspace), PackLevelId::Base);
+        room.base = &*base;
+      }
+      room.origin = pack.origin;
+      room.baseM = pack.parameters.baseM;
+      const HybridPose hybrid =
+          combineWithMarkers(room, out.registration.scan, r, markers.pose, request.options);
+      method = poseMethodName(hybrid.method);
+      r.status = RegistrationStatus::Registered;
+      r.T_bim_from_world = hybrid.T_bim_from_world;
+      if (hybrid.workspace >= 0) {
+        r.workspace = hybrid.workspace;
+        r.workspaceName = pack.workspaces[std::size_t(hybrid.workspace)].name;
+      }
+      r.fitness = hybrid.fitness;
+      r.inlierRmse = hybrid.inlierRmse;
+      r.reason = hybrid.reason;
+    }
+    out.markers = markers.summary;
+  }
   out.summary = registrationJson(out.registration, pack);
+  out.summary.insert(QStringLiteral("method"), QString::fromStdString(method));
+  if (!out.markers.isEmpty()) out.summary.insert(QStringLiteral("markers"), out.markers);
   out.packOrigin = pack.origin;
   out.packParameters = pack.parameters;
   out.options = request.options;
@@ -185,7 +220,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   for (const std::string& w : out.recordingWarnings) warnings.append(QString::fromStdString(w));
   out.summary.insert(QStringLiteral("recordingWarnings"), warnings);
   if (request.recordToLog)
-    recordRegistration(request.sessionFolder, out.registration.result, "geometry");
+    recordRegistration(request.sessionFolder, out.registration.result, method);
   compareWithTruth(request.sessionFolder, out);
   return out;
 }

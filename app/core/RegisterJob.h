@@ -27,6 +27,9 @@ struct RegisterRequest {
   bool keepRecording = false;
   /// Keep the registered workspace's base level (for live alignment feedback).
   bool keepRegisteredWorkspace = false;
+  /// When the pack has markers and the session a PV stream: find the markers in it and
+  /// combine them with the geometry (summary "method": geometry, markers or hybrid).
+  bool useMarkers = true;
 };
 
 struct PoseError {
@@ -66,6 +69,7 @@ struct RegisterOutcome {
   Vec3d packOrigin = Vec3d::Zero();
   PackParameters packParameters;
   RegistrationOptions options;  ///< The options the registration ran with.
+  QJsonObject markers;          ///< The session's markers (MarkerReplay), when looked for.
 };
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);

@@ -29,10 +29,14 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   if (!request.deviationsPath.isEmpty())
     options.deviations = readDeviationSpec(request.deviationsPath.toStdString());
   if (!request.lutPath.isEmpty()) options.lut = readRayTable(request.lutPath);
+  if (request.renderMarkers) options.pvMarkers = pack.markers;
   SimulateOutcome out;
   out.simulation = simulateSweep(model, pack, options, progress);
   progress.update("writing recording", 1.0);
   writeRecording(out.simulation.recording, request.outputFolder.toStdString());
+  if (out.simulation.pv)
+    writePvStream(request.outputFolder.toStdString(), "plumb-simulated", *out.simulation.pv,
+                  out.simulation.pvGrey);
   {
     // The record a headset writes when a session starts: which device and sensor recorded it.
     // A new session: a log left from an earlier one in the folder would describe another sweep.
@@ -50,6 +54,7 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   out.summary = {{"recording", request.outputFolder},
                  {"truth", out.truthPath},
                  {"frames", double(out.simulation.recording.frames.size())},
+                 {"pvFrames", out.simulation.pv ? double(out.simulation.pv->frames.size()) : 0.0},
                  {"workspace", t.workspace},
                  {"workspaceName", QString::fromStdString(t.workspaceName)},
                  {"headingDeg", t.headingDeg},

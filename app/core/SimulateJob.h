@@ -16,6 +16,9 @@ struct SimulateRequest {
   QString lutPath;         ///< Empty: the synthetic ray table.
   QString outputFolder;
   SimulationOptions options;
+  /// The pack's markers are printed on the as-built walls: the PV camera sees them (a PV
+  /// stream is written when one is in view). False: no PV stream.
+  bool renderMarkers = true;
 };
 
 struct SimulateOutcome {

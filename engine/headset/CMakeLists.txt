@@ -8,6 +8,8 @@ find_package(Threads REQUIRED)
 
 add_library(plumb_headset STATIC
   capture/Recording.cpp
+  capture/RecordingText.cpp
+  capture/PvStream.cpp
   capture/StreamRecorderTar.cpp
   capture/ScanFusion.cpp
   common/AtomicFile.cpp

@@ -216,6 +216,72 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   }
 }
 
+TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
+  // A copy of the pack with markers (the other tests use the pack without).
+  const std::string pack = dir_->file("marked.plumbpack");
+  std::filesystem::copy_file(dir_->file("site.plumbpack"), pack,
+                             std::filesystem::copy_options::overwrite_existing);
+  const Result add = plumb("markers add " + pack + " --auto 4 --json", *dir_);
+  ASSERT_EQ(add.status, 0) << add.err;
+  const QJsonArray markers = json(add.out).value("markers").toArray();
+  ASSERT_GE(markers.size(), 2);
+  const Result sheet = plumb("markers sheet " + pack + " -o " + dir_->file("markers.pdf"), *dir_);
+  ASSERT_EQ(sheet.status, 0) << sheet.err;
+  EXPECT_GT(std::filesystem::file_size(dir_->file("markers.pdf")), 1000u);
+  // Refused clearly: a code too small, an unknown element, a pack that is not one.
+  const Result small = plumb("markers add " + pack + " --element " +
+                                 markers[0]
+                                     .toObject()
+                                     .value("element")
+                                     .toObject()
+                                     .value("globalId")
+                                     .toString()
+                                     .toStdString() +
+                                 " --at 0,0,0 --id X --size 0.03",
+                             *dir_);
+  EXPECT_EQ(small.status, 2);
+  EXPECT_NE(small.err.find("5 cm"), std::string::npos) << small.err;
+  const Result unknown = plumb("markers add " + pack + " --element NOPE --at 0,0,0 --id X", *dir_);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("NOPE"), std::string::npos) << unknown.err;
+
+  // A session 1.3 m in front of the first marker, looking at it first: the simulator prints the
+  // pack's markers on the as-built walls, and the PV camera sees them during the sweep.
+  const QJsonObject first = markers[0].toObject();
+  const QJsonArray centre = first.value("centre").toArray(),
+                   facing = first.value("facing").toArray();
+  const double x = centre[0].toDouble() + 1.3 * facing[0].toDouble();
+  const double y = centre[1].toDouble() + 1.3 * facing[1].toDouble();
+  const double floor = centre[2].toDouble() - 1.5;  // placed 1.5 m above the floor
+  const double heading = std::atan2(-facing[1].toDouble(), -facing[0].toDouble()) * 180 / M_PI;
+  const std::string session = dir_->file("marked-session");
+  const Result sim =
+      plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + pack + " --pose " +
+                std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(floor) + "," +
+                std::to_string(heading) + " --seed 6 -o " + session + " -q --json",
+            *dir_);
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const int pvFrames = json(sim.out).value("pvFrames").toInt();
+  std::printf("%d PV frames with a marker in view\n", pvFrames);
+  ASSERT_GT(pvFrames, 0);
+  const Result seen = plumb("session markers " + session + " --pack " + pack + " --json -q", *dir_);
+  ASSERT_EQ(seen.status, 0) << seen.err;
+  const QJsonObject replay = json(seen.out);
+  EXPECT_GT(replay.value("detections").toArray().size(), 0);
+  ASSERT_TRUE(replay.value("found").toBool()) << seen.out;
+  // Replay's detection agrees with what the device's QR API reported.
+  EXPECT_LT(replay.value("toDevice").toObject().value("translationM").toDouble(), 0.05);
+
+  const Result reg =
+      plumb("register --pack " + pack + " --session " + session + " --json -q", *dir_);
+  ASSERT_EQ(reg.status, 0) << reg.err;
+  const QJsonObject r = json(reg.out);
+  EXPECT_EQ(r.value("method").toString(), QStringLiteral("hybrid")) << reg.out;
+  EXPECT_EQ(r.value("status").toString(), QStringLiteral("registered"));
+  EXPECT_LT(r.value("errorToTruth").toObject().value("translationM").toDouble(), 0.05) << reg.out;
+  EXPECT_LT(r.value("errorToTruth").toObject().value("rotationDeg").toDouble(), 0.5) << reg.out;
+}
+
 TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
   const std::string site = " --pack " + dir_->file("site.plumbpack") + " --model " +
                            dir_->file("site/model.glb") + " --trials 2 --seed 3 -q";

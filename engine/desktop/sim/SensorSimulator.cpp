@@ -65,6 +65,37 @@ Eigen::Matrix4d simulatedRigToCamera() {
   return rig2cam;
 }
 
+Eigen::Matrix4d simulatedRigToPvCamera() {
+  Eigen::Matrix3d camInRig;  // columns: camera x, y, z in rig coordinates (rig: y up, -z ahead)
+  camInRig.col(0) = Eigen::Vector3d(1, 0, 0);
+  camInRig.col(2) = Eigen::Vector3d(0, 0, -1);
+  camInRig.col(1) = camInRig.col(2).cross(camInRig.col(0));
+  const Eigen::Vector3d position(0, 0.03, -0.09);
+  Eigen::Matrix4d rig2cam = Eigen::Matrix4d::Identity();
+  rig2cam.topLeftCorner<3, 3>() = camInRig.transpose();
+  rig2cam.topRightCorner<3, 1>() = -camInRig.transpose() * position;
+  return rig2cam;
+}
+
+namespace {
+
+/// Whether `marker` is worth a PV frame from the camera `T_bim_from_camera`: in front, facing
+/// it, within range and inside the image.
+bool markerInView(const PackMarker& marker, const Eigen::Matrix4d& T_bim_from_camera,
+                  const PvCamera& camera, double rangeM) {
+  const Vec3d c = (T_bim_from_camera.inverse() * marker.centreBim().homogeneous()).head<3>();
+  if (c.z() < 0.2 || c.norm() > rangeM) return false;
+  const Vec3d facing = T_bim_from_camera.topLeftCorner<3, 3>().transpose() *
+                       -marker.T_bim_from_marker.block<3, 1>(0, 2);
+  if (facing.dot(-c.normalized()) < 0.3) return false;  // seen too obliquely or from behind
+  const double u = camera.intrinsics.cx + camera.intrinsics.fx * c.x() / c.z();
+  const double v = camera.intrinsics.cy + camera.intrinsics.fy * c.y() / c.z();
+  const double margin = 0.1 * camera.width;
+  return u > margin && u < camera.width - margin && v > margin && v < camera.height - margin;
+}
+
+}  // namespace
+
 Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationOptions& o,
                          const Progress& progress) {
   const RayScene bimScene(model.mesh);
@@ -141,6 +172,45 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
     frame.depthMm = applyLongThrowNoise(clean, o.noise, o.seed * 1000003ull + f);
     frame.activeBrightness = activeBrightness(clean);
     frame.rig2world = poses[f].reported;
+    // The PV camera, when a printed marker is in view: rendered where the head truly is, and
+    // placed where the device's tracking says it is.
+    if (!o.pvMarkers.empty() && f % std::size_t(std::max(1, o.pvEveryFrames)) == 0) {
+      const Eigen::Matrix4d pvToRig = simulatedRigToPvCamera().inverse();
+      const Eigen::Matrix4d T_bim_from_camera = truth.T_bim_from_world * poses[f].truth * pvToRig;
+      const PackMarker* seen = nullptr;
+      for (const PackMarker& m : o.pvMarkers)
+        if (!seen && markerInView(m, T_bim_from_camera, o.pvCamera, o.pvRangeM)) seen = &m;
+      if (seen) {
+        if (!out.pv) {
+          out.pv = PvStream{o.pvCamera.width,
+                            o.pvCamera.height,
+                            o.pvCamera.intrinsics.cx,
+                            o.pvCamera.intrinsics.cy,
+                            {},
+                            std::nullopt};
+          // What the device's own QR API reports for the first code it sees: the code in the
+          // world frame, within its stated jitter (2.5 mm) and a few tenths of a degree.
+          std::normal_distribution<double> jitter(0, 0.0025 / 2), turn(0, 0.3 * M_PI / 180);
+          Eigen::Matrix4d noise = Eigen::Matrix4d::Identity();
+          noise.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(turn(rng), Vec3d::UnitX()) *
+                                         Eigen::AngleAxisd(turn(rng), Vec3d::UnitY()))
+                                            .toRotationMatrix();
+          noise.topRightCorner<3, 1>() = Vec3d(jitter(rng), jitter(rng), jitter(rng));
+          out.pv->deviceQrPose = truth.T_bim_from_world.inverse() * seen->T_bim_from_marker * noise;
+        }
+        PvRenderOptions render;
+        render.supersample = 2;
+        render.seed = o.seed * 7919 + f;
+        out.pvGrey.push_back(
+            renderPvFrame(&scene, model.origin, o.pvMarkers, T_bim_from_camera, o.pvCamera, render)
+                .pixels);
+        Eigen::Matrix4d pvFromCv = Eigen::Matrix4d::Identity();
+        pvFromCv(1, 1) = pvFromCv(2, 2) = -1;
+        out.pv->frames.push_back({frame.timestamp, o.pvCamera.intrinsics.fx,
+                                  o.pvCamera.intrinsics.fy,
+                                  poses[f].reported * pvToRig * pvFromCv});
+      }
+    }
     rec.frames.push_back(std::move(frame));
   }
   return out;

@@ -11,7 +11,9 @@
 #include "desktop/model/Model.h"
 #include "desktop/sim/AsBuiltScene.h"
 #include "desktop/sim/LongThrowNoise.h"
+#include "desktop/sim/PvRenderer.h"
 #include "desktop/sim/SweepTrajectory.h"
+#include "headset/capture/PvStream.h"
 #include "headset/capture/Recording.h"
 #include "headset/common/Progress.h"
 #include "headset/pack/Pack.h"
@@ -28,6 +30,12 @@ struct SimulationOptions {
   DeviationSpec deviations;
   std::vector<Vec3f> lut;  ///< Empty: the synthetic Long Throw table.
   std::uint64_t seed = 1;
+  /// Printed markers rendered into a PV stream (every `pvEveryFrames`-th depth frame in which
+  /// one is in view, within `pvRangeM`); empty: no PV stream.
+  std::vector<PackMarker> pvMarkers;
+  int pvEveryFrames = 3;
+  double pvRangeM = 2.5;
+  PvCamera pvCamera{760, 428, {575, 575, 380, 214}};  ///< The HoloLens 2 PV at 760 x 428.
 };
 
 struct SimulationTruth {
@@ -41,6 +49,8 @@ struct SimulationTruth {
 
 struct Simulation {
   Recording recording;
+  std::optional<PvStream> pv;                     ///< With SimulationOptions::pvMarkers.
+  std::vector<std::vector<std::uint8_t>> pvGrey;  ///< One grey image per PV frame.
   SimulationTruth truth;
   std::string truthJson() const;
 };
@@ -53,5 +63,8 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
 /// rig -> camera of the simulated device: the depth camera looks forward and 10 degrees down,
 /// 8 cm in front of and 2 cm above the head's centre.
 Eigen::Matrix4d simulatedRigToCamera();
+/// rig -> PV camera (OpenCV axes): looking straight ahead, 9 cm in front of and 3 cm above the
+/// head's centre.
+Eigen::Matrix4d simulatedRigToPvCamera();
 
 }  // namespace plumb

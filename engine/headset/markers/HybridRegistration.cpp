@@ -41,7 +41,27 @@ const char* poseMethodName(PoseMethod method) {
   return "none";
 }
 
+int markerWorkspace(const std::vector<PackMarker>& markers, const MarkerPose& pose) {
+  for (const MarkerResidual& r : pose.residuals)
+    for (const PackMarker& m : markers)
+      if (m.id == r.id && !r.rejected && m.workspace >= 0) return m.workspace;
+  return -1;
+}
+
 HybridPose combineWithMarkers(const Pack& pack, const PreparedScan& scan,
+                              const RegistrationResult& geometry, const MarkerPose& markers,
+                              const RegistrationOptions& options, const HybridOptions& hybrid) {
+  HybridRoom room;
+  room.workspace = markerWorkspace(pack.markers, markers);
+  if (room.workspace < 0) room.workspace = geometry.workspace;
+  if (room.workspace >= 0 && std::size_t(room.workspace) < pack.workspaces.size())
+    room.base = &pack.workspaces[std::size_t(room.workspace)].level(PackLevelId::Base);
+  room.origin = pack.origin;
+  room.baseM = pack.parameters.baseM;
+  return combineWithMarkers(room, scan, geometry, markers, options, hybrid);
+}
+
+HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
                               const RegistrationResult& geometry, const MarkerPose& markers,
                               const RegistrationOptions& options, const HybridOptions& hybrid) {
   HybridPose out;
@@ -62,24 +82,18 @@ HybridPose combineWithMarkers(const Pack& pack, const PreparedScan& scan,
   }
   out.method = PoseMethod::Markers;
   out.T_bim_from_world = markers.T_bim_from_world;
-  // The room of the markers seen (the first one with a workspace), else the geometry's.
-  for (const MarkerResidual& r : markers.residuals)
-    for (const PackMarker& m : pack.markers)
-      if (m.id == r.id && !r.rejected && m.workspace >= 0 && out.workspace < 0)
-        out.workspace = m.workspace;
-  if (out.workspace < 0) out.workspace = geometry.workspace;
-  if (out.workspace < 0 || std::size_t(out.workspace) >= pack.workspaces.size() ||
-      pack.workspaces[std::size_t(out.workspace)].level(PackLevelId::Base).points.empty()) {
+  out.workspace = room.workspace;
+  if (!room.base || room.base->points.empty()) {
     out.reason = "marker pose; no workspace to check it against";
     return out;
   }
 
   // Multi-scale ICP from the marker pose against the markers' workspace (levelled scan ->
   // pack frame, as registration works).
-  const PackLevel& base = pack.workspaces[std::size_t(out.workspace)].level(PackLevelId::Base);
-  const float baseM = float(pack.parameters.baseM);
+  const PackLevel& base = *room.base;
+  const float baseM = float(room.baseM);
   Eigen::Matrix4d packFromBim = Eigen::Matrix4d::Identity();
-  packFromBim.topRightCorner<3, 1>() = -pack.origin;
+  packFromBim.topRightCorner<3, 1>() = -room.origin;
   const Eigen::Matrix4d levelToWorld = levelFromWorld().cast<double>().inverse();
   const Eigen::Matrix4f start =
       (packFromBim * markers.T_bim_from_world * levelToWorld).cast<float>();

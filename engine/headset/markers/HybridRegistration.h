@@ -31,9 +31,26 @@ struct HybridPose {
   std::string reason;  ///< What decided, in words.
 };
 
-/// `pack` must hold the base level of the markers' workspace (or of the geometry's).
+/// The workspace the markers of `pose` are in (the first one not rejected that has one); -1
+/// when none has.
+int markerWorkspace(const std::vector<PackMarker>& markers, const MarkerPose& pose);
+
+/// What of the pack the combination needs: the dense level of the room the pose is checked in.
+struct HybridRoom {
+  int workspace = -1;
+  const PackLevel* base = nullptr;  ///< That workspace's base level (null: none to check).
+  Vec3d origin = Vec3d::Zero();
+  double baseM = 0.075;
+};
+
 /// Without a marker pose, the geometry's result (method geometry when registered, none
-/// otherwise).
+/// otherwise). With one, it is refined against `room` (see markerWorkspace).
+HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
+                              const RegistrationResult& geometry, const MarkerPose& markers,
+                              const RegistrationOptions& options = {},
+                              const HybridOptions& hybrid = {});
+
+/// The same with the whole pack in memory (its base levels included).
 HybridPose combineWithMarkers(const Pack& pack, const PreparedScan& scan,
                               const RegistrationResult& geometry, const MarkerPose& markers,
                               const RegistrationOptions& options = {},
