@@ -671,6 +671,78 @@
         <source>Applying the project&apos;s workspace edits</source>
         <translation>Arbeitsbereichsänderungen des Projekts werden angewendet</translation>
     </message>
+    <message>
+        <source>Align by hand</source>
+        <translation>Von Hand ausrichten</translation>
+    </message>
+    <message>
+        <source>Select the room the session was recorded in, in the Pack dock&apos;s list of workspaces, then try again.</source>
+        <translation>Wählen Sie den Raum, in dem die Sitzung aufgezeichnet wurde, in der Liste der Arbeitsbereiche im Paket-Fenster, und versuchen Sie es erneut.</translation>
+    </message>
+    <message>
+        <source>Printed side of the next marker placed (0.10 to 0.25 m recommended; at least 0.05 m)</source>
+        <translation>Gedruckte Seitenlänge des nächsten Markers (0,10 bis 0,25 m empfohlen; mindestens 0,05 m)</translation>
+    </message>
+    <message>
+        <source>Place &amp;Marker</source>
+        <translation>&amp;Marker platzieren</translation>
+    </message>
+    <message>
+        <source>Place a marker: click the wall (or floor) it goes on.</source>
+        <translation>Marker platzieren: klicken Sie auf die Wand (oder den Boden), an die er kommt.</translation>
+    </message>
+    <message>
+        <source>Place a QR marker where you click on the model; it takes the surface&apos;s orientation and goes into the pack (Q)</source>
+        <translation>Einen QR-Marker dort platzieren, wo Sie auf das Modell klicken; er übernimmt die Ausrichtung der Fläche und kommt ins Paket (Q)</translation>
+    </message>
+    <message>
+        <source>Export Marker &amp;Sheet...</source>
+        <translation>Marker&amp;blatt exportieren...</translation>
+    </message>
+    <message>
+        <source>Save the marker sheet as</source>
+        <translation>Markerblatt speichern unter</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>The pack&apos;s QR codes at their true printed size, one per page, with where each one goes</source>
+        <translation>Die QR-Codes des Pakets in echter Druckgröße, einer pro Seite, mit dem Ort, an den jeder gehört</translation>
+    </message>
+    <message>
+        <source>Open the session first (File &gt; Open Session).</source>
+        <translation>Öffnen Sie zuerst die Sitzung (Datei &gt; Sitzung öffnen).</translation>
+    </message>
+    <message>
+        <source>Place a marker</source>
+        <translation>Marker platzieren</translation>
+    </message>
+    <message>
+        <source>%1
+
+Click a flat part of a wall or floor that the pack&apos;s rooms see, away from corners and openings.</source>
+        <translation>%1
+
+Klicken Sie auf einen ebenen Teil einer Wand oder des Bodens, den die Räume des Pakets sehen, abseits von Ecken und Öffnungen.</translation>
+    </message>
+    <message>
+        <source>Place marker %1</source>
+        <translation>Marker %1 platzieren</translation>
+    </message>
+    <message>
+        <source>Marker %1 placed on %2.</source>
+        <translation>Marker %1 auf %2 platziert.</translation>
+    </message>
+    <message>
+        <source>Writing the marker sheet %1</source>
+        <translation>Markerblatt %1 wird geschrieben</translation>
+    </message>
+    <message>
+        <source>Marker sheet written to %1.</source>
+        <translation>Markerblatt nach %1 geschrieben.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -887,6 +959,26 @@
     <message>
         <source>How well the scan lies on the workspace at the nudged pose, measured as the registration measures it</source>
         <translation>Wie gut der Scan in der verschobenen Pose auf dem Arbeitsbereich liegt, gemessen wie bei der Registrierung</translation>
+    </message>
+    <message>
+        <source>Align by hand...</source>
+        <translation>Von Hand ausrichten...</translation>
+    </message>
+    <message>
+        <source>6 DoF</source>
+        <translation>6 FG</translation>
+    </message>
+    <message>
+        <source>Also tilt the pose (pitch and roll); usually only the turn about the vertical is needed</source>
+        <translation>Die Pose auch neigen (Nicken und Rollen); meist genügt die Drehung um die Senkrechte</translation>
+    </message>
+    <message>
+        <source>When the engine cannot register the session: set the scan level in the room selected in the Pack dock, then nudge it into place with the live fitness as a guide</source>
+        <translation>Wenn die Engine die Sitzung nicht registrieren kann: den Scan waagerecht in den im Paket-Fenster gewählten Raum setzen und ihn dann mit der Live-Passung als Hilfe zurechtschieben</translation>
+    </message>
+    <message>
+        <source>; pitch %1, roll %2 deg</source>
+        <translation>; Nicken %1, Rollen %2 Grad</translation>
     </message>
 </context>
 <context>

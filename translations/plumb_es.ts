@@ -671,6 +671,78 @@
         <source>Applying the project&apos;s workspace edits</source>
         <translation>Aplicando las ediciones de espacios de trabajo del proyecto</translation>
     </message>
+    <message>
+        <source>Align by hand</source>
+        <translation>Alinear a mano</translation>
+    </message>
+    <message>
+        <source>Select the room the session was recorded in, in the Pack dock&apos;s list of workspaces, then try again.</source>
+        <translation>Seleccione la sala en la que se grabó la sesión en la lista de espacios de trabajo del panel Paquete y vuelva a intentarlo.</translation>
+    </message>
+    <message>
+        <source>Printed side of the next marker placed (0.10 to 0.25 m recommended; at least 0.05 m)</source>
+        <translation>Lado impreso del próximo marcador (se recomiendan de 0,10 a 0,25 m; como mínimo 0,05 m)</translation>
+    </message>
+    <message>
+        <source>Place &amp;Marker</source>
+        <translation>Colocar &amp;marcador</translation>
+    </message>
+    <message>
+        <source>Place a marker: click the wall (or floor) it goes on.</source>
+        <translation>Colocar un marcador: haga clic en la pared (o el suelo) donde va.</translation>
+    </message>
+    <message>
+        <source>Place a QR marker where you click on the model; it takes the surface&apos;s orientation and goes into the pack (Q)</source>
+        <translation>Colocar un marcador QR donde haga clic en el modelo; toma la orientación de la superficie y entra en el paquete (Q)</translation>
+    </message>
+    <message>
+        <source>Export Marker &amp;Sheet...</source>
+        <translation>Exportar &amp;hoja de marcadores...</translation>
+    </message>
+    <message>
+        <source>Save the marker sheet as</source>
+        <translation>Guardar la hoja de marcadores como</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>The pack&apos;s QR codes at their true printed size, one per page, with where each one goes</source>
+        <translation>Los códigos QR del paquete a su tamaño real de impresión, uno por página, con dónde va cada uno</translation>
+    </message>
+    <message>
+        <source>Open the session first (File &gt; Open Session).</source>
+        <translation>Abra primero la sesión (Archivo &gt; Abrir sesión).</translation>
+    </message>
+    <message>
+        <source>Place a marker</source>
+        <translation>Colocar un marcador</translation>
+    </message>
+    <message>
+        <source>%1
+
+Click a flat part of a wall or floor that the pack&apos;s rooms see, away from corners and openings.</source>
+        <translation>%1
+
+Haga clic en una parte plana de una pared o del suelo que vean las salas del paquete, lejos de esquinas y aberturas.</translation>
+    </message>
+    <message>
+        <source>Place marker %1</source>
+        <translation>Colocar el marcador %1</translation>
+    </message>
+    <message>
+        <source>Marker %1 placed on %2.</source>
+        <translation>Marcador %1 colocado en %2.</translation>
+    </message>
+    <message>
+        <source>Writing the marker sheet %1</source>
+        <translation>Escribiendo la hoja de marcadores %1</translation>
+    </message>
+    <message>
+        <source>Marker sheet written to %1.</source>
+        <translation>Hoja de marcadores escrita en %1.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -887,6 +959,26 @@
     <message>
         <source>How well the scan lies on the workspace at the nudged pose, measured as the registration measures it</source>
         <translation>Cuánto se ajusta el escaneo al espacio de trabajo en la pose desplazada, medido como lo mide el registro</translation>
+    </message>
+    <message>
+        <source>Align by hand...</source>
+        <translation>Alinear a mano...</translation>
+    </message>
+    <message>
+        <source>6 DoF</source>
+        <translation>6 GDL</translation>
+    </message>
+    <message>
+        <source>Also tilt the pose (pitch and roll); usually only the turn about the vertical is needed</source>
+        <translation>Inclinar también la pose (cabeceo y alabeo); normalmente solo hace falta el giro alrededor de la vertical</translation>
+    </message>
+    <message>
+        <source>When the engine cannot register the session: set the scan level in the room selected in the Pack dock, then nudge it into place with the live fitness as a guide</source>
+        <translation>Cuando el motor no puede registrar la sesión: coloque el escaneo nivelado en la sala seleccionada en el panel Paquete y luego ajústelo guiándose por el ajuste en vivo</translation>
+    </message>
+    <message>
+        <source>; pitch %1, roll %2 deg</source>
+        <translation>; cabeceo %1, alabeo %2 grados</translation>
     </message>
 </context>
 <context>

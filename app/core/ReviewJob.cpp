@@ -11,6 +11,7 @@
 #include "desktop/import/ModelImporter.h"
 #include "desktop/raycast/RayScene.h"
 #include "headset/common/Error.h"
+#include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 
 namespace plumb {
@@ -66,15 +67,33 @@ QJsonObject elementJson(const ModelElement& m, const ElementReview& r, double fl
 }  // namespace
 
 Eigen::Matrix4d nudgedPose(const Eigen::Matrix4d& pose, const Vec3d& translationM, double yawDeg,
-                           const Vec3d& pivot) {
+                           const Vec3d& pivot, double pitchDeg, double rollDeg) {
   Eigen::Matrix4d turn = Eigen::Matrix4d::Identity();
-  turn.topLeftCorner<3, 3>() =
-      Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Vec3d::UnitZ()).toRotationMatrix();
+  turn.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(yawDeg * M_PI / 180.0, Vec3d::UnitZ()) *
+                                Eigen::AngleAxisd(pitchDeg * M_PI / 180.0, Vec3d::UnitX()) *
+                                Eigen::AngleAxisd(rollDeg * M_PI / 180.0, Vec3d::UnitY()))
+                                   .toRotationMatrix();
   turn.topRightCorner<3, 1>() = pivot - turn.topLeftCorner<3, 3>() * pivot + translationM;
   return turn * pose;
 }
 
 namespace {
+
+/// The scan set level in the middle of `room`: its centroid on the room's probes' centroid,
+/// world Y up turned to BIM Z up, no turn about the vertical.
+Eigen::Matrix4d roomPlacement(const FusedScan& fused, const Pack& pack, int room) {
+  const Eigen::Matrix4d level = levelFromWorld().cast<double>();
+  Vec3d scan = Vec3d::Zero();
+  for (const Vec3f& p : fused.points) scan += (level * p.cast<double>().homogeneous()).head<3>();
+  if (!fused.points.empty()) scan /= double(fused.points.size());
+  Vec3d probes = Vec3d::Zero();
+  const std::vector<Vec3f>& roomProbes = pack.workspaces[std::size_t(room)].probes;
+  for (const Vec3f& p : roomProbes) probes += p.cast<double>();
+  if (!roomProbes.empty()) probes /= double(roomProbes.size());
+  Eigen::Matrix4d move = Eigen::Matrix4d::Identity();
+  move.topRightCorner<3, 1>() = pack.origin + probes - scan;
+  return move * level;
+}
 
 // The pose set by hand replaces the engine's; the summary and, when asked, the log say so.
 void applyManualPose(const ReviewRequest& request, RegisterOutcome& registration) {
@@ -95,6 +114,25 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
   progress.update("reading model", 0.0);
   out.model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
   out.registration = runRegister(request.registration, progress);
+  if (request.manualRoom) {
+    const PackFile file(request.registration.packPath.toStdString(), PackLoad{false, false, false});
+    const Pack& pack = file.pack();
+    const int room = *request.manualRoom;
+    if (room < 0 || std::size_t(room) >= pack.workspaces.size())
+      throw Error(ErrorCode::InvalidArgument, request.registration.packPath.toStdString(),
+                  "the pack has no room " + std::to_string(room + 1) + " to align in");
+    out.registration.registeredBase =
+        std::make_shared<const PackLevel>(file.readLevel(std::size_t(room), PackLevelId::Base));
+    RegistrationResult& r = out.registration.registration.result;
+    r.workspace = room;
+    r.workspaceName = pack.workspaces[std::size_t(room)].name;
+    if (!request.manualPose) {
+      ReviewRequest placed = request;
+      placed.manualPose = roomPlacement(out.registration.registration.fused, pack, room);
+      placed.recordManualPose = false;  // a start for the nudges, not a pose anyone chose
+      applyManualPose(placed, out.registration);
+    }
+  }
   if (request.manualPose) applyManualPose(request, out.registration);
   const RegistrationResult& r = out.registration.registration.result;
   if (r.status != RegistrationStatus::Registered) {

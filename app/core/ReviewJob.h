@@ -24,6 +24,11 @@ struct ReviewRequest {
   /// record of method "manual".
   std::optional<Eigen::Matrix4d> manualPose;
   bool recordManualPose = false;
+  /// Manual alignment in this room (pack workspace), picked by the user when the engine could
+  /// not register: without manualPose, the scan is set level in the room's middle (its centroid
+  /// on the room's probes', no turn) for the user to nudge; the live feedback (the outcome's
+  /// registeredBase) is that room's.
+  std::optional<int> manualRoom;
   /// The desktop's registration confirms the one the session recorded within these.
   double agreeTranslationM = 0.02;
   double agreeRotationDeg = 0.5;
@@ -48,10 +53,11 @@ struct ReviewOutcome {
 /// (summary "recorded": the difference and whether it agrees).
 ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress);
 
-/// `pose` (T_bim_from_world) moved by hand in the BIM frame: turned by `yawDeg` about the
-/// vertical through `pivot` (BIM frame), then shifted by `translationM`.
+/// `pose` (T_bim_from_world) moved by hand in the BIM frame: turned about `pivot` (BIM frame)
+/// by `yawDeg` about the vertical, after `pitchDeg` about BIM X and `rollDeg` about BIM Y (6 DoF;
+/// both 0 for the usual yaw-only alignment), then shifted by `translationM`.
 Eigen::Matrix4d nudgedPose(const Eigen::Matrix4d& pose, const Vec3d& translationM, double yawDeg,
-                           const Vec3d& pivot);
+                           const Vec3d& pivot, double pitchDeg = 0, double rollDeg = 0);
 
 /// The deviation points that belong to an element as a PLY (see exportDeviationPly).
 void writeReviewPly(const std::string& path, const ReviewOutcome& review,

@@ -1,6 +1,7 @@
 #include "core/WorkspaceEdits.h"
 
 #include <functional>
+#include <limits>
 
 #include "desktop/prep/SitePreparer.h"
 #include "headset/common/Error.h"
@@ -85,6 +86,10 @@ Pack regroupWorkspaces(const Pack& pack, const std::vector<WorkspaceRegrouping>&
       out.workspaces[std::size_t(step.first)] =
           preparer.buildWorkspace(probes, pack.parameters, std::size_t(step.first), within);
       out.workspaces.erase(out.workspaces.begin() + step.second);
+      for (PackMarker& m : out.markers) {
+        if (m.workspace == step.second) m.workspace = step.first;
+        if (m.workspace > step.second) --m.workspace;
+      }
     } else {
       requireIndex(step.first, count, "split");
       const auto parts = preparer.splitProbes(out.workspaces[std::size_t(step.first)].probes,
@@ -94,6 +99,20 @@ Pack regroupWorkspaces(const Pack& pack, const std::vector<WorkspaceRegrouping>&
       out.workspaces[std::size_t(step.first)] =
           preparer.buildWorkspace(parts[0], pack.parameters, std::size_t(step.first), within);
       out.workspaces.insert(out.workspaces.begin() + step.first + 1, std::move(second));
+      for (PackMarker& m : out.markers) {
+        if (m.workspace > step.first) {
+          ++m.workspace;
+        } else if (m.workspace == step.first) {
+          // The half with the probe nearest the code.
+          const Vec3f at = (m.centreBim() - out.origin).cast<float>();
+          const auto nearest = [&](const std::vector<Vec3f>& probes) {
+            float best = std::numeric_limits<float>::infinity();
+            for (const Vec3f& p : probes) best = std::min(best, (p - at).squaredNorm());
+            return best;
+          };
+          if (nearest(parts[1]) < nearest(parts[0])) m.workspace = step.first + 1;
+        }
+      }
     }
   }
   return out;
@@ -118,6 +137,17 @@ Pack renameAndExclude(const Pack& pack, const WorkspaceEdits& edits) {
     const auto renamed = edits.names.find(w);
     if (renamed != edits.names.end()) workspace.name = renamed->second;
     out.workspaces.push_back(std::move(workspace));
+  }
+  // Markers keep their rooms, renumbered; a marker in a room left out is in none.
+  for (PackMarker& m : out.markers) {
+    if (m.workspace < 0 || m.workspace >= count) continue;
+    if (edits.excluded.count(m.workspace)) {
+      m.workspace = -1;
+      continue;
+    }
+    int before = 0;
+    for (int w : edits.excluded) before += w < m.workspace ? 1 : 0;
+    m.workspace -= before;
   }
   return out;
 }

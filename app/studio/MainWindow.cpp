@@ -89,6 +89,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
 
   connect(tree_, &ModelTreePanel::elementSelected, this, &MainWindow::selectElement);
   connect(tree_, &ModelTreePanel::visibilityChanged, scene_, &SceneView::setElementVisibility);
+  connect(scene_, &SceneView::surfacePicked, this, &MainWindow::placeMarkerAt);
   connect(scene_, &SceneView::measured, this,
           [this](double metres) { status_->setText(tr("Distance: %1 m").arg(metres, 0, 'f', 3)); });
   connect(scene_, &SceneView::elementPicked, this, [this](int e) {
@@ -135,6 +136,16 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     if (reviewed_) openSession(sessionFolder_, nudgedReviewPose());
   });
   connect(review_, &ReviewPanel::nudged, this, &MainWindow::showAlignmentFeedback);
+  connect(review_, &ReviewPanel::alignInRoomRequested, this, [this] {
+    const int room = pack_->workspaces()->currentRow();
+    if (room < 0) {
+      dialogs_->error(this, tr("Align by hand"),
+                      tr("Select the room the session was recorded in, in the Pack dock's list "
+                         "of workspaces, then try again."));
+      return;
+    }
+    alignInRoom(room);
+  });
   connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
   connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
   connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
@@ -243,6 +254,15 @@ void MainWindow::createActions() {
   sectionHeight_->setValue(1.2);
   sectionHeight_->setToolTip(tr("Section height (model frame)"));
   toolbar->addWidget(sectionHeight_);
+  markerSize_ = new QDoubleSpinBox(toolbar);
+  markerSize_->setRange(kMinMarkerSizeM, 1.0);
+  markerSize_->setDecimals(3);
+  markerSize_->setSingleStep(0.01);
+  markerSize_->setSuffix(QStringLiteral(" m"));
+  markerSize_->setValue(0.15);
+  markerSize_->setToolTip(
+      tr("Printed side of the next marker placed (0.10 to 0.25 m "
+         "recommended; at least 0.05 m)"));
   connect(sectionHeight_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double h) {
     if (section_->isChecked()) scene_->setSection(h);
   });
@@ -279,6 +299,27 @@ void MainWindow::createActions() {
     if (task_) task_->cancel();
   });
   cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
+  tools->addSeparator();
+  placeMarker_ = tools->addAction(tr("Place &Marker"), this, [this] {
+    if (!regrouped_ || !model_) return;
+    scene_->startPlacingMarker();
+    status_->setText(tr("Place a marker: click the wall (or floor) it goes on."));
+  });
+  placeMarker_->setShortcut(QKeySequence(Qt::Key_Q));
+  placeMarker_->setToolTip(
+      tr("Place a QR marker where you click on the model; it takes the surface's orientation "
+         "and goes into the pack (Q)"));
+  markerSheet_ = tools->addAction(tr("Export Marker &Sheet..."), this, [this] {
+    const QString path =
+        dialogs_->saveFileName(this, tr("Save the marker sheet as"), tr("PDF (*.pdf)"));
+    if (!path.isEmpty()) exportMarkerSheet(path);
+  });
+  markerSheet_->setToolTip(
+      tr("The pack's QR codes at their true printed size, one per page, "
+         "with where each one goes"));
+  toolbar->addSeparator();
+  toolbar->addAction(placeMarker_);
+  toolbar->addWidget(markerSize_);
   QMenu* language = tools->addMenu(tr("&Language"));
   auto* languages = new QActionGroup(this);
   const QString current = languageSetting();
@@ -386,6 +427,8 @@ void MainWindow::updateActions() {
   openModel_->setEnabled(idle);
   openPack_->setEnabled(idle);
   buildPack_->setEnabled(idle && model_ != nullptr);
+  placeMarker_->setEnabled(idle && model_ && regrouped_);
+  markerSheet_->setEnabled(idle && regrouped_ && !regrouped_->markers.empty());
   pack_->buildButton()->setEnabled(idle && model_ != nullptr);
   openSession_->setEnabled(idle && model_ && !packPath_.isEmpty());
   exportReport_->setEnabled(idle && reviewed_ != nullptr);
@@ -520,7 +563,8 @@ void MainWindow::buildPack(const QString& packPath) {
 Eigen::Matrix4d MainWindow::nudgedReviewPose() const {
   if (!reviewed_) return reviewPose();
   const Vec3d pivot = reviewed_->sensorCentre.cast<double>() + reviewed_->model.origin;
-  return nudgedPose(reviewPose(), review_->nudgeTranslation(), review_->nudgeYawDeg(), pivot);
+  return nudgedPose(reviewPose(), review_->nudgeTranslation(), review_->nudgeYawDeg(), pivot,
+                    review_->nudgePitchDeg(), review_->nudgeRollDeg());
 }
 
 std::optional<Fitness> MainWindow::liveAlignment() const {
@@ -547,7 +591,8 @@ Eigen::Matrix4d MainWindow::reviewPose() const {
                    : Eigen::Matrix4d::Identity();
 }
 
-void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose) {
+void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose,
+                             std::optional<int> room) {
   if (!model_ || packPath_.isEmpty()) {
     dialogs_->error(this, tr("Open a session"),
                     tr("A review needs the model and its pack: open or build the pack first."));
@@ -561,6 +606,12 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
   request.registration.sessionFolder = folder;
   request.manualPose = manualPose;
   request.recordManualPose = manualPose.has_value();
+  if (room)
+    manualRoom_ = room;  // aligning by hand from scratch in this room
+  else if (!manualPose)
+    manualRoom_.reset();  // the engine's registration again
+  request.manualRoom = manualRoom_;
+  attemptedSession_ = folder;
   try {
     request.review.tolerances = tolerancePreset(review_->tolerancePreset().toStdString());
   } catch (const Error& e) {
@@ -613,6 +664,14 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
                              .arg(QFileInfo(folder).fileName())
                              .arg(review_->rows()->rowCount()));
       });
+}
+
+void MainWindow::alignInRoom(int room) {
+  if (attemptedSession_.isEmpty()) {
+    dialogs_->error(this, tr("Align by hand"), tr("Open the session first (File > Open Session)."));
+    return;
+  }
+  openSession(attemptedSession_, std::nullopt, room);
 }
 
 void MainWindow::exportReport(const QString& path) {

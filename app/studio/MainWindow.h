@@ -48,7 +48,12 @@ class MainWindow : public QMainWindow {
   void buildPack(const QString& packPath);
   /// With `manualPose`: the review uses that T_bim_from_world (manual alignment) and records it
   /// in the session's log.
-  void openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose = std::nullopt);
+  /// With `room`: aligned by hand from scratch in that pack workspace (ReviewRequest::manualRoom).
+  void openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose = std::nullopt,
+                   std::optional<int> room = std::nullopt);
+  /// Manual alignment from scratch: the last session opened (even one that did not register),
+  /// set level in room `room` of the pack, ready to nudge with live feedback.
+  void alignInRoom(int room);
   /// The pose of the current review (T_bim_from_world); identity when none.
   Eigen::Matrix4d reviewPose() const;
   std::shared_ptr<const ReviewOutcome> reviewed() const { return reviewed_; }
@@ -97,6 +102,12 @@ class MainWindow : public QMainWindow {
   void regroupWorkspaces(const WorkspaceRegrouping& step);
   /// The current pack with its merges and splits (names and exclusions are in the edits).
   std::shared_ptr<const Pack> regroupedPack() const { return regrouped_; }
+  /// A QR marker on `element` near `pointMesh` (mesh frame), of the toolbar's size, added to
+  /// the pack's markers through the undo stack; a place where it cannot go gets a dialog.
+  void placeMarkerAt(int element, const Vec3d& pointMesh);
+  /// The marker sheet (PDF) of the pack as edited (a background task).
+  void exportMarkerSheet(const QString& path);
+  QAction* placeMarkerAction() const { return placeMarker_; }
   const WorkspaceEdits& workspaceEdits() const { return edits_; }
 
  signals:
@@ -136,6 +147,11 @@ class MainWindow : public QMainWindow {
   QString taskName_;
   QAction* section_ = nullptr;
   QAction* sectionBox_ = nullptr;
+  QAction* placeMarker_ = nullptr;
+  QAction* markerSheet_ = nullptr;
+  QDoubleSpinBox* markerSize_ = nullptr;
+  void showMarkers();
+  bool markersEdited() const;
   QDoubleSpinBox* sectionHeight_ = nullptr;
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
@@ -167,6 +183,8 @@ class MainWindow : public QMainWindow {
   QString projectPath_;
   QString expectedModelSha_;  ///< From the project: the model it was saved with.
   QStringList sessionsReviewed_;
+  QString attemptedSession_;       ///< The last session a review was started for.
+  std::optional<int> manualRoom_;  ///< Aligning by hand in this room.
   QMenu* recent_ = nullptr;
   void rememberRecent(const QString& path);
   void updateRecentMenu();

@@ -3,14 +3,18 @@
 // stack, the inner-shell preview, and writing the edited pack. The work is app/core's
 // (WorkspaceEdits) and the engine's (SitePreparer), on a worker thread.
 
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
 #include <QUndoStack>
+#include <cstdio>
 
+#include "core/PackMarkers.h"
 #include "desktop/pack/PackWriter.h"
 #include "desktop/prep/SitePreparer.h"
 #include "headset/pack/PackReader.h"
+#include "report/MarkerSheet.h"
 #include "studio/Dialogs.h"
 #include "studio/MainWindow.h"
 #include "studio/Panels.h"
@@ -139,7 +143,78 @@ void MainWindow::showWorkspaces() {
   }
   pack_->setWorkspaces(names, included);
   pack_->setRegroupingPossible(canRegroup());
-  pack_->writeEditsButton()->setEnabled(!edits_.empty() && !packPath_.isEmpty());
+  pack_->writeEditsButton()->setEnabled((!edits_.empty() || markersEdited()) &&
+                                        !packPath_.isEmpty());
+  showMarkers();
+  updateActions();
+}
+
+bool MainWindow::markersEdited() const {
+  if (!regrouped_ || !pack_data_) return false;
+  const std::vector<PackMarker>& a = regrouped_->markers;
+  const std::vector<PackMarker>& b = pack_data_->markers;
+  if (a.size() != b.size()) return true;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].id != b[i].id || a[i].T_bim_from_marker != b[i].T_bim_from_marker) return true;
+  return false;
+}
+
+void MainWindow::showMarkers() {
+  std::vector<std::array<Vec3f, 4>> squares;
+  if (regrouped_ && model_)
+    for (const PackMarker& m : regrouped_->markers) {
+      std::array<Vec3f, 4> square;
+      const std::array<Vec3d, 4> corners = m.cornersBim();
+      for (std::size_t k = 0; k < 4; ++k) square[k] = (corners[k] - model_->origin).cast<float>();
+      squares.push_back(square);
+    }
+  scene_->showMarkers(squares);
+}
+
+void MainWindow::placeMarkerAt(int element, const Vec3d& pointMesh) {
+  if (!regrouped_ || !model_ || element < 0 || std::size_t(element) >= model_->elements.size())
+    return;
+  int n = 1;
+  const auto idTaken = [&](const std::string& id) {
+    for (const PackMarker& m : regrouped_->markers)
+      if (m.id == id) return true;
+    return false;
+  };
+  char id[16];
+  do std::snprintf(id, sizeof id, "M%02d", n++);
+  while (idTaken(id));
+  MarkerRequest request;
+  request.id = id;
+  request.elementGlobalId = model_->elements[std::size_t(element)].globalId;
+  request.atBim = pointMesh + model_->origin;
+  request.sizeM = markerSize_->value();
+  auto placed = std::make_shared<Pack>(*regrouped_);
+  try {
+    placed->markers.push_back(placeMarker(*placed, request));
+  } catch (const Error& e) {
+    dialogs_->error(this, tr("Place a marker"),
+                    tr("%1\n\nClick a flat part of a wall or floor that the pack's rooms see, "
+                       "away from corners and openings.")
+                        .arg(QString::fromStdString(e.detail())));
+    return;
+  }
+  const std::string advice = markerSizeAdvice(request.sizeM);
+  pushWorkspaceEdit(tr("Place marker %1").arg(QString::fromLatin1(id)), edits_, placed);
+  status_->setText(
+      tr("Marker %1 placed on %2.")
+          .arg(QString::fromLatin1(id),
+               QString::fromStdString(model_->elements[std::size_t(element)].name)) +
+      (advice.empty() ? QString() : QStringLiteral(" ") + QString::fromStdString(advice)));
+}
+
+void MainWindow::exportMarkerSheet(const QString& path) {
+  if (!regrouped_) return;
+  auto edited = std::make_shared<Pack>(renameAndExclude(*regrouped_, edits_));
+  const std::string file = path.toStdString();
+  runTask(
+      tr("Writing the marker sheet %1").arg(QFileInfo(path).fileName()),
+      [edited, file](const Progress&) { writeMarkerSheet(file, *edited); },
+      [this, path] { status_->setText(tr("Marker sheet written to %1.").arg(path)); });
 }
 
 void MainWindow::editWorkspaces(const QString& text, const WorkspaceEdits& edits) {
@@ -226,7 +301,7 @@ void MainWindow::applyProjectEdits(const WorkspaceEdits& edits) {
 }
 
 void MainWindow::writeEditedPack() {
-  if (!regrouped_ || edits_.empty() || packPath_.isEmpty()) return;
+  if (!regrouped_ || (edits_.empty() && !markersEdited()) || packPath_.isEmpty()) return;
   auto edited = std::make_shared<Pack>();
   const auto source = regrouped_;
   const WorkspaceEdits edits = edits_;

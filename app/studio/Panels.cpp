@@ -405,6 +405,8 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       feedback_(new QLabel(this)),
       applyNudge_(new QPushButton(tr("Apply nudge"), this)),
       reregister_(new QPushButton(tr("Re-register"), this)),
+      alignInRoom_(new QPushButton(tr("Align by hand..."), this)),
+      sixDof_(new QCheckBox(tr("6 DoF"), this)),
       tolerance_(new QComboBox(this)),
       histogram_(new DeviationHistogram(this)),
       table_(new QTableView(this)),
@@ -439,8 +441,8 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       tr("Nudge step: metres along x, y, z; tenths of a degree per centimetre for yaw"));
   auto* nudges = new QHBoxLayout;
   nudges->addWidget(step_);
-  const char* labels[4] = {"x", "y", "z", "yaw"};
-  for (int axis = 0; axis < 4; ++axis) {
+  const char* labels[6] = {"x", "y", "z", "yaw", "pitch", "roll"};
+  for (int axis = 0; axis < 6; ++axis) {
     for (int direction : {-1, 1}) {
       auto* button =
           new QPushButton(QString::fromLatin1(labels[axis]) +
@@ -452,8 +454,24 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       connect(button, &QPushButton::clicked, this,
               [this, axis, direction] { nudge(axis, direction); });
       nudges->addWidget(button);
+      if (axis >= 4) {
+        button->setMaximumWidth(64);
+        button->setVisible(false);
+        tiltButtons_.push_back(button);
+      }
     }
   }
+  nudges->addWidget(sixDof_);
+  sixDof_->setToolTip(
+      tr("Also tilt the pose (pitch and roll); usually only the turn about the "
+         "vertical is needed"));
+  connect(sixDof_, &QCheckBox::toggled, this, [this](bool on) {
+    for (QPushButton* b : tiltButtons_) b->setVisible(on);
+    if (!on && !nudgeTilt_.isZero()) {
+      nudgeTilt_.setZero();
+      emit nudged();
+    }
+  });
   nudges->addWidget(nudgeLabel_);
   nudges->addWidget(feedback_, 1);
   feedback_->setToolTip(
@@ -461,6 +479,10 @@ ReviewPanel::ReviewPanel(QWidget* parent)
          "measured as the registration measures it"));
   nudges->addWidget(applyNudge_);
   nudges->addWidget(reregister_);
+  nudges->addWidget(alignInRoom_);
+  alignInRoom_->setToolTip(
+      tr("When the engine cannot register the session: set the scan level in the room selected "
+         "in the Pack dock, then nudge it into place with the live fitness as a guide"));
   applyNudge_->setToolTip(
       tr("Review again with the nudged pose; it is recorded in the session's log"));
   reregister_->setToolTip(tr("Register the session again with the engine, from scratch"));
@@ -468,6 +490,7 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   resetNudge();
   connect(applyNudge_, &QPushButton::clicked, this, &ReviewPanel::applyNudgeRequested);
   connect(reregister_, &QPushButton::clicked, this, &ReviewPanel::reregisterRequested);
+  connect(alignInRoom_, &QPushButton::clicked, this, &ReviewPanel::alignInRoomRequested);
   timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
   setFrameCount(0);
   connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
@@ -515,6 +538,7 @@ void ReviewPanel::showReview(const Model& model, const std::vector<ElementReview
 void ReviewPanel::resetNudge() {
   nudge_ = Vec3d::Zero();
   nudgeYaw_ = 0;
+  nudgeTilt_.setZero();
   nudgeLabel_->setText(tr("as registered"));
   applyNudge_->setEnabled(false);
   emit nudged();
@@ -531,13 +555,19 @@ QString ReviewPanel::alignmentFeedback() const {
 void ReviewPanel::nudge(int axis, int direction) {
   if (axis < 3)
     nudge_[axis] += direction * step_->value();
-  else
+  else if (axis == 3)
     nudgeYaw_ += direction * step_->value() * 10;  // 1 cm of step: 0.1 degree
-  nudgeLabel_->setText(tr("%1, %2, %3 mm; yaw %4 deg")
-                           .arg(nudge_.x() * 1000, 0, 'f', 0)
-                           .arg(nudge_.y() * 1000, 0, 'f', 0)
-                           .arg(nudge_.z() * 1000, 0, 'f', 0)
-                           .arg(nudgeYaw_, 0, 'f', 2));
+  else
+    nudgeTilt_[axis - 4] += direction * step_->value() * 10;
+  QString text = tr("%1, %2, %3 mm; yaw %4 deg")
+                     .arg(nudge_.x() * 1000, 0, 'f', 0)
+                     .arg(nudge_.y() * 1000, 0, 'f', 0)
+                     .arg(nudge_.z() * 1000, 0, 'f', 0)
+                     .arg(nudgeYaw_, 0, 'f', 2);
+  if (!nudgeTilt_.isZero())
+    text +=
+        tr("; pitch %1, roll %2 deg").arg(nudgeTilt_.x(), 0, 'f', 2).arg(nudgeTilt_.y(), 0, 'f', 2);
+  nudgeLabel_->setText(text);
   applyNudge_->setEnabled(true);
   emit nudged();
 }

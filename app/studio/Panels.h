@@ -157,11 +157,15 @@ class ReviewPanel : public QWidget {
   /// The nudge asked so far (BIM frame): metres and degrees of yaw.
   Vec3d nudgeTranslation() const { return nudge_; }
   double nudgeYawDeg() const { return nudgeYaw_; }
+  /// With "6 DoF" on: pitch (about BIM X) and roll (about BIM Y), degrees; 0 otherwise.
+  double nudgePitchDeg() const { return nudgeTilt_.x(); }
+  double nudgeRollDeg() const { return nudgeTilt_.y(); }
   void resetNudge();
   /// The live fitness and RMSE at the nudged pose.
   void setAlignmentFeedback(const QString& text);
   QString alignmentFeedback() const;
-  /// Adds one step along an axis (0 x, 1 y, 2 z, 3 yaw) in a direction (+1 or -1).
+  /// Adds one step along an axis (0 x, 1 y, 2 z, 3 yaw, 4 pitch, 5 roll) in a direction (+1
+  /// or -1).
   void nudge(int axis, int direction);
   QPushButton* applyNudgeButton() const { return applyNudge_; }
   QSlider* timeline() const { return timeline_; }
@@ -178,6 +182,8 @@ class ReviewPanel : public QWidget {
   void reregisterRequested();
   /// The nudge changed (or was reset).
   void nudged();
+  /// Manual alignment from scratch in the room selected in the Pack dock.
+  void alignInRoomRequested();
 
  private:
   QLabel* summary_;
@@ -188,8 +194,12 @@ class ReviewPanel : public QWidget {
   QLabel* feedback_;
   QPushButton* applyNudge_;
   QPushButton* reregister_;
+  QPushButton* alignInRoom_;
   Vec3d nudge_ = Vec3d::Zero();
   double nudgeYaw_ = 0;
+  Eigen::Vector2d nudgeTilt_ = Eigen::Vector2d::Zero();
+  QCheckBox* sixDof_;
+  std::vector<QPushButton*> tiltButtons_;
   QComboBox* tolerance_;
   DeviationHistogram* histogram_;
   QTableView* table_;

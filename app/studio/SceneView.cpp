@@ -119,7 +119,8 @@ struct SceneView::Impl {
   std::vector<std::size_t> cellTriangle;  ///< The model actor's cells -> mesh triangles.
   std::optional<double> section;
   std::optional<std::array<double, 6>> sectionBox;
-  Ptr<vtkActor> cellsActor, linksActor;
+  Ptr<vtkActor> cellsActor, linksActor, markersActor;
+  bool placingMarker = false;
   bool measuring = false;
   std::vector<Vec3d> measurePoints;
   Ptr<vtkActor> measureActor, pathActor, frustumActor, frameActor;
@@ -208,7 +209,7 @@ struct SceneView::Impl {
 
   void clipAll() {
     for (vtkActor* actor : {modelActor.Get(), overlayActor.Get(), highlightActor.Get(),
-                            cellsActor.Get(), linksActor.Get()})
+                            cellsActor.Get(), linksActor.Get(), markersActor.Get()})
       clip(actor);
     render();
   }
@@ -269,7 +270,7 @@ SceneView::~SceneView() = default;
 void SceneView::showModel(std::shared_ptr<const Model> model) {
   impl_->model = std::move(model);
   for (Ptr<vtkActor>* slot : {&impl_->pathActor, &impl_->frustumActor, &impl_->frameActor,
-                              &impl_->cellsActor, &impl_->linksActor})
+                              &impl_->cellsActor, &impl_->linksActor, &impl_->markersActor})
     impl_->replace(*slot, nullptr, {}, 1);
   impl_->visible.clear();
   highlightElement(-1);
@@ -344,6 +345,28 @@ void SceneView::startMeasuring() {
   impl_->measurePoints.clear();
   if (impl_->measureActor) impl_->renderer->RemoveActor(impl_->measureActor);
   impl_->measureActor = nullptr;
+  impl_->render();
+}
+
+void SceneView::startPlacingMarker() {
+  impl_->placingMarker = true;
+  impl_->measuring = false;
+}
+
+void SceneView::showMarkers(const std::vector<std::array<Vec3f, 4>>& squares) {
+  std::vector<Vec3f> edges;
+  for (const std::array<Vec3f, 4>& q : squares) {
+    for (std::size_t k = 0; k < 4; ++k) edges.insert(edges.end(), {q[k], q[(k + 1) % 4]});
+    // The code's origin (its top-left corner): a stroke across it.
+    edges.insert(edges.end(), {q[0] + 0.25f * (q[1] - q[0]), q[0] + 0.25f * (q[3] - q[0])});
+    // A pin out of the surface, so that a 15 cm code is found in a view of the whole site.
+    const Vec3f centre = 0.25f * (q[0] + q[1] + q[2] + q[3]);
+    const Vec3f out = (q[3] - q[0]).cross(q[1] - q[0]).normalized();  // -(x cross y) = -z
+    edges.insert(edges.end(), {centre, centre + 0.6f * out});
+  }
+  impl_->replace(impl_->markersActor, edges.empty() ? nullptr : lines(edges, true),
+                 {1.0, 0.2, 0.85}, 4);
+  impl_->clip(impl_->markersActor);
   impl_->render();
 }
 
@@ -512,6 +535,15 @@ void SceneView::clickAt(const QPoint& pixel) {
   if (!picker->Pick(x, y, 0, impl_->renderer) || picker->GetCellId() < 0) return;
   const std::size_t cell = std::size_t(picker->GetCellId());
   if (cell >= impl_->cellTriangle.size()) return;
+  if (impl_->placingMarker) {
+    impl_->placingMarker = false;
+    Vec3d at;
+    picker->GetPickPosition(at.data());
+    const std::size_t triangle = impl_->cellTriangle[cell];
+    if (triangle < impl_->model->triangleElement.size())
+      emit surfacePicked(int(impl_->model->triangleElement[triangle]), at);
+    return;
+  }
   if (impl_->measuring) {
     Vec3d at;
     picker->GetPickPosition(at.data());

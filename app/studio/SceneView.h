@@ -63,6 +63,11 @@ class SceneView : public QWidget {
   std::optional<std::array<double, 6>> elementBounds(int element) const;
   /// The next two clicks on the model measure the distance between the points picked.
   void startMeasuring();
+  /// The next click on the model picks where a QR marker goes (surfacePicked).
+  void startPlacingMarker();
+  /// QR markers: each code's square (corners in the mesh frame, its top-left first) outlined,
+  /// with a stroke across its top-left corner and a pin out of its surface.
+  void showMarkers(const std::vector<std::array<Vec3f, 4>>& squares);
   void resetCamera();
   /// What the view shows now, rendered offscreen at the widget's size.
   QImage snapshot();
@@ -71,6 +76,8 @@ class SceneView : public QWidget {
   void elementPicked(int element);
   /// A measurement ended: the straight distance between the two points, metres.
   void measured(double distanceM);
+  /// A click after startPlacingMarker: the element and the point (mesh frame) picked.
+  void surfacePicked(int element, const Vec3d& pointMesh);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

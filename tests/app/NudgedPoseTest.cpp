@@ -29,4 +29,19 @@ TEST(NudgedPose, TurnsAboutThePivotThenShifts) {
   EXPECT_LT((shifted.topLeftCorner<3, 3>() - pose.topLeftCorner<3, 3>()).norm(), 1e-12);
 }
 
+TEST(NudgedPose, SixDegreesOfFreedomTiltAboutThePivotToo) {
+  const Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  const plumb::Vec3d pivot(1, 2, 1.5);
+  // Pitch 90 degrees about BIM X through the pivot: a point 1 m north of it goes 1 m up.
+  const Eigen::Matrix4d pitched = plumb::nudgedPose(pose, plumb::Vec3d::Zero(), 0, pivot, 90, 0);
+  const plumb::Vec3d north = pivot + plumb::Vec3d::UnitY();
+  EXPECT_LT(((pitched * north.homogeneous()).head<3>() - (pivot + plumb::Vec3d::UnitZ())).norm(),
+            1e-12);
+  // Roll 90 degrees about BIM Y: a point 1 m up goes 1 m east.
+  const Eigen::Matrix4d rolled = plumb::nudgedPose(pose, plumb::Vec3d::Zero(), 0, pivot, 0, 90);
+  const plumb::Vec3d up = pivot + plumb::Vec3d::UnitZ();
+  EXPECT_LT(((rolled * up.homogeneous()).head<3>() - (pivot + plumb::Vec3d::UnitX())).norm(),
+            1e-12);
+}
+
 }  // namespace

@@ -36,7 +36,19 @@ TEST(WorkspaceEdits, RenamesAndLeavesOutKeepingTheOrder) {
   plumb::WorkspaceEdits edits;
   edits.names[2] = "Lobby";
   edits.excluded.insert(1);
-  const plumb::Pack edited = plumb::applyWorkspaceEdits(threeRooms(), edits);
+  plumb::Pack rooms = threeRooms();
+  for (int w : {1, 2}) {
+    plumb::PackMarker m;
+    m.id = "M0" + std::to_string(w);
+    m.workspace = w;
+    m.T_bim_from_marker =
+        plumb::markerFrameOnSurface(plumb::Vec3d(0, 0, 1.5), plumb::Vec3d(1, 0, 0), 0.15);
+    rooms.markers.push_back(m);
+  }
+  const plumb::Pack edited = plumb::applyWorkspaceEdits(rooms, edits);
+  ASSERT_EQ(edited.markers.size(), 2u);
+  EXPECT_EQ(edited.markers[0].workspace, -1);  // its room was left out
+  EXPECT_EQ(edited.markers[1].workspace, 1);   // renumbered with its room
   ASSERT_EQ(edited.workspaces.size(), 2u);
   EXPECT_EQ(edited.workspaces[0].name, "A");
   EXPECT_EQ(edited.workspaces[1].name, "Lobby");

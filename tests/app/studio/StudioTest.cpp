@@ -336,6 +336,38 @@ class StudioTest : public QObject {
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 
+  void placesAMarkerByClickingAndPrintsItsSheet() {
+    // From above with the section on, the click in the middle of the view lands on a floor.
+    window_->sceneView()->resetCamera();
+    window_->sectionAction()->trigger();
+    QVERIFY(window_->placeMarkerAction()->isEnabled());
+    window_->placeMarkerAction()->trigger();
+    auto* vtk = window_->sceneView()->findChild<QVTKOpenGLNativeWidget*>();
+    const std::size_t before = window_->regroupedPack()->markers.size();
+    errors_.clear();
+    // A few places near the middle: the first the pack's rooms see takes the marker.
+    for (const QPoint& offset : {QPoint(0, 0), QPoint(30, 20), QPoint(-40, 10), QPoint(10, -30)}) {
+      window_->sceneView()->clickAt(QPoint(vtk->width() / 2, vtk->height() / 2) + offset);
+      if (window_->regroupedPack()->markers.size() > before) break;
+      window_->placeMarkerAction()->trigger();
+    }
+    QCOMPARE(window_->regroupedPack()->markers.size(), before + 1);
+    const plumb::PackMarker& marker = window_->regroupedPack()->markers.back();
+    QCOMPARE(QString::fromStdString(marker.id), QStringLiteral("M01"));
+    screenshot(QStringLiteral("2f-marker"));
+    window_->sectionAction()->trigger();
+    // Undoable like the workspace edits, and printed on a sheet that names it.
+    window_->undoStack()->undo();
+    QCOMPARE(window_->regroupedPack()->markers.size(), before);
+    window_->undoStack()->redo();
+    QCOMPARE(window_->regroupedPack()->markers.size(), before + 1);
+    window_->exportMarkerSheet(file(QStringLiteral("markers.pdf")));
+    QVERIFY(waitFor(QStringLiteral("marker sheet")));
+    QVERIFY(QFileInfo(file(QStringLiteral("markers.pdf"))).size() > 1000);
+    window_->undoStack()->undo();
+    QCOMPARE(window_->regroupedPack()->markers.size(), before);
+  }
+
   void cancelsAPackBuildAndWritesNothing() {
     answers_.push_back(file(QStringLiteral("cancelled.plumbpack")));
     QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
@@ -431,6 +463,26 @@ class StudioTest : public QObject {
     window_->openSession(file(QStringLiteral("session")));
     QVERIFY(waitFor(QStringLiteral("re-registered review")));
     QVERIFY((window_->reviewPose() - engine).norm() < 1e-3);
+
+    // Aligning by hand from scratch (as when the engine cannot register): the room picked in
+    // the Pack dock, the scan set level in it, the live feedback measured against that room,
+    // and nudges change it.
+    const int room = window_->reviewed()->registration.registration.result.workspace;
+    window_->packPanel()->workspaces()->setCurrentRow(room);
+    window_->alignInRoom(room);
+    QVERIFY(waitFor(QStringLiteral("aligned by hand")));
+    QCOMPARE(window_->reviewed()->registration.summary.value(QStringLiteral("method")).toString(),
+             QStringLiteral("manual"));
+    QCOMPARE(window_->reviewed()->registration.registration.result.workspace, room);
+    const std::optional<plumb::Fitness> placed = window_->liveAlignment();
+    QVERIFY(placed.has_value());
+    window_->reviewPanel()->nudge(0, +1);
+    QVERIFY(window_->liveAlignment()->share != placed->share ||
+            window_->liveAlignment()->rmse != placed->rmse);
+    std::printf("aligned by hand in room %d: fitness %.3f at the room's middle, before nudging\n",
+                room, placed->share);
+    window_->openSession(file(QStringLiteral("session")));
+    QVERIFY(waitFor(QStringLiteral("re-registered review again")));
 
     for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
       window_->exportReport(file(QString::fromLatin1(name)));
