@@ -128,11 +128,17 @@ void qrOnly() {
     }
     std::printf("\n");
   }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
   std::printf(
-      "\nDecoded %d of %d views. Mean over them: lateral %.2f cm, vertical %.2f cm; the "
-      "seed's QR: 8.00 cm, 9.98 cm (ratios %.2f, %.2f).\n\n",
+      "\nDecoded %d of %d views. Mean over them: lateral %.2f cm, vertical %.2f cm "
+      "(medians %.2f, %.2f); the seed's QR: 8.00 cm, 9.98 cm (ratios of the means %.2f, "
+      "%.2f).\n\n",
       decoded, total, 100 * sumLateral / decoded, 100 * sumVertical / decoded,
-      100 * sumLateral / decoded / 8.00, 100 * sumVertical / decoded / 9.98);
+      100 * median(allLateral), 100 * median(allVertical), 100 * sumLateral / decoded / 8.00,
+      100 * sumVertical / decoded / 9.98);
 }
 
 struct Tally {
@@ -174,7 +180,7 @@ void methodsCompared() {
   const test::LabSite& lab = test::lab();
   std::vector<Room> rooms = {{&symmetric, &symmetricPrep.pack, 0, "symmetric room"}};
   for (int w : {1, 3, 9, 12}) rooms.push_back({&lab.building.model, &lab.prep.pack, w, "lab room"});
-  Tally geometryOnly, qrOnly, hybrid;
+  Tally geometryOnly, qrOnly, hybrid, driftOnly;
   struct View {
     std::optional<Error> geometry, qr, hybrid;
   };
@@ -241,6 +247,9 @@ void methodsCompared() {
         ++geometryOnly.trials;
         ++qrOnly.trials;
         ++hybrid.trials;
+        ++driftOnly.trials;
+        // The floor under every method: the true pose, with only the walk's drift.
+        driftOnly.add(contentError(truth, truth, standing, along, drift));
         View view;
         if (geometry.status == RegistrationStatus::Registered) {
           view.geometry = contentError(geometry.T_bim_from_world, truth, standing, along, drift);
@@ -274,6 +283,7 @@ void methodsCompared() {
   geometryOnly.print("geometry only");
   qrOnly.print("QR only");
   hybrid.print("hybrid");
+  driftOnly.print("the true pose, after the walk's drift alone");
   // Paired: on the views where the other method was right, the hybrid's error beside it.
   for (const bool againstGeometry : {true, false}) {
     double mine[2] = {0, 0}, theirs[2] = {0, 0};

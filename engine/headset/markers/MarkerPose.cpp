@@ -97,8 +97,9 @@ MarkerPose poseFromMarkers(const std::vector<PackMarker>& markers,
     for (const Seen* s : kept) r.push_back(residualOf(*s, pose));
     const auto worst = std::size_t(std::max_element(r.begin(), r.end()) - r.begin());
     // The worst one's residual against a fit of the others alone.
-    std::vector<const Seen*> others = kept;
-    others.erase(others.begin() + long(worst));
+    std::vector<const Seen*> others;
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      if (k != worst) others.push_back(kept[k]);
     const Eigen::Matrix4d without = fitAll(others);
     std::vector<double> rest;
     for (const Seen* s : others) rest.push_back(residualOf(*s, without));

@@ -18,6 +18,13 @@ PackParameters quick() {
   return p;
 }
 
+/// The probes of the two rooms, the first room's first: the probes of the two merged.
+std::vector<Vec3f> probesOfBothRooms(const Pack& pack) {
+  std::vector<Vec3f> both = pack.workspaces[0].probes;
+  both.insert(both.end(), pack.workspaces[1].probes.begin(), pack.workspaces[1].probes.end());
+  return both;
+}
+
 std::vector<Vec3f> sorted(std::vector<Vec3f> v) {
   std::sort(v.begin(), v.end(), [](const Vec3f& a, const Vec3f& b) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
@@ -82,9 +89,7 @@ TEST(SitePreparer, AMergedWorkspaceCastsNoRayAndEqualsTheUnionBuiltFromScratch) 
   const PackParameters p = quick();
   const SitePreparation prep = preparer.prepare(p);
   ASSERT_EQ(prep.pack.workspaces.size(), 2u);
-  std::vector<Vec3f> both = prep.pack.workspaces[0].probes;
-  both.insert(both.end(), prep.pack.workspaces[1].probes.begin(),
-              prep.pack.workspaces[1].probes.end());
+  const std::vector<Vec3f> both = probesOfBothRooms(prep.pack);
 
   const PackWorkspace merged = preparer.buildWorkspace(both, p, 0);
   EXPECT_EQ(preparer.lastReuse().shellProbesCast, 0u);
@@ -112,9 +117,7 @@ TEST(SitePreparer, SplittingTheMergedRoomsFindsTheTwoRoomsAgain) {
   const PackParameters p = quick();
   const SitePreparation prep = preparer.prepare(p);
   ASSERT_EQ(prep.pack.workspaces.size(), 2u);
-  std::vector<Vec3f> both = prep.pack.workspaces[0].probes;
-  both.insert(both.end(), prep.pack.workspaces[1].probes.begin(),
-              prep.pack.workspaces[1].probes.end());
+  const std::vector<Vec3f> both = probesOfBothRooms(prep.pack);
   const auto parts = preparer.splitProbes(both, p);
   ASSERT_FALSE(parts[0].empty());
   ASSERT_FALSE(parts[1].empty());
