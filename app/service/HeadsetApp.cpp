@@ -11,6 +11,7 @@
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/common/Sha256.h"
+#include "headset/common/UtcTime.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "headset/session/SessionManifest.h"
@@ -42,12 +43,7 @@ std::string fileStamp(const fs::path& path) {
 }
 
 std::string sessionStamp() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%d-%H%M%S", &utc);
-  return text;
+  return utcNowFormatted("%Y-%m-%d-%H%M%S");
 }
 
 // Copies `from` to `to` and returns the hex SHA-256 of the bytes written, in one pass.

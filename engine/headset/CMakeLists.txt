@@ -16,6 +16,7 @@ add_library(plumb_headset STATIC
   common/Crc32.cpp
   common/Error.cpp
   common/Sha256.cpp
+  common/UtcTime.cpp
   features/EdgeAwareDecimation.cpp
   features/Fpfh.cpp
   features/Normals.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <unordered_map>
@@ -11,6 +10,7 @@
 #include "desktop/prep/ShellSampler.h"
 #include "desktop/prep/SphereDirections.h"
 #include "desktop/prep/WorkspaceClustering.h"
+#include "headset/common/UtcTime.h"
 #include "headset/features/Fpfh.h"
 #include "headset/features/Normals.h"
 #include "headset/spatial/VoxelDecimation.h"
@@ -33,15 +33,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string utcNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buffer;
 }
 
 void validate(const PackParameters& p) {
@@ -390,7 +381,7 @@ SitePreparation SitePreparer::prepare(const PackParameters& parameters, const Pr
 
   Pack& pack = out.pack;
   pack.formatVersion = 1;
-  pack.createdAt = utcNow();
+  pack.createdAt = utcNowFormatted("%Y-%m-%dT%H:%M:%SZ");
   pack.sourceName = std::filesystem::path(model_.path).filename().string();
   pack.sourceSha256 = model_.sha256;
   pack.origin = model_.origin;

@@ -11,6 +11,7 @@
 
 #include "headset/common/Crc32.h"
 #include "headset/common/Error.h"
+#include "headset/common/UtcTime.h"
 
 namespace plumb {
 namespace {
@@ -32,19 +33,11 @@ std::uint32_t getU32(const unsigned char* p) {
 
 std::string utcNow() {
   const auto now = std::chrono::system_clock::now();
-  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
   const auto ms =
       std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm utc{};
-#if defined(_WIN32)
-  gmtime_s(&utc, &seconds);
-#else
-  gmtime_r(&seconds, &utc);
-#endif
-  char text[64];
-  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", utc.tm_year + 1900,
-                utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec, int(ms));
-  return text;
+  char millis[8];
+  std::snprintf(millis, sizeof millis, ".%03dZ", int(ms));
+  return utcFormatted(std::chrono::system_clock::to_time_t(now), "%Y-%m-%dT%H:%M:%S") + millis;
 }
 
 SessionLogWriter::SessionLogWriter(const std::string& path) : path_(path) {
