@@ -14,8 +14,8 @@ namespace plumb {
 
 class AlignmentFeedback {
  public:
-  /// `outcome` must come from a request with keepRegisteredWorkspace; Error(InvalidArgument)
-  /// otherwise.
+  /// `outcome` must have kept a workspace (RegisterRequest::keepRegisteredWorkspace or
+  /// keepWorkspace), whose scan fit it measures; Error(InvalidArgument) otherwise.
   explicit AlignmentFeedback(const RegisterOutcome& outcome);
   ~AlignmentFeedback();
   AlignmentFeedback(const AlignmentFeedback&) = delete;
@@ -30,7 +30,7 @@ class AlignmentFeedback {
   std::shared_ptr<const PackLevel> model_;
   std::unique_ptr<RadiusGrid> grid_;
   Vec3d packOrigin_;
-  float fitDistance_ = 0, tightDistance_ = 0;
+  ScoreDistances distances_;
 };
 
 }  // namespace plumb

@@ -171,6 +171,8 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   out.registration =
       registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);
   std::string method = "geometry";
+  int markerRoom = -1;  // the markers' room, and its base level once read
+  std::shared_ptr<const PackLevel> markerRoomBase;
   if (request.useMarkers && !pack.markers.empty()) {
     const MarkerReplay markers = replayMarkers(request.sessionFolder, pack.markers, progress);
     if (markers.pose.found) {
@@ -178,10 +180,11 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
       HybridRoom room;
       room.workspace = markerWorkspace(pack.markers, markers.pose);
       if (room.workspace < 0) room.workspace = r.workspace;
-      std::optional<PackLevel> base;
       if (room.workspace >= 0) {
-        base = file.readLevel(std::size_t(room.workspace), PackLevelId::Base);
-        room.base = &*base;
+        markerRoom = room.workspace;
+        markerRoomBase = std::make_shared<const PackLevel>(
+            file.readLevel(std::size_t(room.workspace), PackLevelId::Base));
+        room.base = markerRoomBase.get();
       }
       room.origin = pack.origin;
       room.baseM = pack.parameters.baseM;
@@ -206,10 +209,22 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   out.packOrigin = pack.origin;
   out.packParameters = pack.parameters;
   out.options = request.options;
-  const int registered = out.registration.result.workspace;
-  if (request.keepRegisteredWorkspace && registered >= 0)
-    out.registeredBase = std::make_shared<const PackLevel>(
-        file.readLevel(std::size_t(registered), PackLevelId::Base));
+  const int kept = request.keepWorkspace             ? *request.keepWorkspace
+                   : request.keepRegisteredWorkspace ? out.registration.result.workspace
+                                                     : -1;
+  if (request.keepWorkspace && (kept < 0 || std::size_t(kept) >= pack.workspaces.size()))
+    throw Error(ErrorCode::InvalidArgument, request.packPath.toStdString(),
+                "the pack has no room " + std::to_string(kept + 1) + " to align in");
+  if (kept >= 0) {
+    const PackWorkspace& room = pack.workspaces[std::size_t(kept)];
+    out.keptWorkspace = kept;
+    out.keptWorkspaceName = room.name;
+    out.keptWorkspaceProbes = room.probes;
+    // The markers' room was read already when it is the one kept.
+    out.keptBase = markerRoom == kept ? markerRoomBase
+                                      : std::make_shared<const PackLevel>(
+                                            file.readLevel(std::size_t(kept), PackLevelId::Base));
+  }
   QJsonObject stages = out.summary.value(QStringLiteral("secondsPerStage")).toObject();
   stages.insert(QStringLiteral("readPack"), packSeconds);
   stages.insert(QStringLiteral("modelIndex"), model.buildSeconds());

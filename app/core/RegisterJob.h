@@ -27,6 +27,9 @@ struct RegisterRequest {
   bool keepRecording = false;
   /// Keep the registered workspace's base level (for live alignment feedback).
   bool keepRegisteredWorkspace = false;
+  /// Keep this workspace's instead (manual alignment in a room the user picked). A pack
+  /// without it is refused: Error(InvalidArgument) naming the pack.
+  std::optional<int> keepWorkspace;
   /// When the pack has markers and the session a PV stream: find the markers in it and
   /// combine them with the geometry (summary "method": geometry, markers or hybrid).
   bool useMarkers = true;
@@ -63,9 +66,13 @@ struct RegisterOutcome {
   std::vector<std::string> recordingWarnings;
   /// The recording itself, when RegisterRequest::keepRecording.
   std::shared_ptr<const Recording> recording;
-  /// The registered workspace's base level (pack frame), when
-  /// RegisterRequest::keepRegisteredWorkspace and a workspace was found.
-  std::shared_ptr<const PackLevel> registeredBase;
+  /// The workspace kept (RegisterRequest::keepWorkspace, else the registered one with
+  /// keepRegisteredWorkspace): its index (-1: none kept), name, probes and base level, in the
+  /// pack frame.
+  int keptWorkspace = -1;
+  std::string keptWorkspaceName;
+  std::vector<Vec3f> keptWorkspaceProbes;
+  std::shared_ptr<const PackLevel> keptBase;
   Vec3d packOrigin = Vec3d::Zero();
   PackParameters packParameters;
   RegistrationOptions options;  ///< The options the registration ran with.

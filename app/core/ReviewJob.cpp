@@ -11,7 +11,6 @@
 #include "desktop/import/ModelImporter.h"
 #include "desktop/raycast/RayScene.h"
 #include "headset/common/Error.h"
-#include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 
 namespace plumb {
@@ -79,19 +78,20 @@ Eigen::Matrix4d nudgedPose(const Eigen::Matrix4d& pose, const Vec3d& translation
 
 namespace {
 
-/// The scan set level in the middle of `room`: its centroid on the room's probes' centroid,
-/// world Y up turned to BIM Z up, no turn about the vertical.
-Eigen::Matrix4d roomPlacement(const FusedScan& fused, const Pack& pack, int room) {
+/// The scan set level in the middle of a room: its centroid on the centroid of the room's
+/// `probes` (pack frame, relative to `packOrigin`), world Y up turned to BIM Z up, no turn
+/// about the vertical.
+Eigen::Matrix4d roomPlacement(const FusedScan& fused, const Vec3d& packOrigin,
+                              const std::vector<Vec3f>& roomProbes) {
   const Eigen::Matrix4d level = levelFromWorld().cast<double>();
   Vec3d scan = Vec3d::Zero();
   for (const Vec3f& p : fused.points) scan += (level * p.cast<double>().homogeneous()).head<3>();
   if (!fused.points.empty()) scan /= double(fused.points.size());
   Vec3d probes = Vec3d::Zero();
-  const std::vector<Vec3f>& roomProbes = pack.workspaces[std::size_t(room)].probes;
   for (const Vec3f& p : roomProbes) probes += p.cast<double>();
   if (!roomProbes.empty()) probes /= double(roomProbes.size());
   Eigen::Matrix4d move = Eigen::Matrix4d::Identity();
-  move.topRightCorner<3, 1>() = pack.origin + probes - scan;
+  move.topRightCorner<3, 1>() = packOrigin + probes - scan;
   return move * level;
 }
 
@@ -113,22 +113,18 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
   ReviewOutcome out;
   progress.update("reading model", 0.0);
   out.model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
-  out.registration = runRegister(request.registration, progress);
+  RegisterRequest registration = request.registration;
+  if (request.manualRoom) registration.keepWorkspace = request.manualRoom;  // its fit is shown
+  out.registration = runRegister(registration, progress);
   if (request.manualRoom) {
-    const PackFile file(request.registration.packPath.toStdString(), PackLoad{false, false, false});
-    const Pack& pack = file.pack();
-    const int room = *request.manualRoom;
-    if (room < 0 || std::size_t(room) >= pack.workspaces.size())
-      throw Error(ErrorCode::InvalidArgument, request.registration.packPath.toStdString(),
-                  "the pack has no room " + std::to_string(room + 1) + " to align in");
-    out.registration.registeredBase =
-        std::make_shared<const PackLevel>(file.readLevel(std::size_t(room), PackLevelId::Base));
     RegistrationResult& r = out.registration.registration.result;
-    r.workspace = room;
-    r.workspaceName = pack.workspaces[std::size_t(room)].name;
+    r.workspace = out.registration.keptWorkspace;
+    r.workspaceName = out.registration.keptWorkspaceName;
     if (!request.manualPose) {
       ReviewRequest placed = request;
-      placed.manualPose = roomPlacement(out.registration.registration.fused, pack, room);
+      placed.manualPose =
+          roomPlacement(out.registration.registration.fused, out.registration.packOrigin,
+                        out.registration.keptWorkspaceProbes);
       placed.recordManualPose = false;  // a start for the nudges, not a pose anyone chose
       applyManualPose(placed, out.registration);
     }

@@ -27,7 +27,7 @@ struct ReviewRequest {
   /// Manual alignment in this room (pack workspace), picked by the user when the engine could
   /// not register: without manualPose, the scan is set level in the room's middle (its centroid
   /// on the room's probes', no turn) for the user to nudge; the live feedback (the outcome's
-  /// registeredBase) is that room's.
+  /// keptBase) is that room's.
   std::optional<int> manualRoom;
   /// The desktop's registration confirms the one the session recorded within these.
   double agreeTranslationM = 0.02;

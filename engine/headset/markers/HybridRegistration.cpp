@@ -92,11 +92,7 @@ HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
   // pack frame, as registration works).
   const PackLevel& base = *room.base;
   const float baseM = float(room.baseM);
-  Eigen::Matrix4d packFromBim = Eigen::Matrix4d::Identity();
-  packFromBim.topRightCorner<3, 1>() = -room.origin;
-  const Eigen::Matrix4d levelToWorld = levelFromWorld().cast<double>().inverse();
-  const Eigen::Matrix4f start =
-      (packFromBim * markers.T_bim_from_world * levelToWorld).cast<float>();
+  const Eigen::Matrix4f start = packFromLevelled(markers.T_bim_from_world, room.origin);
   IcpOptions icp;
   icp.convergence = options.icpConvergence;
   for (float f : options.icpRadiusFactors)
@@ -106,20 +102,16 @@ HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
   const std::vector<Vec3f> source = stridedSubset(scan.base.points, options.polishSourcePoints);
   const Eigen::Matrix4f refined =
       icpPointToPlane(source, base.points, base.normals, icpGrid, start, icp).transform;
-  const float fitDistance = options.inlierFactor * baseM;
-  const float tightDistance =
-      options.icpRadiusFactors.empty() ? fitDistance : options.icpRadiusFactors.back() * baseM;
-  const RadiusGrid fitGrid(base.points, fitDistance);
-  const Fitness fit = fitnessOf(stridedSubset(scan.base.points, options.scoreSourcePoints), refined,
-                                fitGrid, fitDistance, tightDistance);
-  const Eigen::Matrix4d corrected =
-      packFromBim.inverse() * refined.cast<double>() * levelFromWorld().cast<double>();
+  const ScoreDistances distances = scoreDistances(options, baseM);
+  const RadiusGrid fitGrid(base.points, distances.fit);
+  const std::vector<Vec3f> scoreSource = stridedSubset(scan.base.points, options.scoreSourcePoints);
+  const Fitness fit = fitnessOf(scoreSource, refined, fitGrid, distances.fit, distances.tight);
+  const Eigen::Matrix4d corrected = bimFromWorld(refined, room.origin);
   const double moved = distanceM(corrected, markers.T_bim_from_world);
   const double turned = angleDeg(corrected, markers.T_bim_from_world);
   if (fit.share < hybrid.minFitness || moved > hybrid.correctionM ||
       turned > hybrid.correctionDeg) {
-    const Fitness atMarker = fitnessOf(stridedSubset(scan.base.points, options.scoreSourcePoints),
-                                       start, fitGrid, fitDistance, tightDistance);
+    const Fitness atMarker = fitnessOf(scoreSource, start, fitGrid, distances.fit, distances.tight);
     out.fitness = atMarker.share;
     out.inlierRmse = atMarker.rmse;
     out.reason = "marker pose; the geometry did not confirm it (fitness " +

@@ -94,6 +94,25 @@ Eigen::Matrix4f levelFromWorld() {
   return m;
 }
 
+Eigen::Matrix4f packFromLevelled(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& packOrigin) {
+  Eigen::Matrix4d packFromBim = Eigen::Matrix4d::Identity();
+  packFromBim.topRightCorner<3, 1>() = -packOrigin;
+  return (packFromBim * T_bim_from_world * levelFromWorld().cast<double>().inverse()).cast<float>();
+}
+
+Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromLevelled, const Vec3d& packOrigin) {
+  Eigen::Matrix4d bimFromPack = Eigen::Matrix4d::Identity();
+  bimFromPack.topRightCorner<3, 1>() = packOrigin;
+  return bimFromPack * packFromLevelled.cast<double>() * levelFromWorld().cast<double>();
+}
+
+ScoreDistances scoreDistances(const RegistrationOptions& options, float baseM) {
+  ScoreDistances d;
+  d.fit = options.inlierFactor * baseM;
+  d.tight = options.icpRadiusFactors.empty() ? d.fit : options.icpRadiusFactors.back() * baseM;
+  return d;
+}
+
 const char* registrationStatusName(RegistrationStatus status) {
   switch (status) {
     case RegistrationStatus::Registered:
@@ -334,9 +353,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   IcpOptions icp;
   const float baseM = float(pack_.parameters.baseM);
   for (float f : o.icpRadiusFactors) icp.phases.push_back({f * baseM, o.icpIterationsPerPhase});
-  const float fitDistance = o.inlierFactor * baseM;
-  const float tightDistance =
-      o.icpRadiusFactors.empty() ? fitDistance : o.icpRadiusFactors.back() * baseM;
+  const ScoreDistances distances = scoreDistances(o, baseM);
+  const float fitDistance = distances.fit;
+  const float tightDistance = distances.tight;
   // Scores use a strided subset of the base scan (their sampling error stays under 1 %).
   const std::vector<Vec3f> scoreSource = stridedSubset(scan.base.points, o.scoreSourcePoints);
   const std::vector<Vec3f> icpSource = stridedSubset(scan.fine.points, o.icpSourcePoints);
@@ -514,14 +533,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   }
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
-  const Eigen::Matrix4d toBim = [&] {
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.topRightCorner<3, 1>() = pack_.origin;
-    return m;
-  }();
   result.workspace = best.workspace;
   result.workspaceName = pack_.workspaces[std::size_t(best.workspace)].name;
-  result.T_bim_from_world = toBim * best.pose.cast<double>() * levelFromWorld().cast<double>();
+  result.T_bim_from_world = bimFromWorld(best.pose, pack_.origin);
   result.fitness = best.fitness;
   result.inlierRmse = best.rmse;
   result.runnerUpKind = runnerKind;

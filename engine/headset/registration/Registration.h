@@ -64,6 +64,11 @@ struct PreparedScan {
 /// The rotation taking a WinRT world frame (Y up) to a Z-up frame: (x, y, z) -> (x, -z, y).
 Eigen::Matrix4f levelFromWorld();
 
+/// The pose registration works in (levelled scan -> pack frame, relative to the pack's
+/// origin) from T_bim_from_world, and back.
+Eigen::Matrix4f packFromLevelled(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& packOrigin);
+Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromLevelled, const Vec3d& packOrigin);
+
 /// `points` and `viewpoints` (the sensor position that saw each point) in the headset's world
 /// frame. The coarse level gets descriptors only when `options` uses them (the reference coarse
 /// stage); otherwise it serves for scoring alone.
@@ -123,6 +128,14 @@ std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
 /// descriptors (the coarse ones only for the reference coarse stage); base levels are read on
 /// demand and per-point elements are not needed.
 PackLoad registrationPackLoad(const RegistrationOptions& options);
+
+/// The distances a pose is scored with, for a base voxel: `fit` (inlierFactor x base) for
+/// the fitness, `tight` (the last ICP radius) for the tight fitness and the coverage.
+struct ScoreDistances {
+  float fit = 0;
+  float tight = 0;
+};
+ScoreDistances scoreDistances(const RegistrationOptions& options, float baseM);
 
 /// The model side, built once when a pack is loaded: feature indices and search grids per
 /// workspace. The pack (and `file`) must outlive it.
