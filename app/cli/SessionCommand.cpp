@@ -110,10 +110,10 @@ int sessionCommand(const QStringList& arguments) {
       else
         printLine(
             QStringLiteral("No marker pose: %1").arg(QString::fromStdString(replay.pose.reason)));
-      if (replay.toDeviceM)
+      if (replay.toDevice)
         printLine(QStringLiteral("Against the device's QR pose: %1 mm, %2 deg.")
-                      .arg(*replay.toDeviceM * 1000, 0, 'f', 1)
-                      .arg(*replay.toDeviceDeg, 0, 'f', 2));
+                      .arg(replay.toDevice->translationM * 1000, 0, 'f', 1)
+                      .arg(replay.toDevice->rotationDeg, 0, 'f', 2));
       return kExitOk;
     }
     if (args.size() != 2 || args[0] != QLatin1String("info"))

@@ -1,9 +1,7 @@
 #include "core/MarkerReplay.h"
 
-#include <Eigen/Geometry>
 #include <QJsonArray>
 
-#include "core/RegisterJob.h"
 #include "desktop/markers/MarkerDetector.h"
 #include "headset/capture/PvStream.h"
 
@@ -27,7 +25,6 @@ MarkerReplay replayMarkers(const QString& sessionFolder, const std::vector<PackM
       for (const MarkerDetection& d :
            detectMarkers(image, camera, stream->cvCameraToWorld(i), markers)) {
         out.detections.push_back(d);
-        out.detectionFrames.push_back(i);
         detections.append(QJsonObject{{"frame", double(i)},
                                       {"timestamp", QString::number(stream->frames[i].timestamp)},
                                       {"id", QString::fromStdString(d.id)},
@@ -35,15 +32,8 @@ MarkerReplay replayMarkers(const QString& sessionFolder, const std::vector<PackM
       }
     }
     out.pose = poseFromMarkers(markers, out.detections);
-    if (stream->deviceQrPose && !out.detections.empty()) {
-      const Eigen::Matrix4d& device = *stream->deviceQrPose;
-      const Eigen::Matrix4d& ours = out.detections.front().T_world_from_code;
-      out.toDeviceM = (device.topRightCorner<3, 1>() - ours.topRightCorner<3, 1>()).norm();
-      out.toDeviceDeg = Eigen::AngleAxisd(Eigen::Matrix3d(device.topLeftCorner<3, 3>().transpose() *
-                                                          ours.topLeftCorner<3, 3>()))
-                            .angle() *
-                        180 / M_PI;
-    }
+    if (stream->deviceQrPose && !out.detections.empty())
+      out.toDevice = poseError(out.detections.front().T_world_from_code, *stream->deviceQrPose);
   }
   QJsonArray residuals;
   for (const MarkerResidual& r : out.pose.residuals)
@@ -56,9 +46,10 @@ MarkerReplay replayMarkers(const QString& sessionFolder, const std::vector<PackM
       {"residuals", residuals},           {"reason", QString::fromStdString(out.pose.reason)}};
   if (out.pose.found)
     out.summary.insert(QStringLiteral("T_bim_from_world"), rowMajor(out.pose.T_bim_from_world));
-  if (out.toDeviceM)
-    out.summary.insert(QStringLiteral("toDevice"), QJsonObject{{"translationM", *out.toDeviceM},
-                                                               {"rotationDeg", *out.toDeviceDeg}});
+  if (out.toDevice)
+    out.summary.insert(QStringLiteral("toDevice"),
+                       QJsonObject{{"translationM", out.toDevice->translationM},
+                                   {"rotationDeg", out.toDevice->rotationDeg}});
   return out;
 }
 

@@ -9,18 +9,18 @@
 #include <optional>
 #include <vector>
 
+#include "core/RegisterJob.h"
 #include "headset/common/Progress.h"
 #include "headset/markers/MarkerPose.h"
 
 namespace plumb {
 
 struct MarkerReplay {
-  std::size_t pvFrames = 0;                  ///< 0: the session has no PV stream.
-  std::vector<std::size_t> detectionFrames;  ///< Per detection: its PV frame.
+  std::size_t pvFrames = 0;  ///< 0: the session has no PV stream.
   std::vector<MarkerDetection> detections;
   MarkerPose pose;
   /// The first detection against the device's report of the code, when the session has one.
-  std::optional<double> toDeviceM, toDeviceDeg;
+  std::optional<PoseError> toDevice;
   QJsonObject summary;
 };
 
