@@ -52,29 +52,30 @@ nlohmann::json matrixRowMajor(const Eigen::Matrix4d& m) {
 
 }  // namespace
 
-Eigen::Matrix4d simulatedRigToCamera() {
-  const double down = 10.0 * M_PI / 180.0;
+namespace {
+
+/// rig -> camera (OpenCV axes) for a camera looking ahead (the rig's -z), `downDeg` down, at
+/// `position` in the rig (y up).
+Eigen::Matrix4d rigToCameraLookingAhead(double downDeg, const Eigen::Vector3d& position) {
+  const double down = downDeg * M_PI / 180.0;
   Eigen::Matrix3d camInRig;  // columns: camera x, y, z in rig coordinates
   camInRig.col(0) = Eigen::Vector3d(1, 0, 0);
   camInRig.col(2) = Eigen::Vector3d(0, -std::sin(down), -std::cos(down));
   camInRig.col(1) = camInRig.col(2).cross(camInRig.col(0));
-  const Eigen::Vector3d position(0, 0.02, -0.08);
   Eigen::Matrix4d rig2cam = Eigen::Matrix4d::Identity();
   rig2cam.topLeftCorner<3, 3>() = camInRig.transpose();
   rig2cam.topRightCorner<3, 1>() = -camInRig.transpose() * position;
   return rig2cam;
 }
 
+}  // namespace
+
+Eigen::Matrix4d simulatedRigToCamera() {
+  return rigToCameraLookingAhead(10.0, Eigen::Vector3d(0, 0.02, -0.08));
+}
+
 Eigen::Matrix4d simulatedRigToPvCamera() {
-  Eigen::Matrix3d camInRig;  // columns: camera x, y, z in rig coordinates (rig: y up, -z ahead)
-  camInRig.col(0) = Eigen::Vector3d(1, 0, 0);
-  camInRig.col(2) = Eigen::Vector3d(0, 0, -1);
-  camInRig.col(1) = camInRig.col(2).cross(camInRig.col(0));
-  const Eigen::Vector3d position(0, 0.03, -0.09);
-  Eigen::Matrix4d rig2cam = Eigen::Matrix4d::Identity();
-  rig2cam.topLeftCorner<3, 3>() = camInRig.transpose();
-  rig2cam.topRightCorner<3, 1>() = -camInRig.transpose() * position;
-  return rig2cam;
+  return rigToCameraLookingAhead(0.0, Eigen::Vector3d(0, 0.03, -0.09));
 }
 
 namespace {
@@ -204,11 +205,9 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
         out.pvGrey.push_back(
             renderPvFrame(&scene, model.origin, o.pvMarkers, T_bim_from_camera, o.pvCamera, render)
                 .pixels);
-        Eigen::Matrix4d pvFromCv = Eigen::Matrix4d::Identity();
-        pvFromCv(1, 1) = pvFromCv(2, 2) = -1;
         out.pv->frames.push_back({frame.timestamp, o.pvCamera.intrinsics.fx,
                                   o.pvCamera.intrinsics.fy,
-                                  poses[f].reported * pvToRig * pvFromCv});
+                                  poses[f].reported * pvToRig * pvFromCvCamera()});
       }
     }
     rec.frames.push_back(std::move(frame));

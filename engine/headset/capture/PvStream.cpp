@@ -32,10 +32,14 @@ std::string frameName(std::uint64_t timestamp) {
 
 }  // namespace
 
+Eigen::Matrix4d pvFromCvCamera() {
+  Eigen::Matrix4d flip = Eigen::Matrix4d::Identity();
+  flip(1, 1) = flip(2, 2) = -1;
+  return flip;
+}
+
 Eigen::Matrix4d PvStream::cvCameraToWorld(std::size_t i) const {
-  Eigen::Matrix4d cvFromPv = Eigen::Matrix4d::Identity();
-  cvFromPv(1, 1) = cvFromPv(2, 2) = -1;     // y up -> down, looking along -z -> +z
-  return frames.at(i).pv2world * cvFromPv;  // cv -> pv is the same flip
+  return frames.at(i).pv2world * pvFromCvCamera();
 }
 
 std::optional<PvStream> readPvStream(const std::string& folder) {

@@ -34,6 +34,10 @@ struct PvStream {
   Eigen::Matrix4d cvCameraToWorld(std::size_t i) const;
 };
 
+/// The flip between the PV camera's axes (WinRT: y up, looking along -z) and OpenCV's (y down,
+/// looking along +z); it is its own inverse.
+Eigen::Matrix4d pvFromCvCamera();
+
 /// The PV stream of the recording in `folder`, or nothing when it has no "*_pv.txt". Throws
 /// Error naming the file for a malformed pv.txt or qrcode.txt.
 std::optional<PvStream> readPvStream(const std::string& folder);
