@@ -8,7 +8,6 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QUndoStack>
-#include <cstdio>
 
 #include "core/PackMarkers.h"
 #include "desktop/pack/PackWriter.h"
@@ -174,17 +173,9 @@ void MainWindow::showMarkers() {
 void MainWindow::placeMarkerAt(int element, const Vec3d& pointMesh) {
   if (!regrouped_ || !model_ || element < 0 || std::size_t(element) >= model_->elements.size())
     return;
-  int n = 1;
-  const auto idTaken = [&](const std::string& id) {
-    for (const PackMarker& m : regrouped_->markers)
-      if (m.id == id) return true;
-    return false;
-  };
-  char id[16];
-  do std::snprintf(id, sizeof id, "M%02d", n++);
-  while (idTaken(id));
+  const QString id = QString::fromStdString(nextMarkerId(regrouped_->markers));
   MarkerRequest request;
-  request.id = id;
+  request.id = id.toStdString();
   request.elementGlobalId = model_->elements[std::size_t(element)].globalId;
   request.atBim = pointMesh + model_->origin;
   request.sizeM = markerSize_->value();
@@ -199,11 +190,10 @@ void MainWindow::placeMarkerAt(int element, const Vec3d& pointMesh) {
     return;
   }
   const std::string advice = markerSizeAdvice(request.sizeM);
-  pushWorkspaceEdit(tr("Place marker %1").arg(QString::fromLatin1(id)), edits_, placed);
+  pushWorkspaceEdit(tr("Place marker %1").arg(id), edits_, placed);
   status_->setText(
       tr("Marker %1 placed on %2.")
-          .arg(QString::fromLatin1(id),
-               QString::fromStdString(model_->elements[std::size_t(element)].name)) +
+          .arg(id, QString::fromStdString(model_->elements[std::size_t(element)].name)) +
       (advice.empty() ? QString() : QStringLiteral(" ") + QString::fromStdString(advice)));
 }
 

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <set>
 
 #include "headset/common/Error.h"
 
@@ -113,13 +112,18 @@ bool squareIsClear(const Pack& pack, std::uint32_t element, const Eigen::Matrix4
   return true;
 }
 
-std::string numberedId(const std::string& prefix, int n) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "%02d", n);
-  return prefix + buffer;
-}
-
 }  // namespace
+
+std::string nextMarkerId(const std::vector<PackMarker>& markers, const std::string& prefix) {
+  for (int n = 1;; ++n) {
+    char number[16];
+    std::snprintf(number, sizeof number, "%02d", n);
+    const std::string id = prefix + number;
+    if (std::none_of(markers.begin(), markers.end(),
+                     [&](const PackMarker& m) { return m.id == id; }))
+      return id;
+  }
+}
 
 PackMarker placeMarker(const Pack& pack, const MarkerRequest& request) {
   const auto fail = [&](const std::string& what) {
@@ -188,14 +192,6 @@ std::vector<PackMarker> placeMarkersAutomatically(const Pack& pack,
   }
   std::vector<PackMarker> placed;
   Pack working = pack;
-  std::set<std::string> ids;
-  for (const PackMarker& m : pack.markers) ids.insert(m.id);
-  int next = 1;
-  const auto freshId = [&] {
-    while (ids.count(numberedId(options.idPrefix, next))) ++next;
-    ids.insert(numberedId(options.idPrefix, next));
-    return numberedId(options.idPrefix, next);
-  };
   // Round robin over the workspaces; in each, the candidate farthest from every marker so far.
   for (int round = 0; int(placed.size()) < options.count && round < options.count; ++round) {
     bool any = false;
@@ -216,12 +212,11 @@ std::vector<PackMarker> placeMarkersAutomatically(const Pack& pack,
         const Candidate candidate = list[best];
         list.erase(list.begin() + long(best));
         try {
-          MarkerRequest request{"", pack.elements[candidate.element].globalId, candidate.at,
-                                options.sizeM};
-          request.id = "?";
-          PackMarker marker = placeMarker(working, request);
+          const MarkerRequest request{nextMarkerId(working.markers, options.idPrefix),
+                                      pack.elements[candidate.element].globalId, candidate.at,
+                                      options.sizeM};
+          const PackMarker marker = placeMarker(working, request);
           if (marker.workspace != int(w)) continue;  // it faces another room
-          marker.id = freshId();
           working.markers.push_back(marker);
           placed.push_back(marker);
           any = true;

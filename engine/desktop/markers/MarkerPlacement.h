@@ -18,6 +18,9 @@ struct MarkerRequest {
   double sizeM = 0.15;
 };
 
+/// The first of "<prefix>01", "<prefix>02", ... that no marker of `markers` has.
+std::string nextMarkerId(const std::vector<PackMarker>& markers, const std::string& prefix = "M");
+
 /// The marker `request` asks for. Throws Error(InvalidArgument) when the id is taken or the
 /// size is under kMinMarkerSizeM, when the element is not in the pack, when none of its points
 /// lies within 30 cm of `atBim`, or when the surface there is not flat over the code's square.
