@@ -16,21 +16,27 @@ void requireIndex(int index, int count, const char* what) {
                     " (the pack has " + std::to_string(count) + ")");
 }
 
+/// Throws unless `step` names workspaces among `count` (two different ones for a merge).
+void requireStep(const WorkspaceRegrouping& step, int count) {
+  const bool merge = step.kind == WorkspaceRegrouping::Kind::Merge;
+  requireIndex(step.first, count, merge ? "merge" : "split");
+  if (!merge) return;
+  requireIndex(step.second, count, "merge");
+  if (step.second == step.first)
+    throw Error(ErrorCode::InvalidArgument, {}, "a workspace cannot be merged with itself");
+}
+
 }  // namespace
 
 WorkspaceEdits withRegrouping(const WorkspaceEdits& edits, const WorkspaceRegrouping& step,
                               int count) {
-  requireIndex(step.first, count,
-               step.kind == WorkspaceRegrouping::Kind::Merge ? "merge" : "split");
+  requireStep(step, count);
   WorkspaceEdits out;
   out.regroupings = edits.regroupings;
   out.regroupings.push_back(step);
   // Where the workspace at `index` goes (-1: it is gone or renamed by the step).
   std::function<int(int)> moved;
   if (step.kind == WorkspaceRegrouping::Kind::Merge) {
-    requireIndex(step.second, count, "merge");
-    if (step.second == step.first)
-      throw Error(ErrorCode::InvalidArgument, {}, "a workspace cannot be merged with itself");
     moved = [&](int index) {
       if (index == step.second) return -1;
       return index > step.second ? index - 1 : index;
@@ -75,11 +81,8 @@ Pack regroupWorkspaces(const Pack& pack, const std::vector<WorkspaceRegrouping>&
       within.report = [&, s](const std::string& stage, double f) {
         progress.report(stage, (double(s) + f) / double(steps.size()));
       };
+    requireStep(step, count);
     if (step.kind == WorkspaceRegrouping::Kind::Merge) {
-      requireIndex(step.first, count, "merge");
-      requireIndex(step.second, count, "merge");
-      if (step.first == step.second)
-        throw Error(ErrorCode::InvalidArgument, {}, "a workspace cannot be merged with itself");
       std::vector<Vec3f> probes = out.workspaces[std::size_t(step.first)].probes;
       const std::vector<Vec3f>& more = out.workspaces[std::size_t(step.second)].probes;
       probes.insert(probes.end(), more.begin(), more.end());
@@ -91,7 +94,6 @@ Pack regroupWorkspaces(const Pack& pack, const std::vector<WorkspaceRegrouping>&
         if (m.workspace > step.second) --m.workspace;
       }
     } else {
-      requireIndex(step.first, count, "split");
       const auto parts = preparer.splitProbes(out.workspaces[std::size_t(step.first)].probes,
                                               pack.parameters, within);
       PackWorkspace second =
