@@ -24,6 +24,7 @@
 #include "desktop/sim/PvRenderer.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "engine/desktop/BoxModels.h"
+#include "engine/integration/ContentError.h"
 #include "engine/integration/LabSite.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/markers/HybridRegistration.h"
@@ -35,9 +36,7 @@ using namespace plumb;
 constexpr double kWalkM = 10.0;        ///< To the second room, as in the seed's user study.
 constexpr double kWalkSeconds = 10.0;  ///< At 1 m/s.
 
-struct Error {
-  double lateral = 0, vertical = 0;
-};
+using Error = test::ContentError;
 
 /// The VIO drift of a 10 s walk (the simulator's random walk: 2 mm/sqrt(s), 0.03 deg/sqrt(s)),
 /// applied to the world frame about where the walk began.
@@ -55,10 +54,7 @@ Eigen::Matrix4d walkDrift(std::mt19937_64& rng, const Vec3d& start) {
 /// instead of `truth`, after the walk's drift.
 Error contentError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
                    const Vec3d& standing, const Vec3d& along, const Eigen::Matrix4d& drift) {
-  const Vec3d target = standing + kWalkM * along;
-  const Vec3d placed = (drift * estimate * truth.inverse() * target.homogeneous()).head<3>();
-  const Vec3d off = placed - target;
-  return {off.head<2>().norm(), std::abs(off.z())};
+  return test::contentError(estimate, truth, standing, along, kWalkM, drift);
 }
 
 Eigen::Matrix4d someWorldFrame(std::mt19937_64& rng) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ContentError.h"
 #include "LabSite.h"
 #include "TestSupport.h"
 #include "desktop/markers/MarkerPlacement.h"
@@ -106,16 +107,6 @@ TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
   }
 }
 
-/// The error of content placed `leverM` ahead of where the headset stood (horizontal and
-/// vertical parts), with `estimate` in place of `truth`.
-std::pair<double, double> contentError(const Eigen::Matrix4d& estimate,
-                                       const Eigen::Matrix4d& truth, double leverM) {
-  const Vec3d target = truth.topRightCorner<3, 1>() + Vec3d(leverM, 0, 0);
-  const Vec3d placed = (estimate * truth.inverse() * target.homogeneous()).head<3>();
-  const Vec3d off = placed - target;
-  return {off.head<2>().norm(), std::abs(off.z())};
-}
-
 TEST(SimulateRegister, AMarkerResolvesTheSymmetricRoomAndTheGeometryCorrectsItsPitch) {
   const Model model = test::symmetricRoomModel();
   SitePreparation prep = prepareSite(model, PackParameters{});
@@ -143,10 +134,12 @@ TEST(SimulateRegister, AMarkerResolvesTheSymmetricRoomAndTheGeometryCorrectsItsP
   ASSERT_TRUE(qr.found) << qr.reason;
   const HybridPose hybrid = combineWithMarkers(prep.pack, scan, geometry, qr);
   EXPECT_EQ(hybrid.method, PoseMethod::Hybrid) << hybrid.reason;
-  const auto [qrLateral, qrVertical] =
-      contentError(qr.T_bim_from_world, sim.truth.T_bim_from_world, 10);
-  const auto [lateral, vertical] =
-      contentError(hybrid.T_bim_from_world, sim.truth.T_bim_from_world, 10);
+  // Content 10 m ahead of where the headset started.
+  const Vec3d start = sim.truth.T_bim_from_world.topRightCorner<3, 1>();
+  const auto [qrLateral, qrVertical] = test::contentError(
+      qr.T_bim_from_world, sim.truth.T_bim_from_world, start, Vec3d::UnitX(), 10);
+  const auto [lateral, vertical] = test::contentError(
+      hybrid.T_bim_from_world, sim.truth.T_bim_from_world, start, Vec3d::UnitX(), 10);
   std::printf(
       "symmetric room, 10 m ahead: QR only %.1f cm lateral, %.1f cm vertical; hybrid %.1f "
       "cm, %.1f cm (%s)\n",
