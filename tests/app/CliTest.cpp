@@ -393,7 +393,7 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
 TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   const std::string model = dir_->file("site/model.glb"), pack = dir_->file("site.plumbpack");
   const std::string clean = dir_->file("findings-clean");
-  ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack + " --room 1 --seed 4 -o " +
+  ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack + " --room 1 --seed 1 -o " +
                       clean + " -q",
                   *dir_)
                 .status,
@@ -423,7 +423,7 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
                          "\"pallet\", \"count\": 1}], \"seed\": 5}";
   const std::string session = dir_->file("findings-session");
   ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack +
-                      " --room 1 --seed 4 --deviations " + spec + " -o " + session + " -q",
+                      " --room 1 --seed 1 --deviations " + spec + " -o " + session + " -q",
                   *dir_)
                 .status,
             0);
@@ -534,7 +534,7 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
 TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
   const std::string session = dir_->file("replay-session"), pack = dir_->file("site.plumbpack");
   ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + pack +
-                      " --room 1 --seed 4 -o " + session + " -q",
+                      " --room 1 --seed 1 -o " + session + " -q",
                   *dir_)
                 .status,
             0);
