@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
+
 #include <random>
 
 #include "desktop/deviation/PointDeviation.h"
@@ -14,11 +16,24 @@
 namespace plumb {
 namespace {
 
-TEST(ClosestTriangles, AgreeWithTheEmbreeQueryPointByPoint) {
+Model labModel(int rooms) {
   SynthOptions options;
   options.kind = SynthKind::Lab;
-  options.rooms = 6;
-  const Model model = synthesizeBuilding(options).model;
+  options.rooms = rooms;
+  return synthesizeBuilding(options).model;
+}
+
+/// The point at barycentric (a, b) of triangle `t` (folded into it), `offset` along its normal.
+Vec3f pointNearTriangle(const TriangleMesh& mesh, std::size_t t, float a, float b, float offset) {
+  if (a + b > 1) a = 1 - a, b = 1 - b;
+  const Triangle& tri = mesh.triangles[t];
+  const Vec3f& p0 = mesh.vertices[tri[0]];
+  const Vec3f e1 = mesh.vertices[tri[1]] - p0, e2 = mesh.vertices[tri[2]] - p0;
+  return p0 + a * e1 + b * e2 + offset * e1.cross(e2).normalized();
+}
+
+TEST(ClosestTriangles, AgreeWithTheEmbreeQueryPointByPoint) {
+  const Model model = labModel(6);
   const RayScene scene(model.mesh);
   const TriangleMesh& mesh = model.mesh;
   std::mt19937 rng(17);
@@ -26,14 +41,10 @@ TEST(ClosestTriangles, AgreeWithTheEmbreeQueryPointByPoint) {
   std::uniform_real_distribution<float> u(0, 1), near(-0.2f, 0.2f), far(-1.5f, 1.5f);
   std::vector<Vec3f> points;
   for (int k = 0; k < 60000; ++k) {
-    const Triangle& t = mesh.triangles[pickTriangle(rng)];
-    float a = u(rng), b = u(rng);
-    if (a + b > 1) a = 1 - a, b = 1 - b;
-    const Vec3f& p0 = mesh.vertices[t[0]];
-    const Vec3f e1 = mesh.vertices[t[1]] - p0, e2 = mesh.vertices[t[2]] - p0;
-    const Vec3f n = e1.cross(e2).normalized();
+    const std::size_t t = pickTriangle(rng);
+    const float a = u(rng), b = u(rng);
     const float offset = k % 10 == 0 ? far(rng) : k % 10 == 1 ? 0.0f : near(rng);
-    points.push_back(p0 + a * e1 + b * e2 + offset * n);
+    points.push_back(pointNearTriangle(mesh, t, a, b, offset));
   }
   for (const float limit : {0.15f, 2.0f}) {
     const std::vector<ClosestPoint> cells = closestTriangles(scene, points, limit);
@@ -57,6 +68,36 @@ TEST(ClosestTriangles, AgreeWithTheEmbreeQueryPointByPoint) {
     std::printf("limit %.2f m: %zu of %zu points found, %zu on coincident faces\n", limit, found,
                 points.size(), ties);
     EXPECT_GT(found, points.size() / 2);
+  }
+}
+
+// Where two triangles are as near (a shared edge, coincident faces), the one named must not
+// depend on how the threads shared the work.
+TEST(ClosestTriangles, NameTheSameTriangleAtAnyThreadCount) {
+  const Model model = labModel(4);
+  const RayScene scene(model.mesh);
+  const TriangleMesh& mesh = model.mesh;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0, 1), offset(-0.1f, 0.1f);
+  std::vector<Vec3f> points;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int k = 0; k < 20; ++k) {
+      // On the edges as much as inside: there the nearest triangle is a tie.
+      const float a = k % 2 == 0 ? 0.0f : u(rng), b = u(rng);
+      points.push_back(pointNearTriangle(mesh, t, a, b, offset(rng)));
+    }
+  std::vector<ClosestPoint> one;
+  {
+    const tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+    one = closestTriangles(scene, points, 1.0f);
+  }
+  for (int run = 0; run < 3; ++run) {
+    const std::vector<ClosestPoint> all = closestTriangles(scene, points, 1.0f);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      ASSERT_EQ(all[i].triangle, one[i].triangle) << "point " << i << " run " << run;
+      ASSERT_EQ(all[i].distance, one[i].distance) << "point " << i;
+      ASSERT_EQ(all[i].opposedTie, one[i].opposedTie) << "point " << i;
+    }
   }
 }
 
