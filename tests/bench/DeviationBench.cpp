@@ -2,8 +2,9 @@
 // distances for 1 M points near its surfaces against CloudCompare 2.11.3's `-C2M_DIST` on the
 // same points and mesh, in the same run, with the ratios. Both timings are of the distance
 // computation alone (CloudCompare prints its own, for its approximate pass and its exact one;
-// file loading is left out of both). It checks that both did the work and agree; it never
-// asserts a timing.
+// file loading is left out of both). CloudCompare's exact pass starts from the octree of the
+// points that its approximate pass built; Plumb's time includes sorting the points into its
+// cells. It checks that both did the work and agree; it never asserts a timing.
 
 #include <unistd.h>
 
