@@ -37,6 +37,16 @@ void printTable(const std::vector<MethodSummary>& methods, const QJsonObject& al
                 v("median_r_err_deg"), v("median_ms"), v("p95_ms"), v("peak_rss_mb"),
                 plumbMs > 0 ? v("median_ms") / plumbMs : 0.0);
   }
+  const QJsonObject stages = all.value(QString::fromStdString(methods.front().name))
+                                 .toObject()
+                                 .value(QStringLiteral("median_stage_ms"))
+                                 .toObject();
+  if (!stages.isEmpty()) {
+    std::printf("%s median ms per stage:", methods.front().name.c_str());
+    for (auto it = stages.begin(); it != stages.end(); ++it)
+      std::printf(" %s %.0f", it.key().toUtf8().constData(), it.value().toDouble());
+    std::printf("\n");
+  }
 }
 
 }  // namespace

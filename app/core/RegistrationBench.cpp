@@ -124,7 +124,7 @@ std::string summaryCsv(const std::vector<MethodSummary>& methods) {
 std::string trialsCsv(const std::vector<MethodSummary>& methods) {
   std::string out =
       "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
-      "margin\n";
+      "margin,truth_rank,truth_coarse_rank\n";
   for (const MethodSummary& m : methods) {
     for (std::size_t k = 0; k < m.trials.size(); ++k) {
       const TrialOutcome& o = m.trials[k];
@@ -134,7 +134,7 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
         out += "," + QString::number(v, 'g', 8).toStdString();
       out += std::string(",") + (o.success ? "1" : "0") + "," + (o.falseConfident ? "1" : "0");
       for (double v : {o.score, o.margin}) out += "," + QString::number(v, 'g', 6).toStdString();
-      out += "\n";
+      out += "," + std::to_string(o.truthRank) + "," + std::to_string(o.truthCoarseRank) + "\n";
     }
   }
   return out;
@@ -178,12 +178,25 @@ QJsonObject MethodSummary::json() const {
                             {"r_err_deg", o.rotationErrorDeg},
                             {"ms", o.milliseconds},
                             {"truthRank", o.truthRank},
+                            {"truthCoarseRank", o.truthCoarseRank},
                             {"score", o.score},
                             {"margin", o.margin},
                             {"runnerUpKind", QString::fromStdString(o.runnerUpKind)}});
   }
+  // The median of each stage, in the order the first trial ran them.
+  QJsonObject stageMs;
+  if (!trials.empty()) {
+    for (const RegistrationStage& stage : trials.front().stages) {
+      std::vector<double> values;
+      for (const TrialOutcome& o : trials)
+        for (const RegistrationStage& s : o.stages)
+          if (s.name == stage.name) values.push_back(1000 * s.seconds);
+      stageMs.insert(QString::fromStdString(stage.name), quantile(values, 0.5));
+    }
+  }
   const double n = std::max<double>(1, double(trials.size()));
-  return QJsonObject{{"trials", double(trials.size())},
+  return QJsonObject{{"median_stage_ms", stageMs},
+                     {"trials", double(trials.size())},
                      {"success_rate", double(success) / n},
                      {"false_confident_rate", double(falseConfident) / n},
                      {"median_ms", quantile(ms, 0.5)},
@@ -243,8 +256,15 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     o.score = r.score;
     o.margin = r.margin;
     o.runnerUpKind = r.runnerUpKind;
-    for (std::size_t c = 0; c < r.candidates.size(); ++c)
-      if (r.candidates[c].workspace == sweep.workspace) o.truthRank = int(c);
+    o.stages.push_back({"features", scan.seconds});
+    o.stages.insert(o.stages.end(), r.stages.begin(), r.stages.end());
+    for (std::size_t c = 0; c < r.candidates.size(); ++c) {
+      if (r.candidates[c].workspace != sweep.workspace) continue;
+      o.truthRank = int(c);
+      o.truthCoarseRank = 0;
+      for (const RegistrationCandidate& other : r.candidates)
+        if (other.coarseFitness > r.candidates[c].coarseFitness) ++o.truthCoarseRank;
+    }
     const PoseError e = poseError(r.T_bim_from_world, simulated.truth.T_bim_from_world);
     o.translationErrorM = e.translationM;
     o.rotationErrorDeg = e.rotationDeg;

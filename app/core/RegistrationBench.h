@@ -42,8 +42,11 @@ struct TrialOutcome {
   double translationErrorM = 0;
   double rotationErrorDeg = 0;
   double milliseconds = 0;  ///< Scan features + registration (the fused scan is the input).
-  double peakRssMb = 0;     ///< A peer's process (0 for Plumb's in-process trials).
-  int truthRank = -1;       ///< Rank of the true room among the candidates (0 = first).
+  /// Plumb's stages: "features" (the scan's), then the registration's own.
+  std::vector<RegistrationStage> stages;
+  double peakRssMb = 0;      ///< A peer's process (0 for Plumb's in-process trials).
+  int truthRank = -1;        ///< Rank of the true room among the candidates (0 = first).
+  int truthCoarseRank = -1;  ///< Its rank in the coarse stage (the top ones go on).
   double score = 0, margin = 0;
   std::string runnerUpKind;
   double peerTransform[16] = {};  ///< A peer's answer (target <- levelled scan), row-major.
