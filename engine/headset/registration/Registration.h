@@ -36,9 +36,13 @@ struct RegistrationOptions {
   float inlierFactor = 1.5f;  ///< RANSAC and fitness inlier distance, x level voxel.
   std::vector<float> icpRadiusFactors = {3.0f, 3.0f, 1.2f, 0.5f};  ///< x base voxel.
   int icpIterationsPerPhase = 8;
-  double icpConvergence = 5e-4;    ///< An ICP phase stops when its update (rad + m) is smaller.
-  int icpSourcePoints = 2000;      ///< Scan points used to refine each candidate.
-  int polishSourcePoints = 10000;  ///< Base scan points of the winner's final narrow phases.
+  double icpConvergence = 5e-4;  ///< An ICP phase stops when its update (rad + m) is smaller.
+  /// Scan points used to refine each candidate, and base scan points of the winner's final
+  /// narrow phases. On 200 apartment sweeps (seeds 42 and 7) 1200 and 4000 register as often
+  /// and as accurately as 2000 and 10000 (median 0.55-0.58 cm, p95 0.93-0.97 cm) with ICP a
+  /// third shorter.
+  int icpSourcePoints = 1200;
+  int polishSourcePoints = 4000;
   int polishIterationsPerPhase = 6;
   int scoreSourcePoints = 8000;   ///< Base scan points used for fitness.
   int screenSourcePoints = 2000;  ///< Fine scan points that screen same-room alternatives.
