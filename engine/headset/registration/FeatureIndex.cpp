@@ -72,17 +72,38 @@ struct FeatureIndex::Impl {
       return segmentRows[s] + (i - segmentStart[s]) * kFpfhBins;
     }
     std::size_t kdtree_get_point_count() const { return segmentStart.back(); }
+    /// In the units the tree searches: projection steps, or descriptor bytes.
     float kdtree_get_pt(std::size_t i, std::size_t d) const {
-      return projected.empty() ? float(row(i)[d]) / kFpfhQuantaPerUnit
-                               : float(projected[i * std::size_t(dims) + d]) / kProjectedSteps;
+      return projected.empty() ? float(row(i)[d]) : float(projected[i * std::size_t(dims) + d]);
     }
     template <class Box>
     bool kdtree_get_bbox(Box&) const {
       return false;
     }
   };
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Dataset>,
-                                                   Dataset, -1, std::uint32_t>;
+  /// Squared distance to a stored row, read once per row rather than per coordinate.
+  struct Metric {
+    using ElementType = float;
+    using DistanceType = float;
+    const Dataset& data;
+    explicit Metric(const Dataset& d) : data(d) {}
+    float evalMetric(const float* a, std::uint32_t row, std::size_t size) const {
+      float sum = 0;
+      if (data.projected.empty()) {
+        const std::uint8_t* r = data.row(row);
+        for (std::size_t d = 0; d < size; ++d) sum += (a[d] - float(r[d])) * (a[d] - float(r[d]));
+      } else {
+        const std::int16_t* r = &data.projected[std::size_t(row) * std::size_t(data.dims)];
+        for (std::size_t d = 0; d < size; ++d) sum += (a[d] - float(r[d])) * (a[d] - float(r[d]));
+      }
+      return sum;
+    }
+    template <typename U, typename V>
+    float accum_dist(const U a, const V b, std::size_t) const {
+      return (a - b) * (a - b);
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<Metric, Dataset, -1, std::uint32_t>;
   Dataset dataset;
   FeatureProjection projection;
   int rerank = 8;
@@ -129,30 +150,50 @@ std::size_t FeatureIndex::size() const {
   return impl_->dataset.segmentStart.back();
 }
 
-void FeatureIndex::nearest(const float* query, std::size_t k, float epsilon,
+FeatureIndex::Query FeatureIndex::prepare(const float* descriptor) const {
+  Query q;
+  q.descriptor = descriptor;
+  const Eigen::Map<const Eigen::Matrix<float, 33, 1>> x(descriptor);
+  const int dims = impl_->projection.dimensions();
+  if (dims > 0) {
+    const Eigen::Matrix<float, 33, 1> centred = x - impl_->projection.mean;
+    for (int d = 0; d < dims; ++d)
+      q.key[std::size_t(d)] = impl_->projection.axes.row(d).dot(centred) * Impl::kProjectedSteps;
+  } else {
+    for (int b = 0; b < kFpfhBins; ++b) q.key[std::size_t(b)] = x[b] * kFpfhQuantaPerUnit;
+  }
+  return q;
+}
+
+void FeatureIndex::nearest(const Query& query, std::size_t k, float epsilon,
                            std::vector<Hit>& out) const {
   out.clear();
   if (!impl_->tree || k == 0) return;
   const bool projecting = !impl_->dataset.projected.empty();
   const std::size_t searched =
       std::min(size(), projecting ? std::max(k, std::size_t(impl_->rerank)) : k);
-  std::vector<std::uint32_t> rows(searched);
-  std::vector<float> distances(searched);
-  nanoflann::KNNResultSet<float, std::uint32_t> result(searched);
-  result.init(rows.data(), distances.data());
-  Eigen::VectorXf projected;
-  const float* key = query;
-  if (projecting) {
-    const Eigen::Matrix<float, 33, 1> x = Eigen::Map<const Eigen::Matrix<float, 33, 1>>(query);
-    projected = impl_->projection.axes * (x - impl_->projection.mean);
-    key = projected.data();
+  constexpr std::size_t kOnStack = 64;
+  std::uint32_t rowsOnStack[kOnStack];
+  float distancesOnStack[kOnStack];
+  std::vector<std::uint32_t> rowsOnHeap;
+  std::vector<float> distancesOnHeap;
+  std::uint32_t* rows = rowsOnStack;
+  float* distances = distancesOnStack;
+  if (searched > kOnStack) {
+    rowsOnHeap.resize(searched);
+    distancesOnHeap.resize(searched);
+    rows = rowsOnHeap.data();
+    distances = distancesOnHeap.data();
   }
-  impl_->tree->findNeighbors(result, key, nanoflann::SearchParams(32, epsilon, true));
-  rows.resize(result.size());
+  nanoflann::KNNResultSet<float, std::uint32_t> result(searched);
+  result.init(rows, distances);
+  impl_->tree->findNeighbors(result, query.key.data(), nanoflann::SearchParams(32, epsilon, true));
+  const std::size_t found = result.size();
   float scaledQuery[kFpfhBins];
-  for (int b = 0; b < kFpfhBins; ++b) scaledQuery[b] = query[b] * kFpfhQuantaPerUnit;
+  for (int b = 0; b < kFpfhBins; ++b) scaledQuery[b] = query.descriptor[b] * kFpfhQuantaPerUnit;
   const Impl::Dataset& data = impl_->dataset;
-  for (std::uint32_t row : rows) {
+  for (std::size_t h = 0; h < found; ++h) {
+    const std::uint32_t row = rows[h];
     float d2 = 0;
     const std::uint8_t* r = data.row(row);
     for (int b = 0; b < kFpfhBins; ++b) {

@@ -5,6 +5,7 @@
 // strongly correlated (each 11-bin part sums to 100), so the index searches a projection onto
 // their leading principal axes and re-ranks the few best candidates by the full 33-bin distance.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -42,10 +43,21 @@ class FeatureIndex {
     std::uint32_t index;    ///< Row in that array.
     float squaredDistance;  ///< Full 33-bin distance, FPFH units.
   };
-  /// The `k` nearest descriptors to `query` (33 floats, FPFH units), nearest first. With a
-  /// projection they are the nearest among the max(k, rerank) nearest in the projected space.
-  /// `epsilon` > 0 allows an approximate tree search.
-  void nearest(const float* query, std::size_t k, float epsilon, std::vector<Hit>& out) const;
+  /// A descriptor (33 floats, FPFH units) with its search key: projected once, it serves every
+  /// index built with the same projection (a pack's workspaces share one).
+  struct Query {
+    const float* descriptor = nullptr;  ///< Must outlive the query.
+    std::array<float, 33> key{};
+  };
+  Query prepare(const float* descriptor) const;
+
+  /// The `k` nearest descriptors to `query`, nearest first. With a projection they are the
+  /// nearest among the max(k, rerank) nearest in the projected space. `epsilon` > 0 allows an
+  /// approximate tree search.
+  void nearest(const Query& query, std::size_t k, float epsilon, std::vector<Hit>& out) const;
+  void nearest(const float* descriptor, std::size_t k, float epsilon, std::vector<Hit>& out) const {
+    nearest(prepare(descriptor), k, epsilon, out);
+  }
   std::size_t size() const;
 
  private:

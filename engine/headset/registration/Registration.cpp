@@ -196,16 +196,31 @@ RegistrationModel::~RegistrationModel() = default;
 
 namespace {
 
-/// Correspondences of `sources` (scan rows) to their nearest descriptor in one workspace.
-std::vector<Correspondence> matchInto(const FeatureCloud& scan,
-                                      const std::vector<std::uint32_t>& sources,
-                                      const FeatureIndex& index, const RegistrationOptions& o) {
+/// Scan descriptors ready to search every workspace's index of one level (they share one
+/// projection): the rows `sources` of `scan`.
+struct ScanQueries {
+  std::vector<std::uint32_t> sources;
+  std::vector<FeatureIndex::Query> queries;
+};
+ScanQueries prepareQueries(const FeatureCloud& scan, std::vector<std::uint32_t> sources,
+                           const FeatureIndex& anyIndex) {
+  ScanQueries out;
+  out.sources = std::move(sources);
+  out.queries.reserve(out.sources.size());
+  for (std::uint32_t s : out.sources)
+    out.queries.push_back(anyIndex.prepare(&scan.fpfh[std::size_t(s) * kFpfhBins]));
+  return out;
+}
+
+/// Correspondences of the scan rows to their nearest descriptor in one workspace.
+std::vector<Correspondence> matchInto(const ScanQueries& scan, const FeatureIndex& index,
+                                      const RegistrationOptions& o) {
   std::vector<Correspondence> out;
-  out.reserve(sources.size());
+  out.reserve(scan.sources.size());
   std::vector<FeatureIndex::Hit> hits;
-  for (std::uint32_t s : sources) {
-    index.nearest(&scan.fpfh[std::size_t(s) * kFpfhBins], 1, o.featureSearchEpsilon, hits);
-    if (!hits.empty()) out.push_back({s, hits.front().index});
+  for (std::size_t i = 0; i < scan.sources.size(); ++i) {
+    index.nearest(scan.queries[i], 1, o.featureSearchEpsilon, hits);
+    if (!hits.empty()) out.push_back({scan.sources[i], hits.front().index});
   }
   return out;
 }
@@ -291,18 +306,28 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   }
   // The sweep centre (the headset's first position) in the levelled scan frame.
   const Vec3f scanCentre = transformPoint(levelFromWorld(), Vec3f::Zero());
+  // Each scan descriptor is projected once for every workspace's index.
+  const FeatureIndex& anyFineIndex = *workspaces_.front()->fineIndex;
+  const ScanQueries fineQueries = prepareQueries(scan.fine, fineSources, anyFineIndex);
+  const ScanQueries keypointQueries = o.coarseStage && o.coarseFromFineFeatures
+                                          ? prepareQueries(scan.fine, coarseKeypoints, anyFineIndex)
+                                          : ScanQueries{};
+  const ScanQueries coarseQueries =
+      usesCoarseDescriptors(o)
+          ? prepareQueries(scan.coarse, coarseSources, *workspaces_.front()->coarseIndex)
+          : ScanQueries{};
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
       const Workspace& ws = *workspaces_[w];
       const float coarseDistance = o.inlierFactor * ws.coarse->voxelM;
       if (o.coarseFromFineFeatures) {
-        coarse[w] = runStage(scan.fine, matchInto(scan.fine, coarseKeypoints, *ws.fineIndex, o),
-                             *ws.fine, scan.coarse.points, *ws.coarseGrid, coarseDistance,
-                             o.coarseIterations, o, o.seed + 2 * w);
+        coarse[w] = runStage(scan.fine, matchInto(keypointQueries, *ws.fineIndex, o), *ws.fine,
+                             scan.coarse.points, *ws.coarseGrid, coarseDistance, o.coarseIterations,
+                             o, o.seed + 2 * w);
       } else {
-        coarse[w] = runStage(scan.coarse, matchInto(scan.coarse, coarseSources, *ws.coarseIndex, o),
-                             *ws.coarse, scan.coarse.points, *ws.coarseGrid, coarseDistance,
-                             o.coarseIterations, o, o.seed + 2 * w);
+        coarse[w] = runStage(scan.coarse, matchInto(coarseQueries, *ws.coarseIndex, o), *ws.coarse,
+                             scan.coarse.points, *ws.coarseGrid, coarseDistance, o.coarseIterations,
+                             o, o.seed + 2 * w);
       }
     });
     for (std::size_t w = 0; w < count; ++w) candidates[w] = {int(w), coarse[w].fitness, -1};
@@ -330,9 +355,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   tbb::parallel_for(std::size_t(0), toFine.size(), [&](std::size_t k) {
     const std::size_t w = toFine[k];
     const Workspace& ws = *workspaces_[w];
-    fine[w] = runStage(scan.fine, matchInto(scan.fine, fineSources, *ws.fineIndex, o), *ws.fine,
-                       scan.fine.points, *ws.fineGrid, fineDistance, o.fineIterations, o,
-                       o.seed + 2 * w + 1);
+    fine[w] =
+        runStage(scan.fine, matchInto(fineQueries, *ws.fineIndex, o), *ws.fine, scan.fine.points,
+                 *ws.fineGrid, fineDistance, o.fineIterations, o, o.seed + 2 * w + 1);
     RegistrationCandidate& c = candidates[w];
     c.fineFitness = fine[w].fitness;
     std::tie(c.fineCoverage, c.fineScore) =
