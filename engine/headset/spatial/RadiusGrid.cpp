@@ -1,6 +1,7 @@
 #include "headset/spatial/RadiusGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "headset/common/Error.h"
@@ -13,9 +14,33 @@ RadiusGrid::RadiusGrid(const std::vector<Vec3f>& points, float cellSizeM)
     throw Error(ErrorCode::InvalidArgument, {}, "grid cell size must be > 0");
   const std::size_t n = points.size();
   std::vector<std::uint64_t> keys(n);
+  std::vector<std::array<int, 3>> cellOf(n);
+  int low[3] = {0, 0, 0}, high[3] = {-1, -1, -1};
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3f c = points[i] * inverseCell_;
-    keys[i] = keyOf(int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z())));
+    cellOf[i] = {int(std::floor(c.x())), int(std::floor(c.y())), int(std::floor(c.z()))};
+    keys[i] = keyOf(cellOf[i][0], cellOf[i][1], cellOf[i][2]);
+    for (int a = 0; a < 3; ++a) {
+      low[a] = i == 0 ? cellOf[i][a] : std::min(low[a], cellOf[i][a]);
+      high[a] = i == 0 ? cellOf[i][a] : std::max(high[a], cellOf[i][a]);
+    }
+  }
+  // The bitmap is kept while it is small beside the points themselves (at most 2 MB).
+  constexpr double kMaxBitmapCells = double(1 << 24);
+  double boxCells = n > 0 ? 1.0 : 0.0;
+  for (int a = 0; a < 3; ++a) boxCells *= double(high[a] - low[a] + 1);
+  if (n > 0 && boxCells <= kMaxBitmapCells) {
+    for (int a = 0; a < 3; ++a) {
+      low_[a] = low[a];
+      extent_[a] = std::uint32_t(high[a] - low[a] + 1);
+    }
+    occupied_.assign((std::size_t(boxCells) + 63) / 64, 0);
+    for (const std::array<int, 3>& c : cellOf) {
+      const std::size_t bit =
+          (std::size_t(c[2] - low[2]) * extent_[1] + std::size_t(c[1] - low[1])) * extent_[0] +
+          std::size_t(c[0] - low[0]);
+      occupied_[bit >> 6] |= std::uint64_t(1) << (bit & 63);
+    }
   }
   order_.resize(n);
   for (std::size_t i = 0; i < n; ++i) order_[i] = std::uint32_t(i);

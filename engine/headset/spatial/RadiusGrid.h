@@ -2,8 +2,10 @@
 // Fixed-radius neighbour search over a static point set, on a hashed uniform grid.
 //
 // Points are bucketed into cubic cells of `cellSizeM`; a query visits the cells that the query
-// ball touches. For the fixed-radius queries of normals and FPFH on surface clouds (radius close
-// to the cell size), this is faster than a k-d tree and keeps every bucket contiguous in memory.
+// ball touches. A bitmap of the occupied cells over the points' bounding box (when it is small
+// enough) answers for empty cells without a hash probe: most cells a miss visits are empty. For the
+// fixed-radius queries of normals and FPFH on surface clouds (radius close to the cell size), this
+// is faster than a k-d tree and keeps every bucket contiguous in memory.
 
 #include <cmath>
 #include <cstdint>
@@ -48,6 +50,8 @@ class RadiusGrid {
 
   std::uint64_t keyOf(int ix, int iy, int iz) const;
   const Slot* find(std::uint64_t key) const;
+  /// The cell's points, or nullptr when it has none.
+  const Slot* cell(int ix, int iy, int iz) const;
 
   const std::vector<Vec3f>& points_;
   float cellSize_;
@@ -56,7 +60,21 @@ class RadiusGrid {
   std::vector<Vec3f> sorted_;         ///< points_[order_[i]], for locality.
   std::vector<Slot> slots_;           ///< Open-addressing table, size a power of two.
   std::uint64_t mask_ = 0;
+  int low_[3] = {0, 0, 0};               ///< First cell of the bitmap's box.
+  std::uint32_t extent_[3] = {0, 0, 0};  ///< Cells along each axis of the box.
+  std::vector<std::uint64_t> occupied_;  ///< One bit per cell of the box; empty: not kept.
 };
+
+inline const RadiusGrid::Slot* RadiusGrid::cell(int ix, int iy, int iz) const {
+  if (!occupied_.empty()) {
+    const std::uint32_t x = std::uint32_t(ix - low_[0]), y = std::uint32_t(iy - low_[1]),
+                        z = std::uint32_t(iz - low_[2]);
+    if (x >= extent_[0] || y >= extent_[1] || z >= extent_[2]) return nullptr;
+    const std::size_t bit = (std::size_t(z) * extent_[1] + y) * extent_[0] + x;
+    if (!(occupied_[bit >> 6] >> (bit & 63) & 1)) return nullptr;
+  }
+  return find(keyOf(ix, iy, iz));
+}
 
 inline std::uint64_t RadiusGrid::keyOf(int ix, int iy, int iz) const {
   constexpr std::int64_t kBias = 1 << 20;
@@ -85,7 +103,7 @@ void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit)
   for (int ix = x0; ix <= x1; ++ix) {
     for (int iy = y0; iy <= y1; ++iy) {
       for (int iz = z0; iz <= z1; ++iz) {
-        const Slot* slot = find(keyOf(ix, iy, iz));
+        const Slot* slot = cell(ix, iy, iz);
         if (slot == nullptr) continue;
         for (std::uint32_t i = slot->begin; i < slot->end; ++i) {
           const float d2 = (sorted_[i] - query).squaredNorm();
@@ -99,7 +117,7 @@ void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit)
 inline bool RadiusGrid::anyWithin(const Vec3f& query, float radiusM) const {
   const float r2 = radiusM * radiusM;
   const auto cellHas = [&](int ix, int iy, int iz) {
-    const Slot* slot = find(keyOf(ix, iy, iz));
+    const Slot* slot = cell(ix, iy, iz);
     if (slot == nullptr) return false;
     for (std::uint32_t i = slot->begin; i < slot->end; ++i)
       if ((sorted_[i] - query).squaredNorm() <= r2) return true;

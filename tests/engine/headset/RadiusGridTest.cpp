@@ -75,3 +75,37 @@ TEST(RadiusGrid, AnyWithinAgreesWithBruteForce) {
 
 }  // namespace
 }  // namespace plumb
+
+namespace plumb {
+namespace {
+
+// Points spread over a box too large for the occupied-cell bitmap are answered through the
+// hash alone, as exactly as a compact set is with the bitmap.
+TEST(RadiusGrid, AnswersExactlyWhereTheBoxIsTooLargeForTheBitmap) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+  std::vector<Vec3f> points;
+  for (const Vec3f centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90)})
+    for (int i = 0; i < 1500; ++i) points.push_back(centre + Vec3f(u(rng), u(rng), u(rng)));
+  const RadiusGrid grid(points, 0.05f);  // (300 m / 5 cm)^3 cells in the box
+  std::vector<Neighbor> found;
+  for (const Vec3f centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90), Vec3f(75, -60, 45)}) {
+    for (int q = 0; q < 300; ++q) {
+      const Vec3f query = centre + 1.2f * Vec3f(u(rng), u(rng), u(rng));
+      for (float radius : {0.03f, 0.1f}) {
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t i = 0; i < points.size(); ++i)
+          if ((points[i] - query).squaredNorm() <= radius * radius) expected.push_back(i);
+        EXPECT_EQ(grid.anyWithin(query, radius), !expected.empty());
+        grid.search(query, radius, 0, found);
+        std::vector<std::uint32_t> got;
+        for (const Neighbor& nb : found) got.push_back(nb.index);
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, expected) << "radius " << radius;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace plumb
