@@ -25,7 +25,7 @@ RadiusGrid::RadiusGrid(const std::vector<Vec3f>& points, float cellSizeM)
       high[a] = i == 0 ? cellOf[i][a] : std::max(high[a], cellOf[i][a]);
     }
   }
-  // The bitmap is kept while it is small beside the points themselves (at most 2 MB).
+  // The bitmap is kept up to 2^24 cells (2 MB).
   constexpr double kMaxBitmapCells = double(1 << 24);
   double boxCells = n > 0 ? 1.0 : 0.0;
   for (int a = 0; a < 3; ++a) boxCells *= double(high[a] - low[a] + 1);
@@ -36,9 +36,7 @@ RadiusGrid::RadiusGrid(const std::vector<Vec3f>& points, float cellSizeM)
     }
     occupied_.assign((std::size_t(boxCells) + 63) / 64, 0);
     for (const std::array<int, 3>& c : cellOf) {
-      const std::size_t bit =
-          (std::size_t(c[2] - low[2]) * extent_[1] + std::size_t(c[1] - low[1])) * extent_[0] +
-          std::size_t(c[0] - low[0]);
+      const std::size_t bit = bitOf(c[0], c[1], c[2]);
       occupied_[bit >> 6] |= std::uint64_t(1) << (bit & 63);
     }
   }

@@ -52,6 +52,9 @@ class RadiusGrid {
   const Slot* find(std::uint64_t key) const;
   /// The cell's points, or nullptr when it has none.
   const Slot* cell(int ix, int iy, int iz) const;
+  /// The cell's bit in the bitmap, or kOutside when the cell lies outside its box.
+  std::size_t bitOf(int ix, int iy, int iz) const;
+  static constexpr std::size_t kOutside = ~std::size_t(0);
 
   const std::vector<Vec3f>& points_;
   float cellSize_;
@@ -65,13 +68,17 @@ class RadiusGrid {
   std::vector<std::uint64_t> occupied_;  ///< One bit per cell of the box; empty: not kept.
 };
 
+inline std::size_t RadiusGrid::bitOf(int ix, int iy, int iz) const {
+  const std::uint32_t x = std::uint32_t(ix - low_[0]), y = std::uint32_t(iy - low_[1]),
+                      z = std::uint32_t(iz - low_[2]);
+  if (x >= extent_[0] || y >= extent_[1] || z >= extent_[2]) return kOutside;
+  return (std::size_t(z) * extent_[1] + y) * extent_[0] + x;
+}
+
 inline const RadiusGrid::Slot* RadiusGrid::cell(int ix, int iy, int iz) const {
   if (!occupied_.empty()) {
-    const std::uint32_t x = std::uint32_t(ix - low_[0]), y = std::uint32_t(iy - low_[1]),
-                        z = std::uint32_t(iz - low_[2]);
-    if (x >= extent_[0] || y >= extent_[1] || z >= extent_[2]) return nullptr;
-    const std::size_t bit = (std::size_t(z) * extent_[1] + y) * extent_[0] + x;
-    if (!(occupied_[bit >> 6] >> (bit & 63) & 1)) return nullptr;
+    const std::size_t bit = bitOf(ix, iy, iz);
+    if (bit == kOutside || !(occupied_[bit >> 6] >> (bit & 63) & 1)) return nullptr;
   }
   return find(keyOf(ix, iy, iz));
 }

@@ -78,10 +78,10 @@ TEST(RadiusGrid, AnswersExactlyWhereTheBoxIsTooLargeForTheBitmap) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<float> u(-0.5f, 0.5f);
   std::vector<Vec3f> points;
-  for (const Vec3f centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90)})
+  for (const Vec3f& centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90)})
     for (int i = 0; i < 1500; ++i) points.push_back(centre + Vec3f(u(rng), u(rng), u(rng)));
   const RadiusGrid grid(points, 0.05f);  // (300 m / 5 cm)^3 cells in the box
-  for (const Vec3f centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90), Vec3f(75, -60, 45)}) {
+  for (const Vec3f& centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90), Vec3f(75, -60, 45)}) {
     for (int q = 0; q < 300; ++q) {
       const Vec3f query = centre + 1.2f * Vec3f(u(rng), u(rng), u(rng));
       for (float radius : {0.03f, 0.1f}) {
