@@ -88,14 +88,14 @@ struct FeatureIndex::Impl {
     const Dataset& data;
     explicit Metric(const Dataset& d) : data(d) {}
     float evalMetric(const float* a, std::uint32_t row, std::size_t size) const {
+      return data.projected.empty()
+                 ? squaredTo(a, data.row(row), size)
+                 : squaredTo(a, &data.projected[std::size_t(row) * std::size_t(data.dims)], size);
+    }
+    template <class Stored>
+    static float squaredTo(const float* a, const Stored* r, std::size_t size) {
       float sum = 0;
-      if (data.projected.empty()) {
-        const std::uint8_t* r = data.row(row);
-        for (std::size_t d = 0; d < size; ++d) sum += (a[d] - float(r[d])) * (a[d] - float(r[d]));
-      } else {
-        const std::int16_t* r = &data.projected[std::size_t(row) * std::size_t(data.dims)];
-        for (std::size_t d = 0; d < size; ++d) sum += (a[d] - float(r[d])) * (a[d] - float(r[d]));
-      }
+      for (std::size_t d = 0; d < size; ++d) sum += (a[d] - float(r[d])) * (a[d] - float(r[d]));
       return sum;
     }
     template <typename U, typename V>
