@@ -212,6 +212,16 @@ ScanQueries prepareQueries(const FeatureCloud& scan, std::vector<std::uint32_t> 
   return out;
 }
 
+/// The queries at `positions` of `all`.
+ScanQueries selectQueries(const ScanQueries& all, const std::vector<std::uint32_t>& positions) {
+  ScanQueries out;
+  for (std::uint32_t k : positions) {
+    out.sources.push_back(all.sources[k]);
+    out.queries.push_back(all.queries[k]);
+  }
+  return out;
+}
+
 /// Correspondences of the scan rows to their nearest descriptor in one workspace.
 std::vector<Correspondence> matchInto(const ScanQueries& scan, const FeatureIndex& index,
                                       const RegistrationOptions& o) {
@@ -278,13 +288,12 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const std::vector<std::uint32_t> fineSources = correspondenceSources(scan.fine, o);
   // Coarse keypoints: the fine edge points thinned to one per coarse voxel, described with the
   // fine features (the coarse-level descriptors of a partial scan, 1.5 m wide, do not match the
-  // whole room's).
+  // whole room's). Positions in fineSources.
   std::vector<std::uint32_t> coarseKeypoints;
   {
     std::vector<Vec3f> points;
     for (std::uint32_t i : fineSources) points.push_back(scan.fine.points[i]);
-    for (std::uint32_t k : voxelDecimate(points, scan.coarse.voxelM))
-      coarseKeypoints.push_back(fineSources[k]);
+    coarseKeypoints = voxelDecimate(points, scan.coarse.voxelM);
     const std::size_t cap = std::size_t(std::max(16, o.coarseKeypoints));
     if (coarseKeypoints.size() > cap) {
       std::vector<std::uint32_t> kept;
@@ -310,7 +319,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const FeatureIndex& anyFineIndex = *workspaces_.front()->fineIndex;
   const ScanQueries fineQueries = prepareQueries(scan.fine, fineSources, anyFineIndex);
   const ScanQueries keypointQueries = o.coarseStage && o.coarseFromFineFeatures
-                                          ? prepareQueries(scan.fine, coarseKeypoints, anyFineIndex)
+                                          ? selectQueries(fineQueries, coarseKeypoints)
                                           : ScanQueries{};
   const ScanQueries coarseQueries =
       usesCoarseDescriptors(o)
