@@ -183,7 +183,7 @@ QJsonObject MethodSummary::json() const {
                             {"margin", o.margin},
                             {"runnerUpKind", QString::fromStdString(o.runnerUpKind)}});
   }
-  // The median of each stage, in the order the first trial ran them.
+  // The median of each stage the first trial ran (QJsonObject keeps them by name).
   QJsonObject stageMs;
   if (!trials.empty()) {
     for (const RegistrationStage& stage : trials.front().stages) {

@@ -487,6 +487,7 @@ std::vector<PointDeviation> pointDeviations(const RayScene& scene,
                 });
   return out;
 }
+
 std::vector<ElementDeviation> elementDeviations(const std::vector<PointDeviation>& deviations,
                                                 std::size_t elementCount) {
   std::vector<std::vector<double>> absolute(elementCount);
