@@ -7,6 +7,8 @@
 #include <cmath>
 #include <random>
 
+#include "headset/registration/Scoring.h"
+
 namespace plumb {
 namespace {
 
@@ -20,11 +22,6 @@ float wrapAngle(float a) {
   while (a > kPi) a -= 2 * kPi;
   while (a < -kPi) a += 2 * kPi;
   return a;
-}
-
-bool distinct(const YawPose& a, const YawPose& b, const RansacOptions& o) {
-  return (a.translation - b.translation).norm() > o.distinctTranslationM ||
-         std::fabs(wrapAngle(a.yawRad - b.yawRad)) > o.distinctYawRad;
 }
 
 /// Keeps the best `kKeep` hypotheses, best first, ties by insertion order.
@@ -48,6 +45,11 @@ int yawBin(float yaw) {
 }
 
 }  // namespace
+
+bool distinctPoses(const YawPose& a, const YawPose& b, const RansacOptions& o) {
+  return (a.translation - b.translation).norm() > o.distinctTranslationM ||
+         std::fabs(wrapAngle(a.yawRad - b.yawRad)) > o.distinctYawRad;
+}
 
 Eigen::Matrix4f YawPose::matrix() const {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -148,11 +150,12 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
   if (all.empty()) return result;
   result.best = all.front();
   for (std::size_t k = 1; k < all.size(); ++k) {
-    if (distinct(all[k].pose, result.best.pose, options)) {
+    if (distinctPoses(all[k].pose, result.best.pose, options)) {
       result.runnerUp = all[k];
       break;
     }
   }
+  result.ranked = std::move(all);
   return result;
 }
 
@@ -185,6 +188,44 @@ YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints,
   const Vec3f msf = ms.cast<float>();
   out.translation =
       mt.cast<float>() - Vec3f(c * msf.x() - s * msf.y(), s * msf.x() + c * msf.y(), msf.z());
+  return out;
+}
+
+VerifiedPoses verifyHypotheses(const RansacResult& result, const std::vector<Vec3f>& sourcePoints,
+                               const std::vector<Vec3f>& targetPoints,
+                               const std::vector<Correspondence>& correspondences,
+                               const std::vector<Vec3f>& verifyPoints, const RadiusGrid& modelGrid,
+                               float distanceM, int count, const RansacOptions& options) {
+  VerifiedPoses out;
+  if (result.ranked.empty()) return out;
+  RansacOptions near = options;  // hypotheses closer than this refine to the same pose
+  near.distinctTranslationM = options.inlierDistanceM;
+  near.distinctYawRad = 0.05f;
+  std::vector<YawPose> tried;
+  std::size_t bestCount = 0;
+  for (const RansacHypothesis& h : result.ranked) {
+    if (int(tried.size()) >= std::max(1, count)) break;
+    bool seen = false;
+    for (const YawPose& t : tried) seen = seen || !distinctPoses(t, h.pose, near);
+    if (seen) continue;
+    tried.push_back(h.pose);
+    const YawPose pose =
+        refineYawPose(sourcePoints, targetPoints, correspondences, h.pose, options.inlierDistanceM);
+    // Counted only as far as it can still beat the best so far.
+    const std::size_t inliers =
+        countWithinBeating(verifyPoints, pose.matrix(), modelGrid, distanceM, bestCount);
+    if (tried.size() == 1 || inliers > bestCount) {
+      out.best = pose;
+      bestCount = inliers;
+    }
+  }
+  if (distinctPoses(out.best, result.best.pose, options)) {
+    out.runnerUp = result.best.pose;
+    out.hasRunnerUp = true;
+  } else if (result.runnerUp.inliers > 0) {
+    out.runnerUp = result.runnerUp.pose;
+    out.hasRunnerUp = true;
+  }
   return out;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "headset/geometry/PointCloud.h"
+#include "headset/spatial/RadiusGrid.h"
 
 namespace plumb {
 
@@ -54,6 +55,8 @@ struct RansacResult {
   /// slide along a featureless corridor); inliers 0 when none was found.
   RansacHypothesis runnerUp;
   std::uint64_t hypothesesScored = 0;  ///< Samples that passed the checks.
+  /// Every hypothesis kept (the best per block and per yaw bin), most inliers first.
+  std::vector<RansacHypothesis> ranked;
 };
 
 /// `source`/`target` points and normals are in the levelled scan frame and the model frame.
@@ -63,6 +66,27 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
                        const std::vector<Vec3f>& targetNormals,
                        const std::vector<Correspondence>& correspondences,
                        const RansacOptions& options);
+
+/// True when the poses differ by more than options.distinctTranslationM or distinctYawRad.
+bool distinctPoses(const YawPose& a, const YawPose& b, const RansacOptions& options);
+
+struct VerifiedPoses {
+  YawPose best;
+  YawPose runnerUp;  ///< Distinct from best (distinctPoses), when hasRunnerUp.
+  bool hasRunnerUp = false;
+};
+
+/// RANSAC's `count` leading hypotheses (result.ranked, near-duplicates skipped), each refined
+/// by refineYawPose, judged by how many of `verifyPoints` (scan points) they lay within
+/// `distanceM` of a model point in `modelGrid`: the cloud's fitness, Open3D's criterion. Where
+/// few correspondences are right, a wrong pose can gather as many consistent ones by chance,
+/// but it does not lay the scan on the model. The runner-up is RANSAC's own: its best when
+/// that lost, otherwise its best distinct pose.
+VerifiedPoses verifyHypotheses(const RansacResult& result, const std::vector<Vec3f>& sourcePoints,
+                               const std::vector<Vec3f>& targetPoints,
+                               const std::vector<Correspondence>& correspondences,
+                               const std::vector<Vec3f>& verifyPoints, const RadiusGrid& modelGrid,
+                               float distanceM, int count, const RansacOptions& options);
 
 /// Least-squares yaw pose of the correspondences consistent with `pose` (within `distanceM`).
 YawPose refineYawPose(const std::vector<Vec3f>& sourcePoints,

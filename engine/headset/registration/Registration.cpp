@@ -30,7 +30,8 @@ double secondsSince(Clock::time_point start) {
 struct StagePose {
   RansacResult ransac;
   YawPose best;
-  YawPose runnerUp;
+  YawPose runnerUp;  ///< Another pose in the same workspace, when hasRunnerUp.
+  bool hasRunnerUp = false;
   double fitness = 0;
 };
 
@@ -235,11 +236,13 @@ std::vector<Correspondence> matchInto(const ScanQueries& scan, const FeatureInde
   return out;
 }
 
-/// One RANSAC stage of one workspace: RANSAC on its correspondences, refinement, fitness.
-/// `fitnessPoints` (scan points) are scored against `grid` within `fitnessDistanceM`.
+/// One RANSAC stage of one workspace: RANSAC on its correspondences, its `verified` leading
+/// hypotheses judged on `verifyPoints`, and the winner's fitness: the share of `fitnessPoints`
+/// (scan points) with a point of `grid` within `fitnessDistanceM`.
 StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& matches,
                    const PackLevel& level, const std::vector<Vec3f>& fitnessPoints,
-                   const RadiusGrid& grid, float fitnessDistanceM, int iterations,
+                   const std::vector<Vec3f>& verifyPoints, const RadiusGrid& grid,
+                   float fitnessDistanceM, int iterations, int verified,
                    const RegistrationOptions& o, std::uint64_t seed) {
   StagePose out;
   if (level.points.empty() || matches.size() < 2) return out;
@@ -249,9 +252,12 @@ StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& 
   ro.seed = seed;
   out.ransac = ransacYaw(scan.points, scan.normals, level.points, level.normals, matches, ro);
   if (out.ransac.best.inliers == 0) return out;
-  out.best =
-      refineYawPose(scan.points, level.points, matches, out.ransac.best.pose, ro.inlierDistanceM);
-  out.runnerUp = out.ransac.runnerUp.pose;
+  const VerifiedPoses verifiedPoses =
+      verifyHypotheses(out.ransac, scan.points, level.points, matches, verifyPoints, grid,
+                       fitnessDistanceM, verified, ro);
+  out.best = verifiedPoses.best;
+  out.runnerUp = verifiedPoses.runnerUp;
+  out.hasRunnerUp = verifiedPoses.hasRunnerUp;
   out.fitness = shareWithin(fitnessPoints, out.best.matrix(), grid, fitnessDistanceM);
   return out;
 }
@@ -325,18 +331,20 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
       usesCoarseDescriptors(o)
           ? prepareQueries(scan.coarse, coarseSources, *workspaces_.front()->coarseIndex)
           : ScanQueries{};
+  const std::vector<Vec3f> coarseVerify = stridedSubset(scan.coarse.points, o.verifyPoints);
+  const std::vector<Vec3f> fineVerify = stridedSubset(scan.fine.points, o.verifyPoints);
   if (o.coarseStage) {
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
       const Workspace& ws = *workspaces_[w];
       const float coarseDistance = o.inlierFactor * ws.coarse->voxelM;
       if (o.coarseFromFineFeatures) {
         coarse[w] = runStage(scan.fine, matchInto(keypointQueries, *ws.fineIndex, o), *ws.fine,
-                             scan.coarse.points, *ws.coarseGrid, coarseDistance, o.coarseIterations,
-                             o, o.seed + 2 * w);
+                             scan.coarse.points, coarseVerify, *ws.coarseGrid, coarseDistance,
+                             o.coarseIterations, o.coarseVerified, o, o.seed + 2 * w);
       } else {
         coarse[w] = runStage(scan.coarse, matchInto(coarseQueries, *ws.coarseIndex, o), *ws.coarse,
-                             scan.coarse.points, *ws.coarseGrid, coarseDistance, o.coarseIterations,
-                             o, o.seed + 2 * w);
+                             scan.coarse.points, coarseVerify, *ws.coarseGrid, coarseDistance,
+                             o.coarseIterations, o.coarseVerified, o, o.seed + 2 * w);
       }
     });
     for (std::size_t w = 0; w < count; ++w) candidates[w] = {int(w), coarse[w].fitness, -1};
@@ -364,9 +372,9 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   tbb::parallel_for(std::size_t(0), toFine.size(), [&](std::size_t k) {
     const std::size_t w = toFine[k];
     const Workspace& ws = *workspaces_[w];
-    fine[w] =
-        runStage(scan.fine, matchInto(fineQueries, *ws.fineIndex, o), *ws.fine, scan.fine.points,
-                 *ws.fineGrid, fineDistance, o.fineIterations, o, o.seed + 2 * w + 1);
+    fine[w] = runStage(scan.fine, matchInto(fineQueries, *ws.fineIndex, o), *ws.fine,
+                       scan.fine.points, fineVerify, *ws.fineGrid, fineDistance, o.fineIterations,
+                       o.fineVerified, o, o.seed + 2 * w + 1);
     RegistrationCandidate& c = candidates[w];
     c.fineFitness = fine[w].fitness;
     std::tie(c.fineCoverage, c.fineScore) =
@@ -476,7 +484,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   };
   std::vector<Alternative> alternatives;
   const StagePose& winner = fine[std::size_t(leader.workspace)];
-  if (winner.ransac.runnerUp.inliers > 0) alternatives.push_back({winner.runnerUp, true});
+  if (winner.hasRunnerUp) alternatives.push_back({winner.runnerUp, true});
   {
     const PackWorkspace& room = pack_.workspaces[std::size_t(leader.workspace)];
     const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
@@ -487,7 +495,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     // Turned about the room's centre: the leader, and RANSAC's other pose (which may prove the
     // better one once refined, and then its turns are the ones that could tie with it).
     std::vector<Eigen::Matrix4f> turnedFrom = {leader.pose};
-    if (winner.ransac.runnerUp.inliers > 0) turnedFrom.push_back(winner.runnerUp.matrix());
+    if (winner.hasRunnerUp) turnedFrom.push_back(winner.runnerUp.matrix());
     for (const Eigen::Matrix4f& from : turnedFrom) {
       for (int quarter = 1; quarter <= 3; ++quarter) {
         if (quarter != 2 && !squarish) continue;

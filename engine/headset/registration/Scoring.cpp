@@ -22,6 +22,17 @@ double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose
   return double(inliers) / double(points.size());
 }
 
+std::size_t countWithinBeating(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                               const RadiusGrid& grid, float distanceM, std::size_t beat) {
+  std::size_t inliers = 0;
+  const std::size_t n = points.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    inliers += grid.anyWithin(transformPoint(pose, points[k]), distanceM) ? 1 : 0;
+    if ((k & 31) == 31 && inliers + (n - k - 1) <= beat) return inliers;
+  }
+  return inliers;
+}
+
 Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
                   const RadiusGrid& grid, float distanceM, float tightDistanceM) {
   Fitness out;

@@ -21,6 +21,12 @@ Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p);
 double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
                    const RadiusGrid& grid, float distanceM);
 
+/// How many of `points` (moved by `pose`) have a grid point within `distanceM`, when that is
+/// more than `beat`; otherwise some count <= `beat` (the count stops as soon as the remaining
+/// points cannot pass `beat`).
+std::size_t countWithinBeating(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                               const RadiusGrid& grid, float distanceM, std::size_t beat);
+
 struct Fitness {
   double share = 0;       ///< Of the points with a grid point within the distance.
   double rmse = 0;        ///< RMS distance of those to their nearest grid point, metres.

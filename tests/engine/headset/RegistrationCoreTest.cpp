@@ -1,5 +1,6 @@
 // RANSAC and ICP on a synthetic room cloud with a known pose: recovery, convergence from low,
-// medium and high initial errors, and the same result at any thread count.
+// medium and high initial errors, the same result at any thread count, and hypotheses judged
+// by the cloud's fitness rather than by their count of consistent matches.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,8 @@
 
 #include "headset/registration/Icp.h"
 #include "headset/registration/Ransac.h"
+#include "headset/registration/Scoring.h"
+#include "headset/spatial/RadiusGrid.h"
 
 namespace plumb {
 namespace {
@@ -72,6 +75,19 @@ void makeSource(const std::vector<Vec3f>& target, const Eigen::Matrix4f& truth,
     source.push_back(apply(inverse, p) + Vec3f(noise(rng), noise(rng), noise(rng)));
 }
 
+/// The room cloud (target) and the scan of it (source) for RANSAC: target <- source is `truth`.
+struct Scene {
+  std::vector<Vec3f> target, normals, source, sourceNormals;
+};
+Scene sceneAt(const Eigen::Matrix4f& truth) {
+  Scene s;
+  roomCloud(s.target, s.normals);
+  makeSource(s.target, truth, s.source);
+  const Eigen::Matrix3f back = truth.topLeftCorner<3, 3>().transpose();
+  for (const Vec3f& n : s.normals) s.sourceNormals.push_back(back * n);
+  return s;
+}
+
 TEST(Icp, ConvergesFromLowMediumAndHighInitialErrors) {
   std::vector<Vec3f> target, normals, source;
   roomCloud(target, normals);
@@ -96,13 +112,10 @@ TEST(Icp, ConvergesFromLowMediumAndHighInitialErrors) {
 }
 
 TEST(Ransac, RecoversTheYawPoseAmongOutliersTheSameAtAnyThreadCount) {
-  std::vector<Vec3f> target, normals, source;
-  roomCloud(target, normals);
   const Eigen::Matrix4f truth = poseOf(-70, {3, 5, 1.2f});
-  makeSource(target, truth, source);
-  std::vector<Vec3f> sourceNormals;
-  const Eigen::Matrix3f back = truth.topLeftCorner<3, 3>().transpose();
-  for (const Vec3f& n : normals) sourceNormals.push_back(back * n);
+  const Scene scene = sceneAt(truth);
+  const std::vector<Vec3f>&target = scene.target, &normals = scene.normals;
+  const std::vector<Vec3f>&source = scene.source, &sourceNormals = scene.sourceNormals;
   // 300 true correspondences and 2700 random ones (10 % inliers).
   std::mt19937 rng(5);
   std::uniform_int_distribution<std::uint32_t> any(0, std::uint32_t(target.size() - 1));
@@ -132,6 +145,46 @@ TEST(Ransac, RecoversTheYawPoseAmongOutliersTheSameAtAnyThreadCount) {
   EXPECT_EQ(results[1].best.pose.yawRad, r.best.pose.yawRad);
   EXPECT_EQ(results[1].best.pose.translation, r.best.pose.translation);
   EXPECT_EQ(results[1].hypothesesScored, r.hypothesesScored);
+}
+
+TEST(Ransac, CloudFitnessPicksThePoseThatLaysTheScanOnTheModelOverOneWithMoreMatches) {
+  const Eigen::Matrix4f truth = poseOf(-70, {3, 5, 1.2f});
+  const Scene scene = sceneAt(truth);
+  const std::vector<Vec3f>&target = scene.target, &normals = scene.normals;
+  const std::vector<Vec3f>&source = scene.source, &sourceNormals = scene.sourceNormals;
+  // A decoy: the truth turned a quarter about the room's centre. It lays the floor and the
+  // ceiling on themselves but not the walls of this 6 x 4 m room.
+  const Eigen::Matrix4f decoy = poseOf(90, {5, -1, 0}) * truth;
+  const RadiusGrid model(target, 0.1f);
+  // 40 true correspondences, and 120 floor and ceiling matches consistent with the decoy.
+  std::vector<Correspondence> matches;
+  for (std::uint32_t s = 0; s < 6000 && matches.size() < 120; s += 7) {
+    std::vector<Neighbor> near;
+    model.search(apply(decoy, source[s]), 0.08f, 1, near);
+    if (!near.empty()) matches.push_back({s, near.front().index});
+  }
+  ASSERT_EQ(matches.size(), 120u);
+  for (std::uint32_t s = 6001; s < target.size() && matches.size() < 160; s += 71)
+    matches.push_back({s, s});
+  ASSERT_EQ(matches.size(), 160u);
+
+  RansacOptions options;
+  options.iterations = 5000;
+  options.inlierDistanceM = 0.1f;
+  options.seed = 3;
+  const RansacResult r = ransacYaw(source, sourceNormals, target, normals, matches, options);
+  // Counting consistent matches, RANSAC prefers the decoy.
+  ASSERT_LT(errorsOf(r.best.pose.matrix(), decoy).translationM, 0.1f);
+
+  const VerifiedPoses verified = verifyHypotheses(
+      r, source, target, matches, stridedSubset(source, 500), model, 0.1f, 8, options);
+  const Errors e = errorsOf(verified.best.matrix(), truth);
+  std::printf("verified pose: %.4f m %.3f deg from the truth\n", e.translationM, e.rotationDeg);
+  EXPECT_LT(e.translationM, 0.05f);
+  EXPECT_LT(e.rotationDeg, 1.0f);
+  // The decoy stays as the runner-up, for the registration's same-room check.
+  ASSERT_TRUE(verified.hasRunnerUp);
+  EXPECT_LT(errorsOf(verified.runnerUp.matrix(), decoy).translationM, 0.1f);
 }
 
 }  // namespace
