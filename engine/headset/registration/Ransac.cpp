@@ -33,6 +33,36 @@ void keepTop(std::vector<RansacHypothesis>& top, const RansacHypothesis& h) {
   if (top.size() > kKeep) top.pop_back();
 }
 
+constexpr std::size_t kScoreBlock = 64;  ///< Correspondences scored between rejection checks.
+
+/// Correspondence pairs (scan point, model point) as one array per coordinate.
+struct ScoringPairs {
+  explicit ScoringPairs(std::size_t size)
+      : sx(size, 0.0f),
+        sy(size, 0.0f),
+        sz(size, 0.0f),
+        tx(size, 1e6f),
+        ty(size, 1e6f),
+        tz(size, 1e6f) {}
+  void set(std::size_t k, const Vec3f& source, const Vec3f& target) {
+    sx[k] = source.x(), sy[k] = source.y(), sz[k] = source.z();
+    tx[k] = target.x(), ty[k] = target.y(), tz[k] = target.z();
+  }
+  /// Pairs from `from` to from + kScoreBlock that the yaw pose (cos c, sin s, translation t)
+  /// brings within sqrt(d2) of each other.
+  std::uint32_t inliersOf(std::size_t from, float c, float s, const Vec3f& t, float d2) const {
+    std::uint32_t count = 0;
+    for (std::size_t k = from; k < from + kScoreBlock; ++k) {
+      const float x = c * sx[k] - s * sy[k] + t.x() - tx[k];
+      const float y = s * sx[k] + c * sy[k] + t.y() - ty[k];
+      const float z = sz[k] + t.z() - tz[k];
+      count += x * x + y * y + z * z < d2 ? 1u : 0u;
+    }
+    return count;
+  }
+  std::vector<float> sx, sy, sz, tx, ty, tz;
+};
+
 struct Block {
   std::vector<RansacHypothesis> top;
   std::vector<RansacHypothesis> perYaw = std::vector<RansacHypothesis>(kYawBins);
@@ -82,8 +112,14 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
     src[k] = sourcePoints[correspondences[order[k]].source];
     dst[k] = targetPoints[correspondences[order[k]].target];
   }
+  // The same, one array per coordinate and padded to whole blocks with pairs that are never
+  // inliers, for the scoring loop to run on vector registers.
+  const std::size_t padded = (n + kScoreBlock - 1) / kScoreBlock * kScoreBlock;
+  ScoringPairs pairs(padded);
+  for (std::size_t k = 0; k < n; ++k) pairs.set(k, src[k], dst[k]);
   const float d2 = options.inlierDistanceM * options.inlierDistanceM;
-  const float minHorizontal = 2 * options.inlierDistanceM;
+  const float minHorizontal2 = 4 * options.inlierDistanceM * options.inlierDistanceM;
+  const float ratio2 = options.edgeLengthRatio * options.edgeLengthRatio;
   const int blocks = (options.iterations + kBlockIterations - 1) / kBlockIterations;
   std::vector<Block> results(static_cast<std::size_t>(blocks));
 
@@ -100,13 +136,17 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
         const Vec3f ds = src[j] - src[i], dt = dst[j] - dst[i];
         // Checks before solving: the pair must look the same in both clouds.
         if (std::fabs(ds.z() - dt.z()) > options.inlierDistanceM) continue;
-        const float ls = ds.norm(), lt = dt.norm();
-        if (ls < options.edgeLengthRatio * lt || lt < options.edgeLengthRatio * ls) continue;
-        const float hs = std::hypot(ds.x(), ds.y()), ht = std::hypot(dt.x(), dt.y());
-        if (hs < minHorizontal || ht < minHorizontal) continue;
-        YawPose pose;
-        pose.yawRad = std::atan2(dt.y(), dt.x()) - std::atan2(ds.y(), ds.x());
-        const float c = std::cos(pose.yawRad), s = std::sin(pose.yawRad);
+        // Squared lengths: no square root for the samples the checks reject.
+        const float ls2 = ds.squaredNorm(), lt2 = dt.squaredNorm();
+        if (ls2 < ratio2 * lt2 || lt2 < ratio2 * ls2) continue;
+        const float hs2 = ds.x() * ds.x() + ds.y() * ds.y();
+        const float ht2 = dt.x() * dt.x() + dt.y() * dt.y();
+        if (hs2 < minHorizontal2 || ht2 < minHorizontal2) continue;
+        // The rotation turning ds onto dt about the vertical, from their dot and cross
+        // products: no trigonometry until the normals agree.
+        const float scale = 1.0f / std::sqrt(hs2 * ht2);
+        const float c = (ds.x() * dt.x() + ds.y() * dt.y()) * scale;
+        const float s = (ds.x() * dt.y() - ds.y() * dt.x()) * scale;
         const auto rotate = [c, s](const Vec3f& p) {
           return Vec3f(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z());
         };
@@ -116,6 +156,8 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
             rotate(sourceNormals[correspondences[cj].source])
                     .dot(targetNormals[correspondences[cj].target]) < options.normalAgreementCos)
           continue;
+        YawPose pose;
+        pose.yawRad = std::atan2(s, c);
         pose.translation = 0.5f * (dst[i] + dst[j]) - rotate(0.5f * (src[i] + src[j]));
         ++block.scored;
         // Score with early rejection: stop once the remaining correspondences cannot lift
@@ -125,12 +167,13 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
             block.top.size() == kKeep ? block.top.back().inliers : std::uint32_t(0);
         const std::uint32_t bar = std::min(topBar, bin.inliers);
         std::uint32_t inliers = 0;
-        std::size_t k = 0;
-        for (; k < n; ++k) {
-          if ((rotate(src[k]) + pose.translation - dst[k]).squaredNorm() < d2) ++inliers;
-          if ((k & 63) == 63 && inliers + (n - k - 1) <= bar) break;
+        bool rejected = false;
+        for (std::size_t from = 0; from < padded && !rejected; from += kScoreBlock) {
+          inliers += pairs.inliersOf(from, c, s, pose.translation, d2);
+          const std::size_t to = std::min(n, from + kScoreBlock);
+          rejected = to < n && inliers + (n - to) <= bar;
         }
-        if (k < n) continue;
+        if (rejected) continue;
         if (inliers > bin.inliers) bin = {pose, inliers};
         if (inliers <= topBar) continue;
         keepTop(block.top, {pose, inliers});
