@@ -104,10 +104,23 @@ struct FeatureIndex::Impl {
     }
   };
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<Metric, Dataset, -1, std::uint32_t>;
+  /// The default projection's tree, its dimension fixed at compile time (loops unrolled).
+  static constexpr int kFixedDims = 8;
+  using FixedTree = nanoflann::KDTreeSingleIndexAdaptor<Metric, Dataset, kFixedDims, std::uint32_t>;
   Dataset dataset;
   FeatureProjection projection;
   int rerank = 8;
-  std::unique_ptr<Tree> tree;
+  std::unique_ptr<Tree> tree;  ///< One of the two, for the other dimensions.
+  std::unique_ptr<FixedTree> fixedTree;
+
+  bool empty() const { return !tree && !fixedTree; }
+  template <class Result>
+  void find(Result& result, const float* key, const nanoflann::SearchParams& params) const {
+    if (fixedTree)
+      fixedTree->findNeighbors(result, key, params);
+    else
+      tree->findNeighbors(result, key, params);
+  }
 };
 
 FeatureIndex::FeatureIndex(const std::vector<const QuantizedFpfh*>& segments,
@@ -136,9 +149,14 @@ FeatureIndex::FeatureIndex(const std::vector<const QuantizedFpfh*>& segments,
     }
   }
   if (rows > 0) {
-    impl_->tree = std::make_unique<Impl::Tree>(data.dims, data,
-                                               nanoflann::KDTreeSingleIndexAdaptorParams(16));
-    impl_->tree->buildIndex();
+    const nanoflann::KDTreeSingleIndexAdaptorParams leaves(16);
+    if (data.dims == Impl::kFixedDims) {
+      impl_->fixedTree = std::make_unique<Impl::FixedTree>(data.dims, data, leaves);
+      impl_->fixedTree->buildIndex();
+    } else {
+      impl_->tree = std::make_unique<Impl::Tree>(data.dims, data, leaves);
+      impl_->tree->buildIndex();
+    }
   }
 }
 
@@ -168,7 +186,7 @@ FeatureIndex::Query FeatureIndex::prepare(const float* descriptor) const {
 void FeatureIndex::nearest(const Query& query, std::size_t k, float epsilon,
                            std::vector<Hit>& out) const {
   out.clear();
-  if (!impl_->tree || k == 0) return;
+  if (impl_->empty() || k == 0) return;
   const bool projecting = !impl_->dataset.projected.empty();
   const std::size_t searched =
       std::min(size(), projecting ? std::max(k, std::size_t(impl_->rerank)) : k);
@@ -187,7 +205,7 @@ void FeatureIndex::nearest(const Query& query, std::size_t k, float epsilon,
   }
   nanoflann::KNNResultSet<float, std::uint32_t> result(searched);
   result.init(rows, distances);
-  impl_->tree->findNeighbors(result, query.key.data(), nanoflann::SearchParams(32, epsilon, true));
+  impl_->find(result, query.key.data(), nanoflann::SearchParams(32, epsilon, true));
   const std::size_t found = result.size();
   float scaledQuery[kFpfhBins];
   for (int b = 0; b < kFpfhBins; ++b) scaledQuery[b] = query.descriptor[b] * kFpfhQuantaPerUnit;

@@ -55,21 +55,27 @@ TEST(FeatureIndex, ExactWithoutProjectionNearlyExactWithIt) {
   const QuantizedFpfh model = quantizeFpfh(roomDescriptors(1));
   const std::vector<float> modelValues = dequantizeFpfh(model), queries = roomDescriptors(2);
   const FeatureIndex exact({&model});
-  const FeatureIndex projected({&model}, principalAxes({&model}, 10), 8);
+  // 8 axes (the registration default, searched by a tree of fixed dimension) and 10.
+  const FeatureIndex projected8({&model}, principalAxes({&model}, 8), 8);
+  const FeatureIndex projected10({&model}, principalAxes({&model}, 10), 8);
   std::vector<FeatureIndex::Hit> hits;
-  int exactAgree = 0, projectedAgree = 0, n = 0;
+  int exactAgree = 0, agree8 = 0, agree10 = 0, n = 0;
   for (std::size_t r = 0; r < queries.size() / kFpfhBins; r += 7, ++n) {
     const float* q = &queries[r * kFpfhBins];
     const float truth = bruteNearest(modelValues, q);
-    const auto same = [&](float d) { return d <= truth * 1.0001f + 1e-6f; };
-    exact.nearest(q, 1, 0.0f, hits);
-    exactAgree += same(hits.at(0).squaredDistance) ? 1 : 0;
-    projected.nearest(q, 1, 0.0f, hits);
-    projectedAgree += same(hits.at(0).squaredDistance) ? 1 : 0;
+    const auto same = [&](const FeatureIndex& index) {
+      index.nearest(q, 1, 0.0f, hits);
+      return hits.at(0).squaredDistance <= truth * 1.0001f + 1e-6f ? 1 : 0;
+    };
+    exactAgree += same(exact);
+    agree8 += same(projected8);
+    agree10 += same(projected10);
   }
-  std::printf("exact %d / %d, projected %d / %d\n", exactAgree, n, projectedAgree, n);
+  std::printf("exact %d / %d, projected on 8 axes %d, on 10 axes %d\n", exactAgree, n, agree8,
+              agree10);
   EXPECT_EQ(exactAgree, n);
-  EXPECT_GE(projectedAgree, int(0.9 * n));
+  EXPECT_GE(agree8, int(0.9 * n));
+  EXPECT_GE(agree10, int(0.9 * n));
 }
 
 }  // namespace
