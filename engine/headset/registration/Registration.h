@@ -37,7 +37,9 @@ struct RegistrationOptions {
   /// wrong (one was before), at about the same time.
   int coarseVerified = 8;
   int fineVerified = 16;
-  int verifyPoints = 200;     ///< Scan points of each stage's level that judge them.
+  /// Scan points of each stage's level that judge them: 100 register the 200 sweeps as 200 do,
+  /// with 6 % fewer instructions.
+  int verifyPoints = 100;
   int coarseKeypoints = 250;  ///< At most this many scan keypoints in the coarse stage.
   float edgeTau = 0.075f;
   float inlierFactor = 1.5f;  ///< RANSAC and fitness inlier distance, x level voxel.
