@@ -1,8 +1,10 @@
 // End to end with known ground truth: a generated lab is prepared into a pack, the simulated
 // Long Throw sensor sweeps one of its rooms, and the headset engine fuses the recording and
-// registers it against the pack.
+// registers it against the pack, with the same result at any thread count.
 
 #include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
 
 #include "ContentError.h"
 #include "LabSite.h"
@@ -93,6 +95,39 @@ TEST(SimulateRegister, NeverConfidentlyWrongAndPreciseWhenRegistered) {
     EXPECT_TRUE(t.correct()) << t.translationM << " m, " << t.rotationDeg << " deg";
   }
   std::printf("%d of 4 lab rooms registered\n", registered);
+}
+
+TEST(SimulateRegister, SameResultAtAnyThreadCount) {
+  const Site& site = lab();
+  const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
+  SimulationOptions options;
+  options.workspace = 3;
+  options.seed = 43;
+  const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
+  const FusedScan fused = fuseRecording(sim.recording);
+  const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, site.prep.pack.parameters);
+  std::vector<RegistrationResult> results;
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                                    std::size_t(threads));
+    results.push_back(engine.registerScan(scan, RegistrationOptions{}));
+  }
+  const RegistrationResult &one = results[0], &two = results[1];
+  std::printf("1 and 2 threads: %s, %s in workspace %d and %d, %zu candidates\n",
+              registrationStatusName(one.status), registrationStatusName(two.status), one.workspace,
+              two.workspace, one.candidates.size());
+  EXPECT_EQ(one.workspace, 3);  // the sweep finds its room: the poses compared are real ones
+  EXPECT_EQ(one.status, two.status);
+  EXPECT_EQ(one.workspace, two.workspace);
+  EXPECT_EQ(one.T_bim_from_world, two.T_bim_from_world);
+  EXPECT_EQ(one.score, two.score);
+  EXPECT_EQ(one.margin, two.margin);
+  ASSERT_EQ(one.candidates.size(), two.candidates.size());
+  for (std::size_t k = 0; k < one.candidates.size(); ++k) {
+    EXPECT_EQ(one.candidates[k].workspace, two.candidates[k].workspace) << k;
+    EXPECT_EQ(one.candidates[k].coarseFitness, two.candidates[k].coarseFitness) << k;
+    EXPECT_EQ(one.candidates[k].fineScore, two.candidates[k].fineScore) << k;
+  }
 }
 
 TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
