@@ -27,11 +27,8 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-struct StagePose {
-  RansacResult ransac;
-  YawPose best;
-  YawPose runnerUp;  ///< Another pose in the same workspace, when hasRunnerUp.
-  bool hasRunnerUp = false;
+/// A stage's verified poses in one workspace and the fitness of the best.
+struct StagePose : VerifiedPoses {
   double fitness = 0;
 };
 
@@ -244,20 +241,16 @@ StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& 
                    const std::vector<Vec3f>& verifyPoints, const RadiusGrid& grid,
                    float fitnessDistanceM, int iterations, int verified,
                    const RegistrationOptions& o, std::uint64_t seed) {
-  StagePose out;
-  if (level.points.empty() || matches.size() < 2) return out;
+  if (level.points.empty() || matches.size() < 2) return {};
   RansacOptions ro;
   ro.iterations = iterations;
   ro.inlierDistanceM = o.inlierFactor * level.voxelM;
   ro.seed = seed;
-  out.ransac = ransacYaw(scan.points, scan.normals, level.points, level.normals, matches, ro);
-  if (out.ransac.best.inliers == 0) return out;
-  const VerifiedPoses verifiedPoses =
-      verifyHypotheses(out.ransac, scan.points, level.points, matches, verifyPoints, grid,
-                       fitnessDistanceM, verified, ro);
-  out.best = verifiedPoses.best;
-  out.runnerUp = verifiedPoses.runnerUp;
-  out.hasRunnerUp = verifiedPoses.hasRunnerUp;
+  const RansacResult ransac =
+      ransacYaw(scan.points, scan.normals, level.points, level.normals, matches, ro);
+  if (ransac.best.inliers == 0) return {};
+  StagePose out{verifyHypotheses(ransac, scan.points, level.points, matches, verifyPoints, grid,
+                                 fitnessDistanceM, verified, ro)};
   out.fitness = shareWithin(fitnessPoints, out.best.matrix(), grid, fitnessDistanceM);
   return out;
 }
