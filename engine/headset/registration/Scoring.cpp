@@ -13,15 +13,6 @@ Vec3f transformPoint(const Eigen::Matrix4f& m, const Vec3f& p) {
   return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>();
 }
 
-double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                   const RadiusGrid& grid, float distanceM) {
-  if (points.empty()) return 0.0;
-  std::size_t inliers = 0;
-  for (const Vec3f& p : points)
-    inliers += grid.anyWithin(transformPoint(pose, p), distanceM) ? 1 : 0;
-  return double(inliers) / double(points.size());
-}
-
 std::size_t countWithinBeating(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
                                const RadiusGrid& grid, float distanceM, std::size_t beat) {
   std::size_t inliers = 0;
@@ -31,6 +22,13 @@ std::size_t countWithinBeating(const std::vector<Vec3f>& points, const Eigen::Ma
     if ((k & 31) == 31 && inliers + (n - k - 1) <= beat) return inliers;
   }
   return inliers;
+}
+
+double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                   const RadiusGrid& grid, float distanceM) {
+  if (points.empty()) return 0.0;
+  // Nothing to beat: the count runs to the end (it stops early only at 0 with none left).
+  return double(countWithinBeating(points, pose, grid, distanceM, 0)) / double(points.size());
 }
 
 Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
