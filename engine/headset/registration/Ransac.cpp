@@ -44,6 +44,8 @@ struct ScoringPairs {
         tx(size, 1e6f),
         ty(size, 1e6f),
         tz(size, 1e6f) {}
+  Vec3f source(std::size_t k) const { return {sx[k], sy[k], sz[k]}; }
+  Vec3f target(std::size_t k) const { return {tx[k], ty[k], tz[k]}; }
   void set(std::size_t k, const Vec3f& source, const Vec3f& target) {
     sx[k] = source.x(), sy[k] = source.y(), sz[k] = source.z();
     tx[k] = target.x(), ty[k] = target.y(), tz[k] = target.z();
@@ -102,21 +104,18 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
   RansacResult result;
   const std::size_t n = correspondences.size();
   if (n < 2 || options.iterations <= 0) return result;
-  // Correspondences in a fixed shuffled order, as flat arrays for the scoring loop.
+  // Correspondences in a fixed shuffled order.
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   std::mt19937_64 shuffle(options.seed ^ 0x9E3779B97F4A7C15ull);
   std::shuffle(order.begin(), order.end(), shuffle);
-  std::vector<Vec3f> src(n), dst(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    src[k] = sourcePoints[correspondences[order[k]].source];
-    dst[k] = targetPoints[correspondences[order[k]].target];
-  }
-  // The same, one array per coordinate and padded to whole blocks with pairs that are never
-  // inliers, for the scoring loop to run on vector registers.
+  // One array per coordinate, padded to whole blocks with pairs that are never inliers, for
+  // the scoring loop to run on vector registers.
   const std::size_t padded = (n + kScoreBlock - 1) / kScoreBlock * kScoreBlock;
   ScoringPairs pairs(padded);
-  for (std::size_t k = 0; k < n; ++k) pairs.set(k, src[k], dst[k]);
+  for (std::size_t k = 0; k < n; ++k)
+    pairs.set(k, sourcePoints[correspondences[order[k]].source],
+              targetPoints[correspondences[order[k]].target]);
   const float d2 = options.inlierDistanceM * options.inlierDistanceM;
   const float minHorizontal2 = 4 * options.inlierDistanceM * options.inlierDistanceM;
   const float ratio2 = options.edgeLengthRatio * options.edgeLengthRatio;
@@ -133,7 +132,9 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
       for (int it = 0; it < count; ++it) {
         const std::size_t i = pick(rng), j = pick(rng);
         if (i == j) continue;
-        const Vec3f ds = src[j] - src[i], dt = dst[j] - dst[i];
+        const Vec3f si = pairs.source(i), sj = pairs.source(j);
+        const Vec3f ti = pairs.target(i), tj = pairs.target(j);
+        const Vec3f ds = sj - si, dt = tj - ti;
         // Checks before solving: the pair must look the same in both clouds.
         if (std::fabs(ds.z() - dt.z()) > options.inlierDistanceM) continue;
         // Squared lengths: no square root for the samples the checks reject.
@@ -158,7 +159,7 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
           continue;
         YawPose pose;
         pose.yawRad = std::atan2(s, c);
-        pose.translation = 0.5f * (dst[i] + dst[j]) - rotate(0.5f * (src[i] + src[j]));
+        pose.translation = 0.5f * (ti + tj) - rotate(0.5f * (si + sj));
         ++block.scored;
         // Score with early rejection: stop once the remaining correspondences cannot lift
         // this hypothesis past the weakest one kept.
