@@ -91,7 +91,7 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
       {"fitness", r.fitness},
       {"inlierRmse", r.inlierRmse},
       {"margin", r.margin},
-      {"runnerUp", QJsonObject{{"kind", QString::fromStdString(r.runnerUpKind)},
+      {"runnerUp", QJsonObject{{"kind", QString::fromLatin1(runnerUpKindName(r.runnerUpKind))},
                                {"workspace", r.runnerUpWorkspace},
                                {"fitness", r.runnerUpFitness}}},
       {"reason", QString::fromStdString(r.reason)},

@@ -171,17 +171,18 @@ QJsonObject MethodSummary::json() const {
     r.push_back(o.rotationErrorDeg);
     success += o.success ? 1 : 0;
     falseConfident += o.falseConfident ? 1 : 0;
-    rows.append(QJsonObject{{"room", o.room},
-                            {"foundRoom", o.foundRoom},
-                            {"status", QString::fromStdString(o.status)},
-                            {"t_err_m", o.translationErrorM},
-                            {"r_err_deg", o.rotationErrorDeg},
-                            {"ms", o.milliseconds},
-                            {"truthRank", o.truthRank},
-                            {"truthCoarseRank", o.truthCoarseRank},
-                            {"score", o.score},
-                            {"margin", o.margin},
-                            {"runnerUpKind", QString::fromStdString(o.runnerUpKind)}});
+    rows.append(
+        QJsonObject{{"room", o.room},
+                    {"foundRoom", o.foundRoom},
+                    {"status", QString::fromStdString(o.status)},
+                    {"t_err_m", o.translationErrorM},
+                    {"r_err_deg", o.rotationErrorDeg},
+                    {"ms", o.milliseconds},
+                    {"truthRank", o.truthRank},
+                    {"truthCoarseRank", o.truthCoarseRank},
+                    {"score", o.score},
+                    {"margin", o.margin},
+                    {"runnerUpKind", QString::fromLatin1(runnerUpKindName(o.runnerUpKind))}});
   }
   // The median of each stage the first trial ran (QJsonObject keeps them by name).
   QJsonObject stageMs;

@@ -48,7 +48,7 @@ struct TrialOutcome {
   int truthRank = -1;        ///< Rank of the true room among the candidates (0 = first).
   int truthCoarseRank = -1;  ///< Its rank in the coarse stage (the top ones go on).
   double score = 0, margin = 0;
-  std::string runnerUpKind;
+  RunnerUpKind runnerUpKind = RunnerUpKind::None;
   double peerTransform[16] = {};  ///< A peer's answer (target <- levelled scan), row-major.
   bool success = false;           ///< Registered, right room, < 5 cm and < 1 degree.
   bool falseConfident = false;    ///< Registered with a wrong room or pose.

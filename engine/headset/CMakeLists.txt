@@ -27,9 +27,18 @@ add_library(plumb_headset STATIC
   registration/FeatureCloud.cpp
   registration/FeatureIndex.cpp
   registration/Icp.cpp
+  registration/Decision.cpp
+  registration/PoseRefiner.cpp
+  registration/PoseSeparation.cpp
   registration/Ransac.cpp
+  registration/RefinementStages.cpp
   registration/Registration.cpp
+  registration/RegistrationFrames.cpp
+  registration/RegistrationOptions.cpp
+  registration/ScanPreparation.cpp
   registration/Scoring.cpp
+  registration/SearchStages.cpp
+  registration/WorkspaceIndex.cpp
   session/SessionLog.cpp
   session/SessionManifest.cpp
   spatial/RadiusGrid.cpp

@@ -209,7 +209,7 @@ void methodsCompared() {
         "  %s %d: geometry %s in workspace %d (fitness %.3f, score %.3f, margin %.3f over "
         "%s %d), %.3f m from the truth\n",
         room.name, room.workspace, registrationStatusName(geometry.status), geometry.workspace,
-        geometry.fitness, geometry.score, geometry.margin, geometry.runnerUpKind.c_str(),
+        geometry.fitness, geometry.score, geometry.margin, runnerUpKindName(geometry.runnerUpKind),
         geometry.runnerUpWorkspace,
         (geometry.T_bim_from_world.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm());
     const Vec3d along = pack.markers[0].T_bim_from_marker.block<3, 1>(0, 0);

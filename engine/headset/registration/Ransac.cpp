@@ -78,9 +78,10 @@ int yawBin(float yaw) {
 
 }  // namespace
 
-bool distinctPoses(const YawPose& a, const YawPose& b, const RansacOptions& o) {
-  return (a.translation - b.translation).norm() > o.distinctTranslationM ||
-         std::fabs(wrapAngle(a.yawRad - b.yawRad)) > o.distinctYawRad;
+bool distinctPoses(const YawPose& a, const YawPose& b, const PoseSeparation& separation,
+                   const Vec3f& at) {
+  return (a.apply(at) - b.apply(at)).norm() > separation.translationM ||
+         std::fabs(wrapAngle(a.yawRad - b.yawRad)) > separation.rotationRad;
 }
 
 Eigen::Matrix4f YawPose::matrix() const {
@@ -194,7 +195,7 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
   if (all.empty()) return result;
   result.best = all.front();
   for (std::size_t k = 1; k < all.size(); ++k) {
-    if (distinctPoses(all[k].pose, result.best.pose, options)) {
+    if (distinctPoses(all[k].pose, result.best.pose, options.distinct, options.headset)) {
       result.runnerUp = all[k];
       break;
     }
@@ -242,15 +243,14 @@ VerifiedPoses verifyHypotheses(const RansacResult& result, const std::vector<Vec
                                float distanceM, int count, const RansacOptions& options) {
   VerifiedPoses out;
   if (result.ranked.empty()) return out;
-  RansacOptions near = options;  // hypotheses closer than this refine to the same pose
-  near.distinctTranslationM = options.inlierDistanceM;
-  near.distinctYawRad = 0.05f;
+  // hypotheses closer than this refine to the same pose
+  const PoseSeparation near{options.inlierDistanceM, 0.05f};
   std::vector<YawPose> tried;
   std::size_t bestCount = 0;
   for (const RansacHypothesis& h : result.ranked) {
     if (int(tried.size()) >= std::max(1, count)) break;
     bool seen = false;
-    for (const YawPose& t : tried) seen = seen || !distinctPoses(t, h.pose, near);
+    for (const YawPose& t : tried) seen = seen || !distinctPoses(t, h.pose, near, options.headset);
     if (seen) continue;
     tried.push_back(h.pose);
     const YawPose pose =
@@ -263,7 +263,7 @@ VerifiedPoses verifyHypotheses(const RansacResult& result, const std::vector<Vec
       bestCount = inliers;
     }
   }
-  if (distinctPoses(out.best, result.best.pose, options)) {
+  if (distinctPoses(out.best, result.best.pose, options.distinct, options.headset)) {
     out.runnerUp = result.best.pose;
     out.hasRunnerUp = true;
   } else if (result.runnerUp.inliers > 0) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "headset/geometry/PointCloud.h"
+#include "headset/registration/PoseSeparation.h"
 #include "headset/spatial/RadiusGrid.h"
 
 namespace plumb {
@@ -36,11 +37,13 @@ struct YawPose {
 
 struct RansacOptions {
   int iterations = 10000;
-  float inlierDistanceM = 0.45f;      ///< Correspondence inlier threshold (1.5 x voxel).
-  float edgeLengthRatio = 0.9f;       ///< Open3D's edge-length checker similarity.
-  float normalAgreementCos = 0.5f;    ///< cos of the largest angle between matched normals.
-  float distinctTranslationM = 0.5f;  ///< Runner-up poses must differ by this much ...
-  float distinctYawRad = 0.35f;       ///< ... or by this rotation.
+  float inlierDistanceM = 0.45f;    ///< Correspondence inlier threshold (1.5 x voxel).
+  float edgeLengthRatio = 0.9f;     ///< Open3D's edge-length checker similarity.
+  float normalAgreementCos = 0.5f;  ///< cos of the largest angle between matched normals.
+  /// The runner-up must be distinct from the best under this rule, with poses compared where
+  /// they put `headset` (the headset's place in the source frame).
+  PoseSeparation distinct{0.5f, 0.35f};
+  Vec3f headset = Vec3f::Zero();
   std::uint64_t seed = 1;
 };
 
@@ -67,12 +70,14 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
                        const std::vector<Correspondence>& correspondences,
                        const RansacOptions& options);
 
-/// True when the poses differ by more than options.distinctTranslationM or distinctYawRad.
-bool distinctPoses(const YawPose& a, const YawPose& b, const RansacOptions& options);
+/// True when the poses are distinct under `separation`, compared where they put `at` (see
+/// PoseSeparation.h).
+bool distinctPoses(const YawPose& a, const YawPose& b, const PoseSeparation& separation,
+                   const Vec3f& at);
 
 struct VerifiedPoses {
   YawPose best;
-  YawPose runnerUp;  ///< Distinct from best (distinctPoses), when hasRunnerUp.
+  YawPose runnerUp;  ///< Distinct from best (options.distinct), when hasRunnerUp.
   bool hasRunnerUp = false;
 };
 

@@ -18,3 +18,5 @@ plumb_test(headset_scoring_test unit SOURCES ScoringTest.cpp LIBS plumb_headset)
 plumb_test(headset_feature_index_test unit SOURCES FeatureIndexTest.cpp LIBS plumb_headset)
 plumb_test(headset_session_log_test unit SOURCES SessionLogTest.cpp LIBS plumb_headset)
 plumb_test(headset_marker_pose_test unit SOURCES MarkerPoseTest.cpp LIBS plumb_headset)
+plumb_test(headset_registration_rules_test unit
+  SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp LIBS plumb_headset)

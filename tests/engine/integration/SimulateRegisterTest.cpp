@@ -77,7 +77,7 @@ Trial simulateAndRegister(const Model& model, const Pack& pack, const Registrati
   std::printf(
       "room %d: %s workspace %d fitness %.3f score %.3f margin %.3f (%s) error %.3f m %.3f deg\n",
       room, registrationStatusName(t.result.status), t.result.workspace, t.result.fitness,
-      t.result.score, t.result.margin, t.result.runnerUpKind.c_str(), t.translationM,
+      t.result.score, t.result.margin, runnerUpKindName(t.result.runnerUpKind), t.translationM,
       t.rotationDeg);
   return t;
 }
@@ -138,7 +138,7 @@ TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
   for (std::uint64_t seed : {1u, 2u}) {
     const Trial t = simulateAndRegister(model, prep.pack, engine, 0, seed);
     EXPECT_NE(t.result.status, RegistrationStatus::Registered);
-    EXPECT_EQ(t.result.runnerUpKind, "same room");
+    EXPECT_EQ(t.result.runnerUpKind, RunnerUpKind::SameRoom);
   }
 }
 

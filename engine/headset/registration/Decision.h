@@ -1,0 +1,58 @@
+#pragma once
+// The decision at the end of registration: given how well the best pose explains the scan and
+// how close the best alternative comes, is the pose `registered`, `ambiguous` or `failed`, and
+// why. A pure function of its inputs, so that every threshold's effect can be tested alone.
+
+#include "headset/registration/RegistrationOptions.h"
+
+namespace plumb {
+
+enum class RegistrationStatus { Registered, Ambiguous, Failed };
+const char* registrationStatusName(RegistrationStatus status);
+
+/// Where the runner-up came from.
+enum class RunnerUpKind {
+  None,       ///< No alternative was found.
+  OtherRoom,  ///< The best pose in another workspace.
+  SameRoom,   ///< A distinct pose in the winner's workspace (a symmetry, a featureless corridor).
+};
+/// "", "other room" or "same room" (the names the session log and the bench write).
+const char* runnerUpKindName(RunnerUpKind kind);
+
+/// Why a registration is not `registered` (None when it is).
+enum class RegistrationRefusal {
+  None,
+  EmptyInput,            ///< The scan or the pack has no points.
+  NoWorkspaceMatched,    ///< No workspace's precision stage found a pose.
+  ExplainsTooLittle,     ///< The best pose's fitness or score is below its threshold.
+  SameRoomAlternative,   ///< A distinct pose in the same room scores nearly as well.
+  OtherRoomAlternative,  ///< Another room scores nearly as well.
+};
+/// The refusal in plain English, for logs and the JSON report ("" for None).
+const char* registrationRefusalText(RegistrationRefusal refusal);
+
+/// What the decision knows of the best pose.
+struct DecisionBest {
+  double fitness = 0;  ///< Share of scan points on the model (RegistrationResult::fitness).
+  double score = 0;    ///< Two-sided score (RegistrationResult::score).
+};
+
+/// What the decision knows of the runner-up: score 0 and kind None when there is none.
+struct DecisionRunnerUp {
+  double score = 0;
+  RunnerUpKind kind = RunnerUpKind::None;
+};
+
+struct Decision {
+  RegistrationStatus status = RegistrationStatus::Failed;
+  RegistrationRefusal refusal = RegistrationRefusal::None;
+  double margin = 0;  ///< (best score - runner-up score) / best score; 0 when the best is 0.
+};
+
+/// Failed when the best pose's score is 0, its fitness below options.minFitness or its score
+/// below options.minScore; otherwise ambiguous when the margin is below options.minMargin;
+/// otherwise registered.
+Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp,
+                      const RegistrationOptions& options);
+
+}  // namespace plumb

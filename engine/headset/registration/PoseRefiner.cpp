@@ -1,0 +1,91 @@
+#include "headset/registration/PoseRefiner.h"
+
+namespace plumb {
+
+PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
+                         const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces,
+                         const PreparedScan& scan, const Vec3f& sensor,
+                         const RegistrationOptions& options)
+    : pack_(pack),
+      file_(file),
+      workspaces_(workspaces),
+      options_(options),
+      sensor_(sensor),
+      baseM_(float(pack.parameters.baseM)),
+      distances_(scoreDistances(options, baseM_)),
+      // Scores use a strided subset of the base scan (their sampling error stays under 1 %).
+      scoreSource_(stridedSubset(scan.base.points, options.scoreSourcePoints)),
+      icpSource_(stridedSubset(scan.fine.points, options.icpSourcePoints)),
+      polishSource_(stridedSubset(scan.base.points, options.polishSourcePoints)),
+      screenSource_(stridedSubset(scan.fine.points, options.screenSourcePoints)),
+      scanBaseGrid_(scan.base.points, distances_.tight),
+      bases_(workspaces.size()) {
+  wide_.convergence = narrow_.convergence = polish_.convergence = options.icpConvergence;
+  for (float f : options.icpRadiusFactors) {
+    const IcpPhase phase{f * baseM_, options.icpIterationsPerPhase};
+    if (phase.radiusM > options.widePhaseFactor * baseM_) {
+      wide_.phases.push_back(phase);
+    } else {
+      narrow_.phases.push_back(phase);
+      polish_.phases.push_back({phase.radiusM, options.polishIterationsPerPhase});
+    }
+  }
+  sightLines_.stepM = sightLines_.radiusM = baseM_;  // stepped and blocked at the base spacing
+}
+
+PoseRefiner::~PoseRefiner() = default;
+
+void PoseRefiner::loadBase(int w) {
+  bases_[std::size_t(w)] = loadWorkspaceBase(pack_, file_, std::size_t(w), distances_.fit);
+}
+
+ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
+  ScoredPose r;
+  r.workspace = w;
+  r.pose = pose;
+  const WorkspaceBase& base = *bases_[std::size_t(w)];
+  const Fitness fit = fitnessOf(scoreSource_, pose, *base.grid, distances_.fit, distances_.tight);
+  r.fitness = fit.share;
+  r.rmse = fit.rmse;
+  // The score that decides between candidates is two-sided and tight: the scan must lie on
+  // the model (within the last ICP radius) and the model around the headset must be seen.
+  r.tightFitness = fit.tightShare;
+  r.coverage = visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
+                               scanBaseGrid_, pose.inverse(), transformPoint(pose, sensor_),
+                               options_.coverageGateM, distances_.tight, options_.coverageSamples,
+                               sightLines_);
+  r.score = harmonicMean(r.tightFitness, r.coverage);
+  return r;
+}
+
+ScoredPose PoseRefiner::refine(int w, const YawPose& start) const {
+  const WorkspaceIndex& ws = *workspaces_[std::size_t(w)];
+  const WorkspaceBase& base = *bases_[std::size_t(w)];
+  // A few thousand points fix six unknowns well; the winner is polished afterwards.
+  Eigen::Matrix4f pose = start.matrix();
+  if (!wide_.phases.empty())
+    pose = icpPointToPlane(icpSource_, ws.fine->points, ws.fine->normals, *ws.fineGrid, pose, wide_)
+               .transform;
+  if (!narrow_.phases.empty())
+    pose = icpPointToPlane(icpSource_, base.level->points, base.level->normals, *base.grid, pose,
+                           narrow_)
+               .transform;
+  return score(w, pose);
+}
+
+ScoredPose PoseRefiner::polish(const ScoredPose& leader) const {
+  const WorkspaceBase& base = *bases_[std::size_t(leader.workspace)];
+  return score(leader.workspace,
+               icpPointToPlane(polishSource_, base.level->points, base.level->normals, *base.grid,
+                               leader.pose, polish_)
+                   .transform);
+}
+
+double PoseRefiner::screen(int w, const Eigen::Matrix4f& pose) const {
+  const float distanceM = options_.icpRadiusFactors.empty()
+                              ? distances_.fit
+                              : options_.icpRadiusFactors.front() * baseM_;
+  return shareWithin(screenSource_, pose, *workspaces_[std::size_t(w)]->fineGrid, distanceM);
+}
+
+}  // namespace plumb

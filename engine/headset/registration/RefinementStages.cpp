@@ -1,0 +1,113 @@
+#include "headset/registration/RefinementStages.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace plumb {
+namespace {
+
+YawPose yawPoseOf(const Eigen::Matrix4f& m) {
+  YawPose p;
+  p.yawRad = std::atan2(m(1, 0), m(0, 0));
+  p.translation = m.topRightCorner<3, 1>();
+  return p;
+}
+
+/// The turns about the room's centre worth trying: half a turn, and quarter turns too in a
+/// room about as wide as it is deep.
+std::vector<Eigen::Matrix4f> symmetricTurns(const PackWorkspace& room, float quarterTurnAspect) {
+  const Vec3f centre = 0.5f * (room.boundsMin + room.boundsMax);
+  const Vec3f extent = room.boundsMax - room.boundsMin;
+  const bool squarish =
+      std::min(extent.x(), extent.y()) > quarterTurnAspect * std::max(extent.x(), extent.y());
+  std::vector<Eigen::Matrix4f> turns;
+  for (int quarter = 1; quarter <= 3; ++quarter) {
+    if (quarter != 2 && !squarish) continue;
+    Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+    turn.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
+    turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
+    turns.push_back(turn);
+  }
+  return turns;
+}
+
+}  // namespace
+
+std::vector<ScoredPose> refineLeaders(const PrecisionStageResult& precision, PoseRefiner& refiner,
+                                      const RegistrationOptions& o) {
+  std::vector<int> leaders;
+  for (const RegistrationCandidate& c : precision.candidates) {
+    if (int(leaders.size()) >= o.refinedCandidates || c.fineFitness <= 0) break;
+    leaders.push_back(c.workspace);
+  }
+  // Refinements are independent of each other: each is collected in its own slot so the
+  // result does not depend on the thread count.
+  std::vector<ScoredPose> refined(leaders.size());
+  tbb::parallel_for(std::size_t(0), leaders.size(), [&](std::size_t i) {
+    const int w = leaders[i];
+    refiner.loadBase(w);
+    refined[i] = refiner.refine(w, precision.poses[std::size_t(w)].best);
+  });
+  std::stable_sort(refined.begin(), refined.end(),
+                   [](const ScoredPose& x, const ScoredPose& y) { return x.score > y.score; });
+  return refined;
+}
+
+std::vector<Alternative> sameRoomAlternatives(const ScoredPose& leader, const StagePose& ransac,
+                                              const PackWorkspace& room, const PoseRefiner& refiner,
+                                              const RegistrationOptions& o) {
+  std::vector<Alternative> out;
+  if (ransac.hasRunnerUp) out.push_back({ransac.runnerUp, true});
+  // Turned: the leader, and RANSAC's other pose (which may prove the better one once refined,
+  // and then its turns are the ones that could tie with it).
+  std::vector<Eigen::Matrix4f> turnedFrom = {leader.pose};
+  if (ransac.hasRunnerUp) turnedFrom.push_back(ransac.runnerUp.matrix());
+  const double leaderShare = refiner.screen(leader.workspace, leader.pose);
+  const std::vector<Eigen::Matrix4f> turns = symmetricTurns(room, o.quarterTurnAspect);
+  for (const Eigen::Matrix4f& from : turnedFrom) {
+    for (const Eigen::Matrix4f& turn : turns) {
+      const YawPose start = yawPoseOf(turn * from);
+      if (refiner.screen(leader.workspace, start.matrix()) >=
+          o.alternativeScreenShare * leaderShare)
+        out.push_back({start, false});
+    }
+  }
+  return out;
+}
+
+SettledPoses settle(const std::vector<ScoredPose>& leaders,
+                    const std::vector<Alternative>& alternatives, const PoseRefiner& refiner,
+                    const RegistrationOptions& o) {
+  const ScoredPose& leader = leaders.front();
+  std::vector<std::function<ScoredPose()>> tasks;
+  tasks.push_back([&] { return refiner.polish(leader); });
+  for (const Alternative& alternative : alternatives)
+    tasks.push_back([&] { return refiner.refine(leader.workspace, alternative.start); });
+  std::vector<ScoredPose> outcomes(tasks.size());
+  tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) { outcomes[i] = tasks[i](); });
+
+  SettledPoses out;
+  out.best = outcomes[0];
+  if (leaders.size() > 1) {
+    out.runnerUp = leaders[1];
+    out.runnerUpKind = RunnerUpKind::OtherRoom;
+  }
+  // RANSAC's other pose may turn out the better one once refined.
+  if (!alternatives.empty() && alternatives.front().fromRansac &&
+      outcomes[1].score > out.best.score)
+    std::swap(outcomes[1], out.best);
+  for (std::size_t i = 1; i < outcomes.size(); ++i) {
+    if (distinctPoses(out.best.pose, outcomes[i].pose, o.distinctPose, refiner.sensor()) &&
+        outcomes[i].score > out.runnerUp.score) {
+      out.runnerUp = outcomes[i];
+      out.runnerUpKind = RunnerUpKind::SameRoom;
+    }
+  }
+  return out;
+}
+
+}  // namespace plumb

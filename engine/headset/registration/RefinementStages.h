@@ -1,0 +1,51 @@
+#pragma once
+// Registration's stages after the searches (METHOD.md section 5): the leading workspaces
+// refined by ICP, the other poses worth a look in the leader's room, and the polish that
+// settles the winner and its runner-up. Internal to registration; RegistrationModel::
+// registerScan runs them after SearchStages.
+
+#include <vector>
+
+#include "headset/pack/Pack.h"
+#include "headset/registration/Decision.h"
+#include "headset/registration/PoseRefiner.h"
+#include "headset/registration/SearchStages.h"
+
+namespace plumb {
+
+/// The first options.refinedCandidates candidates that found a pose, their base levels loaded
+/// and each refined from its precision-stage pose, side by side; best score first.
+std::vector<ScoredPose> refineLeaders(const PrecisionStageResult& precision, PoseRefiner& refiner,
+                                      const RegistrationOptions& options);
+
+/// A start for ICP in the leader's room.
+struct Alternative {
+  YawPose start;
+  bool fromRansac = false;  ///< RANSAC's best distinct pose (always refined).
+};
+
+/// The other poses worth a look in the leader's room, so that a room that looks the same
+/// turned (an empty rectangle, a square hall) cannot come out confident: RANSAC's best
+/// distinct pose there (first, when there is one), and the leader and that pose turned about
+/// the room's centre by half a turn, and by quarter turns in a room whose sides are within
+/// options.quarterTurnAspect of each other. A turned start is kept only when it explains at
+/// least options.alternativeScreenShare of what the leader explains (PoseRefiner::screen).
+std::vector<Alternative> sameRoomAlternatives(const ScoredPose& leader, const StagePose& ransac,
+                                              const PackWorkspace& room, const PoseRefiner& refiner,
+                                              const RegistrationOptions& options);
+
+struct SettledPoses {
+  ScoredPose best;
+  ScoredPose runnerUp;  ///< workspace -1 and score 0 when there is none.
+  RunnerUpKind runnerUpKind = RunnerUpKind::None;
+};
+
+/// Side by side: the polish of the leader (leaders.front()) and the refinement of the
+/// alternatives. RANSAC's pose wins when it scores above the polished leader. The runner-up is
+/// the second leader (another room) or, when one scores higher, an alternative distinct from
+/// the winner (options.distinctPose).
+SettledPoses settle(const std::vector<ScoredPose>& leaders,
+                    const std::vector<Alternative>& alternatives, const PoseRefiner& refiner,
+                    const RegistrationOptions& options);
+
+}  // namespace plumb

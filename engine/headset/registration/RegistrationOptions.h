@@ -1,0 +1,100 @@
+#pragma once
+// Every parameter of registration, with its default and where the default comes from. The
+// stages (Registration.h) take them from here; nothing is buried in the code.
+
+#include <cstdint>
+#include <vector>
+
+#include "headset/registration/PoseSeparation.h"
+
+namespace plumb {
+
+struct RegistrationOptions {
+  // --- Scan features and correspondences --------------------------------------------------
+  /// Correspondences only from points with c > edgeTau (every point when fewer than
+  /// minEdgePoints pass).
+  bool edgeAware = true;
+  float edgeTau = 0.075f;
+  /// Fewer edge points than this: every point seeks correspondences (a scan of bare walls).
+  int minEdgePoints = 16;
+  float featureSearchEpsilon = 0.0f;  ///< Approximate feature search (0: exact).
+  int featureDimensions = 8;  ///< Principal axes the fine feature index searches (0: all 33).
+  int featureRerank = 4;      ///< Projected candidates re-ranked by the full 33-bin distance.
+
+  // --- Coarse stage: every workspace ------------------------------------------------------
+  bool coarseStage = true;       ///< false: the precision stage runs on every workspace.
+  int coarseIterations = 10000;  ///< RANSAC iterations per workspace.
+  /// Coarse stage on fine descriptors of coarse-spaced keypoints (false: the coarse level's own
+  /// descriptors, as the reference method).
+  bool coarseFromFineFeatures = true;
+  int coarseKeypoints = 250;  ///< At most this many scan keypoints (at least 16).
+  /// RANSAC's leading distinct hypotheses per workspace that are judged by cloud fitness, in
+  /// the coarse and the precision stage (see verifyHypotheses). On 200 apartment sweeps (seeds
+  /// 42 and 7) this lifts success from 94 and 90 % to 97 and 93 %, with no sweep confidently
+  /// wrong (one was before), at about the same time.
+  int coarseVerified = 8;
+  int fineVerified = 16;
+  /// Scan points of each stage's level that judge them: 100 register the 200 sweeps as 200 do,
+  /// with 6 % fewer instructions.
+  int verifyPoints = 100;
+  float inlierFactor = 1.5f;  ///< RANSAC and fitness inlier distance, x level voxel.
+
+  // --- Precision stage: the coarse stage's best workspaces --------------------------------
+  int fineCandidates = 10;      ///< Workspaces passed from the coarse to the precision stage.
+  int fineIterations = 100000;  ///< RANSAC iterations per candidate.
+  /// Model points this close to the headset should be seen (horizontally in the precision
+  /// stage's ranking, in 3D in the final score's visible coverage).
+  float coverageGateM = 3.5f;
+
+  // --- Refinement: multi-scale ICP of the leading workspaces ------------------------------
+  int refinedCandidates = 2;  ///< Leading workspaces refined by ICP and scored.
+  std::vector<float> icpRadiusFactors = {3.0f, 3.0f, 1.2f, 0.5f};  ///< x base voxel.
+  /// Phases wider than this (x base voxel) pair with the fine model, the others with the base.
+  float widePhaseFactor = 2.0f;
+  int icpIterationsPerPhase = 8;
+  double icpConvergence = 5e-4;  ///< An ICP phase stops when its update (rad + m) is smaller.
+  /// Scan points used to refine each candidate, and base scan points of the winner's final
+  /// narrow phases. On 200 apartment sweeps (seeds 42 and 7) 1200 and 4000 register as often
+  /// and as accurately as 2000 and 10000 (median 0.55-0.58 cm, p95 0.93-0.97 cm) with ICP a
+  /// third shorter.
+  int icpSourcePoints = 1200;
+  int scoreSourcePoints = 8000;  ///< Base scan points used for fitness.
+  int coverageSamples = 1000;    ///< Model points tested for visibility and coverage.
+
+  // --- Same-room alternatives: symmetric turns and RANSAC's other pose --------------------
+  /// Quarter turns are tried only in a room whose shorter side is at least this share of its
+  /// longer one (otherwise the half turn alone).
+  float quarterTurnAspect = 0.8f;
+  int screenSourcePoints = 2000;  ///< Fine scan points that screen the turned alternatives.
+  /// A turned alternative is refined only when it explains at least this share of what the
+  /// leader explains within the widest ICP radius: below it, it cannot tie after ICP.
+  double alternativeScreenShare = 0.5;
+
+  // --- Polish of the winner ---------------------------------------------------------------
+  int polishSourcePoints = 4000;
+  int polishIterationsPerPhase = 6;
+
+  // --- Decision (decideStatus) ------------------------------------------------------------
+  /// When two poses are distinct: for RANSAC's runner-up, the verified hypotheses and the
+  /// same-room alternatives.
+  PoseSeparation distinctPose;
+  double minFitness = 0.25;  ///< Below: failed.
+  /// Below: failed. Calibrated on 50 simulated apartment sweeps (seed 7): every correct pose
+  /// scored 0.606 or more, every wrong one 0.585 or less.
+  double minScore = 0.6;
+  /// Relative score lead over the runner-up; below: ambiguous. A symmetric room's turned pose
+  /// scores within 3 % of the true one; near-identical lab rooms differ by 8 %.
+  double minMargin = 0.1;
+
+  std::uint64_t seed = 1;
+};
+
+/// The distances a pose is scored with, for a base voxel: `fit` (inlierFactor x base) for
+/// the fitness, `tight` (the last ICP radius) for the tight fitness and the coverage.
+struct ScoreDistances {
+  float fit = 0;
+  float tight = 0;
+};
+ScoreDistances scoreDistances(const RegistrationOptions& options, float baseM);
+
+}  // namespace plumb

@@ -1,0 +1,52 @@
+#pragma once
+// What registration answers: the status and why, the pose, its scores, the runner-up, every
+// candidate workspace and the time of each stage.
+
+#include <string>
+#include <vector>
+
+#include "headset/geometry/PointCloud.h"
+#include "headset/registration/Decision.h"
+
+namespace plumb {
+
+/// One candidate workspace after the searches.
+struct RegistrationCandidate {
+  int workspace = -1;
+  double coarseFitness = 0;
+  double fineFitness = -1;  ///< -1 when the candidate did not reach the precision stage.
+  double fineCoverage = 0;  ///< Share of the room near the headset that the scan shows.
+  double fineScore = 0;     ///< Harmonic mean of the two: the precision stage's ranking.
+};
+
+struct RegistrationStage {
+  std::string name;
+  double seconds = 0;
+};
+
+struct RegistrationResult {
+  RegistrationStatus status = RegistrationStatus::Failed;
+  int workspace = -1;
+  std::string workspaceName;
+  Eigen::Matrix4d T_bim_from_world = Eigen::Matrix4d::Identity();
+  double fitness = 0;     ///< Share of base scan points within inlierFactor x base of the model.
+  double inlierRmse = 0;  ///< Metres, over those points.
+  /// Share of the model visible from the headset (within coverageGateM, facing it, not hidden
+  /// behind other surfaces) that the scan shows.
+  double coverage = 0;
+  /// Harmonic mean of the tight fitness (within the last ICP radius) and the coverage: what
+  /// decides between candidates.
+  double score = 0;
+  double margin = 0;  ///< (score - runner-up score) / score.
+  double runnerUpScore = 0;
+  RunnerUpKind runnerUpKind = RunnerUpKind::None;
+  int runnerUpWorkspace = -1;
+  double runnerUpFitness = 0;
+  RegistrationRefusal refusal = RegistrationRefusal::None;  ///< Why not `registered`.
+  std::string reason;                                       ///< registrationRefusalText(refusal).
+  std::vector<RegistrationCandidate> candidates;            ///< Best first.
+  std::vector<RegistrationStage> stages;
+  double totalSeconds = 0;
+};
+
+}  // namespace plumb

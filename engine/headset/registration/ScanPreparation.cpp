@@ -1,0 +1,51 @@
+#include "headset/registration/ScanPreparation.h"
+
+#include <chrono>
+
+#include "headset/common/Error.h"
+#include "headset/features/EdgeAwareDecimation.h"
+#include "headset/registration/RegistrationFrames.h"
+#include "headset/registration/Scoring.h"
+
+namespace plumb {
+
+bool usesCoarseDescriptors(const RegistrationOptions& options) {
+  return options.coarseStage && !options.coarseFromFineFeatures;
+}
+
+std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
+                                                 const RegistrationOptions& o) {
+  if (o.edgeAware) {
+    std::vector<std::uint32_t> edges = selectEdgePoints(cloud.surfaceVariation, o.edgeTau);
+    if (int(edges.size()) >= o.minEdgePoints) return edges;
+  }
+  std::vector<std::uint32_t> all(cloud.points.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+  return all;
+}
+
+PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
+                         const PackParameters& parameters, const RegistrationOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (points.size() != viewpoints.size())
+    throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per scan point is needed");
+  const Eigen::Matrix4f level = levelFromWorld();
+  std::vector<Vec3f> p(points.size()), v(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    p[i] = transformPoint(level, points[i]);
+    v[i] = transformPoint(level, viewpoints[i]);
+  }
+  PreparedScan scan;
+  scan.inputPoints = points.size();
+  // The base level serves only as ICP source and for scoring: no normals needed.
+  scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, CloudContent::Points);
+  scan.fine =
+      buildFeatureCloud(p, v, float(parameters.fineM), parameters, CloudContent::NormalsAndFpfh);
+  scan.coarse = buildFeatureCloud(
+      p, v, float(parameters.coarseM), parameters,
+      usesCoarseDescriptors(options) ? CloudContent::NormalsAndFpfh : CloudContent::Points);
+  scan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return scan;
+}
+
+}  // namespace plumb

@@ -1,0 +1,72 @@
+#include "headset/registration/WorkspaceIndex.h"
+
+#include <tbb/parallel_for.h>
+
+#include "headset/common/Error.h"
+#include "headset/registration/ScanPreparation.h"
+
+namespace plumb {
+namespace {
+
+void requireDescriptors(const PackWorkspace& ws, bool coarseDescriptorsUsed) {
+  const PackLevel& fine = ws.level(PackLevelId::Fine);
+  const PackLevel& coarse = ws.level(PackLevelId::Coarse);
+  const bool coarseMissing = coarseDescriptorsUsed && coarse.fpfh.empty() && !coarse.points.empty();
+  if (fine.fpfh.empty() != fine.points.empty() || coarseMissing) {
+    throw Error(ErrorCode::InvalidArgument, {},
+                "workspace '" + ws.name + "' lacks the descriptors registration needs");
+  }
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<WorkspaceIndex>> buildWorkspaceIndices(
+    const Pack& pack, const RegistrationOptions& options) {
+  std::vector<std::unique_ptr<WorkspaceIndex>> out(pack.workspaces.size());
+  const bool coarseDescriptorsUsed = usesCoarseDescriptors(options);
+  // One projection per level of the pack's descriptors, shared by every workspace's index.
+  std::vector<const QuantizedFpfh*> fineDescriptors, coarseDescriptors;
+  for (const PackWorkspace& ws : pack.workspaces) {
+    fineDescriptors.push_back(&ws.level(PackLevelId::Fine).fpfh);
+    coarseDescriptors.push_back(&ws.level(PackLevelId::Coarse).fpfh);
+    requireDescriptors(ws, coarseDescriptorsUsed);
+  }
+  const FeatureProjection fineAxes = principalAxes(fineDescriptors, options.featureDimensions);
+  const FeatureProjection coarseAxes =
+      coarseDescriptorsUsed ? principalAxes(coarseDescriptors, options.featureDimensions)
+                            : FeatureProjection{};
+  tbb::parallel_for(std::size_t(0), pack.workspaces.size(), [&](std::size_t w) {
+    const PackWorkspace& ws = pack.workspaces[w];
+    auto index = std::make_unique<WorkspaceIndex>();
+    index->coarse = &ws.level(PackLevelId::Coarse);
+    index->fine = &ws.level(PackLevelId::Fine);
+    index->coarseGrid = std::make_unique<RadiusGrid>(index->coarse->points,
+                                                     options.inlierFactor * index->coarse->voxelM);
+    index->fineGrid = std::make_unique<RadiusGrid>(index->fine->points,
+                                                   options.inlierFactor * index->fine->voxelM);
+    if (coarseDescriptorsUsed)
+      index->coarseIndex =
+          std::make_unique<FeatureIndex>(std::vector<const QuantizedFpfh*>{&index->coarse->fpfh},
+                                         coarseAxes, options.featureRerank);
+    index->fineIndex = std::make_unique<FeatureIndex>(
+        std::vector<const QuantizedFpfh*>{&index->fine->fpfh}, fineAxes, options.featureRerank);
+    out[w] = std::move(index);
+  });
+  return out;
+}
+
+std::unique_ptr<WorkspaceBase> loadWorkspaceBase(const Pack& pack, const PackFile* file,
+                                                 std::size_t workspace, float gridCellM) {
+  auto out = std::make_unique<WorkspaceBase>();
+  const PackLevel& inMemory = pack.workspaces[workspace].level(PackLevelId::Base);
+  if (inMemory.points.empty() && file != nullptr) {
+    out->read = file->readLevel(workspace, PackLevelId::Base);
+    out->level = &out->read;
+  } else {
+    out->level = &inMemory;
+  }
+  out->grid = std::make_unique<RadiusGrid>(out->level->points, gridCellM);
+  return out;
+}
+
+}  // namespace plumb

@@ -1,0 +1,45 @@
+#pragma once
+// Registration's model side, one workspace at a time: the search structures built once when a
+// pack is loaded (WorkspaceIndex), and a room's dense base level read and gridded for one
+// registration (WorkspaceBase). Internal to registration.
+
+#include <memory>
+#include <vector>
+
+#include "headset/pack/Pack.h"
+#include "headset/pack/PackReader.h"
+#include "headset/registration/FeatureIndex.h"
+#include "headset/registration/RegistrationOptions.h"
+#include "headset/spatial/RadiusGrid.h"
+
+namespace plumb {
+
+/// A workspace's coarse and fine levels (owned by the pack), their search grids (cells of
+/// inlierFactor x the level's voxel) and feature indices.
+struct WorkspaceIndex {
+  const PackLevel* coarse = nullptr;
+  const PackLevel* fine = nullptr;
+  std::unique_ptr<RadiusGrid> coarseGrid, fineGrid;
+  std::unique_ptr<FeatureIndex> coarseIndex;  ///< Only for the reference coarse stage.
+  std::unique_ptr<FeatureIndex> fineIndex;
+};
+
+/// Every workspace's index, built in parallel; the fine (and coarse) descriptors of all
+/// workspaces share one projection. Throws InvalidArgument when a workspace lacks the
+/// descriptors `options` need.
+std::vector<std::unique_ptr<WorkspaceIndex>> buildWorkspaceIndices(
+    const Pack& pack, const RegistrationOptions& options);
+
+/// A workspace's dense base level and its search grid, for one registration.
+struct WorkspaceBase {
+  PackLevel read;  ///< Filled when the level came from the file.
+  const PackLevel* level = nullptr;
+  std::unique_ptr<RadiusGrid> grid;
+};
+
+/// The base level of `workspace`: the pack's copy when it is in memory, otherwise read from
+/// `file` (when given); gridded with cells of `gridCellM`.
+std::unique_ptr<WorkspaceBase> loadWorkspaceBase(const Pack& pack, const PackFile* file,
+                                                 std::size_t workspace, float gridCellM);
+
+}  // namespace plumb

@@ -1,0 +1,124 @@
+// decideStatus at and around each of its thresholds, with the refusal each outcome carries,
+// and the thresholds read from the options rather than from the code.
+
+#include <gtest/gtest.h>
+
+#include "headset/registration/Decision.h"
+
+namespace plumb {
+namespace {
+
+constexpr double kJustBelow = 1e-9;
+
+RegistrationOptions defaults() {
+  return RegistrationOptions{};
+}
+
+/// A runner-up whose score gives `margin` against a best of `bestScore`.
+DecisionRunnerUp runnerUpAt(double bestScore, double margin, RunnerUpKind kind) {
+  return {bestScore * (1.0 - margin), kind};
+}
+
+TEST(Decision, ConfidentPoseIsRegisteredWithNoRefusal) {
+  const Decision d =
+      decideStatus({0.9, 0.8}, runnerUpAt(0.8, 0.5, RunnerUpKind::OtherRoom), defaults());
+  EXPECT_EQ(d.status, RegistrationStatus::Registered);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::None);
+  EXPECT_NEAR(d.margin, 0.5, 1e-12);
+  EXPECT_STREQ(registrationRefusalText(d.refusal), "");
+}
+
+TEST(Decision, NoRunnerUpGivesTheWholeScoreAsMargin) {
+  const Decision d = decideStatus({0.9, 0.8}, {}, defaults());
+  EXPECT_EQ(d.status, RegistrationStatus::Registered);
+  EXPECT_DOUBLE_EQ(d.margin, 1.0);
+}
+
+TEST(Decision, EachThresholdIsInclusiveAtItsValue) {
+  const RegistrationOptions o = defaults();
+  EXPECT_EQ(decideStatus({o.minFitness, o.minScore}, {}, o).status, RegistrationStatus::Registered);
+  RegistrationOptions exact = o;
+  exact.minMargin = 0.125;  // binary-exact, so that the margin below is exactly it
+  const Decision d = decideStatus({0.9, 1.0}, {0.875, RunnerUpKind::SameRoom}, exact);
+  EXPECT_DOUBLE_EQ(d.margin, 0.125);
+  EXPECT_EQ(d.status, RegistrationStatus::Registered);
+}
+
+TEST(Decision, FitnessJustBelowItsMinimumFailsWhateverTheMargin) {
+  const RegistrationOptions o = defaults();
+  const Decision d = decideStatus({o.minFitness - kJustBelow, 0.95}, {}, o);
+  EXPECT_EQ(d.status, RegistrationStatus::Failed);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::ExplainsTooLittle);
+  EXPECT_STREQ(registrationRefusalText(d.refusal), "the best pose explains too little of the scan");
+}
+
+TEST(Decision, ScoreJustBelowItsMinimumFails) {
+  const RegistrationOptions o = defaults();
+  const Decision d = decideStatus({0.9, o.minScore - kJustBelow}, {}, o);
+  EXPECT_EQ(d.status, RegistrationStatus::Failed);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::ExplainsTooLittle);
+}
+
+TEST(Decision, FailingTakesPrecedenceOverAmbiguity) {
+  const RegistrationOptions o = defaults();
+  const Decision d =
+      decideStatus({0.9, o.minScore - kJustBelow}, runnerUpAt(0.5, 0.0, RunnerUpKind::SameRoom), o);
+  EXPECT_EQ(d.status, RegistrationStatus::Failed);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::ExplainsTooLittle);
+}
+
+TEST(Decision, MarginJustBelowItsMinimumIsAmbiguousAndNamesTheRunnerUpsKind) {
+  const RegistrationOptions o = defaults();
+  const double score = 0.8;
+  const double margin = o.minMargin - 1e-6;
+  const Decision same =
+      decideStatus({0.9, score}, runnerUpAt(score, margin, RunnerUpKind::SameRoom), o);
+  EXPECT_EQ(same.status, RegistrationStatus::Ambiguous);
+  EXPECT_EQ(same.refusal, RegistrationRefusal::SameRoomAlternative);
+  const Decision other =
+      decideStatus({0.9, score}, runnerUpAt(score, margin, RunnerUpKind::OtherRoom), o);
+  EXPECT_EQ(other.status, RegistrationStatus::Ambiguous);
+  EXPECT_EQ(other.refusal, RegistrationRefusal::OtherRoomAlternative);
+  EXPECT_NE(std::string(registrationRefusalText(same.refusal)),
+            registrationRefusalText(other.refusal));
+}
+
+TEST(Decision, ARunnerUpThatScoresHigherGivesANegativeMargin) {
+  const Decision d = decideStatus({0.9, 0.7}, {0.77, RunnerUpKind::OtherRoom}, defaults());
+  EXPECT_EQ(d.status, RegistrationStatus::Ambiguous);
+  EXPECT_NEAR(d.margin, -0.1, 1e-12);
+}
+
+TEST(Decision, AZeroScoreFailsEvenWithNoMinimum) {
+  RegistrationOptions o = defaults();
+  o.minFitness = o.minScore = 0;  // a pose that explains nothing is not a pose
+  const Decision d = decideStatus({0.0, 0.0}, {}, o);
+  EXPECT_DOUBLE_EQ(d.margin, 0.0);
+  EXPECT_EQ(d.status, RegistrationStatus::Failed);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::ExplainsTooLittle);
+}
+
+TEST(Decision, ThresholdsComeFromTheOptions) {
+  RegistrationOptions o = defaults();
+  const DecisionBest best{0.5, 0.5};
+  const DecisionRunnerUp runnerUp = runnerUpAt(0.5, 0.05, RunnerUpKind::OtherRoom);
+  EXPECT_EQ(decideStatus(best, runnerUp, o).status, RegistrationStatus::Failed);  // 0.5 < 0.6
+  o.minScore = 0.4;
+  EXPECT_EQ(decideStatus(best, runnerUp, o).status, RegistrationStatus::Ambiguous);  // 5 % < 10 %
+  o.minMargin = 0.04;
+  EXPECT_EQ(decideStatus(best, runnerUp, o).status, RegistrationStatus::Registered);
+  o.minFitness = 0.6;
+  EXPECT_EQ(decideStatus(best, runnerUp, o).status, RegistrationStatus::Failed);
+}
+
+TEST(Decision, NamesAreTheOnesTheLogAndTheBenchWrite) {
+  EXPECT_STREQ(registrationStatusName(RegistrationStatus::Registered), "registered");
+  EXPECT_STREQ(registrationStatusName(RegistrationStatus::Ambiguous), "ambiguous");
+  EXPECT_STREQ(registrationStatusName(RegistrationStatus::Failed), "failed");
+  EXPECT_STREQ(runnerUpKindName(RunnerUpKind::None), "");
+  EXPECT_STREQ(runnerUpKindName(RunnerUpKind::OtherRoom), "other room");
+  EXPECT_STREQ(runnerUpKindName(RunnerUpKind::SameRoom), "same room");
+}
+
+}  // namespace
+}  // namespace plumb
