@@ -13,6 +13,7 @@
 #include "headset/common/UtcTime.h"
 #include "headset/features/Fpfh.h"
 #include "headset/features/Normals.h"
+#include "headset/pack/PackFormat.h"
 #include "headset/spatial/VoxelDecimation.h"
 
 namespace plumb {
@@ -380,7 +381,7 @@ SitePreparation SitePreparer::prepare(const PackParameters& parameters, const Pr
   out.sightLinesVisible = site.visibility.visibleCount();
 
   Pack& pack = out.pack;
-  pack.formatVersion = 1;
+  pack.formatVersion = int(kPackFormatVersion);
   pack.createdAt = utcNowFormatted("%Y-%m-%dT%H:%M:%SZ");
   pack.sourceName = std::filesystem::path(model_.path).filename().string();
   pack.sourceSha256 = model_.sha256;

@@ -8,6 +8,7 @@
 
 #include "BoxModels.h"
 #include "desktop/prep/SitePreparer.h"
+#include "headset/pack/PackFormat.h"
 
 namespace plumb {
 namespace {
@@ -81,6 +82,13 @@ TEST(SitePreparer, AParameterChangeRecomputesOnlyTheStagesItAffects) {
   for (std::size_t w = 0; w < direct.pack.workspaces.size(); ++w)
     EXPECT_EQ(direct.pack.workspaces[w].level(PackLevelId::Coarse).fpfh,
               finer.pack.workspaces[w].level(PackLevelId::Coarse).fpfh);
+}
+
+TEST(SitePreparer, ThePreparedPackCarriesTheFormatVersionItIsWrittenIn) {
+  const Model model = test::twoRoomModel(false);
+  SitePreparer preparer(model);
+  const SitePreparation prepared = preparer.prepare(quick());
+  EXPECT_EQ(prepared.pack.formatVersion, int(kPackFormatVersion));
 }
 
 TEST(SitePreparer, AMergedWorkspaceCastsNoRayAndEqualsTheUnionBuiltFromScratch) {
