@@ -243,14 +243,13 @@ VerifiedPoses verifyHypotheses(const RansacResult& result, const std::vector<Vec
                                float distanceM, int count, const RansacOptions& options) {
   VerifiedPoses out;
   if (result.ranked.empty()) return out;
-  // hypotheses closer than this refine to the same pose
-  const PoseSeparation near{options.inlierDistanceM, 0.05f};
   std::vector<YawPose> tried;
   std::size_t bestCount = 0;
   for (const RansacHypothesis& h : result.ranked) {
     if (int(tried.size()) >= std::max(1, count)) break;
     bool seen = false;
-    for (const YawPose& t : tried) seen = seen || !distinctPoses(t, h.pose, near, options.headset);
+    for (const YawPose& t : tried)
+      seen = seen || !distinctPoses(t, h.pose, options.distinct, options.headset);
     if (seen) continue;
     tried.push_back(h.pose);
     const YawPose pose =

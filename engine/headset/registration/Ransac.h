@@ -40,9 +40,11 @@ struct RansacOptions {
   float inlierDistanceM = 0.45f;    ///< Correspondence inlier threshold (1.5 x voxel).
   float edgeLengthRatio = 0.9f;     ///< Open3D's edge-length checker similarity.
   float normalAgreementCos = 0.5f;  ///< cos of the largest angle between matched normals.
-  /// The runner-up must be distinct from the best under this rule, with poses compared where
-  /// they put `headset` (the headset's place in the source frame).
-  PoseSeparation distinct{0.5f, 0.35f};
+  /// When two hypotheses are distinct (RegistrationOptions::distinctPose), compared where
+  /// they put `headset` (the headset's place in the source frame): the runner-up must be
+  /// distinct from the best, and verifyHypotheses skips those that are not distinct from one
+  /// it has judged.
+  PoseSeparation distinct;
   Vec3f headset = Vec3f::Zero();
   std::uint64_t seed = 1;
 };

@@ -83,6 +83,7 @@ StagePose runStage(const FeatureCloud& scan, const std::vector<Correspondence>& 
   RansacOptions ro;
   ro.iterations = judge.iterations;
   ro.inlierDistanceM = o.inlierFactor * level.voxelM;
+  ro.distinct = o.distinctPose;
   ro.headset = headset;
   ro.seed = seed;
   const RansacResult ransac =
