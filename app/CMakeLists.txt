@@ -38,6 +38,7 @@ add_library(plumb_report STATIC
   report/MarkerSheet.cpp
   report/ReviewFindings.cpp
   report/ReviewPdf.cpp
+  report/ReviewPresentation.cpp
   report/Snapshot.cpp
   report/XmlTree.cpp
   report/Zip.cpp

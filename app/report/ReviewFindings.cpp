@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <cmath>
 
+#include "report/ReviewPresentation.h"
 #include "report/ReviewReport.h"
 #include "report/Snapshot.h"
 
@@ -139,10 +140,8 @@ QImage findingSnapshot(const ReviewOutcome& review, const ReviewFinding& finding
   view.fieldOfViewDeg = c.fieldOfViewDeg;
   view.width = options.snapshotWidth;
   view.height = options.snapshotHeight;
-  // Points far from every element are clutter: drawn beyond the scale (grey).
-  std::vector<float> deviation(review.points.size());
-  for (std::size_t i = 0; i < deviation.size(); ++i)
-    deviation[i] = review.deviations[i].element == kNoElement ? 1e3f : review.deviations[i].signedM;
+  // Points far from every element are clutter: no deviation, drawn grey.
+  const std::vector<float> deviation = shownDeviations(review.deviations);
   SnapshotLayers layers;
   layers.mesh = &review.model.mesh;
   layers.triangleElement = &review.model.triangleElement;

@@ -11,6 +11,7 @@
 
 #include "headset/common/Error.h"
 #include "report/AtomicPdf.h"
+#include "report/ReviewPresentation.h"
 #include "report/ReviewReport.h"
 #include "report/Snapshot.h"
 
@@ -99,46 +100,21 @@ class Pages {
 };
 
 void drawHistogram(QPainter& p, const QRectF& area, const ReviewOutcome& review, double rangeM) {
-  constexpr int kBins = 40;
-  std::vector<std::size_t> bins(kBins, 0);
-  std::size_t beyond = 0;
-  for (const PointDeviation& d : review.deviations) {
-    if (d.element == kNoElement) continue;
-    const double f = (d.signedM + rangeM) / (2 * rangeM);
-    if (f < 0 || f >= 1) {
-      ++beyond;
-      continue;
-    }
-    ++bins[std::size_t(f * kBins)];
-  }
-  const std::size_t most = std::max<std::size_t>(1, *std::max_element(bins.begin(), bins.end()));
+  const DeviationBins bins = binDeviations(shownDeviations(review.deviations), rangeM);
   const QRectF plot(area.left() + 40, area.top() + 10, area.width() - 50, area.height() - 40);
-  p.setPen(QColor(60, 60, 60));
-  p.drawLine(plot.bottomLeft(), plot.bottomRight());
-  p.drawLine(plot.bottomLeft(), plot.topLeft());
-  const double w = plot.width() / kBins;
-  for (int b = 0; b < kBins; ++b) {
-    const double h = plot.height() * double(bins[std::size_t(b)]) / double(most);
-    const double centre = -rangeM + (b + 0.5) * 2 * rangeM / kBins;
-    p.fillRect(QRectF(plot.left() + b * w + 0.5, plot.bottom() - h, w - 1, h),
-               deviationColour(centre, rangeM));
-  }
   QFont f = p.font();
   f.setPointSizeF(7);
   p.setFont(f);
-  p.setPen(Qt::black);
-  for (int k = 0; k <= 4; ++k) {
-    const double value = -rangeM + k * rangeM / 2;
-    const double x = plot.left() + plot.width() * k / 4;
-    p.drawLine(QPointF(x, plot.bottom()), QPointF(x, plot.bottom() + 3));
-    p.drawText(QRectF(x - 30, plot.bottom() + 4, 60, 10), Qt::AlignCenter,
-               QStringLiteral("%1 mm").arg(value * 1000, 0, 'f', 0));
-  }
+  p.setPen(QColor(60, 60, 60));
+  p.drawLine(plot.bottomLeft(), plot.topLeft());
+  drawDeviationHistogram(p, plot, bins, Qt::black);
+  const std::size_t most =
+      std::max<std::size_t>(1, *std::max_element(bins.counts.begin(), bins.counts.end()));
   p.drawText(QRectF(area.left(), plot.top() - 2, 38, 10), Qt::AlignRight, QString::number(most));
   p.drawText(
       QRectF(area.left(), plot.bottom() + 16, area.width(), 12), Qt::AlignCenter,
       QStringLiteral("signed deviation of the points on elements (%1 beyond +-%2 mm not shown)")
-          .arg(beyond)
+          .arg(bins.beyond)
           .arg(rangeM * 1000, 0, 'f', 0));
 }
 

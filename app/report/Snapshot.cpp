@@ -1,5 +1,7 @@
 #include "report/Snapshot.h"
 
+#include "report/ReviewPresentation.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -87,42 +89,6 @@ void rasterize(DepthImage& target, const std::array<Vec3d, 3>& s, bool ortho, QR
 }
 
 }  // namespace
-
-QColor deviationColour(double signedM, double rangeM) {
-  if (!(rangeM > 0) || std::fabs(signedM) > rangeM) return QColor(150, 150, 150);
-  // Blue (-range) through green (0) to red (+range), as CloudCompare's default blue-green-red.
-  const double t = std::clamp((signedM / rangeM + 1) * 0.5, 0.0, 1.0);
-  const auto mix = [](const QColor& a, const QColor& b, double f) {
-    return QColor(int(a.red() + (b.red() - a.red()) * f),
-                  int(a.green() + (b.green() - a.green()) * f),
-                  int(a.blue() + (b.blue() - a.blue()) * f));
-  };
-  const QColor blue(40, 70, 220), green(40, 190, 70), red(225, 45, 35);
-  return t < 0.5 ? mix(blue, green, t * 2) : mix(green, red, (t - 0.5) * 2);
-}
-
-void drawDeviationLegend(QPainter& painter, const QRectF& area, double rangeM) {
-  const QRectF bar(area.left(), area.top(), area.width() * 0.3, area.height());
-  const int steps = 64;
-  for (int i = 0; i < steps; ++i) {
-    const double f = double(i) / (steps - 1);
-    const double value = rangeM * (1 - 2 * f);
-    painter.fillRect(QRectF(bar.left(), bar.top() + bar.height() * i / steps, bar.width(),
-                            bar.height() / steps + 0.5),
-                     deviationColour(value, rangeM));
-  }
-  painter.setPen(Qt::black);
-  painter.drawRect(bar);
-  const double textX = bar.right() + area.width() * 0.08;
-  for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    const double value = rangeM * (1 - 2 * f) * 1000;
-    const double y = bar.top() + bar.height() * f;
-    painter.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + area.width() * 0.05, y));
-    painter.drawText(QRectF(textX, y - 20, area.right() - textX, 40),
-                     Qt::AlignVCenter | Qt::AlignLeft,
-                     QStringLiteral("%1%2 mm").arg(value > 0 ? "+" : "").arg(value, 0, 'f', 0));
-  }
-}
 
 SnapshotView lookAt(const Vec3d& eye, const Vec3d& target, double fieldOfViewDeg, int width,
                     int height) {

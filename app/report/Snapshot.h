@@ -39,11 +39,6 @@ struct SnapshotLayers {
 
 QImage renderSnapshot(const SnapshotLayers& layers, const SnapshotView& view);
 
-/// Diverging scale: blue behind the design, green on it, red in front; grey beyond the range.
-QColor deviationColour(double signedM, double rangeM);
-/// A vertical colour bar with its scale in millimetres, inside `area`.
-void drawDeviationLegend(QPainter& painter, const QRectF& area, double rangeM);
-
 /// A view from `eye` toward `target` (up is Z unless looking nearly straight up or down).
 SnapshotView lookAt(const Vec3d& eye, const Vec3d& target, double fieldOfViewDeg, int width,
                     int height);

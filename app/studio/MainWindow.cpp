@@ -31,6 +31,7 @@
 #include "device/DeviceError.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/pack/PackReader.h"
+#include "report/ReviewPresentation.h"
 #include "report/ReviewReport.h"
 #include "studio/BackgroundTask.h"
 #include "studio/DevicesPanel.h"
@@ -631,11 +632,10 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
         alignment_ = *feedback;
         sessionFolder_ = folder;
         review_->resetNudge();
-        std::vector<float> signedM(outcome->deviations.size());
-        for (std::size_t i = 0; i < signedM.size(); ++i)
-          signedM[i] = outcome->deviations[i].signedM;
-        scene_->showDeviations(outcome->points, signedM, 0.05);
-        review_->setDeviations(signedM);
+        // As the reports show them: points with no element are grey and not counted.
+        const std::vector<float> shown = shownDeviations(outcome->deviations);
+        scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
+        review_->setDeviations(binDeviations(shown));
         timeline_ = std::make_shared<SessionTimeline>(
             outcome->registration.recording,
             outcome->registration.registration.result.T_bim_from_world, outcome->model.origin);

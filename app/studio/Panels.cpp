@@ -26,7 +26,6 @@
 
 #include "core/ParameterCatalog.h"
 #include "core/ReviewJob.h"
-#include "report/Snapshot.h"
 
 namespace plumb::studio {
 namespace {
@@ -356,43 +355,28 @@ int PackPanel::shellColouring() const {
   return colouring_->currentIndex();
 }
 
-DeviationHistogram::DeviationHistogram(QWidget* parent) : QWidget(parent), bins_(50, 0) {
+DeviationHistogram::DeviationHistogram(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(90);
-  setToolTip(tr("Signed deviation of the captured points, -50 to +50 mm"));
+  setToolTip(
+      tr("Signed deviation of the captured points on elements, -50 to +50 mm; points "
+         "with no element (clutter) are not counted"));
 }
 
-void DeviationHistogram::setDeviations(const std::vector<float>& signedM) {
-  std::fill(bins_.begin(), bins_.end(), 0);
-  total_ = 0;
-  for (float d : signedM) {
-    const int bin = int(std::floor((d + 0.05f) / 0.002f));
-    if (bin < 0 || bin >= int(bins_.size())) continue;
-    ++bins_[std::size_t(bin)];
-    ++total_;
-  }
+void DeviationHistogram::setBins(const DeviationBins& bins) {
+  bins_ = bins;
   update();
 }
 
 void DeviationHistogram::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), palette().base());
-  const std::size_t most = *std::max_element(bins_.begin(), bins_.end());
-  const QRectF area = QRectF(rect()).adjusted(8, 6, -8, -20);
-  const double width = area.width() / double(bins_.size());
-  for (std::size_t b = 0; b < bins_.size() && most > 0; ++b) {
-    const double h = area.height() * double(bins_[b]) / double(most);
-    const double centre = -0.05 + (double(b) + 0.5) * 0.002;
-    painter.fillRect(QRectF(area.left() + double(b) * width, area.bottom() - h, width - 1, h),
-                     deviationColour(centre, 0.05));
-  }
-  painter.setPen(palette().text().color());
-  for (int mm : {-50, -25, 0, 25, 50}) {
-    const double x = area.left() + area.width() * (mm + 50) / 100.0;
-    painter.drawText(QRectF(x - 20, area.bottom() + 2, 40, 16), Qt::AlignCenter,
-                     QString::number(mm));
-  }
-  painter.drawText(area, Qt::AlignTop | Qt::AlignRight,
-                   tr("%1 points, mm").arg(QLocale().toString(qulonglong(total_))));
+  const QRectF plot = QRectF(rect()).adjusted(8, 6, -8, -20);
+  drawDeviationHistogram(painter, plot, bins_, palette().text().color());
+  painter.drawText(plot, Qt::AlignTop | Qt::AlignRight,
+                   tr("%1 points on elements, %2 beyond the scale, %3 with no element")
+                       .arg(QLocale().toString(qulonglong(bins_.binned())))
+                       .arg(QLocale().toString(qulonglong(bins_.beyond)))
+                       .arg(QLocale().toString(qulonglong(bins_.withoutElement))));
 }
 
 ReviewPanel::ReviewPanel(QWidget* parent)

@@ -11,6 +11,7 @@
 #include "desktop/deviation/ElementReview.h"
 #include "desktop/model/Model.h"
 #include "headset/pack/Pack.h"
+#include "report/ReviewPresentation.h"
 
 class QDoubleSpinBox;
 class QLabel;
@@ -132,15 +133,16 @@ class DeviationHistogram : public QWidget {
   Q_OBJECT
  public:
   explicit DeviationHistogram(QWidget* parent = nullptr);
-  void setDeviations(const std::vector<float>& signedM);
+  /// The bins to draw (see binDeviations): the same as the PDF's.
+  void setBins(const DeviationBins& bins);
+  const DeviationBins& bins() const { return bins_; }
   QSize sizeHint() const override { return {420, 110}; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
 
  private:
-  std::vector<std::size_t> bins_;
-  std::size_t total_ = 0;
+  DeviationBins bins_;
 };
 
 /// The registration summary, the tolerance preset, the histogram and the element table.
@@ -151,7 +153,7 @@ class ReviewPanel : public QWidget {
   void showReview(const Model& model, const std::vector<ElementReview>& elements,
                   const QString& registrationSummary);
   QString tolerancePreset() const;
-  void setDeviations(const std::vector<float>& signedM) { histogram_->setDeviations(signedM); }
+  void setDeviations(const DeviationBins& bins) { histogram_->setBins(bins); }
   /// The recording's frames for the timeline (0: none).
   void setFrameCount(int frames);
   /// The nudge asked so far (BIM frame): metres and degrees of yaw.

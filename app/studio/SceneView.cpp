@@ -32,7 +32,7 @@
 #include <cstring>
 #include <functional>
 
-#include "report/Snapshot.h"
+#include "report/ReviewPresentation.h"
 
 namespace plumb::studio {
 namespace {

@@ -10,6 +10,9 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
@@ -34,6 +37,7 @@
 #include "device/DeviceLink.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
+#include "report/ReviewPresentation.h"
 #include "studio/DevicesPanel.h"
 #include "studio/Language.h"
 
@@ -381,16 +385,36 @@ class StudioTest : public QObject {
   }
 
   void reviewsARecordedSessionAndExportsTheReports() {
+    // A site with clutter, as sites are: its points have no element.
+    const QString clutter = file(QStringLiteral("clutter.json"));
+    {
+      QFile spec(clutter);
+      QVERIFY(spec.open(QIODevice::WriteOnly));
+      spec.write(R"({"clutter": [{"kind": "pallet", "count": 2}, {"kind": "person", "count": 1}],
+                     "seed": 3})");
+    }
     plumbCli({QStringLiteral("simulate"), QStringLiteral("--model"),
               file(QStringLiteral("site/model.glb")), QStringLiteral("--pack"),
               file(QStringLiteral("gui.plumbpack")), QStringLiteral("--room"), QStringLiteral("1"),
-              QStringLiteral("-o"), file(QStringLiteral("session"))});
+              QStringLiteral("--deviations"), clutter, QStringLiteral("-o"),
+              file(QStringLiteral("session"))});
     {
       StallMeter stalls;
       window_->openSession(file(QStringLiteral("session")));
       QVERIFY(waitFor(QStringLiteral("review")));
       std::printf("longest event-loop stall while reviewing: %lld ms\n", stalls.longestMs());
     }
+    // The histogram counts what the reports count: points on elements, and apart from them
+    // the clutter's points, which have no element (never 0 mm).
+    const plumb::DeviationBins& bins = window_->reviewPanel()->histogram()->bins();
+    std::size_t onElements = 0, withoutElement = 0;
+    for (const plumb::PointDeviation& d : window_->reviewed()->deviations)
+      (d.element == plumb::kNoElement ? withoutElement : onElements) += 1;
+    std::printf("review: %zu points on elements, %zu with no element\n", onElements,
+                withoutElement);
+    QVERIFY(withoutElement > 0);
+    QCOMPARE(bins.withoutElement, withoutElement);
+    QCOMPARE(bins.binned() + bins.beyond, onElements);
     QTableView* table = window_->reviewPanel()->table();
     QVERIFY(table->model()->rowCount() > 3);
     // Sorted by median deviation, largest first, as a click on the header does.
