@@ -631,6 +631,8 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
         reviewed_ = outcome;
         alignment_ = *feedback;
         sessionFolder_ = folder;
+        sessionsReviewed_.removeAll(folder);  // the project lists each session once, last last
+        sessionsReviewed_.append(folder);
         review_->resetNudge();
         // As the reports show them: points with no element are grey and not counted.
         const std::vector<float> shown = shownDeviations(outcome->deviations);

@@ -593,6 +593,11 @@ class StudioTest : public QObject {
     const QByteArray text = saved.readAll();
     QVERIFY(!text.contains("s3cret"));
     QVERIFY(text.contains("hl2"));
+    // The session reviewed before is recorded, once, relative to the project.
+    const QJsonArray sessions =
+        QJsonDocument::fromJson(text).object().value(QStringLiteral("sessions")).toArray();
+    QCOMPARE(sessions.size(), 1);
+    QCOMPARE(sessions.at(0).toString(), QStringLiteral("session"));
     window_->packPanel()->field(QStringLiteral("probe"))->setValue(0.5);
     window_->openProject(project);
     QVERIFY(waitFor(QStringLiteral("reopen project")));
