@@ -118,12 +118,12 @@
 <context>
     <name>plumb::studio::DeviationHistogram</name>
     <message>
-        <source>Signed deviation of the captured points, -50 to +50 mm</source>
-        <translation>Vorzeichenbehaftete Abweichung der erfassten Punkte, -50 bis +50 mm</translation>
+        <source>Signed deviation of the captured points on elements, -50 to +50 mm; points with no element (clutter) are not counted</source>
+        <translation>Vorzeichenbehaftete Abweichung der erfassten Punkte auf Bauteilen, -50 bis +50 mm; Punkte ohne Bauteil (Störobjekte) werden nicht gezählt</translation>
     </message>
     <message>
-        <source>%1 points, mm</source>
-        <translation>%1 Punkte, mm</translation>
+        <source>%1 points on elements, %2 beyond the scale, %3 with no element</source>
+        <translation>%1 Punkte auf Bauteilen, %2 außerhalb der Skala, %3 ohne Bauteil</translation>
     </message>
 </context>
 <context>

@@ -118,12 +118,12 @@
 <context>
     <name>plumb::studio::DeviationHistogram</name>
     <message>
-        <source>Signed deviation of the captured points, -50 to +50 mm</source>
-        <translation>Desviación con signo de los puntos capturados, de -50 a +50 mm</translation>
+        <source>Signed deviation of the captured points on elements, -50 to +50 mm; points with no element (clutter) are not counted</source>
+        <translation>Desviación con signo de los puntos capturados sobre elementos, de -50 a +50 mm; los puntos sin elemento (objetos ajenos) no se cuentan</translation>
     </message>
     <message>
-        <source>%1 points, mm</source>
-        <translation>%1 puntos, mm</translation>
+        <source>%1 points on elements, %2 beyond the scale, %3 with no element</source>
+        <translation>%1 puntos sobre elementos, %2 fuera de la escala, %3 sin elemento</translation>
     </message>
 </context>
 <context>
