@@ -10,7 +10,7 @@ for ts in "$root"/translations/plumb_*.ts; do
   name=$(basename "$ts")
   cp "$ts" "$work/$name"
   (cd "$root" && lupdate -silent -I app -I engine -no-obsolete -locations none app/studio \
-    app/core/ParameterCatalog.cpp -ts "$work/$name")
+    app/core/ParameterCatalog.cpp app/core/ErrorText.cpp -ts "$work/$name")
   if ! cmp -s "$ts" "$work/$name"; then
     echo "$name is stale: run tools/update-translations.sh and translate what it adds" >&2
     diff "$ts" "$work/$name" | head -20 >&2 || true

@@ -5,5 +5,5 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-lupdate -silent -I app -I engine -no-obsolete -locations none app/studio app/core/ParameterCatalog.cpp \
+lupdate -silent -I app -I engine -no-obsolete -locations none app/studio app/core/ParameterCatalog.cpp app/core/ErrorText.cpp \
   -ts translations/plumb_es.ts translations/plumb_de.ts

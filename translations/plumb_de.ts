@@ -116,6 +116,57 @@
     </message>
 </context>
 <context>
+    <name>plumb::ErrorText</name>
+    <message>
+        <source>Cannot open &apos;%1&apos;: %2.</source>
+        <translation>&apos;%1&apos; lässt sich nicht öffnen: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot read &apos;%1&apos;: %2.</source>
+        <translation>&apos;%1&apos; lässt sich nicht lesen: %2.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is incomplete: %2. Copy or download it again.</source>
+        <translation>&apos;%1&apos; ist unvollständig: %2. Kopieren oder laden Sie die Datei erneut.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is damaged: %2. Copy or download it again.</source>
+        <translation>&apos;%1&apos; ist beschädigt: %2. Kopieren oder laden Sie die Datei erneut.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was written by a newer Plumb: %2.</source>
+        <translation>&apos;%1&apos; wurde von einer neueren Plumb-Version geschrieben: %2.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a format Plumb reads: %2.</source>
+        <translation>&apos;%1&apos; ist kein Format, das Plumb liest: %2.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; does not look like a building: %2. A pack needs rooms enclosed by walls, floors and ceilings.</source>
+        <translation>&apos;%1&apos; sieht nicht wie ein Gebäude aus: %2. Ein Paket braucht Räume, die von Wänden, Böden und Decken umschlossen sind.</translation>
+    </message>
+    <message>
+        <source>Invalid setting: %2.</source>
+        <translation>Ungültige Einstellung: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot write &apos;%1&apos;: %2.</source>
+        <translation>&apos;%1&apos; lässt sich nicht schreiben: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot process &apos;%1&apos;: %2.</source>
+        <translation>&apos;%1&apos; lässt sich nicht verarbeiten: %2.</translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing was written.</source>
+        <translation>Abgebrochen; nichts wurde geschrieben.</translation>
+    </message>
+    <message>
+        <source>the input</source>
+        <translation>die Eingabe</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::DeviationHistogram</name>
     <message>
         <source>Signed deviation of the captured points on elements, -50 to +50 mm; points with no element (clutter) are not counted</source>

@@ -116,6 +116,57 @@
     </message>
 </context>
 <context>
+    <name>plumb::ErrorText</name>
+    <message>
+        <source>Cannot open &apos;%1&apos;: %2.</source>
+        <translation>No se puede abrir &apos;%1&apos;: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot read &apos;%1&apos;: %2.</source>
+        <translation>No se puede leer &apos;%1&apos;: %2.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is incomplete: %2. Copy or download it again.</source>
+        <translation>&apos;%1&apos; está incompleto: %2. Cópielo o descárguelo de nuevo.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is damaged: %2. Copy or download it again.</source>
+        <translation>&apos;%1&apos; está dañado: %2. Cópielo o descárguelo de nuevo.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; was written by a newer Plumb: %2.</source>
+        <translation>&apos;%1&apos; lo escribió una versión más reciente de Plumb: %2.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a format Plumb reads: %2.</source>
+        <translation>&apos;%1&apos; no está en un formato que Plumb lea: %2.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; does not look like a building: %2. A pack needs rooms enclosed by walls, floors and ceilings.</source>
+        <translation>&apos;%1&apos; no parece un edificio: %2. Un paquete necesita habitaciones cerradas por muros, suelos y techos.</translation>
+    </message>
+    <message>
+        <source>Invalid setting: %2.</source>
+        <translation>Ajuste no válido: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot write &apos;%1&apos;: %2.</source>
+        <translation>No se puede escribir &apos;%1&apos;: %2.</translation>
+    </message>
+    <message>
+        <source>Cannot process &apos;%1&apos;: %2.</source>
+        <translation>No se puede procesar &apos;%1&apos;: %2.</translation>
+    </message>
+    <message>
+        <source>Cancelled; nothing was written.</source>
+        <translation>Cancelado; no se ha escrito nada.</translation>
+    </message>
+    <message>
+        <source>the input</source>
+        <translation>la entrada</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::DeviationHistogram</name>
     <message>
         <source>Signed deviation of the captured points on elements, -50 to +50 mm; points with no element (clutter) are not counted</source>

@@ -33,6 +33,7 @@
 #include <QUndoStack>
 #include <deque>
 
+#include "core/ErrorText.h"
 #include "desktop/import/ModelImporter.h"
 #include "device/DeviceLink.h"
 #include "headset/pack/PackReader.h"
@@ -662,6 +663,17 @@ class StudioTest : public QObject {
     const QString text = window_->aboutText();
     for (const char* library : {"Qt 5.15", "VTK 9", "Eigen 3.4", "Embree 3", "assimp 5"})
       QVERIFY2(text.contains(QLatin1String(library)), qPrintable(text));
+  }
+
+  void engineErrorsAreWordedInTheInterfaceLanguage() {
+    QTranslator german;
+    QVERIFY(german.load(QStringLiteral(":/translations/plumb_de")));
+    QCoreApplication::installTranslator(&german);
+    const QString text = plumb::userMessage(
+        plumb::Error(plumb::ErrorCode::FileNotFound, "site.ifc", "no such file"));
+    QCoreApplication::removeTranslator(&german);
+    QVERIFY2(!text.startsWith(QLatin1String("Cannot open")), qPrintable(text));
+    QVERIFY2(text.contains(QLatin1String("site.ifc")), qPrintable(text));
   }
 
   void translationsAreBuiltIn() {
