@@ -75,8 +75,11 @@ plumb_set_warnings(plumb_device)
 
 add_executable(plumb
   cli/main.cpp
+  cli/Arguments.cpp
   cli/BenchCommand.cpp
   cli/CliSupport.cpp
+  cli/Command.cpp
+  cli/CommandSpec.cpp
   cli/DemoCommand.cpp
   cli/DeviceCommand.cpp
   cli/ExportCommand.cpp
