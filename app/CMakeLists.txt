@@ -79,7 +79,9 @@ add_executable(plumb
   cli/BenchCommand.cpp
   cli/CliSupport.cpp
   cli/Command.cpp
+  cli/CommandList.cpp
   cli/CommandSpec.cpp
+  cli/CommonOptions.cpp
   cli/DemoCommand.cpp
   cli/DeviceCommand.cpp
   cli/ExportCommand.cpp

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 #include <QJsonDocument>
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
@@ -19,26 +20,6 @@ extern "C" void onInterrupt(int /*signal*/) {
 }
 
 }  // namespace
-
-bool parseArguments(QCommandLineParser& parser, const QStringList& arguments,
-                    const QString& description, int& exitCode) {
-  parser.setApplicationDescription(description);
-  const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")},
-                                QStringLiteral("Show this help."));
-  parser.addOption(help);
-  if (!parser.parse(arguments)) {
-    std::fprintf(stderr, "plumb: %s\n\n%s", qPrintable(parser.errorText()),
-                 qPrintable(parser.helpText()));
-    exitCode = kExitUsage;
-    return false;
-  }
-  if (parser.isSet(help)) {
-    std::printf("%s", qPrintable(parser.helpText()));
-    exitCode = kExitOk;
-    return false;
-  }
-  return true;
-}
 
 Progress consoleProgress(bool quiet) {
   std::signal(SIGINT, onInterrupt);
@@ -91,46 +72,6 @@ void printJson(const QJsonObject& object) {
 
 void printLine(const QString& text) {
   std::printf("%s\n", qPrintable(text));
-}
-
-double numberOption(const QCommandLineParser& parser, const QString& name) {
-  bool ok = false;
-  const double value = parser.value(name).toDouble(&ok);
-  if (!ok)
-    throw Error(ErrorCode::InvalidArgument, {},
-                "--" + name.toStdString() + " expects a number, not '" +
-                    parser.value(name).toStdString() + "'");
-  return value;
-}
-
-QList<QCommandLineOption> engineOptions() {
-  const RegistrationOptions defaults;
-  return {
-      {QStringLiteral("seed"), QStringLiteral("RANSAC seed."), QStringLiteral("S"),
-       QString::number(defaults.seed)},
-      {QStringLiteral("coarse-iterations"),
-       QStringLiteral("RANSAC iterations per workspace, coarse stage."), QStringLiteral("N"),
-       QString::number(defaults.coarseIterations)},
-      {QStringLiteral("fine-iterations"),
-       QStringLiteral("RANSAC iterations per candidate, precision stage."), QStringLiteral("N"),
-       QString::number(defaults.fineIterations)},
-      {QStringLiteral("candidates"), QStringLiteral("Workspaces passed to the precision stage."),
-       QStringLiteral("N"), QString::number(defaults.fineCandidates)},
-      {QStringLiteral("max-range"), QStringLiteral("Range gate of the fusion (m)."),
-       QStringLiteral("M"), QString::number(double(FusionOptions{}.maxRangeM))},
-      {QStringLiteral("edge-tau"),
-       QStringLiteral("Surface variation threshold of the edge-aware decimation."),
-       QStringLiteral("TAU"), QString::number(double(defaults.edgeTau))}};
-}
-
-void readEngineOptions(const QCommandLineParser& parser, RegistrationOptions& options,
-                       FusionOptions& fusion) {
-  options.seed = std::uint64_t(numberOption(parser, QStringLiteral("seed")));
-  options.coarseIterations = int(numberOption(parser, QStringLiteral("coarse-iterations")));
-  options.fineIterations = int(numberOption(parser, QStringLiteral("fine-iterations")));
-  options.fineCandidates = int(numberOption(parser, QStringLiteral("candidates")));
-  options.edgeTau = float(numberOption(parser, QStringLiteral("edge-tau")));
-  fusion.maxRangeM = float(numberOption(parser, QStringLiteral("max-range")));
 }
 
 }  // namespace plumb::cli

@@ -1,26 +1,42 @@
 #pragma once
-// The `plumb` subcommands. Each takes its arguments with the subcommand name first and
-// returns the process exit code.
+// The `plumb` commands, each its table and its body. An action of a command (`session replay`)
+// is a command of its own, named by both words.
 
 #include <QStringList>
+#include <vector>
+
+#include "cli/Command.h"
 
 namespace plumb::cli {
 
-int synthCommand(const QStringList& arguments);
-int prepareCommand(const QStringList& arguments);
-int inspectCommand(const QStringList& arguments);
-int exportCommand(const QStringList& arguments);
-int demoCommand(const QStringList& arguments);
-int simulateCommand(const QStringList& arguments);
-int registerCommand(const QStringList& arguments);
-int reviewCommand(const QStringList& arguments);
-int sessionCommand(const QStringList& arguments);
-int benchCommand(const QStringList& arguments);
-int deviceCommand(const QStringList& arguments);
-int pushCommand(const QStringList& arguments);
-int sessionsCommand(const QStringList& arguments);
-int pullCommand(const QStringList& arguments);
-int recordCommand(const QStringList& arguments);
-int markersCommand(const QStringList& arguments);
+Command synthCommand();
+Command prepareCommand();
+Command inspectCommand();
+Command exportCommand();
+Command simulateCommand();
+Command registerCommand();
+Command reviewCommand();
+Command sessionInfoCommand();
+Command sessionReplayCommand();
+Command sessionMarkersCommand();
+Command benchRegistrationCommand();
+Command deviceAddCommand();
+Command deviceListCommand();
+Command deviceRemoveCommand();
+Command pushCommand();
+Command sessionsCommand();
+Command pullCommand();
+Command recordCommand();
+Command markersAddCommand();
+Command markersListCommand();
+Command markersRemoveCommand();
+Command markersSheetCommand();
+Command demoCommand();
+
+/// Every command, in the order `plumb --help` lists them.
+const std::vector<Command>& allCommands();
+
+/// `plumb` with `arguments` (those after the program's name): finds the command and runs it.
+int runPlumb(const QStringList& arguments);
 
 }  // namespace plumb::cli

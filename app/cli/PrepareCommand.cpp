@@ -1,7 +1,6 @@
-#include <QCommandLineParser>
-
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
+#include "cli/CommonOptions.h"
 #include "core/ParameterCatalog.h"
 #include "core/PrepareJob.h"
 
@@ -41,61 +40,55 @@ void printSummary(const PrepareOutcome& outcome, const QString& packPath) {
                 .arg(QString::fromStdString(outcome.contentSha256).left(16)));
 }
 
-}  // namespace
+UpAxis upAxis(const QString& axis) {
+  if (axis == QLatin1String("y")) return UpAxis::Y;
+  if (axis == QLatin1String("z")) return UpAxis::Z;
+  return UpAxis::Auto;
+}
 
-int prepareCommand(const QStringList& arguments) {
-  QCommandLineParser parser;
-  parser.addPositionalArgument(
-      QStringLiteral("model"),
-      QStringLiteral("Building model (.ifc .glb .gltf .fbx .obj .dae .ply .stl .world)."));
-  const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("output")},
-                               QStringLiteral("Pack file to write (.plumbpack)."),
-                               QStringLiteral("PACK"));
-  const QCommandLineOption json(QStringLiteral("json"), QStringLiteral("Print a JSON summary."));
-  const QCommandLineOption probes(QStringLiteral("export-probes"),
-                                  QStringLiteral("Write the probes as CSV (x,y,z,workspace)."),
-                                  QStringLiteral("FILE.csv"));
-  const QCommandLineOption upAxis(QStringLiteral("up-axis"),
-                                  QStringLiteral("Up axis of the model file: auto, y or z."),
-                                  QStringLiteral("AXIS"), QStringLiteral("auto"));
-  const QCommandLineOption quiet({QStringLiteral("q"), QStringLiteral("quiet")},
-                                 QStringLiteral("No progress output."));
-  parser.addOptions({out, json, probes, upAxis, quiet});
+// The pack parameters' options, from the catalogue Plumb Studio's form is built from too.
+std::vector<OptionSpec> catalogOptions() {
+  std::vector<OptionSpec> options;
   for (const ParameterSpec& spec : packParameterSpecs()) {
     QString help = QString::fromUtf8(spec.description);
     if (*spec.unit != '\0') help += QStringLiteral(" (%1)").arg(QString::fromUtf8(spec.unit));
-    parser.addOption(QCommandLineOption(QString::fromUtf8(spec.option), help,
-                                        QStringLiteral("VALUE"), defaultText(spec)));
+    options.push_back(number({spec.option}, "VALUE", help, defaultText(spec)));
   }
-  int exitCode = 0;
-  if (!parseArguments(parser, arguments, QStringLiteral("Build a registration pack from a model."),
-                      exitCode))
-    return exitCode;
-  return runGuarded([&] {
-    if (parser.positionalArguments().size() != 1 || !parser.isSet(out))
-      throw Error(ErrorCode::InvalidArgument, {}, "usage: plumb prepare MODEL -o PACK");
-    PrepareRequest request;
-    request.modelPath = parser.positionalArguments()[0];
-    request.packPath = parser.value(out);
-    request.probesCsvPath = parser.value(probes);
-    const QString axis = parser.value(upAxis);
-    if (axis == QLatin1String("y"))
-      request.import.upAxis = UpAxis::Y;
-    else if (axis == QLatin1String("z"))
-      request.import.upAxis = UpAxis::Z;
-    else if (axis != QLatin1String("auto"))
-      throw Error(ErrorCode::InvalidArgument, {}, "--up-axis must be auto, y or z");
-    for (const ParameterSpec& spec : packParameterSpecs())
-      setParameterValue(request.parameters, spec,
-                        numberOption(parser, QString::fromUtf8(spec.option)));
-    const bool jsonOutput = parser.isSet(json);
-    const PrepareOutcome outcome = runPrepare(request, consoleProgress(parser.isSet(quiet)));
-    if (jsonOutput)
-      printJson(outcome.summary);
-    else
-      printSummary(outcome, request.packPath);
-    return kExitOk;
-  });
+  return options;
+}
+
+int runPrepareCommand(const Arguments& args) {
+  PrepareRequest request;
+  request.modelPath = args.positional(0);
+  request.packPath = args.text("output");
+  request.probesCsvPath = args.text("export-probes");
+  request.import.upAxis = upAxis(args.text("up-axis"));
+  for (const ParameterSpec& spec : packParameterSpecs())
+    asUsage([&] { setParameterValue(request.parameters, spec, args.number(spec.option)); });
+  const PrepareOutcome outcome = runPrepare(request, consoleProgress(args.isSet("quiet")));
+  if (args.isSet("json"))
+    printJson(outcome.summary);
+  else
+    printSummary(outcome, request.packPath);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command prepareCommand() {
+  CommandSpec spec{
+      "prepare",
+      "Build a registration pack from a building model.",
+      {{"MODEL", "Building model (.ifc .glb .gltf .fbx .obj .dae .ply .stl .world)."}},
+      std::vector<OptionSpec>{
+          outputOption("PACK", "Pack file to write (.plumbpack)."),
+          jsonFlag("Print a JSON summary."),
+          path({"export-probes"}, "FILE.csv", "Write the probes as CSV (x,y,z,workspace)."),
+          text({"up-axis"}, "AXIS", "Up axis of the model file: auto, y or z.", "auto")
+              .oneOf({"auto", "y", "z"}),
+          quietFlag()} +
+          catalogOptions()};
+  return {spec, runPrepareCommand};
 }
 
 }  // namespace plumb::cli

@@ -160,7 +160,7 @@ TEST_F(Cli, BadModelIsRefusedWithTheFileNameAndNothingIsWritten) {
   EXPECT_FALSE(std::filesystem::exists(dir_->file("broken.plumbpack")));
   const Result bad =
       plumb("prepare " + dir_->file("site/model.glb") + " -o x.plumbpack --rays abc", *dir_);
-  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("--rays"), std::string::npos) << bad.err;
 }
 
@@ -185,9 +185,104 @@ TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
 }
 
 TEST_F(Cli, UsageErrorsExitWithOne) {
+  EXPECT_EQ(plumb("", *dir_).status, 1);
   EXPECT_EQ(plumb("frobnicate", *dir_).status, 1);
   EXPECT_EQ(plumb("prepare --no-such-option", *dir_).status, 1);
   EXPECT_EQ(plumb("prepare --help", *dir_).status, 0);
+}
+
+// One rule for every command: what is wrong with the command line exits 1, naming the option
+// and giving the command's usage line; what goes wrong while running exits 2.
+TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
+  const std::string model = dir_->file("site/model.glb"), pack = dir_->file("site.plumbpack");
+  const std::string never = dir_->file("never-written");
+  const std::pair<std::string, std::string> cases[] = {
+      {"prepare " + model, "--output"},
+      {"prepare " + model + " -o " + never + " --rays abc", "--rays"},
+      {"prepare " + model + " -o " + never + " --rays 3", "--rays"},
+      {"prepare " + model + " -o " + never + " --up-axis w", "--up-axis"},
+      {"synth house -o " + never, "house"},
+      {"synth lab -o " + never + " --seed x", "--seed"},
+      {"simulate --model " + model + " --room 1 -o " + never, "--pack"},
+      {"simulate --model " + model + " --pack " + pack + " -o " + never, "--room"},
+      {"simulate --model " + model + " --pack " + pack + " --room 1 --pose 1,2,3,4 -o " + never,
+       "--pose"},
+      {"simulate --model " + model + " --pack " + pack + " --pose 1,2 -o " + never, "--pose"},
+      {"register --pack " + pack, "--session"},
+      {"register --pack " + pack + " --session " + never + " --threads many", "--threads"},
+      {"review --pack " + pack + " --session " + never, "--model"},
+      {"bench registration --model " + model, "--pack"},
+      {"bench registration --pack " + pack + " --model " + model + " --peers nope", "--peers"},
+      {"session replay " + never, "--pack"},
+      {"session markers " + never, "--pack"},
+      {"session info", "DIR"},
+      {"export " + pack, "--ply"},
+      {"markers remove " + pack, "--id"},
+      {"markers add " + pack + " --element E --at 1,2 --id X", "--at"},
+      {"markers sheet " + pack, "--output"},
+      {"device add hl2 --user u", "--url"},
+      {"push " + pack, "--device"},
+      {"pull SESSION -o " + never, "--device"},
+      {"sessions", "--device"},
+      {"record", "--device"},
+  };
+  for (const auto& [args, option] : cases) {
+    const Result r = plumb(args, *dir_);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(option), std::string::npos) << args << "\n" << r.err;
+    const std::string command = args.substr(0, args.find(' '));
+    EXPECT_NE(r.err.find("Usage: plumb " + command), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(never));
+  // Failures while running: a missing input file.
+  const Result missing = plumb("inspect " + dir_->file("no-such.plumbpack"), *dir_);
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  EXPECT_NE(missing.err.find("no-such.plumbpack"), std::string::npos) << missing.err;
+  const Result noModel = plumb("prepare " + dir_->file("no-such.glb") + " -o " + never, *dir_);
+  EXPECT_EQ(noModel.status, 2) << noModel.err;
+}
+
+// Every command's help, and the list of commands, come from the option tables.
+TEST_F(Cli, HelpListsEveryCommandAndItsOptions) {
+  const Result list = plumb("--help", *dir_);
+  ASSERT_EQ(list.status, 0);
+  for (const char* command : {"synth",
+                              "prepare",
+                              "inspect",
+                              "export",
+                              "simulate",
+                              "register",
+                              "review",
+                              "session info",
+                              "session replay",
+                              "session markers",
+                              "bench registration",
+                              "device add",
+                              "device list",
+                              "device remove",
+                              "push",
+                              "sessions",
+                              "pull",
+                              "record",
+                              "markers add",
+                              "markers sheet",
+                              "demo"}) {
+    EXPECT_NE(list.out.find(std::string("  ") + command), std::string::npos) << command;
+    const Result help = plumb(std::string(command) + " --help", *dir_);
+    EXPECT_EQ(help.status, 0) << command;
+    EXPECT_NE(help.out.find(std::string("Usage: plumb ") + command), std::string::npos) << help.out;
+  }
+  const Result prepare = plumb("prepare --help", *dir_);
+  EXPECT_NE(prepare.out.find("Usage: plumb prepare MODEL -o PACK"), std::string::npos)
+      << prepare.out;
+  for (const char* option : {"--rays", "--up-axis", "--json", "--quiet", "--export-probes"})
+    EXPECT_NE(prepare.out.find(option), std::string::npos) << option;
+  const Result replay = plumb("session replay --help", *dir_);
+  for (const char* option : {"--pack", "--step", "--coarse-iterations", "--edge-tau"})
+    EXPECT_NE(replay.out.find(option), std::string::npos) << option;
+  const Result session = plumb("session", *dir_);
+  EXPECT_EQ(session.status, 1);
+  EXPECT_NE(session.err.find("session replay DIR --pack PACK"), std::string::npos) << session.err;
 }
 
 TEST_F(Cli, SimulateThenRegisterReportsEveryField) {

@@ -1,0 +1,106 @@
+#include <cstdio>
+
+#include "cli/CliSupport.h"
+#include "cli/Commands.h"
+
+namespace plumb::cli {
+namespace {
+
+const Command* find(const QString& name) {
+  for (const Command& c : allCommands())
+    if (c.spec.name == name) return &c;
+  return nullptr;
+}
+
+// The usage lines of the commands whose name starts with `prefix` ("session " for its actions),
+// each with its summary.
+QString commandList(const QString& prefix) {
+  QString out;
+  for (const Command& c : allCommands())
+    if (c.spec.name.startsWith(prefix)) out += helpRow(c.spec.usageLine().mid(6), c.spec.summary);
+  return out;
+}
+
+void printList(std::FILE* to, const QString& head, const QString& prefix) {
+  std::fprintf(to, "%s\n%s\nRun 'plumb <command> --help' for a command's options.\n",
+               qPrintable(head), qPrintable(commandList(prefix)));
+}
+
+// `plumb session` without an action, or with one it does not have.
+int runGroup(const QString& group, const QStringList& arguments) {
+  const QString head = QStringLiteral("Usage: plumb %1 ACTION ...\n\nActions:").arg(group);
+  const QString prefix = group + QLatin1Char(' ');
+  if (!arguments.isEmpty() &&
+      (arguments[0] == QLatin1String("--help") || arguments[0] == QLatin1String("-h"))) {
+    printList(stdout, head, prefix);
+    return kExitOk;
+  }
+  if (arguments.isEmpty())
+    std::fprintf(stderr, "plumb %s: missing the action\n", qPrintable(group));
+  else
+    std::fprintf(stderr, "plumb %s: unknown action '%s'\n", qPrintable(group),
+                 qPrintable(arguments[0]));
+  printList(stderr, head, prefix);
+  return kExitUsage;
+}
+
+bool isGroup(const QString& name) {
+  const QString prefix = name + QLatin1Char(' ');
+  for (const Command& c : allCommands())
+    if (c.spec.name.startsWith(prefix)) return true;
+  return false;
+}
+
+}  // namespace
+
+const std::vector<Command>& allCommands() {
+  static const std::vector<Command> commands = {
+      synthCommand(),
+      prepareCommand(),
+      inspectCommand(),
+      exportCommand(),
+      simulateCommand(),
+      registerCommand(),
+      reviewCommand(),
+      sessionInfoCommand(),
+      sessionReplayCommand(),
+      sessionMarkersCommand(),
+      benchRegistrationCommand(),
+      deviceAddCommand(),
+      deviceListCommand(),
+      deviceRemoveCommand(),
+      pushCommand(),
+      sessionsCommand(),
+      pullCommand(),
+      recordCommand(),
+      markersAddCommand(),
+      markersListCommand(),
+      markersRemoveCommand(),
+      markersSheetCommand(),
+      demoCommand(),
+  };
+  return commands;
+}
+
+int runPlumb(const QStringList& arguments) {
+  const QString head = QStringLiteral("Usage: plumb <command> [options]\n\nCommands:");
+  if (arguments.isEmpty()) {
+    printList(stderr, head, {});
+    return kExitUsage;
+  }
+  if (arguments[0] == QLatin1String("--help") || arguments[0] == QLatin1String("-h")) {
+    printList(stdout, head, {});
+    return kExitOk;
+  }
+  if (arguments.size() > 1) {
+    if (const Command* action = find(arguments[0] + QLatin1Char(' ') + arguments[1]))
+      return runCommand(*action, arguments.mid(2));
+  }
+  if (const Command* command = find(arguments[0])) return runCommand(*command, arguments.mid(1));
+  if (isGroup(arguments[0])) return runGroup(arguments[0], arguments.mid(1));
+  std::fprintf(stderr, "plumb: unknown command '%s'\n\n", qPrintable(arguments[0]));
+  printList(stderr, head, {});
+  return kExitUsage;
+}
+
+}  // namespace plumb::cli

@@ -1,0 +1,83 @@
+#include "cli/CommonOptions.h"
+
+namespace plumb::cli {
+OptionSpec jsonFlag(const QString& help) {
+  return flag({QStringLiteral("json")}, help);
+}
+
+OptionSpec quietFlag() {
+  return flag({QStringLiteral("q"), QStringLiteral("quiet")},
+              QStringLiteral("No progress output."));
+}
+
+OptionSpec threadsOption() {
+  return integer({QStringLiteral("threads")}, QStringLiteral("N"),
+                 QStringLiteral("Worker threads (0: all cores)."), QStringLiteral("0"));
+}
+
+OptionSpec outputOption(const QString& valueName, const QString& help) {
+  return path({QStringLiteral("o"), QStringLiteral("output")}, valueName, help).require();
+}
+
+OptionSpec deviceOption() {
+  return text({QStringLiteral("device")}, QStringLiteral("NAME"),
+              QStringLiteral("The device (see plumb device list)."))
+      .require();
+}
+
+OptionSpec packOption(const QString& help) {
+  return path({QStringLiteral("pack")}, QStringLiteral("PACK"), help).require();
+}
+
+OptionSpec modelOption(const QString& help) {
+  return path({QStringLiteral("model")}, QStringLiteral("MODEL"), help).require();
+}
+
+OptionSpec sessionOption() {
+  return path({QStringLiteral("session")}, QStringLiteral("DIR"),
+              QStringLiteral("StreamRecorder recording folder."))
+      .require();
+}
+
+std::vector<OptionSpec> ransacOptions() {
+  const RegistrationOptions defaults;
+  return {integer({QStringLiteral("coarse-iterations")}, QStringLiteral("N"),
+                  QStringLiteral("RANSAC iterations per workspace, coarse stage."),
+                  QString::number(defaults.coarseIterations)),
+          integer({QStringLiteral("fine-iterations")}, QStringLiteral("N"),
+                  QStringLiteral("RANSAC iterations per candidate, precision stage."),
+                  QString::number(defaults.fineIterations)),
+          integer({QStringLiteral("candidates")}, QStringLiteral("N"),
+                  QStringLiteral("Workspaces passed to the precision stage."),
+                  QString::number(defaults.fineCandidates))};
+}
+
+void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
+  options.coarseIterations = args.integer(QStringLiteral("coarse-iterations"));
+  options.fineIterations = args.integer(QStringLiteral("fine-iterations"));
+  options.fineCandidates = args.integer(QStringLiteral("candidates"));
+}
+
+std::vector<OptionSpec> engineOptions() {
+  const RegistrationOptions defaults;
+  return std::vector<OptionSpec>{integer({QStringLiteral("seed")}, QStringLiteral("S"),
+                                         QStringLiteral("RANSAC seed."),
+                                         QString::number(defaults.seed))} +
+         ransacOptions() +
+         std::vector<OptionSpec>{
+             number({QStringLiteral("max-range")}, QStringLiteral("M"),
+                    QStringLiteral("Range gate of the fusion (m)."),
+                    QString::number(double(FusionOptions{}.maxRangeM))),
+             number({QStringLiteral("edge-tau")}, QStringLiteral("TAU"),
+                    QStringLiteral("Surface variation threshold of the edge-aware decimation."),
+                    QString::number(double(defaults.edgeTau)))};
+}
+
+void readEngineOptions(const Arguments& args, RegistrationOptions& options, FusionOptions& fusion) {
+  options.seed = args.count(QStringLiteral("seed"));
+  readRansacOptions(args, options);
+  options.edgeTau = float(args.number(QStringLiteral("edge-tau")));
+  fusion.maxRangeM = float(args.number(QStringLiteral("max-range")));
+}
+
+}  // namespace plumb::cli

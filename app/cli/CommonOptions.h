@@ -1,0 +1,35 @@
+#pragma once
+// The options several commands share, declared once: --json, -q/--quiet, --threads, --device,
+// the pack / model / session inputs, and the registration engine's options.
+
+#include <vector>
+
+#include "cli/Arguments.h"
+#include "cli/CommandSpec.h"
+#include "headset/capture/ScanFusion.h"
+#include "headset/registration/Registration.h"
+
+namespace plumb::cli {
+
+OptionSpec jsonFlag(const QString& help = QStringLiteral("Print JSON."));
+OptionSpec quietFlag();
+OptionSpec threadsOption();
+/// -o/--output, required unless it has a default.
+OptionSpec outputOption(const QString& valueName, const QString& help);
+/// --device NAME, required.
+OptionSpec deviceOption();
+OptionSpec packOption(const QString& help = QStringLiteral("Pack of the site."));
+OptionSpec modelOption(const QString& help);
+/// --session DIR, required.
+OptionSpec sessionOption();
+
+/// The RANSAC stages: --coarse-iterations, --fine-iterations, --candidates.
+std::vector<OptionSpec> ransacOptions();
+void readRansacOptions(const Arguments& args, RegistrationOptions& options);
+
+/// What `register` and `session replay` share: --seed, the RANSAC stages, --max-range and
+/// --edge-tau.
+std::vector<OptionSpec> engineOptions();
+void readEngineOptions(const Arguments& args, RegistrationOptions& options, FusionOptions& fusion);
+
+}  // namespace plumb::cli
