@@ -59,18 +59,22 @@ void printIcpTable(const QJsonObject& table) {
   }
 }
 
+// What the benchmark and the ICP ablation both take: the site and the trials.
+template <typename Request>
+Request trialsRequest(const Arguments& args) {
+  Request request;
+  request.packPath = args.text("pack");
+  request.modelPath = args.text("model");
+  request.trials = args.integer("trials");
+  request.seed = args.count("seed");
+  return request;
+}
+
 int runIcpAblationCommand(const Arguments& args) {
-  IcpAblationRequest ablation;
-  ablation.packPath = args.text("pack");
-  ablation.modelPath = args.text("model");
-  ablation.trials = args.integer("trials");
-  ablation.seed = args.count("seed");
+  const auto ablation = trialsRequest<IcpAblationRequest>(args);
   const QJsonObject table = runIcpAblation(ablation, consoleProgress(args.isSet("quiet")));
-  if (args.isSet("json"))
-    printJson(QJsonObject{{"ablations", QJsonObject{{"icp", table}}}});
-  else
-    printIcpTable(table);
-  return kExitOk;
+  return printOutcome(args, QJsonObject{{"ablations", QJsonObject{{"icp", table}}}},
+                      [&] { printIcpTable(table); });
 }
 
 QStringList peers(const Arguments& args) {
@@ -82,11 +86,7 @@ QStringList peers(const Arguments& args) {
 }
 
 RegistrationBenchRequest benchRequest(const Arguments& args) {
-  RegistrationBenchRequest request;
-  request.packPath = args.text("pack");
-  request.modelPath = args.text("model");
-  request.trials = args.integer("trials");
-  request.seed = args.count("seed");
+  auto request = trialsRequest<RegistrationBenchRequest>(args);
   readRansacOptions(args, request.options);
   request.options.featureSearchEpsilon = float(args.number("feature-epsilon"));
   request.options.coarseFromFineFeatures = !args.isSet("coarse-level-features");
@@ -115,11 +115,7 @@ int runBenchCommand(const Arguments& args) {
     writeFileAtomically(path, summaryCsv(methods));
     writeFileAtomically(path + ".trials.csv", trialsCsv(methods));
   }
-  if (args.isSet("json"))
-    printJson(QJsonObject{{"methods", all}});
-  else
-    printTable(methods, all);
-  return kExitOk;
+  return printOutcome(args, QJsonObject{{"methods", all}}, [&] { printTable(methods, all); });
 }
 
 }  // namespace

@@ -9,17 +9,6 @@ namespace {
 constexpr int kHelpColumn = 30;
 constexpr int kLineWidth = 100;
 
-OptionSpec valued(OptionKind kind, const QStringList& names, const QString& valueName,
-                  const QString& help, const QString& fallback) {
-  OptionSpec spec;
-  spec.names = names;
-  spec.valueName = valueName;
-  spec.help = help;
-  spec.fallback = fallback;
-  spec.kind = kind;
-  return spec;
-}
-
 bool inAlternative(const CommandSpec& command, const QString& name) {
   return std::any_of(command.alternatives.begin(), command.alternatives.end(),
                      [&](const QStringList& set) { return set.contains(name); });
@@ -27,9 +16,9 @@ bool inAlternative(const CommandSpec& command, const QString& name) {
 
 }  // namespace
 
-QString helpRow(const QString& label, const QString& text) {
+QString helpRow(const QString& label, const QString& description) {
   QStringList lines{QString()};
-  for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+  for (const QString& word : description.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
     QString& line = lines.last();
     if (!line.isEmpty() && kHelpColumn + line.size() + 1 + word.size() > kLineWidth)
       lines << word;
@@ -69,27 +58,12 @@ OptionSpec OptionSpec::oneOf(const QStringList& values) const {
 }
 
 OptionSpec flag(const QStringList& names, const QString& help) {
-  return valued(OptionKind::Flag, names, {}, help, {});
+  return OptionSpec{names, {}, help, {}, OptionKind::Flag, false, {}};
 }
 
-OptionSpec text(const QStringList& names, const QString& valueName, const QString& help,
-                const QString& fallback) {
-  return valued(OptionKind::Text, names, valueName, help, fallback);
-}
-
-OptionSpec path(const QStringList& names, const QString& valueName, const QString& help,
-                const QString& fallback) {
-  return valued(OptionKind::Path, names, valueName, help, fallback);
-}
-
-OptionSpec number(const QStringList& names, const QString& valueName, const QString& help,
-                  const QString& fallback) {
-  return valued(OptionKind::Number, names, valueName, help, fallback);
-}
-
-OptionSpec integer(const QStringList& names, const QString& valueName, const QString& help,
-                   const QString& fallback) {
-  return valued(OptionKind::Integer, names, valueName, help, fallback);
+OptionSpec ValueOption::operator()(const QStringList& names, const QString& valueName,
+                                   const QString& help, const QString& fallback) const {
+  return OptionSpec{names, valueName, help, fallback, kind, false, {}};
 }
 
 std::vector<OptionSpec> operator+(std::vector<OptionSpec> options,

@@ -32,14 +32,15 @@ struct OptionSpec {
 };
 
 OptionSpec flag(const QStringList& names, const QString& help);
-OptionSpec text(const QStringList& names, const QString& valueName, const QString& help,
-                const QString& fallback = {});
-OptionSpec path(const QStringList& names, const QString& valueName, const QString& help,
-                const QString& fallback = {});
-OptionSpec number(const QStringList& names, const QString& valueName, const QString& help,
-                  const QString& fallback = {});
-OptionSpec integer(const QStringList& names, const QString& valueName, const QString& help,
-                   const QString& fallback = {});
+
+/// Makes an option that takes a value of one kind: `integer({"rooms"}, "N", "Rooms.", "0")`.
+struct ValueOption {
+  OptionKind kind;
+  OptionSpec operator()(const QStringList& names, const QString& valueName, const QString& help,
+                        const QString& fallback = {}) const;
+};
+inline constexpr ValueOption text{OptionKind::Text}, path{OptionKind::Path},
+    number{OptionKind::Number}, integer{OptionKind::Integer};
 
 struct PositionalSpec {
   QString name;  ///< "MODEL", "apartment|lab".
@@ -70,7 +71,7 @@ struct CommandSpec {
   QString helpText() const;
 };
 
-/// A row of a help list: `label`, then `text` from a fixed column on, wrapped.
-QString helpRow(const QString& label, const QString& text);
+/// A row of a help list: `label`, then `description` from a fixed column on, wrapped.
+QString helpRow(const QString& label, const QString& description);
 
 }  // namespace plumb::cli

@@ -1,8 +1,19 @@
 #include "cli/CommonOptions.h"
 
+#include "cli/CliSupport.h"
+
 namespace plumb::cli {
 OptionSpec jsonFlag(const QString& help) {
   return flag({QStringLiteral("json")}, help);
+}
+
+int printOutcome(const Arguments& args, const QJsonObject& json,
+                 const std::function<void()>& printText) {
+  if (args.isSet("json"))
+    printJson(json);
+  else
+    printText();
+  return kExitOk;
 }
 
 OptionSpec quietFlag() {

@@ -2,6 +2,8 @@
 // The options several commands share, declared once: --json, -q/--quiet, --threads, --device,
 // the pack / model / session inputs, and the registration engine's options.
 
+#include <QJsonObject>
+#include <functional>
 #include <vector>
 
 #include "cli/Arguments.h"
@@ -12,6 +14,9 @@
 namespace plumb::cli {
 
 OptionSpec jsonFlag(const QString& help = QStringLiteral("Print JSON."));
+/// With --json, prints `json`; otherwise calls `printText`. Returns the exit code (0).
+int printOutcome(const Arguments& args, const QJsonObject& json,
+                 const std::function<void()>& printText);
 OptionSpec quietFlag();
 OptionSpec threadsOption();
 /// -o/--output, required unless it has a default.

@@ -25,6 +25,8 @@ using device::DeviceError;
 using device::DeviceProfile;
 using device::PortalClient;
 
+const PositionalSpec kName{"NAME", "The device's name."};
+
 // A line typed at the terminal (not echoed when `secret`); empty when there is no terminal.
 QString askTerminal(const QString& question, bool secret) {
   std::FILE* tty = std::fopen("/dev/tty", "r+");
@@ -155,20 +157,18 @@ int runPush(const Arguments& args) {
   const device::PushOutcome out =
       device::pushPack(*c.client, args.positional(0), consoleProgress(args.isSet("quiet")));
   c.save();
-  if (args.isSet("json")) {
-    printJson({{"device", name},
-               {"pack", args.positional(0)},
-               {"sha256", out.sha256},
-               {"contentSha256", out.contentSha256},
-               {"bytes", double(out.bytes)},
-               {"attempts", out.attempts},
-               {"active", true}});
-  } else {
+  const QJsonObject summary{{"device", name},
+                            {"pack", args.positional(0)},
+                            {"sha256", out.sha256},
+                            {"contentSha256", out.contentSha256},
+                            {"bytes", double(out.bytes)},
+                            {"attempts", out.attempts},
+                            {"active", true}};
+  return printOutcome(args, summary, [&] {
     printLine(QStringLiteral("%1 is active on %2 (SHA-256 %3, %4, %5 attempt(s))")
                   .arg(args.positional(0), name, out.sha256.left(16), megabytes(out.bytes))
                   .arg(out.attempts));
-  }
-  return kExitOk;
+  });
 }
 
 int runSessions(const Arguments& args) {
@@ -203,11 +203,9 @@ int runSessions(const Arguments& args) {
                                                         .arg(s.registration, s.room)
                                                         .arg(s.fitness, 0, 'f', 3)));
   }
-  if (args.isSet("json"))
-    printJson({{"device", name}, {"sessions", list}});
-  else if (sessions.isEmpty())
-    printLine(QStringLiteral("No sessions on %1").arg(name));
-  return kExitOk;
+  return printOutcome(args, {{"device", name}, {"sessions", list}}, [&] {
+    if (sessions.isEmpty()) printLine(QStringLiteral("No sessions on %1").arg(name));
+  });
 }
 
 int runPull(const Arguments& args) {
@@ -218,22 +216,20 @@ int runPull(const Arguments& args) {
                                                       consoleProgress(args.isSet("quiet")));
   if (args.isSet("delete-after")) device::deleteSession(*c.client, session);
   c.save();
-  if (args.isSet("json")) {
-    printJson({{"device", name},
-               {"session", session},
-               {"folder", out.folder},
-               {"files", out.files},
-               {"bytes", double(out.bytes)},
-               {"retries", out.retries},
-               {"verified", true},
-               {"deletedFromDevice", args.isSet("delete-after")}});
-  } else {
+  const QJsonObject summary{{"device", name},
+                            {"session", session},
+                            {"folder", out.folder},
+                            {"files", out.files},
+                            {"bytes", double(out.bytes)},
+                            {"retries", out.retries},
+                            {"verified", true},
+                            {"deletedFromDevice", args.isSet("delete-after")}};
+  return printOutcome(args, summary, [&] {
     printLine(QStringLiteral("Pulled %1 into %2: %3 files, %4, verified")
                   .arg(session, out.folder)
                   .arg(out.files)
                   .arg(megabytes(out.bytes)));
-  }
-  return kExitOk;
+  });
 }
 
 int runRecord(const Arguments& args) {
@@ -241,17 +237,13 @@ int runRecord(const Arguments& args) {
   const QJsonObject session =
       device::recordScriptedSession(*c.client, args.integer("workspace"), args.count("seed"));
   c.save();
-  if (args.isSet("json"))
-    printJson(session);
-  else
+  return printOutcome(args, session, [&] {
     printLine(QStringLiteral("Recorded session %1 (registration %2, workspace %3)")
                   .arg(session.value(QStringLiteral("name")).toString(),
                        session.value(QStringLiteral("registration")).toString())
                   .arg(session.value(QStringLiteral("workspace")).toInt()));
-  return kExitOk;
+  });
 }
-
-const PositionalSpec kName{"NAME", "The device's name."};
 
 }  // namespace
 

@@ -8,20 +8,7 @@
 namespace plumb::cli {
 namespace {
 
-int runInspectCommand(const Arguments& args) {
-  const QString path = args.positional(0);
-  const Pack pack = readPackFile(path.toStdString());  // verifies the hash
-  const QJsonObject manifest =
-      QJsonDocument::fromJson(QByteArray::fromStdString(pack.manifestJson)).object();
-  if (args.isSet("json")) {
-    QJsonObject out;
-    out.insert(QStringLiteral("path"), path);
-    out.insert(QStringLiteral("verified"), true);
-    out.insert(QStringLiteral("contentSha256"), QString::fromStdString(pack.contentSha256));
-    out.insert(QStringLiteral("manifest"), manifest);
-    printJson(out);
-    return kExitOk;
-  }
+void printPack(const QString& path, const Pack& pack) {
   printLine(QStringLiteral("Pack %1: format version %2, content SHA-256 %3 (verified)")
                 .arg(path)
                 .arg(pack.formatVersion)
@@ -58,7 +45,17 @@ int runInspectCommand(const Arguments& args) {
                   .arg(ws.level(PackLevelId::Fine).points.size())
                   .arg(ws.level(PackLevelId::Coarse).points.size()));
   }
-  return kExitOk;
+}
+
+int runInspectCommand(const Arguments& args) {
+  const QString path = args.positional(0);
+  const Pack pack = readPackFile(path.toStdString());  // verifies the hash
+  const QJsonObject summary{
+      {"path", path},
+      {"verified", true},
+      {"contentSha256", QString::fromStdString(pack.contentSha256)},
+      {"manifest", QJsonDocument::fromJson(QByteArray::fromStdString(pack.manifestJson)).object()}};
+  return printOutcome(args, summary, [&] { printPack(path, pack); });
 }
 
 }  // namespace

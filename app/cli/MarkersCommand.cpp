@@ -11,6 +11,8 @@
 namespace plumb::cli {
 namespace {
 
+const PositionalSpec kPack{"PACK", "The pack."};
+
 void printMarkers(const Pack& pack) {
   if (pack.markers.empty()) printLine(QStringLiteral("No markers."));
   for (const QJsonValue& v : markersJson(pack)) {
@@ -37,16 +39,14 @@ int rewrite(const Arguments& args, const std::vector<PackMarker>& markers) {
   const QString packPath = args.positional(0);
   const std::string hash = rewritePackMarkers(packPath, markers);
   const Pack written = readPackFile(packPath.toStdString());
-  if (args.isSet("json")) {
-    printJson(QJsonObject{{"pack", packPath},
-                          {"contentSha256", QString::fromStdString(hash)},
-                          {"markers", markersJson(written)}});
-  } else {
+  const QJsonObject summary{{"pack", packPath},
+                            {"contentSha256", QString::fromStdString(hash)},
+                            {"markers", markersJson(written)}};
+  return printOutcome(args, summary, [&] {
     printMarkers(written);
     printLine(QStringLiteral("Pack %1 rewritten (SHA-256 %2).")
                   .arg(packPath, QString::fromStdString(hash).left(16)));
-  }
-  return kExitOk;
+  });
 }
 
 Pack readPack(const Arguments& args) {
@@ -79,11 +79,9 @@ int runAdd(const Arguments& args) {
 
 int runList(const Arguments& args) {
   const Pack pack = readPack(args);
-  if (args.isSet("json"))
-    printJson(QJsonObject{{"pack", args.positional(0)}, {"markers", markersJson(pack)}});
-  else
-    printMarkers(pack);
-  return kExitOk;
+  return printOutcome(args,
+                      QJsonObject{{"pack", args.positional(0)}, {"markers", markersJson(pack)}},
+                      [&] { printMarkers(pack); });
 }
 
 int runRemove(const Arguments& args) {
@@ -106,8 +104,6 @@ int runSheet(const Arguments& args) {
       QStringLiteral("Wrote %1 page(s) to %2.").arg(pack.markers.size()).arg(args.text("output")));
   return kExitOk;
 }
-
-const PositionalSpec kPack{"PACK", "The pack."};
 
 }  // namespace
 

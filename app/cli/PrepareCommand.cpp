@@ -66,11 +66,7 @@ int runPrepareCommand(const Arguments& args) {
   for (const ParameterSpec& spec : packParameterSpecs())
     asUsage([&] { setParameterValue(request.parameters, spec, args.number(spec.option)); });
   const PrepareOutcome outcome = runPrepare(request, consoleProgress(args.isSet("quiet")));
-  if (args.isSet("json"))
-    printJson(outcome.summary);
-  else
-    printSummary(outcome, request.packPath);
-  return kExitOk;
+  return printOutcome(args, outcome.summary, [&] { printSummary(outcome, request.packPath); });
 }
 
 }  // namespace

@@ -41,11 +41,7 @@ int runRegisterCommand(const Arguments& args) {
   const RegisterOutcome outcome = runRegister(request, consoleProgress(args.isSet("quiet")));
   for (const std::string& w : outcome.recordingWarnings)
     std::fprintf(stderr, "plumb: warning: %s\n", w.c_str());
-  if (args.isSet("json"))
-    printJson(outcome.summary);
-  else
-    printResult(outcome);
-  return kExitOk;
+  return printOutcome(args, outcome.summary, [&] { printResult(outcome); });
 }
 
 }  // namespace

@@ -80,11 +80,7 @@ int runReviewCommand(const Arguments& args) {
   const Progress progress = consoleProgress(args.isSet("quiet"));
   const ReviewOutcome outcome = runReview(request, progress);
   writeReports(args, request, outcome, progress);
-  if (args.isSet("json"))
-    printJson(outcome.summary);
-  else
-    printFindings(outcome);
-  return kExitOk;
+  return printOutcome(args, outcome.summary, [&] { printFindings(outcome); });
 }
 
 }  // namespace

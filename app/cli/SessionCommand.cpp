@@ -50,11 +50,7 @@ int runReplayCommand(const Arguments& args) {
   request.step = args.integer("step");
   readEngineOptions(args, request.options, request.fusion);
   const QJsonObject replay = replaySession(request, consoleProgress(args.isSet("quiet")));
-  if (args.isSet("json"))
-    printJson(replay);
-  else
-    printReplay(replay);
-  return kExitOk;
+  return printOutcome(args, replay, [&] { printReplay(replay); });
 }
 
 void printMarkerReplay(const MarkerReplay& replay) {
@@ -80,29 +76,24 @@ int runMarkersCommand(const Arguments& args) {
   const Pack pack = readPackFile(args.text("pack").toStdString());
   const MarkerReplay replay =
       replayMarkers(args.positional(0), pack.markers, consoleProgress(args.isSet("quiet")));
-  if (args.isSet("json"))
-    printJson(replay.summary);
-  else
-    printMarkerReplay(replay);
-  return kExitOk;
+  return printOutcome(args, replay.summary, [&] { printMarkerReplay(replay); });
 }
 
-int runInfoCommand(const Arguments& args) {
-  const QJsonObject info = sessionInfo(args.positional(0), consoleProgress(args.isSet("quiet")));
-  if (args.isSet("json")) {
-    printJson(info);
-    return kExitOk;
-  }
+void printInfo(const QString& folder, const QJsonObject& info) {
   const QJsonObject log = info.value(QStringLiteral("log")).toObject();
   printLine(QStringLiteral("Session %1: %2 frames over %3 s, head path %4 m, %5 log records")
-                .arg(args.positional(0))
+                .arg(folder)
                 .arg(info.value(QStringLiteral("frames")).toInt())
                 .arg(info.value(QStringLiteral("durationS")).toDouble(), 0, 'f', 1)
                 .arg(info.value(QStringLiteral("headPathM")).toDouble(), 0, 'f', 2)
                 .arg(log.value(QStringLiteral("records")).toInt()));
   for (const QJsonValue& w : info.value(QStringLiteral("warnings")).toArray())
     printLine(QStringLiteral("Warning: %1").arg(w.toString()));
-  return kExitOk;
+}
+
+int runInfoCommand(const Arguments& args) {
+  const QJsonObject info = sessionInfo(args.positional(0), consoleProgress(args.isSet("quiet")));
+  return printOutcome(args, info, [&] { printInfo(args.positional(0), info); });
 }
 
 }  // namespace

@@ -24,15 +24,12 @@ int runSimulateCommand(const Arguments& args) {
   }
   if (args.isSet("heading")) request.options.headingDeg = args.number("heading");
   const SimulateOutcome outcome = runSimulate(request, consoleProgress(args.isSet("quiet")));
-  if (args.isSet("json")) {
-    printJson(outcome.summary);
-  } else {
+  return printOutcome(args, outcome.summary, [&] {
     printLine(QStringLiteral("Recording: %1 (%2 frames)")
                   .arg(request.outputFolder)
                   .arg(outcome.simulation.recording.frames.size()));
     printLine(QStringLiteral("Truth: %1").arg(outcome.truthPath));
-  }
-  return kExitOk;
+  });
 }
 
 }  // namespace

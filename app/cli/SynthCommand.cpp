@@ -9,24 +9,22 @@ namespace {
 int runSynthCommand(const Arguments& args) {
   SynthOptions options;
   options.kind = asUsage([&] { return parseSynthKind(args.positional(0)); });
-  options.rooms = args.integer(QStringLiteral("rooms"));
-  options.seed = args.count(QStringLiteral("seed"));
-  const SynthOutcome outcome = runSynth(options, args.text(QStringLiteral("output")));
-  if (args.isSet(QStringLiteral("json"))) {
-    printJson(QJsonObject{{"model", outcome.modelPath},
-                          {"truth", outcome.truthPath},
-                          {"rooms", double(outcome.rooms)},
-                          {"elements", double(outcome.elements)},
-                          {"triangles", double(outcome.triangles)}});
-  } else {
+  options.rooms = args.integer("rooms");
+  options.seed = args.count("seed");
+  const SynthOutcome outcome = runSynth(options, args.text("output"));
+  const QJsonObject summary{{"model", outcome.modelPath},
+                            {"truth", outcome.truthPath},
+                            {"rooms", double(outcome.rooms)},
+                            {"elements", double(outcome.elements)},
+                            {"triangles", double(outcome.triangles)}};
+  return printOutcome(args, summary, [&] {
     printLine(QStringLiteral("Generated %1 rooms, %2 elements, %3 triangles.")
                   .arg(outcome.rooms)
                   .arg(outcome.elements)
                   .arg(outcome.triangles));
     printLine(QStringLiteral("Model: %1").arg(outcome.modelPath));
     printLine(QStringLiteral("Truth: %1").arg(outcome.truthPath));
-  }
-  return kExitOk;
+  });
 }
 
 }  // namespace
