@@ -17,7 +17,8 @@ const Command* find(const QString& name) {
 QString commandList(const QString& prefix) {
   QString out;
   for (const Command& c : allCommands())
-    if (c.spec.name.startsWith(prefix)) out += helpRow(c.spec.usageLine().mid(6), c.spec.summary);
+    if (c.spec.name.startsWith(prefix))
+      out += helpRow(c.spec.usageLine().section(QLatin1Char(' '), 1), c.spec.summary);
   return out;
 }
 

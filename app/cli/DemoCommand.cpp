@@ -15,8 +15,37 @@
 #include "report/ReviewReport.h"
 
 namespace plumb::cli {
-
 namespace {
+
+// The sweep stands in the first room that is not a corridor (corridors are the hardest case and
+// get their own benchmark trials).
+int firstRoom(const Pack& pack) {
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w)
+    if (pack.workspaces[w].name.find("Corridor") == std::string::npos) return int(w);
+  return 0;
+}
+
+// Reviews the registered session against the model into review.pdf and elements.csv.
+QJsonObject reviewSession(const QDir& dir, const QString& modelPath,
+                          const RegisterRequest& registration, const Progress& progress) {
+  const QString pdfPath = dir.filePath(QStringLiteral("review.pdf"));
+  const QString csvPath = dir.filePath(QStringLiteral("elements.csv"));
+  ReviewRequest review;
+  review.modelPath = modelPath;
+  review.registration = registration;
+  review.registration.recordToLog = false;
+  const ReviewOutcome reviewed = runReview(review, progress);
+  writeFileAtomically(csvPath.toStdString(),
+                      elementReviewCsv(reviewed.model, reviewed.elements, review.review));
+  ReviewReportOptions report;
+  report.modelPath = modelPath.toStdString();
+  report.sessionFolder = registration.sessionFolder.toStdString();
+  report.siteName = "Plumb sample apartment";
+  writeReviewPdf(pdfPath.toStdString(), reviewed, report);
+  return QJsonObject{{"pdf", pdfPath},
+                     {"csv", csvPath},
+                     {"byStatus", reviewed.summary.value(QStringLiteral("byStatus"))}};
+}
 
 int runDemo(const Arguments& args) {
   const QDir dir(args.text("output"));
@@ -44,15 +73,7 @@ int runDemo(const Arguments& args) {
   const QString plyDir = dir.filePath(QStringLiteral("ply"));
   const std::vector<std::string> plys = exportPackPly(pack, plyDir.toStdString());
 
-  // The sweep stands in the first room that is not a corridor (corridors are the hardest case
-  // and get their own benchmark trials).
-  int sweepRoom = 0;
-  for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
-    if (pack.workspaces[w].name.find("Corridor") == std::string::npos) {
-      sweepRoom = int(w);
-      break;
-    }
-  }
+  const int sweepRoom = firstRoom(pack);
   if (!quiet)
     printLine(QStringLiteral("4. Simulating a HoloLens 2 sweep in '%1' and registering it...")
                   .arg(QString::fromStdString(pack.workspaces[std::size_t(sweepRoom)].name)));
@@ -72,25 +93,9 @@ int runDemo(const Arguments& args) {
 
   // The coordinator's side: the recorded session reviewed against the model.
   QJsonObject reviewSummary;
-  const QString pdfPath = dir.filePath(QStringLiteral("review.pdf"));
-  const QString csvPath = dir.filePath(QStringLiteral("elements.csv"));
   if (r.status == RegistrationStatus::Registered) {
     if (!quiet) printLine(QStringLiteral("5. Reviewing the session against the model..."));
-    ReviewRequest review;
-    review.modelPath = site.modelPath;
-    review.registration = registration;
-    review.registration.recordToLog = false;
-    const ReviewOutcome reviewed = runReview(review, progress);
-    writeFileAtomically(csvPath.toStdString(),
-                        elementReviewCsv(reviewed.model, reviewed.elements, review.review));
-    ReviewReportOptions report;
-    report.modelPath = site.modelPath.toStdString();
-    report.sessionFolder = simulate.outputFolder.toStdString();
-    report.siteName = "Plumb sample apartment";
-    writeReviewPdf(pdfPath.toStdString(), reviewed, report);
-    reviewSummary = QJsonObject{{"pdf", pdfPath},
-                                {"csv", csvPath},
-                                {"byStatus", reviewed.summary.value(QStringLiteral("byStatus"))}};
+    reviewSummary = reviewSession(dir, site.modelPath, registration, progress);
   }
 
   const QJsonObject summary{
@@ -135,8 +140,9 @@ int runDemo(const Arguments& args) {
           .arg(plys.size())
           .arg(simulate.outputFolder));
   if (!reviewSummary.isEmpty())
-    printLine(
-        QStringLiteral("  review:  %1 (PDF), %2 (one row per element)").arg(pdfPath, csvPath));
+    printLine(QStringLiteral("  review:  %1 (PDF), %2 (one row per element)")
+                  .arg(reviewSummary.value(QStringLiteral("pdf")).toString(),
+                       reviewSummary.value(QStringLiteral("csv")).toString()));
   return kExitOk;
 }
 
