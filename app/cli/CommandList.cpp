@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 
 #include "cli/CliSupport.h"
@@ -27,20 +28,27 @@ void printList(std::FILE* to, const QString& head, const QString& prefix) {
                qPrintable(head), qPrintable(commandList(prefix)));
 }
 
-// `plumb session` without an action, or with one it does not have.
-int runGroup(const QString& group, const QStringList& arguments) {
-  const QString head = QStringLiteral("Usage: plumb %1 ACTION ...\n\nActions:").arg(group);
+// `plumb session ACTION ...`: the action is the first argument that names one (options may come
+// before it); without one, the list of the group's actions.
+int runGroup(const QString& group, QStringList arguments) {
   const QString prefix = group + QLatin1Char(' ');
-  if (!arguments.isEmpty() &&
-      (arguments[0] == QLatin1String("--help") || arguments[0] == QLatin1String("-h"))) {
+  for (int i = 0; i < arguments.size(); ++i) {
+    if (const Command* action = find(prefix + arguments[i])) {
+      arguments.removeAt(i);
+      return runCommand(*action, arguments);
+    }
+  }
+  const QString head = QStringLiteral("Usage: plumb %1 ACTION ...\n\nActions:").arg(group);
+  if (arguments.contains(QLatin1String("--help")) || arguments.contains(QLatin1String("-h"))) {
     printList(stdout, head, prefix);
     return kExitOk;
   }
-  if (arguments.isEmpty())
+  const auto word = std::find_if(arguments.begin(), arguments.end(),
+                                 [](const QString& a) { return !a.startsWith(QLatin1Char('-')); });
+  if (word == arguments.end())
     std::fprintf(stderr, "plumb %s: missing the action\n", qPrintable(group));
   else
-    std::fprintf(stderr, "plumb %s: unknown action '%s'\n", qPrintable(group),
-                 qPrintable(arguments[0]));
+    std::fprintf(stderr, "plumb %s: unknown action '%s'\n", qPrintable(group), qPrintable(*word));
   printList(stderr, head, prefix);
   return kExitUsage;
 }
@@ -92,10 +100,6 @@ int runPlumb(const QStringList& arguments) {
   if (arguments[0] == QLatin1String("--help") || arguments[0] == QLatin1String("-h")) {
     printList(stdout, head, {});
     return kExitOk;
-  }
-  if (arguments.size() > 1) {
-    if (const Command* action = find(arguments[0] + QLatin1Char(' ') + arguments[1]))
-      return runCommand(*action, arguments.mid(2));
   }
   if (const Command* command = find(arguments[0])) return runCommand(*command, arguments.mid(1));
   if (isGroup(arguments[0])) return runGroup(arguments[0], arguments.mid(1));

@@ -706,6 +706,10 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   EXPECT_EQ(info.value("log").toObject().value("records").toInt(), 2);
   EXPECT_EQ(info.value("log").toObject().value("byType").toObject().value("session").toInt(), 1);
   EXPECT_TRUE(info.value("complete").toBool());
+  // Options may come before the action.
+  const Result optionsFirst = plumb("session --json -q info " + session, *dir_);
+  ASSERT_EQ(optionsFirst.status, 0) << optionsFirst.err;
+  EXPECT_EQ(json(optionsFirst.out).value("frames").toInt(), 60);
   // The headset died: the archive cut at 70 %, the log inside its record.
   const std::string tar = session + "/Depth Long Throw.tar", log = session + "/plumb-session.log";
   const std::string tarBytes = slurp(tar), logBytes = slurp(log);
