@@ -3,6 +3,7 @@
 #include "cli/CliSupport.h"
 
 namespace plumb::cli {
+
 OptionSpec jsonFlag(const QString& help) {
   return flag({QStringLiteral("json")}, help);
 }

@@ -19,7 +19,7 @@ int printOutcome(const Arguments& args, const QJsonObject& json,
                  const std::function<void()>& printText);
 OptionSpec quietFlag();
 OptionSpec threadsOption();
-/// -o/--output, required unless it has a default.
+/// -o/--output, required.
 OptionSpec outputOption(const QString& valueName, const QString& help);
 /// --device NAME, required.
 OptionSpec deviceOption();
