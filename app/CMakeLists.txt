@@ -76,8 +76,13 @@ plumb_set_warnings(plumb_device)
 
 add_executable(plumb
   cli/main.cpp
+  cli/Arguments.cpp
   cli/BenchCommand.cpp
   cli/CliSupport.cpp
+  cli/Command.cpp
+  cli/CommandList.cpp
+  cli/CommandSpec.cpp
+  cli/CommonOptions.cpp
   cli/DemoCommand.cpp
   cli/DeviceCommand.cpp
   cli/ExportCommand.cpp
