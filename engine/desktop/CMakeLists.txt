@@ -47,6 +47,7 @@ add_library(plumb_desktop STATIC
   synth/SynthRandom.cpp
   synth/TruthWriter.cpp
 )
+target_include_directories(plumb_desktop PUBLIC ${PROJECT_SOURCE_DIR}/engine)
 target_link_libraries(plumb_desktop PUBLIC plumb_headset PRIVATE embree assimp::assimp ${OpenCV_LIBS})
 target_compile_definitions(plumb_desktop PRIVATE
   PLUMB_SOURCE_IFC_EXPORTER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/import/ifc")

@@ -44,7 +44,14 @@ add_library(plumb_headset STATIC
   spatial/RadiusGrid.cpp
   spatial/VoxelDecimation.cpp
 )
-target_include_directories(plumb_headset PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+# The headset's include root holds only `headset/`: a headset source cannot include a desktop
+# or app header ("desktop/...", "core/..."), because none is under its root.
+set(PLUMB_HEADSET_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include-roots/headset)
+file(MAKE_DIRECTORY ${PLUMB_HEADSET_INCLUDE_ROOT})
+if(NOT EXISTS ${PLUMB_HEADSET_INCLUDE_ROOT}/headset)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PLUMB_HEADSET_INCLUDE_ROOT}/headset SYMBOLIC)
+endif()
+target_include_directories(plumb_headset PUBLIC ${PLUMB_HEADSET_INCLUDE_ROOT})
 target_link_libraries(plumb_headset PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
                                            Threads::Threads)
 plumb_set_warnings(plumb_headset)
