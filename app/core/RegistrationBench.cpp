@@ -1,6 +1,7 @@
 #include "core/RegistrationBench.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QProcess>
@@ -210,8 +211,26 @@ QJsonObject MethodSummary::json() const {
                      {"runs", rows}};
 }
 
+namespace {
+
+/// The peers' programs exist: the PCL peer is a build target of its own, which the product
+/// does not depend on, and Open3D's comes with python3-open3d.
+void requirePeers(const RegistrationBenchRequest& request) {
+  for (const QString& peer : request.peers) {
+    const QString program = peer == QLatin1String("pcl") ? request.pclPeer : request.peerScript;
+    if (!QFileInfo::exists(program))
+      throw Error(ErrorCode::FileNotFound, program.toStdString(),
+                  "the " + peer.toStdString() +
+                      " peer is not built (cmake --build --preset release --target "
+                      "bench_pcl_peer builds the PCL one)");
+  }
+}
+
+}  // namespace
+
 std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
                                                  const Progress& progress) {
+  requirePeers(request);
   const Model model = importModel(request.modelPath.toStdString());
   const Pack pack = readPackFile(request.packPath.toStdString());  // for the simulator and peers
   // The engine as the headset holds it: features in memory, dense levels read per candidate.

@@ -16,7 +16,6 @@ if(PCL_FOUND)
   add_executable(bench_pcl_peer peers/PclPeer.cpp ${PROJECT_SOURCE_DIR}/app/core/ProcessMemory.cpp)
   target_include_directories(bench_pcl_peer PRIVATE ${PCL_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/app)
   target_link_libraries(bench_pcl_peer PRIVATE ${PCL_LIBRARIES} nlohmann_json::nlohmann_json)
-  add_dependencies(plumb bench_pcl_peer)
 endif()
 
 # Point-to-model deviation against CloudCompare's C2M (1 M points, the sample apartment).
