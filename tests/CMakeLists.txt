@@ -18,6 +18,10 @@ function(plumb_test name label)
   set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT})
 endfunction()
 
+# Every tracked source is formatted as .clang-format says.
+add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
+set_tests_properties(format_check PROPERTIES LABELS unit)
+
 add_subdirectory(engine)
 add_subdirectory(app)
 add_subdirectory(bench)

@@ -13,7 +13,9 @@
 
 namespace plumb {
 
-std::string fileSha256(const std::string& path) { return sha256OfFile(path); }
+std::string fileSha256(const std::string& path) {
+  return sha256OfFile(path);
+}
 
 std::string syntheticGlobalId(const std::string& seedText) {
   static const char* kAlphabet = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";

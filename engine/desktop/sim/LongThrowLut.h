@@ -14,7 +14,7 @@ namespace plumb {
 
 struct LongThrowLens {
   double focalPx = 252.0;
-  double k1 = 0.641;         ///< In r = f theta (1 - k1 theta^2 - k2 theta^4).
+  double k1 = 0.641;  ///< In r = f theta (1 - k1 theta^2 - k2 theta^4).
   double k2 = -0.679;
   double centreXPx = 166.0;  ///< Principal point (pixel units, from the left edge).
   double centreYPx = 166.0;  ///< From the top edge.
