@@ -37,6 +37,7 @@ add_library(plumb_report STATIC
   report/AtomicPdf.cpp
   report/MarkerSheet.cpp
   report/ReviewFindings.cpp
+  report/ReviewExport.cpp
   report/ReviewPdf.cpp
   report/ReviewPresentation.cpp
   report/Snapshot.cpp

@@ -12,7 +12,7 @@
 #include "desktop/export/PlyExport.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/pack/PackReader.h"
-#include "report/ReviewReport.h"
+#include "report/ReviewExport.h"
 
 namespace plumb::cli {
 namespace {
@@ -35,13 +35,14 @@ QJsonObject reviewSession(const QDir& dir, const QString& modelPath,
   review.registration = registration;
   review.registration.recordToLog = false;
   const ReviewOutcome reviewed = runReview(review, progress);
-  writeFileAtomically(csvPath.toStdString(),
-                      elementReviewCsv(reviewed.model, reviewed.elements, review.review));
   ReviewReportOptions report;
   report.modelPath = modelPath.toStdString();
   report.sessionFolder = registration.sessionFolder.toStdString();
   report.siteName = "Plumb sample apartment";
-  writeReviewPdf(pdfPath.toStdString(), reviewed, report);
+  exportReview(
+      reviewed,
+      {{ReviewFormat::Csv, csvPath.toStdString()}, {ReviewFormat::Pdf, pdfPath.toStdString()}},
+      report, progress);
   return QJsonObject{{"pdf", pdfPath},
                      {"csv", csvPath},
                      {"byStatus", reviewed.summary.value(QStringLiteral("byStatus"))}};

@@ -1,24 +1,13 @@
 #include <QJsonObject>
-#include <QSysInfo>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "core/ReviewJob.h"
-#include "headset/common/AtomicFile.h"
-#include "report/ReviewReport.h"
+#include "report/ReviewExport.h"
 
 namespace plumb::cli {
 namespace {
-
-std::string defaultAuthor() {
-  const QString fromEnvironment = qEnvironmentVariable("PLUMB_AUTHOR");
-  if (!fromEnvironment.isEmpty()) return fromEnvironment.toStdString();
-  QString user = qEnvironmentVariable("USER");
-  if (user.isEmpty()) user = QStringLiteral("plumb");
-  return (user + QLatin1Char('@') + QSysInfo::machineHostName() + QStringLiteral(".local"))
-      .toStdString();
-}
 
 void printFindings(const ReviewOutcome& outcome) {
   const QJsonObject byStatus = outcome.summary.value(QStringLiteral("byStatus")).toObject();
@@ -47,26 +36,20 @@ void printFindings(const ReviewOutcome& outcome) {
 
 void writeReports(const Arguments& args, const ReviewRequest& request, const ReviewOutcome& outcome,
                   const Progress& progress) {
-  if (args.isSet("csv"))
-    writeFileAtomically(args.text("csv").toStdString(),
-                        elementReviewCsv(outcome.model, outcome.elements, request.review));
+  std::vector<ReviewExport> exports;
+  const std::pair<const char*, ReviewFormat> options[] = {{"csv", ReviewFormat::Csv},
+                                                          {"ply", ReviewFormat::Ply},
+                                                          {"bcf", ReviewFormat::Bcf21},
+                                                          {"bcf3", ReviewFormat::Bcf30},
+                                                          {"pdf", ReviewFormat::Pdf}};
+  for (const auto& [name, format] : options)
+    if (args.isSet(name)) exports.push_back({format, args.text(name).toStdString()});
   ReviewReportOptions report;
   report.modelPath = request.modelPath.toStdString();
   report.sessionFolder = request.registration.sessionFolder.toStdString();
   report.siteName = args.text("site").toStdString();
-  report.author = args.isSet("author") ? args.text("author").toStdString() : defaultAuthor();
-  if (args.isSet("bcf")) {
-    progress.update("writing BCF 2.1", 1.0);
-    writeReviewBcf(args.text("bcf").toStdString(), outcome, report, BcfVersion::V2_1);
-  }
-  if (args.isSet("bcf3")) {
-    progress.update("writing BCF 3.0", 1.0);
-    writeReviewBcf(args.text("bcf3").toStdString(), outcome, report, BcfVersion::V3_0);
-  }
-  if (args.isSet("pdf")) {
-    progress.update("writing PDF", 1.0);
-    writeReviewPdf(args.text("pdf").toStdString(), outcome, report);
-  }
+  if (args.isSet("author")) report.author = args.text("author").toStdString();
+  exportReview(outcome, exports, report, progress);
 }
 
 int runReviewCommand(const Arguments& args) {
@@ -74,7 +57,6 @@ int runReviewCommand(const Arguments& args) {
   request.modelPath = args.text("model");
   request.registration.packPath = args.text("pack");
   request.registration.sessionFolder = args.text("session");
-  if (args.isSet("ply")) request.plyPath = args.text("ply");
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
   const Progress progress = consoleProgress(args.isSet("quiet"));

@@ -149,6 +149,7 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
   const RayScene scene(out.model.mesh);
   CaptureReview review =
       reviewCapture(out.model, scene, points, viewpoints, request.review, {}, progress);
+  out.options = request.review;
   out.elements = std::move(review.elements);
   out.unexpected = std::move(review.unexpected);
   out.registrationUncertainty = review.registration;
@@ -156,10 +157,6 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
   if (!viewpoints.empty()) out.sensorCentre /= float(viewpoints.size());
   out.points = std::move(points);
   out.deviations = std::move(review.points);
-  if (!request.plyPath.isEmpty())
-    writeReviewPly(
-        request.plyPath.toStdString(), out,
-        "Plumb deviation of session " + request.registration.sessionFolder.toStdString());
 
   QJsonObject byStatus;
   QJsonArray flagged, elements;

@@ -18,7 +18,6 @@ struct ReviewRequest {
   QString modelPath;
   RegisterRequest registration;  ///< Pack, session, engine options.
   ReviewOptions review;
-  QString plyPath;  ///< When set, the deviation points are written there (PLY).
   /// Manual alignment: this T_bim_from_world instead of the engine's (which still fuses the
   /// scan). With `recordManualPose` it is appended to the session's log as a registration
   /// record of method "manual".
@@ -37,6 +36,7 @@ struct ReviewRequest {
 struct ReviewOutcome {
   Model model;
   RegisterOutcome registration;
+  ReviewOptions options;                      ///< What the elements were judged with.
   std::vector<ElementReview> elements;        ///< Indexed like model.elements.
   std::vector<UnexpectedCluster> unexpected;  ///< Mesh frame (add model.origin for BIM).
   PoseUncertainty registrationUncertainty;

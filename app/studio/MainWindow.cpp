@@ -31,6 +31,7 @@
 #include "device/DeviceError.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/pack/PackReader.h"
+#include "report/ReviewExport.h"
 #include "report/ReviewPresentation.h"
 #include "report/ReviewReport.h"
 #include "studio/BackgroundTask.h"
@@ -682,24 +683,12 @@ void MainWindow::exportReport(const QString& path) {
   ReviewReportOptions options;
   options.modelPath = modelPath_.toStdString();
   options.sessionFolder = sessionFolder_.toStdString();
-  options.author =
-      qEnvironmentVariable("PLUMB_AUTHOR", QStringLiteral("coordinator@example.com")).toStdString();
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  const std::string file = path.toStdString();
-  ReviewOptions tolerances;
+  // The file's ending chooses the format; any other ending gets the PDF.
+  const ReviewExport out{reviewFormatOf(path).value_or(ReviewFormat::Pdf), path.toStdString()};
   runTask(
       tr("Exporting %1").arg(QFileInfo(path).fileName()),
-      [review, options, suffix, file, tolerances](const Progress&) {
-        if (suffix == QLatin1String("csv"))
-          writeFileAtomically(file, elementReviewCsv(review->model, review->elements, tolerances));
-        else if (suffix == QLatin1String("bcf"))
-          writeReviewBcf(file, *review, options, BcfVersion::V2_1);
-        else if (suffix == QLatin1String("bcfzip"))
-          writeReviewBcf(file, *review, options, BcfVersion::V3_0);
-        else if (suffix == QLatin1String("ply"))
-          writeReviewPly(file, *review, "Plumb deviation, exported by Plumb Studio");
-        else
-          writeReviewPdf(file, *review, options);
+      [review, options, out](const Progress& progress) {
+        exportReview(*review, {out}, options, progress);
       },
       [this, path] { status_->setText(tr("Exported %1.").arg(path)); });
 }

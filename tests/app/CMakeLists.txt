@@ -2,8 +2,8 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
 plumb_test(app_cli_test integration SOURCES CliTest.cpp LIBS Qt5::Core plumb_report)
 add_dependencies(app_cli_test plumb)
 plumb_test(app_bcf_test unit SOURCES BcfTest.cpp LIBS plumb_report)
-plumb_test(app_report_presentation_test unit SOURCES report/ReviewPresentationTest.cpp
-  LIBS plumb_report)
+plumb_test(app_report_test unit
+  SOURCES report/ReviewPresentationTest.cpp report/ReviewExportTest.cpp LIBS plumb_report)
 plumb_test(app_service_path_test unit SOURCES service/LocalStatePathTest.cpp LIBS plumb_service)
 plumb_test(app_device_link_test integration SOURCES DeviceLinkTest.cpp LIBS plumb_device)
 add_dependencies(app_device_link_test plumb plumb-headset)
