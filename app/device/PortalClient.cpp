@@ -83,7 +83,7 @@ struct PortalClient::Impl {
   TrustPrompt trust;
   QNetworkAccessManager manager;
   QString packageFullName;
-  int stallMs = 30000;
+  int stallMs = 30000;  ///< Without any progress for this long a request counts as cut.
 
   struct Answer {
     int status = 0;
@@ -314,16 +314,8 @@ const DeviceProfile& PortalClient::profile() const {
   return impl_->profile;
 }
 
-void PortalClient::setStallTimeout(int seconds) {
-  impl_->stallMs = seconds * 1000;
-}
-
 QString PortalClient::packageFullName() {
   return impl_->packageName();
-}
-
-QJsonObject PortalClient::getJson(const QString& path) {
-  return QJsonDocument::fromJson(impl_->send("GET", path, {}).body).object();
 }
 
 QVector<PortalItem> PortalClient::list(const QString& folder) {

@@ -46,13 +46,9 @@ class PortalClient {
 
   /// The profile, with the fingerprint filled in once the certificate has been trusted.
   const DeviceProfile& profile() const;
-  /// Seconds without any progress before a request counts as cut (default 30).
-  void setStallTimeout(int seconds);
 
   /// The Plumb app's PackageFullName (from the packages listing; cached).
   QString packageFullName();
-  /// GET a Device Portal JSON answer.
-  QJsonObject getJson(const QString& path);
 
   /// The entries of a LocalState folder ("\LocalState\sessions").
   QVector<PortalItem> list(const QString& folder);
