@@ -164,17 +164,36 @@ TEST_F(Cli, BadModelIsRefusedWithTheFileNameAndNothingIsWritten) {
   EXPECT_NE(bad.err.find("--rays"), std::string::npos) << bad.err;
 }
 
+/// Reads `fd` until a line holds `text` (true) or the stream ends (false).
+bool waitForLine(int fd, const std::string& text) {
+  std::string seen;
+  char buffer[256];
+  for (ssize_t n; (n = read(fd, buffer, sizeof buffer)) > 0;) {
+    seen.append(buffer, std::size_t(n));
+    if (seen.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
 TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
   const std::string pack = dir_->file("cancelled.plumbpack");
+  int progress[2];
+  ASSERT_EQ(pipe(progress), 0);
   const pid_t pid = fork();
   if (pid == 0) {
+    dup2(progress[1], STDERR_FILENO);  // the progress lines, one per stage
+    close(progress[0]);
     const std::string model = dir_->file("site/model.glb");
-    execl(PLUMB_CLI, PLUMB_CLI, "prepare", model.c_str(), "-o", pack.c_str(), "-q", "--rays",
-          "20000", static_cast<char*>(nullptr));
+    execl(PLUMB_CLI, PLUMB_CLI, "prepare", model.c_str(), "-o", pack.c_str(), "--rays", "20000",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
-  usleep(1500 * 1000);
+  close(progress[1]);
+  // Interrupted while it casts the shells (minutes of work at 20000 rays), not before.
+  ASSERT_TRUE(waitForLine(progress[0], "casting shells"));
   kill(pid, SIGINT);
+  waitForLine(progress[0], "\n(never printed)\n");  // read to the end: no SIGPIPE for the child
+  close(progress[0]);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));

@@ -413,12 +413,11 @@ TEST_F(DeviceLink, HeadsetRefusesACorruptPackAndKeepsThePreviousOne) {
   direct.uploadBytes(plumb::device::kPacksFolder, "broken.plumbpack",
                      QByteArray::fromStdString(bytes));
   QJsonObject status;
-  for (int i = 0; i < 100; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(plumb::test::eventually([&] {  // the headset has judged the upload
     status = plumb::device::headsetStatus(direct);
     const QJsonArray packs = status.value("packs").toArray();
-    if (packs.last().toObject().value("file").toString() == "broken.plumbpack") break;
-  }
+    return packs.last().toObject().value("file").toString() == "broken.plumbpack";
+  }));
   const QJsonObject verdict = status.value("packs").toArray().last().toObject();
   EXPECT_EQ(verdict.value("verdict").toString().toStdString(), "refused");
   EXPECT_FALSE(verdict.value("reason").toString().isEmpty());
@@ -451,7 +450,9 @@ TEST_F(DeviceLink, CancelledPushStopsAndLeavesThePreviousPackActive) {
     EXPECT_EQ(e.kind(), DeviceError::Kind::Cancelled) << e.what();
   }
   EXPECT_GT(reported, 0.2);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The headset has dropped the cut upload once its temporary file is gone.
+  const fs::path uploads = work.path() / "device" / "DevicePortal" / "uploads";
+  ASSERT_TRUE(plumb::test::eventually([&] { return fs::is_empty(uploads); }));
   EXPECT_EQ(plumb::device::headsetStatus(direct)
                 .value("activePack")
                 .toObject()
@@ -459,7 +460,6 @@ TEST_F(DeviceLink, CancelledPushStopsAndLeavesThePreviousPackActive) {
                 .toString()
                 .toStdString(),
             plumb::sha256OfFile(pack(1)));
-  EXPECT_TRUE(fs::is_empty(work.path() / "device" / "DevicePortal" / "uploads"));
   EXPECT_FALSE(fs::exists(headset.localState / "packs" / "site-2.plumbpack"));
   EXPECT_FALSE(fs::exists(headset.localState / "packs" / "site-2.plumbpack.uploading"));
 }
