@@ -66,7 +66,12 @@ TEST(Bcf, OfficialTestCasesReadBackWithoutLoss) {
       EXPECT_EQ(topicDifference(again.topics[k], original.topics[k]), "")
           << entry.path() << " topic " << k;
   }
-  EXPECT_EQ(cases, 3);
+  // Every case in the folder is read back; the three this test was written with are among them
+  // (the shared folder may gain cases).
+  EXPECT_GE(cases, 3);
+  for (const char* known :
+       {"MinimumInformation.bcf", "MaximumInformation.bcf", "ComponentSelection.bcf"})
+    EXPECT_TRUE(std::filesystem::exists(folder + "/" + known)) << known;
   // What the typed reading found in the richest case.
   const BcfArchive max = readBcf(folder + "/MaximumInformation.bcf");
   const BcfTopic* maximum = nullptr;
