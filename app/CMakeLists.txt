@@ -127,13 +127,16 @@ qt5_add_resources(PLUMB_STUDIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/plumb.q
 
 add_library(plumb_studio STATIC
   studio/BackgroundTask.cpp
+  studio/DeviationHistogram.cpp
   studio/DevicesPanel.cpp
   studio/Dialogs.cpp
   studio/MainWindow.cpp
   studio/MainWindowDevices.cpp
   studio/MainWindowWorkspaces.cpp
   studio/Language.cpp
-  studio/Panels.cpp
+  studio/ModelTreePanel.cpp
+  studio/PackPanel.cpp
+  studio/ReviewPanel.cpp
   studio/SceneView.cpp
   ${PLUMB_STUDIO_RESOURCES}
 )

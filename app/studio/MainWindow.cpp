@@ -37,7 +37,9 @@
 #include "studio/BackgroundTask.h"
 #include "studio/DevicesPanel.h"
 #include "studio/Language.h"
-#include "studio/Panels.h"
+#include "studio/ModelTreePanel.h"
+#include "studio/PackPanel.h"
+#include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
 
 // Resources compiled into the static studio library are registered by hand.

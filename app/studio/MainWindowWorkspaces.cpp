@@ -16,7 +16,7 @@
 #include "report/MarkerSheet.h"
 #include "studio/Dialogs.h"
 #include "studio/MainWindow.h"
-#include "studio/Panels.h"
+#include "studio/PackPanel.h"
 #include "studio/SceneView.h"
 
 namespace plumb::studio {

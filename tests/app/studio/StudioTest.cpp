@@ -44,7 +44,9 @@
 
 #include "report/Snapshot.h"
 #include "studio/MainWindow.h"
-#include "studio/Panels.h"
+#include "studio/ModelTreePanel.h"
+#include "studio/PackPanel.h"
+#include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
 
 namespace {
