@@ -16,6 +16,7 @@
 #include <algorithm>
 
 #include "core/ReviewJob.h"
+#include "desktop/deviation/Tolerances.h"
 
 namespace plumb::studio {
 namespace {
@@ -43,9 +44,8 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       items_(new QStandardItemModel(this)),
       rows_(new QSortFilterProxyModel(this)) {
   summary_->setWordWrap(true);
-  tolerance_->addItem(tr("DIN 18202 (structure)"), QStringLiteral("din18202"));
-  tolerance_->addItem(tr("DIN 18202 (finished surfaces)"), QStringLiteral("din18202-finished"));
-  tolerance_->addItem(tr("DIN 18202 (high requirements)"), QStringLiteral("din18202-high"));
+  for (const std::string& preset : builtInTolerancePresets())
+    tolerance_->addItem(presetLabel(preset), QString::fromStdString(preset));
   tolerance_->setToolTip(tr("Tolerance preset for the next review"));
   rows_->setSourceModel(items_);
   rows_->setSortRole(kSortRole);
@@ -208,6 +208,13 @@ void ReviewPanel::setFrameCount(int frames) {
   timeline_->setValue(0);
   timeline_->setEnabled(frames > 0);
   frame_->setText(frames > 0 ? tr("%1 of %2").arg(1).arg(frames) : QString());
+}
+
+QString ReviewPanel::presetLabel(const std::string& preset) {
+  if (preset == "din18202") return tr("DIN 18202 (structure)");
+  if (preset == "din18202-finished") return tr("DIN 18202 (finished surfaces)");
+  if (preset == "din18202-high") return tr("DIN 18202 (high requirements)");
+  return QString::fromStdString(preset);  // a preset the engine gained: its name
 }
 
 QString ReviewPanel::tolerancePreset() const {

@@ -65,6 +65,8 @@ class ReviewPanel : public QWidget {
   void alignInRoomRequested();
 
  private:
+  /// The name shown for a built-in tolerance preset (builtInTolerancePresets()).
+  static QString presetLabel(const std::string& preset);
   QLabel* summary_;
   QSlider* timeline_;
   QLabel* frame_;

@@ -34,6 +34,7 @@
 #include <deque>
 
 #include "core/ErrorText.h"
+#include "desktop/deviation/Tolerances.h"
 #include "desktop/import/ModelImporter.h"
 #include "device/DeviceLink.h"
 #include "headset/pack/PackReader.h"
@@ -388,6 +389,13 @@ class StudioTest : public QObject {
   }
 
   void reviewsARecordedSessionAndExportsTheReports() {
+    // The tolerance presets offered are the engine's built-in ones, the first chosen.
+    const std::vector<std::string> presets = plumb::builtInTolerancePresets();
+    auto* tolerances = window_->reviewPanel()->findChild<QComboBox*>();
+    QCOMPARE(tolerances->count(), int(presets.size()));
+    for (int i = 0; i < tolerances->count(); ++i)
+      QCOMPARE(tolerances->itemData(i).toString().toStdString(), presets[std::size_t(i)]);
+    QCOMPARE(window_->reviewPanel()->tolerancePreset().toStdString(), presets.front());
     // A site with clutter, as sites are: its points have no element.
     const QString clutter = file(QStringLiteral("clutter.json"));
     {
