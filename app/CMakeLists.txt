@@ -125,6 +125,12 @@ file(APPEND ${PLUMB_QM_QRC} "</qresource></RCC>\n")
 set_source_files_properties(${PLUMB_QM_QRC} PROPERTIES OBJECT_DEPENDS "${PLUMB_QM_FILES}")
 qt5_add_resources(PLUMB_STUDIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/plumb.qrc ${PLUMB_QM_QRC})
 
+# What Studio has open (SiteDocument), without widgets or VTK: a unit test drives it.
+add_library(plumb_studio_document STATIC studio/document/SiteDocument.cpp)
+set_target_properties(plumb_studio_document PROPERTIES AUTOMOC ON)
+target_link_libraries(plumb_studio_document PUBLIC plumb_app_core)
+plumb_set_warnings(plumb_studio_document)
+
 add_library(plumb_studio STATIC
   studio/BackgroundTask.cpp
   studio/DeviationHistogram.cpp
@@ -141,7 +147,8 @@ add_library(plumb_studio STATIC
   ${PLUMB_STUDIO_RESOURCES}
 )
 set_target_properties(plumb_studio PROPERTIES AUTOMOC ON)
-target_link_libraries(plumb_studio PUBLIC plumb_report plumb_device Qt5::Widgets ${VTK_LIBRARIES})
+target_link_libraries(plumb_studio PUBLIC plumb_studio_document plumb_report plumb_device Qt5::Widgets
+                      ${VTK_LIBRARIES})
 plumb_set_warnings(plumb_studio)
 vtk_module_autoinit(TARGETS plumb_studio MODULES ${VTK_LIBRARIES})
 add_executable(plumb-studio studio/main.cpp)

@@ -41,6 +41,7 @@
 #include "studio/PackPanel.h"
 #include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
+#include "studio/document/SiteDocument.h"
 
 // Resources compiled into the static studio library are registered by hand.
 static void initStudioResources() {
@@ -53,6 +54,7 @@ namespace plumb::studio {
 MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     : QMainWindow(parent),
       dialogs_(std::move(dialogs)),
+      document_(new SiteDocument(this)),
       scene_(new SceneView(this)),
       tree_(new ModelTreePanel(this)),
       pack_(new PackPanel(this)),
@@ -134,10 +136,10 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   });
   connect(review_, &ReviewPanel::frameChosen, this, &MainWindow::showFrame);
   connect(review_, &ReviewPanel::reregisterRequested, this, [this] {
-    if (!sessionFolder_.isEmpty()) openSession(sessionFolder_);
+    if (!document_->sessionFolder().isEmpty()) openSession(document_->sessionFolder());
   });
   connect(review_, &ReviewPanel::applyNudgeRequested, this, [this] {
-    if (reviewed_) openSession(sessionFolder_, nudgedReviewPose());
+    if (reviewed_) openSession(document_->sessionFolder(), nudgedReviewPose());
   });
   connect(review_, &ReviewPanel::nudged, this, &MainWindow::showAlignmentFeedback);
   connect(review_, &ReviewPanel::alignInRoomRequested, this, [this] {
@@ -159,6 +161,11 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     if (!folder.isEmpty()) pullFromDevice(session, folder);
   });
   showDevices();
+  connect(document_, &SiteDocument::filesChanged, this, &MainWindow::updateActions);
+  connect(document_, &SiteDocument::projectPathChanged, this, [this](const QString& path) {
+    rememberRecent(path);
+    setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  });
 
   QSettings settings;
   resize(1400, 900);
@@ -181,7 +188,7 @@ void MainWindow::createActions() {
   });
   recent_ = file->addMenu(tr("Recent Projects"));
   QAction* save = file->addAction(tr("&Save Project"), this, [this] {
-    QString path = projectPath_;
+    QString path = document_->projectPath();
     if (path.isEmpty())
       path = dialogs_->saveFileName(this, tr("Save the project as"),
                                     tr("Plumb projects (*.plumbsite)"));
@@ -434,10 +441,11 @@ void MainWindow::updateActions() {
   placeMarker_->setEnabled(idle && model_ && regrouped_);
   markerSheet_->setEnabled(idle && regrouped_ && !regrouped_->markers.empty());
   pack_->buildButton()->setEnabled(idle && model_ != nullptr);
-  openSession_->setEnabled(idle && model_ && !packPath_.isEmpty());
+  const bool packOpen = !document_->packPath().isEmpty();
+  openSession_->setEnabled(idle && model_ && packOpen);
   exportReport_->setEnabled(idle && reviewed_ != nullptr);
   cancel_->setEnabled(!idle);
-  devices_->setBusy(!idle, !packPath_.isEmpty());
+  devices_->setBusy(!idle, packOpen);
 }
 
 void MainWindow::selectElement(int element) {
@@ -466,32 +474,29 @@ void MainWindow::openModel(const QString& path) {
         preparer_ = *preparer;
         pack_->setModelOpen(true);
         if (regrouped_) showWorkspaces();
-        modelPath_ = path;
         reviewed_.reset();
         scene_->showModel(model_);
         tree_->showModel(*model_);
-        if (!expectedModelSha_.isEmpty() &&
-            expectedModelSha_ != QString::fromStdString(model_->sha256))
+        if (!document_->setModel(path, QString::fromStdString(model_->sha256)))
           dialogs_->error(this, tr("The model has changed"),
                           tr("%1 is not the file the project was saved with (its SHA-256 "
                              "differs). Build the pack again before pushing it.")
                               .arg(path));
-        expectedModelSha_.clear();
         status_->setText(tr("%1: %2 elements, %3 triangles.")
                              .arg(QFileInfo(path).fileName())
                              .arg(model_->elements.size())
                              .arg(model_->mesh.triangles.size()));
-        if (pendingEdits_ && !packPath_.isEmpty()) {
-          const QString pack = packPath_;
-          QMetaObject::invokeMethod(
-              this, [this, pack] { openPack(pack); }, Qt::QueuedConnection);
-        } else if (!pendingSession_.isEmpty()) {
-          const QString session = pendingSession_;
-          pendingSession_.clear();
-          QMetaObject::invokeMethod(
-              this, [this, session] { openSession(session); }, Qt::QueuedConnection);
-        }
+        openNextAfterModel();
       });
+}
+
+void MainWindow::openNextAfterModel() {
+  const SiteDocument::NextStep next = document_->takeStepAfterModel();
+  if (next.kind == SiteDocument::NextStep::Kind::None) return;
+  const bool pack = next.kind == SiteDocument::NextStep::Kind::OpenPack;
+  QMetaObject::invokeMethod(
+      this, [this, pack, path = next.path] { pack ? openPack(path) : openSession(path); },
+      Qt::QueuedConnection);
 }
 
 void MainWindow::openPack(const QString& path) {
@@ -501,18 +506,15 @@ void MainWindow::openPack(const QString& path) {
       tr("Reading the pack %1").arg(QFileInfo(path).fileName()),
       [pack, file](const Progress&) { *pack = readPackFile(file); },
       [this, pack, path] {
-        packPath_ = path;
+        document_->setPackPath(path);
         setPack(pack);
         pack_->setSummary(tr("%1: %2 workspaces, verified (SHA-256 %3).")
                               .arg(QFileInfo(path).fileName())
                               .arg(pack->workspaces.size())
                               .arg(QString::fromStdString(pack->contentSha256).left(16)));
-        if (pendingEdits_) {
-          const WorkspaceEdits edits = *pendingEdits_;
-          pendingEdits_.reset();
+        if (const std::optional<WorkspaceEdits> edits = document_->takePendingEdits())
           QMetaObject::invokeMethod(
-              this, [this, edits] { applyProjectEdits(edits); }, Qt::QueuedConnection);
-        }
+              this, [this, edits = *edits] { applyProjectEdits(edits); }, Qt::QueuedConnection);
       });
 }
 
@@ -521,7 +523,7 @@ void MainWindow::buildPack(const QString& packPath) {
   const auto preparer = preparer_;
   auto outcome = std::make_shared<PrepareOutcome>();
   PrepareRequest request;
-  request.modelPath = modelPath_;
+  request.modelPath = document_->modelPath();
   request.packPath = packPath;
   try {
     request.parameters = pack_->parameters();
@@ -535,7 +537,7 @@ void MainWindow::buildPack(const QString& packPath) {
         *outcome = runPrepare(request, *preparer, progress);
       },
       [this, outcome, packPath] {
-        packPath_ = packPath;
+        document_->setPackPath(packPath);
         SitePreparation& prep = outcome->preparation;
         setPack(std::make_shared<Pack>(std::move(prep.pack)));
         std::vector<Vec3f> probes;
@@ -597,7 +599,7 @@ Eigen::Matrix4d MainWindow::reviewPose() const {
 
 void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose,
                              std::optional<int> room) {
-  if (!model_ || packPath_.isEmpty()) {
+  if (!model_ || document_->packPath().isEmpty()) {
     dialogs_->error(this, tr("Open a session"),
                     tr("A review needs the model and its pack: open or build the pack first."));
     return;
@@ -605,17 +607,12 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
   auto outcome = std::make_shared<ReviewOutcome>();
   auto feedback = std::make_shared<std::shared_ptr<const AlignmentFeedback>>();
   ReviewRequest request;
-  request.modelPath = modelPath_;
-  request.registration.packPath = packPath_;
+  request.modelPath = document_->modelPath();
+  request.registration.packPath = document_->packPath();
   request.registration.sessionFolder = folder;
   request.manualPose = manualPose;
   request.recordManualPose = manualPose.has_value();
-  if (room)
-    manualRoom_ = room;  // aligning by hand from scratch in this room
-  else if (!manualPose)
-    manualRoom_.reset();  // the engine's registration again
-  request.manualRoom = manualRoom_;
-  attemptedSession_ = folder;
+  request.manualRoom = document_->startReview(folder, room, manualPose.has_value());
   try {
     request.review.tolerances = tolerancePreset(review_->tolerancePreset().toStdString());
   } catch (const Error& e) {
@@ -633,9 +630,7 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
       [this, outcome, feedback, folder] {
         reviewed_ = outcome;
         alignment_ = *feedback;
-        sessionFolder_ = folder;
-        sessionsReviewed_.removeAll(folder);  // the project lists each session once, last last
-        sessionsReviewed_.append(folder);
+        document_->reviewDone(folder);
         review_->resetNudge();
         // As the reports show them: points with no element are grey and not counted.
         const std::vector<float> shown = shownDeviations(outcome->deviations);
@@ -672,19 +667,20 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
 }
 
 void MainWindow::alignInRoom(int room) {
-  if (attemptedSession_.isEmpty()) {
+  const QString session = document_->attemptedSession();
+  if (session.isEmpty()) {
     dialogs_->error(this, tr("Align by hand"), tr("Open the session first (File > Open Session)."));
     return;
   }
-  openSession(attemptedSession_, std::nullopt, room);
+  openSession(session, std::nullopt, room);
 }
 
 void MainWindow::exportReport(const QString& path) {
   if (!reviewed_) return;
   const auto review = reviewed_;
   ReviewReportOptions options;
-  options.modelPath = modelPath_.toStdString();
-  options.sessionFolder = sessionFolder_.toStdString();
+  options.modelPath = document_->modelPath().toStdString();
+  options.sessionFolder = document_->sessionFolder().toStdString();
   // The file's ending chooses the format; any other ending gets the PDF.
   const ReviewExport out{reviewFormatOf(path).value_or(ReviewFormat::Pdf), path.toStdString()};
   runTask(
@@ -707,8 +703,7 @@ void MainWindow::openDemo(const QString& folder) {
                         .arg(folder));
     return;
   }
-  packPath_ = pack;
-  pendingSession_ = session;
+  document_->demoOpened(pack, session);
   openModel(model);
 }
 
@@ -719,14 +714,11 @@ void MainWindow::showFrame(int frame) {
 }
 
 void MainWindow::saveProject(const QString& path) {
-  SiteProject project;
-  project.modelPath = modelPath_;
-  project.modelSha256 = model_ ? QString::fromStdString(model_->sha256) : QString();
-  project.packPath = packPath_;
+  SiteProject project =
+      document_->project(model_ ? QString::fromStdString(model_->sha256) : QString());
   try {
     project.parameters = pack_->parameters();
     for (const device::DeviceProfile& d : device::loadProfiles()) project.devices << d.name;
-    project.sessions = sessionsReviewed_;
     project.edits = edits_;
     saveSiteProject(project, path);
   } catch (const Error& e) {
@@ -736,9 +728,7 @@ void MainWindow::saveProject(const QString& path) {
     dialogs_->error(this, tr("Save the project"), e.message());
     return;
   }
-  projectPath_ = path;
-  rememberRecent(path);
-  setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  document_->setProjectPath(path);
   status_->setText(tr("Project saved to %1.").arg(path));
 }
 
@@ -750,15 +740,8 @@ void MainWindow::openProject(const QString& path) {
     dialogs_->error(this, tr("Open a project"), userMessage(e));
     return;
   }
-  projectPath_ = path;
-  rememberRecent(path);
-  setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  document_->projectOpened(project, path);
   pack_->setParameters(project.parameters);
-  packPath_ = QFileInfo::exists(project.packPath) ? project.packPath : QString();
-  sessionsReviewed_ = project.sessions;
-  expectedModelSha_ = project.modelSha256;
-  pendingEdits_.reset();
-  if (!project.edits.empty()) pendingEdits_ = project.edits;
   if (!project.modelPath.isEmpty()) openModel(project.modelPath);
 }
 

@@ -35,6 +35,7 @@ class ModelTreePanel;
 class PackPanel;
 class ReviewPanel;
 class SceneView;
+class SiteDocument;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -65,7 +66,6 @@ class MainWindow : public QMainWindow {
   /// The project file (.plumbsite): model, parameters, pack, devices, sessions reviewed.
   void saveProject(const QString& path);
   void openProject(const QString& path);
-  QString projectPath() const { return projectPath_; }
   /// Opens `folder` as written by `plumb demo` (site/model.glb, site.plumbpack, session/).
   void openDemo(const QString& folder);
   bool busy() const;
@@ -81,11 +81,12 @@ class MainWindow : public QMainWindow {
   void deleteFromDevice(const QString& session);
   DevicesPanel* devicesPanel() const { return devices_; }
 
+  /// What is open: files, sessions, what a project opens next.
+  SiteDocument* document() const { return document_; }
   SceneView* sceneView() const { return scene_; }
   ModelTreePanel* modelTree() const { return tree_; }
   PackPanel* packPanel() const { return pack_; }
   ReviewPanel* reviewPanel() const { return review_; }
-  QString packPath() const { return packPath_; }
   QAction* sectionAction() const { return section_; }
   QAction* sectionBoxAction() const { return sectionBox_; }
   /// The box (mesh frame) around the selected element, or else the selected workspace, with
@@ -135,6 +136,7 @@ class MainWindow : public QMainWindow {
   device::TrustPrompt trustPrompt();
 
   std::unique_ptr<Dialogs> dialogs_;
+  SiteDocument* document_;
   SceneView* scene_;
   ModelTreePanel* tree_;
   PackPanel* pack_;
@@ -155,7 +157,6 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* sectionHeight_ = nullptr;
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
-  QString modelPath_, packPath_, sessionFolder_;
   std::shared_ptr<const Model> model_;
   std::shared_ptr<const ReviewOutcome> reviewed_;
   std::shared_ptr<const AlignmentFeedback> alignment_;  ///< Of reviewed_.
@@ -174,19 +175,14 @@ class MainWindow : public QMainWindow {
   bool canRegroup() const;
   static std::shared_ptr<SitePreparer> makePreparer(std::shared_ptr<const Model> model);
   WorkspaceEdits edits_;
-  std::shared_ptr<const Pack> regrouped_;       ///< pack_data_ with the edits' regroupings.
-  std::shared_ptr<SitePreparer> preparer_;      ///< The open model's, for every preparation.
-  std::optional<WorkspaceEdits> pendingEdits_;  ///< From a project, once its pack is open.
+  std::shared_ptr<const Pack> regrouped_;   ///< pack_data_ with the edits' regroupings.
+  std::shared_ptr<SitePreparer> preparer_;  ///< The open model's, for every preparation.
   QUndoStack* undo_ = nullptr;
   void showShell(int workspace);
-  QString pendingSession_;  ///< Opened once the demo's model is in.
-  QString projectPath_;
-  QString expectedModelSha_;  ///< From the project: the model it was saved with.
-  QStringList sessionsReviewed_;
-  QString attemptedSession_;       ///< The last session a review was started for.
-  std::optional<int> manualRoom_;  ///< Aligning by hand in this room.
   QMenu* recent_ = nullptr;
   void rememberRecent(const QString& path);
+  /// Opens what the document says comes after the model (a project's pack, the demo's session).
+  void openNextAfterModel();
   void updateRecentMenu();
 };
 

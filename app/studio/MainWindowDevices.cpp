@@ -8,6 +8,7 @@
 #include "studio/DevicesPanel.h"
 #include "studio/Dialogs.h"
 #include "studio/MainWindow.h"
+#include "studio/document/SiteDocument.h"
 
 namespace plumb::studio {
 
@@ -105,9 +106,9 @@ void MainWindow::refreshSessions() {
 }
 
 void MainWindow::pushToDevice() {
-  if (packPath_.isEmpty()) return;
+  if (document_->packPath().isEmpty()) return;
   auto outcome = std::make_shared<device::PushOutcome>();
-  const QString pack = packPath_, name = devices_->currentDevice();
+  const QString pack = document_->packPath(), name = devices_->currentDevice();
   runOnDevice(
       tr("Pushing %1 to %2").arg(QFileInfo(pack).fileName(), name),
       [outcome, pack](device::PortalClient& client, const Progress& progress) {

@@ -18,6 +18,7 @@
 #include "studio/MainWindow.h"
 #include "studio/PackPanel.h"
 #include "studio/SceneView.h"
+#include "studio/document/SiteDocument.h"
 
 namespace plumb::studio {
 namespace {
@@ -143,7 +144,7 @@ void MainWindow::showWorkspaces() {
   pack_->setWorkspaces(names, included);
   pack_->setRegroupingPossible(canRegroup());
   pack_->writeEditsButton()->setEnabled((!edits_.empty() || markersEdited()) &&
-                                        !packPath_.isEmpty());
+                                        !document_->packPath().isEmpty());
   showMarkers();
   updateActions();
 }
@@ -291,22 +292,24 @@ void MainWindow::applyProjectEdits(const WorkspaceEdits& edits) {
 }
 
 void MainWindow::writeEditedPack() {
-  if (!regrouped_ || (edits_.empty() && !markersEdited()) || packPath_.isEmpty()) return;
+  if (!regrouped_ || (edits_.empty() && !markersEdited()) || document_->packPath().isEmpty())
+    return;
   auto edited = std::make_shared<Pack>();
   const auto source = regrouped_;
   const WorkspaceEdits edits = edits_;
-  const std::string path = packPath_.toStdString();
+  const QString packPath = document_->packPath();
+  const std::string path = packPath.toStdString();
   runTask(
       tr("Writing the pack with the edits"),
       [edited, source, edits, path](const Progress&) {
         writePackFile(renameAndExclude(*source, edits), path);
         *edited = readPackFile(path);  // what was written, verified
       },
-      [this, edited] {
+      [this, edited, packPath] {
         setPack(edited);
         pack_->setSummary(tr("%1 workspaces written to %2 (SHA-256 %3).")
                               .arg(edited->workspaces.size())
-                              .arg(packPath_)
+                              .arg(packPath)
                               .arg(QString::fromStdString(edited->contentSha256).left(16)));
       });
 }

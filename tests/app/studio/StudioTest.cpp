@@ -49,6 +49,7 @@
 #include "studio/PackPanel.h"
 #include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
+#include "studio/document/SiteDocument.h"
 
 namespace {
 
@@ -260,7 +261,7 @@ class StudioTest : public QObject {
     QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("build pack")));
     std::printf("longest event-loop stall while building the pack: %lld ms\n", stalls.longestMs());
-    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY(QFileInfo(file(QStringLiteral("gui.plumbpack"))).size() > 0);
     screenshot(QStringLiteral("2-workspaces"));
     // Each workspace's inner shell, previewed from the pack.
@@ -385,7 +386,7 @@ class StudioTest : public QObject {
     QVERIFY(spy.wait(120000));
     QCOMPARE(spy.at(0).at(1).toString(), QStringLiteral("cancelled"));
     QVERIFY(!QFileInfo::exists(file(QStringLiteral("cancelled.plumbpack"))));
-    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
   }
 
   void reviewsARecordedSessionAndExportsTheReports() {
@@ -613,7 +614,7 @@ class StudioTest : public QObject {
     window_->openProject(project);
     QVERIFY(waitFor(QStringLiteral("reopen project")));
     QCOMPARE(window_->packPanel()->field(QStringLiteral("probe"))->value(), 0.6);
-    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 
@@ -633,7 +634,7 @@ class StudioTest : public QObject {
     QVERIFY(waitFor(QStringLiteral("demo model")));
     QVERIFY(waitFor(QStringLiteral("demo review")));
     QVERIFY(window_->reviewPanel()->table()->model()->rowCount() > 3);
-    QCOMPARE(window_->packPath(), demo + QStringLiteral("/site.plumbpack"));
+    QCOMPARE(window_->document()->packPath(), demo + QStringLiteral("/site.plumbpack"));
   }
 
   void refusesBadInputWithADialogNotACrash() {

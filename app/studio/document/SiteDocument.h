@@ -1,0 +1,79 @@
+#pragma once
+// What Plumb Studio has open, without widgets: the site's files (model, pack, project), the
+// sessions reviewed, the room aligned by hand in, and what a project or the demo opens next.
+// The main window shows it and runs the work; a unit test drives it without a display.
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <optional>
+
+#include "core/SiteProject.h"
+#include "core/WorkspaceEdits.h"
+
+namespace plumb::studio {
+
+class SiteDocument : public QObject {
+  Q_OBJECT
+ public:
+  /// What to open once a model is in: a project's pack (for its edits) or the demo's session.
+  struct NextStep {
+    enum class Kind { None, OpenPack, OpenSession } kind = Kind::None;
+    QString path;
+  };
+
+  explicit SiteDocument(QObject* parent = nullptr);
+
+  QString modelPath() const { return modelPath_; }
+  QString packPath() const { return packPath_; }
+  QString projectPath() const { return projectPath_; }
+  /// The folder of the current review; empty before one.
+  QString sessionFolder() const { return sessionFolder_; }
+  /// Each folder reviewed once, the latest last (as the project lists them).
+  const QStringList& sessionsReviewed() const { return sessionsReviewed_; }
+
+  /// The model at `path` is open. False when the project opened was saved with another file
+  /// (its SHA-256 differs); that expectation is then dropped.
+  bool setModel(const QString& path, const QString& sha256);
+  void setPackPath(const QString& path);
+  /// Called once a model is in; takes the step it returns.
+  NextStep takeStepAfterModel();
+
+  /// A review of `folder` starts. With `room`: aligned by hand from scratch in that room; with
+  /// a manual pose: in the room aligned in so far; else the engine's registration. Returns the
+  /// room aligned in by hand, if any.
+  std::optional<int> startReview(const QString& folder, std::optional<int> room, bool manualPose);
+  /// The last session a review was started for (even one that did not register).
+  QString attemptedSession() const { return attemptedSession_; }
+  /// The review of `folder` is in: it is the current session and listed last.
+  void reviewDone(const QString& folder);
+
+  /// The project as saved: these files and sessions (the window adds parameters, edits and
+  /// devices).
+  SiteProject project(const QString& modelSha256) const;
+  /// The project is saved at `path` (or was opened from it).
+  void setProjectPath(const QString& path);
+  /// Takes a project's pack (when it exists), sessions and model checksum; its edits wait for
+  /// its pack. The model (project.modelPath) is for the window to open.
+  void projectOpened(const SiteProject& project, const QString& path);
+  /// A project's edits, once its pack is open; nothing when none wait.
+  std::optional<WorkspaceEdits> takePendingEdits();
+  /// The demo: its pack, and its session once its model is in.
+  void demoOpened(const QString& packPath, const QString& sessionFolder);
+
+ signals:
+  /// The model's or the pack's path changed.
+  void filesChanged();
+  void projectPathChanged(const QString& path);
+
+ private:
+  QString modelPath_, packPath_, projectPath_, sessionFolder_;
+  QStringList sessionsReviewed_;
+  QString attemptedSession_;
+  std::optional<int> manualRoom_;
+  QString expectedModelSha_;  ///< From the project: the model it was saved with.
+  std::optional<WorkspaceEdits> pendingEdits_;
+  QString pendingSession_;
+};
+
+}  // namespace plumb::studio
