@@ -8,7 +8,6 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
-#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -139,7 +138,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     if (!document_->sessionFolder().isEmpty()) openSession(document_->sessionFolder());
   });
   connect(review_, &ReviewPanel::applyNudgeRequested, this, [this] {
-    if (reviewed_) openSession(document_->sessionFolder(), nudgedReviewPose());
+    if (document_->review()) openSession(document_->sessionFolder(), nudgedReviewPose());
   });
   connect(review_, &ReviewPanel::nudged, this, &MainWindow::showAlignmentFeedback);
   connect(review_, &ReviewPanel::alignInRoomRequested, this, [this] {
@@ -443,7 +442,7 @@ void MainWindow::updateActions() {
   pack_->buildButton()->setEnabled(idle && model_ != nullptr);
   const bool packOpen = !document_->packPath().isEmpty();
   openSession_->setEnabled(idle && model_ && packOpen);
-  exportReport_->setEnabled(idle && reviewed_ != nullptr);
+  exportReport_->setEnabled(idle && document_->review() != nullptr);
   cancel_->setEnabled(!idle);
   devices_->setBusy(!idle, packOpen);
 }
@@ -474,7 +473,7 @@ void MainWindow::openModel(const QString& path) {
         preparer_ = *preparer;
         pack_->setModelOpen(true);
         if (regrouped_) showWorkspaces();
-        reviewed_.reset();
+        document_->clearReview();
         scene_->showModel(model_);
         tree_->showModel(*model_);
         if (!document_->setModel(path, QString::fromStdString(model_->sha256)))
@@ -567,34 +566,28 @@ void MainWindow::buildPack(const QString& packPath) {
 }
 
 Eigen::Matrix4d MainWindow::nudgedReviewPose() const {
-  if (!reviewed_) return reviewPose();
-  const Vec3d pivot = reviewed_->sensorCentre.cast<double>() + reviewed_->model.origin;
-  return nudgedPose(reviewPose(), review_->nudgeTranslation(), review_->nudgeYawDeg(), pivot,
-                    review_->nudgePitchDeg(), review_->nudgeRollDeg());
+  return document_->nudgedPose(review_->nudgeTranslation(), review_->nudgeYawDeg(),
+                               review_->nudgePitchDeg(), review_->nudgeRollDeg());
 }
 
 std::optional<Fitness> MainWindow::liveAlignment() const {
-  if (!alignment_) return std::nullopt;
-  return alignment_->at(nudgedReviewPose());
+  if (!document_->alignment()) return std::nullopt;
+  return document_->alignment()->at(nudgedReviewPose());
 }
 
 void MainWindow::showAlignmentFeedback() {
-  if (!alignment_) {
+  const std::shared_ptr<const AlignmentFeedback> alignment = document_->alignment();
+  if (!alignment) {
     review_->setAlignmentFeedback(QString());
     return;
   }
-  const Fitness now = alignment_->at(nudgedReviewPose());
-  const Fitness reviewed = alignment_->at(reviewPose());
+  const Fitness now = alignment->at(nudgedReviewPose());
+  const Fitness reviewed = alignment->at(document_->reviewPose());
   review_->setAlignmentFeedback(tr("fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)")
                                     .arg(now.share, 0, 'f', 3)
                                     .arg(now.rmse * 1000, 0, 'f', 1)
                                     .arg(reviewed.share, 0, 'f', 3)
                                     .arg(reviewed.rmse * 1000, 0, 'f', 1));
-}
-
-Eigen::Matrix4d MainWindow::reviewPose() const {
-  return reviewed_ ? reviewed_->registration.registration.result.T_bim_from_world
-                   : Eigen::Matrix4d::Identity();
 }
 
 void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose,
@@ -628,42 +621,38 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
         *feedback = std::make_shared<const AlignmentFeedback>(outcome->registration);
       },
       [this, outcome, feedback, folder] {
-        reviewed_ = outcome;
-        alignment_ = *feedback;
-        document_->reviewDone(folder);
-        review_->resetNudge();
-        // As the reports show them: points with no element are grey and not counted.
-        const std::vector<float> shown = shownDeviations(outcome->deviations);
-        scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
-        review_->setDeviations(binDeviations(shown));
-        timeline_ = std::make_shared<SessionTimeline>(
-            outcome->registration.recording,
-            outcome->registration.registration.result.T_bim_from_world, outcome->model.origin);
-        scene_->showPath(timeline_->path());
-        review_->setFrameCount(int(timeline_->frames()));
-        showFrame(0);
-        const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
-        review_->showReview(
-            outcome->model, outcome->elements,
-            (r.value(QStringLiteral("method")).toString() == QLatin1String("manual")
-                 ? tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
-                      "uncertainty %5 mm.")
-                 : tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
-                      "uncertainty %5 mm."))
-                .arg(r.value(QStringLiteral("workspaceName")).toString())
-                .arg(r.value(QStringLiteral("fitness")).toDouble(), 0, 'f', 3)
-                .arg(r.value(QStringLiteral("inlierRmse")).toDouble() * 1000, 0, 'f', 1)
-                .arg(r.value(QStringLiteral("margin")).toDouble(), 0, 'f', 3)
-                .arg(outcome->summary.value(QStringLiteral("registrationUncertainty"))
-                             .toObject()
-                             .value(QStringLiteral("translationSigmaM"))
-                             .toDouble() *
-                         1000,
-                     0, 'f', 1));
-        status_->setText(tr("Session %1 reviewed: %2 elements in view.")
-                             .arg(QFileInfo(folder).fileName())
-                             .arg(review_->rows()->rowCount()));
+        document_->setReview(folder, outcome, *feedback);
+        showReview();
       });
+}
+
+void MainWindow::showReview() {
+  const std::shared_ptr<const ReviewOutcome> outcome = document_->review();
+  review_->resetNudge();
+  // As the reports show them: points with no element are grey and not counted.
+  const std::vector<float> shown = shownDeviations(outcome->deviations);
+  scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
+  review_->setDeviations(binDeviations(shown));
+  scene_->showPath(document_->timeline()->path());
+  review_->setFrameCount(int(document_->timeline()->frames()));
+  showFrame(0);
+  review_->showReview(outcome->model, outcome->elements, reviewSummary());
+  status_->setText(tr("Session %1 reviewed: %2 elements in view.")
+                       .arg(QFileInfo(document_->sessionFolder()).fileName())
+                       .arg(review_->rows()->rowCount()));
+}
+
+QString MainWindow::reviewSummary() const {
+  const SiteDocument::ReviewFigures f = document_->reviewFigures();
+  return (f.byHand ? tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
+                        "uncertainty %5 mm.")
+                   : tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
+                        "uncertainty %5 mm."))
+      .arg(f.room)
+      .arg(f.fitness, 0, 'f', 3)
+      .arg(f.inlierRmseM * 1000, 0, 'f', 1)
+      .arg(f.margin, 0, 'f', 3)
+      .arg(f.translationSigmaM * 1000, 0, 'f', 1);
 }
 
 void MainWindow::alignInRoom(int room) {
@@ -676,8 +665,8 @@ void MainWindow::alignInRoom(int room) {
 }
 
 void MainWindow::exportReport(const QString& path) {
-  if (!reviewed_) return;
-  const auto review = reviewed_;
+  const std::shared_ptr<const ReviewOutcome> review = document_->review();
+  if (!review) return;
   ReviewReportOptions options;
   options.modelPath = document_->modelPath().toStdString();
   options.sessionFolder = document_->sessionFolder().toStdString();
@@ -708,8 +697,9 @@ void MainWindow::openDemo(const QString& folder) {
 }
 
 void MainWindow::showFrame(int frame) {
-  if (!timeline_ || frame < 0 || std::size_t(frame) >= timeline_->frames()) return;
-  const TimelineFrame f = timeline_->frame(std::size_t(frame));
+  const std::shared_ptr<const SessionTimeline> timeline = document_->timeline();
+  if (!timeline || frame < 0 || std::size_t(frame) >= timeline->frames()) return;
+  const TimelineFrame f = timeline->frame(std::size_t(frame));
   scene_->showFrame(f.eye, f.farCorners, f.points);
 }
 

@@ -55,10 +55,7 @@ class MainWindow : public QMainWindow {
   /// Manual alignment from scratch: the last session opened (even one that did not register),
   /// set level in room `room` of the pack, ready to nudge with live feedback.
   void alignInRoom(int room);
-  /// The pose of the current review (T_bim_from_world); identity when none.
-  Eigen::Matrix4d reviewPose() const;
-  std::shared_ptr<const ReviewOutcome> reviewed() const { return reviewed_; }
-  /// reviewPose() moved by the review panel's nudge.
+  /// The review's pose (SiteDocument::reviewPose) moved by the review panel's nudge.
   Eigen::Matrix4d nudgedReviewPose() const;
   /// Fitness and RMSE of the reviewed scan at nudgedReviewPose(); nothing without a review.
   std::optional<Fitness> liveAlignment() const;
@@ -158,12 +155,13 @@ class MainWindow : public QMainWindow {
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
   std::shared_ptr<const Model> model_;
-  std::shared_ptr<const ReviewOutcome> reviewed_;
-  std::shared_ptr<const AlignmentFeedback> alignment_;  ///< Of reviewed_.
   void showAlignmentFeedback();
   std::shared_ptr<const Pack> pack_data_;
-  std::shared_ptr<const SessionTimeline> timeline_;  ///< The reviewed session's frames.
-  void showFrame(int frame);                         ///< The pack built or opened, for the preview.
+  void showFrame(int frame);
+  /// Shows the document's review: heatmap, histogram, timeline, table, summary line.
+  void showReview();
+  QString reviewSummary() const;
+  /// The pack built or opened, for the preview.
   void setPack(std::shared_ptr<const Pack> pack);
   void showWorkspaces();
   /// Changes the names and exclusions through the undo stack.

@@ -1,6 +1,8 @@
 #include "studio/document/SiteDocument.h"
 
 #include <QFileInfo>
+#include <algorithm>
+#include <cmath>
 
 namespace plumb::studio {
 
@@ -34,13 +36,49 @@ std::optional<int> SiteDocument::startReview(const QString& folder, std::optiona
   else if (!manualPose)
     manualRoom_.reset();  // the engine's registration again
   attemptedSession_ = folder;
+  startedByHand_ = manualPose || manualRoom_;
   return manualRoom_;
 }
 
-void SiteDocument::reviewDone(const QString& folder) {
+void SiteDocument::setReview(const QString& folder, std::shared_ptr<const ReviewOutcome> review,
+                             std::shared_ptr<const AlignmentFeedback> alignment) {
   sessionFolder_ = folder;
   sessionsReviewed_.removeAll(folder);
   sessionsReviewed_.append(folder);
+  review_ = std::move(review);
+  alignment_ = std::move(alignment);
+  reviewedByHand_ = startedByHand_;
+  timeline_ = std::make_shared<const SessionTimeline>(review_->registration.recording, reviewPose(),
+                                                      review_->model.origin);
+  emit reviewChanged();
+}
+
+void SiteDocument::clearReview() {
+  review_.reset();
+  alignment_.reset();
+  timeline_.reset();
+  emit reviewChanged();
+}
+
+Eigen::Matrix4d SiteDocument::reviewPose() const {
+  return review_ ? review_->registration.registration.result.T_bim_from_world
+                 : Eigen::Matrix4d::Identity();
+}
+
+Eigen::Matrix4d SiteDocument::nudgedPose(const Vec3d& translationM, double yawDeg, double pitchDeg,
+                                         double rollDeg) const {
+  if (!review_) return reviewPose();
+  const Vec3d pivot = review_->sensorCentre.cast<double>() + review_->model.origin;
+  return plumb::nudgedPose(reviewPose(), translationM, yawDeg, pivot, pitchDeg, rollDeg);
+}
+
+SiteDocument::ReviewFigures SiteDocument::reviewFigures() const {
+  if (!review_) return {};
+  const RegistrationResult& r = review_->registration.registration.result;
+  const Eigen::Matrix3d translation =
+      review_->registrationUncertainty.covariance.bottomRightCorner<3, 3>();
+  return {reviewedByHand_, QString::fromStdString(r.workspaceName),      r.fitness, r.inlierRmse,
+          r.margin,        std::sqrt(std::max(0.0, translation.trace()))};
 }
 
 SiteProject SiteDocument::project(const QString& modelSha256) const {

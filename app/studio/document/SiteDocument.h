@@ -1,13 +1,18 @@
 #pragma once
 // What Plumb Studio has open, without widgets: the site's files (model, pack, project), the
-// sessions reviewed, the room aligned by hand in, and what a project or the demo opens next.
+// review shown (its outcome, live alignment feedback and timeline), the sessions reviewed, the
+// room aligned by hand in, and what a project or the demo opens next.
 // The main window shows it and runs the work; a unit test drives it without a display.
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <memory>
 #include <optional>
 
+#include "core/AlignmentFeedback.h"
+#include "core/ReviewJob.h"
+#include "core/SessionTimeline.h"
 #include "core/SiteProject.h"
 #include "core/WorkspaceEdits.h"
 
@@ -20,6 +25,14 @@ class SiteDocument : public QObject {
   struct NextStep {
     enum class Kind { None, OpenPack, OpenSession } kind = Kind::None;
     QString path;
+  };
+
+  /// What the review's summary line says, from the typed outcome.
+  struct ReviewFigures {
+    bool byHand = false;  ///< Aligned by hand (a nudge applied, or a room chosen).
+    QString room;
+    double fitness = 0, inlierRmseM = 0, margin = 0;
+    double translationSigmaM = 0;  ///< The registration's uncertainty.
   };
 
   explicit SiteDocument(QObject* parent = nullptr);
@@ -45,8 +58,22 @@ class SiteDocument : public QObject {
   std::optional<int> startReview(const QString& folder, std::optional<int> room, bool manualPose);
   /// The last session a review was started for (even one that did not register).
   QString attemptedSession() const { return attemptedSession_; }
-  /// The review of `folder` is in: it is the current session and listed last.
-  void reviewDone(const QString& folder);
+  /// The review of `folder` (started with startReview) is in: it is shown, its session is
+  /// the current one and listed last.
+  void setReview(const QString& folder, std::shared_ptr<const ReviewOutcome> review,
+                 std::shared_ptr<const AlignmentFeedback> alignment);
+  /// Another model is open: no review is shown.
+  void clearReview();
+  /// The review shown (null when none), its live alignment feedback and its frames.
+  std::shared_ptr<const ReviewOutcome> review() const { return review_; }
+  std::shared_ptr<const AlignmentFeedback> alignment() const { return alignment_; }
+  std::shared_ptr<const SessionTimeline> timeline() const { return timeline_; }
+  /// The pose of the review (T_bim_from_world); identity when none.
+  Eigen::Matrix4d reviewPose() const;
+  /// reviewPose() nudged in the BIM frame, turned about the mean sensor position.
+  Eigen::Matrix4d nudgedPose(const Vec3d& translationM, double yawDeg, double pitchDeg,
+                             double rollDeg) const;
+  ReviewFigures reviewFigures() const;
 
   /// The project as saved: these files and sessions (the window adds parameters, edits and
   /// devices).
@@ -65,12 +92,19 @@ class SiteDocument : public QObject {
   /// The model's or the pack's path changed.
   void filesChanged();
   void projectPathChanged(const QString& path);
+  /// A review is shown, or none is any more.
+  void reviewChanged();
 
  private:
   QString modelPath_, packPath_, projectPath_, sessionFolder_;
   QStringList sessionsReviewed_;
   QString attemptedSession_;
   std::optional<int> manualRoom_;
+  bool startedByHand_ = false;  ///< Of the review last started.
+  std::shared_ptr<const ReviewOutcome> review_;
+  std::shared_ptr<const AlignmentFeedback> alignment_;
+  std::shared_ptr<const SessionTimeline> timeline_;
+  bool reviewedByHand_ = false;
   QString expectedModelSha_;  ///< From the project: the model it was saved with.
   std::optional<WorkspaceEdits> pendingEdits_;
   QString pendingSession_;

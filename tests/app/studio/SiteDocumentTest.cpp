@@ -1,5 +1,6 @@
 // Plumb Studio's site document without a display: what a project and the demo open next, the
-// model a project expects, the room aligned in by hand and the sessions reviewed.
+// model a project expects, the room aligned in by hand, the sessions reviewed and the review's
+// figures and pose.
 
 #include "studio/document/SiteDocument.h"
 
@@ -13,6 +14,22 @@ namespace {
 
 using plumb::studio::SiteDocument;
 using Kind = SiteDocument::NextStep::Kind;
+
+// A review registered in `room`, made by hand: fitness 0.9, RMSE 12 mm, margin 0.3, 1.5 m along
+// x, a translation uncertainty of 5 mm.
+std::shared_ptr<const plumb::ReviewOutcome> reviewIn(const std::string& room) {
+  auto outcome = std::make_shared<plumb::ReviewOutcome>();
+  plumb::RegistrationResult& r = outcome->registration.registration.result;
+  r.workspaceName = room;
+  r.fitness = 0.9;
+  r.inlierRmse = 0.012;
+  r.margin = 0.3;
+  r.T_bim_from_world = Eigen::Matrix4d::Identity();
+  r.T_bim_from_world(0, 3) = 1.5;
+  outcome->registrationUncertainty.covariance(3, 3) = 9e-6;
+  outcome->registrationUncertainty.covariance(4, 4) = 16e-6;
+  return outcome;
+}
 
 TEST(SiteDocument, AProjectOpensItsPackOnceTheModelIsInAndItsEditsOnceThePackIs) {
   const plumb::test::TempDir dir;
@@ -87,11 +104,38 @@ TEST(SiteDocument, KeepsTheRoomAlignedInByHandUntilTheEngineRegistersAgain) {
 
 TEST(SiteDocument, ListsEachSessionReviewedOnceTheLatestLast) {
   SiteDocument document;
-  document.reviewDone("/a");
-  document.reviewDone("/b");
-  document.reviewDone("/a");
+  document.setReview("/a", reviewIn("Hall"), nullptr);
+  document.setReview("/b", reviewIn("Hall"), nullptr);
+  document.setReview("/a", reviewIn("Hall"), nullptr);
   EXPECT_EQ(document.sessionsReviewed(), (QStringList{"/b", "/a"}));
   EXPECT_EQ(document.sessionFolder(), "/a");
+}
+
+TEST(SiteDocument, TheSummaryFiguresAndThePoseComeFromTheTypedOutcome) {
+  SiteDocument document;
+  int changes = 0;
+  QObject::connect(&document, &SiteDocument::reviewChanged, [&] { ++changes; });
+  EXPECT_EQ(document.reviewPose(), Eigen::Matrix4d::Identity());
+  document.startReview("/s", 1, false);  // aligned by hand in room 1
+  document.setReview("/s", reviewIn("Kitchen"), nullptr);
+  SiteDocument::ReviewFigures f = document.reviewFigures();
+  EXPECT_TRUE(f.byHand);
+  EXPECT_EQ(f.room, "Kitchen");
+  EXPECT_DOUBLE_EQ(f.fitness, 0.9);
+  EXPECT_DOUBLE_EQ(f.inlierRmseM, 0.012);
+  EXPECT_DOUBLE_EQ(f.margin, 0.3);
+  EXPECT_NEAR(f.translationSigmaM, 0.005, 1e-12);
+  EXPECT_DOUBLE_EQ(document.reviewPose()(0, 3), 1.5);
+  EXPECT_NEAR(document.nudgedPose(plumb::Vec3d(0.1, 0, 0), 0, 0, 0)(0, 3), 1.6, 1e-9);
+  ASSERT_TRUE(document.timeline());
+  EXPECT_EQ(document.timeline()->frames(), 0u);     // the outcome kept no recording
+  document.startReview("/s", std::nullopt, false);  // the engine's registration again
+  document.setReview("/s", reviewIn("Kitchen"), nullptr);
+  EXPECT_FALSE(document.reviewFigures().byHand);
+  document.clearReview();
+  EXPECT_FALSE(document.review());
+  EXPECT_EQ(document.reviewPose(), Eigen::Matrix4d::Identity());
+  EXPECT_EQ(changes, 3);
 }
 
 }  // namespace

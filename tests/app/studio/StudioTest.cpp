@@ -420,7 +420,7 @@ class StudioTest : public QObject {
     // the clutter's points, which have no element (never 0 mm).
     const plumb::DeviationBins& bins = window_->reviewPanel()->histogram()->bins();
     std::size_t onElements = 0, withoutElement = 0;
-    for (const plumb::PointDeviation& d : window_->reviewed()->deviations)
+    for (const plumb::PointDeviation& d : window_->document()->review()->deviations)
       (d.element == plumb::kNoElement ? withoutElement : onElements) += 1;
     std::printf("review: %zu points on elements, %zu with no element\n", onElements,
                 withoutElement);
@@ -459,12 +459,13 @@ class StudioTest : public QObject {
 
     // Manual alignment: two nudges of 1 cm along x, applied, move the pose by 2 cm and are
     // recorded in the session's log; Re-register goes back to the engine's pose.
-    const Eigen::Matrix4d engine = window_->reviewPose();
+    const Eigen::Matrix4d engine = window_->document()->reviewPose();
     // Live feedback: at the pose as registered it is the engine's own fitness and RMSE; a
     // turn of 3 degrees makes both worse; turned back, they are as before.
     const std::optional<plumb::Fitness> registered = window_->liveAlignment();
     QVERIFY(registered.has_value());
-    const plumb::RegistrationResult& result = window_->reviewed()->registration.registration.result;
+    const plumb::RegistrationResult& result =
+        window_->document()->review()->registration.registration.result;
     QVERIFY2(std::abs(registered->share - result.fitness) < 0.002 &&
                  std::abs(registered->rmse - result.inlierRmse) < 0.0005,
              qPrintable(QStringLiteral("live %1 / %2 m, engine %3 / %4 m")
@@ -488,7 +489,7 @@ class StudioTest : public QObject {
     QTest::mouseClick(window_->reviewPanel()->applyNudgeButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("nudged review")));
     const Eigen::Vector3d moved =
-        window_->reviewPose().topRightCorner<3, 1>() - engine.topRightCorner<3, 1>();
+        window_->document()->reviewPose().topRightCorner<3, 1>() - engine.topRightCorner<3, 1>();
     QVERIFY2(
         std::abs(moved.x() - 0.02) < 1e-9 && moved.tail<2>().norm() < 1e-9,
         qPrintable(QStringLiteral("moved %1 %2 %3").arg(moved.x()).arg(moved.y()).arg(moved.z())));
@@ -498,18 +499,21 @@ class StudioTest : public QObject {
              QStringLiteral("manual"));
     window_->openSession(file(QStringLiteral("session")));
     QVERIFY(waitFor(QStringLiteral("re-registered review")));
-    QVERIFY((window_->reviewPose() - engine).norm() < 1e-3);
+    QVERIFY((window_->document()->reviewPose() - engine).norm() < 1e-3);
 
     // Aligning by hand from scratch (as when the engine cannot register): the room picked in
     // the Pack dock, the scan set level in it, the live feedback measured against that room,
     // and nudges change it.
-    const int room = window_->reviewed()->registration.registration.result.workspace;
+    const int room = window_->document()->review()->registration.registration.result.workspace;
     window_->packPanel()->workspaces()->setCurrentRow(room);
     window_->alignInRoom(room);
     QVERIFY(waitFor(QStringLiteral("aligned by hand")));
-    QCOMPARE(window_->reviewed()->registration.summary.value(QStringLiteral("method")).toString(),
+    QCOMPARE(window_->document()
+                 ->review()
+                 ->registration.summary.value(QStringLiteral("method"))
+                 .toString(),
              QStringLiteral("manual"));
-    QCOMPARE(window_->reviewed()->registration.registration.result.workspace, room);
+    QCOMPARE(window_->document()->review()->registration.registration.result.workspace, room);
     const std::optional<plumb::Fitness> placed = window_->liveAlignment();
     QVERIFY(placed.has_value());
     window_->reviewPanel()->nudge(0, +1);
