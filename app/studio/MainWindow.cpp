@@ -49,6 +49,28 @@ static void initStudioResources() {
 }
 
 namespace plumb::studio {
+namespace {
+
+// The box (xmin, xmax, ymin, ymax, zmin, zmax) holding 96% of the points along each axis: the
+// room captured, without the few points seen through a door or a window.
+std::optional<std::array<double, 6>> bulkBounds(const std::vector<Vec3f>& points) {
+  if (points.empty()) return std::nullopt;
+  std::array<double, 6> box{};
+  std::vector<float> along(points.size());
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < points.size(); ++i) along[i] = points[i][k];
+    const auto at = [&](double share) {
+      const auto nth = along.begin() + std::ptrdiff_t(share * double(along.size() - 1));
+      std::nth_element(along.begin(), nth, along.end());
+      return double(*nth);
+    };
+    box[std::size_t(2 * k)] = at(0.02);
+    box[std::size_t(2 * k + 1)] = at(0.98);
+  }
+  return box;
+}
+
+}  // namespace
 
 MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     : QMainWindow(parent),
@@ -78,6 +100,8 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   QDockWidget* packDock = dock(pack_, tr("Pack"), "packDock", Qt::RightDockWidgetArea);
   QDockWidget* reviewDock = dock(review_, tr("Review"), "reviewDock", Qt::BottomDockWidgetArea);
   QDockWidget* devicesDock = dock(devices_, tr("Devices"), "devicesDock", Qt::RightDockWidgetArea);
+  // The right docks run the window's full height: the Pack dock's parameters need it.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   tabifyDockWidget(packDock, devicesDock);
   packDock->raise();
   // Long texts must not resize anything (which would render the 3D view again).
@@ -485,12 +509,11 @@ void MainWindow::openModel(const QString& path) {
                              .arg(QFileInfo(path).fileName())
                              .arg(model_->elements.size())
                              .arg(model_->mesh.triangles.size()));
-        openNextAfterModel();
+        openNext(document_->takeStepAfterModel());
       });
 }
 
-void MainWindow::openNextAfterModel() {
-  const SiteDocument::NextStep next = document_->takeStepAfterModel();
+void MainWindow::openNext(const SiteDocument::NextStep& next) {
   if (next.kind == SiteDocument::NextStep::Kind::None) return;
   const bool pack = next.kind == SiteDocument::NextStep::Kind::OpenPack;
   QMetaObject::invokeMethod(
@@ -514,6 +537,7 @@ void MainWindow::openPack(const QString& path) {
         if (const std::optional<WorkspaceEdits> edits = document_->takePendingEdits())
           QMetaObject::invokeMethod(
               this, [this, edits = *edits] { applyProjectEdits(edits); }, Qt::QueuedConnection);
+        openNext(document_->takeStepAfterPack());
       });
 }
 
@@ -632,6 +656,8 @@ void MainWindow::showReview() {
   // As the reports show them: points with no element are grey and not counted.
   const std::vector<float> shown = shownDeviations(outcome->deviations);
   scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
+  if (const std::optional<std::array<double, 6>> room = bulkBounds(outcome->points))
+    scene_->frameBox(*room);  // the reviewed room, not the whole site
   review_->setDeviations(binDeviations(shown));
   scene_->showPath(document_->timeline()->path());
   review_->setFrameCount(int(document_->timeline()->frames()));

@@ -16,6 +16,7 @@
 #include "core/SessionTimeline.h"
 #include "core/WorkspaceEdits.h"
 #include "studio/Dialogs.h"
+#include "studio/document/SiteDocument.h"
 
 class QAction;
 class QDoubleSpinBox;
@@ -35,7 +36,6 @@ class ModelTreePanel;
 class PackPanel;
 class ReviewPanel;
 class SceneView;
-class SiteDocument;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -179,8 +179,9 @@ class MainWindow : public QMainWindow {
   void showShell(int workspace);
   QMenu* recent_ = nullptr;
   void rememberRecent(const QString& path);
-  /// Opens what the document says comes after the model (a project's pack, the demo's session).
-  void openNextAfterModel();
+  /// Opens what the document says comes next (a project's or the demo's pack, the demo's
+  /// session), once the events of the task just done are handled.
+  void openNext(const SiteDocument::NextStep& next);
   void updateRecentMenu();
 };
 

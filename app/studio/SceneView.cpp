@@ -392,6 +392,11 @@ void SceneView::flyToElement(int element) {
   if (!impl_->model || element < 0) return;
   const auto b = impl_->elementBounds(element);
   if (b[0] > b[1]) return;
+  frameBox(b);
+  highlightElement(element);
+}
+
+void SceneView::frameBox(const std::array<double, 6>& b) {
   vtkCamera* camera = impl_->renderer->GetActiveCamera();
   const double centre[3] = {(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
   const double size = std::max({b[1] - b[0], b[3] - b[2], b[5] - b[4], 1.0});
@@ -399,7 +404,7 @@ void SceneView::flyToElement(int element) {
   camera->SetPosition(centre[0] - 1.2 * size, centre[1] - 1.6 * size, centre[2] + 1.1 * size);
   camera->SetViewUp(0, 0, 1);
   impl_->renderer->ResetCameraClippingRange();
-  highlightElement(element);
+  impl_->render();
 }
 
 void SceneView::showProbes(const std::vector<Vec3f>& points, const std::vector<int>& workspace) {

@@ -30,6 +30,9 @@ class SceneView : public QWidget {
   /// -1: none.
   void highlightElement(int element);
   void flyToElement(int element);
+  /// Looks at a box (mesh frame: xmin, xmax, ymin, ymax, zmin, zmax) from above at an angle,
+  /// the box filling the view.
+  void frameBox(const std::array<double, 6>& box);
   /// Points in the model's mesh frame, one colour per workspace.
   void showProbes(const std::vector<Vec3f>& points, const std::vector<int>& workspace);
   /// The preparation's layout: the kept grid cells (lowest corners, edge `cellM`) as

@@ -3,6 +3,7 @@
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace plumb::studio {
 
@@ -22,7 +23,13 @@ void SiteDocument::setPackPath(const QString& path) {
 }
 
 SiteDocument::NextStep SiteDocument::takeStepAfterModel() {
-  if (pendingEdits_ && !packPath_.isEmpty()) return {NextStep::Kind::OpenPack, packPath_};
+  const bool demoPack = std::exchange(demoPackPending_, false);
+  if ((pendingEdits_ || demoPack) && !packPath_.isEmpty())
+    return {NextStep::Kind::OpenPack, packPath_};
+  return takeStepAfterPack();
+}
+
+SiteDocument::NextStep SiteDocument::takeStepAfterPack() {
   if (pendingSession_.isEmpty()) return {};
   NextStep step{NextStep::Kind::OpenSession, pendingSession_};
   pendingSession_.clear();
@@ -113,6 +120,7 @@ std::optional<WorkspaceEdits> SiteDocument::takePendingEdits() {
 
 void SiteDocument::demoOpened(const QString& packPath, const QString& sessionFolder) {
   pendingSession_ = sessionFolder;
+  demoPackPending_ = true;
   setPackPath(packPath);
 }
 

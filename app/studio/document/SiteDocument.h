@@ -51,6 +51,8 @@ class SiteDocument : public QObject {
   void setPackPath(const QString& path);
   /// Called once a model is in; takes the step it returns.
   NextStep takeStepAfterModel();
+  /// Called once a pack is open; takes the step it returns.
+  NextStep takeStepAfterPack();
 
   /// A review of `folder` starts. With `room`: aligned by hand from scratch in that room; with
   /// a manual pose: in the room aligned in so far; else the engine's registration. Returns the
@@ -85,7 +87,7 @@ class SiteDocument : public QObject {
   void projectOpened(const SiteProject& project, const QString& path);
   /// A project's edits, once its pack is open; nothing when none wait.
   std::optional<WorkspaceEdits> takePendingEdits();
-  /// The demo: its pack, and its session once its model is in.
+  /// The demo: its pack once its model is in (for its workspaces), then its session.
   void demoOpened(const QString& packPath, const QString& sessionFolder);
 
  signals:
@@ -107,6 +109,7 @@ class SiteDocument : public QObject {
   bool reviewedByHand_ = false;
   QString expectedModelSha_;  ///< From the project: the model it was saved with.
   std::optional<WorkspaceEdits> pendingEdits_;
+  bool demoPackPending_ = false;
   QString pendingSession_;
 };
 

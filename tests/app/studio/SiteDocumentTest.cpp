@@ -83,13 +83,17 @@ TEST(SiteDocument, AProjectWhosePackIsGoneOpensNoPackAndAChangedModelIsSaidOnce)
   EXPECT_TRUE(document.setModel("/tmp/model.glb", "other"));  // asked once
 }
 
-TEST(SiteDocument, TheDemoReviewsItsSessionOnceTheModelIsIn) {
+TEST(SiteDocument, TheDemoOpensItsPackOnceTheModelIsInThenReviewsItsSession) {
   SiteDocument document;
   document.demoOpened("/demo/site.plumbpack", "/demo/session");
   EXPECT_EQ(document.packPath(), "/demo/site.plumbpack");
-  const SiteDocument::NextStep next = document.takeStepAfterModel();
-  EXPECT_EQ(next.kind, Kind::OpenSession);
-  EXPECT_EQ(next.path, "/demo/session");
+  const SiteDocument::NextStep pack = document.takeStepAfterModel();
+  EXPECT_EQ(pack.kind, Kind::OpenPack);
+  EXPECT_EQ(pack.path, "/demo/site.plumbpack");
+  const SiteDocument::NextStep session = document.takeStepAfterPack();
+  EXPECT_EQ(session.kind, Kind::OpenSession);
+  EXPECT_EQ(session.path, "/demo/session");
+  EXPECT_EQ(document.takeStepAfterPack().kind, Kind::None);
   EXPECT_EQ(document.takeStepAfterModel().kind, Kind::None);
 }
 

@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -109,25 +110,40 @@ class StallMeter : public QObject {
   qint64 longest_ = 0;
 };
 
-// Pixels whose colour lies on the deviation colour scale (saturated; the model is grey).
+// Whether a colour lies on the deviation colour scale (saturated; the model is grey).
+bool onDeviationScale(const QColor& c) {
+  static const std::vector<QColor> scale = [] {
+    std::vector<QColor> colours;
+    for (int i = 0; i <= 32; ++i)
+      colours.push_back(plumb::deviationColour((i / 16.0 - 1) * 0.05, 0.05));
+    return colours;
+  }();
+  if (c.saturation() < 120) return false;
+  return std::any_of(scale.begin(), scale.end(), [&](const QColor& s) {
+    return std::abs(c.red() - s.red()) + std::abs(c.green() - s.green()) +
+               std::abs(c.blue() - s.blue()) <
+           30;
+  });
+}
+
+// Sampled pixels whose colour lies on the deviation colour scale.
 int heatmapPixels(const QImage& image) {
-  std::vector<QColor> scale;
-  for (int i = 0; i <= 32; ++i)
-    scale.push_back(plumb::deviationColour((i / 16.0 - 1) * 0.05, 0.05));
   int count = 0;
   for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) {
-      const QColor c = image.pixelColor(x, y);
-      if (c.saturation() < 120) continue;
-      for (const QColor& s : scale)
-        if (std::abs(c.red() - s.red()) + std::abs(c.green() - s.green()) +
-                std::abs(c.blue() - s.blue()) <
-            30) {
-          ++count;
-          break;
-        }
-    }
+    for (int x = 0; x < image.width(); x += 2) count += onDeviationScale(image.pixelColor(x, y));
   return count;
+}
+
+// The share of the image's width between the leftmost and the rightmost heatmap pixel.
+double heatmapWidthShare(const QImage& image) {
+  int left = image.width(), right = -1;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2)
+      if (onDeviationScale(image.pixelColor(x, y))) {
+        left = std::min(left, x);
+        right = std::max(right, x);
+      }
+  return right < left ? 0.0 : double(right - left) / image.width();
 }
 
 int distinctColours(const QImage& image) {
@@ -205,6 +221,13 @@ class StudioTest : public QObject {
     QTest::mouseRelease(vtk, Qt::LeftButton, Qt::NoModifier, centre);
     QTRY_VERIFY(tree->selectedElement() >= 0);
     screenshot(QStringLiteral("1-site"));
+    // The Pack dock shows its parameters, not one row behind a scroll bar.
+    auto* parameters = window_->packPanel()->findChild<QScrollArea*>();
+    QVERIFY(parameters);
+    const int row = window_->packPanel()->field(QStringLiteral("probe"))->sizeHint().height();
+    std::printf("pack parameters: %d px high, rows of %d px\n", parameters->viewport()->height(),
+                row);
+    QVERIFY2(parameters->viewport()->height() >= 6 * row, "the pack parameters are hidden");
   }
 
   void hidesTypesCutsASectionAndMeasures() {
@@ -416,6 +439,9 @@ class StudioTest : public QObject {
       QVERIFY(waitFor(QStringLiteral("review")));
       std::printf("longest event-loop stall while reviewing: %lld ms\n", stalls.longestMs());
     }
+    // The camera frames the reviewed room (compared below with the whole site's view).
+    screenshot(QStringLiteral("3-review"));
+    const double framed = heatmapWidthShare(window_->sceneView()->snapshot());
     // The histogram counts what the reports count: points on elements, and apart from them
     // the clutter's points, which have no element (never 0 mm).
     const plumb::DeviationBins& bins = window_->reviewPanel()->histogram()->bins();
@@ -439,11 +465,16 @@ class StudioTest : public QObject {
                       table->visualRect(table->model()->index(0, 0)).center());
     QTRY_VERIFY(window_->modelTree()->selectedElement() >= 0);
     window_->sceneView()->resetCamera();
-    screenshot(QStringLiteral("3-review"));
+    screenshot(QStringLiteral("3a-review-site"));
     const QImage heatmap = window_->sceneView()->snapshot();
     const int coloured = heatmapPixels(heatmap);
-    std::printf("review view: %d sampled pixels on the deviation colour scale\n", coloured);
+    const double site = heatmapWidthShare(heatmap);
+    std::printf(
+        "review view: %d sampled pixels on the deviation colour scale; the heatmap spans "
+        "%.2f of the width with the room framed, %.2f with the whole site\n",
+        coloured, framed, site);
     QVERIFY2(coloured > 200, "no heatmap colours in the review view");
+    QVERIFY2(framed > 0.5 && framed > 1.5 * site, "the review does not frame the reviewed room");
     const QImage histogram = window_->reviewPanel()->histogram()->grab().toImage();
     histogram.save(QDir(artifacts_).filePath(QStringLiteral("3-review-histogram.png")));
     QVERIFY2(heatmapPixels(histogram) > 20, "the histogram has no bars");
@@ -634,9 +665,19 @@ class StudioTest : public QObject {
     for (const QString& name : QDir(file(QStringLiteral("session"))).entryList(QDir::Files))
       QVERIFY(QFile::copy(file(QStringLiteral("session/") + name),
                           demo + QStringLiteral("/session/") + name));
+    // No demo there yet: a dialog says how to make one.
+    window_->openDemo(file(QStringLiteral("no-demo")));
+    QVERIFY(!errors_.isEmpty());
+    QVERIFY2(errors_.last().contains(QStringLiteral("plumb demo -o")), qPrintable(errors_.last()));
+    errors_.clear();
     window_->openDemo(demo);
     QVERIFY(waitFor(QStringLiteral("demo model")));
+    QVERIFY(waitFor(QStringLiteral("demo pack")));
     QVERIFY(waitFor(QStringLiteral("demo review")));
+    // The demo pack's workspaces are listed, as after opening the pack by hand.
+    const plumb::Pack pack =
+        plumb::readPackFile((demo + QStringLiteral("/site.plumbpack")).toStdString());
+    QCOMPARE(window_->packPanel()->workspaces()->count(), int(pack.workspaces.size()));
     QVERIFY(window_->reviewPanel()->table()->model()->rowCount() > 3);
     QCOMPARE(window_->document()->packPath(), demo + QStringLiteral("/site.plumbpack"));
   }
