@@ -56,36 +56,63 @@ namespace {
 
 using plumb::studio::MainWindow;
 
-// Answers the file dialogs in advance and collects error dialogs instead of showing them.
+// What the test answers Studio's dialogs with, set before the action that asks: one queue per
+// kind of dialog, so that a dialog added elsewhere shifts no other answer.
+class DialogAnswers {
+ public:
+  using NewDevice = plumb::studio::Dialogs::NewDevice;
+  void setNextFileName(const QString& path) { fileNames_.push_back(path); }
+  /// Yes or no, to a confirmation or to the certificate a headset shows.
+  void setNextAnswer(bool yes) { answers_.push_back(yes); }
+  void setNextDevice(const NewDevice& device) { devices_.push_back(device); }
+  void setNextPassword(const QString& password) { passwords_.push_back(password); }
+  QString takeFileName() { return take(fileNames_).value_or(QString()); }
+  bool takeAnswer() { return take(answers_).value_or(false); }
+  std::optional<NewDevice> takeDevice() { return take(devices_); }
+  QString takePassword() { return take(passwords_).value_or(QString()); }
+  /// How many answers no dialog asked for.
+  std::size_t unused() const {
+    return fileNames_.size() + answers_.size() + devices_.size() + passwords_.size();
+  }
+  void clear() { *this = DialogAnswers(); }
+
+ private:
+  template <typename T>
+  static std::optional<T> take(std::deque<T>& queue) {
+    if (queue.empty()) return std::nullopt;
+    T next = queue.front();
+    queue.pop_front();
+    return next;
+  }
+  std::deque<QString> fileNames_, passwords_;
+  std::deque<bool> answers_;
+  std::deque<NewDevice> devices_;
+};
+
+// Answers the dialogs from a DialogAnswers and collects error dialogs instead of showing them.
 class PresetDialogs : public plumb::studio::Dialogs {
  public:
-  std::deque<QString>* next;
-  QStringList* errors;
-  PresetDialogs(std::deque<QString>* n, QStringList* e) : next(n), errors(e) {}
-  QString take() {
-    if (next->empty()) return {};
-    QString s = next->front();
-    next->pop_front();
-    return s;
+  PresetDialogs(DialogAnswers* answers, QStringList* errors) : answers_(answers), errors_(errors) {}
+  QString openFileName(QWidget*, const QString&, const QString&) override {
+    return answers_->takeFileName();
   }
-  QString openFileName(QWidget*, const QString&, const QString&) override { return take(); }
-  QString saveFileName(QWidget*, const QString&, const QString&) override { return take(); }
-  QString existingFolder(QWidget*, const QString&) override { return take(); }
+  QString saveFileName(QWidget*, const QString&, const QString&) override {
+    return answers_->takeFileName();
+  }
+  QString existingFolder(QWidget*, const QString&) override { return answers_->takeFileName(); }
   void error(QWidget*, const QString& title, const QString& text) override {
-    errors->append(title + QStringLiteral(": ") + text);
+    errors_->append(title + QStringLiteral(": ") + text);
   }
-  bool confirm(QWidget*, const QString&, const QString&) override {
-    return take() == QLatin1String("yes");
-  }
-  std::optional<NewDevice> newDevice(QWidget*) override {
-    const QStringList fields = take().split(QLatin1Char(' '));
-    if (fields.size() != 3) return std::nullopt;
-    return NewDevice{fields[0], fields[1], fields[2]};
-  }
-  QString password(QWidget*, const QString&) override { return take(); }
+  bool confirm(QWidget*, const QString&, const QString&) override { return answers_->takeAnswer(); }
+  std::optional<NewDevice> newDevice(QWidget*) override { return answers_->takeDevice(); }
+  QString password(QWidget*, const QString&) override { return answers_->takePassword(); }
   bool trustCertificate(QWidget*, const QString&, const QString&) override {
-    return take() == QLatin1String("yes");
+    return answers_->takeAnswer();
   }
+
+ private:
+  DialogAnswers* answers_;
+  QStringList* errors_;
 };
 
 // The longest gap between ticks of a 5 ms timer: how long the event loop was blocked.
@@ -161,7 +188,7 @@ class StudioTest : public QObject {
  private:
   QTemporaryDir dir_;
   QString artifacts_ = QStringLiteral(PLUMB_ARTIFACT_DIR);
-  std::deque<QString> answers_;
+  DialogAnswers dialogs_;
   QStringList errors_;
   std::unique_ptr<MainWindow> window_;
 
@@ -190,7 +217,10 @@ class StudioTest : public QObject {
   }
 
  private slots:
-  void init() { answers_.clear(); }
+  void init() { dialogs_.clear(); }
+  void cleanup() {
+    QVERIFY2(dialogs_.unused() == 0, "an answer was set for a dialog that never came");
+  }
 
   void initTestCase() {
     QVERIFY(dir_.isValid());
@@ -199,7 +229,7 @@ class StudioTest : public QObject {
     plumbCli({QStringLiteral("synth"), QStringLiteral("lab"), QStringLiteral("--rooms"),
               QStringLiteral("4"), QStringLiteral("--seed"), QStringLiteral("3"),
               QStringLiteral("-o"), file(QStringLiteral("site"))});
-    window_ = std::make_unique<MainWindow>(std::make_unique<PresetDialogs>(&answers_, &errors_));
+    window_ = std::make_unique<MainWindow>(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
     window_->resize(1400, 900);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -279,7 +309,7 @@ class StudioTest : public QObject {
     QDoubleSpinBox* probe = window_->packPanel()->field(QStringLiteral("probe"));
     QVERIFY(probe);
     probe->setValue(0.6);
-    answers_.push_back(file(QStringLiteral("gui.plumbpack")));
+    dialogs_.setNextFileName(file(QStringLiteral("gui.plumbpack")));
     StallMeter stalls;
     QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("build pack")));
@@ -401,7 +431,7 @@ class StudioTest : public QObject {
   }
 
   void cancelsAPackBuildAndWritesNothing() {
-    answers_.push_back(file(QStringLiteral("cancelled.plumbpack")));
+    dialogs_.setNextFileName(file(QStringLiteral("cancelled.plumbpack")));
     QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
     QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
     QTRY_VERIFY(window_->packPanel()->cancelButton()->isEnabled());
@@ -592,9 +622,9 @@ class StudioTest : public QObject {
     }
     QVERIFY2(!url.isEmpty(), out.constData());
 
-    answers_.push_back(QStringLiteral("hl2 ") + url + QStringLiteral(" coordinator"));
-    answers_.push_back(QStringLiteral("s3cret"));
-    answers_.push_back(QStringLiteral("yes"));  // trust the certificate shown
+    dialogs_.setNextDevice({QStringLiteral("hl2"), url, QStringLiteral("coordinator")});
+    dialogs_.setNextPassword(QStringLiteral("s3cret"));
+    dialogs_.setNextAnswer(true);  // trust the certificate shown
     window_->addDevice();
     QVERIFY(waitFor(QStringLiteral("add device")));
     QCOMPARE(window_->devicesPanel()->currentDevice(), QStringLiteral("hl2"));
@@ -621,7 +651,7 @@ class StudioTest : public QObject {
         file(QStringLiteral("pulled/") + session + QStringLiteral("/plumb-session.log"))));
     window_->devicesPanel()->parentWidget()->raise();
     screenshot(QStringLiteral("4-devices"));
-    answers_.push_back(QStringLiteral("yes"));  // confirm the deletion
+    dialogs_.setNextAnswer(true);  // confirm the deletion
     window_->deleteFromDevice(session);
     QVERIFY(waitFor(QStringLiteral("delete")));
     QVERIFY(waitFor(QStringLiteral("sessions after delete")));
@@ -704,14 +734,14 @@ class StudioTest : public QObject {
     {
       plumb::studio::Language language;
       QVERIFY(language.install(plumb::studio::languageSetting()));
-      MainWindow restarted(std::make_unique<PresetDialogs>(&answers_, &errors_));
+      MainWindow restarted(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
       const QString file = restarted.menuBar()->actions().at(0)->text();
       QCOMPARE(file, QStringLiteral("&Datei"));
       QVERIFY(restarted.packPanel()->buildButton()->text() != QStringLiteral("Build pack..."));
     }
     window_->findChild<QAction*>(QStringLiteral("language-en"))->trigger();
     QCOMPARE(plumb::studio::languageSetting(), QStringLiteral("en"));
-    MainWindow english(std::make_unique<PresetDialogs>(&answers_, &errors_));
+    MainWindow english(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
     QCOMPARE(english.menuBar()->actions().at(0)->text(), QStringLiteral("&File"));
   }
 
