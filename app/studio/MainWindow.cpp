@@ -137,12 +137,12 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
   connect(pack_, &PackPanel::shellRequested, this, &MainWindow::showShell);
   connect(pack_, &PackPanel::renameRequested, this, [this](int index, const QString& name) {
-    WorkspaceEdits next = edits_;
+    WorkspaceEdits next = document_->edits();
     next.names[index] = name.toStdString();
     editWorkspaces(tr("Rename workspace to %1").arg(name), next);
   });
   connect(pack_, &PackPanel::includeRequested, this, [this](int index, bool included) {
-    WorkspaceEdits next = edits_;
+    WorkspaceEdits next = document_->edits();
     if (included)
       next.excluded.erase(index);
     else
@@ -335,7 +335,7 @@ void MainWindow::createActions() {
   cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
   tools->addSeparator();
   placeMarker_ = tools->addAction(tr("Place &Marker"), this, [this] {
-    if (!regrouped_ || !model_) return;
+    if (!document_->regrouped() || !document_->model()) return;
     scene_->startPlacingMarker();
     status_->setText(tr("Place a marker: click the wall (or floor) it goes on."));
   });
@@ -441,10 +441,10 @@ std::optional<std::array<double, 6>> MainWindow::selectionBox() const {
   constexpr double kMarginM = 0.5;
   std::optional<std::array<double, 6>> box = scene_->elementBounds(tree_->selectedElement());
   const int workspace = pack_->workspaces()->currentRow();
-  if (!box && regrouped_ && model_ && workspace >= 0 &&
-      std::size_t(workspace) < regrouped_->workspaces.size()) {
-    const PackWorkspace& w = regrouped_->workspaces[std::size_t(workspace)];
-    const Vec3d shift = regrouped_->origin - model_->origin;
+  if (!box && document_->regrouped() && document_->model() && workspace >= 0 &&
+      std::size_t(workspace) < document_->regrouped()->workspaces.size()) {
+    const PackWorkspace& w = document_->regrouped()->workspaces[std::size_t(workspace)];
+    const Vec3d shift = document_->regrouped()->origin - document_->model()->origin;
     box = std::array<double, 6>{};
     for (int k = 0; k < 3; ++k) {
       (*box)[std::size_t(2 * k)] = double(w.boundsMin[k]) + shift[k];
@@ -460,12 +460,13 @@ void MainWindow::updateActions() {
   const bool idle = task_ == nullptr;
   openModel_->setEnabled(idle);
   openPack_->setEnabled(idle);
-  buildPack_->setEnabled(idle && model_ != nullptr);
-  placeMarker_->setEnabled(idle && model_ && regrouped_);
-  markerSheet_->setEnabled(idle && regrouped_ && !regrouped_->markers.empty());
-  pack_->buildButton()->setEnabled(idle && model_ != nullptr);
+  buildPack_->setEnabled(idle && document_->model() != nullptr);
+  placeMarker_->setEnabled(idle && document_->model() && document_->regrouped());
+  markerSheet_->setEnabled(idle && document_->regrouped() &&
+                           !document_->regrouped()->markers.empty());
+  pack_->buildButton()->setEnabled(idle && document_->model() != nullptr);
   const bool packOpen = !document_->packPath().isEmpty();
-  openSession_->setEnabled(idle && model_ && packOpen);
+  openSession_->setEnabled(idle && document_->model() && packOpen);
   exportReport_->setEnabled(idle && document_->review() != nullptr);
   cancel_->setEnabled(!idle);
   devices_->setBusy(!idle, packOpen);
@@ -473,8 +474,9 @@ void MainWindow::updateActions() {
 
 void MainWindow::selectElement(int element) {
   scene_->highlightElement(element);
-  if (model_ && element >= 0 && std::size_t(element) < model_->elements.size()) {
-    const ModelElement& e = model_->elements[std::size_t(element)];
+  if (document_->model() && element >= 0 &&
+      std::size_t(element) < document_->model()->elements.size()) {
+    const ModelElement& e = document_->model()->elements[std::size_t(element)];
     status_->setText(QStringLiteral("%1  %2  %3")
                          .arg(QString::fromStdString(e.type), QString::fromStdString(e.name),
                               QString::fromStdString(e.globalId)));
@@ -493,22 +495,21 @@ void MainWindow::openModel(const QString& path) {
         *preparer = makePreparer(result);
       },
       [this, result, preparer, path] {
-        model_ = result;
-        preparer_ = *preparer;
+        const bool expected = document_->setModel(path, result, *preparer);
         pack_->setModelOpen(true);
-        if (regrouped_) showWorkspaces();
+        if (document_->regrouped()) showWorkspaces();
         document_->clearReview();
-        scene_->showModel(model_);
-        tree_->showModel(*model_);
-        if (!document_->setModel(path, QString::fromStdString(model_->sha256)))
+        scene_->showModel(document_->model());
+        tree_->showModel(*document_->model());
+        if (!expected)
           dialogs_->error(this, tr("The model has changed"),
                           tr("%1 is not the file the project was saved with (its SHA-256 "
                              "differs). Build the pack again before pushing it.")
                               .arg(path));
         status_->setText(tr("%1: %2 elements, %3 triangles.")
                              .arg(QFileInfo(path).fileName())
-                             .arg(model_->elements.size())
-                             .arg(model_->mesh.triangles.size()));
+                             .arg(document_->model()->elements.size())
+                             .arg(document_->model()->mesh.triangles.size()));
         openNext(document_->takeStepAfterModel());
       });
 }
@@ -542,8 +543,8 @@ void MainWindow::openPack(const QString& path) {
 }
 
 void MainWindow::buildPack(const QString& packPath) {
-  if (!model_ || !preparer_) return;
-  const auto preparer = preparer_;
+  if (!document_->model() || !document_->preparer()) return;
+  const auto preparer = document_->preparer();
   auto outcome = std::make_shared<PrepareOutcome>();
   PrepareRequest request;
   request.modelPath = document_->modelPath();
@@ -572,14 +573,14 @@ void MainWindow::buildPack(const QString& packPath) {
         }
         scene_->showProbes(probes, workspace);
         std::size_t base = 0, fine = 0, coarse = 0;
-        for (const PackWorkspace& w : pack_data_->workspaces) {
+        for (const PackWorkspace& w : document_->pack()->workspaces) {
           base += w.levels[0].points.size();
           fine += w.levels[1].points.size();
           coarse += w.levels[2].points.size();
         }
         pack_->setSummary(tr("%1 workspaces; points base %2, fine %3, coarse %4; %5 MB, "
                              "built in %6 s.")
-                              .arg(pack_data_->workspaces.size())
+                              .arg(document_->pack()->workspaces.size())
                               .arg(base)
                               .arg(fine)
                               .arg(coarse)
@@ -616,7 +617,7 @@ void MainWindow::showAlignmentFeedback() {
 
 void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose,
                              std::optional<int> room) {
-  if (!model_ || document_->packPath().isEmpty()) {
+  if (!document_->model() || document_->packPath().isEmpty()) {
     dialogs_->error(this, tr("Open a session"),
                     tr("A review needs the model and its pack: open or build the pack first."));
     return;
@@ -730,12 +731,12 @@ void MainWindow::showFrame(int frame) {
 }
 
 void MainWindow::saveProject(const QString& path) {
-  SiteProject project =
-      document_->project(model_ ? QString::fromStdString(model_->sha256) : QString());
+  SiteProject project = document_->project(
+      document_->model() ? QString::fromStdString(document_->model()->sha256) : QString());
   try {
     project.parameters = pack_->parameters();
     for (const device::DeviceProfile& d : device::loadProfiles()) project.devices << d.name;
-    project.edits = edits_;
+    project.edits = document_->edits();
     saveSiteProject(project, path);
   } catch (const Error& e) {
     dialogs_->error(this, tr("Save the project"), userMessage(e));

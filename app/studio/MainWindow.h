@@ -98,15 +98,12 @@ class MainWindow : public QMainWindow {
   /// Merges or splits workspaces of the current pack (a background task rebuilding only the
   /// workspaces it changes), through the undo stack.
   void regroupWorkspaces(const WorkspaceRegrouping& step);
-  /// The current pack with its merges and splits (names and exclusions are in the edits).
-  std::shared_ptr<const Pack> regroupedPack() const { return regrouped_; }
   /// A QR marker on `element` near `pointMesh` (mesh frame), of the toolbar's size, added to
   /// the pack's markers through the undo stack; a place where it cannot go gets a dialog.
   void placeMarkerAt(int element, const Vec3d& pointMesh);
   /// The marker sheet (PDF) of the pack as edited (a background task).
   void exportMarkerSheet(const QString& path);
   QAction* placeMarkerAction() const { return placeMarker_; }
-  const WorkspaceEdits& workspaceEdits() const { return edits_; }
 
  signals:
   /// `error` is empty on success.
@@ -154,9 +151,7 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* sectionHeight_ = nullptr;
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
-  std::shared_ptr<const Model> model_;
   void showAlignmentFeedback();
-  std::shared_ptr<const Pack> pack_data_;
   void showFrame(int frame);
   /// Shows the document's review: heatmap, histogram, timeline, table, summary line.
   void showReview();
@@ -170,11 +165,7 @@ class MainWindow : public QMainWindow {
                          std::shared_ptr<const Pack> regrouped);
   /// Replays a project's edits on the pack just opened.
   void applyProjectEdits(const WorkspaceEdits& edits);
-  bool canRegroup() const;
   static std::shared_ptr<SitePreparer> makePreparer(std::shared_ptr<const Model> model);
-  WorkspaceEdits edits_;
-  std::shared_ptr<const Pack> regrouped_;   ///< pack_data_ with the edits' regroupings.
-  std::shared_ptr<SitePreparer> preparer_;  ///< The open model's, for every preparation.
   QUndoStack* undo_ = nullptr;
   void showShell(int workspace);
   QMenu* recent_ = nullptr;

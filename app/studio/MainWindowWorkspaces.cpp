@@ -54,7 +54,7 @@ std::shared_ptr<SitePreparer> MainWindow::makePreparer(std::shared_ptr<const Mod
 }
 
 void MainWindow::previewWorkspaces() {
-  if (!model_ || !preparer_ || busy()) return;
+  if (!document_->model() || !document_->preparer() || busy()) return;
   PackParameters parameters;
   try {
     parameters = pack_->parameters();
@@ -70,7 +70,7 @@ void MainWindow::previewWorkspaces() {
     PreparationReuse reuse;
   };
   auto preview = std::make_shared<Preview>();
-  const auto preparer = preparer_;
+  const auto preparer = document_->preparer();
   runTask(
       tr("Previewing the workspaces"),
       [preview, preparer, parameters](const Progress& progress) {
@@ -116,43 +116,38 @@ void MainWindow::previewWorkspaces() {
 }
 
 void MainWindow::setPack(std::shared_ptr<const Pack> pack) {
-  pack_data_ = std::move(pack);
-  regrouped_ = pack_data_;
-  edits_ = {};
+  document_->setPack(std::move(pack));
   undo_->clear();
   showWorkspaces();
-}
-
-bool MainWindow::canRegroup() const {
-  return pack_data_ && model_ && preparer_ &&
-         (pack_data_->sourceSha256.empty() || pack_data_->sourceSha256 == model_->sha256);
 }
 
 void MainWindow::showWorkspaces() {
   QStringList names;
   QVector<bool> included;
-  for (std::size_t i = 0; regrouped_ && i < regrouped_->workspaces.size(); ++i) {
-    const PackWorkspace& w = regrouped_->workspaces[i];
-    const auto renamed = edits_.names.find(int(i));
-    QString name = QString::fromStdString(renamed != edits_.names.end() ? renamed->second : w.name);
-    if (renamed == edits_.names.end() && !w.spaces.empty())
+  for (std::size_t i = 0; document_->regrouped() && i < document_->regrouped()->workspaces.size();
+       ++i) {
+    const PackWorkspace& w = document_->regrouped()->workspaces[i];
+    const auto renamed = document_->edits().names.find(int(i));
+    QString name = QString::fromStdString(
+        renamed != document_->edits().names.end() ? renamed->second : w.name);
+    if (renamed == document_->edits().names.end() && !w.spaces.empty())
       name +=
           QStringLiteral(" (") + QString::fromStdString(w.spaces.front().name) + QLatin1Char(')');
     names << name;
-    included << (edits_.excluded.count(int(i)) == 0);
+    included << (document_->edits().excluded.count(int(i)) == 0);
   }
   pack_->setWorkspaces(names, included);
-  pack_->setRegroupingPossible(canRegroup());
-  pack_->writeEditsButton()->setEnabled((!edits_.empty() || markersEdited()) &&
+  pack_->setRegroupingPossible(document_->canRegroup());
+  pack_->writeEditsButton()->setEnabled((!document_->edits().empty() || markersEdited()) &&
                                         !document_->packPath().isEmpty());
   showMarkers();
   updateActions();
 }
 
 bool MainWindow::markersEdited() const {
-  if (!regrouped_ || !pack_data_) return false;
-  const std::vector<PackMarker>& a = regrouped_->markers;
-  const std::vector<PackMarker>& b = pack_data_->markers;
+  if (!document_->regrouped() || !document_->pack()) return false;
+  const std::vector<PackMarker>& a = document_->regrouped()->markers;
+  const std::vector<PackMarker>& b = document_->pack()->markers;
   if (a.size() != b.size()) return true;
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i].id != b[i].id || a[i].T_bim_from_marker != b[i].T_bim_from_marker) return true;
@@ -161,26 +156,28 @@ bool MainWindow::markersEdited() const {
 
 void MainWindow::showMarkers() {
   std::vector<std::array<Vec3f, 4>> squares;
-  if (regrouped_ && model_)
-    for (const PackMarker& m : regrouped_->markers) {
+  if (document_->regrouped() && document_->model())
+    for (const PackMarker& m : document_->regrouped()->markers) {
       std::array<Vec3f, 4> square;
       const std::array<Vec3d, 4> corners = m.cornersBim();
-      for (std::size_t k = 0; k < 4; ++k) square[k] = (corners[k] - model_->origin).cast<float>();
+      for (std::size_t k = 0; k < 4; ++k)
+        square[k] = (corners[k] - document_->model()->origin).cast<float>();
       squares.push_back(square);
     }
   scene_->showMarkers(squares);
 }
 
 void MainWindow::placeMarkerAt(int element, const Vec3d& pointMesh) {
-  if (!regrouped_ || !model_ || element < 0 || std::size_t(element) >= model_->elements.size())
+  if (!document_->regrouped() || !document_->model() || element < 0 ||
+      std::size_t(element) >= document_->model()->elements.size())
     return;
-  const QString id = QString::fromStdString(nextMarkerId(regrouped_->markers));
+  const QString id = QString::fromStdString(nextMarkerId(document_->regrouped()->markers));
   MarkerRequest request;
   request.id = id.toStdString();
-  request.elementGlobalId = model_->elements[std::size_t(element)].globalId;
-  request.atBim = pointMesh + model_->origin;
+  request.elementGlobalId = document_->model()->elements[std::size_t(element)].globalId;
+  request.atBim = pointMesh + document_->model()->origin;
   request.sizeM = markerSize_->value();
-  auto placed = std::make_shared<Pack>(*regrouped_);
+  auto placed = std::make_shared<Pack>(*document_->regrouped());
   try {
     placed->markers.push_back(placeMarker(*placed, request));
   } catch (const Error& e) {
@@ -191,16 +188,18 @@ void MainWindow::placeMarkerAt(int element, const Vec3d& pointMesh) {
     return;
   }
   const std::string advice = markerSizeAdvice(request.sizeM);
-  pushWorkspaceEdit(tr("Place marker %1").arg(id), edits_, placed);
+  pushWorkspaceEdit(tr("Place marker %1").arg(id), document_->edits(), placed);
   status_->setText(
       tr("Marker %1 placed on %2.")
-          .arg(id, QString::fromStdString(model_->elements[std::size_t(element)].name)) +
+          .arg(id,
+               QString::fromStdString(document_->model()->elements[std::size_t(element)].name)) +
       (advice.empty() ? QString() : QStringLiteral(" ") + QString::fromStdString(advice)));
 }
 
 void MainWindow::exportMarkerSheet(const QString& path) {
-  if (!regrouped_) return;
-  auto edited = std::make_shared<Pack>(renameAndExclude(*regrouped_, edits_));
+  if (!document_->regrouped()) return;
+  auto edited =
+      std::make_shared<Pack>(renameAndExclude(*document_->regrouped(), document_->edits()));
   const std::string file = path.toStdString();
   runTask(
       tr("Writing the marker sheet %1").arg(QFileInfo(path).fileName()),
@@ -209,32 +208,33 @@ void MainWindow::exportMarkerSheet(const QString& path) {
 }
 
 void MainWindow::editWorkspaces(const QString& text, const WorkspaceEdits& edits) {
-  if (!regrouped_) return;
+  if (!document_->regrouped()) return;
   try {
-    renameAndExclude(*regrouped_, edits);  // refuses an impossible edit before it is made
+    renameAndExclude(*document_->regrouped(),
+                     edits);  // refuses an impossible edit before it is made
   } catch (const Error& e) {
     dialogs_->error(this, tr("Workspaces"), QString::fromStdString(e.detail()));
     showWorkspaces();
     return;
   }
-  pushWorkspaceEdit(text, edits, regrouped_);
+  pushWorkspaceEdit(text, edits, document_->regrouped());
 }
 
 void MainWindow::pushWorkspaceEdit(const QString& text, const WorkspaceEdits& edits,
                                    std::shared_ptr<const Pack> regrouped) {
-  undo_->push(new EditWorkspacesCommand(text, {edits_, regrouped_}, {edits, std::move(regrouped)},
+  undo_->push(new EditWorkspacesCommand(text, {document_->edits(), document_->regrouped()},
+                                        {edits, std::move(regrouped)},
                                         [this](const EditWorkspacesCommand::State& state) {
-                                          edits_ = state.first;
-                                          regrouped_ = state.second;
+                                          document_->setEdits(state.first, state.second);
                                           showWorkspaces();
                                         }));
 }
 
 void MainWindow::regroupWorkspaces(const WorkspaceRegrouping& step) {
-  if (!regrouped_ || !canRegroup()) return;
+  if (!document_->regrouped() || !document_->canRegroup()) return;
   WorkspaceEdits next;
   try {
-    next = withRegrouping(edits_, step, int(regrouped_->workspaces.size()));
+    next = withRegrouping(document_->edits(), step, int(document_->regrouped()->workspaces.size()));
   } catch (const Error& e) {
     dialogs_->error(this, tr("Workspaces"), QString::fromStdString(e.detail()));
     return;
@@ -245,8 +245,8 @@ void MainWindow::regroupWorkspaces(const WorkspaceRegrouping& step) {
           : tr("Split workspace %1").arg(step.first + 1);
   auto result = std::make_shared<Pack>();
   auto reuse = std::make_shared<PreparationReuse>();
-  const auto source = regrouped_;
-  const auto preparer = preparer_;
+  const auto source = document_->regrouped();
+  const auto preparer = document_->preparer();
   runTask(
       text,
       [result, reuse, source, preparer, step](const Progress& progress) {
@@ -268,20 +268,20 @@ void MainWindow::regroupWorkspaces(const WorkspaceRegrouping& step) {
 }
 
 void MainWindow::applyProjectEdits(const WorkspaceEdits& edits) {
-  if (!pack_data_ || edits.empty()) return;
+  if (!document_->pack() || edits.empty()) return;
   if (edits.regroupings.empty()) {
     editWorkspaces(tr("Edits of the project"), edits);
     return;
   }
-  if (!canRegroup()) {
+  if (!document_->canRegroup()) {
     dialogs_->error(this, tr("Workspaces"),
                     tr("The project merges or splits workspaces, which needs the model the pack "
                        "was prepared from. Open that model, then the project again."));
     return;
   }
   auto result = std::make_shared<Pack>();
-  const auto source = pack_data_;
-  const auto preparer = preparer_;
+  const auto source = document_->pack();
+  const auto preparer = document_->preparer();
   runTask(
       tr("Applying the project's workspace edits"),
       [result, source, preparer, edits](const Progress& progress) {
@@ -292,11 +292,12 @@ void MainWindow::applyProjectEdits(const WorkspaceEdits& edits) {
 }
 
 void MainWindow::writeEditedPack() {
-  if (!regrouped_ || (edits_.empty() && !markersEdited()) || document_->packPath().isEmpty())
+  if (!document_->regrouped() || (document_->edits().empty() && !markersEdited()) ||
+      document_->packPath().isEmpty())
     return;
   auto edited = std::make_shared<Pack>();
-  const auto source = regrouped_;
-  const WorkspaceEdits edits = edits_;
+  const auto source = document_->regrouped();
+  const WorkspaceEdits edits = document_->edits();
   const QString packPath = document_->packPath();
   const std::string path = packPath.toStdString();
   runTask(
@@ -315,14 +316,14 @@ void MainWindow::writeEditedPack() {
 }
 
 void MainWindow::showShell(int workspace) {
-  if (!regrouped_ || !model_ || workspace < 0 ||
-      std::size_t(workspace) >= regrouped_->workspaces.size())
+  if (!document_->regrouped() || !document_->model() || workspace < 0 ||
+      std::size_t(workspace) >= document_->regrouped()->workspaces.size())
     return;
-  const PackWorkspace& w = regrouped_->workspaces[std::size_t(workspace)];
+  const PackWorkspace& w = document_->regrouped()->workspaces[std::size_t(workspace)];
   const int colouring = pack_->shellColouring();
   const PackLevel& level = w.levels[std::size_t(colouring == 3 ? 0 : colouring)];
   // Pack coordinates are relative to the pack's origin, the view's to the model's.
-  const Vec3f shift = (regrouped_->origin - model_->origin).cast<float>();
+  const Vec3f shift = (document_->regrouped()->origin - document_->model()->origin).cast<float>();
   static const std::array<std::array<unsigned char, 3>, 3> levelColour = {
       {{90, 170, 255}, {255, 170, 60}, {240, 80, 80}}};
   std::vector<Vec3f> points;
@@ -331,8 +332,9 @@ void MainWindow::showShell(int workspace) {
   for (std::size_t i = 0; i < level.points.size(); ++i) {
     points.push_back(level.points[i] + shift);
     if (colouring == 3 && i < level.elements.size() &&
-        level.elements[i] < regrouped_->elements.size())
-      colours.push_back(SceneView::typeColour(regrouped_->elements[level.elements[i]].type));
+        level.elements[i] < document_->regrouped()->elements.size())
+      colours.push_back(
+          SceneView::typeColour(document_->regrouped()->elements[level.elements[i]].type));
     else
       colours.push_back(levelColour[std::size_t(colouring == 3 ? 0 : colouring)]);
   }

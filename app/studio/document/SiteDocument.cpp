@@ -9,12 +9,32 @@ namespace plumb::studio {
 
 SiteDocument::SiteDocument(QObject* parent) : QObject(parent) {}
 
-bool SiteDocument::setModel(const QString& path, const QString& sha256) {
+bool SiteDocument::setModel(const QString& path, std::shared_ptr<const Model> model,
+                            std::shared_ptr<SitePreparer> preparer) {
+  const QString sha256 = QString::fromStdString(model->sha256);
   const bool expected = expectedModelSha_.isEmpty() || expectedModelSha_ == sha256;
   expectedModelSha_.clear();
   modelPath_ = path;
+  model_ = std::move(model);
+  preparer_ = std::move(preparer);
   emit filesChanged();
   return expected;
+}
+
+void SiteDocument::setPack(std::shared_ptr<const Pack> pack) {
+  pack_ = std::move(pack);
+  regrouped_ = pack_;
+  edits_ = {};
+}
+
+void SiteDocument::setEdits(const WorkspaceEdits& edits, std::shared_ptr<const Pack> regrouped) {
+  edits_ = edits;
+  regrouped_ = std::move(regrouped);
+}
+
+bool SiteDocument::canRegroup() const {
+  return pack_ && model_ && preparer_ &&
+         (pack_->sourceSha256.empty() || pack_->sourceSha256 == model_->sha256);
 }
 
 void SiteDocument::setPackPath(const QString& path) {

@@ -16,6 +16,10 @@
 #include "core/SiteProject.h"
 #include "core/WorkspaceEdits.h"
 
+namespace plumb {
+class SitePreparer;
+}
+
 namespace plumb::studio {
 
 class SiteDocument : public QObject {
@@ -45,10 +49,25 @@ class SiteDocument : public QObject {
   /// Each folder reviewed once, the latest last (as the project lists them).
   const QStringList& sessionsReviewed() const { return sessionsReviewed_; }
 
-  /// The model at `path` is open. False when the project opened was saved with another file
-  /// (its SHA-256 differs); that expectation is then dropped.
-  bool setModel(const QString& path, const QString& sha256);
+  /// The model at `path` is open, with the preparer indexed on it. False when the project
+  /// opened was saved with another file (its SHA-256 differs); that expectation is then dropped.
+  bool setModel(const QString& path, std::shared_ptr<const Model> model,
+                std::shared_ptr<SitePreparer> preparer);
+  /// The model open (null before one) and its preparer (for every preparation).
+  std::shared_ptr<const Model> model() const { return model_; }
+  std::shared_ptr<SitePreparer> preparer() const { return preparer_; }
   void setPackPath(const QString& path);
+  /// A pack opened or built: its workspaces not edited yet.
+  void setPack(std::shared_ptr<const Pack> pack);
+  /// The pack as opened or built (null before one), and with the edits' merges and splits.
+  std::shared_ptr<const Pack> pack() const { return pack_; }
+  std::shared_ptr<const Pack> regrouped() const { return regrouped_; }
+  /// The names, exclusions and regroupings of the pack's workspaces.
+  const WorkspaceEdits& edits() const { return edits_; }
+  /// Edits made or undone, with the pack their regroupings make.
+  void setEdits(const WorkspaceEdits& edits, std::shared_ptr<const Pack> regrouped);
+  /// Merges and splits need the model the pack was prepared from, and its preparer.
+  bool canRegroup() const;
   /// Called once a model is in; takes the step it returns.
   NextStep takeStepAfterModel();
   /// Called once a pack is open; takes the step it returns.
@@ -99,6 +118,10 @@ class SiteDocument : public QObject {
 
  private:
   QString modelPath_, packPath_, projectPath_, sessionFolder_;
+  std::shared_ptr<const Model> model_;
+  std::shared_ptr<SitePreparer> preparer_;
+  std::shared_ptr<const Pack> pack_, regrouped_;
+  WorkspaceEdits edits_;
   QStringList sessionsReviewed_;
   QString attemptedSession_;
   std::optional<int> manualRoom_;

@@ -15,6 +15,12 @@ namespace {
 using plumb::studio::SiteDocument;
 using Kind = SiteDocument::NextStep::Kind;
 
+std::shared_ptr<const plumb::Model> modelWithSha(const std::string& sha256) {
+  auto model = std::make_shared<plumb::Model>();
+  model->sha256 = sha256;
+  return model;
+}
+
 // A review registered in `room`, made by hand: fitness 0.9, RMSE 12 mm, margin 0.3, 1.5 m along
 // x, a translation uncertainty of 5 mm.
 std::shared_ptr<const plumb::ReviewOutcome> reviewIn(const std::string& room) {
@@ -55,7 +61,7 @@ TEST(SiteDocument, AProjectOpensItsPackOnceTheModelIsInAndItsEditsOnceThePackIs)
   EXPECT_EQ(titles, QStringList{base + "/site.plumbsite"});
   EXPECT_EQ(document.packPath(), pack);
   EXPECT_EQ(document.sessionsReviewed(), project.sessions);
-  EXPECT_TRUE(document.setModel(project.modelPath, "abc"));
+  EXPECT_TRUE(document.setModel(project.modelPath, modelWithSha("abc"), nullptr));
   const SiteDocument::NextStep next = document.takeStepAfterModel();
   EXPECT_EQ(next.kind, Kind::OpenPack);
   EXPECT_EQ(next.path, pack);
@@ -79,8 +85,8 @@ TEST(SiteDocument, AProjectWhosePackIsGoneOpensNoPackAndAChangedModelIsSaidOnce)
   SiteDocument document;
   document.projectOpened(project, "/tmp/site.plumbsite");
   EXPECT_TRUE(document.packPath().isEmpty());
-  EXPECT_FALSE(document.setModel("/tmp/model.glb", "other"));
-  EXPECT_TRUE(document.setModel("/tmp/model.glb", "other"));  // asked once
+  EXPECT_FALSE(document.setModel("/tmp/model.glb", modelWithSha("other"), nullptr));
+  EXPECT_TRUE(document.setModel("/tmp/model.glb", modelWithSha("other"), nullptr));  // asked once
 }
 
 TEST(SiteDocument, TheDemoOpensItsPackOnceTheModelIsInThenReviewsItsSession) {
@@ -104,6 +110,23 @@ TEST(SiteDocument, KeepsTheRoomAlignedInByHandUntilTheEngineRegistersAgain) {
   EXPECT_TRUE(document.sessionFolder().isEmpty());  // not reviewed yet
   EXPECT_EQ(document.startReview("/s", std::nullopt, true), std::optional<int>(2));  // a nudge
   EXPECT_EQ(document.startReview("/s", std::nullopt, false), std::nullopt);
+}
+
+TEST(SiteDocument, APackOpenedDropsTheEditsOfThePackBefore) {
+  SiteDocument document;
+  auto pack = std::make_shared<const plumb::Pack>();
+  document.setPack(pack);
+  EXPECT_EQ(document.regrouped(), pack);
+  plumb::WorkspaceEdits edits;
+  edits.excluded = {1};
+  auto regrouped = std::make_shared<const plumb::Pack>();
+  document.setEdits(edits, regrouped);
+  EXPECT_EQ(document.regrouped(), regrouped);
+  EXPECT_FALSE(document.edits().empty());
+  EXPECT_FALSE(document.canRegroup());  // no model, no preparer
+  document.setPack(pack);
+  EXPECT_TRUE(document.edits().empty());
+  EXPECT_EQ(document.regrouped(), pack);
 }
 
 TEST(SiteDocument, ListsEachSessionReviewedOnceTheLatestLast) {

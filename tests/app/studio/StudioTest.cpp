@@ -368,14 +368,14 @@ class StudioTest : public QObject {
     workspaces->item(0)->setSelected(true);
     workspaces->item(1)->setSelected(true);
     QVERIFY(panel->mergeButton()->isEnabled());
-    const std::size_t probes0 = window_->regroupedPack()->workspaces[0].probes.size() +
-                                window_->regroupedPack()->workspaces[1].probes.size();
+    const std::size_t probes0 = window_->document()->regrouped()->workspaces[0].probes.size() +
+                                window_->document()->regrouped()->workspaces[1].probes.size();
     StallMeter stalls;
     QTest::mouseClick(panel->mergeButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("merge")));
     std::printf("longest event-loop stall while merging: %lld ms\n", stalls.longestMs());
     QCOMPARE(workspaces->count(), rooms - 1);
-    QCOMPARE(window_->regroupedPack()->workspaces[0].probes.size(), probes0);
+    QCOMPARE(window_->document()->regrouped()->workspaces[0].probes.size(), probes0);
     QVERIFY2(panel->summary().contains(QStringLiteral("0 shell rays cast anew")),
              qPrintable(panel->summary()));
     workspaces->setCurrentRow(0);
@@ -390,11 +390,11 @@ class StudioTest : public QObject {
     QTest::mouseClick(panel->splitButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("split")));
     QCOMPARE(workspaces->count(), rooms);
-    QCOMPARE(window_->workspaceEdits().regroupings.size(), std::size_t(2));
+    QCOMPARE(window_->document()->edits().regroupings.size(), std::size_t(2));
     window_->undoStack()->undo();
     window_->undoStack()->undo();
     QCOMPARE(workspaces->count(), rooms);
-    QVERIFY(window_->workspaceEdits().regroupings.empty());
+    QVERIFY(window_->document()->edits().regroupings.empty());
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 
@@ -405,29 +405,29 @@ class StudioTest : public QObject {
     QVERIFY(window_->placeMarkerAction()->isEnabled());
     window_->placeMarkerAction()->trigger();
     auto* vtk = window_->sceneView()->findChild<QVTKOpenGLNativeWidget*>();
-    const std::size_t before = window_->regroupedPack()->markers.size();
+    const std::size_t before = window_->document()->regrouped()->markers.size();
     errors_.clear();
     // A few places near the middle: the first the pack's rooms see takes the marker.
     for (const QPoint& offset : {QPoint(0, 0), QPoint(30, 20), QPoint(-40, 10), QPoint(10, -30)}) {
       window_->sceneView()->clickAt(QPoint(vtk->width() / 2, vtk->height() / 2) + offset);
-      if (window_->regroupedPack()->markers.size() > before) break;
+      if (window_->document()->regrouped()->markers.size() > before) break;
       window_->placeMarkerAction()->trigger();
     }
-    QCOMPARE(window_->regroupedPack()->markers.size(), before + 1);
-    const plumb::PackMarker& marker = window_->regroupedPack()->markers.back();
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before + 1);
+    const plumb::PackMarker& marker = window_->document()->regrouped()->markers.back();
     QCOMPARE(QString::fromStdString(marker.id), QStringLiteral("M01"));
     screenshot(QStringLiteral("2f-marker"));
     window_->sectionAction()->trigger();
     // Undoable like the workspace edits, and printed on a sheet that names it.
     window_->undoStack()->undo();
-    QCOMPARE(window_->regroupedPack()->markers.size(), before);
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before);
     window_->undoStack()->redo();
-    QCOMPARE(window_->regroupedPack()->markers.size(), before + 1);
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before + 1);
     window_->exportMarkerSheet(file(QStringLiteral("markers.pdf")));
     QVERIFY(waitFor(QStringLiteral("marker sheet")));
     QVERIFY(QFileInfo(file(QStringLiteral("markers.pdf"))).size() > 1000);
     window_->undoStack()->undo();
-    QCOMPARE(window_->regroupedPack()->markers.size(), before);
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before);
   }
 
   void cancelsAPackBuildAndWritesNothing() {
