@@ -129,6 +129,27 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     tree_->selectElement(e);
     scene_->flyToElement(e);
   });
+  connectPackPanel();
+  connectReviewPanel();
+  connectDevicesPanel();
+  showDevices();
+  connect(document_, &SiteDocument::filesChanged, this, &MainWindow::updateActions);
+  connect(document_, &SiteDocument::projectPathChanged, this, [this](const QString& path) {
+    rememberRecent(path);
+    setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  });
+
+  QSettings settings;
+  resize(1400, 900);
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
+    resizeDocks({reviewDock}, {320}, Qt::Vertical);
+    resizeDocks({treeDock, packDock}, {280, 340}, Qt::Horizontal);
+  }
+  updateActions();
+}
+
+void MainWindow::connectPackPanel() {
   connect(pack_, &PackPanel::buildRequested, this, [this] {
     const QString path =
         dialogs_->saveFileName(this, tr("Save pack as"), tr("Plumb packs (*.plumbpack)"));
@@ -157,6 +178,9 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   connect(pack_, &PackPanel::splitRequested, this, [this](int index) {
     regroupWorkspaces({WorkspaceRegrouping::Kind::Split, index, 0});
   });
+}
+
+void MainWindow::connectReviewPanel() {
   connect(review_, &ReviewPanel::frameChosen, this, &MainWindow::showFrame);
   connect(review_, &ReviewPanel::reregisterRequested, this, [this] {
     if (!document_->sessionFolder().isEmpty()) openSession(document_->sessionFolder());
@@ -175,6 +199,9 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     }
     alignInRoom(room);
   });
+}
+
+void MainWindow::connectDevicesPanel() {
   connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
   connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
   connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
@@ -183,26 +210,21 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     const QString folder = dialogs_->existingFolder(this, tr("Pull the session into"));
     if (!folder.isEmpty()) pullFromDevice(session, folder);
   });
-  showDevices();
-  connect(document_, &SiteDocument::filesChanged, this, &MainWindow::updateActions);
-  connect(document_, &SiteDocument::projectPathChanged, this, [this](const QString& path) {
-    rememberRecent(path);
-    setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
-  });
-
-  QSettings settings;
-  resize(1400, 900);
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
-    resizeDocks({reviewDock}, {320}, Qt::Vertical);
-    resizeDocks({treeDock, packDock}, {280, 340}, Qt::Horizontal);
-  }
-  updateActions();
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createActions() {
+  createFileMenu();
+  createEditMenu();
+  QToolBar* toolbar = createViewMenu();
+  createLanguageMenu(createToolsMenu(toolbar));
+  updateRecentMenu();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
+}
+
+void MainWindow::createFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("Open P&roject..."), this, [this] {
     const QString path =
@@ -253,7 +275,9 @@ void MainWindow::createActions() {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+}
 
+void MainWindow::createEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -264,7 +288,9 @@ void MainWindow::createActions() {
   edit->addSeparator();
   edit->addAction(tr("&Find Element"), this, [this] { tree_->searchField()->setFocus(); })
       ->setShortcut(QKeySequence::Find);
+}
 
+QToolBar* MainWindow::createViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName(QStringLiteral("viewMenu"));
   view->addAction(tr("&Reset Camera"), this, [this] { scene_->resetCamera(); })
@@ -288,15 +314,6 @@ void MainWindow::createActions() {
   sectionHeight_->setValue(1.2);
   sectionHeight_->setToolTip(tr("Section height (model frame)"));
   toolbar->addWidget(sectionHeight_);
-  markerSize_ = new QDoubleSpinBox(toolbar);
-  markerSize_->setRange(kMinMarkerSizeM, 1.0);
-  markerSize_->setDecimals(3);
-  markerSize_->setSingleStep(0.01);
-  markerSize_->setSuffix(QStringLiteral(" m"));
-  markerSize_->setValue(0.15);
-  markerSize_->setToolTip(
-      tr("Printed side of the next marker placed (0.10 to 0.25 m "
-         "recommended; at least 0.05 m)"));
   connect(sectionHeight_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double h) {
     if (section_->isChecked()) scene_->setSection(h);
   });
@@ -325,7 +342,19 @@ void MainWindow::createActions() {
   measure->setToolTip(tr("Measure the distance between two points on the model (M)"));
   view->addAction(measure);
   view->addSeparator();
+  return toolbar;
+}
 
+QMenu* MainWindow::createToolsMenu(QToolBar* toolbar) {
+  markerSize_ = new QDoubleSpinBox(toolbar);
+  markerSize_->setRange(kMinMarkerSizeM, 1.0);
+  markerSize_->setDecimals(3);
+  markerSize_->setSingleStep(0.01);
+  markerSize_->setSuffix(QStringLiteral(" m"));
+  markerSize_->setValue(0.15);
+  markerSize_->setToolTip(
+      tr("Printed side of the next marker placed (0.10 to 0.25 m "
+         "recommended; at least 0.05 m)"));
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   buildPack_ = tools->addAction(tr("&Build Pack..."), pack_, &PackPanel::buildRequested);
   buildPack_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -354,6 +383,10 @@ void MainWindow::createActions() {
   toolbar->addSeparator();
   toolbar->addAction(placeMarker_);
   toolbar->addWidget(markerSize_);
+  return tools;
+}
+
+void MainWindow::createLanguageMenu(QMenu* tools) {
   QMenu* language = tools->addMenu(tr("&Language"));
   auto* languages = new QActionGroup(this);
   const QString current = languageSetting();
@@ -371,10 +404,6 @@ void MainWindow::createActions() {
       status_->setText(tr("Plumb Studio speaks the new language from its next start."));
     });
   }
-
-  updateRecentMenu();
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
 }
 
 QString MainWindow::aboutText() const {

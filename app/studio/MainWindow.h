@@ -23,6 +23,7 @@ class QDoubleSpinBox;
 class QUndoStack;
 class QLabel;
 class QProgressBar;
+class QToolBar;
 
 namespace plumb {
 class SitePreparer;
@@ -113,7 +114,16 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void createActions();
+  /// What the panels ask for, connected to the work that does it.
+  void connectPackPanel();
+  void connectReviewPanel();
+  void connectDevicesPanel();
+  void createActions();  ///< The menus and the toolbar, each made by one of these:
+  void createFileMenu();
+  void createEditMenu();
+  QToolBar* createViewMenu();  ///< With the toolbar's view tools.
+  QMenu* createToolsMenu(QToolBar* toolbar);
+  void createLanguageMenu(QMenu* tools);
   void runTask(const QString& what, std::function<void(const Progress&)> work,
                std::function<void()> done);
   void updateActions();
