@@ -4,7 +4,6 @@
 // building a pack, reviewing a session, exporting) runs on a worker thread through the same
 // app/core and report functions as the command line, with progress and Cancel.
 
-#include <QHash>
 #include <QMainWindow>
 #include <memory>
 
@@ -146,7 +145,6 @@ class MainWindow : public QMainWindow {
   PackPanel* pack_;
   ReviewPanel* review_;
   DevicesPanel* devices_;
-  QHash<QString, QString> passwords_;  ///< By device name; memory only, never written.
   QLabel* status_;
   QProgressBar* progress_;
   BackgroundTask* task_ = nullptr;

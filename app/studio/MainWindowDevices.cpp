@@ -30,7 +30,7 @@ std::optional<std::pair<device::DeviceProfile, QString>> MainWindow::deviceAndPa
     return std::nullopt;
   }
   if (!profile) return std::nullopt;
-  QString password = passwords_.value(name);
+  QString password = document_->devicePassword(name);
   if (password.isEmpty()) password = dialogs_->password(this, name);
   if (password.isEmpty()) return std::nullopt;
   return std::make_pair(*profile, password);
@@ -63,7 +63,7 @@ void MainWindow::runOnDevice(const QString& what,
           device::saveProfile(client.profile());  // trusted just now: pinned from here on
       },
       [this, name = profile.name, password = password, done] {
-        passwords_.insert(name, password);
+        document_->setDevicePassword(name, password);
         done();
       });
 }
@@ -84,7 +84,7 @@ void MainWindow::addDevice() {
         device::saveProfile(client.profile());
       },
       [this, profile, password, package] {
-        passwords_.insert(profile.name, password);
+        document_->setDevicePassword(profile.name, password);
         devices_->setDevices(device::loadProfiles(), profile.name);
         devices_->setState(tr("%1 added: the Plumb app is %2.").arg(profile.name, *package));
         updateActions();

@@ -108,6 +108,10 @@ SiteDocument::ReviewFigures SiteDocument::reviewFigures() const {
           r.margin,        std::sqrt(std::max(0.0, translation.trace()))};
 }
 
+void SiteDocument::setDevicePassword(const QString& device, const QString& password) {
+  passwords_.insert(device, password);
+}
+
 SiteProject SiteDocument::project(const QString& modelSha256) const {
   SiteProject project;
   project.modelPath = modelPath_;

@@ -4,6 +4,7 @@
 // room aligned by hand in, and what a project or the demo opens next.
 // The main window shows it and runs the work; a unit test drives it without a display.
 
+#include <QHash>
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -96,6 +97,11 @@ class SiteDocument : public QObject {
                              double rollDeg) const;
   ReviewFigures reviewFigures() const;
 
+  /// A headset's Device Portal password, by device name; empty until given. Memory only: never
+  /// written, not even to the project.
+  QString devicePassword(const QString& device) const { return passwords_.value(device); }
+  void setDevicePassword(const QString& device, const QString& password);
+
   /// The project as saved: these files and sessions (the window adds parameters, edits and
   /// devices).
   SiteProject project(const QString& modelSha256) const;
@@ -134,6 +140,7 @@ class SiteDocument : public QObject {
   std::optional<WorkspaceEdits> pendingEdits_;
   bool demoPackPending_ = false;
   QString pendingSession_;
+  QHash<QString, QString> passwords_;
 };
 
 }  // namespace plumb::studio

@@ -129,6 +129,16 @@ TEST(SiteDocument, APackOpenedDropsTheEditsOfThePackBefore) {
   EXPECT_EQ(document.regrouped(), pack);
 }
 
+TEST(SiteDocument, KeepsDevicePasswordsInMemoryAndOutOfTheProject) {
+  SiteDocument document;
+  EXPECT_TRUE(document.devicePassword("hl2").isEmpty());
+  document.setDevicePassword("hl2", "s3cret");
+  EXPECT_EQ(document.devicePassword("hl2"), "s3cret");
+  EXPECT_TRUE(document.devicePassword("spare").isEmpty());
+  const plumb::SiteProject project = document.project("abc");
+  EXPECT_TRUE(project.devices.isEmpty());  // the window adds the profiles' names, never these
+}
+
 TEST(SiteDocument, ListsEachSessionReviewedOnceTheLatestLast) {
   SiteDocument document;
   document.setReview("/a", reviewIn("Hall"), nullptr);
