@@ -8,7 +8,6 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
-#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -37,8 +36,11 @@
 #include "studio/BackgroundTask.h"
 #include "studio/DevicesPanel.h"
 #include "studio/Language.h"
-#include "studio/Panels.h"
+#include "studio/ModelTreePanel.h"
+#include "studio/PackPanel.h"
+#include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
+#include "studio/document/SiteDocument.h"
 
 // Resources compiled into the static studio library are registered by hand.
 static void initStudioResources() {
@@ -47,10 +49,33 @@ static void initStudioResources() {
 }
 
 namespace plumb::studio {
+namespace {
+
+// The box (xmin, xmax, ymin, ymax, zmin, zmax) holding 96% of the points along each axis: the
+// room captured, without the few points seen through a door or a window.
+std::optional<std::array<double, 6>> bulkBounds(const std::vector<Vec3f>& points) {
+  if (points.empty()) return std::nullopt;
+  std::array<double, 6> box{};
+  std::vector<float> along(points.size());
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < points.size(); ++i) along[i] = points[i][k];
+    const auto at = [&](double share) {
+      const auto nth = along.begin() + std::ptrdiff_t(share * double(along.size() - 1));
+      std::nth_element(along.begin(), nth, along.end());
+      return double(*nth);
+    };
+    box[std::size_t(2 * k)] = at(0.02);
+    box[std::size_t(2 * k + 1)] = at(0.98);
+  }
+  return box;
+}
+
+}  // namespace
 
 MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     : QMainWindow(parent),
       dialogs_(std::move(dialogs)),
+      document_(new SiteDocument(this)),
       scene_(new SceneView(this)),
       tree_(new ModelTreePanel(this)),
       pack_(new PackPanel(this)),
@@ -75,6 +100,8 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   QDockWidget* packDock = dock(pack_, tr("Pack"), "packDock", Qt::RightDockWidgetArea);
   QDockWidget* reviewDock = dock(review_, tr("Review"), "reviewDock", Qt::BottomDockWidgetArea);
   QDockWidget* devicesDock = dock(devices_, tr("Devices"), "devicesDock", Qt::RightDockWidgetArea);
+  // The right docks run the window's full height: the Pack dock's parameters need it.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   tabifyDockWidget(packDock, devicesDock);
   packDock->raise();
   // Long texts must not resize anything (which would render the 3D view again).
@@ -102,6 +129,27 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     tree_->selectElement(e);
     scene_->flyToElement(e);
   });
+  connectPackPanel();
+  connectReviewPanel();
+  connectDevicesPanel();
+  showDevices();
+  connect(document_, &SiteDocument::filesChanged, this, &MainWindow::updateActions);
+  connect(document_, &SiteDocument::projectPathChanged, this, [this](const QString& path) {
+    rememberRecent(path);
+    setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  });
+
+  QSettings settings;
+  resize(1400, 900);
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
+    resizeDocks({reviewDock}, {320}, Qt::Vertical);
+    resizeDocks({treeDock, packDock}, {280, 340}, Qt::Horizontal);
+  }
+  updateActions();
+}
+
+void MainWindow::connectPackPanel() {
   connect(pack_, &PackPanel::buildRequested, this, [this] {
     const QString path =
         dialogs_->saveFileName(this, tr("Save pack as"), tr("Plumb packs (*.plumbpack)"));
@@ -110,12 +158,12 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   connect(pack_, &PackPanel::cancelRequested, cancel_, &QAction::trigger);
   connect(pack_, &PackPanel::shellRequested, this, &MainWindow::showShell);
   connect(pack_, &PackPanel::renameRequested, this, [this](int index, const QString& name) {
-    WorkspaceEdits next = edits_;
+    WorkspaceEdits next = document_->edits();
     next.names[index] = name.toStdString();
     editWorkspaces(tr("Rename workspace to %1").arg(name), next);
   });
   connect(pack_, &PackPanel::includeRequested, this, [this](int index, bool included) {
-    WorkspaceEdits next = edits_;
+    WorkspaceEdits next = document_->edits();
     if (included)
       next.excluded.erase(index);
     else
@@ -130,12 +178,15 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   connect(pack_, &PackPanel::splitRequested, this, [this](int index) {
     regroupWorkspaces({WorkspaceRegrouping::Kind::Split, index, 0});
   });
+}
+
+void MainWindow::connectReviewPanel() {
   connect(review_, &ReviewPanel::frameChosen, this, &MainWindow::showFrame);
   connect(review_, &ReviewPanel::reregisterRequested, this, [this] {
-    if (!sessionFolder_.isEmpty()) openSession(sessionFolder_);
+    if (!document_->sessionFolder().isEmpty()) openSession(document_->sessionFolder());
   });
   connect(review_, &ReviewPanel::applyNudgeRequested, this, [this] {
-    if (reviewed_) openSession(sessionFolder_, nudgedReviewPose());
+    if (document_->review()) openSession(document_->sessionFolder(), nudgedReviewPose());
   });
   connect(review_, &ReviewPanel::nudged, this, &MainWindow::showAlignmentFeedback);
   connect(review_, &ReviewPanel::alignInRoomRequested, this, [this] {
@@ -148,6 +199,9 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     }
     alignInRoom(room);
   });
+}
+
+void MainWindow::connectDevicesPanel() {
   connect(devices_, &DevicesPanel::addRequested, this, &MainWindow::addDevice);
   connect(devices_, &DevicesPanel::refreshRequested, this, &MainWindow::refreshSessions);
   connect(devices_, &DevicesPanel::pushRequested, this, &MainWindow::pushToDevice);
@@ -156,21 +210,21 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
     const QString folder = dialogs_->existingFolder(this, tr("Pull the session into"));
     if (!folder.isEmpty()) pullFromDevice(session, folder);
   });
-  showDevices();
-
-  QSettings settings;
-  resize(1400, 900);
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  if (!restoreState(settings.value(QStringLiteral("window/state")).toByteArray())) {
-    resizeDocks({reviewDock}, {320}, Qt::Vertical);
-    resizeDocks({treeDock, packDock}, {280, 340}, Qt::Horizontal);
-  }
-  updateActions();
 }
 
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createActions() {
+  createFileMenu();
+  createEditMenu();
+  QToolBar* toolbar = createViewMenu();
+  createLanguageMenu(createToolsMenu(toolbar));
+  updateRecentMenu();
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
+}
+
+void MainWindow::createFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("Open P&roject..."), this, [this] {
     const QString path =
@@ -179,7 +233,7 @@ void MainWindow::createActions() {
   });
   recent_ = file->addMenu(tr("Recent Projects"));
   QAction* save = file->addAction(tr("&Save Project"), this, [this] {
-    QString path = projectPath_;
+    QString path = document_->projectPath();
     if (path.isEmpty())
       path = dialogs_->saveFileName(this, tr("Save the project as"),
                                     tr("Plumb projects (*.plumbsite)"));
@@ -221,7 +275,9 @@ void MainWindow::createActions() {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+}
 
+void MainWindow::createEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -232,7 +288,9 @@ void MainWindow::createActions() {
   edit->addSeparator();
   edit->addAction(tr("&Find Element"), this, [this] { tree_->searchField()->setFocus(); })
       ->setShortcut(QKeySequence::Find);
+}
 
+QToolBar* MainWindow::createViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName(QStringLiteral("viewMenu"));
   view->addAction(tr("&Reset Camera"), this, [this] { scene_->resetCamera(); })
@@ -256,15 +314,6 @@ void MainWindow::createActions() {
   sectionHeight_->setValue(1.2);
   sectionHeight_->setToolTip(tr("Section height (model frame)"));
   toolbar->addWidget(sectionHeight_);
-  markerSize_ = new QDoubleSpinBox(toolbar);
-  markerSize_->setRange(kMinMarkerSizeM, 1.0);
-  markerSize_->setDecimals(3);
-  markerSize_->setSingleStep(0.01);
-  markerSize_->setSuffix(QStringLiteral(" m"));
-  markerSize_->setValue(0.15);
-  markerSize_->setToolTip(
-      tr("Printed side of the next marker placed (0.10 to 0.25 m "
-         "recommended; at least 0.05 m)"));
   connect(sectionHeight_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double h) {
     if (section_->isChecked()) scene_->setSection(h);
   });
@@ -293,7 +342,19 @@ void MainWindow::createActions() {
   measure->setToolTip(tr("Measure the distance between two points on the model (M)"));
   view->addAction(measure);
   view->addSeparator();
+  return toolbar;
+}
 
+QMenu* MainWindow::createToolsMenu(QToolBar* toolbar) {
+  markerSize_ = new QDoubleSpinBox(toolbar);
+  markerSize_->setRange(kMinMarkerSizeM, 1.0);
+  markerSize_->setDecimals(3);
+  markerSize_->setSingleStep(0.01);
+  markerSize_->setSuffix(QStringLiteral(" m"));
+  markerSize_->setValue(0.15);
+  markerSize_->setToolTip(
+      tr("Printed side of the next marker placed (0.10 to 0.25 m "
+         "recommended; at least 0.05 m)"));
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   buildPack_ = tools->addAction(tr("&Build Pack..."), pack_, &PackPanel::buildRequested);
   buildPack_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -303,7 +364,7 @@ void MainWindow::createActions() {
   cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
   tools->addSeparator();
   placeMarker_ = tools->addAction(tr("Place &Marker"), this, [this] {
-    if (!regrouped_ || !model_) return;
+    if (!document_->regrouped() || !document_->model()) return;
     scene_->startPlacingMarker();
     status_->setText(tr("Place a marker: click the wall (or floor) it goes on."));
   });
@@ -322,6 +383,10 @@ void MainWindow::createActions() {
   toolbar->addSeparator();
   toolbar->addAction(placeMarker_);
   toolbar->addWidget(markerSize_);
+  return tools;
+}
+
+void MainWindow::createLanguageMenu(QMenu* tools) {
   QMenu* language = tools->addMenu(tr("&Language"));
   auto* languages = new QActionGroup(this);
   const QString current = languageSetting();
@@ -339,10 +404,6 @@ void MainWindow::createActions() {
       status_->setText(tr("Plumb Studio speaks the new language from its next start."));
     });
   }
-
-  updateRecentMenu();
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Plumb Studio"), this, &MainWindow::about);
 }
 
 QString MainWindow::aboutText() const {
@@ -409,10 +470,10 @@ std::optional<std::array<double, 6>> MainWindow::selectionBox() const {
   constexpr double kMarginM = 0.5;
   std::optional<std::array<double, 6>> box = scene_->elementBounds(tree_->selectedElement());
   const int workspace = pack_->workspaces()->currentRow();
-  if (!box && regrouped_ && model_ && workspace >= 0 &&
-      std::size_t(workspace) < regrouped_->workspaces.size()) {
-    const PackWorkspace& w = regrouped_->workspaces[std::size_t(workspace)];
-    const Vec3d shift = regrouped_->origin - model_->origin;
+  if (!box && document_->regrouped() && document_->model() && workspace >= 0 &&
+      std::size_t(workspace) < document_->regrouped()->workspaces.size()) {
+    const PackWorkspace& w = document_->regrouped()->workspaces[std::size_t(workspace)];
+    const Vec3d shift = document_->regrouped()->origin - document_->model()->origin;
     box = std::array<double, 6>{};
     for (int k = 0; k < 3; ++k) {
       (*box)[std::size_t(2 * k)] = double(w.boundsMin[k]) + shift[k];
@@ -428,20 +489,23 @@ void MainWindow::updateActions() {
   const bool idle = task_ == nullptr;
   openModel_->setEnabled(idle);
   openPack_->setEnabled(idle);
-  buildPack_->setEnabled(idle && model_ != nullptr);
-  placeMarker_->setEnabled(idle && model_ && regrouped_);
-  markerSheet_->setEnabled(idle && regrouped_ && !regrouped_->markers.empty());
-  pack_->buildButton()->setEnabled(idle && model_ != nullptr);
-  openSession_->setEnabled(idle && model_ && !packPath_.isEmpty());
-  exportReport_->setEnabled(idle && reviewed_ != nullptr);
+  buildPack_->setEnabled(idle && document_->model() != nullptr);
+  placeMarker_->setEnabled(idle && document_->model() && document_->regrouped());
+  markerSheet_->setEnabled(idle && document_->regrouped() &&
+                           !document_->regrouped()->markers.empty());
+  pack_->buildButton()->setEnabled(idle && document_->model() != nullptr);
+  const bool packOpen = !document_->packPath().isEmpty();
+  openSession_->setEnabled(idle && document_->model() && packOpen);
+  exportReport_->setEnabled(idle && document_->review() != nullptr);
   cancel_->setEnabled(!idle);
-  devices_->setBusy(!idle, !packPath_.isEmpty());
+  devices_->setBusy(!idle, packOpen);
 }
 
 void MainWindow::selectElement(int element) {
   scene_->highlightElement(element);
-  if (model_ && element >= 0 && std::size_t(element) < model_->elements.size()) {
-    const ModelElement& e = model_->elements[std::size_t(element)];
+  if (document_->model() && element >= 0 &&
+      std::size_t(element) < document_->model()->elements.size()) {
+    const ModelElement& e = document_->model()->elements[std::size_t(element)];
     status_->setText(QStringLiteral("%1  %2  %3")
                          .arg(QString::fromStdString(e.type), QString::fromStdString(e.name),
                               QString::fromStdString(e.globalId)));
@@ -460,36 +524,31 @@ void MainWindow::openModel(const QString& path) {
         *preparer = makePreparer(result);
       },
       [this, result, preparer, path] {
-        model_ = result;
-        preparer_ = *preparer;
+        const bool expected = document_->setModel(path, result, *preparer);
         pack_->setModelOpen(true);
-        if (regrouped_) showWorkspaces();
-        modelPath_ = path;
-        reviewed_.reset();
-        scene_->showModel(model_);
-        tree_->showModel(*model_);
-        if (!expectedModelSha_.isEmpty() &&
-            expectedModelSha_ != QString::fromStdString(model_->sha256))
+        if (document_->regrouped()) showWorkspaces();
+        document_->clearReview();
+        scene_->showModel(document_->model());
+        tree_->showModel(*document_->model());
+        if (!expected)
           dialogs_->error(this, tr("The model has changed"),
                           tr("%1 is not the file the project was saved with (its SHA-256 "
                              "differs). Build the pack again before pushing it.")
                               .arg(path));
-        expectedModelSha_.clear();
         status_->setText(tr("%1: %2 elements, %3 triangles.")
                              .arg(QFileInfo(path).fileName())
-                             .arg(model_->elements.size())
-                             .arg(model_->mesh.triangles.size()));
-        if (pendingEdits_ && !packPath_.isEmpty()) {
-          const QString pack = packPath_;
-          QMetaObject::invokeMethod(
-              this, [this, pack] { openPack(pack); }, Qt::QueuedConnection);
-        } else if (!pendingSession_.isEmpty()) {
-          const QString session = pendingSession_;
-          pendingSession_.clear();
-          QMetaObject::invokeMethod(
-              this, [this, session] { openSession(session); }, Qt::QueuedConnection);
-        }
+                             .arg(document_->model()->elements.size())
+                             .arg(document_->model()->mesh.triangles.size()));
+        openNext(document_->takeStepAfterModel());
       });
+}
+
+void MainWindow::openNext(const SiteDocument::NextStep& next) {
+  if (next.kind == SiteDocument::NextStep::Kind::None) return;
+  const bool pack = next.kind == SiteDocument::NextStep::Kind::OpenPack;
+  QMetaObject::invokeMethod(
+      this, [this, pack, path = next.path] { pack ? openPack(path) : openSession(path); },
+      Qt::QueuedConnection);
 }
 
 void MainWindow::openPack(const QString& path) {
@@ -499,27 +558,25 @@ void MainWindow::openPack(const QString& path) {
       tr("Reading the pack %1").arg(QFileInfo(path).fileName()),
       [pack, file](const Progress&) { *pack = readPackFile(file); },
       [this, pack, path] {
-        packPath_ = path;
+        document_->setPackPath(path);
         setPack(pack);
         pack_->setSummary(tr("%1: %2 workspaces, verified (SHA-256 %3).")
                               .arg(QFileInfo(path).fileName())
                               .arg(pack->workspaces.size())
                               .arg(QString::fromStdString(pack->contentSha256).left(16)));
-        if (pendingEdits_) {
-          const WorkspaceEdits edits = *pendingEdits_;
-          pendingEdits_.reset();
+        if (const std::optional<WorkspaceEdits> edits = document_->takePendingEdits())
           QMetaObject::invokeMethod(
-              this, [this, edits] { applyProjectEdits(edits); }, Qt::QueuedConnection);
-        }
+              this, [this, edits = *edits] { applyProjectEdits(edits); }, Qt::QueuedConnection);
+        openNext(document_->takeStepAfterPack());
       });
 }
 
 void MainWindow::buildPack(const QString& packPath) {
-  if (!model_ || !preparer_) return;
-  const auto preparer = preparer_;
+  if (!document_->model() || !document_->preparer()) return;
+  const auto preparer = document_->preparer();
   auto outcome = std::make_shared<PrepareOutcome>();
   PrepareRequest request;
-  request.modelPath = modelPath_;
+  request.modelPath = document_->modelPath();
   request.packPath = packPath;
   try {
     request.parameters = pack_->parameters();
@@ -533,7 +590,7 @@ void MainWindow::buildPack(const QString& packPath) {
         *outcome = runPrepare(request, *preparer, progress);
       },
       [this, outcome, packPath] {
-        packPath_ = packPath;
+        document_->setPackPath(packPath);
         SitePreparation& prep = outcome->preparation;
         setPack(std::make_shared<Pack>(std::move(prep.pack)));
         std::vector<Vec3f> probes;
@@ -545,14 +602,14 @@ void MainWindow::buildPack(const QString& packPath) {
         }
         scene_->showProbes(probes, workspace);
         std::size_t base = 0, fine = 0, coarse = 0;
-        for (const PackWorkspace& w : pack_data_->workspaces) {
+        for (const PackWorkspace& w : document_->pack()->workspaces) {
           base += w.levels[0].points.size();
           fine += w.levels[1].points.size();
           coarse += w.levels[2].points.size();
         }
         pack_->setSummary(tr("%1 workspaces; points base %2, fine %3, coarse %4; %5 MB, "
                              "built in %6 s.")
-                              .arg(pack_data_->workspaces.size())
+                              .arg(document_->pack()->workspaces.size())
                               .arg(base)
                               .arg(fine)
                               .arg(coarse)
@@ -563,24 +620,23 @@ void MainWindow::buildPack(const QString& packPath) {
 }
 
 Eigen::Matrix4d MainWindow::nudgedReviewPose() const {
-  if (!reviewed_) return reviewPose();
-  const Vec3d pivot = reviewed_->sensorCentre.cast<double>() + reviewed_->model.origin;
-  return nudgedPose(reviewPose(), review_->nudgeTranslation(), review_->nudgeYawDeg(), pivot,
-                    review_->nudgePitchDeg(), review_->nudgeRollDeg());
+  return document_->nudgedPose(review_->nudgeTranslation(), review_->nudgeYawDeg(),
+                               review_->nudgePitchDeg(), review_->nudgeRollDeg());
 }
 
 std::optional<Fitness> MainWindow::liveAlignment() const {
-  if (!alignment_) return std::nullopt;
-  return alignment_->at(nudgedReviewPose());
+  if (!document_->alignment()) return std::nullopt;
+  return document_->alignment()->at(nudgedReviewPose());
 }
 
 void MainWindow::showAlignmentFeedback() {
-  if (!alignment_) {
+  const std::shared_ptr<const AlignmentFeedback> alignment = document_->alignment();
+  if (!alignment) {
     review_->setAlignmentFeedback(QString());
     return;
   }
-  const Fitness now = alignment_->at(nudgedReviewPose());
-  const Fitness reviewed = alignment_->at(reviewPose());
+  const Fitness now = alignment->at(nudgedReviewPose());
+  const Fitness reviewed = alignment->at(document_->reviewPose());
   review_->setAlignmentFeedback(tr("fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)")
                                     .arg(now.share, 0, 'f', 3)
                                     .arg(now.rmse * 1000, 0, 'f', 1)
@@ -588,14 +644,9 @@ void MainWindow::showAlignmentFeedback() {
                                     .arg(reviewed.rmse * 1000, 0, 'f', 1));
 }
 
-Eigen::Matrix4d MainWindow::reviewPose() const {
-  return reviewed_ ? reviewed_->registration.registration.result.T_bim_from_world
-                   : Eigen::Matrix4d::Identity();
-}
-
 void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose,
                              std::optional<int> room) {
-  if (!model_ || packPath_.isEmpty()) {
+  if (!document_->model() || document_->packPath().isEmpty()) {
     dialogs_->error(this, tr("Open a session"),
                     tr("A review needs the model and its pack: open or build the pack first."));
     return;
@@ -603,17 +654,12 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
   auto outcome = std::make_shared<ReviewOutcome>();
   auto feedback = std::make_shared<std::shared_ptr<const AlignmentFeedback>>();
   ReviewRequest request;
-  request.modelPath = modelPath_;
-  request.registration.packPath = packPath_;
+  request.modelPath = document_->modelPath();
+  request.registration.packPath = document_->packPath();
   request.registration.sessionFolder = folder;
   request.manualPose = manualPose;
   request.recordManualPose = manualPose.has_value();
-  if (room)
-    manualRoom_ = room;  // aligning by hand from scratch in this room
-  else if (!manualPose)
-    manualRoom_.reset();  // the engine's registration again
-  request.manualRoom = manualRoom_;
-  attemptedSession_ = folder;
+  request.manualRoom = document_->startReview(folder, room, manualPose.has_value());
   try {
     request.review.tolerances = tolerancePreset(review_->tolerancePreset().toStdString());
   } catch (const Error& e) {
@@ -629,60 +675,57 @@ void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4
         *feedback = std::make_shared<const AlignmentFeedback>(outcome->registration);
       },
       [this, outcome, feedback, folder] {
-        reviewed_ = outcome;
-        alignment_ = *feedback;
-        sessionFolder_ = folder;
-        sessionsReviewed_.removeAll(folder);  // the project lists each session once, last last
-        sessionsReviewed_.append(folder);
-        review_->resetNudge();
-        // As the reports show them: points with no element are grey and not counted.
-        const std::vector<float> shown = shownDeviations(outcome->deviations);
-        scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
-        review_->setDeviations(binDeviations(shown));
-        timeline_ = std::make_shared<SessionTimeline>(
-            outcome->registration.recording,
-            outcome->registration.registration.result.T_bim_from_world, outcome->model.origin);
-        scene_->showPath(timeline_->path());
-        review_->setFrameCount(int(timeline_->frames()));
-        showFrame(0);
-        const QJsonObject r = outcome->summary.value(QStringLiteral("registration")).toObject();
-        review_->showReview(
-            outcome->model, outcome->elements,
-            (r.value(QStringLiteral("method")).toString() == QLatin1String("manual")
-                 ? tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
-                      "uncertainty %5 mm.")
-                 : tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
-                      "uncertainty %5 mm."))
-                .arg(r.value(QStringLiteral("workspaceName")).toString())
-                .arg(r.value(QStringLiteral("fitness")).toDouble(), 0, 'f', 3)
-                .arg(r.value(QStringLiteral("inlierRmse")).toDouble() * 1000, 0, 'f', 1)
-                .arg(r.value(QStringLiteral("margin")).toDouble(), 0, 'f', 3)
-                .arg(outcome->summary.value(QStringLiteral("registrationUncertainty"))
-                             .toObject()
-                             .value(QStringLiteral("translationSigmaM"))
-                             .toDouble() *
-                         1000,
-                     0, 'f', 1));
-        status_->setText(tr("Session %1 reviewed: %2 elements in view.")
-                             .arg(QFileInfo(folder).fileName())
-                             .arg(review_->rows()->rowCount()));
+        document_->setReview(folder, outcome, *feedback);
+        showReview();
       });
 }
 
+void MainWindow::showReview() {
+  const std::shared_ptr<const ReviewOutcome> outcome = document_->review();
+  review_->resetNudge();
+  // As the reports show them: points with no element are grey and not counted.
+  const std::vector<float> shown = shownDeviations(outcome->deviations);
+  scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
+  if (const std::optional<std::array<double, 6>> room = bulkBounds(outcome->points))
+    scene_->frameBox(*room);  // the reviewed room, not the whole site
+  review_->setDeviations(binDeviations(shown));
+  scene_->showPath(document_->timeline()->path());
+  review_->setFrameCount(int(document_->timeline()->frames()));
+  showFrame(0);
+  review_->showReview(outcome->model, outcome->elements, reviewSummary());
+  status_->setText(tr("Session %1 reviewed: %2 elements in view.")
+                       .arg(QFileInfo(document_->sessionFolder()).fileName())
+                       .arg(review_->rows()->rowCount()));
+}
+
+QString MainWindow::reviewSummary() const {
+  const SiteDocument::ReviewFigures f = document_->reviewFigures();
+  return (f.byHand ? tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
+                        "uncertainty %5 mm.")
+                   : tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
+                        "uncertainty %5 mm."))
+      .arg(f.room)
+      .arg(f.fitness, 0, 'f', 3)
+      .arg(f.inlierRmseM * 1000, 0, 'f', 1)
+      .arg(f.margin, 0, 'f', 3)
+      .arg(f.translationSigmaM * 1000, 0, 'f', 1);
+}
+
 void MainWindow::alignInRoom(int room) {
-  if (attemptedSession_.isEmpty()) {
+  const QString session = document_->attemptedSession();
+  if (session.isEmpty()) {
     dialogs_->error(this, tr("Align by hand"), tr("Open the session first (File > Open Session)."));
     return;
   }
-  openSession(attemptedSession_, std::nullopt, room);
+  openSession(session, std::nullopt, room);
 }
 
 void MainWindow::exportReport(const QString& path) {
-  if (!reviewed_) return;
-  const auto review = reviewed_;
+  const std::shared_ptr<const ReviewOutcome> review = document_->review();
+  if (!review) return;
   ReviewReportOptions options;
-  options.modelPath = modelPath_.toStdString();
-  options.sessionFolder = sessionFolder_.toStdString();
+  options.modelPath = document_->modelPath().toStdString();
+  options.sessionFolder = document_->sessionFolder().toStdString();
   // The file's ending chooses the format; any other ending gets the PDF.
   const ReviewExport out{reviewFormatOf(path).value_or(ReviewFormat::Pdf), path.toStdString()};
   runTask(
@@ -705,27 +748,24 @@ void MainWindow::openDemo(const QString& folder) {
                         .arg(folder));
     return;
   }
-  packPath_ = pack;
-  pendingSession_ = session;
+  document_->demoOpened(pack, session);
   openModel(model);
 }
 
 void MainWindow::showFrame(int frame) {
-  if (!timeline_ || frame < 0 || std::size_t(frame) >= timeline_->frames()) return;
-  const TimelineFrame f = timeline_->frame(std::size_t(frame));
+  const std::shared_ptr<const SessionTimeline> timeline = document_->timeline();
+  if (!timeline || frame < 0 || std::size_t(frame) >= timeline->frames()) return;
+  const TimelineFrame f = timeline->frame(std::size_t(frame));
   scene_->showFrame(f.eye, f.farCorners, f.points);
 }
 
 void MainWindow::saveProject(const QString& path) {
-  SiteProject project;
-  project.modelPath = modelPath_;
-  project.modelSha256 = model_ ? QString::fromStdString(model_->sha256) : QString();
-  project.packPath = packPath_;
+  SiteProject project = document_->project(
+      document_->model() ? QString::fromStdString(document_->model()->sha256) : QString());
   try {
     project.parameters = pack_->parameters();
     for (const device::DeviceProfile& d : device::loadProfiles()) project.devices << d.name;
-    project.sessions = sessionsReviewed_;
-    project.edits = edits_;
+    project.edits = document_->edits();
     saveSiteProject(project, path);
   } catch (const Error& e) {
     dialogs_->error(this, tr("Save the project"), userMessage(e));
@@ -734,9 +774,7 @@ void MainWindow::saveProject(const QString& path) {
     dialogs_->error(this, tr("Save the project"), e.message());
     return;
   }
-  projectPath_ = path;
-  rememberRecent(path);
-  setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  document_->setProjectPath(path);
   status_->setText(tr("Project saved to %1.").arg(path));
 }
 
@@ -748,15 +786,8 @@ void MainWindow::openProject(const QString& path) {
     dialogs_->error(this, tr("Open a project"), userMessage(e));
     return;
   }
-  projectPath_ = path;
-  rememberRecent(path);
-  setWindowTitle(tr("Plumb Studio") + QStringLiteral(" - ") + QFileInfo(path).fileName());
+  document_->projectOpened(project, path);
   pack_->setParameters(project.parameters);
-  packPath_ = QFileInfo::exists(project.packPath) ? project.packPath : QString();
-  sessionsReviewed_ = project.sessions;
-  expectedModelSha_ = project.modelSha256;
-  pendingEdits_.reset();
-  if (!project.edits.empty()) pendingEdits_ = project.edits;
   if (!project.modelPath.isEmpty()) openModel(project.modelPath);
 }
 

@@ -4,7 +4,6 @@
 // building a pack, reviewing a session, exporting) runs on a worker thread through the same
 // app/core and report functions as the command line, with progress and Cancel.
 
-#include <QHash>
 #include <QMainWindow>
 #include <memory>
 
@@ -16,12 +15,14 @@
 #include "core/SessionTimeline.h"
 #include "core/WorkspaceEdits.h"
 #include "studio/Dialogs.h"
+#include "studio/document/SiteDocument.h"
 
 class QAction;
 class QDoubleSpinBox;
 class QUndoStack;
 class QLabel;
 class QProgressBar;
+class QToolBar;
 
 namespace plumb {
 class SitePreparer;
@@ -54,10 +55,7 @@ class MainWindow : public QMainWindow {
   /// Manual alignment from scratch: the last session opened (even one that did not register),
   /// set level in room `room` of the pack, ready to nudge with live feedback.
   void alignInRoom(int room);
-  /// The pose of the current review (T_bim_from_world); identity when none.
-  Eigen::Matrix4d reviewPose() const;
-  std::shared_ptr<const ReviewOutcome> reviewed() const { return reviewed_; }
-  /// reviewPose() moved by the review panel's nudge.
+  /// The review's pose (SiteDocument::reviewPose) moved by the review panel's nudge.
   Eigen::Matrix4d nudgedReviewPose() const;
   /// Fitness and RMSE of the reviewed scan at nudgedReviewPose(); nothing without a review.
   std::optional<Fitness> liveAlignment() const;
@@ -65,7 +63,6 @@ class MainWindow : public QMainWindow {
   /// The project file (.plumbsite): model, parameters, pack, devices, sessions reviewed.
   void saveProject(const QString& path);
   void openProject(const QString& path);
-  QString projectPath() const { return projectPath_; }
   /// Opens `folder` as written by `plumb demo` (site/model.glb, site.plumbpack, session/).
   void openDemo(const QString& folder);
   bool busy() const;
@@ -81,11 +78,12 @@ class MainWindow : public QMainWindow {
   void deleteFromDevice(const QString& session);
   DevicesPanel* devicesPanel() const { return devices_; }
 
+  /// What is open: files, sessions, what a project opens next.
+  SiteDocument* document() const { return document_; }
   SceneView* sceneView() const { return scene_; }
   ModelTreePanel* modelTree() const { return tree_; }
   PackPanel* packPanel() const { return pack_; }
   ReviewPanel* reviewPanel() const { return review_; }
-  QString packPath() const { return packPath_; }
   QAction* sectionAction() const { return section_; }
   QAction* sectionBoxAction() const { return sectionBox_; }
   /// The box (mesh frame) around the selected element, or else the selected workspace, with
@@ -100,15 +98,12 @@ class MainWindow : public QMainWindow {
   /// Merges or splits workspaces of the current pack (a background task rebuilding only the
   /// workspaces it changes), through the undo stack.
   void regroupWorkspaces(const WorkspaceRegrouping& step);
-  /// The current pack with its merges and splits (names and exclusions are in the edits).
-  std::shared_ptr<const Pack> regroupedPack() const { return regrouped_; }
   /// A QR marker on `element` near `pointMesh` (mesh frame), of the toolbar's size, added to
   /// the pack's markers through the undo stack; a place where it cannot go gets a dialog.
   void placeMarkerAt(int element, const Vec3d& pointMesh);
   /// The marker sheet (PDF) of the pack as edited (a background task).
   void exportMarkerSheet(const QString& path);
   QAction* placeMarkerAction() const { return placeMarker_; }
-  const WorkspaceEdits& workspaceEdits() const { return edits_; }
 
  signals:
   /// `error` is empty on success.
@@ -118,7 +113,16 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void createActions();
+  /// What the panels ask for, connected to the work that does it.
+  void connectPackPanel();
+  void connectReviewPanel();
+  void connectDevicesPanel();
+  void createActions();  ///< The menus and the toolbar, each made by one of these:
+  void createFileMenu();
+  void createEditMenu();
+  QToolBar* createViewMenu();  ///< With the toolbar's view tools.
+  QMenu* createToolsMenu(QToolBar* toolbar);
+  void createLanguageMenu(QMenu* tools);
   void runTask(const QString& what, std::function<void(const Progress&)> work,
                std::function<void()> done);
   void updateActions();
@@ -135,12 +139,12 @@ class MainWindow : public QMainWindow {
   device::TrustPrompt trustPrompt();
 
   std::unique_ptr<Dialogs> dialogs_;
+  SiteDocument* document_;
   SceneView* scene_;
   ModelTreePanel* tree_;
   PackPanel* pack_;
   ReviewPanel* review_;
   DevicesPanel* devices_;
-  QHash<QString, QString> passwords_;  ///< By device name; memory only, never written.
   QLabel* status_;
   QProgressBar* progress_;
   BackgroundTask* task_ = nullptr;
@@ -155,14 +159,12 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* sectionHeight_ = nullptr;
   QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
 
-  QString modelPath_, packPath_, sessionFolder_;
-  std::shared_ptr<const Model> model_;
-  std::shared_ptr<const ReviewOutcome> reviewed_;
-  std::shared_ptr<const AlignmentFeedback> alignment_;  ///< Of reviewed_.
   void showAlignmentFeedback();
-  std::shared_ptr<const Pack> pack_data_;
-  std::shared_ptr<const SessionTimeline> timeline_;  ///< The reviewed session's frames.
-  void showFrame(int frame);                         ///< The pack built or opened, for the preview.
+  void showFrame(int frame);
+  /// Shows the document's review: heatmap, histogram, timeline, table, summary line.
+  void showReview();
+  QString reviewSummary() const;
+  /// The pack built or opened, for the preview.
   void setPack(std::shared_ptr<const Pack> pack);
   void showWorkspaces();
   /// Changes the names and exclusions through the undo stack.
@@ -171,22 +173,14 @@ class MainWindow : public QMainWindow {
                          std::shared_ptr<const Pack> regrouped);
   /// Replays a project's edits on the pack just opened.
   void applyProjectEdits(const WorkspaceEdits& edits);
-  bool canRegroup() const;
   static std::shared_ptr<SitePreparer> makePreparer(std::shared_ptr<const Model> model);
-  WorkspaceEdits edits_;
-  std::shared_ptr<const Pack> regrouped_;       ///< pack_data_ with the edits' regroupings.
-  std::shared_ptr<SitePreparer> preparer_;      ///< The open model's, for every preparation.
-  std::optional<WorkspaceEdits> pendingEdits_;  ///< From a project, once its pack is open.
   QUndoStack* undo_ = nullptr;
   void showShell(int workspace);
-  QString pendingSession_;  ///< Opened once the demo's model is in.
-  QString projectPath_;
-  QString expectedModelSha_;  ///< From the project: the model it was saved with.
-  QStringList sessionsReviewed_;
-  QString attemptedSession_;       ///< The last session a review was started for.
-  std::optional<int> manualRoom_;  ///< Aligning by hand in this room.
   QMenu* recent_ = nullptr;
   void rememberRecent(const QString& path);
+  /// Opens what the document says comes next (a project's or the demo's pack, the demo's
+  /// session), once the events of the task just done are handled.
+  void openNext(const SiteDocument::NextStep& next);
   void updateRecentMenu();
 };
 

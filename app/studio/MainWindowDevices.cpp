@@ -8,6 +8,7 @@
 #include "studio/DevicesPanel.h"
 #include "studio/Dialogs.h"
 #include "studio/MainWindow.h"
+#include "studio/document/SiteDocument.h"
 
 namespace plumb::studio {
 
@@ -29,7 +30,7 @@ std::optional<std::pair<device::DeviceProfile, QString>> MainWindow::deviceAndPa
     return std::nullopt;
   }
   if (!profile) return std::nullopt;
-  QString password = passwords_.value(name);
+  QString password = document_->devicePassword(name);
   if (password.isEmpty()) password = dialogs_->password(this, name);
   if (password.isEmpty()) return std::nullopt;
   return std::make_pair(*profile, password);
@@ -62,7 +63,7 @@ void MainWindow::runOnDevice(const QString& what,
           device::saveProfile(client.profile());  // trusted just now: pinned from here on
       },
       [this, name = profile.name, password = password, done] {
-        passwords_.insert(name, password);
+        document_->setDevicePassword(name, password);
         done();
       });
 }
@@ -83,7 +84,7 @@ void MainWindow::addDevice() {
         device::saveProfile(client.profile());
       },
       [this, profile, password, package] {
-        passwords_.insert(profile.name, password);
+        document_->setDevicePassword(profile.name, password);
         devices_->setDevices(device::loadProfiles(), profile.name);
         devices_->setState(tr("%1 added: the Plumb app is %2.").arg(profile.name, *package));
         updateActions();
@@ -105,9 +106,9 @@ void MainWindow::refreshSessions() {
 }
 
 void MainWindow::pushToDevice() {
-  if (packPath_.isEmpty()) return;
+  if (document_->packPath().isEmpty()) return;
   auto outcome = std::make_shared<device::PushOutcome>();
-  const QString pack = packPath_, name = devices_->currentDevice();
+  const QString pack = document_->packPath(), name = devices_->currentDevice();
   runOnDevice(
       tr("Pushing %1 to %2").arg(QFileInfo(pack).fileName(), name),
       [outcome, pack](device::PortalClient& client, const Progress& progress) {

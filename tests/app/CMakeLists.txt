@@ -29,6 +29,7 @@ add_test(NAME app_translations_test COMMAND bash ${PROJECT_SOURCE_DIR}/tools/che
 set_tests_properties(app_translations_test PROPERTIES LABELS unit)
 plumb_test(app_site_project_test unit SOURCES SiteProjectTest.cpp LIBS plumb_app_core)
 plumb_test(app_core_test unit SOURCES core/ParameterCatalogTest.cpp LIBS plumb_app_core)
+plumb_test(app_site_document_test unit SOURCES studio/SiteDocumentTest.cpp LIBS plumb_studio_document)
 plumb_test(app_nudged_pose_test unit SOURCES NudgedPoseTest.cpp LIBS plumb_app_core)
 plumb_test(app_workspace_edits_test unit SOURCES WorkspaceEditsTest.cpp LIBS plumb_app_core)
 plumb_test(app_session_timeline_test unit SOURCES SessionTimelineTest.cpp LIBS plumb_app_core)

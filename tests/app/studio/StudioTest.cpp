@@ -18,6 +18,7 @@
 #include <QMenuBar>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -34,6 +35,7 @@
 #include <deque>
 
 #include "core/ErrorText.h"
+#include "desktop/deviation/Tolerances.h"
 #include "desktop/import/ModelImporter.h"
 #include "device/DeviceLink.h"
 #include "headset/pack/PackReader.h"
@@ -44,43 +46,73 @@
 
 #include "report/Snapshot.h"
 #include "studio/MainWindow.h"
-#include "studio/Panels.h"
+#include "studio/ModelTreePanel.h"
+#include "studio/PackPanel.h"
+#include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
+#include "studio/document/SiteDocument.h"
 
 namespace {
 
 using plumb::studio::MainWindow;
 
-// Answers the file dialogs in advance and collects error dialogs instead of showing them.
+// What the test answers Studio's dialogs with, set before the action that asks: one queue per
+// kind of dialog, so that a dialog added elsewhere shifts no other answer.
+class DialogAnswers {
+ public:
+  using NewDevice = plumb::studio::Dialogs::NewDevice;
+  void setNextFileName(const QString& path) { fileNames_.push_back(path); }
+  /// Yes or no, to a confirmation or to the certificate a headset shows.
+  void setNextAnswer(bool yes) { answers_.push_back(yes); }
+  void setNextDevice(const NewDevice& device) { devices_.push_back(device); }
+  void setNextPassword(const QString& password) { passwords_.push_back(password); }
+  QString takeFileName() { return take(fileNames_).value_or(QString()); }
+  bool takeAnswer() { return take(answers_).value_or(false); }
+  std::optional<NewDevice> takeDevice() { return take(devices_); }
+  QString takePassword() { return take(passwords_).value_or(QString()); }
+  /// How many answers no dialog asked for.
+  std::size_t unused() const {
+    return fileNames_.size() + answers_.size() + devices_.size() + passwords_.size();
+  }
+  void clear() { *this = DialogAnswers(); }
+
+ private:
+  template <typename T>
+  static std::optional<T> take(std::deque<T>& queue) {
+    if (queue.empty()) return std::nullopt;
+    T next = queue.front();
+    queue.pop_front();
+    return next;
+  }
+  std::deque<QString> fileNames_, passwords_;
+  std::deque<bool> answers_;
+  std::deque<NewDevice> devices_;
+};
+
+// Answers the dialogs from a DialogAnswers and collects error dialogs instead of showing them.
 class PresetDialogs : public plumb::studio::Dialogs {
  public:
-  std::deque<QString>* next;
-  QStringList* errors;
-  PresetDialogs(std::deque<QString>* n, QStringList* e) : next(n), errors(e) {}
-  QString take() {
-    if (next->empty()) return {};
-    QString s = next->front();
-    next->pop_front();
-    return s;
+  PresetDialogs(DialogAnswers* answers, QStringList* errors) : answers_(answers), errors_(errors) {}
+  QString openFileName(QWidget*, const QString&, const QString&) override {
+    return answers_->takeFileName();
   }
-  QString openFileName(QWidget*, const QString&, const QString&) override { return take(); }
-  QString saveFileName(QWidget*, const QString&, const QString&) override { return take(); }
-  QString existingFolder(QWidget*, const QString&) override { return take(); }
+  QString saveFileName(QWidget*, const QString&, const QString&) override {
+    return answers_->takeFileName();
+  }
+  QString existingFolder(QWidget*, const QString&) override { return answers_->takeFileName(); }
   void error(QWidget*, const QString& title, const QString& text) override {
-    errors->append(title + QStringLiteral(": ") + text);
+    errors_->append(title + QStringLiteral(": ") + text);
   }
-  bool confirm(QWidget*, const QString&, const QString&) override {
-    return take() == QLatin1String("yes");
-  }
-  std::optional<NewDevice> newDevice(QWidget*) override {
-    const QStringList fields = take().split(QLatin1Char(' '));
-    if (fields.size() != 3) return std::nullopt;
-    return NewDevice{fields[0], fields[1], fields[2]};
-  }
-  QString password(QWidget*, const QString&) override { return take(); }
+  bool confirm(QWidget*, const QString&, const QString&) override { return answers_->takeAnswer(); }
+  std::optional<NewDevice> newDevice(QWidget*) override { return answers_->takeDevice(); }
+  QString password(QWidget*, const QString&) override { return answers_->takePassword(); }
   bool trustCertificate(QWidget*, const QString&, const QString&) override {
-    return take() == QLatin1String("yes");
+    return answers_->takeAnswer();
   }
+
+ private:
+  DialogAnswers* answers_;
+  QStringList* errors_;
 };
 
 // The longest gap between ticks of a 5 ms timer: how long the event loop was blocked.
@@ -105,25 +137,40 @@ class StallMeter : public QObject {
   qint64 longest_ = 0;
 };
 
-// Pixels whose colour lies on the deviation colour scale (saturated; the model is grey).
+// Whether a colour lies on the deviation colour scale (saturated; the model is grey).
+bool onDeviationScale(const QColor& c) {
+  static const std::vector<QColor> scale = [] {
+    std::vector<QColor> colours;
+    for (int i = 0; i <= 32; ++i)
+      colours.push_back(plumb::deviationColour((i / 16.0 - 1) * 0.05, 0.05));
+    return colours;
+  }();
+  if (c.saturation() < 120) return false;
+  return std::any_of(scale.begin(), scale.end(), [&](const QColor& s) {
+    return std::abs(c.red() - s.red()) + std::abs(c.green() - s.green()) +
+               std::abs(c.blue() - s.blue()) <
+           30;
+  });
+}
+
+// Sampled pixels whose colour lies on the deviation colour scale.
 int heatmapPixels(const QImage& image) {
-  std::vector<QColor> scale;
-  for (int i = 0; i <= 32; ++i)
-    scale.push_back(plumb::deviationColour((i / 16.0 - 1) * 0.05, 0.05));
   int count = 0;
   for (int y = 0; y < image.height(); y += 2)
-    for (int x = 0; x < image.width(); x += 2) {
-      const QColor c = image.pixelColor(x, y);
-      if (c.saturation() < 120) continue;
-      for (const QColor& s : scale)
-        if (std::abs(c.red() - s.red()) + std::abs(c.green() - s.green()) +
-                std::abs(c.blue() - s.blue()) <
-            30) {
-          ++count;
-          break;
-        }
-    }
+    for (int x = 0; x < image.width(); x += 2) count += onDeviationScale(image.pixelColor(x, y));
   return count;
+}
+
+// The share of the image's width between the leftmost and the rightmost heatmap pixel.
+double heatmapWidthShare(const QImage& image) {
+  int left = image.width(), right = -1;
+  for (int y = 0; y < image.height(); y += 2)
+    for (int x = 0; x < image.width(); x += 2)
+      if (onDeviationScale(image.pixelColor(x, y))) {
+        left = std::min(left, x);
+        right = std::max(right, x);
+      }
+  return right < left ? 0.0 : double(right - left) / image.width();
 }
 
 int distinctColours(const QImage& image) {
@@ -141,7 +188,7 @@ class StudioTest : public QObject {
  private:
   QTemporaryDir dir_;
   QString artifacts_ = QStringLiteral(PLUMB_ARTIFACT_DIR);
-  std::deque<QString> answers_;
+  DialogAnswers dialogs_;
   QStringList errors_;
   std::unique_ptr<MainWindow> window_;
 
@@ -170,7 +217,10 @@ class StudioTest : public QObject {
   }
 
  private slots:
-  void init() { answers_.clear(); }
+  void init() { dialogs_.clear(); }
+  void cleanup() {
+    QVERIFY2(dialogs_.unused() == 0, "an answer was set for a dialog that never came");
+  }
 
   void initTestCase() {
     QVERIFY(dir_.isValid());
@@ -179,7 +229,7 @@ class StudioTest : public QObject {
     plumbCli({QStringLiteral("synth"), QStringLiteral("lab"), QStringLiteral("--rooms"),
               QStringLiteral("4"), QStringLiteral("--seed"), QStringLiteral("3"),
               QStringLiteral("-o"), file(QStringLiteral("site"))});
-    window_ = std::make_unique<MainWindow>(std::make_unique<PresetDialogs>(&answers_, &errors_));
+    window_ = std::make_unique<MainWindow>(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
     window_->resize(1400, 900);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -201,6 +251,13 @@ class StudioTest : public QObject {
     QTest::mouseRelease(vtk, Qt::LeftButton, Qt::NoModifier, centre);
     QTRY_VERIFY(tree->selectedElement() >= 0);
     screenshot(QStringLiteral("1-site"));
+    // The Pack dock shows its parameters, not one row behind a scroll bar.
+    auto* parameters = window_->packPanel()->findChild<QScrollArea*>();
+    QVERIFY(parameters);
+    const int row = window_->packPanel()->field(QStringLiteral("probe"))->sizeHint().height();
+    std::printf("pack parameters: %d px high, rows of %d px\n", parameters->viewport()->height(),
+                row);
+    QVERIFY2(parameters->viewport()->height() >= 6 * row, "the pack parameters are hidden");
   }
 
   void hidesTypesCutsASectionAndMeasures() {
@@ -252,12 +309,12 @@ class StudioTest : public QObject {
     QDoubleSpinBox* probe = window_->packPanel()->field(QStringLiteral("probe"));
     QVERIFY(probe);
     probe->setValue(0.6);
-    answers_.push_back(file(QStringLiteral("gui.plumbpack")));
+    dialogs_.setNextFileName(file(QStringLiteral("gui.plumbpack")));
     StallMeter stalls;
     QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("build pack")));
     std::printf("longest event-loop stall while building the pack: %lld ms\n", stalls.longestMs());
-    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY(QFileInfo(file(QStringLiteral("gui.plumbpack"))).size() > 0);
     screenshot(QStringLiteral("2-workspaces"));
     // Each workspace's inner shell, previewed from the pack.
@@ -311,14 +368,14 @@ class StudioTest : public QObject {
     workspaces->item(0)->setSelected(true);
     workspaces->item(1)->setSelected(true);
     QVERIFY(panel->mergeButton()->isEnabled());
-    const std::size_t probes0 = window_->regroupedPack()->workspaces[0].probes.size() +
-                                window_->regroupedPack()->workspaces[1].probes.size();
+    const std::size_t probes0 = window_->document()->regrouped()->workspaces[0].probes.size() +
+                                window_->document()->regrouped()->workspaces[1].probes.size();
     StallMeter stalls;
     QTest::mouseClick(panel->mergeButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("merge")));
     std::printf("longest event-loop stall while merging: %lld ms\n", stalls.longestMs());
     QCOMPARE(workspaces->count(), rooms - 1);
-    QCOMPARE(window_->regroupedPack()->workspaces[0].probes.size(), probes0);
+    QCOMPARE(window_->document()->regrouped()->workspaces[0].probes.size(), probes0);
     QVERIFY2(panel->summary().contains(QStringLiteral("0 shell rays cast anew")),
              qPrintable(panel->summary()));
     workspaces->setCurrentRow(0);
@@ -333,11 +390,11 @@ class StudioTest : public QObject {
     QTest::mouseClick(panel->splitButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("split")));
     QCOMPARE(workspaces->count(), rooms);
-    QCOMPARE(window_->workspaceEdits().regroupings.size(), std::size_t(2));
+    QCOMPARE(window_->document()->edits().regroupings.size(), std::size_t(2));
     window_->undoStack()->undo();
     window_->undoStack()->undo();
     QCOMPARE(workspaces->count(), rooms);
-    QVERIFY(window_->workspaceEdits().regroupings.empty());
+    QVERIFY(window_->document()->edits().regroupings.empty());
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 
@@ -348,33 +405,33 @@ class StudioTest : public QObject {
     QVERIFY(window_->placeMarkerAction()->isEnabled());
     window_->placeMarkerAction()->trigger();
     auto* vtk = window_->sceneView()->findChild<QVTKOpenGLNativeWidget*>();
-    const std::size_t before = window_->regroupedPack()->markers.size();
+    const std::size_t before = window_->document()->regrouped()->markers.size();
     errors_.clear();
     // A few places near the middle: the first the pack's rooms see takes the marker.
     for (const QPoint& offset : {QPoint(0, 0), QPoint(30, 20), QPoint(-40, 10), QPoint(10, -30)}) {
       window_->sceneView()->clickAt(QPoint(vtk->width() / 2, vtk->height() / 2) + offset);
-      if (window_->regroupedPack()->markers.size() > before) break;
+      if (window_->document()->regrouped()->markers.size() > before) break;
       window_->placeMarkerAction()->trigger();
     }
-    QCOMPARE(window_->regroupedPack()->markers.size(), before + 1);
-    const plumb::PackMarker& marker = window_->regroupedPack()->markers.back();
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before + 1);
+    const plumb::PackMarker& marker = window_->document()->regrouped()->markers.back();
     QCOMPARE(QString::fromStdString(marker.id), QStringLiteral("M01"));
     screenshot(QStringLiteral("2f-marker"));
     window_->sectionAction()->trigger();
     // Undoable like the workspace edits, and printed on a sheet that names it.
     window_->undoStack()->undo();
-    QCOMPARE(window_->regroupedPack()->markers.size(), before);
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before);
     window_->undoStack()->redo();
-    QCOMPARE(window_->regroupedPack()->markers.size(), before + 1);
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before + 1);
     window_->exportMarkerSheet(file(QStringLiteral("markers.pdf")));
     QVERIFY(waitFor(QStringLiteral("marker sheet")));
     QVERIFY(QFileInfo(file(QStringLiteral("markers.pdf"))).size() > 1000);
     window_->undoStack()->undo();
-    QCOMPARE(window_->regroupedPack()->markers.size(), before);
+    QCOMPARE(window_->document()->regrouped()->markers.size(), before);
   }
 
   void cancelsAPackBuildAndWritesNothing() {
-    answers_.push_back(file(QStringLiteral("cancelled.plumbpack")));
+    dialogs_.setNextFileName(file(QStringLiteral("cancelled.plumbpack")));
     QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
     QTest::mouseClick(window_->packPanel()->buildButton(), Qt::LeftButton);
     QTRY_VERIFY(window_->packPanel()->cancelButton()->isEnabled());
@@ -382,10 +439,17 @@ class StudioTest : public QObject {
     QVERIFY(spy.wait(120000));
     QCOMPARE(spy.at(0).at(1).toString(), QStringLiteral("cancelled"));
     QVERIFY(!QFileInfo::exists(file(QStringLiteral("cancelled.plumbpack"))));
-    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
   }
 
   void reviewsARecordedSessionAndExportsTheReports() {
+    // The tolerance presets offered are the engine's built-in ones, the first chosen.
+    const std::vector<std::string> presets = plumb::builtInTolerancePresets();
+    auto* tolerances = window_->reviewPanel()->findChild<QComboBox*>();
+    QCOMPARE(tolerances->count(), int(presets.size()));
+    for (int i = 0; i < tolerances->count(); ++i)
+      QCOMPARE(tolerances->itemData(i).toString().toStdString(), presets[std::size_t(i)]);
+    QCOMPARE(window_->reviewPanel()->tolerancePreset().toStdString(), presets.front());
     // A site with clutter, as sites are: its points have no element.
     const QString clutter = file(QStringLiteral("clutter.json"));
     {
@@ -405,11 +469,14 @@ class StudioTest : public QObject {
       QVERIFY(waitFor(QStringLiteral("review")));
       std::printf("longest event-loop stall while reviewing: %lld ms\n", stalls.longestMs());
     }
+    // The camera frames the reviewed room (compared below with the whole site's view).
+    screenshot(QStringLiteral("3-review"));
+    const double framed = heatmapWidthShare(window_->sceneView()->snapshot());
     // The histogram counts what the reports count: points on elements, and apart from them
     // the clutter's points, which have no element (never 0 mm).
     const plumb::DeviationBins& bins = window_->reviewPanel()->histogram()->bins();
     std::size_t onElements = 0, withoutElement = 0;
-    for (const plumb::PointDeviation& d : window_->reviewed()->deviations)
+    for (const plumb::PointDeviation& d : window_->document()->review()->deviations)
       (d.element == plumb::kNoElement ? withoutElement : onElements) += 1;
     std::printf("review: %zu points on elements, %zu with no element\n", onElements,
                 withoutElement);
@@ -428,11 +495,16 @@ class StudioTest : public QObject {
                       table->visualRect(table->model()->index(0, 0)).center());
     QTRY_VERIFY(window_->modelTree()->selectedElement() >= 0);
     window_->sceneView()->resetCamera();
-    screenshot(QStringLiteral("3-review"));
+    screenshot(QStringLiteral("3a-review-site"));
     const QImage heatmap = window_->sceneView()->snapshot();
     const int coloured = heatmapPixels(heatmap);
-    std::printf("review view: %d sampled pixels on the deviation colour scale\n", coloured);
+    const double site = heatmapWidthShare(heatmap);
+    std::printf(
+        "review view: %d sampled pixels on the deviation colour scale; the heatmap spans "
+        "%.2f of the width with the room framed, %.2f with the whole site\n",
+        coloured, framed, site);
     QVERIFY2(coloured > 200, "no heatmap colours in the review view");
+    QVERIFY2(framed > 0.5 && framed > 1.5 * site, "the review does not frame the reviewed room");
     const QImage histogram = window_->reviewPanel()->histogram()->grab().toImage();
     histogram.save(QDir(artifacts_).filePath(QStringLiteral("3-review-histogram.png")));
     QVERIFY2(heatmapPixels(histogram) > 20, "the histogram has no bars");
@@ -448,12 +520,13 @@ class StudioTest : public QObject {
 
     // Manual alignment: two nudges of 1 cm along x, applied, move the pose by 2 cm and are
     // recorded in the session's log; Re-register goes back to the engine's pose.
-    const Eigen::Matrix4d engine = window_->reviewPose();
+    const Eigen::Matrix4d engine = window_->document()->reviewPose();
     // Live feedback: at the pose as registered it is the engine's own fitness and RMSE; a
     // turn of 3 degrees makes both worse; turned back, they are as before.
     const std::optional<plumb::Fitness> registered = window_->liveAlignment();
     QVERIFY(registered.has_value());
-    const plumb::RegistrationResult& result = window_->reviewed()->registration.registration.result;
+    const plumb::RegistrationResult& result =
+        window_->document()->review()->registration.registration.result;
     QVERIFY2(std::abs(registered->share - result.fitness) < 0.002 &&
                  std::abs(registered->rmse - result.inlierRmse) < 0.0005,
              qPrintable(QStringLiteral("live %1 / %2 m, engine %3 / %4 m")
@@ -477,7 +550,7 @@ class StudioTest : public QObject {
     QTest::mouseClick(window_->reviewPanel()->applyNudgeButton(), Qt::LeftButton);
     QVERIFY(waitFor(QStringLiteral("nudged review")));
     const Eigen::Vector3d moved =
-        window_->reviewPose().topRightCorner<3, 1>() - engine.topRightCorner<3, 1>();
+        window_->document()->reviewPose().topRightCorner<3, 1>() - engine.topRightCorner<3, 1>();
     QVERIFY2(
         std::abs(moved.x() - 0.02) < 1e-9 && moved.tail<2>().norm() < 1e-9,
         qPrintable(QStringLiteral("moved %1 %2 %3").arg(moved.x()).arg(moved.y()).arg(moved.z())));
@@ -487,18 +560,21 @@ class StudioTest : public QObject {
              QStringLiteral("manual"));
     window_->openSession(file(QStringLiteral("session")));
     QVERIFY(waitFor(QStringLiteral("re-registered review")));
-    QVERIFY((window_->reviewPose() - engine).norm() < 1e-3);
+    QVERIFY((window_->document()->reviewPose() - engine).norm() < 1e-3);
 
     // Aligning by hand from scratch (as when the engine cannot register): the room picked in
     // the Pack dock, the scan set level in it, the live feedback measured against that room,
     // and nudges change it.
-    const int room = window_->reviewed()->registration.registration.result.workspace;
+    const int room = window_->document()->review()->registration.registration.result.workspace;
     window_->packPanel()->workspaces()->setCurrentRow(room);
     window_->alignInRoom(room);
     QVERIFY(waitFor(QStringLiteral("aligned by hand")));
-    QCOMPARE(window_->reviewed()->registration.summary.value(QStringLiteral("method")).toString(),
+    QCOMPARE(window_->document()
+                 ->review()
+                 ->registration.summary.value(QStringLiteral("method"))
+                 .toString(),
              QStringLiteral("manual"));
-    QCOMPARE(window_->reviewed()->registration.registration.result.workspace, room);
+    QCOMPARE(window_->document()->review()->registration.registration.result.workspace, room);
     const std::optional<plumb::Fitness> placed = window_->liveAlignment();
     QVERIFY(placed.has_value());
     window_->reviewPanel()->nudge(0, +1);
@@ -546,9 +622,9 @@ class StudioTest : public QObject {
     }
     QVERIFY2(!url.isEmpty(), out.constData());
 
-    answers_.push_back(QStringLiteral("hl2 ") + url + QStringLiteral(" coordinator"));
-    answers_.push_back(QStringLiteral("s3cret"));
-    answers_.push_back(QStringLiteral("yes"));  // trust the certificate shown
+    dialogs_.setNextDevice({QStringLiteral("hl2"), url, QStringLiteral("coordinator")});
+    dialogs_.setNextPassword(QStringLiteral("s3cret"));
+    dialogs_.setNextAnswer(true);  // trust the certificate shown
     window_->addDevice();
     QVERIFY(waitFor(QStringLiteral("add device")));
     QCOMPARE(window_->devicesPanel()->currentDevice(), QStringLiteral("hl2"));
@@ -575,7 +651,7 @@ class StudioTest : public QObject {
         file(QStringLiteral("pulled/") + session + QStringLiteral("/plumb-session.log"))));
     window_->devicesPanel()->parentWidget()->raise();
     screenshot(QStringLiteral("4-devices"));
-    answers_.push_back(QStringLiteral("yes"));  // confirm the deletion
+    dialogs_.setNextAnswer(true);  // confirm the deletion
     window_->deleteFromDevice(session);
     QVERIFY(waitFor(QStringLiteral("delete")));
     QVERIFY(waitFor(QStringLiteral("sessions after delete")));
@@ -603,7 +679,7 @@ class StudioTest : public QObject {
     window_->openProject(project);
     QVERIFY(waitFor(QStringLiteral("reopen project")));
     QCOMPARE(window_->packPanel()->field(QStringLiteral("probe"))->value(), 0.6);
-    QCOMPARE(window_->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 
@@ -619,11 +695,21 @@ class StudioTest : public QObject {
     for (const QString& name : QDir(file(QStringLiteral("session"))).entryList(QDir::Files))
       QVERIFY(QFile::copy(file(QStringLiteral("session/") + name),
                           demo + QStringLiteral("/session/") + name));
+    // No demo there yet: a dialog says how to make one.
+    window_->openDemo(file(QStringLiteral("no-demo")));
+    QVERIFY(!errors_.isEmpty());
+    QVERIFY2(errors_.last().contains(QStringLiteral("plumb demo -o")), qPrintable(errors_.last()));
+    errors_.clear();
     window_->openDemo(demo);
     QVERIFY(waitFor(QStringLiteral("demo model")));
+    QVERIFY(waitFor(QStringLiteral("demo pack")));
     QVERIFY(waitFor(QStringLiteral("demo review")));
+    // The demo pack's workspaces are listed, as after opening the pack by hand.
+    const plumb::Pack pack =
+        plumb::readPackFile((demo + QStringLiteral("/site.plumbpack")).toStdString());
+    QCOMPARE(window_->packPanel()->workspaces()->count(), int(pack.workspaces.size()));
     QVERIFY(window_->reviewPanel()->table()->model()->rowCount() > 3);
-    QCOMPARE(window_->packPath(), demo + QStringLiteral("/site.plumbpack"));
+    QCOMPARE(window_->document()->packPath(), demo + QStringLiteral("/site.plumbpack"));
   }
 
   void refusesBadInputWithADialogNotACrash() {
@@ -648,14 +734,14 @@ class StudioTest : public QObject {
     {
       plumb::studio::Language language;
       QVERIFY(language.install(plumb::studio::languageSetting()));
-      MainWindow restarted(std::make_unique<PresetDialogs>(&answers_, &errors_));
+      MainWindow restarted(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
       const QString file = restarted.menuBar()->actions().at(0)->text();
       QCOMPARE(file, QStringLiteral("&Datei"));
       QVERIFY(restarted.packPanel()->buildButton()->text() != QStringLiteral("Build pack..."));
     }
     window_->findChild<QAction*>(QStringLiteral("language-en"))->trigger();
     QCOMPARE(plumb::studio::languageSetting(), QStringLiteral("en"));
-    MainWindow english(std::make_unique<PresetDialogs>(&answers_, &errors_));
+    MainWindow english(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
     QCOMPARE(english.menuBar()->actions().at(0)->text(), QStringLiteral("&File"));
   }
 
