@@ -35,6 +35,14 @@ PackPanel::PackPanel(QWidget* parent)
       preview_(new QPushButton(tr("Preview workspaces"), this)),
       live_(new QCheckBox(tr("Live"), this)),
       liveTimer_(new QTimer(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(createParameterFields(), 1);
+  layOutPreviewAndBuild(layout);
+  layOutWorkspaces(layout);
+  connectButtonsAndWorkspaces();
+}
+
+QWidget* PackPanel::createParameterFields() {
   auto* form = new QFormLayout;
   const PackParameters defaults;
   for (const ParameterSpec& spec : packParameterSpecs()) {
@@ -52,13 +60,6 @@ PackPanel::PackPanel(QWidget* parent)
       if (live_->isChecked() && preview_->isEnabled()) liveTimer_->start();
     });
   }
-  build_->setToolTip(tr("Prepare the pack with these parameters (Ctrl+B)"));
-  cancel_->setEnabled(false);
-  bar_->setRange(0, 1000);
-  bar_->setValue(0);
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  stage_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   // The parameters scroll; the buttons, progress and summary stay in view.
   auto* parameters = new QWidget;
   parameters->setLayout(form);
@@ -66,8 +67,17 @@ PackPanel::PackPanel(QWidget* parent)
   scroll->setWidget(parameters);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
-  auto* layout = new QVBoxLayout(this);
-  layout->addWidget(scroll, 1);
+  return scroll;
+}
+
+void PackPanel::layOutPreviewAndBuild(QVBoxLayout* layout) {
+  build_->setToolTip(tr("Prepare the pack with these parameters (Ctrl+B)"));
+  cancel_->setEnabled(false);
+  bar_->setRange(0, 1000);
+  bar_->setValue(0);
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  stage_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   auto* previewRow = new QHBoxLayout;
   previewRow->addWidget(preview_);
   previewRow->addWidget(live_);
@@ -91,6 +101,9 @@ PackPanel::PackPanel(QWidget* parent)
   layout->addWidget(bar_);
   layout->addWidget(stage_);
   layout->addWidget(summary_);
+}
+
+void PackPanel::layOutWorkspaces(QVBoxLayout* layout) {
   colouring_->addItem(tr("Base level"));
   colouring_->addItem(tr("Fine level"));
   colouring_->addItem(tr("Coarse level"));
@@ -115,6 +128,9 @@ PackPanel::PackPanel(QWidget* parent)
   regroup->addWidget(split_);
   layout->addLayout(regroup);
   layout->addWidget(writeEdits_);
+}
+
+void PackPanel::connectButtonsAndWorkspaces() {
   updateRegroupButtons();
   connect(workspaces_, &QListWidget::itemSelectionChanged, this, &PackPanel::updateRegroupButtons);
   connect(merge_, &QPushButton::clicked, this, [this] {

@@ -17,6 +17,7 @@ class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QTimer;
+class QVBoxLayout;
 
 namespace plumb::studio {
 
@@ -69,6 +70,11 @@ class PackPanel : public QWidget {
   void previewRequested();
 
  private:
+  /// One field per parameter of the catalogue, in a scroll area.
+  QWidget* createParameterFields();
+  void layOutPreviewAndBuild(QVBoxLayout* layout);
+  void layOutWorkspaces(QVBoxLayout* layout);
+  void connectButtonsAndWorkspaces();
   std::map<QString, QDoubleSpinBox*> fields_;
   QPushButton* build_;
   QPushButton* cancel_;
