@@ -62,6 +62,24 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   timeline->addWidget(timeline_, 1);
   timeline->addWidget(frame_);
   form->addRow(tr("Frame"), timeline);
+  form->addRow(tr("Pose"), createNudgeRow());
+  resetNudge();
+  timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
+  setFrameCount(0);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
+    frame_->setText(tr("%1 of %2").arg(frame + 1).arg(timeline_->maximum() + 1));
+    emit frameChosen(frame);
+  });
+  layout->addWidget(summary_);
+  layout->addLayout(form);
+  layout->addWidget(histogram_);
+  layout->addWidget(table_, 1);
+  connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
+    emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
+  });
+}
+
+QHBoxLayout* ReviewPanel::createNudgeRow() {
   // Manual alignment: nudge the pose a step at a time, then review with it.
   step_->setRange(0.001, 0.5);
   step_->setDecimals(3);
@@ -71,26 +89,7 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       tr("Nudge step: metres along x, y, z; tenths of a degree per centimetre for yaw"));
   auto* nudges = new QHBoxLayout;
   nudges->addWidget(step_);
-  const char* labels[6] = {"x", "y", "z", "yaw", "pitch", "roll"};
-  for (int axis = 0; axis < 6; ++axis) {
-    for (int direction : {-1, 1}) {
-      auto* button =
-          new QPushButton(QString::fromLatin1(labels[axis]) +
-                              (direction < 0 ? QStringLiteral("-") : QStringLiteral("+")),
-                          this);
-      button->setObjectName(QStringLiteral("nudge-%1%2")
-                                .arg(QString::fromLatin1(labels[axis]), direction < 0 ? "-" : "+"));
-      button->setMaximumWidth(48);
-      connect(button, &QPushButton::clicked, this,
-              [this, axis, direction] { nudge(axis, direction); });
-      nudges->addWidget(button);
-      if (axis >= 4) {
-        button->setMaximumWidth(64);
-        button->setVisible(false);
-        tiltButtons_.push_back(button);
-      }
-    }
-  }
+  addNudgeButtons(nudges);
   nudges->addWidget(sixDof_);
   sixDof_->setToolTip(
       tr("Also tilt the pose (pitch and roll); usually only the turn about the "
@@ -116,24 +115,33 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   applyNudge_->setToolTip(
       tr("Review again with the nudged pose; it is recorded in the session's log"));
   reregister_->setToolTip(tr("Register the session again with the engine, from scratch"));
-  form->addRow(tr("Pose"), nudges);
-  resetNudge();
   connect(applyNudge_, &QPushButton::clicked, this, &ReviewPanel::applyNudgeRequested);
   connect(reregister_, &QPushButton::clicked, this, &ReviewPanel::reregisterRequested);
   connect(alignInRoom_, &QPushButton::clicked, this, &ReviewPanel::alignInRoomRequested);
-  timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
-  setFrameCount(0);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
-    frame_->setText(tr("%1 of %2").arg(frame + 1).arg(timeline_->maximum() + 1));
-    emit frameChosen(frame);
-  });
-  layout->addWidget(summary_);
-  layout->addLayout(form);
-  layout->addWidget(histogram_);
-  layout->addWidget(table_, 1);
-  connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
-    emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
-  });
+  return nudges;
+}
+
+void ReviewPanel::addNudgeButtons(QHBoxLayout* nudges) {
+  const char* labels[6] = {"x", "y", "z", "yaw", "pitch", "roll"};
+  for (int axis = 0; axis < 6; ++axis) {
+    for (int direction : {-1, 1}) {
+      auto* button =
+          new QPushButton(QString::fromLatin1(labels[axis]) +
+                              (direction < 0 ? QStringLiteral("-") : QStringLiteral("+")),
+                          this);
+      button->setObjectName(QStringLiteral("nudge-%1%2")
+                                .arg(QString::fromLatin1(labels[axis]), direction < 0 ? "-" : "+"));
+      button->setMaximumWidth(48);
+      connect(button, &QPushButton::clicked, this,
+              [this, axis, direction] { nudge(axis, direction); });
+      nudges->addWidget(button);
+      if (axis >= 4) {
+        button->setMaximumWidth(64);
+        button->setVisible(false);
+        tiltButtons_.push_back(button);
+      }
+    }
+  }
 }
 
 void ReviewPanel::showReview(const Model& model, const std::vector<ElementReview>& elements,

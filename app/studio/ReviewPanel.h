@@ -13,6 +13,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QHBoxLayout;
 class QLabel;
 class QPushButton;
 class QSlider;
@@ -67,6 +68,10 @@ class ReviewPanel : public QWidget {
  private:
   /// The name shown for a built-in tolerance preset (builtInTolerancePresets()).
   static QString presetLabel(const std::string& preset);
+  /// Manual alignment: the step, the buttons, the live fitness, Apply, Re-register, Align.
+  QHBoxLayout* createNudgeRow();
+  /// A - and a + button per axis (pitch and roll shown with "6 DoF" only).
+  void addNudgeButtons(QHBoxLayout* nudges);
   QLabel* summary_;
   QSlider* timeline_;
   QLabel* frame_;
