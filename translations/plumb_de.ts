@@ -1031,6 +1031,10 @@ Klicken Sie auf einen ebenen Teil einer Wand oder des Bodens, den die Räume des
         <source>; pitch %1, roll %2 deg</source>
         <translation>; Nicken %1, Rollen %2 Grad</translation>
     </message>
+    <message>
+        <source>Live fit</source>
+        <translation>Passung live</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>

@@ -1031,6 +1031,10 @@ Haga clic en una parte plana de una pared o del suelo que vean las salas del paq
         <source>; pitch %1, roll %2 deg</source>
         <translation>; cabeceo %1, alabeo %2 grados</translation>
     </message>
+    <message>
+        <source>Live fit</source>
+        <translation>Ajuste en vivo</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>

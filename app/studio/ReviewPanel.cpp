@@ -63,6 +63,8 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   timeline->addWidget(frame_);
   form->addRow(tr("Frame"), timeline);
   form->addRow(tr("Pose"), createNudgeRow());
+  // A row of its own: the feedback's text is long, and must not widen the window.
+  form->addRow(tr("Live fit"), feedback_);
   resetNudge();
   timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
   setFrameCount(0);
@@ -102,7 +104,7 @@ QHBoxLayout* ReviewPanel::createNudgeRow() {
     }
   });
   nudges->addWidget(nudgeLabel_);
-  nudges->addWidget(feedback_, 1);
+  nudges->addStretch(1);
   feedback_->setToolTip(
       tr("How well the scan lies on the workspace at the nudged pose, "
          "measured as the registration measures it"));

@@ -516,6 +516,7 @@ class StudioTest : public QObject {
     const QImage before = window_->sceneView()->snapshot();
     timeline->setValue(timeline->maximum() / 2);
     screenshot(QStringLiteral("3b-timeline"));
+    QVERIFY2(window_->width() <= 1400, "the review widened the window");
     QVERIFY(window_->sceneView()->snapshot() != before);
 
     // Manual alignment: two nudges of 1 cm along x, applied, move the pose by 2 cm and are
