@@ -138,6 +138,7 @@ add_library(plumb_studio STATIC
   studio/Dialogs.cpp
   studio/MainWindow.cpp
   studio/MainWindowDevices.cpp
+  studio/MainWindowMenus.cpp
   studio/MainWindowWorkspaces.cpp
   studio/Language.cpp
   studio/ModelTreePanel.cpp
