@@ -494,8 +494,8 @@ void MainWindow::showReview() {
   // As the reports show them: points with no element are grey and not counted.
   const std::vector<float> shown = shownDeviations(outcome->deviations);
   scene_->showDeviations(outcome->points, shown, kDefaultDeviationRangeM);
-  if (const std::optional<std::array<double, 6>> room = bulkBounds(outcome->points))
-    scene_->frameBox(*room);  // the reviewed room, not the whole site
+  const std::optional<std::array<double, 6>> room = bulkBounds(outcome->points);
+  if (room && document_->reviewMovedRoom()) scene_->frameBox(*room);  // not the whole site
   review_->setDeviations(binDeviations(shown));
   scene_->showPath(document_->timeline()->path());
   review_->setFrameCount(int(document_->timeline()->frames()));

@@ -69,6 +69,10 @@ std::optional<int> SiteDocument::startReview(const QString& folder, std::optiona
 
 void SiteDocument::setReview(const QString& folder, std::shared_ptr<const ReviewOutcome> review,
                              std::shared_ptr<const AlignmentFeedback> alignment) {
+  const auto room = [](const ReviewOutcome& r) {
+    return r.registration.registration.result.workspace;
+  };
+  reviewMovedRoom_ = !review_ || folder != sessionFolder_ || room(*review_) != room(*review);
   sessionFolder_ = folder;
   sessionsReviewed_.removeAll(folder);
   sessionsReviewed_.append(folder);

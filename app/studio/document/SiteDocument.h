@@ -84,6 +84,9 @@ class SiteDocument : public QObject {
   /// the current one and listed last.
   void setReview(const QString& folder, std::shared_ptr<const ReviewOutcome> review,
                  std::shared_ptr<const AlignmentFeedback> alignment);
+  /// Whether the review shown is of another session or room than the one before it (a nudge
+  /// applied reviews the same room again: the view can stay where the user put it).
+  bool reviewMovedRoom() const { return reviewMovedRoom_; }
   /// Another model is open: no review is shown.
   void clearReview();
   /// The review shown (null when none), its live alignment feedback and its frames.
@@ -136,6 +139,7 @@ class SiteDocument : public QObject {
   std::shared_ptr<const AlignmentFeedback> alignment_;
   std::shared_ptr<const SessionTimeline> timeline_;
   bool reviewedByHand_ = false;
+  bool reviewMovedRoom_ = false;
   QString expectedModelSha_;  ///< From the project: the model it was saved with.
   std::optional<WorkspaceEdits> pendingEdits_;
   bool demoPackPending_ = false;

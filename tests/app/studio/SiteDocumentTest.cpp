@@ -142,7 +142,11 @@ TEST(SiteDocument, KeepsDevicePasswordsInMemoryAndOutOfTheProject) {
 TEST(SiteDocument, ListsEachSessionReviewedOnceTheLatestLast) {
   SiteDocument document;
   document.setReview("/a", reviewIn("Hall"), nullptr);
+  EXPECT_TRUE(document.reviewMovedRoom());
+  document.setReview("/a", reviewIn("Hall"), nullptr);  // a nudge applied: the same room
+  EXPECT_FALSE(document.reviewMovedRoom());
   document.setReview("/b", reviewIn("Hall"), nullptr);
+  EXPECT_TRUE(document.reviewMovedRoom());
   document.setReview("/a", reviewIn("Hall"), nullptr);
   EXPECT_EQ(document.sessionsReviewed(), (QStringList{"/b", "/a"}));
   EXPECT_EQ(document.sessionFolder(), "/a");
