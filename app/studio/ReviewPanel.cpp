@@ -62,6 +62,26 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   timeline->addWidget(timeline_, 1);
   timeline->addWidget(frame_);
   form->addRow(tr("Frame"), timeline);
+  form->addRow(tr("Pose"), createNudgeRow());
+  // A row of its own: the feedback's text is long, and must not widen the window.
+  form->addRow(tr("Live fit"), feedback_);
+  resetNudge();
+  timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
+  setFrameCount(0);
+  connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
+    frame_->setText(tr("%1 of %2").arg(frame + 1).arg(timeline_->maximum() + 1));
+    emit frameChosen(frame);
+  });
+  layout->addWidget(summary_);
+  layout->addLayout(form);
+  layout->addWidget(histogram_);
+  layout->addWidget(table_, 1);
+  connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
+    emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
+  });
+}
+
+QHBoxLayout* ReviewPanel::createNudgeRow() {
   // Manual alignment: nudge the pose a step at a time, then review with it.
   step_->setRange(0.001, 0.5);
   step_->setDecimals(3);
@@ -71,6 +91,39 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       tr("Nudge step: metres along x, y, z; tenths of a degree per centimetre for yaw"));
   auto* nudges = new QHBoxLayout;
   nudges->addWidget(step_);
+  addNudgeButtons(nudges);
+  nudges->addWidget(sixDof_);
+  sixDof_->setToolTip(
+      tr("Also tilt the pose (pitch and roll); usually only the turn about the "
+         "vertical is needed"));
+  connect(sixDof_, &QCheckBox::toggled, this, [this](bool on) {
+    for (QPushButton* b : tiltButtons_) b->setVisible(on);
+    if (!on && !nudgeTilt_.isZero()) {
+      nudgeTilt_.setZero();
+      emit nudged();
+    }
+  });
+  nudges->addWidget(nudgeLabel_);
+  nudges->addStretch(1);
+  feedback_->setToolTip(
+      tr("How well the scan lies on the workspace at the nudged pose, "
+         "measured as the registration measures it"));
+  nudges->addWidget(applyNudge_);
+  nudges->addWidget(reregister_);
+  nudges->addWidget(alignInRoom_);
+  alignInRoom_->setToolTip(
+      tr("When the engine cannot register the session: set the scan level in the room selected "
+         "in the Pack dock, then nudge it into place with the live fitness as a guide"));
+  applyNudge_->setToolTip(
+      tr("Review again with the nudged pose; it is recorded in the session's log"));
+  reregister_->setToolTip(tr("Register the session again with the engine, from scratch"));
+  connect(applyNudge_, &QPushButton::clicked, this, &ReviewPanel::applyNudgeRequested);
+  connect(reregister_, &QPushButton::clicked, this, &ReviewPanel::reregisterRequested);
+  connect(alignInRoom_, &QPushButton::clicked, this, &ReviewPanel::alignInRoomRequested);
+  return nudges;
+}
+
+void ReviewPanel::addNudgeButtons(QHBoxLayout* nudges) {
   const char* labels[6] = {"x", "y", "z", "yaw", "pitch", "roll"};
   for (int axis = 0; axis < 6; ++axis) {
     for (int direction : {-1, 1}) {
@@ -91,49 +144,6 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       }
     }
   }
-  nudges->addWidget(sixDof_);
-  sixDof_->setToolTip(
-      tr("Also tilt the pose (pitch and roll); usually only the turn about the "
-         "vertical is needed"));
-  connect(sixDof_, &QCheckBox::toggled, this, [this](bool on) {
-    for (QPushButton* b : tiltButtons_) b->setVisible(on);
-    if (!on && !nudgeTilt_.isZero()) {
-      nudgeTilt_.setZero();
-      emit nudged();
-    }
-  });
-  nudges->addWidget(nudgeLabel_);
-  nudges->addWidget(feedback_, 1);
-  feedback_->setToolTip(
-      tr("How well the scan lies on the workspace at the nudged pose, "
-         "measured as the registration measures it"));
-  nudges->addWidget(applyNudge_);
-  nudges->addWidget(reregister_);
-  nudges->addWidget(alignInRoom_);
-  alignInRoom_->setToolTip(
-      tr("When the engine cannot register the session: set the scan level in the room selected "
-         "in the Pack dock, then nudge it into place with the live fitness as a guide"));
-  applyNudge_->setToolTip(
-      tr("Review again with the nudged pose; it is recorded in the session's log"));
-  reregister_->setToolTip(tr("Register the session again with the engine, from scratch"));
-  form->addRow(tr("Pose"), nudges);
-  resetNudge();
-  connect(applyNudge_, &QPushButton::clicked, this, &ReviewPanel::applyNudgeRequested);
-  connect(reregister_, &QPushButton::clicked, this, &ReviewPanel::reregisterRequested);
-  connect(alignInRoom_, &QPushButton::clicked, this, &ReviewPanel::alignInRoomRequested);
-  timeline_->setToolTip(tr("Scrub through the recording: the headset's frustum and what it saw"));
-  setFrameCount(0);
-  connect(timeline_, &QSlider::valueChanged, this, [this](int frame) {
-    frame_->setText(tr("%1 of %2").arg(frame + 1).arg(timeline_->maximum() + 1));
-    emit frameChosen(frame);
-  });
-  layout->addWidget(summary_);
-  layout->addLayout(form);
-  layout->addWidget(histogram_);
-  layout->addWidget(table_, 1);
-  connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
-    emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
-  });
 }
 
 void ReviewPanel::showReview(const Model& model, const std::vector<ElementReview>& elements,
