@@ -620,7 +620,7 @@ TEST_F(DeviceLink, ClientWrittenFromThePublicDocumentationWorksUnchanged) {
   const plumb::test::TempDir work;
   Headset headset(work.path() / "device");
   ASSERT_GT(headset.port, 0);
-  const std::string script = std::string(PLUMB_SOURCE_DIR) + "/tests/app/wdp_curl_client.sh";
+  const std::string script = std::string(PLUMB_SOURCE_DIR) + "/tests/app/device/wdp_curl_client.sh";
   for (const std::string& url :
        {headset.url(), "http://127.0.0.1:" + std::to_string(headset.httpPort)}) {
     const Result r = run("bash " + script + " " + url + " coordinator s3cret " +
