@@ -217,6 +217,144 @@ void drawElementTable(Pages& pages, const ReviewOutcome& review) {
   p.setPen(Qt::black);
 }
 
+/// The first page's header: the site, the session, the registration and the conventions.
+void drawSessionFields(Pages& pages, const ReviewOutcome& review,
+                       const ReviewReportOptions& options) {
+  const QString site =
+      options.siteName.empty() ? QFileInfo(qs(options.modelPath)).fileName() : qs(options.siteName);
+  const RegistrationResult& r = review.registration.registration.result;
+  pages.heading(QStringLiteral("Plumb deviation review"), 20);
+  pages.heading(site, 13);
+  pages.field(QStringLiteral("Model"), qs(options.modelPath));
+  pages.field(QStringLiteral("Session"), qs(options.sessionFolder));
+  pages.field(QStringLiteral("Session started"), review.sessionStarted.empty()
+                                                     ? QStringLiteral("not recorded")
+                                                     : qs(review.sessionStarted));
+  pages.field(QStringLiteral("Device"),
+              review.device.empty() ? QStringLiteral("HoloLens 2") : qs(review.device));
+  pages.field(
+      QStringLiteral("Registration method"),
+      QStringLiteral("geometry: FPFH + multi-resolution RANSAC, multi-scale ICP, re-run on the "
+                     "desktop with the headset's engine"));
+  pages.field(QStringLiteral("Room"), qs(r.workspaceName));
+  pages.field(QStringLiteral("Registration quality"),
+              QStringLiteral("fitness %1, inlier RMSE %2 mm, margin over the runner-up %3")
+                  .arg(r.fitness, 0, 'f', 3)
+                  .arg(r.inlierRmse * 1000, 0, 'f', 1)
+                  .arg(r.margin, 0, 'f', 3));
+  const QJsonObject recorded = review.summary.value(QStringLiteral("recorded")).toObject();
+  if (recorded.contains(QStringLiteral("agrees")))
+    pages.field(
+        QStringLiteral("Headset's registration"),
+        QStringLiteral("%1 the desktop's (%2 mm, %3 deg apart)")
+            .arg(recorded.value(QStringLiteral("agrees")).toBool() ? "agrees with"
+                                                                   : "DISAGREES with")
+            .arg(recorded.value(QStringLiteral("translationM")).toDouble() * 1000, 0, 'f', 1)
+            .arg(recorded.value(QStringLiteral("rotationDeg")).toDouble(), 0, 'f', 2));
+  const PoseUncertainty& u = review.registrationUncertainty;
+  pages.field(
+      QStringLiteral("Registration uncertainty"),
+      QStringLiteral("residual scatter %1 mm over %2 correspondences; per element two standard "
+                     "deviations of its displacement, at least %3 mm. A verdict within it of "
+                     "the tolerance is 'uncertain', and so is an element that alone fixes the "
+                     "pose along its normal (its own deviation would have moved the registration).")
+          .arg(u.residualSigmaM * 1000, 0, 'f', 1)
+          .arg(u.correspondences)
+          .arg(review.summary.value(QStringLiteral("registrationUncertainty"))
+                       .toObject()
+                       .value(QStringLiteral("minimumM"))
+                       .toDouble() *
+                   1000,
+               0, 'f', 1));
+  pages.field(QStringLiteral("Tolerances"),
+              review.summary.value(QStringLiteral("tolerancePreset")).toString());
+  pages.field(
+      QStringLiteral("Sign convention"),
+      QStringLiteral(
+          "positive: in front of the designed surface, into the room; negative: behind it"));
+  pages.field(QStringLiteral("Report made"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
+}
+
+/// How many elements in view have each status, and how many unexpected objects were found.
+void drawStatusSummary(Pages& pages, const ReviewOutcome& review) {
+  QPainter& painter = pages.painter();
+  pages.y += 10;
+  pages.heading(QStringLiteral("Summary by status"), 12);
+  std::map<ElementStatus, int> counts;
+  for (const ElementReview& e : review.elements)
+    if (inView(e)) ++counts[e.status];
+  for (ElementStatus s :
+       {ElementStatus::Within, ElementStatus::OutOfTolerance, ElementStatus::Missing,
+        ElementStatus::Uncertain, ElementStatus::NotObserved}) {
+    pages.ensure(14);
+    painter.fillRect(QRectF(kMargin, pages.y + 2, 8, 8), statusColour(s));
+    painter.drawText(QRectF(kMargin + 14, pages.y, 200, 12), Qt::AlignLeft | Qt::AlignVCenter,
+                     QString::fromLatin1(elementStatusName(s)));
+    painter.drawText(QRectF(kMargin + 214, pages.y, 60, 12), Qt::AlignRight | Qt::AlignVCenter,
+                     QString::number(counts[s]));
+    pages.y += 14;
+  }
+  pages.field(QStringLiteral("Unexpected objects"), QString::number(review.unexpected.size()));
+}
+
+/// A page with the plan heatmap and its legend, and the deviation histogram.
+void drawDeviationPage(Pages& pages, const ReviewOutcome& review,
+                       const ReviewReportOptions& options) {
+  QPainter& painter = pages.painter();
+  pages.newPage();
+  pages.heading(QStringLiteral("Deviation heatmap (plan, below the sensor's height)"), 12);
+  const QImage plan = planHeatmap(review, options);
+  const double planW = kPageW - 2 * kMargin - 70;
+  const double planH = planW * plan.height() / plan.width();
+  painter.drawImage(QRectF(kMargin, pages.y, planW, planH), plan);
+  pages.body(7);
+  drawDeviationLegend(painter, QRectF(kMargin + planW + 8, pages.y + 20, 60, planH - 40),
+                      options.colourRangeM);
+  pages.y += planH + 14;
+  pages.heading(QStringLiteral("Deviation histogram"), 12);
+  drawHistogram(painter, QRectF(kMargin, pages.y, kPageW - 2 * kMargin, 220), review,
+                options.colourRangeM);
+  pages.y += 240;
+}
+
+/// The pages of the elements in view, with what each column means.
+void drawElementsPages(Pages& pages, const ReviewOutcome& review) {
+  pages.newPage();
+  pages.heading(QStringLiteral("Elements in view"), 12);
+  pages.body(7.5);
+  pages.paragraph(QStringLiteral(
+      "In millimetres: Dev, the position deviation (the element's displacement); Tol, its "
+      "tolerance; Unc, the registration uncertainty; p95, the 95th percentile of |deviation| "
+      "of its points; Flat/lim, the gap under a straightedge with 1 m supports and its limit. "
+      "Obs %: the observed share of its visible area."));
+  drawElementTable(pages, review);
+}
+
+/// Each finding: its title, its snapshot with the legend, and its description.
+void drawFindings(Pages& pages, const ReviewOutcome& review, const ReviewReportOptions& options) {
+  QPainter& painter = pages.painter();
+  const std::vector<ReviewFinding> findings = reviewFindings(review);
+  if (!findings.empty()) {
+    pages.newPage();
+    pages.heading(QStringLiteral("Findings"), 12);
+  }
+  for (const ReviewFinding& f : findings) {
+    const double imageW = kPageW - 2 * kMargin - 70;
+    const double imageH = imageW * options.snapshotHeight / options.snapshotWidth;
+    pages.ensure(imageH + 120);
+    pages.heading(qs(f.title), 10);
+    const QImage snapshot = findingSnapshot(review, f, options);
+    painter.drawImage(QRectF(kMargin, pages.y, imageW, imageH), snapshot);
+    pages.body(7);
+    drawDeviationLegend(painter, QRectF(kMargin + imageW + 8, pages.y + 10, 60, imageH - 20),
+                        options.colourRangeM);
+    pages.y += imageH + 6;
+    pages.body(8);
+    pages.paragraph(qs(f.description));
+    pages.y += 8;
+  }
+}
+
 }  // namespace
 
 void writeReviewPdf(const std::string& path, const ReviewOutcome& review,
@@ -228,127 +366,11 @@ void writeReviewPdf(const std::string& path, const ReviewOutcome& review,
     QPainter painter;
     if (!painter.begin(&writer)) throw Error(ErrorCode::WriteFailed, path, "cannot start the PDF");
     Pages pages(writer, painter);
-    const QString site = options.siteName.empty() ? QFileInfo(qs(options.modelPath)).fileName()
-                                                  : qs(options.siteName);
-    const QJsonObject reg = review.registration.summary;
-    const RegistrationResult& r = review.registration.registration.result;
-
-    pages.heading(QStringLiteral("Plumb deviation review"), 20);
-    pages.heading(site, 13);
-    pages.field(QStringLiteral("Model"), qs(options.modelPath));
-    pages.field(QStringLiteral("Session"), qs(options.sessionFolder));
-    pages.field(QStringLiteral("Session started"), review.sessionStarted.empty()
-                                                       ? QStringLiteral("not recorded")
-                                                       : qs(review.sessionStarted));
-    pages.field(QStringLiteral("Device"),
-                review.device.empty() ? QStringLiteral("HoloLens 2") : qs(review.device));
-    pages.field(
-        QStringLiteral("Registration method"),
-        QStringLiteral("geometry: FPFH + multi-resolution RANSAC, multi-scale ICP, re-run on the "
-                       "desktop with the headset's engine"));
-    pages.field(QStringLiteral("Room"), qs(r.workspaceName));
-    pages.field(QStringLiteral("Registration quality"),
-                QStringLiteral("fitness %1, inlier RMSE %2 mm, margin over the runner-up %3")
-                    .arg(r.fitness, 0, 'f', 3)
-                    .arg(r.inlierRmse * 1000, 0, 'f', 1)
-                    .arg(r.margin, 0, 'f', 3));
-    const QJsonObject recorded = review.summary.value(QStringLiteral("recorded")).toObject();
-    if (recorded.contains(QStringLiteral("agrees")))
-      pages.field(
-          QStringLiteral("Headset's registration"),
-          QStringLiteral("%1 the desktop's (%2 mm, %3 deg apart)")
-              .arg(recorded.value(QStringLiteral("agrees")).toBool() ? "agrees with"
-                                                                     : "DISAGREES with")
-              .arg(recorded.value(QStringLiteral("translationM")).toDouble() * 1000, 0, 'f', 1)
-              .arg(recorded.value(QStringLiteral("rotationDeg")).toDouble(), 0, 'f', 2));
-    const PoseUncertainty& u = review.registrationUncertainty;
-    pages.field(QStringLiteral("Registration uncertainty"),
-                QStringLiteral(
-                    "residual scatter %1 mm over %2 correspondences; per element two standard "
-                    "deviations of its displacement, at least %3 mm. A verdict within it of "
-                    "the tolerance is 'uncertain', and so is an element that alone fixes the "
-                    "pose along its normal (its own deviation would have moved the registration).")
-                    .arg(u.residualSigmaM * 1000, 0, 'f', 1)
-                    .arg(u.correspondences)
-                    .arg(review.summary.value(QStringLiteral("registrationUncertainty"))
-                                 .toObject()
-                                 .value(QStringLiteral("minimumM"))
-                                 .toDouble() *
-                             1000,
-                         0, 'f', 1));
-    pages.field(QStringLiteral("Tolerances"),
-                review.summary.value(QStringLiteral("tolerancePreset")).toString());
-    pages.field(
-        QStringLiteral("Sign convention"),
-        QStringLiteral(
-            "positive: in front of the designed surface, into the room; negative: behind it"));
-    pages.field(QStringLiteral("Report made"),
-                QDateTime::currentDateTimeUtc().toString(Qt::ISODate));
-    (void)reg;
-
-    pages.y += 10;
-    pages.heading(QStringLiteral("Summary by status"), 12);
-    std::map<ElementStatus, int> counts;
-    for (const ElementReview& e : review.elements)
-      if (inView(e)) ++counts[e.status];
-    for (ElementStatus s :
-         {ElementStatus::Within, ElementStatus::OutOfTolerance, ElementStatus::Missing,
-          ElementStatus::Uncertain, ElementStatus::NotObserved}) {
-      pages.ensure(14);
-      painter.fillRect(QRectF(kMargin, pages.y + 2, 8, 8), statusColour(s));
-      painter.drawText(QRectF(kMargin + 14, pages.y, 200, 12), Qt::AlignLeft | Qt::AlignVCenter,
-                       QString::fromLatin1(elementStatusName(s)));
-      painter.drawText(QRectF(kMargin + 214, pages.y, 60, 12), Qt::AlignRight | Qt::AlignVCenter,
-                       QString::number(counts[s]));
-      pages.y += 14;
-    }
-    pages.field(QStringLiteral("Unexpected objects"), QString::number(review.unexpected.size()));
-
-    pages.newPage();
-    pages.heading(QStringLiteral("Deviation heatmap (plan, below the sensor's height)"), 12);
-    const QImage plan = planHeatmap(review, options);
-    const double planW = kPageW - 2 * kMargin - 70;
-    const double planH = planW * plan.height() / plan.width();
-    painter.drawImage(QRectF(kMargin, pages.y, planW, planH), plan);
-    pages.body(7);
-    drawDeviationLegend(painter, QRectF(kMargin + planW + 8, pages.y + 20, 60, planH - 40),
-                        options.colourRangeM);
-    pages.y += planH + 14;
-    pages.heading(QStringLiteral("Deviation histogram"), 12);
-    drawHistogram(painter, QRectF(kMargin, pages.y, kPageW - 2 * kMargin, 220), review,
-                  options.colourRangeM);
-    pages.y += 240;
-
-    pages.newPage();
-    pages.heading(QStringLiteral("Elements in view"), 12);
-    pages.body(7.5);
-    pages.paragraph(QStringLiteral(
-        "In millimetres: Dev, the position deviation (the element's displacement); Tol, its "
-        "tolerance; Unc, the registration uncertainty; p95, the 95th percentile of |deviation| "
-        "of its points; Flat/lim, the gap under a straightedge with 1 m supports and its limit. "
-        "Obs %: the observed share of its visible area."));
-    drawElementTable(pages, review);
-
-    const std::vector<ReviewFinding> findings = reviewFindings(review);
-    if (!findings.empty()) {
-      pages.newPage();
-      pages.heading(QStringLiteral("Findings"), 12);
-    }
-    for (const ReviewFinding& f : findings) {
-      const double imageW = kPageW - 2 * kMargin - 70;
-      const double imageH = imageW * options.snapshotHeight / options.snapshotWidth;
-      pages.ensure(imageH + 120);
-      pages.heading(qs(f.title), 10);
-      const QImage snapshot = findingSnapshot(review, f, options);
-      painter.drawImage(QRectF(kMargin, pages.y, imageW, imageH), snapshot);
-      pages.body(7);
-      drawDeviationLegend(painter, QRectF(kMargin + imageW + 8, pages.y + 10, 60, imageH - 20),
-                          options.colourRangeM);
-      pages.y += imageH + 6;
-      pages.body(8);
-      pages.paragraph(qs(f.description));
-      pages.y += 8;
-    }
+    drawSessionFields(pages, review, options);
+    drawStatusSummary(pages, review);
+    drawDeviationPage(pages, review, options);
+    drawElementsPages(pages, review);
+    drawFindings(pages, review, options);
     if (!painter.end()) throw Error(ErrorCode::WriteFailed, path, "cannot finish the PDF");
   });
 }
