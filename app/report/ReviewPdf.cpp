@@ -108,9 +108,8 @@ void drawHistogram(QPainter& p, const QRectF& area, const ReviewOutcome& review,
   p.setPen(QColor(60, 60, 60));
   p.drawLine(plot.bottomLeft(), plot.topLeft());
   drawDeviationHistogram(p, plot, bins, Qt::black);
-  const std::size_t most =
-      std::max<std::size_t>(1, *std::max_element(bins.counts.begin(), bins.counts.end()));
-  p.drawText(QRectF(area.left(), plot.top() - 2, 38, 10), Qt::AlignRight, QString::number(most));
+  p.drawText(QRectF(area.left(), plot.top() - 2, 38, 10), Qt::AlignRight,
+             QString::number(std::max<std::size_t>(1, bins.tallest())));
   p.drawText(
       QRectF(area.left(), plot.bottom() + 16, area.width(), 12), Qt::AlignCenter,
       QStringLiteral("signed deviation of the points on elements (%1 beyond +-%2 mm not shown)")

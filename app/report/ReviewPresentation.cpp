@@ -24,6 +24,10 @@ std::size_t DeviationBins::binned() const {
   return total;
 }
 
+std::size_t DeviationBins::tallest() const {
+  return counts.empty() ? 0 : *std::max_element(counts.begin(), counts.end());
+}
+
 double DeviationBins::centreM(std::size_t bin) const {
   return -rangeM + (double(bin) + 0.5) * 2 * rangeM / double(counts.size());
 }
@@ -86,8 +90,7 @@ void drawDeviationLegend(QPainter& painter, const QRectF& area, double rangeM) {
 
 void drawDeviationHistogram(QPainter& painter, const QRectF& plot, const DeviationBins& bins,
                             const QColor& textColour) {
-  const std::size_t most =
-      bins.counts.empty() ? 0 : *std::max_element(bins.counts.begin(), bins.counts.end());
+  const std::size_t most = bins.tallest();
   const double width = plot.width() / double(std::max<std::size_t>(1, bins.counts.size()));
   for (std::size_t b = 0; b < bins.counts.size() && most > 0; ++b) {
     const double h = plot.height() * double(bins.counts[b]) / double(most);

@@ -33,6 +33,7 @@ struct DeviationBins {
   std::size_t beyond = 0;           ///< Points on elements farther than rangeM from them.
   std::size_t withoutElement = 0;   ///< Points with no element (not in any bin).
   std::size_t binned() const;       ///< The points in the bins.
+  std::size_t tallest() const;      ///< The count of the fullest bin (0 when none).
   double centreM(std::size_t bin) const;
 };
 DeviationBins binDeviations(const std::vector<float>& shown,
