@@ -260,11 +260,10 @@ CaptureReview reviewCapture(const Model& model, const RayScene& scene,
       e.status = ElementStatus::NotObserved;  // in view, but hidden behind clutter
     } else {
       const double deviation = e.positionDeviationM;
-      const bool notFlat = e.flatnessLimitM > 0 && e.flatness.gapM > 0 &&
-                           e.flatness.gapM > e.flatnessLimitM + e.flatness.noiseM;
-      if (deviation > e.toleranceM + e.uncertaintyM || notFlat)
+      const FlatnessVerdict flat = flatnessVerdict(e.flatness, e.flatnessLimitM);
+      if (deviation > e.toleranceM + e.uncertaintyM || flat == FlatnessVerdict::NotFlat)
         e.status = ElementStatus::OutOfTolerance;
-      else if (deviation >= e.toleranceM - e.uncertaintyM ||
+      else if (deviation >= e.toleranceM - e.uncertaintyM || flat == FlatnessVerdict::Doubtful ||
                e.absorbedShare > options.maxAbsorbedShare)
         e.status = ElementStatus::Uncertain;  // near the limit, or it fixes the pose itself
       else

@@ -51,6 +51,13 @@ constexpr double kConstrainedShare = 0.15;
 
 }  // namespace
 
+FlatnessVerdict flatnessVerdict(const Flatness& f, double limitM) {
+  if (limitM <= 0 || f.gapM < 0) return FlatnessVerdict::NotJudged;
+  if (f.gapM <= limitM + f.noiseM) return FlatnessVerdict::Flat;
+  const double doubt = f.noiseM > limitM ? 2 * f.noiseM : f.noiseM;
+  return f.gapM > limitM + doubt ? FlatnessVerdict::NotFlat : FlatnessVerdict::Doubtful;
+}
+
 Flatness straightedgeFlatness(const std::vector<Vec3f>& points,
                               const std::vector<float>& deviationsM,
                               const std::vector<Vec3f>& normals, double spacingM, double cellM) {

@@ -29,6 +29,17 @@ Flatness straightedgeFlatness(const std::vector<Vec3f>& points,
                               const std::vector<Vec3f>& normals, double spacingM,
                               double cellM = 0.1);
 
+/// What a flatness measurement says against a limit (DIN 18202 Table 3, `limitM` > 0).
+enum class FlatnessVerdict {
+  NotJudged,  ///< No limit, or too few placements.
+  Flat,       ///< The gap is within the limit and the noise.
+  Doubtful,   ///< Beyond limit + noise, but not by enough to flag: see below.
+  NotFlat,    ///< Beyond the limit by more than the measurement's doubt.
+};
+/// A gap must clear the limit by the noise; when the noise is larger than the limit itself (a
+/// far or grazing face: the scan cannot resolve that limit), by twice the noise.
+FlatnessVerdict flatnessVerdict(const Flatness& flatness, double limitM);
+
 /// How far an element stands from its design position, as one displacement: each face its
 /// points see (grouped by the normals of their nearest triangles) gives the median deviation
 /// along its normal, and the displacement is the least-squares fit to those (weighted by

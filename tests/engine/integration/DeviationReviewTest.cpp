@@ -288,10 +288,31 @@ TEST(DeviationReview, FlatnessSeesABowedWallThatKeepsItsPosition) {
         bulge * 1e3, f.gapM * 1e3, f.placements, f.noiseM * 1e3, limit * 1e3);
     if (bulge == 0) {
       EXPECT_LT(f.gapM, limit);
+      EXPECT_EQ(flatnessVerdict(f, limit), FlatnessVerdict::Flat);
     } else {
       EXPECT_GT(f.gapM, limit + f.noiseM);
+      EXPECT_EQ(flatnessVerdict(f, limit), FlatnessVerdict::NotFlat);
     }
   }
+}
+
+TEST(DeviationReview, AFlatnessTheScanCannotResolveIsDoubtfulNotAFlag) {
+  // A far, grazing ceiling: cells scatter by 14 mm, more than its 4 mm limit. A 20 mm gap is
+  // what that scatter can make of a flat face: doubtful. 33 mm clears it by twice the noise.
+  Flatness far;
+  far.noiseM = 0.014;
+  far.placements = 50;
+  far.gapM = 0.020;
+  EXPECT_EQ(flatnessVerdict(far, 0.004), FlatnessVerdict::Doubtful);
+  far.gapM = 0.033;
+  EXPECT_EQ(flatnessVerdict(far, 0.004), FlatnessVerdict::NotFlat);
+  far.gapM = 0.017;
+  EXPECT_EQ(flatnessVerdict(far, 0.004), FlatnessVerdict::Flat);
+  // A near wall resolves its 10 mm limit (noise 2 mm): 12.5 mm is a flag.
+  Flatness near{0.0125, 0.002, 50};
+  EXPECT_EQ(flatnessVerdict(near, 0.010), FlatnessVerdict::NotFlat);
+  EXPECT_EQ(flatnessVerdict(near, 0.0), FlatnessVerdict::NotJudged);
+  EXPECT_EQ(flatnessVerdict(Flatness{}, 0.010), FlatnessVerdict::NotJudged);
 }
 
 TEST(DeviationReview, AnElementThatAloneFixesADirectionWouldAbsorbItsOwnDeviation) {
