@@ -85,8 +85,16 @@ QStringList peers(const Arguments& args) {
   return names;
 }
 
+/// --capture: one kind, or "mixed" (sweep, partial and roam in turn).
+std::vector<CaptureKind> captures(const Arguments& args) {
+  const std::string name = args.text("capture").toStdString();
+  if (name == "mixed") return {CaptureKind::Sweep, CaptureKind::Partial, CaptureKind::Roam};
+  return {captureKindFromName(name).value_or(CaptureKind::Standard)};
+}
+
 RegistrationBenchRequest benchRequest(const Arguments& args) {
   auto request = trialsRequest<RegistrationBenchRequest>(args);
+  request.captures = captures(args);
   readRansacOptions(args, request.options);
   request.options.featureSearchEpsilon = float(args.number("feature-epsilon"));
   request.options.coarseFromFineFeatures = !args.isSet("coarse-level-features");
@@ -129,7 +137,15 @@ Command benchRegistrationCommand() {
       std::vector<OptionSpec>{packOption(),
                               modelOption("Model the pack was made from (the simulated as-built)."),
                               integer({"trials"}, "N", "Number of random trials.", "20"),
-                              integer({"seed"}, "S", "Seed of the trials.", "1")} +
+                              integer({"seed"}, "S", "Seed of the trials.", "1"),
+                              text({"capture"}, "KIND",
+                                   "The captures: standard (a whole turn standing, as the "
+                                   "reference), sweep (a whole turn, any user), partial (half or "
+                                   "three quarters of a turn), roam (a short walk), or mixed "
+                                   "(sweep, partial and roam in turn). In every one the app "
+                                   "started up to 30 m away.",
+                                   "standard")
+                                  .oneOf({"standard", "sweep", "partial", "roam", "mixed"})} +
           ransacOptions() +
           std::vector<OptionSpec>{
               number({"feature-epsilon"}, "E", "Approximate feature search tolerance (0: exact).",

@@ -45,6 +45,12 @@ OptionSpec modelOption(const QString& help) {
   return path({QStringLiteral("model")}, QStringLiteral("MODEL"), help).require();
 }
 
+OptionSpec workspaceOption() {
+  return text({"workspace"}, "WORKSPACE",
+              "Search this workspace only: its index (as 'plumb simulate --room' takes) or its "
+              "name as the pack lists it. For a room the user knows, or one with a twin.");
+}
+
 OptionSpec sessionOption() {
   return path({QStringLiteral("session")}, QStringLiteral("DIR"),
               QStringLiteral("StreamRecorder recording folder."))

@@ -27,6 +27,8 @@ OptionSpec packOption(const QString& help = QStringLiteral("Pack of the site."))
 OptionSpec modelOption(const QString& help);
 /// --session DIR, required.
 OptionSpec sessionOption();
+/// --workspace WORKSPACE: search that workspace only (an index or a name as the pack lists it).
+OptionSpec workspaceOption();
 
 /// The RANSAC stages: --coarse-iterations, --fine-iterations, --candidates.
 std::vector<OptionSpec> ransacOptions();

@@ -57,6 +57,7 @@ int runReviewCommand(const Arguments& args) {
   request.modelPath = args.text("model");
   request.registration.packPath = args.text("pack");
   request.registration.sessionFolder = args.text("session");
+  request.registration.workspace = args.text("workspace");
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
   const Progress progress = consoleProgress(args.isSet("quiet"));
@@ -72,7 +73,7 @@ Command reviewCommand() {
       "review",
       "Register a session and compare it with the model, element by element.",
       {},
-      {modelOption("The building model."), packOption(), sessionOption(),
+      {modelOption("The building model."), packOption(), sessionOption(), workspaceOption(),
        text({"tolerance"}, "PRESET",
             "Tolerance preset: din18202 (default), din18202-finished, din18202-high, or a JSON "
             "preset file."),

@@ -10,6 +10,7 @@ AlignmentFeedback::AlignmentFeedback(const RegisterOutcome& outcome)
     throw Error(ErrorCode::InvalidArgument, {},
                 "no registered workspace was kept for alignment feedback");
   distances_ = scoreDistances(outcome.options, float(outcome.packParameters.baseM));
+  scanFromWorld_ = outcome.registration.scan.scanFromWorld;
   scan_ = stridedSubset(outcome.registration.scan.base.points, outcome.options.scoreSourcePoints);
   grid_ = std::make_unique<RadiusGrid>(model_->points, distances_.fit);
 }
@@ -17,8 +18,8 @@ AlignmentFeedback::AlignmentFeedback(const RegisterOutcome& outcome)
 AlignmentFeedback::~AlignmentFeedback() = default;
 
 Fitness AlignmentFeedback::at(const Eigen::Matrix4d& T_bim_from_world) const {
-  return fitnessOf(scan_, packFromLevelled(T_bim_from_world, packOrigin_), *grid_, distances_.fit,
-                   distances_.tight);
+  return fitnessOf(scan_, packFromScan(T_bim_from_world, packOrigin_, scanFromWorld_), *grid_,
+                   distances_.fit, distances_.tight);
 }
 
 }  // namespace plumb

@@ -26,7 +26,8 @@ class AlignmentFeedback {
   Fitness at(const Eigen::Matrix4d& T_bim_from_world) const;
 
  private:
-  std::vector<Vec3f> scan_;  ///< Levelled scan frame.
+  std::vector<Vec3f> scan_;  ///< Scan frame.
+  Eigen::Matrix4d scanFromWorld_ = Eigen::Matrix4d::Identity();
   std::shared_ptr<const PackLevel> model_;
   std::unique_ptr<RadiusGrid> grid_;
   Vec3d packOrigin_;

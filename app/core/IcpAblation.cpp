@@ -51,13 +51,12 @@ QJsonObject runIcpAblation(const IcpAblationRequest& request, const Progress& pr
     const RandomSweep sweep = simulateRandomSweep(model, pack, rng);
     const Simulation& simulated = sweep.simulation;
     const FusedScan& fused = sweep.fused;
-    const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
+    const PreparedScan scan = prepareScan(fused, pack.parameters);
     const PackLevel& target =
         pack.workspaces[std::size_t(sweep.workspace)].level(PackLevelId::Base);
-    // True pose from the levelled scan frame to the pack frame.
+    // True pose from the scan frame to the pack frame.
     const Eigen::Matrix4f truth =
-        (toPack * simulated.truth.T_bim_from_world * levelFromWorld().cast<double>().inverse())
-            .cast<float>();
+        (toPack * simulated.truth.T_bim_from_world * scan.scanFromWorld.inverse()).cast<float>();
     for (int s = 0; s < 3; ++s) {
       std::uniform_real_distribution<float> angle(0, 2 * 3.14159265f);
       const float a = angle(rng);
@@ -76,7 +75,8 @@ QJsonObject runIcpAblation(const IcpAblationRequest& request, const Progress& pr
         for (float f : schedules[c].factors) options.phases.push_back({f * base, 30});
         const IcpResult r =
             icpPointToPlane(scan.base.points, target.points, target.normals, initial, options);
-        const PoseError e = poseError(r.transform.cast<double>(), truth.cast<double>());
+        const PoseError e = poseError(r.transform.cast<double>(), truth.cast<double>(),
+                                      Vec3d::Zero());  // the scan frame's origin is the headset
         errors[std::size_t(s)][std::size_t(c)].push_back(
             {e.translationM, e.rotationDeg, r.inlierRmse});
       }

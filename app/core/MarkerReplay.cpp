@@ -33,7 +33,8 @@ MarkerReplay replayMarkers(const QString& sessionFolder, const std::vector<PackM
     }
     out.pose = poseFromMarkers(markers, out.detections);
     if (stream->deviceQrPose && !out.detections.empty())
-      out.toDevice = poseError(out.detections.front().T_world_from_code, *stream->deviceQrPose);
+      out.toDevice = poseError(out.detections.front().T_world_from_code, *stream->deviceQrPose,
+                               Vec3d::Zero());  // at the code's centre
   }
   QJsonArray residuals;
   for (const MarkerResidual& r : out.pose.residuals)

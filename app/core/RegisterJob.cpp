@@ -42,10 +42,28 @@ std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder) {
   return m;
 }
 
-PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth) {
+int workspaceNamed(const Pack& pack, const QString& text, const std::string& packPath) {
+  const int count = int(pack.workspaces.size());
+  bool isIndex = false;
+  const int index = text.toInt(&isIndex);
+  if (isIndex && index >= 0 && index < count) return index;
+  std::string names;
+  for (int w = 0; w < count; ++w) {
+    const std::string& name = pack.workspaces[std::size_t(w)].name;
+    if (!isIndex && QString::fromStdString(name) == text) return w;
+    names += (w > 0 ? ", " : "") + name;
+  }
+  throw Error(ErrorCode::InvalidArgument, packPath,
+              "the pack '" + packPath + "' has no workspace '" + text.toStdString() +
+                  "': give an index from 0 to " + std::to_string(count - 1) +
+                  " or one of its names (" + names + ")");
+}
+
+PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
+                    const Vec3d& headsetWorld) {
   PoseError e;
-  // The world origin is where the headset started the sweep.
-  e.translationM = (estimate.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+  const Eigen::Vector4d at = headsetWorld.homogeneous();
+  e.translationM = (estimate * at - truth * at).head<3>().norm();
   const Eigen::Matrix3d delta =
       estimate.topLeftCorner<3, 3>() * truth.topLeftCorner<3, 3>().transpose();
   e.rotationDeg = Eigen::AngleAxisd(delta).angle() * 180.0 / M_PI;
@@ -59,7 +77,7 @@ SessionRegistration registerFusedScan(const RegistrationModel& model, FusedScan 
   out.fused = std::move(fused);
   out.fuseSeconds = fuseSeconds;
   progress.update("describing the scan", 0.0);
-  out.scan = prepareScan(out.fused.points, out.fused.viewpoints, model.pack().parameters, options);
+  out.scan = prepareScan(out.fused, model.pack().parameters, options);
   out.result = model.registerScan(out.scan, options, progress);
   return out;
 }
@@ -95,6 +113,7 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
                                {"workspace", r.runnerUpWorkspace},
                                {"fitness", r.runnerUpFitness}}},
       {"reason", QString::fromStdString(r.reason)},
+      {"guidance", QString::fromStdString(r.guidance)},
       {"secondsPerStage", stages},
       {"candidates", candidates},
       {"scan", QJsonObject{{"frames", double(s.fused.framesUsed)},
@@ -135,7 +154,8 @@ void recordRegistration(const QString& sessionFolder, const RegistrationResult& 
 void compareWithTruth(const QString& sessionFolder, RegisterOutcome& outcome) {
   const auto truth = sessionTruthPose(sessionFolder);
   if (!truth) return;
-  outcome.errorToTruth = poseError(outcome.registration.result.T_bim_from_world, *truth);
+  outcome.errorToTruth = poseError(outcome.registration.result.T_bim_from_world, *truth,
+                                   outcome.registration.scan.headsetWorld);
   outcome.summary.insert(QStringLiteral("errorToTruth"),
                          QJsonObject{{"translationM", outcome.errorToTruth->translationM},
                                      {"rotationDeg", outcome.errorToTruth->rotationDeg}});
@@ -153,7 +173,11 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const PackFile file(request.packPath.toStdString(), registrationPackLoad(request.options));
   const Pack& pack = file.pack();
   const double packSeconds = secondsSince(start);
-  const RegistrationModel model(pack, request.options, &file);
+  RegistrationOptions options = request.options;
+  if (!request.workspace.isEmpty())
+    options.prior.workspaces.push_back(
+        workspaceNamed(pack, request.workspace, request.packPath.toStdString()));
+  const RegistrationModel model(pack, options, &file);
   progress.update("reading recording", 0.0);
   const auto readStart = Clock::now();
   // The frames are dropped once fused, as the headset fuses them while they arrive.
@@ -168,8 +192,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   out.recordingWarnings = recording->warnings;
   if (request.keepRecording) out.recording = std::move(recording);
   recording.reset();
-  out.registration =
-      registerFusedScan(model, std::move(fused), fuseSeconds, request.options, progress);
+  out.registration = registerFusedScan(model, std::move(fused), fuseSeconds, options, progress);
   std::string method = "geometry";
   int markerRoom = -1;  // the markers' room, and its base level once read
   std::shared_ptr<const PackLevel> markerRoomBase;
@@ -189,7 +212,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
       room.origin = pack.origin;
       room.baseM = pack.parameters.baseM;
       const HybridPose hybrid =
-          combineWithMarkers(room, out.registration.scan, r, markers.pose, request.options);
+          combineWithMarkers(room, out.registration.scan, r, markers.pose, options);
       method = poseMethodName(hybrid.method);
       r.status = RegistrationStatus::Registered;
       r.T_bim_from_world = hybrid.T_bim_from_world;
@@ -205,10 +228,16 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   }
   out.summary = registrationJson(out.registration, pack);
   out.summary.insert(QStringLiteral("method"), QString::fromStdString(method));
+  if (!options.prior.workspaces.empty()) {
+    QJsonArray searched;
+    for (int w : options.prior.workspaces)
+      searched.append(QString::fromStdString(pack.workspaces[std::size_t(w)].name));
+    out.summary.insert(QStringLiteral("searchedWorkspaces"), searched);
+  }
   if (!out.markers.isEmpty()) out.summary.insert(QStringLiteral("markers"), out.markers);
   out.packOrigin = pack.origin;
   out.packParameters = pack.parameters;
-  out.options = request.options;
+  out.options = options;
   const int kept = request.keepWorkspace             ? *request.keepWorkspace
                    : request.keepRegisteredWorkspace ? out.registration.result.workspace
                                                      : -1;

@@ -18,6 +18,9 @@ struct RegisterRequest {
   QString packPath;
   QString sessionFolder;
   RegistrationOptions options;
+  /// Search this workspace only: its index or its name as the pack lists it (empty: every
+  /// workspace). Joins options.prior.
+  QString workspace;
   FusionOptions fusion;
   int threads = 0;  ///< 0: all cores.
   /// Append the attempt to the session's log (plumb-session.log), as the headset app does.
@@ -36,15 +39,23 @@ struct RegisterRequest {
 };
 
 struct PoseError {
-  double translationM = 0;  ///< At the headset's first position.
+  double translationM = 0;  ///< Where the headset was (not at the world origin).
   double rotationDeg = 0;
 };
+
+/// The workspace of `pack` that `text` names: an index (0-based, as `plumb simulate --room`
+/// takes) or a workspace name. Error(InvalidArgument) naming `packPath` and listing the names
+/// otherwise.
+int workspaceNamed(const Pack& pack, const QString& text, const std::string& packPath);
 
 /// The simulator's true pose of a session (its truth.json), when the folder has one.
 std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder);
 
-/// The error of `estimate` against `truth` (both T_bim_from_world).
-PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth);
+/// The error of `estimate` against `truth` (both T_bim_from_world), its translation measured at
+/// `headsetWorld`: where the headset was, in the world frame (PreparedScan::headsetWorld). At
+/// the world origin, which may be 30 m away, a tenth of a degree alone would be 5 cm.
+PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
+                    const Vec3d& headsetWorld);
 
 struct SessionRegistration {
   FusedScan fused;

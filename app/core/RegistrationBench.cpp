@@ -96,12 +96,10 @@ double engineProcessPeakMb(const QString& plumb, const QString& pack, const QStr
   return r.value(QStringLiteral("peakRssMb")).toDouble();
 }
 
-Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack) {
-  Eigen::Matrix4d t;
-  for (int k = 0; k < 16; ++k) t(k / 4, k % 4) = o.peerTransform[k];
-  Eigen::Matrix4d toBim = Eigen::Matrix4d::Identity();
-  toBim.topRightCorner<3, 1>() = pack.origin;
-  return toBim * t * levelFromWorld().cast<double>();
+Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack, const PreparedScan& scan) {
+  Eigen::Matrix4f t;
+  for (int k = 0; k < 16; ++k) t(k / 4, k % 4) = float(o.peerTransform[k]);
+  return bimFromWorld(t, pack.origin, scan.scanFromWorld);
 }
 
 }  // namespace
@@ -125,7 +123,7 @@ std::string summaryCsv(const std::vector<MethodSummary>& methods) {
 std::string trialsCsv(const std::vector<MethodSummary>& methods) {
   std::string out =
       "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
-      "margin,truth_rank,truth_coarse_rank\n";
+      "margin,truth_rank,truth_coarse_rank,capture\n";
   for (const MethodSummary& m : methods) {
     for (std::size_t k = 0; k < m.trials.size(); ++k) {
       const TrialOutcome& o = m.trials[k];
@@ -135,7 +133,8 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
         out += "," + QString::number(v, 'g', 8).toStdString();
       out += std::string(",") + (o.success ? "1" : "0") + "," + (o.falseConfident ? "1" : "0");
       for (double v : {o.score, o.margin}) out += "," + QString::number(v, 'g', 6).toStdString();
-      out += "," + std::to_string(o.truthRank) + "," + std::to_string(o.truthCoarseRank) + "\n";
+      out += "," + std::to_string(o.truthRank) + "," + std::to_string(o.truthCoarseRank) + "," +
+             captureKindName(o.capture) + "\n";
     }
   }
   return out;
@@ -150,17 +149,44 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
 }
 
-RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng) {
+RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng,
+                                CaptureKind kind) {
   SimulationOptions sim;
   sim.workspace =
       int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
   sim.seed = rng();
+  drawCapture(kind, sim.seed ^ 0x9E3779B97F4A7C15ull, sim);
   RandomSweep out;
   out.workspace = sim.workspace;
   out.simulation = simulateSweep(model, pack, sim);
   out.fused = fuseRecording(out.simulation.recording);
   return out;
 }
+
+namespace {
+
+/// Per capture kind tried: its trials and the rate of each outcome.
+QJsonObject byCapture(const std::vector<TrialOutcome>& trials) {
+  QJsonObject out;
+  for (CaptureKind kind :
+       {CaptureKind::Standard, CaptureKind::Sweep, CaptureKind::Partial, CaptureKind::Roam}) {
+    double count = 0, success = 0, wrong = 0;
+    for (const TrialOutcome& o : trials) {
+      if (o.capture != kind) continue;
+      ++count;
+      success += o.success ? 1 : 0;
+      wrong += o.falseConfident ? 1 : 0;
+    }
+    if (count == 0) continue;
+    out.insert(QString::fromLatin1(captureKindName(kind)),
+               QJsonObject{{"trials", count},
+                           {"success_rate", success / count},
+                           {"false_confident_rate", wrong / count}});
+  }
+  return out;
+}
+
+}  // namespace
 
 QJsonObject MethodSummary::json() const {
   std::vector<double> ms, t, r;
@@ -183,6 +209,7 @@ QJsonObject MethodSummary::json() const {
                     {"truthCoarseRank", o.truthCoarseRank},
                     {"score", o.score},
                     {"margin", o.margin},
+                    {"capture", QString::fromLatin1(captureKindName(o.capture))},
                     {"runnerUpKind", QString::fromLatin1(runnerUpKindName(o.runnerUpKind))}});
   }
   // The median of each stage the first trial ran (QJsonObject keeps them by name).
@@ -198,6 +225,7 @@ QJsonObject MethodSummary::json() const {
   }
   const double n = std::max<double>(1, double(trials.size()));
   return QJsonObject{{"median_stage_ms", stageMs},
+                     {"by_capture", byCapture(trials)},
                      {"trials", double(trials.size())},
                      {"success_rate", double(success) / n},
                      {"false_confident_rate", double(falseConfident) / n},
@@ -252,12 +280,12 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
   if (!request.peers.isEmpty()) writePeerPack(pack, packFolder.toStdString());
   for (int k = 0; k < request.trials; ++k) {
     progress.update("registration trials", double(k) / request.trials);
-    const RandomSweep sweep = simulateRandomSweep(model, pack, rng);
+    const CaptureKind kind = request.captures[std::size_t(k) % request.captures.size()];
+    const RandomSweep sweep = simulateRandomSweep(model, pack, rng, kind);
     const Simulation& simulated = sweep.simulation;
     const FusedScan& fused = sweep.fused;
     const auto start = std::chrono::steady_clock::now();
-    const PreparedScan scan =
-        prepareScan(fused.points, fused.viewpoints, pack.parameters, request.options);
+    const PreparedScan scan = prepareScan(fused, pack.parameters, request.options);
     RegistrationResult r;
     if (wholeBuilding) {
       const WholeBuildingRegistration::Result w = wholeBuilding->registerScan(scan);
@@ -268,6 +296,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
       r = engine.registerScan(scan, request.options);
     }
     TrialOutcome o;
+    o.capture = kind;
     o.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     o.room = sweep.workspace;
@@ -285,7 +314,8 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
       for (const RegistrationCandidate& other : r.candidates)
         if (other.coarseFitness > r.candidates[c].coarseFitness) ++o.truthCoarseRank;
     }
-    const PoseError e = poseError(r.T_bim_from_world, simulated.truth.T_bim_from_world);
+    const PoseError e =
+        poseError(r.T_bim_from_world, simulated.truth.T_bim_from_world, scan.headsetWorld);
     o.translationErrorM = e.translationM;
     o.rotationErrorDeg = e.rotationDeg;
     const bool correct = e.translationM < 0.05 && e.rotationDeg < 1.0;
@@ -308,7 +338,9 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
         TrialOutcome p = runPeer(request.peerScript, request.pclPeer, packFolder, scanFolder,
                                  QString::fromStdString(methods[m].name));
         p.room = sweep.workspace;
-        const PoseError pe = poseError(peerPose(p, pack), simulated.truth.T_bim_from_world);
+        p.capture = kind;
+        const PoseError pe =
+            poseError(peerPose(p, pack, scan), simulated.truth.T_bim_from_world, scan.headsetWorld);
         p.translationErrorM = pe.translationM;
         p.rotationErrorDeg = pe.rotationDeg;
         const bool right = pe.translationM < 0.05 && pe.rotationDeg < 1.0;

@@ -9,6 +9,7 @@
 
 #include <random>
 
+#include "desktop/sim/CaptureVariety.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/registration/Registration.h"
@@ -20,6 +21,8 @@ struct RegistrationBenchRequest {
   QString modelPath;
   int trials = 20;
   std::uint64_t seed = 1;
+  /// The captures, taken in turn trial by trial (several: a mix).
+  std::vector<CaptureKind> captures{CaptureKind::Standard};
   RegistrationOptions options;
   QStringList peers;   ///< "open3d" (RANSAC + ICP) and/or "fgr" (Open3D's FGR + ICP).
   int peerTrials = 3;  ///< The first trials are also given to the peers (they are slow).
@@ -36,6 +39,7 @@ struct RegistrationBenchRequest {
 };
 
 struct TrialOutcome {
+  CaptureKind capture = CaptureKind::Standard;
   int room = -1;
   int foundRoom = -1;
   std::string status;
@@ -49,7 +53,7 @@ struct TrialOutcome {
   int truthCoarseRank = -1;  ///< Its rank in the coarse stage (the top ones go on).
   double score = 0, margin = 0;
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
-  double peerTransform[16] = {};  ///< A peer's answer (target <- levelled scan), row-major.
+  double peerTransform[16] = {};  ///< A peer's answer (pack frame <- scan frame), row-major.
   bool success = false;           ///< Registered, right room, < 5 cm and < 1 degree.
   bool falseConfident = false;    ///< Registered with a wrong room or pose.
 };
@@ -67,13 +71,16 @@ struct MethodSummary {
 std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
                                                  const Progress& progress);
 
-/// One random trial's sweep: a room of `pack` and a seed drawn from `rng`, simulated and fused.
+/// One random trial's capture: a room of `pack` and a seed drawn from `rng`, and a capture of
+/// `kind` drawn from that seed (the rooms and seeds do not depend on the kind), simulated and
+/// fused.
 struct RandomSweep {
   int workspace = -1;
   Simulation simulation;
   FusedScan fused;
 };
-RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng);
+RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng,
+                                CaptureKind kind = CaptureKind::Standard);
 
 /// The summary (one row per method) and the trials (one row per method and trial) as CSV.
 std::string summaryCsv(const std::vector<MethodSummary>& methods);

@@ -197,7 +197,8 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
       break;
     }
     if (const auto rec = recordedRegistration(log)) {
-      const PoseError e = poseError(rec->T_bim_from_world, r.T_bim_from_world);
+      const PoseError e = poseError(rec->T_bim_from_world, r.T_bim_from_world,
+                                    out.registration.registration.scan.headsetWorld);
       recorded.insert(QStringLiteral("time"), QString::fromStdString(rec->time));
       recorded.insert(QStringLiteral("translationM"), e.translationM);
       recorded.insert(QStringLiteral("rotationDeg"), e.rotationDeg);

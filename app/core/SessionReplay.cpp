@@ -9,8 +9,9 @@
 namespace plumb {
 namespace {
 
-QJsonObject difference(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& reference) {
-  const PoseError e = poseError(estimate, reference);
+QJsonObject difference(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& reference,
+                       const Vec3d& headsetWorld) {
+  const PoseError e = poseError(estimate, reference, headsetWorld);
   return QJsonObject{{"translationM", e.translationM}, {"rotationDeg", e.rotationDeg}};
 }
 
@@ -39,6 +40,7 @@ QJsonObject replaySession(const ReplayRequest& request, const Progress& progress
   QJsonObject final;
   int firstRegistered = -1;
   Eigen::Matrix4d finalPose = Eigen::Matrix4d::Identity();
+  Vec3d finalHeadset = Vec3d::Zero();
   bool finalRegistered = false;
   for (int upTo = request.firstFrame; upTo <= last;) {
     const int next = std::min(last, upTo + request.step - 1);
@@ -64,14 +66,18 @@ QJsonObject replaySession(const ReplayRequest& request, const Progress& progress
     if (registered) {
       if (firstRegistered < 0) firstRegistered = next;
       if (recorded)
-        step.insert(QStringLiteral("toRecorded"),
-                    difference(r.T_bim_from_world, recorded->T_bim_from_world));
-      if (truth) step.insert(QStringLiteral("toTruth"), difference(r.T_bim_from_world, *truth));
+        step.insert(
+            QStringLiteral("toRecorded"),
+            difference(r.T_bim_from_world, recorded->T_bim_from_world, s.scan.headsetWorld));
+      if (truth)
+        step.insert(QStringLiteral("toTruth"),
+                    difference(r.T_bim_from_world, *truth, s.scan.headsetWorld));
     }
     steps.append(step);
     final = step;
     finalRegistered = registered;
     finalPose = r.T_bim_from_world;
+    finalHeadset = s.scan.headsetWorld;
     upTo = next + 1;
   }
   QJsonObject out{{"session", request.sessionFolder},
@@ -89,7 +95,7 @@ QJsonObject replaySession(const ReplayRequest& request, const Progress& progress
     // The desktop confirms the headset's pose, or says by how much it differs.
     bool agrees = false;
     if (finalRegistered) {
-      const PoseError e = poseError(finalPose, recorded->T_bim_from_world);
+      const PoseError e = poseError(finalPose, recorded->T_bim_from_world, finalHeadset);
       agrees =
           e.translationM <= request.agreeTranslationM && e.rotationDeg <= request.agreeRotationDeg;
     }

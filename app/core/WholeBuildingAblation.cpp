@@ -85,7 +85,7 @@ WholeBuildingRegistration::Result WholeBuildingRegistration::registerScan(
       icpPointToPlane(source, base.points, base.normals, pose.matrix(), icp).transform;
   Eigen::Matrix4d toBim = Eigen::Matrix4d::Identity();
   toBim.topRightCorner<3, 1>() = m.pack.origin;
-  out.T_bim_from_world = toBim * refined.cast<double>() * levelFromWorld().cast<double>();
+  out.T_bim_from_world = toBim * refined.cast<double>() * scan.scanFromWorld;
   return out;
 }
 

@@ -40,6 +40,7 @@ add_library(plumb_desktop STATIC
   sim/PvRenderer.cpp
   sim/SensorSimulator.cpp
   sim/SweepTrajectory.cpp
+  sim/CaptureVariety.cpp
   synth/BuildingSynth.cpp
   synth/GlbWriter.cpp
   synth/PlanRaster.cpp

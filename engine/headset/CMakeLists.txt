@@ -12,6 +12,7 @@ add_library(plumb_headset STATIC
   capture/PvStream.cpp
   capture/StreamRecorderTar.cpp
   capture/ScanFusion.cpp
+  capture/CaptureGuidance.cpp
   common/AtomicFile.cpp
   common/Crc32.cpp
   common/Error.cpp

@@ -202,7 +202,7 @@ void methodsCompared() {
     sim.seed = 7 + std::uint64_t(room.workspace);
     const Simulation sweep = simulateSweep(*room.model, pack, sim);
     const FusedScan fused = fuseRecording(sweep.recording);
-    const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
+    const PreparedScan scan = prepareScan(fused, pack.parameters);
     const RegistrationResult geometry = engine.registerScan(scan, RegistrationOptions{});
     const Eigen::Matrix4d& truth = sweep.truth.T_bim_from_world;
     std::printf(

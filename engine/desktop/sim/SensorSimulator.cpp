@@ -20,9 +20,9 @@ namespace {
 
 constexpr std::uint64_t kFirstTimestamp = 134'100'000'000'000'000ull;  // FILETIME, late 2025
 
-/// A standing point of `workspace`: a probe with a floor 1 to 2.2 m below it and at least
-/// 0.6 m of clearance, picked at random; its floor point.
-Vec3f standingPointIn(const PackWorkspace& ws, const RayScene& scene, std::uint64_t seed) {
+/// The standing points of `workspace`: the floor below each probe with a floor 1 to 2.2 m below
+/// it and at least 0.6 m of clearance (or, when none has, below any probe over a floor).
+std::vector<Vec3f> standingFloors(const PackWorkspace& ws, const RayScene& scene) {
   std::vector<Vec3f> floors;
   for (const Vec3f& p : ws.probes) {
     const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
@@ -39,8 +39,24 @@ Vec3f standingPointIn(const PackWorkspace& ws, const RayScene& scene, std::uint6
   if (floors.empty())
     throw Error(ErrorCode::InvalidArgument, {},
                 "workspace '" + ws.name + "' has no standing point");
-  std::mt19937_64 rng(seed);
-  return floors[std::uniform_int_distribution<std::size_t>(0, floors.size() - 1)(rng)];
+  return floors;
+}
+
+/// Where a walk of up to `maxM` from `start` ends: a standing point at least half as far whose
+/// eye point is in plain view of the start's, picked at random; `start` when there is none.
+Vec3f walkEnd(const std::vector<Vec3f>& floors, const Vec3f& start, double maxM, float eyeM,
+              const RayScene& scene, std::mt19937_64& rng) {
+  std::vector<Vec3f> ends;
+  const Vec3f eye = start + Vec3f(0, 0, eyeM);
+  for (const Vec3f& f : floors) {
+    const Vec3f step = f - start;
+    const float length = step.norm();
+    if (length < 0.5 * maxM || length > maxM) continue;
+    const RayHit hit = scene.intersect(eye, step / length);
+    if (!hit.hit() || hit.distance > length + 0.5f) ends.push_back(f);
+  }
+  if (ends.empty()) return start;
+  return ends[std::uniform_int_distribution<std::size_t>(0, ends.size() - 1)(rng)];
 }
 
 nlohmann::json matrixRowMajor(const Eigen::Matrix4d& m) {
@@ -69,6 +85,20 @@ Eigen::Matrix4d rigToCameraLookingAhead(double downDeg, const Eigen::Vector3d& p
 }
 
 }  // namespace
+
+Eigen::Matrix4d randomAppStart(double maxDistanceM, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double distance = maxDistanceM * std::sqrt(unit(rng));  // uniform over the disc
+  const double direction = 2 * M_PI * unit(rng);
+  const double yaw = 2 * M_PI * unit(rng);
+  Eigen::Matrix4d startInWorld = Eigen::Matrix4d::Identity();
+  startInWorld.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  startInWorld.topRightCorner<3, 1>() = Eigen::Vector3d(
+      distance * std::cos(direction), unit(rng) - 0.5, distance * std::sin(direction));
+  return startInWorld;
+}
 
 Eigen::Matrix4d simulatedRigToCamera() {
   return rigToCameraLookingAhead(10.0, Eigen::Vector3d(0, 0.02, -0.08));
@@ -104,6 +134,7 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
   SimulationTruth& truth = out.truth;
   std::mt19937_64 rng(o.seed);
   Vec3f standing;
+  std::optional<Vec3f> walkEndBim;  // mesh frame, like `standing`
   if (o.standingBim) {
     standing = (*o.standingBim - model.origin).cast<float>();
   } else {
@@ -111,7 +142,12 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
       throw Error(ErrorCode::InvalidArgument, {},
                   "workspace " + std::to_string(o.workspace) + " is not in the pack (0.." +
                       std::to_string(int(pack.workspaces.size()) - 1) + ")");
-    standing = standingPointIn(pack.workspaces[std::size_t(o.workspace)], bimScene, rng());
+    const std::vector<Vec3f> floors =
+        standingFloors(pack.workspaces[std::size_t(o.workspace)], bimScene);
+    std::mt19937_64 pick(rng());
+    standing = floors[std::uniform_int_distribution<std::size_t>(0, floors.size() - 1)(pick)];
+    if (o.roamM > 0)
+      walkEndBim = walkEnd(floors, standing, o.roamM, float(o.eyeHeightM), bimScene, pick);
     truth.workspace = o.workspace;
     truth.workspaceName = pack.workspaces[std::size_t(o.workspace)].name;
   }
@@ -132,13 +168,25 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
       Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
       levelFromWorld().cast<double>().topLeftCorner<3, 3>();
   truth.T_bim_from_world.topRightCorner<3, 1>() = eyeBim;
+  SweepOptions sweep = o.sweep;
+  if (walkEndBim) {
+    const Vec3d walkBim = (*walkEndBim - standing).cast<double>();
+    sweep.walkM = truth.T_bim_from_world.topLeftCorner<3, 3>().transpose() * walkBim;
+  }
+  truth.walkM = sweep.walkM.norm();
+  // The app started elsewhere: the world frame moves, the head's path in the building does not.
+  truth.T_bim_from_world = truth.T_bim_from_world * o.worldFromCaptureStart.inverse();
 
   Recording& rec = out.recording;
   rec.lut = o.lut.empty() ? syntheticLongThrowLut() : o.lut;
   if (rec.lut.size() != std::size_t(kLongThrowWidth) * kLongThrowHeight)
     throw Error(ErrorCode::InvalidArgument, {}, "the ray table must have 320 x 288 entries");
   rec.rig2cam = simulatedRigToCamera();
-  const std::vector<HeadPose> poses = sweepTrajectory(o.sweep, rng());
+  std::vector<HeadPose> poses = sweepTrajectory(sweep, rng());
+  for (HeadPose& pose : poses) {
+    pose.truth = o.worldFromCaptureStart * pose.truth;
+    pose.reported = o.worldFromCaptureStart * pose.reported;
+  }
   const Eigen::Matrix4d cam2rig = rec.rig2cam.inverse();
   Eigen::Matrix4d relative = Eigen::Matrix4d::Identity();
   relative.topRightCorner<3, 1>() = -model.origin;
@@ -222,6 +270,7 @@ std::string Simulation::truthJson() const {
   j["workspaceName"] = truth.workspaceName;
   j["standingBim"] = {truth.standingBim.x(), truth.standingBim.y(), truth.standingBim.z()};
   j["headingDeg"] = truth.headingDeg;
+  j["walkM"] = truth.walkM;
   j["frames"] = recording.frames.size();
   nlohmann::json clutter = nlohmann::json::array();
   for (const PlacedClutter& c : truth.deviations.clutter)

@@ -1,7 +1,8 @@
 #pragma once
 // The HoloLens 2 Long Throw sensor, simulated by ray casting an as-built scene (Embree): a
-// 360-degree sweep from a standing position in one workspace of a pack, written as a
-// StreamRecorder recording with its ground truth.
+// capture (a turn from a standing position, or along a short walk) in one workspace of a pack,
+// written as a StreamRecorder recording with its ground truth. As on a device, the recording's
+// world origin is where the app started, not where the capture begins.
 
 #include <cstdint>
 #include <optional>
@@ -26,6 +27,13 @@ struct SimulationOptions {
   std::optional<double> headingDeg;  ///< World -Z (first gaze) heading in BIM, from +X, CCW.
   double eyeHeightM = 1.65;
   SweepOptions sweep;
+  /// A walk of up to this length to another standing point of the workspace in view (0: the
+  /// capture stands still). Overrides sweep.walkM.
+  double roamM = 0;
+  /// Where the capture's first head position is in the recording's world frame (a HoloLens
+  /// world is a stationary frame made where the app started): a yaw about world +Y and a
+  /// translation. Identity: the app started where the capture begins.
+  Eigen::Matrix4d worldFromCaptureStart = Eigen::Matrix4d::Identity();
   LongThrowNoise noise;
   DeviationSpec deviations;
   std::vector<Vec3f> lut;  ///< Empty: the synthetic Long Throw table.
@@ -44,6 +52,7 @@ struct SimulationTruth {
   std::string workspaceName;
   Vec3d standingBim = Vec3d::Zero();
   double headingDeg = 0;
+  double walkM = 0;  ///< How far the capture walked (0: standing).
   AsBuiltScene::Summary deviations;
 };
 
@@ -59,6 +68,10 @@ struct Simulation {
 /// floor below it.
 Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationOptions& options,
                          const Progress& progress = {});
+
+/// A world origin where an app might have started: up to `maxDistanceM` away from the capture's
+/// start in any direction on the floor, up to 0.5 m higher or lower, turned any way about +Y.
+Eigen::Matrix4d randomAppStart(double maxDistanceM, std::uint64_t seed);
 
 /// rig -> camera of the simulated device: the depth camera looks forward and 10 degrees down,
 /// 8 cm in front of and 2 cm above the head's centre.

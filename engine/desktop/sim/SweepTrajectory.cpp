@@ -18,13 +18,14 @@ std::vector<HeadPose> sweepTrajectory(const SweepOptions& o, std::uint64_t seed)
   std::vector<HeadPose> out;
   out.reserve(std::size_t(frames));
   for (int f = 0; f < frames; ++f) {
-    const double s = double(f) / frames;  // turn fraction
-    const double yaw = 2 * M_PI * s;
+    const double s = double(f) / frames;  // capture fraction
+    const double yaw = o.turnDeg * deg * s;
     const double nod = 0.5 * (1 - std::cos(2 * M_PI * o.nodsPerTurn * s));  // 0 level .. 1 down
     const double pitch = (o.pitchUpDeg - nod * (o.pitchDownDeg + o.pitchUpDeg)) * deg;
-    const Eigen::Vector3d sway(o.walkRadiusM * std::sin(2 * M_PI * s),
-                               0.02 * std::sin(6 * M_PI * s),
-                               o.walkRadiusM * (1 - std::cos(2 * M_PI * s)));
+    const Eigen::Vector3d sway =
+        s * o.walkM + Eigen::Vector3d(o.walkRadiusM * std::sin(2 * M_PI * s),
+                                      0.02 * std::sin(6 * M_PI * s),
+                                      o.walkRadiusM * (1 - std::cos(2 * M_PI * s)));
     HeadPose pose;
     pose.timeS = f * dt;
     pose.truth.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *

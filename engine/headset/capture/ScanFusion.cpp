@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace plumb {
 namespace {
 
@@ -40,6 +42,20 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
   const double step = 360.0 / double(sectors_.size());
   std::size_t& sector =
       sectors_[std::size_t(std::fmod(wrapped + step / 2, 360.0) / step) % sectors_.size()];
+  lastGazeHeadingDeg_ = wrapped;
+  if (!voxelFromWorld_) {
+    firstGazeHeadingDeg_ = wrapped;
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(-wrapped * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    m.topRightCorner<3, 1>() = -(m.topLeftCorner<3, 3>() * cam2world.topRightCorner<3, 1>());
+    voxelFromWorld_ = m;
+  }
+  // Voxel coordinates from the sensor's, in double where the world's magnitudes are: the
+  // voxels do not move with the world origin, to float rounding near the headset.
+  const Eigen::Matrix4d voxelFromCam = *voxelFromWorld_ * cam2world;
+  const Eigen::Matrix3f keyRotation = voxelFromCam.topLeftCorner<3, 3>().cast<float>();
+  const Vec3f keyOffset = voxelFromCam.topRightCorner<3, 1>().cast<float>();
   const float inverse = 1.0f / options_.mergeVoxelM;
   for (std::size_t i = 0; i < pixels; ++i) {
     const std::uint16_t mm = frame.depthMm[i];
@@ -47,9 +63,10 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
     const float range = float(mm) * 0.001f;
     if (range < options_.minRangeM || range > options_.maxRangeM) continue;
     if (options_.minAgreeingNeighbours > 0 && !agreesWithNeighbours(frame.depthMm, i)) continue;
-    const Vec3f p = R * (range * lut[i]) + sensor;
+    const Vec3f inCamera = range * lut[i];
+    const Vec3f p = R * inCamera + sensor;
     ++sector;
-    const std::uint64_t key = voxelKey(p, inverse);
+    const std::uint64_t key = voxelKey(keyRotation * inCamera + keyOffset, inverse);
     const auto [it, inserted] = samples_.try_emplace(key, Sample{p, sensor, range});
     if (inserted) {
       order_.push_back(key);
@@ -90,6 +107,8 @@ FusedScan ScanFusion::result() const {
   }
   out.framesUsed = frames_;
   out.pointsPerSector = sectors_;
+  out.firstGazeHeadingDeg = firstGazeHeadingDeg_;
+  out.lastGazeHeadingDeg = lastGazeHeadingDeg_;
   return out;
 }
 

@@ -10,6 +10,7 @@
 // scanning.
 
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -37,6 +38,11 @@ struct FusedScan {
   std::vector<Vec3f> viewpoints;  ///< Sensor position that saw each point, world frame.
   std::size_t framesUsed = 0;
   std::vector<std::size_t> pointsPerSector;  ///< By gaze heading, sector 0 centred on world -Z.
+  /// The first frame's gaze heading (degrees, about world +Y from -Z). With the first frame's
+  /// position, it anchors the merge voxels, so that the fused points do not depend on where
+  /// the world origin is (where the app started).
+  double firstGazeHeadingDeg = 0;
+  double lastGazeHeadingDeg = 0;  ///< The last frame's, where the wearer looks now.
   /// Headings (degrees, about world +Y from -Z) of the sectors that still need scanning.
   std::vector<double> missingHeadingsDeg(std::size_t minPoints) const;
 };
@@ -62,6 +68,9 @@ class ScanFusion {
   std::vector<std::uint64_t> order_;  ///< Voxel keys in first-seen order (determinism).
   std::vector<std::size_t> sectors_;
   std::size_t frames_ = 0;
+  /// The merge voxels' frame: the first frame's sensor position and gaze heading, levelled.
+  std::optional<Eigen::Matrix4d> voxelFromWorld_;
+  double firstGazeHeadingDeg_ = 0, lastGazeHeadingDeg_ = 0;
 };
 
 /// Fuses every frame of `recording`.

@@ -88,11 +88,12 @@ HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
     return out;
   }
 
-  // Multi-scale ICP from the marker pose against the markers' workspace (levelled scan ->
+  // Multi-scale ICP from the marker pose against the markers' workspace (scan frame ->
   // pack frame, as registration works).
   const PackLevel& base = *room.base;
   const float baseM = float(room.baseM);
-  const Eigen::Matrix4f start = packFromLevelled(markers.T_bim_from_world, room.origin);
+  const Eigen::Matrix4f start =
+      packFromScan(markers.T_bim_from_world, room.origin, scan.scanFromWorld);
   IcpOptions icp;
   icp.convergence = options.icpConvergence;
   for (float f : options.icpRadiusFactors)
@@ -106,7 +107,7 @@ HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
   const RadiusGrid fitGrid(base.points, distances.fit);
   const std::vector<Vec3f> scoreSource = stridedSubset(scan.base.points, options.scoreSourcePoints);
   const Fitness fit = fitnessOf(scoreSource, refined, fitGrid, distances.fit, distances.tight);
-  const Eigen::Matrix4d corrected = bimFromWorld(refined, room.origin);
+  const Eigen::Matrix4d corrected = bimFromWorld(refined, room.origin, scan.scanFromWorld);
   const double moved = distanceM(corrected, markers.T_bim_from_world);
   const double turned = angleDeg(corrected, markers.T_bim_from_world);
   if (fit.share < hybrid.minFitness || moved > hybrid.correctionM ||

@@ -18,7 +18,7 @@
 
 namespace plumb {
 
-/// A pose of the scan in a workspace (levelled scan -> pack frame) with its scores.
+/// A pose of the scan in a workspace (scan frame -> pack frame) with its scores.
 struct ScoredPose {
   int workspace = -1;
   Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();
@@ -32,7 +32,7 @@ struct ScoredPose {
 class PoseRefiner {
  public:
   /// `pack`, `file`, `workspaces` and `scan` must outlive the refiner; `sensor` is the
-  /// headset's place in the levelled scan frame.
+  /// headset's place in the scan frame.
   PoseRefiner(const Pack& pack, const PackFile* file,
               const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces,
               const PreparedScan& scan, const Vec3f& sensor, const RegistrationOptions& options);
@@ -52,7 +52,7 @@ class PoseRefiner {
   /// Share of a subset of the fine scan within the widest ICP radius of `w`'s fine model: how
   /// much a start explains before ICP.
   double screen(int w, const Eigen::Matrix4f& pose) const;
-  /// The headset's place in the levelled scan frame.
+  /// The headset's place in the scan frame.
   const Vec3f& sensor() const { return sensor_; }
 
  private:

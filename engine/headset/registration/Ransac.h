@@ -64,7 +64,7 @@ struct RansacResult {
   std::vector<RansacHypothesis> ranked;
 };
 
-/// `source`/`target` points and normals are in the levelled scan frame and the model frame.
+/// `source`/`target` points and normals are in the scan frame and the model frame.
 RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
                        const std::vector<Vec3f>& sourceNormals,
                        const std::vector<Vec3f>& targetPoints,

@@ -16,11 +16,12 @@ double secondsSince(Clock::time_point start) {
 }
 
 /// The result's pose, scores and runner-up from the settled poses.
-void describe(const SettledPoses& settled, const Pack& pack, RegistrationResult& result) {
+void describe(const SettledPoses& settled, const Pack& pack, const PreparedScan& scan,
+              RegistrationResult& result) {
   const ScoredPose& best = settled.best;
   result.workspace = best.workspace;
   result.workspaceName = pack.workspaces[std::size_t(best.workspace)].name;
-  result.T_bim_from_world = bimFromWorld(best.pose, pack.origin);
+  result.T_bim_from_world = bimFromWorld(best.pose, pack.origin, scan.scanFromWorld);
   result.fitness = best.fitness;
   result.inlierRmse = best.rmse;
   result.score = best.score;
@@ -95,13 +96,17 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const SettledPoses settled = settle(leaders, alternatives, refiner, o);
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
-  describe(settled, pack_, result);
+  describe(settled, pack_, scan, result);
   const Decision decision = decideStatus({settled.best.fitness, settled.best.score},
                                          {settled.runnerUp.score, settled.runnerUpKind}, o);
   result.status = decision.status;
   result.margin = decision.margin;
   result.refusal = decision.refusal;
   result.reason = registrationRefusalText(decision.refusal);
+  if (result.status != RegistrationStatus::Registered && !scan.captureGuidance.empty()) {
+    result.guidance = scan.captureGuidance;
+    result.reason += "; " + result.guidance;
+  }
   result.totalSeconds = secondsSince(start);
   return result;
 }

@@ -1,5 +1,9 @@
 #include "headset/registration/RegistrationFrames.h"
 
+#include <cmath>
+
+#include <Eigen/Geometry>
+
 namespace plumb {
 
 Eigen::Matrix4f levelFromWorld() {
@@ -8,16 +12,26 @@ Eigen::Matrix4f levelFromWorld() {
   return m;
 }
 
-Eigen::Matrix4f packFromLevelled(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& packOrigin) {
-  Eigen::Matrix4d packFromBim = Eigen::Matrix4d::Identity();
-  packFromBim.topRightCorner<3, 1>() = -packOrigin;
-  return (packFromBim * T_bim_from_world * levelFromWorld().cast<double>().inverse()).cast<float>();
+Eigen::Matrix4d scanFrameAt(const Vec3d& headsetWorld, double gazeHeadingDeg) {
+  Eigen::Matrix4d facing = Eigen::Matrix4d::Identity();  // the first gaze turned to world -Z
+  facing.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(-gazeHeadingDeg * M_PI / 180.0, Vec3d::UnitY()).toRotationMatrix();
+  facing.topRightCorner<3, 1>() = -(facing.topLeftCorner<3, 3>() * headsetWorld);
+  return levelFromWorld().cast<double>() * facing;
 }
 
-Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromLevelled, const Vec3d& packOrigin) {
+Eigen::Matrix4f packFromScan(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& packOrigin,
+                             const Eigen::Matrix4d& scanFromWorld) {
+  Eigen::Matrix4d packFromBim = Eigen::Matrix4d::Identity();
+  packFromBim.topRightCorner<3, 1>() = -packOrigin;
+  return (packFromBim * T_bim_from_world * scanFromWorld.inverse()).cast<float>();
+}
+
+Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromScan, const Vec3d& packOrigin,
+                             const Eigen::Matrix4d& scanFromWorld) {
   Eigen::Matrix4d bimFromPack = Eigen::Matrix4d::Identity();
   bimFromPack.topRightCorner<3, 1>() = packOrigin;
-  return bimFromPack * packFromLevelled.cast<double>() * levelFromWorld().cast<double>();
+  return bimFromPack * packFromScan.cast<double>() * scanFromWorld;
 }
 
 }  // namespace plumb

@@ -1,7 +1,12 @@
 #pragma once
 // The frames registration moves between (docs/FRAMES.md): the headset's WinRT world (Y up), the
-// levelled scan frame registration works in (the same points, Z up), the pack frame (the BIM
-// frame shifted by the pack's origin) and the BIM frame.
+// scan frame registration works in (the world levelled to Z up, with its origin where the
+// headset was during the capture), the pack frame (the BIM frame shifted by the pack's origin)
+// and the BIM frame.
+//
+// The scan frame does not depend on where the world origin is: a HoloLens world origin is where
+// the app started, which may be tens of metres away and turned, and registration must give the
+// same answer wherever it is.
 
 #include "headset/geometry/PointCloud.h"
 
@@ -10,9 +15,16 @@ namespace plumb {
 /// The rotation taking a WinRT world frame (Y up) to a Z-up frame: (x, y, z) -> (x, -z, y).
 Eigen::Matrix4f levelFromWorld();
 
-/// The pose registration works in (levelled scan -> pack frame, relative to the pack's
-/// origin) from T_bim_from_world, and back.
-Eigen::Matrix4f packFromLevelled(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& packOrigin);
-Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromLevelled, const Vec3d& packOrigin);
+/// The scan frame of a capture whose headset was at `headsetWorld` (world frame) and first
+/// looked along `gazeHeadingDeg` (about world +Y from -Z, as ScanFusion measures it): levelled
+/// by levelFromWorld, its origin at `headsetWorld`, that first gaze along its +Y.
+Eigen::Matrix4d scanFrameAt(const Vec3d& headsetWorld, double gazeHeadingDeg);
+
+/// The pose registration works in (scan frame -> pack frame, relative to the pack's origin)
+/// from T_bim_from_world, and back; `scanFromWorld` is the capture's scan frame.
+Eigen::Matrix4f packFromScan(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& packOrigin,
+                             const Eigen::Matrix4d& scanFromWorld);
+Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromScan, const Vec3d& packOrigin,
+                             const Eigen::Matrix4d& scanFromWorld);
 
 }  // namespace plumb

@@ -1,6 +1,13 @@
 #include "headset/registration/RegistrationOptions.h"
 
+#include <algorithm>
+
 namespace plumb {
+
+bool RegistrationPrior::allows(int workspace) const {
+  return workspaces.empty() ||
+         std::find(workspaces.begin(), workspaces.end(), workspace) != workspaces.end();
+}
 
 ScoreDistances scoreDistances(const RegistrationOptions& options, float baseM) {
   ScoreDistances d;

@@ -9,7 +9,17 @@
 
 namespace plumb {
 
+/// What is known of the capture before it is registered: the workspaces it may have been taken
+/// in (the user names the room; later: the last registered room, a marker, a walk's storey).
+/// Registration searches only those.
+struct RegistrationPrior {
+  std::vector<int> workspaces;  ///< Empty: any workspace.
+  bool allows(int workspace) const;
+};
+
 struct RegistrationOptions {
+  RegistrationPrior prior;
+
   // --- Scan features and correspondences --------------------------------------------------
   /// Correspondences only from points with c > edgeTau (every point when fewer than
   /// minEdgePoints pass).

@@ -43,8 +43,11 @@ struct RegistrationResult {
   int runnerUpWorkspace = -1;
   double runnerUpFitness = 0;
   RegistrationRefusal refusal = RegistrationRefusal::None;  ///< Why not `registered`.
-  std::string reason;                                       ///< registrationRefusalText(refusal).
-  std::vector<RegistrationCandidate> candidates;            ///< Best first.
+  /// registrationRefusalText(refusal), and when refused with a capture that misses part of
+  /// the room, what to do about it (guidance).
+  std::string reason;
+  std::string guidance;  ///< captureGuidance of the scan when refused; empty otherwise.
+  std::vector<RegistrationCandidate> candidates;  ///< Best first.
   std::vector<RegistrationStage> stages;
   double totalSeconds = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "headset/capture/CaptureGuidance.h"
 #include "headset/common/Error.h"
 #include "headset/features/EdgeAwareDecimation.h"
 #include "headset/registration/RegistrationFrames.h"
@@ -24,19 +25,33 @@ std::vector<std::uint32_t> correspondenceSources(const FeatureCloud& cloud,
   return all;
 }
 
-PreparedScan prepareScan(const std::vector<Vec3f>& points, const std::vector<Vec3f>& viewpoints,
-                         const PackParameters& parameters, const RegistrationOptions& options) {
+Vec3d meanViewpoint(const std::vector<Vec3f>& viewpoints) {
+  Vec3d sum = Vec3d::Zero();
+  for (const Vec3f& v : viewpoints) sum += v.cast<double>();
+  return viewpoints.empty() ? sum : Vec3d(sum / double(viewpoints.size()));
+}
+
+PreparedScan prepareScan(const FusedScan& fused, const PackParameters& parameters,
+                         const RegistrationOptions& options) {
+  const std::vector<Vec3f>& points = fused.points;
+  const std::vector<Vec3f>& viewpoints = fused.viewpoints;
   const auto start = std::chrono::steady_clock::now();
   if (points.size() != viewpoints.size())
     throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per scan point is needed");
-  const Eigen::Matrix4f level = levelFromWorld();
+  PreparedScan scan;
+  scan.headsetWorld = meanViewpoint(viewpoints);
+  scan.scanFromWorld = scanFrameAt(scan.headsetWorld, fused.firstGazeHeadingDeg);
+  // In double: the world origin may be tens of metres away.
+  const auto toScan = [&](const Vec3f& q) -> Vec3f {
+    return (scan.scanFromWorld * q.cast<double>().homogeneous()).head<3>().cast<float>();
+  };
   std::vector<Vec3f> p(points.size()), v(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    p[i] = transformPoint(level, points[i]);
-    v[i] = transformPoint(level, viewpoints[i]);
+    p[i] = toScan(points[i]);
+    v[i] = toScan(viewpoints[i]);
   }
-  PreparedScan scan;
   scan.inputPoints = points.size();
+  scan.captureGuidance = captureGuidance(fused);
   // The base level serves only as ICP source and for scoring: no normals needed.
   scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, CloudContent::Points);
   scan.fine =

@@ -1,7 +1,7 @@
 #pragma once
 // How well a pose explains a scan against a model cloud: the measures that rank registration
 // candidates and decide their status. All clouds are in the frames the pose maps between
-// (levelled scan -> pack), metres.
+// (scan frame -> pack), metres.
 
 #include <utility>
 #include <vector>

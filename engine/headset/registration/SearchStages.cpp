@@ -130,8 +130,8 @@ SearchInput prepareSearch(const PreparedScan& scan,
                                *workspaces.front()->coarseIndex);
   in.coarseVerify = stridedSubset(scan.coarse.points, o.verifyPoints);
   in.fineVerify = stridedSubset(scan.fine.points, o.verifyPoints);
-  // The sweep centre (the headset's first position) in the levelled scan frame.
-  in.sensor = transformPoint(levelFromWorld(), Vec3f::Zero());
+  // The scan frame's origin is where the headset was.
+  in.sensor = Vec3f::Zero();
   return in;
 }
 
@@ -142,10 +142,12 @@ CoarseStageResult coarseStage(const PreparedScan& scan, const SearchInput& in,
   CoarseStageResult out;
   out.fitness.assign(count, 0.0);
   if (!o.coarseStage) {
-    for (std::size_t w = 0; w < count; ++w) out.shortlist.push_back(w);
+    for (std::size_t w = 0; w < count; ++w)
+      if (o.prior.allows(int(w))) out.shortlist.push_back(w);
     return out;
   }
   tbb::parallel_for(std::size_t(0), count, [&](std::size_t w) {
+    if (!o.prior.allows(int(w))) return;  // not searched: fitness 0
     const WorkspaceIndex& ws = *workspaces[w];
     const StageJudge judge{scan.coarse.points, in.coarseVerify,
                            *ws.coarseGrid,     o.inlierFactor * ws.coarse->voxelM,
@@ -159,11 +161,12 @@ CoarseStageResult coarseStage(const PreparedScan& scan, const SearchInput& in,
                                     *ws.coarse, judge, in.sensor, o, seed)
                                .fitness;
   });
-  std::vector<std::size_t> order(count);
-  for (std::size_t w = 0; w < count; ++w) order[w] = w;
+  std::vector<std::size_t> order;
+  for (std::size_t w = 0; w < count; ++w)
+    if (o.prior.allows(int(w))) order.push_back(w);
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return out.fitness[a] > out.fitness[b]; });
-  order.resize(std::min(count, std::size_t(std::max(1, o.fineCandidates))));
+  order.resize(std::min(order.size(), std::size_t(std::max(1, o.fineCandidates))));
   out.shortlist = order;
   return out;
 }

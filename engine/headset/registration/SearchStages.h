@@ -31,7 +31,7 @@ struct SearchInput {
   ScanQueries keypoints;  ///< Fine descriptors of coarse-spaced keypoints (coarse stage).
   ScanQueries coarse;     ///< The coarse level's own descriptors (reference coarse stage).
   std::vector<Vec3f> coarseVerify, fineVerify;  ///< Points that judge RANSAC's hypotheses.
-  Vec3f sensor = Vec3f::Zero();                 ///< The headset's place in the levelled scan frame.
+  Vec3f sensor = Vec3f::Zero();                 ///< The headset's place in the scan frame.
 };
 SearchInput prepareSearch(const PreparedScan& scan,
                           const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces,

@@ -543,13 +543,25 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
             0);
   const std::string pdf = dir_->file("review.pdf"), bcf = dir_->file("review.bcf"),
                     bcf3 = dir_->file("review3.bcf"), csv = dir_->file("review.csv");
+  // The coordinator knows the room: the review searches it only. A name the pack does not list
+  // is refused with the names it does.
+  const Result unknown = plumb("review --pack " + pack + " --model " + model + " --session " +
+                                   session + " --workspace no-such-room -q",
+                               *dir_);
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_NE(unknown.err.find("has no workspace 'no-such-room'"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find(pack), std::string::npos) << unknown.err;
   const Result run =
       plumb("review --pack " + pack + " --model " + model + " --session " + session +
-                " --tolerance din18202-finished --pdf " + pdf + " --bcf " + bcf + " --bcf3 " +
-                bcf3 + " --csv " + csv + " --author coordinator@example.com --json -q",
+                " --workspace 1 --tolerance din18202-finished --pdf " + pdf + " --bcf " + bcf +
+                " --bcf3 " + bcf3 + " --csv " + csv + " --author coordinator@example.com --json -q",
             *dir_);
   ASSERT_EQ(run.status, 0) << run.err;
   const QJsonObject summary = json(run.out);
+  const QJsonArray searched =
+      summary.value("registration").toObject().value("searchedWorkspaces").toArray();
+  ASSERT_EQ(searched.size(), 1);
+  EXPECT_EQ(summary.value("registration").toObject().value("workspace").toInt(), 1);
   EXPECT_EQ(summary.value("tolerancePreset").toString(), "din18202-finished");
   bool found = false;
   for (const QJsonValue& v : summary.value("flagged").toArray())

@@ -3,6 +3,7 @@ plumb_test(headset_radius_grid_test unit SOURCES spatial/RadiusGridTest.cpp LIBS
 plumb_test(headset_voxel_test unit SOURCES spatial/VoxelDecimationTest.cpp LIBS plumb_headset)
 plumb_test(headset_normals_test unit SOURCES features/NormalsTest.cpp LIBS plumb_headset)
 plumb_test(headset_recording_test unit SOURCES capture/RecordingTest.cpp LIBS plumb_headset)
+plumb_test(headset_capture_guidance_test unit SOURCES capture/CaptureGuidanceTest.cpp LIBS plumb_headset)
 plumb_test(headset_includes_test unit SOURCES HeadsetIncludesTest.cpp)
 
 # The headset FPFH is checked number for number against PCL's FPFHEstimation (the reference).

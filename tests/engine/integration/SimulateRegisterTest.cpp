@@ -16,6 +16,7 @@
 #include "desktop/sim/SensorSimulator.h"
 #include "desktop/synth/BuildingSynth.h"
 #include "engine/desktop/BoxModels.h"
+#include "headset/capture/CaptureGuidance.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/markers/HybridRegistration.h"
 #include "headset/registration/Registration.h"
@@ -67,7 +68,7 @@ Trial simulateAndRegister(const Model& model, const Pack& pack, const Registrati
   options.seed = seed;
   const Simulation sim = simulateSweep(model, pack, options);
   const FusedScan fused = fuseRecording(sim.recording);
-  const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, pack.parameters);
+  const PreparedScan scan = prepareScan(fused, pack.parameters);
   Trial t;
   t.result = engine.registerScan(scan, RegistrationOptions{});
   t.translationM = (t.result.T_bim_from_world.topRightCorner<3, 1>() -
@@ -105,7 +106,7 @@ TEST(SimulateRegister, SameResultAtAnyThreadCount) {
   options.seed = 43;
   const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
   const FusedScan fused = fuseRecording(sim.recording);
-  const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, site.prep.pack.parameters);
+  const PreparedScan scan = prepareScan(fused, site.prep.pack.parameters);
   std::vector<RegistrationResult> results;
   for (int threads : {1, 2}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
@@ -127,6 +128,93 @@ TEST(SimulateRegister, SameResultAtAnyThreadCount) {
     EXPECT_EQ(one.candidates[k].workspace, two.candidates[k].workspace) << k;
     EXPECT_EQ(one.candidates[k].coarseFitness, two.candidates[k].coarseFitness) << k;
     EXPECT_EQ(one.candidates[k].fineScore, two.candidates[k].fineScore) << k;
+  }
+}
+
+// A HoloLens world origin is where the app started. The same sweep, recorded by an app started
+// 30 m away and turned 137 degrees, registers the same: the same room, and the same pose of the
+// headset in the building.
+TEST(SimulateRegister, TheSameSweepRegistersTheSameWhereverTheAppStarted) {
+  const Site& site = lab();
+  const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
+  Eigen::Matrix4d farAndTurned = Eigen::Matrix4d::Identity();
+  farAndTurned.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(137.0 * M_PI / 180.0, Vec3d::UnitY()).toRotationMatrix();
+  farAndTurned.topRightCorner<3, 1>() = Vec3d(24.0, -0.4, -18.0);  // 30 m away on the floor
+  std::vector<Simulation> sims;
+  std::vector<RegistrationResult> results;
+  std::vector<PreparedScan> scans;
+  for (const Eigen::Matrix4d& start :
+       {Eigen::Matrix4d(Eigen::Matrix4d::Identity()), farAndTurned}) {
+    SimulationOptions options;
+    options.workspace = 1;
+    options.seed = 41;
+    options.worldFromCaptureStart = start;
+    sims.push_back(simulateSweep(site.building.model, site.prep.pack, options));
+    const FusedScan fused = fuseRecording(sims.back().recording);
+    scans.push_back(prepareScan(fused, site.prep.pack.parameters));
+    results.push_back(engine.registerScan(scans.back(), RegistrationOptions{}));
+  }
+  const RegistrationResult &here = results[0], &there = results[1];
+  // The headset, where it was, seen in the building by each answer.
+  const Vec3d headsetHere = (here.T_bim_from_world * scans[0].headsetWorld.homogeneous()).head<3>();
+  const Vec3d headsetThere =
+      (there.T_bim_from_world * scans[1].headsetWorld.homogeneous()).head<3>();
+  const double apartM = (headsetHere - headsetThere).norm();
+  const double turnedDeg =
+      rotationDeg(here.T_bim_from_world, there.T_bim_from_world * farAndTurned);
+  std::printf(
+      "at the origin: %s in %d (score %.3f); 30 m away, turned: %s in %d (score %.3f); "
+      "the two poses %.2f mm and %.4f deg apart at the headset\n",
+      registrationStatusName(here.status), here.workspace, here.score,
+      registrationStatusName(there.status), there.workspace, there.score, apartM * 1000, turnedDeg);
+  // The scan frame moves with the world: it is the capture's own.
+  EXPECT_LT((scans[1].scanFromWorld * farAndTurned - scans[0].scanFromWorld).norm(), 1e-4);
+  ASSERT_EQ(here.status, RegistrationStatus::Registered);
+  EXPECT_EQ(there.status, here.status);
+  EXPECT_EQ(there.workspace, here.workspace);
+  EXPECT_NEAR(there.score, here.score, 0.01);
+  EXPECT_LT(apartM, 0.005);
+  EXPECT_LT(turnedDeg, 0.05);
+  // Both right, against each recording's own truth.
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Eigen::Vector4d at = scans[k].headsetWorld.homogeneous();
+    EXPECT_LT((results[k].T_bim_from_world * at - sims[k].truth.T_bim_from_world * at).norm(), 0.05)
+        << k;
+    EXPECT_LT(rotationDeg(results[k].T_bim_from_world, sims[k].truth.T_bim_from_world), 1.0) << k;
+  }
+}
+
+// Half a turn leaves half the room unseen. The capture says which way to turn, from where the
+// wearer looks at its end; a refusal carries it.
+TEST(SimulateRegister, APartialSweepSaysWhichWayToTurn) {
+  const Site& site = lab();
+  const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
+  SimulationOptions options;
+  options.workspace = 1;
+  options.seed = 41;
+  options.sweep.turnDeg = 180;
+  options.sweep.durationS = 6;
+  const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
+  const FusedScan fused = fuseRecording(sim.recording);
+  const std::optional<MissingView> view = widestMissingView(fused, FusionOptions{}.sectorMinPoints);
+  ASSERT_TRUE(view);
+  const PreparedScan scan = prepareScan(fused, site.prep.pack.parameters);
+  const RegistrationResult r = engine.registerScan(scan, RegistrationOptions{});
+  std::printf("half a turn: %.0f degrees missing, %.0f degrees from the last gaze; %s: %s\n",
+              view->widthDeg, view->turnDeg, registrationStatusName(r.status), r.reason.c_str());
+  // The head turned left through 180 degrees (and the gaze nods, so the edges blur): what is
+  // missing is about half the room, and it is behind the wearer.
+  EXPECT_GE(view->widthDeg, 120);
+  EXPECT_LE(view->widthDeg, 210);
+  EXPECT_GT(std::fabs(view->turnDeg), 45);
+  EXPECT_NE(scan.captureGuidance.find("degrees of the room are not scanned yet"),
+            std::string::npos);
+  if (r.status != RegistrationStatus::Registered) {
+    EXPECT_EQ(r.guidance, scan.captureGuidance);
+    EXPECT_NE(r.reason.find(scan.captureGuidance), std::string::npos);
+  } else {
+    EXPECT_EQ(r.guidance, "");
   }
 }
 
@@ -156,7 +244,7 @@ TEST(SimulateRegister, AMarkerResolvesTheSymmetricRoomAndTheGeometryCorrectsItsP
   options.seed = 1;
   const Simulation sim = simulateSweep(model, prep.pack, options);
   const FusedScan fused = fuseRecording(sim.recording);
-  const PreparedScan scan = prepareScan(fused.points, fused.viewpoints, prep.pack.parameters);
+  const PreparedScan scan = prepareScan(fused, prep.pack.parameters);
   const RegistrationResult geometry = engine.registerScan(scan, RegistrationOptions{});
   ASSERT_NE(geometry.status, RegistrationStatus::Registered);  // it looks the same turned
 
