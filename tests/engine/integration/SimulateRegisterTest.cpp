@@ -98,12 +98,18 @@ TEST(SimulateRegister, NeverConfidentlyWrongAndPreciseWhenRegistered) {
   std::printf("%d of 4 lab rooms registered\n", registered);
 }
 
+/// A standing sweep in `room` of the pack, its noise and standing point drawn from `seed`.
+SimulationOptions sweepIn(int room, std::uint64_t seed) {
+  SimulationOptions options;
+  options.workspace = room;
+  options.seed = seed;
+  return options;
+}
+
 TEST(SimulateRegister, SameResultAtAnyThreadCount) {
   const Site& site = lab();
   const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
-  SimulationOptions options;
-  options.workspace = 3;
-  options.seed = 43;
+  const SimulationOptions options = sweepIn(3, 43);
   const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
   const FusedScan fused = fuseRecording(sim.recording);
   const PreparedScan scan = prepareScan(fused, site.prep.pack.parameters);
@@ -146,9 +152,7 @@ TEST(SimulateRegister, TheSameSweepRegistersTheSameWhereverTheAppStarted) {
   std::vector<PreparedScan> scans;
   for (const Eigen::Matrix4d& start :
        {Eigen::Matrix4d(Eigen::Matrix4d::Identity()), farAndTurned}) {
-    SimulationOptions options;
-    options.workspace = 1;
-    options.seed = 41;
+    SimulationOptions options = sweepIn(1, 41);
     options.worldFromCaptureStart = start;
     sims.push_back(simulateSweep(site.building.model, site.prep.pack, options));
     const FusedScan fused = fuseRecording(sims.back().recording);
@@ -190,9 +194,7 @@ TEST(SimulateRegister, TheSameSweepRegistersTheSameWhereverTheAppStarted) {
 TEST(SimulateRegister, APartialSweepSaysWhichWayToTurn) {
   const Site& site = lab();
   const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
-  SimulationOptions options;
-  options.workspace = 1;
-  options.seed = 41;
+  SimulationOptions options = sweepIn(1, 41);
   options.sweep.turnDeg = 180;
   options.sweep.durationS = 6;
   const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
