@@ -3,7 +3,7 @@
 
 Reads the per-trial CSVs that `plumb bench registration --csv FILE` writes (FILE.trials.csv) and,
 for each pair of thresholds (minScore, minMargin), prints the share of trials the rule would
-register rightly (right room, < 5 cm at the headset and < 1 degree) and wrongly, on the training
+register rightly (< 5 cm at the headset and < 1 degree, as the bench counts success) and wrongly, on the training
 buildings and on each held-out building. A building is named by its CSV's file name up to the
 first '-' (AC20-FZK-Haus-mixed.csv.trials.csv: give --name-parts 3 for 'AC20-FZK-Haus').
 
@@ -19,8 +19,9 @@ import os
 
 
 def is_right(row):
-    return (row["room"] == row["found_room"] and float(row["t_err_m"]) < 0.05
-            and float(row["r_err_deg"]) < 1.0)
+    # As the bench counts success: the pose, measured at the headset in the BIM frame (a right
+    # pose labelled with an overlapping workspace is right).
+    return float(row["t_err_m"]) < 0.05 and float(row["r_err_deg"]) < 1.0
 
 
 def read(paths):

@@ -38,6 +38,7 @@ add_library(plumb_headset STATIC
   registration/RegistrationOptions.cpp
   registration/ScanPreparation.cpp
   registration/Scoring.cpp
+  registration/ViewedDirections.cpp
   registration/SearchStages.cpp
   registration/WorkspaceIndex.cpp
   session/SessionLog.cpp

@@ -31,6 +31,8 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
     }
   }
   sightLines_.stepM = sightLines_.radiusM = baseM_;  // stepped and blocked at the base spacing
+  if (options.coverageWhereLooked)
+    viewed_.emplace(scan.base.points, sensor, options.viewedBinDeg, options.viewedMinPoints);
 }
 
 PoseRefiner::~PoseRefiner() = default;
@@ -53,7 +55,7 @@ ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
   r.coverage = visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
                                scanBaseGrid_, pose.inverse(), transformPoint(pose, sensor_),
                                options_.coverageGateM, distances_.tight, options_.coverageSamples,
-                               sightLines_);
+                               sightLines_, viewed_ ? &*viewed_ : nullptr);
   r.score = harmonicMean(r.tightFitness, r.coverage);
   return r;
 }

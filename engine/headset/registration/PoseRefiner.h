@@ -6,6 +6,7 @@
 // registration.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "headset/pack/PackReader.h"
@@ -65,7 +66,8 @@ class PoseRefiner {
   ScoreDistances distances_;
   IcpOptions wide_, narrow_, polish_;
   std::vector<Vec3f> scoreSource_, icpSource_, polishSource_, screenSource_;
-  RadiusGrid scanBaseGrid_;  ///< The whole base scan, in its own frame.
+  RadiusGrid scanBaseGrid_;                 ///< The whole base scan, in its own frame.
+  std::optional<ViewedDirections> viewed_;  ///< With options.coverageWhereLooked.
   SightLineOptions sightLines_;
   std::vector<std::unique_ptr<WorkspaceBase>> bases_;
 };

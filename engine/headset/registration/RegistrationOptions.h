@@ -70,6 +70,12 @@ struct RegistrationOptions {
   int icpSourcePoints = 1200;
   int scoreSourcePoints = 8000;  ///< Base scan points used for fitness.
   int coverageSamples = 1000;    ///< Model points tested for visibility and coverage.
+  /// The final score's coverage counts the model only in the directions the capture looked
+  /// in (ViewedDirections: bins of viewedBinDeg holding viewedMinPoints base scan points), so
+  /// a partial sweep or a wearer looking down is not refused for what they did not look at.
+  bool coverageWhereLooked = true;
+  double viewedBinDeg = 10.0;
+  int viewedMinPoints = 3;
 
   // --- Same-room alternatives: symmetric turns and RANSAC's other pose --------------------
   /// Quarter turns are tried only in a room whose shorter side is at least this share of its

@@ -97,13 +97,17 @@ bool lineBlocked(const Vec3f& origin, const Vec3f& end, const SurfaceCloud& mode
 
 double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
                        const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
-                       float distanceM, int samples, const SightLineOptions& options) {
+                       float distanceM, int samples, const SightLineOptions& options,
+                       const ViewedDirections* viewed) {
   std::vector<std::uint32_t> inRange;
   const float r2 = rangeM * rangeM;
+  const Eigen::Matrix3f toScan = scanFromModel.topLeftCorner<3, 3>();
   for (std::uint32_t i = 0; i < model.points.size(); ++i) {
     const Vec3f toOrigin = origin - model.points[i];
-    // In range, and its surface turned toward the sensor.
-    if (toOrigin.squaredNorm() <= r2 && model.normals[i].dot(toOrigin) > 0) inRange.push_back(i);
+    // In range, its surface turned toward the sensor, and where the capture looked.
+    if (toOrigin.squaredNorm() > r2 || model.normals[i].dot(toOrigin) <= 0) continue;
+    if (viewed && !viewed->contains(toScan * -toOrigin)) continue;
+    inRange.push_back(i);
   }
   const std::size_t stride =
       std::max<std::size_t>(1, inRange.size() / std::size_t(std::max(1, samples)));

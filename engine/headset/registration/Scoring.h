@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "headset/geometry/PointCloud.h"
+#include "headset/registration/ViewedDirections.h"
 #include "headset/spatial/RadiusGrid.h"
 
 namespace plumb {
@@ -61,10 +62,12 @@ struct SightLineOptions {
 /// Share of the model that the sensor at `origin` could see (within `rangeM`, facing it, and
 /// with a clear line of sight past the other model surfaces) that has a scan point within
 /// `distanceM` in `scanGrid`, which is in the scan frame: `scanFromModel` maps model points
-/// into it. About `samples` model points are tested.
+/// into it. About `samples` model points are tested. With `viewed`, only model points in the
+/// directions the capture looked in count (in the scan frame, from the headset).
 double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
                        const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
-                       float distanceM, int samples, const SightLineOptions& options = {});
+                       float distanceM, int samples, const SightLineOptions& options = {},
+                       const ViewedDirections* viewed = nullptr);
 
 /// Every `stride`-th point, with the stride chosen to keep about `count` points.
 std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count);

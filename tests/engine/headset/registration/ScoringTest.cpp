@@ -1,9 +1,10 @@
 // The measures that rank registration candidates: fitness within two distances in one pass, and
 // coverage counted only over the model the sensor could see (in range, facing it, not hidden
-// behind another surface).
+// behind another surface) and, when asked, where the capture looked.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "headset/registration/Scoring.h"
@@ -96,6 +97,44 @@ TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
                                       0.0375f, 4000, lines);
   EXPECT_LT(less, full - 0.05);
   EXPECT_GT(less, 0.3);
+
+  // The same scan without that wall, from a capture that did not look at it: where it did not
+  // look does not count, and it covers nearly as much as the full scan did (not all: the
+  // 10-degree bins along the wall's edges hold floor and side-wall points, so they count as
+  // looked at, and their wall points as missed). Looking there and seeing something else still
+  // counts as missed.
+  const ViewedDirections lookedAway(partial, sensor);
+  const double whereLooked = visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(),
+                                             sensor, 3.5f, 0.0375f, 4000, lines, &lookedAway);
+  std::printf("coverage: full %.3f, half scan %.3f, half scan where it looked %.3f\n", full, less,
+              whereLooked);
+  EXPECT_GT(whereLooked, less + 0.05);
+  EXPECT_GT(whereLooked, 0.9);
+  const ViewedDirections everywhere(scan, sensor);
+  EXPECT_NEAR(visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
+                              0.0375f, 4000, lines, &everywhere),
+              less, 0.02);
+}
+
+TEST(Scoring, ViewedDirectionsAreTheBinsTheScanFills) {
+  // Points on a ring around the headset, only toward +x (azimuth within 40 degrees), level.
+  std::vector<Vec3f> points;
+  const Vec3f headset(1, 2, 1.6f);
+  for (int k = -40; k <= 40; ++k)
+    for (int r = 0; r < 5; ++r) {
+      const float a = float(k) * float(M_PI) / 180.0f;
+      points.push_back(headset + (2.0f + 0.1f * float(r)) * Vec3f(std::cos(a), std::sin(a), 0));
+    }
+  const ViewedDirections viewed(points, headset);
+  EXPECT_TRUE(viewed.contains({1, 0, 0}));
+  EXPECT_TRUE(viewed.contains({1, 0.5f, 0.05f}));
+  EXPECT_FALSE(viewed.contains({-1, 0, 0}));  // behind
+  EXPECT_FALSE(viewed.contains({0, 1, 0}));   // 90 degrees to the left
+  EXPECT_FALSE(viewed.contains({1, 0, 1}));   // 45 degrees up
+  EXPECT_FALSE(viewed.contains({0, 0, 0}));
+  // Eight or nine 10-degree azimuth bins of one elevation band: under 3 % of the sphere.
+  EXPECT_GT(viewed.solidAngleShare(), 0.0);
+  EXPECT_LT(viewed.solidAngleShare(), 0.03);
 }
 
 }  // namespace
