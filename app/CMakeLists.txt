@@ -11,6 +11,7 @@ add_library(plumb_app_core STATIC
   core/PrepareJob.cpp
   core/ProcessMemory.cpp
   core/RegisterJob.cpp
+  core/PoseFile.cpp
   core/ReviewJob.cpp
   core/SessionInfo.cpp
   core/SessionReplay.cpp

@@ -95,6 +95,7 @@ std::vector<CaptureKind> captures(const Arguments& args) {
 RegistrationBenchRequest benchRequest(const Arguments& args) {
   auto request = trialsRequest<RegistrationBenchRequest>(args);
   request.captures = captures(args);
+  request.asBuilt = args.text("as-built") == QLatin1String("mixed");
   readRansacOptions(args, request.options);
   request.options.featureSearchEpsilon = float(args.number("feature-epsilon"));
   request.options.coarseFromFineFeatures = !args.isSet("coarse-level-features");
@@ -145,7 +146,13 @@ Command benchRegistrationCommand() {
                                    "(sweep, partial and roam in turn). In every one the app "
                                    "started up to 30 m away.",
                                    "standard")
-                                  .oneOf({"standard", "sweep", "partial", "roam", "mixed"})} +
+                                  .oneOf({"standard", "sweep", "partial", "roam", "mixed"}),
+                              text({"as-built"}, "MIX",
+                                   "The sites: none (as designed) or mixed (in each room a wall "
+                                   "built 1.5-10 cm off, half the time an element missing, and "
+                                   "one or two pieces of clutter).",
+                                   "none")
+                                  .oneOf({"none", "mixed"})} +
           ransacOptions() +
           std::vector<OptionSpec>{
               number({"feature-epsilon"}, "E", "Approximate feature search tolerance (0: exact).",

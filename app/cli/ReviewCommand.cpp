@@ -3,6 +3,7 @@
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
+#include "core/PoseFile.h"
 #include "core/ReviewJob.h"
 #include "report/ReviewExport.h"
 
@@ -58,6 +59,7 @@ int runReviewCommand(const Arguments& args) {
   request.registration.packPath = args.text("pack");
   request.registration.sessionFolder = args.text("session");
   request.registration.workspace = args.text("workspace");
+  if (args.isSet("pose-file")) request.manualPose = readPoseFile(args.text("pose-file"));
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
   const Progress progress = consoleProgress(args.isSet("quiet"));
@@ -74,6 +76,9 @@ Command reviewCommand() {
       "Register a session and compare it with the model, element by element.",
       {},
       {modelOption("The building model."), packOption(), sessionOption(), workspaceOption(),
+       path({"pose-file"}, "FILE",
+            "Review in this pose instead of the engine's: JSON with \"T_bim_from_world\", 16 "
+            "numbers, row-major (as results and truth.json write it)."),
        text({"tolerance"}, "PRESET",
             "Tolerance preset: din18202 (default), din18202-finished, din18202-high, or a JSON "
             "preset file."),

@@ -1,6 +1,7 @@
 #include "core/RegisterJob.h"
 
 #include "core/MarkerReplay.h"
+#include "core/PoseFile.h"
 #include "headset/markers/HybridRegistration.h"
 
 #include "core/ProcessMemory.h"
@@ -32,14 +33,7 @@ double secondsSince(Clock::time_point t) {
 std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder) {
   QFile file(QDir(folder).filePath(QStringLiteral("truth.json")));
   if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
-  const QJsonArray a = QJsonDocument::fromJson(file.readAll())
-                           .object()
-                           .value(QStringLiteral("T_bim_from_world"))
-                           .toArray();
-  if (a.size() != 16) return std::nullopt;
-  Eigen::Matrix4d m;
-  for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = a[k].toDouble();
-  return m;
+  return poseFromJson(QJsonDocument::fromJson(file.readAll()).object(), nullptr);
 }
 
 int workspaceNamed(const Pack& pack, const QString& text, const std::string& packPath) {

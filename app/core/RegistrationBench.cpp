@@ -14,6 +14,7 @@
 #include "core/RegisterJob.h"
 #include "core/WholeBuildingAblation.h"
 #include "desktop/import/ModelImporter.h"
+#include "desktop/sim/AsBuiltVariety.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/features/Fpfh.h"
@@ -123,7 +124,7 @@ std::string summaryCsv(const std::vector<MethodSummary>& methods) {
 std::string trialsCsv(const std::vector<MethodSummary>& methods) {
   std::string out =
       "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
-      "margin,truth_rank,truth_coarse_rank,capture\n";
+      "margin,truth_rank,truth_coarse_rank,capture,as_built\n";
   for (const MethodSummary& m : methods) {
     for (std::size_t k = 0; k < m.trials.size(); ++k) {
       const TrialOutcome& o = m.trials[k];
@@ -134,7 +135,7 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
       out += std::string(",") + (o.success ? "1" : "0") + "," + (o.falseConfident ? "1" : "0");
       for (double v : {o.score, o.margin}) out += "," + QString::number(v, 'g', 6).toStdString();
       out += "," + std::to_string(o.truthRank) + "," + std::to_string(o.truthCoarseRank) + "," +
-             captureKindName(o.capture) + "\n";
+             captureKindName(o.capture) + "," + (o.asBuilt ? "mixed" : "none") + "\n";
     }
   }
   return out;
@@ -150,12 +151,15 @@ double quantile(std::vector<double> v, double q) {
 }
 
 RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng,
-                                CaptureKind kind) {
+                                CaptureKind kind, bool asBuilt) {
   SimulationOptions sim;
   sim.workspace =
       int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
   sim.seed = rng();
   drawCapture(kind, sim.seed ^ 0x9E3779B97F4A7C15ull, sim);
+  if (asBuilt)
+    sim.deviations = drawAsBuilt(model, pack.workspaces[std::size_t(sim.workspace)],
+                                 sim.seed ^ 0xC2B2AE3D27D4EB4Full);
   RandomSweep out;
   out.workspace = sim.workspace;
   out.simulation = simulateSweep(model, pack, sim);
@@ -210,6 +214,7 @@ QJsonObject MethodSummary::json() const {
                     {"score", o.score},
                     {"margin", o.margin},
                     {"capture", QString::fromLatin1(captureKindName(o.capture))},
+                    {"asBuilt", o.asBuilt},
                     {"runnerUpKind", QString::fromLatin1(runnerUpKindName(o.runnerUpKind))}});
   }
   // The median of each stage the first trial ran (QJsonObject keeps them by name).
@@ -281,7 +286,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
   for (int k = 0; k < request.trials; ++k) {
     progress.update("registration trials", double(k) / request.trials);
     const CaptureKind kind = request.captures[std::size_t(k) % request.captures.size()];
-    const RandomSweep sweep = simulateRandomSweep(model, pack, rng, kind);
+    const RandomSweep sweep = simulateRandomSweep(model, pack, rng, kind, request.asBuilt);
     const Simulation& simulated = sweep.simulation;
     const FusedScan& fused = sweep.fused;
     const auto start = std::chrono::steady_clock::now();
@@ -297,6 +302,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     }
     TrialOutcome o;
     o.capture = kind;
+    o.asBuilt = request.asBuilt;
     o.milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     o.room = sweep.workspace;
@@ -339,6 +345,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
                                  QString::fromStdString(methods[m].name));
         p.room = sweep.workspace;
         p.capture = kind;
+        p.asBuilt = request.asBuilt;
         const PoseError pe =
             poseError(peerPose(p, pack, scan), simulated.truth.T_bim_from_world, scan.headsetWorld);
         p.translationErrorM = pe.translationM;

@@ -23,6 +23,8 @@ struct RegistrationBenchRequest {
   std::uint64_t seed = 1;
   /// The captures, taken in turn trial by trial (several: a mix).
   std::vector<CaptureKind> captures{CaptureKind::Standard};
+  /// Sites that differ from the model (drawAsBuilt: a wall off, an element missing, clutter).
+  bool asBuilt = false;
   RegistrationOptions options;
   QStringList peers;   ///< "open3d" (RANSAC + ICP) and/or "fgr" (Open3D's FGR + ICP).
   int peerTrials = 3;  ///< The first trials are also given to the peers (they are slow).
@@ -40,6 +42,7 @@ struct RegistrationBenchRequest {
 
 struct TrialOutcome {
   CaptureKind capture = CaptureKind::Standard;
+  bool asBuilt = false;
   int room = -1;
   int foundRoom = -1;
   std::string status;
@@ -72,15 +75,15 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
                                                  const Progress& progress);
 
 /// One random trial's capture: a room of `pack` and a seed drawn from `rng`, and a capture of
-/// `kind` drawn from that seed (the rooms and seeds do not depend on the kind), simulated and
-/// fused.
+/// `kind` drawn from that seed (the rooms and seeds do not depend on the kind), with `asBuilt`
+/// a site that differs from the model (drawAsBuilt), simulated and fused.
 struct RandomSweep {
   int workspace = -1;
   Simulation simulation;
   FusedScan fused;
 };
 RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng,
-                                CaptureKind kind = CaptureKind::Standard);
+                                CaptureKind kind = CaptureKind::Standard, bool asBuilt = false);
 
 /// The summary (one row per method) and the trials (one row per method and trial) as CSV.
 std::string summaryCsv(const std::vector<MethodSummary>& methods);

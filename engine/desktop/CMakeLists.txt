@@ -41,6 +41,7 @@ add_library(plumb_desktop STATIC
   sim/SensorSimulator.cpp
   sim/SweepTrajectory.cpp
   sim/CaptureVariety.cpp
+  sim/AsBuiltVariety.cpp
   synth/BuildingSynth.cpp
   synth/GlbWriter.cpp
   synth/PlanRaster.cpp

@@ -655,6 +655,31 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("din0000"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir_->file("never.pdf")));
+
+  // A pose given by hand: the simulator's own truth.json is such a file. The review uses it
+  // (method "manual") and finds the moved element again; a file that is no rigid pose is
+  // refused, naming it.
+  const Result byHand = plumb("review --pack " + pack + " --model " + model + " --session " +
+                                  session + " --pose-file " + session + "/truth.json --json -q",
+                              *dir_);
+  ASSERT_EQ(byHand.status, 0) << byHand.err;
+  const QJsonObject handSummary = json(byHand.out);
+  const QJsonObject handRegistration = handSummary.value("registration").toObject();
+  EXPECT_EQ(handRegistration.value("method").toString(), "manual");
+  EXPECT_LT(handRegistration.value("errorToTruth").toObject().value("translationM").toDouble(1),
+            1e-9);
+  bool movedFound = false;
+  for (const QJsonValue& v : handSummary.value("flagged").toArray())
+    movedFound = movedFound || v.toObject().value("globalId").toString() == removed;
+  EXPECT_TRUE(movedFound);
+  const std::string scaled = dir_->file("scaled-pose.json");
+  std::ofstream(scaled) << "{\"T_bim_from_world\": [2,0,0,0, 0,2,0,0, 0,0,2,0, 0,0,0,1]}";
+  const Result notRigid = plumb("review --pack " + pack + " --model " + model + " --session " +
+                                    session + " --pose-file " + scaled + " -q",
+                                *dir_);
+  EXPECT_EQ(notRigid.status, 2);
+  EXPECT_NE(notRigid.err.find(scaled), std::string::npos) << notRigid.err;
+  EXPECT_NE(notRigid.err.find("not a rotation"), std::string::npos) << notRigid.err;
 }
 
 TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {

@@ -12,6 +12,8 @@
 #include "desktop/markers/MarkerPlacement.h"
 #include "desktop/prep/SitePreparation.h"
 #include "desktop/raycast/RayScene.h"
+#include "desktop/sim/AsBuiltVariety.h"
+#include "desktop/sim/CaptureVariety.h"
 #include "desktop/sim/PvRenderer.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "desktop/synth/BuildingSynth.h"
@@ -217,6 +219,74 @@ TEST(SimulateRegister, APartialSweepSaysWhichWayToTurn) {
     EXPECT_NE(r.reason.find(scan.captureGuidance), std::string::npos);
   } else {
     EXPECT_EQ(r.guidance, "");
+  }
+}
+
+// The benchmark's captures: each kind within the ranges it documents, a roam walks, and the app
+// always started somewhere else.
+TEST(SimulateRegister, CaptureKindsDrawWhatTheySay) {
+  const Site& site = lab();
+  for (CaptureKind kind :
+       {CaptureKind::Standard, CaptureKind::Sweep, CaptureKind::Partial, CaptureKind::Roam}) {
+    for (std::uint64_t seed : {3u, 4u}) {
+      SimulationOptions options = sweepIn(1, seed);
+      drawCapture(kind, seed, options);
+      const Vec3d appOffset = options.worldFromCaptureStart.topRightCorner<3, 1>();
+      EXPECT_GT(appOffset.norm(), 0.0);
+      EXPECT_LE(Eigen::Vector2d(appOffset.x(), appOffset.z()).norm(), kAppStartMaxDistanceM);
+      if (kind == CaptureKind::Standard) {
+        EXPECT_EQ(options.eyeHeightM, SimulationOptions{}.eyeHeightM);
+        EXPECT_EQ(options.sweep.turnDeg, 360);
+        continue;
+      }
+      EXPECT_GE(options.eyeHeightM, 1.2);
+      EXPECT_LE(options.eyeHeightM, 1.9);
+      EXPECT_GE(options.sweep.frameRateHz, 1);
+      EXPECT_LE(options.sweep.frameRateHz, 5);
+      EXPECT_GE(options.sweep.pitchDownDeg, 25);
+      if (kind == CaptureKind::Partial) {
+        EXPECT_LT(options.sweep.turnDeg, 360);
+      }
+      if (kind != CaptureKind::Roam) continue;
+      const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
+      std::printf("roam, seed %d: walked %.2f m, %zu frames\n", int(seed), sim.truth.walkM,
+                  sim.recording.frames.size());
+      EXPECT_GT(sim.truth.walkM, 0.5 * options.roamM);
+      EXPECT_LE(sim.truth.walkM, options.roamM + 1e-6);
+    }
+  }
+}
+
+// A site that differs from its model: a wall off, perhaps an element missing, clutter. The
+// changes are found from the geometry and applied; registration is never confidently wrong.
+TEST(SimulateRegister, AsBuiltSitesAreDrawnFromTheRoomsGeometry) {
+  const Site& site = lab();
+  const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
+  const PackWorkspace& room = site.prep.pack.workspaces[1];
+  const RoomElements elements = roomElements(site.building.model, room);
+  ASSERT_GE(elements.walls.size(), 2u);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SimulationOptions options = sweepIn(1, 40 + seed);
+    options.deviations = drawAsBuilt(site.building.model, room, seed);
+    ASSERT_EQ(options.deviations.move.size(), 1u);
+    const float offset = options.deviations.move[0].offsetM.norm();
+    EXPECT_GE(offset, 0.015f);
+    EXPECT_LE(offset, 0.1f);
+    const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
+    EXPECT_EQ(sim.truth.deviations.moved.size(), 1u);
+    EXPECT_GE(sim.truth.deviations.clutter.size(), 1u);
+    const FusedScan fused = fuseRecording(sim.recording);
+    const PreparedScan scan = prepareScan(fused, site.prep.pack.parameters);
+    const RegistrationResult r = engine.registerScan(scan, RegistrationOptions{});
+    const Eigen::Vector4d at = scan.headsetWorld.homogeneous();
+    const double errorM = (r.T_bim_from_world * at - sim.truth.T_bim_from_world * at).norm();
+    std::printf("as-built seed %d: wall %.1f cm off, %zu missing, %zu clutter: %s, %.1f cm\n",
+                int(seed), offset * 100, sim.truth.deviations.removed.size(),
+                sim.truth.deviations.clutter.size(), registrationStatusName(r.status),
+                errorM * 100);
+    if (r.status == RegistrationStatus::Registered) {
+      EXPECT_LT(errorM, 0.05);
+    }
   }
 }
 
