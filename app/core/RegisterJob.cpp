@@ -95,6 +95,11 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
   }
   QJsonArray missing;
   for (double h : s.fused.missingHeadingsDeg(FusionOptions{}.sectorMinPoints)) missing.append(h);
+  QJsonArray twins;  // with a twin room: every room it fits, with its pose
+  for (const TwinAnswer& t : r.twins)
+    twins.append(QJsonObject{{"workspace", t.workspace},
+                             {"workspaceName", QString::fromStdString(t.workspaceName)},
+                             {"T_bim_from_world", rowMajor(t.T_bim_from_world)}});
   return QJsonObject{
       {"status", QString::fromLatin1(registrationStatusName(r.status))},
       {"workspace", r.workspace},
@@ -108,6 +113,7 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
                                {"fitness", r.runnerUpFitness}}},
       {"reason", QString::fromStdString(r.reason)},
       {"guidance", QString::fromStdString(r.guidance)},
+      {"twins", twins},
       {"secondsPerStage", stages},
       {"candidates", candidates},
       {"scan", QJsonObject{{"frames", double(s.fused.framesUsed)},
@@ -250,7 +256,8 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   }
   QJsonObject stages = out.summary.value(QStringLiteral("secondsPerStage")).toObject();
   stages.insert(QStringLiteral("readPack"), packSeconds);
-  stages.insert(QStringLiteral("modelIndex"), model.buildSeconds());
+  stages.insert(QStringLiteral("modelIndex"), model.buildSeconds());  // includes twins
+  stages.insert(QStringLiteral("twins"), model.twinSeconds());
   stages.insert(QStringLiteral("readRecording"), readSeconds);
   out.summary.insert(QStringLiteral("secondsPerStage"), stages);
   out.summary.insert(QStringLiteral("peakRssMb"), peakRssMb());

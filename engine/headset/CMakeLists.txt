@@ -39,6 +39,7 @@ add_library(plumb_headset STATIC
   registration/ScanPreparation.cpp
   registration/Scoring.cpp
   registration/ViewedDirections.cpp
+  registration/Twins.cpp
   registration/SearchStages.cpp
   registration/WorkspaceIndex.cpp
   session/SessionLog.cpp

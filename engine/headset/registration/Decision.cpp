@@ -40,6 +40,8 @@ const char* registrationRefusalText(RegistrationRefusal refusal) {
       return "another pose in the same room fits nearly as well (symmetric or featureless room)";
     case RegistrationRefusal::OtherRoomAlternative:
       return "another room fits nearly as well";
+    case RegistrationRefusal::TwinRooms:
+      return "this room has a twin";
   }
   return "";
 }

@@ -27,6 +27,7 @@ enum class RegistrationRefusal {
   ExplainsTooLittle,     ///< The best pose's fitness or score is below its threshold.
   SameRoomAlternative,   ///< A distinct pose in the same room scores nearly as well.
   OtherRoomAlternative,  ///< Another room scores nearly as well.
+  TwinRooms,             ///< The room has a twin (Twins.h): the answer names them all.
 };
 /// The refusal in plain English, for logs and the JSON report ("" for None).
 const char* registrationRefusalText(RegistrationRefusal refusal);

@@ -32,6 +32,29 @@ void describe(const SettledPoses& settled, const Pack& pack, const PreparedScan&
   result.runnerUpScore = settled.runnerUp.score;
 }
 
+/// When the best room has twins the prior allows, the answer is theirs to choose: every one with
+/// its pose, the best first.
+void nameTwins(const std::vector<TwinPair>& pairs, const Pack& pack, const PreparedScan& scan,
+               const Eigen::Matrix4f& bestPose, const RegistrationOptions& o,
+               RegistrationResult& result) {
+  std::vector<TwinAnswer> answers{
+      {result.workspace, result.workspaceName, result.T_bim_from_world}};
+  for (const Twin& t : twinsOf(pairs, result.workspace)) {
+    if (!o.prior.allows(t.workspace)) continue;
+    answers.push_back({t.workspace, pack.workspaces[std::size_t(t.workspace)].name,
+                       bimFromWorld(t.fromThis * bestPose, pack.origin, scan.scanFromWorld)});
+  }
+  if (answers.size() < 2) return;
+  result.status = RegistrationStatus::Ambiguous;
+  result.refusal = RegistrationRefusal::TwinRooms;
+  std::string names;
+  for (std::size_t k = 0; k < answers.size(); ++k)
+    names += (k == 0 ? "" : k + 1 == answers.size() ? " or " : ", ") + answers[k].workspaceName;
+  result.reason = std::string(registrationRefusalText(result.refusal)) + ": " + names +
+                  "; say which (--workspace) or scan a marker";
+  result.twins = std::move(answers);
+}
+
 void refuse(RegistrationResult& result, RegistrationRefusal refusal) {
   result.status = RegistrationStatus::Failed;
   result.refusal = refusal;
@@ -53,6 +76,11 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
     : pack_(pack), file_(file) {
   const auto start = Clock::now();
   workspaces_ = buildWorkspaceIndices(pack, options);
+  const auto twinStart = Clock::now();
+  if (!workspaces_.empty())
+    twins_ =
+        findTwins(workspaces_, float(pack.parameters.fineM), float(pack.parameters.baseM), options);
+  twinSeconds_ = secondsSince(twinStart);
   buildSeconds_ = secondsSince(start);
 }
 
@@ -103,6 +131,8 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   result.margin = decision.margin;
   result.refusal = decision.refusal;
   result.reason = registrationRefusalText(decision.refusal);
+  if (result.status != RegistrationStatus::Failed)
+    nameTwins(twins_, pack_, scan, settled.best.pose, o, result);
   if (result.status != RegistrationStatus::Registered && !scan.captureGuidance.empty()) {
     result.guidance = scan.captureGuidance;
     result.reason += "; " + result.guidance;

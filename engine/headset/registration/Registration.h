@@ -23,6 +23,7 @@
 #include "headset/registration/RegistrationOptions.h"
 #include "headset/registration/RegistrationResult.h"
 #include "headset/registration/ScanPreparation.h"
+#include "headset/registration/Twins.h"
 
 namespace plumb {
 
@@ -46,6 +47,9 @@ class RegistrationModel {
   ~RegistrationModel();
   const Pack& pack() const { return pack_; }
   double buildSeconds() const { return buildSeconds_; }
+  /// The pack's twin rooms (Twins.h), found when the model is built.
+  const std::vector<TwinPair>& twins() const { return twins_; }
+  double twinSeconds() const { return twinSeconds_; }
 
   RegistrationResult registerScan(const PreparedScan& scan, const RegistrationOptions& options,
                                   const Progress& progress = {}) const;
@@ -54,7 +58,8 @@ class RegistrationModel {
   const Pack& pack_;
   const PackFile* file_;
   std::vector<std::unique_ptr<WorkspaceIndex>> workspaces_;
-  double buildSeconds_ = 0;
+  std::vector<TwinPair> twins_;
+  double buildSeconds_ = 0, twinSeconds_ = 0;
 };
 
 }  // namespace plumb

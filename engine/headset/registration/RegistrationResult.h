@@ -24,6 +24,13 @@ struct RegistrationStage {
   double seconds = 0;
 };
 
+/// One of the rooms a scan of twin rooms fits, with the pose it would have there.
+struct TwinAnswer {
+  int workspace = -1;
+  std::string workspaceName;
+  Eigen::Matrix4d T_bim_from_world = Eigen::Matrix4d::Identity();
+};
+
 struct RegistrationResult {
   RegistrationStatus status = RegistrationStatus::Failed;
   int workspace = -1;
@@ -47,6 +54,8 @@ struct RegistrationResult {
   /// the room, what to do about it (guidance).
   std::string reason;
   std::string guidance;  ///< captureGuidance of the scan when refused; empty otherwise.
+  /// With refusal TwinRooms: the best room and each of its twins the prior allows, best first.
+  std::vector<TwinAnswer> twins;
   std::vector<RegistrationCandidate> candidates;  ///< Best first.
   std::vector<RegistrationStage> stages;
   double totalSeconds = 0;

@@ -79,4 +79,36 @@ inline Model symmetricRoomModel() {
   return b.build("symmetric-room", "synthetic");
 }
 
+/// Two closed rooms of 5 x 3.5 x 2.7 m, each with a column near one corner and a cabinet along
+/// the same long wall (so neither looks the same turned), 12 m apart. The second is the first
+/// turned 180 degrees, as the two units of a duplex are; with `longerSecond` it is 1.2 m longer,
+/// and no twin.
+inline Model twinRoomsModel(bool longerSecond = false) {
+  ModelBuilder b;
+  const double t = 0.2, h = 2.7, d = 3.5;
+  const auto room = [&](double w, bool turned, double offsetX, const std::string& tag) {
+    // (x, y) in the room's own frame; turned: 180 degrees about the room's centre.
+    const auto box = [&](const std::string& type, const std::string& name, Vec3d lo, Vec3d hi) {
+      if (turned) {
+        const Vec3d l(w - hi.x(), d - hi.y(), lo.z()), u(w - lo.x(), d - lo.y(), hi.z());
+        lo = l;
+        hi = u;
+      }
+      addBoxElement(b, type, name + " " + tag, lo + Vec3d(offsetX, 0, 0),
+                    hi + Vec3d(offsetX, 0, 0));
+    };
+    box("IfcSlab", "Floor", {-t, -t, -t}, {w + t, d + t, 0});
+    box("IfcSlab", "Roof", {-t, -t, h}, {w + t, d + t, h + t});
+    box("IfcWall", "South", {-t, -t, 0}, {w + t, 0, h});
+    box("IfcWall", "North", {-t, d, 0}, {w + t, d + t, h});
+    box("IfcWall", "West", {-t, 0, 0}, {0, d, h});
+    box("IfcWall", "East", {w, 0, 0}, {w + t, d, h});
+    box("IfcColumn", "Column", {0.6, 0.5, 0}, {1.1, 1.0, h});
+    box("IfcFurnishingElement", "Cabinet", {w - 2.0, 0, 0}, {w - 0.8, 0.6, 0.9});
+  };
+  room(5.0, false, 0.0, "A");
+  room(longerSecond ? 6.2 : 5.0, true, 12.0, "B");
+  return b.build(longerSecond ? "two-rooms-unlike" : "twin-rooms", "synthetic");
+}
+
 }  // namespace plumb::test

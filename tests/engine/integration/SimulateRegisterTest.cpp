@@ -22,6 +22,7 @@
 #include "headset/capture/ScanFusion.h"
 #include "headset/markers/HybridRegistration.h"
 #include "headset/registration/Registration.h"
+#include "headset/registration/Scoring.h"
 
 namespace plumb {
 namespace {
@@ -288,6 +289,72 @@ TEST(SimulateRegister, AsBuiltSitesAreDrawnFromTheRoomsGeometry) {
       EXPECT_LT(errorM, 0.05);
     }
   }
+}
+
+/// The workspace whose probes lie mostly at x below `x`.
+int workspaceWestOf(const Pack& pack, float x) {
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
+    const PackWorkspace& ws = pack.workspaces[w];
+    if (ws.boundsMax.x() < x) return int(w);
+  }
+  return -1;
+}
+
+// Twins are found from the model alone: the second room is the first turned 180 degrees. A
+// sweep in either answers `ambiguous` and names both with their poses, the right one among
+// them; told which room (a prior), it registers. Two rooms of different size have no twin.
+TEST(SimulateRegister, TwinRoomsAreNamedAndAPriorResolvesThem) {
+  const Model model = test::twinRoomsModel();
+  const SitePreparation prep = prepareSite(model, PackParameters{});
+  ASSERT_EQ(prep.pack.workspaces.size(), 2u);
+  const RegistrationModel engine(prep.pack, RegistrationOptions{});
+  ASSERT_EQ(engine.twins().size(), 1u);
+  const TwinPair& pair = engine.twins().front();
+  std::printf("twins %d and %d: shells %.3f on each other, found in %.0f ms\n", pair.a, pair.b,
+              pair.fitness, engine.twinSeconds() * 1000);
+  EXPECT_GT(pair.fitness, 0.9);
+  // The motion takes room A's column onto room B's (A's column centre (0.85, 0.75) turned about
+  // the room centre (2.5, 1.75) and moved 12 m: (16.15, 2.75)).
+  const int west = workspaceWestOf(prep.pack, 6.0f);
+  ASSERT_GE(west, 0);
+  const Eigen::Matrix4f eastFromWest = west == pair.a ? pair.bFromA : pair.bFromA.inverse();
+  const Vec3f column = (Vec3d(0.85, 0.75, 1.0) - prep.pack.origin).cast<float>();
+  const Vec3f twinColumn = (Vec3d(16.15, 2.75, 1.0) - prep.pack.origin).cast<float>();
+  EXPECT_LT((transformPoint(eastFromWest, column) - twinColumn).norm(), 0.03f);
+
+  for (std::uint64_t seed : {1u, 2u}) {
+    SimulationOptions options = sweepIn(west, seed);
+    const Simulation sim = simulateSweep(model, prep.pack, options);
+    const FusedScan fused = fuseRecording(sim.recording);
+    const PreparedScan scan = prepareScan(fused, prep.pack.parameters);
+    const RegistrationResult r = engine.registerScan(scan, RegistrationOptions{});
+    std::printf("twin sweep, seed %d: %s: %s\n", int(seed), registrationStatusName(r.status),
+                r.reason.c_str());
+    const Eigen::Vector4d at = scan.headsetWorld.homogeneous();
+    const auto right = [&](const Eigen::Matrix4d& pose) {
+      return (pose * at - sim.truth.T_bim_from_world * at).norm() < 0.05 &&
+             rotationDeg(pose, sim.truth.T_bim_from_world) < 1.0;
+    };
+    EXPECT_EQ(r.status, RegistrationStatus::Ambiguous);
+    EXPECT_EQ(r.refusal, RegistrationRefusal::TwinRooms);
+    ASSERT_EQ(r.twins.size(), 2u);
+    EXPECT_NE(r.twins[0].workspace, r.twins[1].workspace);
+    EXPECT_TRUE(right(r.twins[0].T_bim_from_world) || right(r.twins[1].T_bim_from_world));
+    EXPECT_NE(r.reason.find(prep.pack.workspaces[0].name), std::string::npos);
+    EXPECT_NE(r.reason.find(prep.pack.workspaces[1].name), std::string::npos);
+
+    RegistrationOptions told;
+    told.prior.workspaces = {west};
+    const RegistrationResult resolved = engine.registerScan(scan, told);
+    EXPECT_EQ(resolved.status, RegistrationStatus::Registered) << resolved.reason;
+    EXPECT_EQ(resolved.workspace, west);
+    EXPECT_TRUE(right(resolved.T_bim_from_world));
+  }
+
+  const Model unlike = test::twinRoomsModel(true);
+  const SitePreparation unlikePrep = prepareSite(unlike, PackParameters{});
+  const RegistrationModel unlikeEngine(unlikePrep.pack, RegistrationOptions{});
+  EXPECT_TRUE(unlikeEngine.twins().empty());
 }
 
 TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
