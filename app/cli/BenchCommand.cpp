@@ -31,10 +31,15 @@ void printTable(const std::vector<MethodSummary>& methods, const QJsonObject& al
                 v("median_r_err_deg"), v("median_ms"), v("p95_ms"), v("peak_rss_mb"),
                 plumbMs > 0 ? v("median_ms") / plumbMs : 0.0);
   }
-  const QJsonObject stages = all.value(QString::fromStdString(methods.front().name))
-                                 .toObject()
-                                 .value(QStringLiteral("median_stage_ms"))
-                                 .toObject();
+  const QJsonObject first = all.value(QString::fromStdString(methods.front().name)).toObject();
+  const double twins = first.value(QStringLiteral("twin_trials")).toDouble();
+  std::printf(
+      "%s: %.0f trials in rooms with a twin, %.1f%% of them ambiguous with the right pose "
+      "named or right; %.1f%% success on the others\n",
+      methods.front().name.c_str(), twins,
+      100 * first.value(QStringLiteral("twin_ambiguous_or_right_rate")).toDouble(),
+      100 * first.value(QStringLiteral("non_twin_success_rate")).toDouble());
+  const QJsonObject stages = first.value(QStringLiteral("median_stage_ms")).toObject();
   if (!stages.isEmpty()) {
     std::printf("%s median ms per stage:", methods.front().name.c_str());
     for (auto it = stages.begin(); it != stages.end(); ++it)

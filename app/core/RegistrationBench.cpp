@@ -124,7 +124,7 @@ std::string summaryCsv(const std::vector<MethodSummary>& methods) {
 std::string trialsCsv(const std::vector<MethodSummary>& methods) {
   std::string out =
       "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
-      "margin,truth_rank,truth_coarse_rank,capture,as_built\n";
+      "margin,truth_rank,truth_coarse_rank,capture,as_built,twin,twin_named_right\n";
   for (const MethodSummary& m : methods) {
     for (std::size_t k = 0; k < m.trials.size(); ++k) {
       const TrialOutcome& o = m.trials[k];
@@ -135,7 +135,8 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
       out += std::string(",") + (o.success ? "1" : "0") + "," + (o.falseConfident ? "1" : "0");
       for (double v : {o.score, o.margin}) out += "," + QString::number(v, 'g', 6).toStdString();
       out += "," + std::to_string(o.truthRank) + "," + std::to_string(o.truthCoarseRank) + "," +
-             captureKindName(o.capture) + "," + (o.asBuilt ? "mixed" : "none") + "\n";
+             captureKindName(o.capture) + "," + (o.asBuilt ? "mixed" : "none") + "," +
+             (o.twin ? "1" : "0") + "," + (o.twinNamedRight ? "1" : "0") + "\n";
     }
   }
   return out;
@@ -215,6 +216,8 @@ QJsonObject MethodSummary::json() const {
                     {"margin", o.margin},
                     {"capture", QString::fromLatin1(captureKindName(o.capture))},
                     {"asBuilt", o.asBuilt},
+                    {"twin", o.twin},
+                    {"twinNamedRight", o.twinNamedRight},
                     {"runnerUpKind", QString::fromLatin1(runnerUpKindName(o.runnerUpKind))}});
   }
   // The median of each stage the first trial ran (QJsonObject keeps them by name).
@@ -229,7 +232,17 @@ QJsonObject MethodSummary::json() const {
     }
   }
   const double n = std::max<double>(1, double(trials.size()));
+  double twins = 0, twinAnswered = 0, nonTwinSuccess = 0;
+  for (const TrialOutcome& o : trials) {
+    twins += o.twin ? 1 : 0;
+    twinAnswered += o.twin && (o.success || o.twinNamedRight) ? 1 : 0;
+    nonTwinSuccess += !o.twin && o.success ? 1 : 0;
+  }
+  const double nonTwins = double(trials.size()) - twins;
   return QJsonObject{{"median_stage_ms", stageMs},
+                     {"twin_trials", twins},
+                     {"twin_ambiguous_or_right_rate", twins > 0 ? twinAnswered / twins : 0.0},
+                     {"non_twin_success_rate", nonTwins > 0 ? nonTwinSuccess / nonTwins : 0.0},
                      {"by_capture", byCapture(trials)},
                      {"trials", double(trials.size())},
                      {"success_rate", double(success) / n},
@@ -327,6 +340,12 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     const bool correct = e.translationM < 0.05 && e.rotationDeg < 1.0;
     o.success = r.status == RegistrationStatus::Registered && correct;
     o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
+    o.twin = !twinsOf(engine.twins(), sweep.workspace).empty();
+    for (const TwinAnswer& t : r.twins) {
+      const PoseError te =
+          poseError(t.T_bim_from_world, simulated.truth.T_bim_from_world, scan.headsetWorld);
+      o.twinNamedRight = o.twinNamedRight || (te.translationM < 0.05 && te.rotationDeg < 1.0);
+    }
     out.trials.push_back(o);
     if (k < request.memoryTrials && !request.plumbExecutable.isEmpty() && !wholeBuilding) {
       progress.update("engine memory", double(k) / request.trials);
@@ -345,6 +364,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
                                  QString::fromStdString(methods[m].name));
         p.room = sweep.workspace;
         p.capture = kind;
+        p.twin = o.twin;
         p.asBuilt = request.asBuilt;
         const PoseError pe =
             poseError(peerPose(p, pack, scan), simulated.truth.T_bim_from_world, scan.headsetWorld);

@@ -57,8 +57,10 @@ struct TrialOutcome {
   double score = 0, margin = 0;
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
   double peerTransform[16] = {};  ///< A peer's answer (pack frame <- scan frame), row-major.
-  bool success = false;           ///< Registered, right room, < 5 cm and < 1 degree.
+  bool success = false;           ///< Registered, < 5 cm and < 1 degree at the headset.
   bool falseConfident = false;    ///< Registered with a wrong room or pose.
+  bool twin = false;              ///< The trial's room has a twin (RegistrationModel::twins).
+  bool twinNamedRight = false;    ///< `ambiguous` with twin rooms, the right pose among them.
 };
 
 struct MethodSummary {

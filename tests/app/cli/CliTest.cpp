@@ -121,9 +121,13 @@ TEST_F(Cli, InspectVerifiesTheHash) {
   EXPECT_EQ(manifest.value("format").toString(), "plumbpack");
   EXPECT_TRUE(manifest.value("parameters").toObject().contains("fpfhRadiusFactor"));
   EXPECT_EQ(manifest.value("source").toObject().value("name").toString(), "model.glb");
+  // The lab's rooms are all different: it lists its twin rooms, none.
+  ASSERT_TRUE(o.value("twins").isArray());
+  EXPECT_EQ(o.value("twins").toArray().size(), 0);
   const Result text = plumb("inspect " + dir_->file("site.plumbpack"), *dir_);
   EXPECT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("verified"), std::string::npos);
+  EXPECT_NE(text.out.find("Twin rooms (a scan of one fits the other): 0"), std::string::npos);
 }
 
 TEST_F(Cli, ExportWritesReadablePly) {
