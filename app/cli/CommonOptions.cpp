@@ -67,13 +67,18 @@ std::vector<OptionSpec> ransacOptions() {
                   QString::number(defaults.fineIterations)),
           integer({QStringLiteral("candidates")}, QStringLiteral("N"),
                   QStringLiteral("Workspaces passed to the precision stage."),
-                  QString::number(defaults.fineCandidates))};
+                  QString::number(defaults.fineCandidates)),
+          number({QStringLiteral("icp-robust-scale")}, QStringLiteral("M"),
+                 QStringLiteral("Geman-McClure scale of the narrow ICP phases (m); 0: least "
+                                "squares."),
+                 QString::number(double(defaults.icpRobustScaleM)))};
 }
 
 void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
   options.coarseIterations = args.integer(QStringLiteral("coarse-iterations"));
   options.fineIterations = args.integer(QStringLiteral("fine-iterations"));
   options.fineCandidates = args.integer(QStringLiteral("candidates"));
+  options.icpRobustScaleM = float(args.number(QStringLiteral("icp-robust-scale")));
 }
 
 std::vector<OptionSpec> engineOptions() {

@@ -38,6 +38,13 @@ Eigen::Matrix4f smallMotion(const Eigen::Matrix<double, 6, 1>& x) {
   return m;
 }
 
+/// Geman-McClure's IRLS weight of `residual` for the squared scale `s2` (1 when s2 is 0).
+double robustWeight(double residual, double s2) {
+  if (s2 <= 0) return 1.0;
+  const double w = s2 / (s2 + residual * residual);
+  return w * w;
+}
+
 }  // namespace
 
 std::vector<IcpPhase> multiScalePhases(float baseM) {
@@ -63,6 +70,7 @@ IcpResult icpPointToPlane(const std::vector<Vec3f>& source, const std::vector<Ve
       options.phases.empty() ? multiScalePhases(0.075f) : options.phases;
   for (const IcpPhase& phase : phases) {
     const float r2 = phase.radiusM * phase.radiusM;
+    const double s2 = double(options.robustScaleM) * double(options.robustScaleM);
     for (int it = 0; it < phase.maxIterations; ++it) {
       const Eigen::Matrix3f R = result.transform.topLeftCorner<3, 3>();
       const Vec3f t = result.transform.topRightCorner<3, 1>();
@@ -91,8 +99,9 @@ IcpResult icpPointToPlane(const std::vector<Vec3f>& source, const std::vector<Ve
             Eigen::Matrix<double, 6, 1> row;
             row.head<3>() = pd.cross(n);
             row.tail<3>() = n;
-            acc.ata.selfadjointView<Eigen::Upper>().rankUpdate(row);
-            acc.atb -= row * residual;
+            const double weight = robustWeight(residual, s2);
+            acc.ata.selfadjointView<Eigen::Upper>().rankUpdate(row, weight);
+            acc.atb -= weight * row * residual;
             acc.squaredError += double(bestD2);
             ++acc.pairs;
           }

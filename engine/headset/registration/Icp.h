@@ -21,6 +21,10 @@ struct IcpPhase {
 struct IcpOptions {
   std::vector<IcpPhase> phases;  ///< Empty: multiScalePhases(0.075).
   double convergence = 1e-4;     ///< Stop a phase when the update (rad + m) falls below this.
+  /// > 0: each pair is weighted by Geman-McClure with this scale (metres), (s^2 / (s^2 + r^2))^2
+  /// of its point-to-plane residual r, so that a surface built off its design position (a
+  /// moved wall) is an outlier to the pose, not a force on it. 0: least squares.
+  float robustScaleM = 0;
 };
 
 /// The METHOD.md schedule for a base voxel: 3.0, 3.0, 1.2, 0.5 x base.

@@ -21,6 +21,7 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
       scanBaseGrid_(scan.base.points, distances_.tight),
       bases_(workspaces.size()) {
   wide_.convergence = narrow_.convergence = polish_.convergence = options.icpConvergence;
+  narrow_.robustScaleM = polish_.robustScaleM = options.icpRobustScaleM;
   for (float f : options.icpRadiusFactors) {
     const IcpPhase phase{f * baseM_, options.icpIterationsPerPhase};
     if (phase.radiusM > options.widePhaseFactor * baseM_) {

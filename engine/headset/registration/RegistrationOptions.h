@@ -63,6 +63,9 @@ struct RegistrationOptions {
   float widePhaseFactor = 2.0f;
   int icpIterationsPerPhase = 8;
   double icpConvergence = 5e-4;  ///< An ICP phase stops when its update (rad + m) is smaller.
+  /// Geman-McClure scale of the narrow ICP phases (against the base level), metres; 0: least
+  /// squares. See IcpOptions::robustScaleM.
+  float icpRobustScaleM = 0.0f;
   /// Scan points used to refine each candidate, and base scan points of the winner's final
   /// narrow phases. On 200 apartment sweeps (seeds 42 and 7) 1200 and 4000 register as often
   /// and as accurately as 2000 and 10000 (median 0.55-0.58 cm, p95 0.93-0.97 cm) with ICP a

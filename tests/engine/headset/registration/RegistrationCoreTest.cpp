@@ -111,6 +111,36 @@ TEST(Icp, ConvergesFromLowMediumAndHighInitialErrors) {
   }
 }
 
+// The scanned room was built with its east wall 4 cm further out (x = 6.04 instead of 6). Least
+// squares splits the difference and pulls the pose east; with Geman-McClure weights at 1 cm
+// the moved wall is an outlier and the pose stays on the rest of the room.
+TEST(Icp, AWallBuiltOffIsAnOutlierWithRobustWeights) {
+  std::vector<Vec3f> target, normals, built;
+  roomCloud(target, normals);
+  built = target;
+  for (std::size_t i = 0; i < built.size(); ++i)
+    if (normals[i].x() < -0.5f && built[i].x() > 5.9f) built[i].x() += 0.04f;  // the east wall
+  const Eigen::Matrix4f truth = poseOf(30, {2, -1, 0.3f});
+  std::vector<Vec3f> source;
+  makeSource(built, truth, source);
+  const Eigen::Matrix4f start = poseOf(1, {0.03f, 0.02f, 0.01f}) * truth;
+  IcpOptions plain;
+  plain.phases = multiScalePhases(0.075f);
+  IcpOptions robust = plain;
+  robust.robustScaleM = 0.01f;
+  const Errors leastSquares =
+      errorsOf(icpPointToPlane(source, target, normals, start, plain).transform, truth);
+  const Errors weighted =
+      errorsOf(icpPointToPlane(source, target, normals, start, robust).transform, truth);
+  std::printf(
+      "east wall 4 cm off: least squares %.1f mm %.3f deg, Geman-McClure %.1f mm %.3f deg\n",
+      leastSquares.translationM * 1000, leastSquares.rotationDeg, weighted.translationM * 1000,
+      weighted.rotationDeg);
+  EXPECT_GT(leastSquares.translationM, 0.005f);  // the wall pulls it
+  EXPECT_LT(weighted.translationM, 0.003f);
+  EXPECT_LT(weighted.rotationDeg, 0.05f);
+}
+
 TEST(Ransac, RecoversTheYawPoseAmongOutliersTheSameAtAnyThreadCount) {
   const Eigen::Matrix4f truth = poseOf(-70, {3, 5, 1.2f});
   const Scene scene = sceneAt(truth);
