@@ -51,6 +51,12 @@ OptionSpec workspaceOption() {
               "name as the pack lists it. For a room the user knows, or one with a twin.");
 }
 
+OptionSpec nearOption() {
+  return text({"near"}, "WORKSPACE",
+              "The room you are near (an index or a name as the pack lists it): when the room "
+              "has a twin, register in this one.");
+}
+
 OptionSpec sessionOption() {
   return path({QStringLiteral("session")}, QStringLiteral("DIR"),
               QStringLiteral("StreamRecorder recording folder."))

@@ -29,6 +29,8 @@ OptionSpec modelOption(const QString& help);
 OptionSpec sessionOption();
 /// --workspace WORKSPACE: search that workspace only (an index or a name as the pack lists it).
 OptionSpec workspaceOption();
+/// --near WORKSPACE: the room the user is near, which decides between twin rooms.
+OptionSpec nearOption();
 
 /// The RANSAC stages: --coarse-iterations, --fine-iterations, --candidates.
 std::vector<OptionSpec> ransacOptions();

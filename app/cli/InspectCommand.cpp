@@ -83,8 +83,9 @@ void printPack(const QString& path, const Pack& pack, const std::vector<TwinPair
 
 int runInspectCommand(const Arguments& args) {
   const QString path = args.positional(0);
-  const Pack pack = readPackFile(path.toStdString());          // verifies the hash
-  const RegistrationModel model(pack, RegistrationOptions{});  // finds the twins
+  const Pack pack = readPackFile(path.toStdString());  // verifies the hash
+  const RegistrationOptions defaults;
+  const RegistrationModel model(pack, defaults);  // finds the twins
   const QJsonObject summary{
       {"twins", twinsJson(pack, model.twins())},
       {"path", path},

@@ -36,6 +36,7 @@ int runRegisterCommand(const Arguments& args) {
   request.packPath = args.text("pack");
   request.sessionFolder = args.text("session");
   request.workspace = args.text("workspace");
+  request.near = args.text("near");
   request.threads = args.integer("threads");
   readEngineOptions(args, request.options, request.fusion);
   request.recordToLog = args.isSet("record");
@@ -53,8 +54,8 @@ Command registerCommand() {
       "Find the room and pose of a recorded sweep in a pack.",
       {},
       std::vector<OptionSpec>{
-          packOption(), sessionOption(), workspaceOption(), jsonFlag("Print the result as JSON."),
-          threadsOption(),
+          packOption(), sessionOption(), workspaceOption(), nearOption(),
+          jsonFlag("Print the result as JSON."), threadsOption(),
           flag({"record"}, "Append the attempt to the session's log, as the headset app does."),
           quietFlag()} +
           engineOptions()};

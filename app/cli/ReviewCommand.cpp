@@ -59,6 +59,7 @@ int runReviewCommand(const Arguments& args) {
   request.registration.packPath = args.text("pack");
   request.registration.sessionFolder = args.text("session");
   request.registration.workspace = args.text("workspace");
+  request.registration.near = args.text("near");
   if (args.isSet("pose-file")) request.manualPose = readPoseFile(args.text("pose-file"));
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
@@ -76,6 +77,7 @@ Command reviewCommand() {
       "Register a session and compare it with the model, element by element.",
       {},
       {modelOption("The building model."), packOption(), sessionOption(), workspaceOption(),
+       nearOption(),
        path({"pose-file"}, "FILE",
             "Review in this pose instead of the engine's: JSON with \"T_bim_from_world\", 16 "
             "numbers, row-major (as results and truth.json write it)."),

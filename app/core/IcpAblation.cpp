@@ -46,12 +46,13 @@ QJsonObject runIcpAblation(const IcpAblationRequest& request, const Progress& pr
     m.topRightCorner<3, 1>() = -pack.origin;
     return m;
   }();
+  const RegistrationOptions defaults;
   for (int k = 0; k < request.trials; ++k) {
     progress.update("ICP ablation", double(k) / request.trials);
     const RandomSweep sweep = simulateRandomSweep(model, pack, rng);
     const Simulation& simulated = sweep.simulation;
     const FusedScan& fused = sweep.fused;
-    const PreparedScan scan = prepareScan(fused, pack.parameters);
+    const PreparedScan scan = prepareScan(fused, pack.parameters, defaults);
     const PackLevel& target =
         pack.workspaces[std::size_t(sweep.workspace)].level(PackLevelId::Base);
     // True pose from the scan frame to the pack frame.

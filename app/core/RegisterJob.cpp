@@ -177,6 +177,8 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   if (!request.workspace.isEmpty())
     options.prior.workspaces.push_back(
         workspaceNamed(pack, request.workspace, request.packPath.toStdString()));
+  if (!request.near.isEmpty())
+    options.prior.near = workspaceNamed(pack, request.near, request.packPath.toStdString());
   const RegistrationModel model(pack, options, &file);
   progress.update("reading recording", 0.0);
   const auto readStart = Clock::now();

@@ -21,6 +21,9 @@ struct RegisterRequest {
   /// Search this workspace only: its index or its name as the pack lists it (empty: every
   /// workspace). Joins options.prior.
   QString workspace;
+  /// The room the user is near (an index or a name): among twin rooms, the answer. Joins
+  /// options.prior.near.
+  QString near;
   FusionOptions fusion;
   int threads = 0;  ///< 0: all cores.
   /// Append the attempt to the session's log (plumb-session.log), as the headset app does.

@@ -45,13 +45,27 @@ void nameTwins(const std::vector<TwinPair>& pairs, const Pack& pack, const Prepa
                        bimFromWorld(t.fromThis * bestPose, pack.origin, scan.scanFromWorld)});
   }
   if (answers.size() < 2) return;
+  for (const TwinAnswer& a : answers) {
+    if (a.workspace != o.prior.near) continue;
+    // The user said which twin: that one, unless the room itself is symmetric.
+    result.workspace = a.workspace;
+    result.workspaceName = a.workspaceName;
+    result.T_bim_from_world = a.T_bim_from_world;
+    if (result.refusal != RegistrationRefusal::SameRoomAlternative) {
+      result.status = RegistrationStatus::Registered;
+      result.refusal = RegistrationRefusal::None;
+      result.reason.clear();
+    }
+    result.twins = std::move(answers);
+    return;
+  }
   result.status = RegistrationStatus::Ambiguous;
   result.refusal = RegistrationRefusal::TwinRooms;
   std::string names;
   for (std::size_t k = 0; k < answers.size(); ++k)
     names += (k == 0 ? "" : k + 1 == answers.size() ? " or " : ", ") + answers[k].workspaceName;
   result.reason = std::string(registrationRefusalText(result.refusal)) + ": " + names +
-                  "; say which (--workspace) or scan a marker";
+                  "; say which (--near or --workspace) or scan a marker";
   result.twins = std::move(answers);
 }
 

@@ -4,6 +4,10 @@
 
 namespace plumb {
 
+// Out of line: GCC 12 warns of the vector as maybe uninitialised when an inline default
+// constructor of this struct is inlined into copies of RegistrationOptions temporaries.
+RegistrationPrior::RegistrationPrior() = default;
+
 bool RegistrationPrior::allows(int workspace) const {
   return workspaces.empty() ||
          std::find(workspaces.begin(), workspaces.end(), workspace) != workspaces.end();

@@ -10,10 +10,13 @@
 namespace plumb {
 
 /// What is known of the capture before it is registered: the workspaces it may have been taken
-/// in (the user names the room; later: the last registered room, a marker, a walk's storey).
-/// Registration searches only those.
+/// in (the user names the room; later: a marker, a walk's storey), searched alone, and the room
+/// the user is near (the last registered room, one picked in Studio), which decides between
+/// twin rooms.
 struct RegistrationPrior {
   std::vector<int> workspaces;  ///< Empty: any workspace.
+  int near = -1;                ///< Among twins, this one (-1: none).
+  RegistrationPrior();
   bool allows(int workspace) const;
 };
 

@@ -349,6 +349,20 @@ TEST(SimulateRegister, TwinRoomsAreNamedAndAPriorResolvesThem) {
     EXPECT_EQ(resolved.status, RegistrationStatus::Registered) << resolved.reason;
     EXPECT_EQ(resolved.workspace, west);
     EXPECT_TRUE(right(resolved.T_bim_from_world));
+    // Near the west room (the last one registered, say): every room searched, the twin chosen.
+    RegistrationOptions nearWest;
+    nearWest.prior.near = west;
+    const RegistrationResult chosen = engine.registerScan(scan, nearWest);
+    EXPECT_EQ(chosen.status, RegistrationStatus::Registered) << chosen.reason;
+    EXPECT_EQ(chosen.workspace, west);
+    EXPECT_TRUE(right(chosen.T_bim_from_world));
+    EXPECT_EQ(chosen.twins.size(), 2u);
+    // Near the east room instead: the east twin's pose, which is not where the sweep was.
+    RegistrationOptions nearEast;
+    nearEast.prior.near = 1 - west;
+    const RegistrationResult other = engine.registerScan(scan, nearEast);
+    EXPECT_EQ(other.workspace, 1 - west);
+    EXPECT_FALSE(right(other.T_bim_from_world));
   }
 
   const Model unlike = test::twinRoomsModel(true);
