@@ -127,50 +127,140 @@ bool markerInView(const PackMarker& marker, const Eigen::Matrix4d& T_bim_from_ca
 
 }  // namespace
 
+namespace {
+
+/// Where the capture stands (mesh frame) and, for a roam, where its walk ends; the workspace.
+struct StandingPlace {
+  Vec3f standing = Vec3f::Zero();
+  std::optional<Vec3f> walkEnd;
+  int workspace = -1;
+  std::string workspaceName;
+};
+
+StandingPlace standingPlace(const Model& model, const Pack& pack, const SimulationOptions& o,
+                            const RayScene& bimScene, std::mt19937_64& rng) {
+  StandingPlace place;
+  if (o.standingBim) {
+    place.standing = (*o.standingBim - model.origin).cast<float>();
+    return place;
+  }
+  if (o.workspace < 0 || o.workspace >= int(pack.workspaces.size()))
+    throw Error(ErrorCode::InvalidArgument, {},
+                "workspace " + std::to_string(o.workspace) + " is not in the pack (0.." +
+                    std::to_string(int(pack.workspaces.size()) - 1) + ")");
+  const PackWorkspace& ws = pack.workspaces[std::size_t(o.workspace)];
+  const std::vector<Vec3f> floors = standingFloors(ws, bimScene);
+  std::mt19937_64 pick(rng());
+  place.standing = floors[std::uniform_int_distribution<std::size_t>(0, floors.size() - 1)(pick)];
+  if (o.roamM > 0)
+    place.walkEnd = walkEnd(floors, place.standing, o.roamM, float(o.eyeHeightM), bimScene, pick);
+  place.workspace = o.workspace;
+  place.workspaceName = ws.name;
+  return place;
+}
+
+/// T_bim_from_world for a world whose origin is the first head position at `eyeBim`, its -Z
+/// (the first gaze) along `headingDeg` in BIM (from +X, counter-clockwise).
+Eigen::Matrix4d bimFromCaptureStart(double headingDeg, const Vec3d& eyeBim) {
+  const double psi = (headingDeg - 90.0) * M_PI / 180.0;
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.topLeftCorner<3, 3>() = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                            levelFromWorld().cast<double>().topLeftCorner<3, 3>();
+  m.topRightCorner<3, 1>() = eyeBim;
+  return m;
+}
+
+/// One depth frame's rays cast into the as-built scene from `camToScene` (camera -> mesh).
+CleanFrame castDepthFrame(const RayScene& scene, const AsBuiltScene& asBuilt,
+                          const std::vector<Vec3f>& lut, const Eigen::Matrix4d& camToScene) {
+  const Eigen::Matrix3f R = camToScene.topLeftCorner<3, 3>().cast<float>();
+  const Vec3f origin = camToScene.topRightCorner<3, 1>().cast<float>();
+  const std::size_t pixels = lut.size();
+  CleanFrame clean;
+  clean.rangeM.assign(pixels, std::numeric_limits<float>::infinity());
+  clean.incidenceCos.assign(pixels, 0.0f);
+  clean.pointCam.assign(pixels, Vec3f::Zero());
+  clean.normalCam.assign(pixels, Vec3f::Zero());
+  clean.element.assign(pixels, -1);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const auto& range) {
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const Vec3f dir = R * lut[i];
+      const RayHit hit = scene.intersect(origin, dir);
+      if (!hit.hit()) continue;
+      const Vec3f facing = hit.normal.dot(dir) < 0 ? hit.normal : Vec3f(-hit.normal);
+      clean.rangeM[i] = hit.distance;
+      clean.incidenceCos[i] = -facing.dot(dir);
+      clean.pointCam[i] = hit.distance * lut[i];
+      clean.normalCam[i] = R.transpose() * facing;
+      clean.element[i] = asBuilt.triangleElement[hit.triangle];
+    }
+  });
+  scene.countRays(pixels);
+  return clean;
+}
+
+/// The PV camera at frame `f`, when a printed marker is in view: rendered where the head truly
+/// is, and placed where the device's tracking says it is. The first code seen also gives the
+/// device's own QR pose.
+void addPvFrame(const SimulationOptions& o, const RayScene& scene, const Vec3d& modelOrigin,
+                const HeadPose& pose, std::uint64_t timestamp, std::size_t f, std::mt19937_64& rng,
+                Simulation& out) {
+  const Eigen::Matrix4d pvToRig = simulatedRigToPvCamera().inverse();
+  const Eigen::Matrix4d T_bim_from_camera = out.truth.T_bim_from_world * pose.truth * pvToRig;
+  const PackMarker* seen = nullptr;
+  for (const PackMarker& m : o.pvMarkers)
+    if (!seen && markerInView(m, T_bim_from_camera, o.pvCamera, o.pvRangeM)) seen = &m;
+  if (!seen) return;
+  if (!out.pv) {
+    out.pv = PvStream{
+        o.pvCamera.width, o.pvCamera.height, o.pvCamera.intrinsics.cx, o.pvCamera.intrinsics.cy, {},
+        std::nullopt};
+    // What the device's own QR API reports for the first code it sees: the code in the world
+    // frame, within its stated jitter (2.5 mm) and a few tenths of a degree.
+    std::normal_distribution<double> jitter(0, 0.0025 / 2), turn(0, 0.3 * M_PI / 180);
+    Eigen::Matrix4d noise = Eigen::Matrix4d::Identity();
+    noise.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(turn(rng), Vec3d::UnitX()) *
+                                   Eigen::AngleAxisd(turn(rng), Vec3d::UnitY()))
+                                      .toRotationMatrix();
+    noise.topRightCorner<3, 1>() = Vec3d(jitter(rng), jitter(rng), jitter(rng));
+    out.pv->deviceQrPose = out.truth.T_bim_from_world.inverse() * seen->T_bim_from_marker * noise;
+  }
+  PvRenderOptions render;
+  render.supersample = 2;
+  render.seed = o.seed * 7919 + f;
+  out.pvGrey.push_back(
+      renderPvFrame(&scene, modelOrigin, o.pvMarkers, T_bim_from_camera, o.pvCamera, render)
+          .pixels);
+  out.pv->frames.push_back({timestamp, o.pvCamera.intrinsics.fx, o.pvCamera.intrinsics.fy,
+                            pose.reported * pvToRig * pvFromCvCamera()});
+}
+
+}  // namespace
+
 Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationOptions& o,
                          const Progress& progress) {
   const RayScene bimScene(model.mesh);
   Simulation out;
   SimulationTruth& truth = out.truth;
   std::mt19937_64 rng(o.seed);
-  Vec3f standing;
-  std::optional<Vec3f> walkEndBim;  // mesh frame, like `standing`
-  if (o.standingBim) {
-    standing = (*o.standingBim - model.origin).cast<float>();
-  } else {
-    if (o.workspace < 0 || o.workspace >= int(pack.workspaces.size()))
-      throw Error(ErrorCode::InvalidArgument, {},
-                  "workspace " + std::to_string(o.workspace) + " is not in the pack (0.." +
-                      std::to_string(int(pack.workspaces.size()) - 1) + ")");
-    const std::vector<Vec3f> floors =
-        standingFloors(pack.workspaces[std::size_t(o.workspace)], bimScene);
-    std::mt19937_64 pick(rng());
-    standing = floors[std::uniform_int_distribution<std::size_t>(0, floors.size() - 1)(pick)];
-    if (o.roamM > 0)
-      walkEndBim = walkEnd(floors, standing, o.roamM, float(o.eyeHeightM), bimScene, pick);
-    truth.workspace = o.workspace;
-    truth.workspaceName = pack.workspaces[std::size_t(o.workspace)].name;
-  }
+  const StandingPlace place = standingPlace(model, pack, o, bimScene, rng);
+  truth.workspace = place.workspace;
+  truth.workspaceName = place.workspaceName;
   const std::vector<Vec3f> roomProbes = truth.workspace >= 0
                                             ? pack.workspaces[std::size_t(truth.workspace)].probes
                                             : std::vector<Vec3f>{};
-  const AsBuiltScene asBuilt = buildAsBuiltScene(model, o.deviations, roomProbes, standing);
+  const AsBuiltScene asBuilt = buildAsBuiltScene(model, o.deviations, roomProbes, place.standing);
   truth.deviations = asBuilt.summary;
   const RayScene scene(asBuilt.mesh);
 
   truth.headingDeg =
       o.headingDeg ? *o.headingDeg : std::uniform_real_distribution<double>(0, 360)(rng);
-  truth.standingBim = model.origin + standing.cast<double>();
-  const Eigen::Vector3d eyeBim = truth.standingBim + Eigen::Vector3d(0, 0, o.eyeHeightM);
-  const double psi = (truth.headingDeg - 90.0) * M_PI / 180.0;
-  truth.T_bim_from_world.setIdentity();
-  truth.T_bim_from_world.topLeftCorner<3, 3>() =
-      Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-      levelFromWorld().cast<double>().topLeftCorner<3, 3>();
-  truth.T_bim_from_world.topRightCorner<3, 1>() = eyeBim;
+  truth.standingBim = model.origin + place.standing.cast<double>();
+  truth.T_bim_from_world = bimFromCaptureStart(
+      truth.headingDeg, truth.standingBim + Eigen::Vector3d(0, 0, o.eyeHeightM));
   SweepOptions sweep = o.sweep;
-  if (walkEndBim) {
-    const Vec3d walkBim = (*walkEndBim - standing).cast<double>();
+  if (place.walkEnd) {
+    const Vec3d walkBim = (*place.walkEnd - place.standing).cast<double>();
     sweep.walkM = truth.T_bim_from_world.topLeftCorner<3, 3>().transpose() * walkBim;
   }
   truth.walkM = sweep.walkM.norm();
@@ -188,76 +278,19 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
     pose.reported = o.worldFromCaptureStart * pose.reported;
   }
   const Eigen::Matrix4d cam2rig = rec.rig2cam.inverse();
-  Eigen::Matrix4d relative = Eigen::Matrix4d::Identity();
-  relative.topRightCorner<3, 1>() = -model.origin;
-  const std::size_t pixels = rec.lut.size();
+  Eigen::Matrix4d meshFromBim = Eigen::Matrix4d::Identity();
+  meshFromBim.topRightCorner<3, 1>() = -model.origin;
   for (std::size_t f = 0; f < poses.size(); ++f) {
     progress.update("simulating depth frames", double(f) / double(poses.size()));
-    const Eigen::Matrix4d camToScene = relative * truth.T_bim_from_world * poses[f].truth * cam2rig;
-    const Eigen::Matrix3f R = camToScene.topLeftCorner<3, 3>().cast<float>();
-    const Vec3f origin = camToScene.topRightCorner<3, 1>().cast<float>();
-    CleanFrame clean;
-    clean.rangeM.assign(pixels, std::numeric_limits<float>::infinity());
-    clean.incidenceCos.assign(pixels, 0.0f);
-    clean.pointCam.assign(pixels, Vec3f::Zero());
-    clean.normalCam.assign(pixels, Vec3f::Zero());
-    clean.element.assign(pixels, -1);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const auto& range) {
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        const Vec3f dir = R * rec.lut[i];
-        const RayHit hit = scene.intersect(origin, dir);
-        if (!hit.hit()) continue;
-        const Vec3f facing = hit.normal.dot(dir) < 0 ? hit.normal : Vec3f(-hit.normal);
-        clean.rangeM[i] = hit.distance;
-        clean.incidenceCos[i] = -facing.dot(dir);
-        clean.pointCam[i] = hit.distance * rec.lut[i];
-        clean.normalCam[i] = R.transpose() * facing;
-        clean.element[i] = asBuilt.triangleElement[hit.triangle];
-      }
-    });
-    scene.countRays(pixels);
+    const CleanFrame clean = castDepthFrame(
+        scene, asBuilt, rec.lut, meshFromBim * truth.T_bim_from_world * poses[f].truth * cam2rig);
     DepthFrame frame;
     frame.timestamp = kFirstTimestamp + std::uint64_t(std::llround(poses[f].timeS * 1e7));
     frame.depthMm = applyLongThrowNoise(clean, o.noise, o.seed * 1000003ull + f);
     frame.activeBrightness = activeBrightness(clean);
     frame.rig2world = poses[f].reported;
-    // The PV camera, when a printed marker is in view: rendered where the head truly is, and
-    // placed where the device's tracking says it is.
-    if (!o.pvMarkers.empty() && f % std::size_t(std::max(1, o.pvEveryFrames)) == 0) {
-      const Eigen::Matrix4d pvToRig = simulatedRigToPvCamera().inverse();
-      const Eigen::Matrix4d T_bim_from_camera = truth.T_bim_from_world * poses[f].truth * pvToRig;
-      const PackMarker* seen = nullptr;
-      for (const PackMarker& m : o.pvMarkers)
-        if (!seen && markerInView(m, T_bim_from_camera, o.pvCamera, o.pvRangeM)) seen = &m;
-      if (seen) {
-        if (!out.pv) {
-          out.pv = PvStream{o.pvCamera.width,
-                            o.pvCamera.height,
-                            o.pvCamera.intrinsics.cx,
-                            o.pvCamera.intrinsics.cy,
-                            {},
-                            std::nullopt};
-          // What the device's own QR API reports for the first code it sees: the code in the
-          // world frame, within its stated jitter (2.5 mm) and a few tenths of a degree.
-          std::normal_distribution<double> jitter(0, 0.0025 / 2), turn(0, 0.3 * M_PI / 180);
-          Eigen::Matrix4d noise = Eigen::Matrix4d::Identity();
-          noise.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(turn(rng), Vec3d::UnitX()) *
-                                         Eigen::AngleAxisd(turn(rng), Vec3d::UnitY()))
-                                            .toRotationMatrix();
-          noise.topRightCorner<3, 1>() = Vec3d(jitter(rng), jitter(rng), jitter(rng));
-          out.pv->deviceQrPose = truth.T_bim_from_world.inverse() * seen->T_bim_from_marker * noise;
-        }
-        PvRenderOptions render;
-        render.supersample = 2;
-        render.seed = o.seed * 7919 + f;
-        out.pvGrey.push_back(
-            renderPvFrame(&scene, model.origin, o.pvMarkers, T_bim_from_camera, o.pvCamera, render)
-                .pixels);
-        out.pv->frames.push_back({frame.timestamp, o.pvCamera.intrinsics.fx,
-                                  o.pvCamera.intrinsics.fy,
-                                  poses[f].reported * pvToRig * pvFromCvCamera()});
-      }
-    }
+    if (!o.pvMarkers.empty() && f % std::size_t(std::max(1, o.pvEveryFrames)) == 0)
+      addPvFrame(o, scene, model.origin, poses[f], frame.timestamp, f, rng, out);
     rec.frames.push_back(std::move(frame));
   }
   return out;
