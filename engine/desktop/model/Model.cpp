@@ -90,4 +90,15 @@ void meshBounds(const TriangleMesh& mesh, Vec3f& lo, Vec3f& hi) {
   }
 }
 
+std::vector<Eigen::AlignedBox3f> elementBounds(const Model& model) {
+  std::vector<Eigen::AlignedBox3f> boxes(model.elements.size());
+  const TriangleMesh& mesh = model.mesh;
+  for (std::size_t t = 0; t < mesh.triangles.size() && t < model.triangleElement.size(); ++t) {
+    const std::uint32_t e = model.triangleElement[t];
+    if (e >= boxes.size()) continue;
+    for (std::uint32_t v : mesh.triangles[t]) boxes[e].extend(mesh.vertices[v]);
+  }
+  return boxes;
+}
+
 }  // namespace plumb

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "headset/geometry/PointCloud.h"
 
 namespace plumb {
@@ -84,5 +86,9 @@ class ModelBuilder {
 
 /// Axis-aligned bounds of the scannable geometry, relative to the origin.
 void meshBounds(const TriangleMesh& mesh, Vec3f& lo, Vec3f& hi);
+
+/// Per element of `model`, the bounds of its triangles' vertices (relative to the origin;
+/// empty for an element with no triangles).
+std::vector<Eigen::AlignedBox3f> elementBounds(const Model& model);
 
 }  // namespace plumb

@@ -7,21 +7,6 @@
 #include <Eigen/Geometry>
 
 namespace plumb {
-namespace {
-
-/// Per element, the bounds of its vertices (relative to the model origin).
-std::vector<Eigen::AlignedBox3f> elementBounds(const Model& model) {
-  std::vector<Eigen::AlignedBox3f> boxes(model.elements.size());
-  const TriangleMesh& mesh = model.mesh;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const std::uint32_t e = model.triangleElement[t];
-    if (e >= boxes.size()) continue;
-    for (std::uint32_t v : mesh.triangles[t]) boxes[e].extend(mesh.vertices[v]);
-  }
-  return boxes;
-}
-
-}  // namespace
 
 RoomElements roomElements(const Model& model, const PackWorkspace& workspace) {
   const Eigen::AlignedBox3f room(workspace.boundsMin - Vec3f::Constant(0.3f),
