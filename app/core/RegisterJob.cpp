@@ -132,14 +132,28 @@ QJsonArray rowMajor(const Eigen::Matrix4d& m) {
   return a;
 }
 
+const char* alignmentMethodName(AlignmentMethod method) {
+  switch (method) {
+    case AlignmentMethod::Markers:
+      return "markers";
+    case AlignmentMethod::Hybrid:
+      return "hybrid";
+    case AlignmentMethod::ByHand:
+      return "manual";
+    case AlignmentMethod::Geometry:
+      break;
+  }
+  return "geometry";
+}
+
 void recordRegistration(const QString& sessionFolder, const RegistrationResult& r,
-                        const std::string& method) {
+                        AlignmentMethod method) {
   nlohmann::json record = {{"type", "registration"},
-                           {"method", method},
+                           {"method", alignmentMethodName(method)},
                            {"status", registrationStatusName(r.status)},
                            {"workspace", r.workspace},
                            {"workspaceName", r.workspaceName}};
-  if (method == "geometry") {
+  if (method == AlignmentMethod::Geometry) {
     record["fitness"] = r.fitness;
     record["inlierRmse"] = r.inlierRmse;
     record["margin"] = r.margin;
@@ -195,7 +209,6 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   if (request.keepRecording) out.recording = std::move(recording);
   recording.reset();
   out.registration = registerFusedScan(model, std::move(fused), fuseSeconds, options, progress);
-  std::string method = "geometry";
   int markerRoom = -1;  // the markers' room, and its base level once read
   std::shared_ptr<const PackLevel> markerRoomBase;
   if (request.useMarkers && !pack.markers.empty()) {
@@ -215,7 +228,9 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
       room.baseM = pack.parameters.baseM;
       const HybridPose hybrid =
           combineWithMarkers(room, out.registration.scan, r, markers.pose, options);
-      method = poseMethodName(hybrid.method);
+      out.method = hybrid.method == PoseMethod::Hybrid ? AlignmentMethod::Hybrid
+                   : hybrid.method == PoseMethod::Markers  ? AlignmentMethod::Markers
+                                                           : AlignmentMethod::Geometry;
       r.status = RegistrationStatus::Registered;
       r.T_bim_from_world = hybrid.T_bim_from_world;
       if (hybrid.workspace >= 0) {
@@ -229,7 +244,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
     out.markers = markers.summary;
   }
   out.summary = registrationJson(out.registration, pack);
-  out.summary.insert(QStringLiteral("method"), QString::fromStdString(method));
+  out.summary.insert(QStringLiteral("method"), QLatin1String(alignmentMethodName(out.method)));
   if (!options.prior.workspaces.empty()) {
     QJsonArray searched;
     for (int w : options.prior.workspaces)
@@ -267,7 +282,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   for (const std::string& w : out.recordingWarnings) warnings.append(QString::fromStdString(w));
   out.summary.insert(QStringLiteral("recordingWarnings"), warnings);
   if (request.recordToLog)
-    recordRegistration(request.sessionFolder, out.registration.result, method);
+    recordRegistration(request.sessionFolder, out.registration.result, out.method);
   compareWithTruth(request.sessionFolder, out);
   return out;
 }

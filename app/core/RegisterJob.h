@@ -41,6 +41,12 @@ struct RegisterRequest {
   bool useMarkers = true;
 };
 
+/// How a session's pose was found: by the engine's geometry, by QR markers, by both, or set by
+/// hand (manual alignment). Studio's summary line and the reports tell the user which.
+enum class AlignmentMethod { Geometry, Markers, Hybrid, ByHand };
+/// "geometry", "markers", "hybrid", "manual": the words of the summaries and the session log.
+const char* alignmentMethodName(AlignmentMethod method);
+
 struct PoseError {
   double translationM = 0;  ///< Where the headset was (not at the world origin).
   double rotationDeg = 0;
@@ -91,6 +97,8 @@ struct RegisterOutcome {
   PackParameters packParameters;
   RegistrationOptions options;  ///< The options the registration ran with.
   QJsonObject markers;          ///< The session's markers (MarkerReplay), when looked for.
+  /// How the pose was found; the summary's "method" says the same in words.
+  AlignmentMethod method = AlignmentMethod::Geometry;
 };
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress);
@@ -102,7 +110,7 @@ QJsonArray rowMajor(const Eigen::Matrix4d& m);
 /// room and T_bim_from_world, and for the engine's own ("geometry") its fitness, RMSE, margin
 /// and reason.
 void recordRegistration(const QString& sessionFolder, const RegistrationResult& result,
-                        const std::string& method);
+                        AlignmentMethod method);
 
 /// When the folder has the simulator's truth.json: the outcome's error to it, in the outcome
 /// and its summary.

@@ -100,11 +100,13 @@ void applyManualPose(const ReviewRequest& request, RegisterOutcome& registration
   RegistrationResult& r = registration.registration.result;
   r.T_bim_from_world = *request.manualPose;
   r.status = RegistrationStatus::Registered;
-  registration.summary.insert(QStringLiteral("method"), QStringLiteral("manual"));
+  registration.method = AlignmentMethod::ByHand;
+  registration.summary.insert(QStringLiteral("method"),
+                              QLatin1String(alignmentMethodName(registration.method)));
   registration.summary.insert(QStringLiteral("status"), QStringLiteral("registered"));
   registration.summary.insert(QStringLiteral("T_bim_from_world"), rowMajor(r.T_bim_from_world));
   compareWithTruth(request.registration.sessionFolder, registration);
-  if (request.recordManualPose) recordRegistration(request.registration.sessionFolder, r, "manual");
+  if (request.recordManualPose) recordRegistration(request.registration.sessionFolder, r, registration.method);
 }
 
 }  // namespace

@@ -508,11 +508,26 @@ void MainWindow::showReview() {
 
 QString MainWindow::reviewSummary() const {
   const SiteDocument::ReviewFigures f = document_->reviewFigures();
-  return (f.byHand ? tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
-                        "uncertainty %5 mm.")
-                   : tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
-                        "uncertainty %5 mm."))
-      .arg(f.room)
+  QString text;
+  switch (f.method) {
+    case AlignmentMethod::ByHand:
+      text = tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
+                "uncertainty %5 mm.");
+      break;
+    case AlignmentMethod::Markers:
+      text = tr("Placed by QR markers in %1: fitness %2, RMSE %3 mm, margin %4; "
+                "uncertainty %5 mm.");
+      break;
+    case AlignmentMethod::Hybrid:
+      text = tr("Registered in %1 from QR markers refined on the geometry: fitness %2, RMSE %3 "
+                "mm, margin %4; uncertainty %5 mm.");
+      break;
+    case AlignmentMethod::Geometry:
+      text = tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
+                "uncertainty %5 mm.");
+      break;
+  }
+  return text.arg(f.room)
       .arg(f.fitness, 0, 'f', 3)
       .arg(f.inlierRmseM * 1000, 0, 'f', 1)
       .arg(f.margin, 0, 'f', 3)

@@ -63,7 +63,6 @@ std::optional<int> SiteDocument::startReview(const QString& folder, std::optiona
   else if (!manualPose)
     manualRoom_.reset();  // the engine's registration again
   attemptedSession_ = folder;
-  startedByHand_ = manualPose || manualRoom_;
   return manualRoom_;
 }
 
@@ -78,7 +77,6 @@ void SiteDocument::setReview(const QString& folder, std::shared_ptr<const Review
   sessionsReviewed_.append(folder);
   review_ = std::move(review);
   alignment_ = std::move(alignment);
-  reviewedByHand_ = startedByHand_;
   timeline_ = std::make_shared<const SessionTimeline>(review_->registration.recording, reviewPose(),
                                                       review_->model.origin);
   emit reviewChanged();
@@ -108,8 +106,12 @@ SiteDocument::ReviewFigures SiteDocument::reviewFigures() const {
   const RegistrationResult& r = review_->registration.registration.result;
   const Eigen::Matrix3d translation =
       review_->registrationUncertainty.covariance.bottomRightCorner<3, 3>();
-  return {reviewedByHand_, QString::fromStdString(r.workspaceName),      r.fitness, r.inlierRmse,
-          r.margin,        std::sqrt(std::max(0.0, translation.trace()))};
+  return {review_->registration.method,
+          QString::fromStdString(r.workspaceName),
+          r.fitness,
+          r.inlierRmse,
+          r.margin,
+          std::sqrt(std::max(0.0, translation.trace()))};
 }
 
 void SiteDocument::setDevicePassword(const QString& device, const QString& password) {

@@ -34,7 +34,8 @@ class SiteDocument : public QObject {
 
   /// What the review's summary line says, from the typed outcome.
   struct ReviewFigures {
-    bool byHand = false;  ///< Aligned by hand (a nudge applied, or a room chosen).
+    /// How the pose was found (by hand: a nudge applied, or a room chosen), from the outcome.
+    AlignmentMethod method = AlignmentMethod::Geometry;
     QString room;
     double fitness = 0, inlierRmseM = 0, margin = 0;
     double translationSigmaM = 0;  ///< The registration's uncertainty.
@@ -134,11 +135,9 @@ class SiteDocument : public QObject {
   QStringList sessionsReviewed_;
   QString attemptedSession_;
   std::optional<int> manualRoom_;
-  bool startedByHand_ = false;  ///< Of the review last started.
   std::shared_ptr<const ReviewOutcome> review_;
   std::shared_ptr<const AlignmentFeedback> alignment_;
   std::shared_ptr<const SessionTimeline> timeline_;
-  bool reviewedByHand_ = false;
   bool reviewMovedRoom_ = false;
   QString expectedModelSha_;  ///< From the project: the model it was saved with.
   std::optional<WorkspaceEdits> pendingEdits_;

@@ -23,8 +23,10 @@ std::shared_ptr<const plumb::Model> modelWithSha(const std::string& sha256) {
 
 // A review registered in `room`, made by hand: fitness 0.9, RMSE 12 mm, margin 0.3, 1.5 m along
 // x, a translation uncertainty of 5 mm.
-std::shared_ptr<const plumb::ReviewOutcome> reviewIn(const std::string& room) {
+std::shared_ptr<const plumb::ReviewOutcome> reviewIn(
+    const std::string& room, plumb::AlignmentMethod method = plumb::AlignmentMethod::Geometry) {
   auto outcome = std::make_shared<plumb::ReviewOutcome>();
+  outcome->registration.method = method;
   plumb::RegistrationResult& r = outcome->registration.registration.result;
   r.workspaceName = room;
   r.fitness = 0.9;
@@ -158,9 +160,9 @@ TEST(SiteDocument, TheSummaryFiguresAndThePoseComeFromTheTypedOutcome) {
   QObject::connect(&document, &SiteDocument::reviewChanged, [&] { ++changes; });
   EXPECT_EQ(document.reviewPose(), Eigen::Matrix4d::Identity());
   document.startReview("/s", 1, false);  // aligned by hand in room 1
-  document.setReview("/s", reviewIn("Kitchen"), nullptr);
+  document.setReview("/s", reviewIn("Kitchen", plumb::AlignmentMethod::ByHand), nullptr);
   SiteDocument::ReviewFigures f = document.reviewFigures();
-  EXPECT_TRUE(f.byHand);
+  EXPECT_EQ(f.method, plumb::AlignmentMethod::ByHand);
   EXPECT_EQ(f.room, "Kitchen");
   EXPECT_DOUBLE_EQ(f.fitness, 0.9);
   EXPECT_DOUBLE_EQ(f.inlierRmseM, 0.012);
@@ -171,8 +173,8 @@ TEST(SiteDocument, TheSummaryFiguresAndThePoseComeFromTheTypedOutcome) {
   ASSERT_TRUE(document.timeline());
   EXPECT_EQ(document.timeline()->frames(), 0u);     // the outcome kept no recording
   document.startReview("/s", std::nullopt, false);  // the engine's registration again
-  document.setReview("/s", reviewIn("Kitchen"), nullptr);
-  EXPECT_FALSE(document.reviewFigures().byHand);
+  document.setReview("/s", reviewIn("Kitchen", plumb::AlignmentMethod::Markers), nullptr);
+  EXPECT_EQ(document.reviewFigures().method, plumb::AlignmentMethod::Markers);
   document.clearReview();
   EXPECT_FALSE(document.review());
   EXPECT_EQ(document.reviewPose(), Eigen::Matrix4d::Identity());
