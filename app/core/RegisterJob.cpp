@@ -228,9 +228,9 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
       room.baseM = pack.parameters.baseM;
       const HybridPose hybrid =
           combineWithMarkers(room, out.registration.scan, r, markers.pose, options);
-      out.method = hybrid.method == PoseMethod::Hybrid ? AlignmentMethod::Hybrid
-                   : hybrid.method == PoseMethod::Markers  ? AlignmentMethod::Markers
-                                                           : AlignmentMethod::Geometry;
+      out.method = hybrid.method == PoseMethod::Hybrid    ? AlignmentMethod::Hybrid
+                   : hybrid.method == PoseMethod::Markers ? AlignmentMethod::Markers
+                                                          : AlignmentMethod::Geometry;
       r.status = RegistrationStatus::Registered;
       r.T_bim_from_world = hybrid.T_bim_from_world;
       if (hybrid.workspace >= 0) {

@@ -106,7 +106,8 @@ void applyManualPose(const ReviewRequest& request, RegisterOutcome& registration
   registration.summary.insert(QStringLiteral("status"), QStringLiteral("registered"));
   registration.summary.insert(QStringLiteral("T_bim_from_world"), rowMajor(r.T_bim_from_world));
   compareWithTruth(request.registration.sessionFolder, registration);
-  if (request.recordManualPose) recordRegistration(request.registration.sessionFolder, r, registration.method);
+  if (request.recordManualPose)
+    recordRegistration(request.registration.sessionFolder, r, registration.method);
 }
 
 }  // namespace

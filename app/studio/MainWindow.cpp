@@ -511,20 +511,24 @@ QString MainWindow::reviewSummary() const {
   QString text;
   switch (f.method) {
     case AlignmentMethod::ByHand:
-      text = tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
-                "uncertainty %5 mm.");
+      text =
+          tr("Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); "
+             "uncertainty %5 mm.");
       break;
     case AlignmentMethod::Markers:
-      text = tr("Placed by QR markers in %1: fitness %2, RMSE %3 mm, margin %4; "
-                "uncertainty %5 mm.");
+      text =
+          tr("Placed by QR markers in %1: fitness %2, RMSE %3 mm, margin %4; "
+             "uncertainty %5 mm.");
       break;
     case AlignmentMethod::Hybrid:
-      text = tr("Registered in %1 from QR markers refined on the geometry: fitness %2, RMSE %3 "
-                "mm, margin %4; uncertainty %5 mm.");
+      text =
+          tr("Registered in %1 from QR markers refined on the geometry: fitness %2, RMSE %3 "
+             "mm, margin %4; uncertainty %5 mm.");
       break;
     case AlignmentMethod::Geometry:
-      text = tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
-                "uncertainty %5 mm.");
+      text =
+          tr("Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; "
+             "uncertainty %5 mm.");
       break;
   }
   return text.arg(f.room)

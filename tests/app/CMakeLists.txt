@@ -31,6 +31,9 @@ plumb_test(app_site_project_test unit SOURCES core/SiteProjectTest.cpp LIBS plum
 plumb_test(app_core_test unit SOURCES core/ParameterCatalogTest.cpp LIBS plumb_app_core)
 plumb_test(app_site_document_test unit SOURCES studio/SiteDocumentTest.cpp LIBS plumb_studio_document)
 plumb_test(app_nudged_pose_test unit SOURCES core/NudgedPoseTest.cpp LIBS plumb_app_core)
+plumb_test(app_alignment_feedback_test unit SOURCES core/AlignmentFeedbackTest.cpp
+  LIBS plumb_app_core)
+plumb_test(app_pose_file_test unit SOURCES core/PoseFileTest.cpp LIBS plumb_app_core)
 plumb_test(app_workspace_edits_test unit SOURCES core/WorkspaceEditsTest.cpp LIBS plumb_app_core)
 plumb_test(app_session_timeline_test unit SOURCES core/SessionTimelineTest.cpp LIBS plumb_app_core)
 plumb_test(app_markers_test unit SOURCES core/MarkersTest.cpp LIBS plumb_report)

@@ -1,4 +1,5 @@
-plumb_test(headset_sha256_test unit SOURCES common/Sha256Test.cpp LIBS plumb_headset)
+plumb_test(headset_sha256_test unit SOURCES common/Sha256Test.cpp common/UtcTimeTest.cpp
+  LIBS plumb_headset)
 plumb_test(headset_radius_grid_test unit SOURCES spatial/RadiusGridTest.cpp LIBS plumb_headset)
 plumb_test(headset_voxel_test unit SOURCES spatial/VoxelDecimationTest.cpp LIBS plumb_headset)
 plumb_test(headset_normals_test unit SOURCES features/NormalsTest.cpp LIBS plumb_headset)
@@ -20,4 +21,5 @@ plumb_test(headset_feature_index_test unit SOURCES registration/FeatureIndexTest
 plumb_test(headset_session_log_test unit SOURCES session/SessionLogTest.cpp LIBS plumb_headset)
 plumb_test(headset_marker_pose_test unit SOURCES markers/MarkerPoseTest.cpp LIBS plumb_headset)
 plumb_test(headset_registration_rules_test unit
-  SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp LIBS plumb_headset)
+  SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp
+          registration/RegistrationFramesTest.cpp LIBS plumb_headset)
