@@ -21,6 +21,9 @@ endfunction()
 # Every tracked source is formatted as .clang-format says.
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
 set_tests_properties(format_check PROPERTIES LABELS unit)
+# clang-tidy, every warning an error, on the C++ files changed since .ci/tidy-base.
+add_test(NAME tidy_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-tidy.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(tidy_check PROPERTIES LABELS unit TIMEOUT 1800)
 
 add_subdirectory(engine)
 add_subdirectory(app)

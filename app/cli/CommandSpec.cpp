@@ -61,9 +61,24 @@ OptionSpec flag(const QStringList& names, const QString& help) {
   return OptionSpec{names, {}, help, {}, OptionKind::Flag, false, {}};
 }
 
-OptionSpec ValueOption::operator()(const QStringList& names, const QString& valueName,
-                                   const QString& help, const QString& fallback) const {
-  return OptionSpec{names, valueName, help, fallback, kind, false, {}};
+OptionSpec text(const QStringList& names, const QString& valueName, const QString& help,
+                const QString& fallback) {
+  return OptionSpec{names, valueName, help, fallback, OptionKind::Text, false, {}};
+}
+
+OptionSpec path(const QStringList& names, const QString& valueName, const QString& help,
+                const QString& fallback) {
+  return OptionSpec{names, valueName, help, fallback, OptionKind::Path, false, {}};
+}
+
+OptionSpec number(const QStringList& names, const QString& valueName, const QString& help,
+                  const QString& fallback) {
+  return OptionSpec{names, valueName, help, fallback, OptionKind::Number, false, {}};
+}
+
+OptionSpec integer(const QStringList& names, const QString& valueName, const QString& help,
+                   const QString& fallback) {
+  return OptionSpec{names, valueName, help, fallback, OptionKind::Integer, false, {}};
 }
 
 std::vector<OptionSpec> operator+(std::vector<OptionSpec> options,

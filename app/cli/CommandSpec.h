@@ -33,14 +33,15 @@ struct OptionSpec {
 
 OptionSpec flag(const QStringList& names, const QString& help);
 
-/// Makes an option that takes a value of one kind: `integer({"rooms"}, "N", "Rooms.", "0")`.
-struct ValueOption {
-  OptionKind kind;
-  OptionSpec operator()(const QStringList& names, const QString& valueName, const QString& help,
-                        const QString& fallback = {}) const;
-};
-inline constexpr ValueOption text{OptionKind::Text}, path{OptionKind::Path},
-    number{OptionKind::Number}, integer{OptionKind::Integer};
+/// Options that take a value of one kind: `integer({"rooms"}, "N", "Rooms.", "0")`.
+OptionSpec text(const QStringList& names, const QString& valueName, const QString& help,
+                const QString& fallback = {});
+OptionSpec path(const QStringList& names, const QString& valueName, const QString& help,
+                const QString& fallback = {});
+OptionSpec number(const QStringList& names, const QString& valueName, const QString& help,
+                  const QString& fallback = {});
+OptionSpec integer(const QStringList& names, const QString& valueName, const QString& help,
+                   const QString& fallback = {});
 
 struct PositionalSpec {
   QString name;  ///< "MODEL", "apartment|lab".

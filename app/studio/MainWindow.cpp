@@ -64,8 +64,8 @@ std::optional<std::array<double, 6>> bulkBounds(const std::vector<Vec3f>& points
       std::nth_element(along.begin(), nth, along.end());
       return double(*nth);
     };
-    box[std::size_t(2 * k)] = at(0.02);
-    box[std::size_t(2 * k + 1)] = at(0.98);
+    box[2 * std::size_t(k)] = at(0.02);
+    box[2 * std::size_t(k) + 1] = at(0.98);
   }
   return box;
 }
@@ -112,7 +112,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   createActions();
-  QMenu* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"));
+  auto* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"));
   for (QDockWidget* d : {treeDock, packDock, devicesDock, reviewDock})
     view->addAction(d->toggleViewAction());
 
@@ -218,7 +218,7 @@ QString MainWindow::aboutText() const {
   QStringList libraries{QStringLiteral("Qt ") + QString::fromLatin1(qVersion()),
                         QStringLiteral("VTK ") + SceneView::vtkVersion()};
   for (const auto& [name, version] : desktopLibraryVersions())
-    libraries << QString::fromStdString(name + " " + version);
+    libraries << QString::fromStdString(name) + QLatin1Char(' ') + QString::fromStdString(version);
   return tr("<h3>Plumb Studio %1</h3><p>Prepares construction sites for mixed reality and "
             "reviews what a HoloLens 2 recorded against the building model.</p><p>Built with "
             "%2.</p>")
@@ -284,8 +284,8 @@ std::optional<std::array<double, 6>> MainWindow::selectionBox() const {
     const Vec3d shift = document_->regrouped()->origin - document_->model()->origin;
     box = std::array<double, 6>{};
     for (int k = 0; k < 3; ++k) {
-      (*box)[std::size_t(2 * k)] = double(w.boundsMin[k]) + shift[k];
-      (*box)[std::size_t(2 * k + 1)] = double(w.boundsMax[k]) + shift[k];
+      (*box)[2 * std::size_t(k)] = double(w.boundsMin[k]) + shift[k];
+      (*box)[2 * std::size_t(k) + 1] = double(w.boundsMax[k]) + shift[k];
     }
   }
   if (box)
@@ -452,7 +452,8 @@ void MainWindow::showAlignmentFeedback() {
                                     .arg(reviewed.rmse * 1000, 0, 'f', 1));
 }
 
-void MainWindow::openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose,
+void MainWindow::openSession(const QString& folder,
+                             const std::optional<Eigen::Matrix4d>& manualPose,
                              std::optional<int> room) {
   if (!document_->model() || document_->packPath().isEmpty()) {
     dialogs_->error(this, tr("Open a session"),

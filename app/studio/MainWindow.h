@@ -50,7 +50,8 @@ class MainWindow : public QMainWindow {
   /// With `manualPose`: the review uses that T_bim_from_world (manual alignment) and records it
   /// in the session's log.
   /// With `room`: aligned by hand from scratch in that pack workspace (ReviewRequest::manualRoom).
-  void openSession(const QString& folder, std::optional<Eigen::Matrix4d> manualPose = std::nullopt,
+  void openSession(const QString& folder,
+                   const std::optional<Eigen::Matrix4d>& manualPose = std::nullopt,
                    std::optional<int> room = std::nullopt);
   /// Manual alignment from scratch: the last session opened (even one that did not register),
   /// set level in room `room` of the pack, ready to nudge with live feedback.

@@ -55,7 +55,7 @@ RegisterOutcome keptRoom(const std::shared_ptr<PackLevel>& room, const Vec3d& pa
           .cast<double>()
           .inverse();
   for (const Vec3f& p : room->points)
-    scan.base.points.push_back(
+    scan.base.points.emplace_back(
         (scanFromPack * p.cast<double>().homogeneous()).head<3>().cast<float>());
   return outcome;
 }
