@@ -1,11 +1,16 @@
-// Plumb Studio's main window driven as a user would, under Xvfb: open a model, select in the
-// tree and in 3D, change the probe spacing, build a pack (and cancel one), open a recorded
-// session, sort the element table, export the reports, switch the language. Each main view is
-// saved as a screenshot artifact and checked for content; the longest event-loop stall during
-// the pack build and the review is measured and printed.
+// Plumb Studio's main window driven as a user would, under Xvfb, one class per workflow: the
+// model (select in the tree and in 3D, sections, measuring), the pack (build one with another
+// probe spacing, edit, preview, merge and split, place a marker, cancel a build), the review of
+// a recorded session (histogram, table, timeline, nudges, aligning by hand, reports), the
+// Devices dock against the emulated headset, the project file, the demo folder, and the
+// window's shell (bad input, languages, About). Each workflow has a window of its own and
+// starts from one site made once by the command line. Each main view is saved as a screenshot
+// artifact and checked for content; the longest event-loop stall during the pack build and the
+// review is measured and printed.
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -38,6 +43,7 @@
 #include "desktop/deviation/Tolerances.h"
 #include "desktop/import/ModelImporter.h"
 #include "device/DeviceLink.h"
+#include "device/DeviceProfiles.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "report/ReviewPresentation.h"
@@ -173,6 +179,17 @@ double heatmapWidthShare(const QImage& image) {
   return right < left ? 0.0 : double(right - left) / image.width();
 }
 
+bool runPlumb(const QStringList& args, QString* problem) {
+  QProcess p;
+  p.start(QStringLiteral(PLUMB_CLI), args);
+  if (!p.waitForFinished(300000) || p.exitCode() != 0) {
+    *problem = QStringLiteral("plumb ") + args.join(QLatin1Char(' ')) + QStringLiteral(": ") +
+               QString::fromUtf8(p.readAllStandardError());
+    return false;
+  }
+  return true;
+}
+
 int distinctColours(const QImage& image) {
   QSet<QRgb> colours;
   for (int y = 0; y < image.height(); y += 3)
@@ -180,12 +197,66 @@ int distinctColours(const QImage& image) {
   return colours.size();
 }
 
-}  // namespace
-
-class StudioTest : public QObject {
-  Q_OBJECT
+// The site every workflow starts from, made once by the command line: a generated lab of four
+// rooms, its pack (probes 0.6 m apart, as the pack workflow builds it by hand), and a session
+// recorded in room 1 of a site with clutter, as sites are.
+class SiteFixture {
+ public:
+  static QString file(const QString& name) { return QDir(dir().path()).filePath(name); }
+  /// Makes the site; false, saying why, when the command line fails.
+  static bool make(QString* problem) {
+    if (!dir().isValid()) {
+      *problem = QStringLiteral("no temporary folder");
+      return false;
+    }
+    QFile clutter(file(QStringLiteral("clutter.json")));
+    if (!clutter.open(QIODevice::WriteOnly)) {
+      *problem = clutter.fileName() + QStringLiteral(": cannot write");
+      return false;
+    }
+    clutter.write(R"({"clutter": [{"kind": "pallet", "count": 2}, {"kind": "person", "count": 1}],
+                    "seed": 3})");
+    clutter.close();
+    return runPlumb({QStringLiteral("synth"), QStringLiteral("lab"), QStringLiteral("--rooms"),
+                     QStringLiteral("4"), QStringLiteral("--seed"), QStringLiteral("3"),
+                     QStringLiteral("-o"), file(QStringLiteral("site"))},
+                    problem) &&
+           runPlumb({QStringLiteral("prepare"), file(QStringLiteral("site/model.glb")),
+                     QStringLiteral("--probe"), QStringLiteral("0.6"), QStringLiteral("-q"),
+                     QStringLiteral("-o"), file(QStringLiteral("site.plumbpack"))},
+                    problem) &&
+           runPlumb({QStringLiteral("simulate"), QStringLiteral("--model"),
+                     file(QStringLiteral("site/model.glb")), QStringLiteral("--pack"),
+                     file(QStringLiteral("site.plumbpack")), QStringLiteral("--room"),
+                     QStringLiteral("1"), QStringLiteral("--deviations"),
+                     file(QStringLiteral("clutter.json")), QStringLiteral("-o"),
+                     file(QStringLiteral("session"))},
+                    problem);
+  }
 
  private:
+  static QTemporaryDir& dir() {
+    static QTemporaryDir folder;
+    return folder;
+  }
+};
+
+// Copies the files of folder `from` into a new folder `to`.
+bool copyFolder(const QString& from, const QString& to) {
+  if (!QDir().mkpath(to)) return false;
+  for (const QString& name : QDir(from).entryList(QDir::Files))
+    if (!QFile::copy(QDir(from).filePath(name), QDir(to).filePath(name))) return false;
+  return true;
+}
+
+}  // namespace
+
+// What every workflow has: a window of its own, sized as on a laptop, answering its dialogs
+// from presets; a folder of its own for what it writes.
+class StudioWorkflow : public QObject {
+  Q_OBJECT
+
+ protected:
   QTemporaryDir dir_;
   QString artifacts_ = QStringLiteral(PLUMB_ARTIFACT_DIR);
   DialogAnswers dialogs_;
@@ -193,6 +264,7 @@ class StudioTest : public QObject {
   std::unique_ptr<MainWindow> window_;
 
   QString file(const QString& name) const { return QDir(dir_.path()).filePath(name); }
+  static QString site(const QString& name) { return SiteFixture::file(name); }
   bool waitFor(const QString& what, int timeoutMs = 240000) {
     QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
     if (!spy.wait(timeoutMs)) return false;
@@ -201,7 +273,9 @@ class StudioTest : public QObject {
     return error.isEmpty();
   }
   void screenshot(const QString& name) {
-    QTest::qWait(100);  // the view renders once the events of the change are handled
+    // The events of the change (layouts, the view's render queued for them) are handled first.
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
     QDir().mkpath(artifacts_);
     QVERIFY(window_->grab().save(QDir(artifacts_).filePath(name + QStringLiteral("-window.png"))));
     const QImage view = window_->sceneView()->snapshot();
@@ -209,35 +283,40 @@ class StudioTest : public QObject {
     QVERIFY2(distinctColours(view) > 20,
              qPrintable(name + QStringLiteral(": the 3D view is blank")));
   }
-  void plumbCli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(PLUMB_CLI), args);
-    QVERIFY(p.waitForFinished(300000));
-    QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  void openSiteModel() {
+    window_->openModel(site(QStringLiteral("site/model.glb")));
+    QVERIFY(waitFor(QStringLiteral("open model")));
   }
+  void openSitePack() {
+    openSiteModel();
+    window_->openPack(site(QStringLiteral("site.plumbpack")));
+    QVERIFY(waitFor(QStringLiteral("open pack")));
+  }
+  /// What the workflow starts from, once its window is up: the site's model by default.
+  virtual void openSite() { openSiteModel(); }
 
  private slots:
-  void init() { dialogs_.clear(); }
-  void cleanup() {
-    QVERIFY2(dialogs_.unused() == 0, "an answer was set for a dialog that never came");
-  }
-
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    QStandardPaths::setTestModeEnabled(true);  // settings of its own, not the user's
-    QSettings().clear();
-    plumbCli({QStringLiteral("synth"), QStringLiteral("lab"), QStringLiteral("--rooms"),
-              QStringLiteral("4"), QStringLiteral("--seed"), QStringLiteral("3"),
-              QStringLiteral("-o"), file(QStringLiteral("site"))});
     window_ = std::make_unique<MainWindow>(std::make_unique<PresetDialogs>(&dialogs_, &errors_));
     window_->resize(1400, 900);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    openSite();
   }
+  void init() { dialogs_.clear(); }
+  void cleanup() {
+    QVERIFY2(dialogs_.unused() == 0, "an answer was set for a dialog that never came");
+  }
+  void cleanupTestCase() { window_.reset(); }
+};
 
+// The model: the tree and the 3D view select together; types hidden, sections, measuring.
+class ModelWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ private slots:
   void opensTheModelAndSelectsInTreeAndView() {
-    window_->openModel(file(QStringLiteral("site/model.glb")));
-    QVERIFY(waitFor(QStringLiteral("open model")));
     auto* tree = window_->modelTree();
     QVERIFY(tree->tree()->model()->rowCount() > 0);
     tree->searchField()->setText(QStringLiteral("Wall"));
@@ -274,7 +353,7 @@ class StudioTest : public QObject {
     window_->modelTree()->setShown(QStringLiteral("IfcSlab"), true);
     // A section box around one wall keeps that wall and what is near it.
     const plumb::Model model =
-        plumb::importModel(file(QStringLiteral("site/model.glb")).toStdString());
+        plumb::importModel(site(QStringLiteral("site/model.glb")).toStdString());
     int wall = -1;
     for (std::size_t e = 0; e < model.elements.size() && wall < 0; ++e)
       if (model.elements[e].type == "IfcWall") wall = int(e);
@@ -304,7 +383,14 @@ class StudioTest : public QObject {
     std::printf("measured %.3f m between two clicks\n", metres);
     QVERIFY(metres > 0.1 && metres < 100);
   }
+};
 
+// The pack: built with another probe spacing, edited, previewed, regrouped, a marker placed;
+// a build cancelled writes nothing.
+class PackWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ private slots:
   void buildsAPackWithTheChangedProbeSpacing() {
     QDoubleSpinBox* probe = window_->packPanel()->field(QStringLiteral("probe"));
     QVERIFY(probe);
@@ -441,7 +527,17 @@ class StudioTest : public QObject {
     QVERIFY(!QFileInfo::exists(file(QStringLiteral("cancelled.plumbpack"))));
     QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
   }
+};
 
+// The review of a recorded session: heatmap, histogram, table, timeline, nudges, aligning by
+// hand, the reports.
+class ReviewWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ protected:
+  void openSite() override { openSitePack(); }
+
+ private slots:
   void reviewsARecordedSessionAndExportsTheReports() {
     // The tolerance presets offered are the engine's built-in ones, the first chosen.
     const std::vector<std::string> presets = plumb::builtInTolerancePresets();
@@ -450,19 +546,8 @@ class StudioTest : public QObject {
     for (int i = 0; i < tolerances->count(); ++i)
       QCOMPARE(tolerances->itemData(i).toString().toStdString(), presets[std::size_t(i)]);
     QCOMPARE(window_->reviewPanel()->tolerancePreset().toStdString(), presets.front());
-    // A site with clutter, as sites are: its points have no element.
-    const QString clutter = file(QStringLiteral("clutter.json"));
-    {
-      QFile spec(clutter);
-      QVERIFY(spec.open(QIODevice::WriteOnly));
-      spec.write(R"({"clutter": [{"kind": "pallet", "count": 2}, {"kind": "person", "count": 1}],
-                     "seed": 3})");
-    }
-    plumbCli({QStringLiteral("simulate"), QStringLiteral("--model"),
-              file(QStringLiteral("site/model.glb")), QStringLiteral("--pack"),
-              file(QStringLiteral("gui.plumbpack")), QStringLiteral("--room"), QStringLiteral("1"),
-              QStringLiteral("--deviations"), clutter, QStringLiteral("-o"),
-              file(QStringLiteral("session"))});
+    // The session recorded on a site with clutter (SiteFixture), copied: reviews write to its log.
+    QVERIFY(copyFolder(site(QStringLiteral("session")), file(QStringLiteral("session"))));
     {
       StallMeter stalls;
       window_->openSession(file(QStringLiteral("session")));
@@ -593,7 +678,16 @@ class StudioTest : public QObject {
     }
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
+};
 
+// The Devices dock against the emulated headset: add it, push the pack, pull a session, delete it.
+class DevicesWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ protected:
+  void openSite() override { openSitePack(); }
+
+ private slots:
   void pushesThePackAndPullsASessionThroughTheDevicesDock() {
     // The emulated headset, on loopback, with its own storage and a device list of the test's.
     qputenv("PLUMB_CONFIG_DIR", file(QStringLiteral("config")).toLocal8Bit());
@@ -607,7 +701,7 @@ class StudioTest : public QObject {
                   {QStringLiteral("--root"), file(QStringLiteral("device")),
                    QStringLiteral("--user"), QStringLiteral("coordinator"),
                    QStringLiteral("--password-file"), file(QStringLiteral("password")),
-                   QStringLiteral("--scene"), file(QStringLiteral("site/model.glb"))});
+                   QStringLiteral("--scene"), site(QStringLiteral("site/model.glb"))});
     QString url, fingerprint;
     QElapsedTimer waited;
     waited.start();
@@ -661,8 +755,28 @@ class StudioTest : public QObject {
     headset.waitForFinished(10000);
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
+};
 
+// The project file: what it saves (never a password), and the same site when reopened.
+class ProjectWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ protected:
+  void openSite() override { openSitePack(); }
+
+ private slots:
   void savesAndReopensTheProject() {
+    // A session reviewed, a headset known (its password given, in memory only), probes 0.6 m.
+    qputenv("PLUMB_CONFIG_DIR", file(QStringLiteral("config")).toLocal8Bit());
+    plumb::device::saveProfile(
+        {QStringLiteral("hl2"), QStringLiteral("https://127.0.0.1:1"), QStringLiteral("me"), {}});
+    window_->document()->setDevicePassword(QStringLiteral("hl2"), QStringLiteral("s3cret"));
+    window_->packPanel()->field(QStringLiteral("probe"))->setValue(0.6);
+    QVERIFY(copyFolder(site(QStringLiteral("session")), file(QStringLiteral("session"))));
+    window_->openSession(file(QStringLiteral("session")));
+    QVERIFY(waitFor(QStringLiteral("review")));
+    window_->openSession(file(QStringLiteral("session")));  // reviewed twice, listed once
+    QVERIFY(waitFor(QStringLiteral("review again")));
     const QString project = file(QStringLiteral("site.plumbsite"));
     window_->saveProject(project);
     QVERIFY(QFileInfo::exists(project));
@@ -680,22 +794,28 @@ class StudioTest : public QObject {
     window_->openProject(project);
     QVERIFY(waitFor(QStringLiteral("reopen project")));
     QCOMPARE(window_->packPanel()->field(QStringLiteral("probe"))->value(), 0.6);
-    QCOMPARE(window_->document()->packPath(), file(QStringLiteral("gui.plumbpack")));
+    QCOMPARE(window_->document()->packPath(), site(QStringLiteral("site.plumbpack")));
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
+};
 
+// The demo folder `plumb demo` writes: opened ready to review; without one, how to make one.
+class DemoWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ protected:
+  void openSite() override {}  // it opens what it needs itself
+
+ private slots:
   void opensTheDemoFolderReadyToReview() {
     // The layout `plumb demo` writes: site/model.glb, site.plumbpack, session/.
     const QString demo = file(QStringLiteral("demo"));
     QDir().mkpath(demo + QStringLiteral("/site"));
-    QVERIFY(QFile::copy(file(QStringLiteral("site/model.glb")),
+    QVERIFY(QFile::copy(site(QStringLiteral("site/model.glb")),
                         demo + QStringLiteral("/site/model.glb")));
-    QVERIFY(QFile::copy(file(QStringLiteral("gui.plumbpack")),
+    QVERIFY(QFile::copy(site(QStringLiteral("site.plumbpack")),
                         demo + QStringLiteral("/site.plumbpack")));
-    QDir().mkpath(demo + QStringLiteral("/session"));
-    for (const QString& name : QDir(file(QStringLiteral("session"))).entryList(QDir::Files))
-      QVERIFY(QFile::copy(file(QStringLiteral("session/") + name),
-                          demo + QStringLiteral("/session/") + name));
+    QVERIFY(copyFolder(site(QStringLiteral("session")), demo + QStringLiteral("/session")));
     // No demo there yet: a dialog says how to make one.
     window_->openDemo(file(QStringLiteral("no-demo")));
     QVERIFY(!errors_.isEmpty());
@@ -712,7 +832,16 @@ class StudioTest : public QObject {
     QVERIFY(window_->reviewPanel()->table()->model()->rowCount() > 3);
     QCOMPARE(window_->document()->packPath(), demo + QStringLiteral("/site.plumbpack"));
   }
+};
 
+// The window itself: bad input gets a dialog, languages, the About box.
+class ShellWorkflow : public StudioWorkflow {
+  Q_OBJECT
+
+ protected:
+  void openSite() override {}  // it opens what it needs itself
+
+ private slots:
   void refusesBadInputWithADialogNotACrash() {
     QFile broken(file(QStringLiteral("broken.glb")));
     QVERIFY(broken.open(QIODevice::WriteOnly));
@@ -771,9 +900,27 @@ class StudioTest : public QObject {
       QVERIFY2(!file.isEmpty() && file != QLatin1String("&File"), code);
     }
   }
-
-  void cleanupTestCase() { window_.reset(); }
 };
 
-QTEST_MAIN(StudioTest)
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QStandardPaths::setTestModeEnabled(true);  // settings of its own, not the user's
+  QSettings().clear();
+  QString problem;
+  if (!SiteFixture::make(&problem)) {
+    std::fprintf(stderr, "the site for the workflows could not be made: %s\n", qPrintable(problem));
+    return 1;
+  }
+  int failed = 0;
+  const auto run = [&](QObject&& workflow) { failed += QTest::qExec(&workflow, argc, argv); };
+  run(ModelWorkflow());
+  run(PackWorkflow());
+  run(ReviewWorkflow());
+  run(DevicesWorkflow());
+  run(ProjectWorkflow());
+  run(DemoWorkflow());
+  run(ShellWorkflow());
+  return failed == 0 ? 0 : 1;
+}
+
 #include "StudioTest.moc"
