@@ -20,13 +20,18 @@ void DeviationHistogram::setBins(const DeviationBins& bins) {
 void DeviationHistogram::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), palette().base());
-  const QRectF plot = QRectF(rect()).adjusted(8, 6, -8, -20);
+  // The count has lines of its own above the bars (over them, the tallest would hide it),
+  // wrapped when the histogram is narrow.
+  const QRectF area = QRectF(rect()).adjusted(8, 4, -8, 0);
+  const QString count = tr("%1 points on elements, %2 beyond the scale, %3 with no element")
+                            .arg(QLocale().toString(qulonglong(bins_.binned())))
+                            .arg(QLocale().toString(qulonglong(bins_.beyond)))
+                            .arg(QLocale().toString(qulonglong(bins_.withoutElement)));
+  const int flags = Qt::AlignTop | Qt::AlignRight | Qt::TextWordWrap;
+  QRectF used;
+  painter.drawText(area, flags, count, &used);
+  const QRectF plot = QRectF(rect()).adjusted(8, 6 + used.height(), -8, -20);
   drawDeviationHistogram(painter, plot, bins_, palette().text().color());
-  painter.drawText(plot, Qt::AlignTop | Qt::AlignRight,
-                   tr("%1 points on elements, %2 beyond the scale, %3 with no element")
-                       .arg(QLocale().toString(qulonglong(bins_.binned())))
-                       .arg(QLocale().toString(qulonglong(bins_.beyond)))
-                       .arg(QLocale().toString(qulonglong(bins_.withoutElement))));
 }
 
 }  // namespace plumb::studio

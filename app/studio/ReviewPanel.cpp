@@ -7,9 +7,11 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSortFilterProxyModel>
+#include <QSplitter>
 #include <QStandardItemModel>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -42,7 +44,8 @@ ReviewPanel::ReviewPanel(QWidget* parent)
       histogram_(new DeviationHistogram(this)),
       table_(new QTableView(this)),
       items_(new QStandardItemModel(this)),
-      rows_(new QSortFilterProxyModel(this)) {
+      rows_(new QSortFilterProxyModel(this)),
+      split_(new QSplitter(this)) {
   summary_->setWordWrap(true);
   for (const std::string& preset : builtInTolerancePresets())
     tolerance_->addItem(presetLabel(preset), QString::fromStdString(preset));
@@ -57,11 +60,14 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   table_->verticalHeader()->hide();
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
-  form->addRow(tr("Tolerances"), tolerance_);
-  auto* timeline = new QHBoxLayout;
-  timeline->addWidget(timeline_, 1);
-  timeline->addWidget(frame_);
-  form->addRow(tr("Frame"), timeline);
+  // The preset and the timeline share a row: the table below keeps the height.
+  auto* presetAndFrame = new QHBoxLayout;
+  presetAndFrame->addWidget(tolerance_, 2);
+  presetAndFrame->addSpacing(12);
+  presetAndFrame->addWidget(new QLabel(tr("Frame"), this));
+  presetAndFrame->addWidget(timeline_, 3);
+  presetAndFrame->addWidget(frame_);
+  form->addRow(tr("Tolerances"), presetAndFrame);
   form->addRow(tr("Pose"), createNudgeRow());
   // A row of its own: the feedback's text is long, and must not widen the window.
   form->addRow(tr("Live fit"), feedback_);
@@ -74,11 +80,27 @@ ReviewPanel::ReviewPanel(QWidget* parent)
   });
   layout->addWidget(summary_);
   layout->addLayout(form);
-  layout->addWidget(histogram_);
-  layout->addWidget(table_, 1);
+  split_->addWidget(histogram_);
+  split_->addWidget(table_);
+  split_->setChildrenCollapsible(false);
+  split_->setStretchFactor(0, 2);
+  split_->setStretchFactor(1, 3);
+  layout->addWidget(split_, 1);
   connect(table_, &QTableView::clicked, this, [this](const QModelIndex& index) {
     emit elementActivated(index.siblingAtColumn(0).data(kElementRole).toInt());
   });
+}
+
+void ReviewPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  constexpr double kWideAspect = 2.0;  // a dock below the 3D view is about 3 wide to 1 high
+  const Qt::Orientation wanted = width() > kWideAspect * height() ? Qt::Horizontal : Qt::Vertical;
+  if (split_->orientation() == wanted && splitSized_) return;
+  split_->setOrientation(wanted);
+  // The table gets the larger part: its columns need the width, or the height for rows.
+  const int length = wanted == Qt::Horizontal ? split_->width() : split_->height();
+  split_->setSizes({length * 2 / 5, length * 3 / 5});
+  splitSized_ = true;
 }
 
 QHBoxLayout* ReviewPanel::createNudgeRow() {

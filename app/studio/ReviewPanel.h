@@ -19,6 +19,7 @@ class QPushButton;
 class QSlider;
 class QSortFilterProxyModel;
 class QStandardItemModel;
+class QSplitter;
 class QTableView;
 
 namespace plumb::studio {
@@ -65,6 +66,11 @@ class ReviewPanel : public QWidget {
   /// Manual alignment from scratch in the room selected in the Pack dock.
   void alignInRoomRequested();
 
+ protected:
+  /// Side by side when the panel is wide and low (docked below the view), one above the other
+  /// when it is tall (docked beside it): the table keeps rows to read either way.
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
   /// The name shown for a built-in tolerance preset (builtInTolerancePresets()).
   static QString presetLabel(const std::string& preset);
@@ -91,6 +97,8 @@ class ReviewPanel : public QWidget {
   QTableView* table_;
   QStandardItemModel* items_;
   QSortFilterProxyModel* rows_;
+  QSplitter* split_;         ///< The histogram and the table.
+  bool splitSized_ = false;  ///< Its parts sized for its orientation.
 };
 
 }  // namespace plumb::studio

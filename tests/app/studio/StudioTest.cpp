@@ -15,6 +15,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QHeaderView>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -570,6 +571,12 @@ class ReviewWorkflow : public StudioWorkflow {
     QCOMPARE(bins.binned() + bins.beyond, onElements);
     QTableView* table = window_->reviewPanel()->table();
     QVERIFY(table->model()->rowCount() > 3);
+    // The table has rows to read in the Review dock of a 1400 x 900 window.
+    const int rowsShown =
+        table->viewport()->height() / table->verticalHeader()->defaultSectionSize();
+    std::printf("review table: %d rows shown, %d px wide; the dock is %d x %d px\n", rowsShown,
+                table->width(), window_->reviewPanel()->width(), window_->reviewPanel()->height());
+    QVERIFY2(rowsShown >= 4, "the element table shows fewer than four rows");
     // Sorted by median deviation, largest first, as a click on the header does.
     table->sortByColumn(4, Qt::DescendingOrder);
     const auto median = [&](int row) { return table->model()->index(row, 4).data().toDouble(); };
