@@ -135,12 +135,14 @@ plumb_set_warnings(plumb_studio_document)
 add_library(plumb_studio STATIC
   studio/BackgroundTask.cpp
   studio/DeviationHistogram.cpp
+  studio/DeviceWork.cpp
   studio/DevicesPanel.cpp
   studio/Dialogs.cpp
   studio/MainWindow.cpp
-  studio/MainWindowDevices.cpp
   studio/MainWindowMenus.cpp
-  studio/MainWindowWorkspaces.cpp
+  studio/ReviewWork.cpp
+  studio/TaskRunner.cpp
+  studio/WorkspaceWork.cpp
   studio/Language.cpp
   studio/ModelTreePanel.cpp
   studio/PackPanel.cpp

@@ -2,7 +2,7 @@
 # Runs clang-tidy (.clang-tidy: every warning an error) on the C++ files a change touches, so CI
 # holds the rule without the hour a whole-tree run takes on two cores.
 #
-# The change: the commits after the base, which is $PLUMB_TIDY_BASE when set, else the commit
+# The change: the work tree against the base, which is $PLUMB_TIDY_BASE when set, else the commit
 # named in .ci/tidy-base (where the last landing ended; each stop moves it forward). A touched
 # header brings its own .cpp; diagnostics are reported only in the files touched, not in the
 # untouched headers they include.
@@ -30,7 +30,7 @@ if ! git rev-parse --quiet --verify "$base^{commit}" >/dev/null; then
   base=HEAD~1
 fi
 
-mapfile -t touched < <(git diff --name-only --diff-filter=AM "$base" HEAD -- \
+mapfile -t touched < <(git diff --name-only --diff-filter=AMR "$base" -- \
   'app/*.cpp' 'app/*.h' 'engine/*.cpp' 'engine/*.h' 'tests/*.cpp' 'tests/*.h')
 declare -A sources=()
 for f in "${touched[@]}"; do

@@ -178,6 +178,61 @@
     </message>
 </context>
 <context>
+    <name>plumb::studio::DeviceWork</name>
+    <message>
+        <source>Pull the session into</source>
+        <translation>Sitzung holen nach</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Geräte</translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation>Verbinde mit %1</translation>
+    </message>
+    <message>
+        <source>%1 added: the Plumb app is %2.</source>
+        <translation>%1 hinzugefügt: Die Plumb-App ist %2.</translation>
+    </message>
+    <message>
+        <source>Listing the sessions on %1</source>
+        <translation>Liste die Sitzungen auf %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1: %2 sessions.</source>
+        <translation>Mit %1 verbunden: %2 Sitzungen.</translation>
+    </message>
+    <message>
+        <source>Pushing %1 to %2</source>
+        <translation>Sende %1 an %2</translation>
+    </message>
+    <message>
+        <source>%1 is active on %2 (SHA-256 %3).</source>
+        <translation>%1 ist auf %2 aktiv (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>Pulling %1</source>
+        <translation>Hole %1</translation>
+    </message>
+    <message>
+        <source>%1 pulled into %2: %3 files, verified.</source>
+        <translation>%1 nach %2 geholt: %3 Dateien, geprüft.</translation>
+    </message>
+    <message>
+        <source>Delete a session</source>
+        <translation>Sitzung löschen</translation>
+    </message>
+    <message>
+        <source>Delete %1 from %2? This cannot be undone.</source>
+        <translation>%1 von %2 löschen? Das lässt sich nicht rückgängig machen.</translation>
+    </message>
+    <message>
+        <source>Deleting %1</source>
+        <translation>Lösche %1</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::DevicesPanel</name>
     <message>
         <source>No headset yet: add one.</source>
@@ -387,30 +442,6 @@
         <translation>Über Plumb Studio</translation>
     </message>
     <message>
-        <source>Busy</source>
-        <translation>Beschäftigt</translation>
-    </message>
-    <message>
-        <source>Wait for %1 to finish, or cancel it (Esc).</source>
-        <translation>Warten Sie, bis %1 fertig ist, oder brechen Sie ab (Esc).</translation>
-    </message>
-    <message>
-        <source>%1: cancelled, nothing was written.</source>
-        <translation>%1: abgebrochen, nichts wurde geschrieben.</translation>
-    </message>
-    <message>
-        <source>%1 failed.</source>
-        <translation>%1 ist fehlgeschlagen.</translation>
-    </message>
-    <message>
-        <source>%1 failed</source>
-        <translation>%1 fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>abgebrochen</translation>
-    </message>
-    <message>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
@@ -443,38 +474,6 @@
         <translation>Paket nach %1 geschrieben.</translation>
     </message>
     <message>
-        <source>Open a session</source>
-        <translation>Sitzung öffnen</translation>
-    </message>
-    <message>
-        <source>A review needs the model and its pack: open or build the pack first.</source>
-        <translation>Eine Prüfung braucht das Modell und sein Paket: Öffnen oder erstellen Sie zuerst das Paket.</translation>
-    </message>
-    <message>
-        <source>Tolerances</source>
-        <translation>Toleranzen</translation>
-    </message>
-    <message>
-        <source>Reviewing %1</source>
-        <translation>Prüfe %1</translation>
-    </message>
-    <message>
-        <source>Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; uncertainty %5 mm.</source>
-        <translation>Registriert in %1: Übereinstimmung %2, RMSE %3 mm, Abstand zum Zweitbesten %4; Unsicherheit %5 mm.</translation>
-    </message>
-    <message>
-        <source>Session %1 reviewed: %2 elements in view.</source>
-        <translation>Sitzung %1 geprüft: %2 Bauteile im Blick.</translation>
-    </message>
-    <message>
-        <source>Exporting %1</source>
-        <translation>Exportiere %1</translation>
-    </message>
-    <message>
-        <source>Exported %1.</source>
-        <translation>%1 exportiert.</translation>
-    </message>
-    <message>
         <source>Demo</source>
         <translation>Demo</translation>
     </message>
@@ -485,10 +484,6 @@
     <message>
         <source>Devices</source>
         <translation>Geräte</translation>
-    </message>
-    <message>
-        <source>Pull the session into</source>
-        <translation>Sitzung holen nach</translation>
     </message>
     <message>
         <source>Open P&amp;roject...</source>
@@ -519,10 +514,6 @@
         <translation>Projekt speichern &amp;unter...</translation>
     </message>
     <message>
-        <source>%1: done.</source>
-        <translation>%1: fertig.</translation>
-    </message>
-    <message>
         <source>The model has changed</source>
         <translation>Das Modell hat sich geändert</translation>
     </message>
@@ -537,50 +528,6 @@
     <message>
         <source>Project saved to %1.</source>
         <translation>Projekt in %1 gespeichert.</translation>
-    </message>
-    <message>
-        <source>Connecting to %1</source>
-        <translation>Verbinde mit %1</translation>
-    </message>
-    <message>
-        <source>%1 added: the Plumb app is %2.</source>
-        <translation>%1 hinzugefügt: Die Plumb-App ist %2.</translation>
-    </message>
-    <message>
-        <source>Listing the sessions on %1</source>
-        <translation>Liste die Sitzungen auf %1</translation>
-    </message>
-    <message>
-        <source>Connected to %1: %2 sessions.</source>
-        <translation>Mit %1 verbunden: %2 Sitzungen.</translation>
-    </message>
-    <message>
-        <source>Pushing %1 to %2</source>
-        <translation>Sende %1 an %2</translation>
-    </message>
-    <message>
-        <source>%1 is active on %2 (SHA-256 %3).</source>
-        <translation>%1 ist auf %2 aktiv (SHA-256 %3).</translation>
-    </message>
-    <message>
-        <source>Pulling %1</source>
-        <translation>Hole %1</translation>
-    </message>
-    <message>
-        <source>%1 pulled into %2: %3 files, verified.</source>
-        <translation>%1 nach %2 geholt: %3 Dateien, geprüft.</translation>
-    </message>
-    <message>
-        <source>Delete a session</source>
-        <translation>Sitzung löschen</translation>
-    </message>
-    <message>
-        <source>Delete %1 from %2? This cannot be undone.</source>
-        <translation>%1 von %2 löschen? Das lässt sich nicht rückgängig machen.</translation>
-    </message>
-    <message>
-        <source>Deleting %1</source>
-        <translation>Lösche %1</translation>
     </message>
     <message>
         <source>Distance: %1 m</source>
@@ -615,44 +562,12 @@
         <translation>Den Abstand zweier Punkte am Modell messen (M)</translation>
     </message>
     <message>
-        <source>%1: %2 points at %3 cm.</source>
-        <translation>%1: %2 Punkte bei %3 cm.</translation>
-    </message>
-    <message>
-        <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
-        <translation>Von Hand ausgerichtet in %1 (Engine: Übereinstimmung %2, RMSE %3 mm, Abstand %4); Unsicherheit %5 mm.</translation>
-    </message>
-    <message>
-        <source>Rename workspace to %1</source>
-        <translation>Arbeitsbereich in %1 umbenennen</translation>
-    </message>
-    <message>
-        <source>Include workspace</source>
-        <translation>Arbeitsbereich aufnehmen</translation>
-    </message>
-    <message>
-        <source>Leave out workspace</source>
-        <translation>Arbeitsbereich weglassen</translation>
-    </message>
-    <message>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
-    </message>
-    <message>
-        <source>Workspaces</source>
-        <translation>Arbeitsbereiche</translation>
-    </message>
-    <message>
-        <source>Writing the pack with the edits</source>
-        <translation>Schreibe das Paket mit den Änderungen</translation>
-    </message>
-    <message>
-        <source>%1 workspaces written to %2 (SHA-256 %3).</source>
-        <translation>%1 Arbeitsbereiche nach %2 geschrieben (SHA-256 %3).</translation>
     </message>
     <message>
         <source>Section &amp;Box Around Selection</source>
@@ -673,62 +588,6 @@
     <message>
         <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Built with %2.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Bereitet Baustellen für Mixed Reality vor und prüft, was eine HoloLens 2 aufgezeichnet hat, gegen das Gebäudemodell.&lt;/p&gt;&lt;p&gt;Erstellt mit %2.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)</source>
-        <translation>Fitness %1, RMSE %2 mm (geprüfte Pose: %3, %4 mm)</translation>
-    </message>
-    <message>
-        <source>Previewing the workspaces</source>
-        <translation>Vorschau der Arbeitsbereiche</translation>
-    </message>
-    <message>
-        <source>Preview: %1 cells kept, %2 of %3 probes in %4 workspaces, %5 of %6 sight lines visible (%7).</source>
-        <translation>Vorschau: %1 Zellen behalten, %2 von %3 Sonden in %4 Arbeitsbereichen, %5 von %6 Sichtlinien frei (%7).</translation>
-    </message>
-    <message>
-        <source>probes and sight lines reused</source>
-        <translation>Sonden und Sichtlinien wiederverwendet</translation>
-    </message>
-    <message>
-        <source>probes reused, sight lines tested again</source>
-        <translation>Sonden wiederverwendet, Sichtlinien neu geprüft</translation>
-    </message>
-    <message>
-        <source>all computed</source>
-        <translation>alles berechnet</translation>
-    </message>
-    <message>
-        <source>Merge workspaces %1 and %2</source>
-        <translation>Arbeitsbereiche %1 und %2 zusammenführen</translation>
-    </message>
-    <message>
-        <source>Split workspace %1</source>
-        <translation>Arbeitsbereich %1 teilen</translation>
-    </message>
-    <message>
-        <source>%1: %2 workspaces; %3 rebuilt, %4 shell rays cast anew for %5 probes (%6 probes reused).</source>
-        <translation>%1: %2 Arbeitsbereiche; %3 neu erstellt, %4 Hüllstrahlen neu für %5 Sonden geworfen (%6 Sonden wiederverwendet).</translation>
-    </message>
-    <message>
-        <source>Edits of the project</source>
-        <translation>Änderungen des Projekts</translation>
-    </message>
-    <message>
-        <source>The project merges or splits workspaces, which needs the model the pack was prepared from. Open that model, then the project again.</source>
-        <translation>Das Projekt führt Arbeitsbereiche zusammen oder teilt sie; dazu braucht es das Modell, aus dem das Paket erstellt wurde. Öffnen Sie dieses Modell und dann das Projekt erneut.</translation>
-    </message>
-    <message>
-        <source>Applying the project&apos;s workspace edits</source>
-        <translation>Arbeitsbereichsänderungen des Projekts werden angewendet</translation>
-    </message>
-    <message>
-        <source>Align by hand</source>
-        <translation>Von Hand ausrichten</translation>
-    </message>
-    <message>
-        <source>Select the room the session was recorded in, in the Pack dock&apos;s list of workspaces, then try again.</source>
-        <translation>Wählen Sie den Raum, in dem die Sitzung aufgezeichnet wurde, in der Liste der Arbeitsbereiche im Paket-Fenster, und versuchen Sie es erneut.</translation>
     </message>
     <message>
         <source>Printed side of the next marker placed (0.10 to 0.25 m recommended; at least 0.05 m)</source>
@@ -761,38 +620,6 @@
     <message>
         <source>The pack&apos;s QR codes at their true printed size, one per page, with where each one goes</source>
         <translation>Die QR-Codes des Pakets in echter Druckgröße, einer pro Seite, mit dem Ort, an den jeder gehört</translation>
-    </message>
-    <message>
-        <source>Open the session first (File &gt; Open Session).</source>
-        <translation>Öffnen Sie zuerst die Sitzung (Datei &gt; Sitzung öffnen).</translation>
-    </message>
-    <message>
-        <source>Place a marker</source>
-        <translation>Marker platzieren</translation>
-    </message>
-    <message>
-        <source>%1
-
-Click a flat part of a wall or floor that the pack&apos;s rooms see, away from corners and openings.</source>
-        <translation>%1
-
-Klicken Sie auf einen ebenen Teil einer Wand oder des Bodens, den die Räume des Pakets sehen, abseits von Ecken und Öffnungen.</translation>
-    </message>
-    <message>
-        <source>Place marker %1</source>
-        <translation>Marker %1 platzieren</translation>
-    </message>
-    <message>
-        <source>Marker %1 placed on %2.</source>
-        <translation>Marker %1 auf %2 platziert.</translation>
-    </message>
-    <message>
-        <source>Writing the marker sheet %1</source>
-        <translation>Markerblatt %1 wird geschrieben</translation>
-    </message>
-    <message>
-        <source>Marker sheet written to %1.</source>
-        <translation>Markerblatt nach %1 geschrieben.</translation>
     </message>
 </context>
 <context>
@@ -1037,10 +864,211 @@ Klicken Sie auf einen ebenen Teil einer Wand oder des Bodens, den die Räume des
     </message>
 </context>
 <context>
+    <name>plumb::studio::ReviewWork</name>
+    <message>
+        <source>Align by hand</source>
+        <translation>Von Hand ausrichten</translation>
+    </message>
+    <message>
+        <source>Select the room the session was recorded in, in the Pack dock&apos;s list of workspaces, then try again.</source>
+        <translation>Wählen Sie den Raum, in dem die Sitzung aufgezeichnet wurde, in der Liste der Arbeitsbereiche im Paket-Fenster, und versuchen Sie es erneut.</translation>
+    </message>
+    <message>
+        <source>fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)</source>
+        <translation>Fitness %1, RMSE %2 mm (geprüfte Pose: %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <source>A review needs the model and its pack: open or build the pack first.</source>
+        <translation>Eine Prüfung braucht das Modell und sein Paket: Öffnen oder erstellen Sie zuerst das Paket.</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Toleranzen</translation>
+    </message>
+    <message>
+        <source>Reviewing %1</source>
+        <translation>Prüfe %1</translation>
+    </message>
+    <message>
+        <source>Session %1 reviewed: %2 elements in view.</source>
+        <translation>Sitzung %1 geprüft: %2 Bauteile im Blick.</translation>
+    </message>
+    <message>
+        <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
+        <translation>Von Hand ausgerichtet in %1 (Engine: Übereinstimmung %2, RMSE %3 mm, Abstand %4); Unsicherheit %5 mm.</translation>
+    </message>
+    <message>
+        <source>Placed by QR markers in %1: fitness %2, RMSE %3 mm, margin %4; uncertainty %5 mm.</source>
+        <translation>Mit QR-Markern platziert in %1: Übereinstimmung %2, RMSE %3 mm, Abstand %4; Unsicherheit %5 mm.</translation>
+    </message>
+    <message>
+        <source>Registered in %1 from QR markers refined on the geometry: fitness %2, RMSE %3 mm, margin %4; uncertainty %5 mm.</source>
+        <translation>Registriert in %1 aus QR-Markern, an der Geometrie verfeinert: Übereinstimmung %2, RMSE %3 mm, Abstand %4; Unsicherheit %5 mm.</translation>
+    </message>
+    <message>
+        <source>Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; uncertainty %5 mm.</source>
+        <translation>Registriert in %1: Übereinstimmung %2, RMSE %3 mm, Abstand zum Zweitbesten %4; Unsicherheit %5 mm.</translation>
+    </message>
+    <message>
+        <source>Open the session first (File &gt; Open Session).</source>
+        <translation>Öffnen Sie zuerst die Sitzung (Datei &gt; Sitzung öffnen).</translation>
+    </message>
+    <message>
+        <source>Exporting %1</source>
+        <translation>Exportiere %1</translation>
+    </message>
+    <message>
+        <source>Exported %1.</source>
+        <translation>%1 exportiert.</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::SceneView</name>
     <message>
         <source>Deviation (mm)</source>
         <translation>Abweichung (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::TaskRunner</name>
+    <message>
+        <source>Busy</source>
+        <translation>Beschäftigt</translation>
+    </message>
+    <message>
+        <source>Wait for %1 to finish, or cancel it (Esc).</source>
+        <translation>Warten Sie, bis %1 fertig ist, oder brechen Sie ab (Esc).</translation>
+    </message>
+    <message>
+        <source>%1: cancelled, nothing was written.</source>
+        <translation>%1: abgebrochen, nichts wurde geschrieben.</translation>
+    </message>
+    <message>
+        <source>%1 failed.</source>
+        <translation>%1 ist fehlgeschlagen.</translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation>%1 fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>%1: done.</source>
+        <translation>%1: fertig.</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::WorkspaceWork</name>
+    <message>
+        <source>Rename workspace to %1</source>
+        <translation>Arbeitsbereich in %1 umbenennen</translation>
+    </message>
+    <message>
+        <source>Include workspace</source>
+        <translation>Arbeitsbereich aufnehmen</translation>
+    </message>
+    <message>
+        <source>Leave out workspace</source>
+        <translation>Arbeitsbereich weglassen</translation>
+    </message>
+    <message>
+        <source>Invalid parameter</source>
+        <translation>Ungültiger Parameter</translation>
+    </message>
+    <message>
+        <source>Previewing the workspaces</source>
+        <translation>Vorschau der Arbeitsbereiche</translation>
+    </message>
+    <message>
+        <source>Preview: %1 cells kept, %2 of %3 probes in %4 workspaces, %5 of %6 sight lines visible (%7).</source>
+        <translation>Vorschau: %1 Zellen behalten, %2 von %3 Sonden in %4 Arbeitsbereichen, %5 von %6 Sichtlinien frei (%7).</translation>
+    </message>
+    <message>
+        <source>probes and sight lines reused</source>
+        <translation>Sonden und Sichtlinien wiederverwendet</translation>
+    </message>
+    <message>
+        <source>probes reused, sight lines tested again</source>
+        <translation>Sonden wiederverwendet, Sichtlinien neu geprüft</translation>
+    </message>
+    <message>
+        <source>all computed</source>
+        <translation>alles berechnet</translation>
+    </message>
+    <message>
+        <source>Place a marker</source>
+        <translation>Marker platzieren</translation>
+    </message>
+    <message>
+        <source>%1
+
+Click a flat part of a wall or floor that the pack&apos;s rooms see, away from corners and openings.</source>
+        <translation>%1
+
+Klicken Sie auf einen ebenen Teil einer Wand oder des Bodens, den die Räume des Pakets sehen, abseits von Ecken und Öffnungen.</translation>
+    </message>
+    <message>
+        <source>Place marker %1</source>
+        <translation>Marker %1 platzieren</translation>
+    </message>
+    <message>
+        <source>Marker %1 placed on %2.</source>
+        <translation>Marker %1 auf %2 platziert.</translation>
+    </message>
+    <message>
+        <source>Writing the marker sheet %1</source>
+        <translation>Markerblatt %1 wird geschrieben</translation>
+    </message>
+    <message>
+        <source>Marker sheet written to %1.</source>
+        <translation>Markerblatt nach %1 geschrieben.</translation>
+    </message>
+    <message>
+        <source>Workspaces</source>
+        <translation>Arbeitsbereiche</translation>
+    </message>
+    <message>
+        <source>Merge workspaces %1 and %2</source>
+        <translation>Arbeitsbereiche %1 und %2 zusammenführen</translation>
+    </message>
+    <message>
+        <source>Split workspace %1</source>
+        <translation>Arbeitsbereich %1 teilen</translation>
+    </message>
+    <message>
+        <source>%1: %2 workspaces; %3 rebuilt, %4 shell rays cast anew for %5 probes (%6 probes reused).</source>
+        <translation>%1: %2 Arbeitsbereiche; %3 neu erstellt, %4 Hüllstrahlen neu für %5 Sonden geworfen (%6 Sonden wiederverwendet).</translation>
+    </message>
+    <message>
+        <source>Edits of the project</source>
+        <translation>Änderungen des Projekts</translation>
+    </message>
+    <message>
+        <source>The project merges or splits workspaces, which needs the model the pack was prepared from. Open that model, then the project again.</source>
+        <translation>Das Projekt führt Arbeitsbereiche zusammen oder teilt sie; dazu braucht es das Modell, aus dem das Paket erstellt wurde. Öffnen Sie dieses Modell und dann das Projekt erneut.</translation>
+    </message>
+    <message>
+        <source>Applying the project&apos;s workspace edits</source>
+        <translation>Arbeitsbereichsänderungen des Projekts werden angewendet</translation>
+    </message>
+    <message>
+        <source>Writing the pack with the edits</source>
+        <translation>Schreibe das Paket mit den Änderungen</translation>
+    </message>
+    <message>
+        <source>%1 workspaces written to %2 (SHA-256 %3).</source>
+        <translation>%1 Arbeitsbereiche nach %2 geschrieben (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>%1: %2 points at %3 cm.</source>
+        <translation>%1: %2 Punkte bei %3 cm.</translation>
     </message>
 </context>
 </TS>

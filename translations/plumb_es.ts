@@ -178,6 +178,61 @@
     </message>
 </context>
 <context>
+    <name>plumb::studio::DeviceWork</name>
+    <message>
+        <source>Pull the session into</source>
+        <translation>Traer la sesión a</translation>
+    </message>
+    <message>
+        <source>Devices</source>
+        <translation>Dispositivos</translation>
+    </message>
+    <message>
+        <source>Connecting to %1</source>
+        <translation>Conectando con %1</translation>
+    </message>
+    <message>
+        <source>%1 added: the Plumb app is %2.</source>
+        <translation>%1 añadidas: la aplicación Plumb es %2.</translation>
+    </message>
+    <message>
+        <source>Listing the sessions on %1</source>
+        <translation>Listando las sesiones de %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1: %2 sessions.</source>
+        <translation>Conectado con %1: %2 sesiones.</translation>
+    </message>
+    <message>
+        <source>Pushing %1 to %2</source>
+        <translation>Enviando %1 a %2</translation>
+    </message>
+    <message>
+        <source>%1 is active on %2 (SHA-256 %3).</source>
+        <translation>%1 está activo en %2 (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>Pulling %1</source>
+        <translation>Trayendo %1</translation>
+    </message>
+    <message>
+        <source>%1 pulled into %2: %3 files, verified.</source>
+        <translation>%1 traída a %2: %3 archivos, verificados.</translation>
+    </message>
+    <message>
+        <source>Delete a session</source>
+        <translation>Eliminar una sesión</translation>
+    </message>
+    <message>
+        <source>Delete %1 from %2? This cannot be undone.</source>
+        <translation>¿Eliminar %1 de %2? No se puede deshacer.</translation>
+    </message>
+    <message>
+        <source>Deleting %1</source>
+        <translation>Eliminando %1</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::DevicesPanel</name>
     <message>
         <source>No headset yet: add one.</source>
@@ -387,30 +442,6 @@
         <translation>Acerca de Plumb Studio</translation>
     </message>
     <message>
-        <source>Busy</source>
-        <translation>Ocupado</translation>
-    </message>
-    <message>
-        <source>Wait for %1 to finish, or cancel it (Esc).</source>
-        <translation>Espere a que termine %1 o cancélelo (Esc).</translation>
-    </message>
-    <message>
-        <source>%1: cancelled, nothing was written.</source>
-        <translation>%1: cancelado, no se escribió nada.</translation>
-    </message>
-    <message>
-        <source>%1 failed.</source>
-        <translation>%1 falló.</translation>
-    </message>
-    <message>
-        <source>%1 failed</source>
-        <translation>%1 falló</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>cancelado</translation>
-    </message>
-    <message>
         <source>Opening %1</source>
         <translation>Abriendo %1</translation>
     </message>
@@ -443,38 +474,6 @@
         <translation>Paquete escrito en %1.</translation>
     </message>
     <message>
-        <source>Open a session</source>
-        <translation>Abrir una sesión</translation>
-    </message>
-    <message>
-        <source>A review needs the model and its pack: open or build the pack first.</source>
-        <translation>Una revisión necesita el modelo y su paquete: abra o cree primero el paquete.</translation>
-    </message>
-    <message>
-        <source>Tolerances</source>
-        <translation>Tolerancias</translation>
-    </message>
-    <message>
-        <source>Reviewing %1</source>
-        <translation>Revisando %1</translation>
-    </message>
-    <message>
-        <source>Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; uncertainty %5 mm.</source>
-        <translation>Registrado en %1: ajuste %2, RMSE %3 mm, margen sobre el segundo candidato %4; incertidumbre %5 mm.</translation>
-    </message>
-    <message>
-        <source>Session %1 reviewed: %2 elements in view.</source>
-        <translation>Sesión %1 revisada: %2 elementos a la vista.</translation>
-    </message>
-    <message>
-        <source>Exporting %1</source>
-        <translation>Exportando %1</translation>
-    </message>
-    <message>
-        <source>Exported %1.</source>
-        <translation>%1 exportado.</translation>
-    </message>
-    <message>
         <source>Demo</source>
         <translation>Demostración</translation>
     </message>
@@ -485,10 +484,6 @@
     <message>
         <source>Devices</source>
         <translation>Dispositivos</translation>
-    </message>
-    <message>
-        <source>Pull the session into</source>
-        <translation>Traer la sesión a</translation>
     </message>
     <message>
         <source>Open P&amp;roject...</source>
@@ -519,10 +514,6 @@
         <translation>Guardar proyecto &amp;como...</translation>
     </message>
     <message>
-        <source>%1: done.</source>
-        <translation>%1: hecho.</translation>
-    </message>
-    <message>
         <source>The model has changed</source>
         <translation>El modelo ha cambiado</translation>
     </message>
@@ -537,50 +528,6 @@
     <message>
         <source>Project saved to %1.</source>
         <translation>Proyecto guardado en %1.</translation>
-    </message>
-    <message>
-        <source>Connecting to %1</source>
-        <translation>Conectando con %1</translation>
-    </message>
-    <message>
-        <source>%1 added: the Plumb app is %2.</source>
-        <translation>%1 añadidas: la aplicación Plumb es %2.</translation>
-    </message>
-    <message>
-        <source>Listing the sessions on %1</source>
-        <translation>Listando las sesiones de %1</translation>
-    </message>
-    <message>
-        <source>Connected to %1: %2 sessions.</source>
-        <translation>Conectado con %1: %2 sesiones.</translation>
-    </message>
-    <message>
-        <source>Pushing %1 to %2</source>
-        <translation>Enviando %1 a %2</translation>
-    </message>
-    <message>
-        <source>%1 is active on %2 (SHA-256 %3).</source>
-        <translation>%1 está activo en %2 (SHA-256 %3).</translation>
-    </message>
-    <message>
-        <source>Pulling %1</source>
-        <translation>Trayendo %1</translation>
-    </message>
-    <message>
-        <source>%1 pulled into %2: %3 files, verified.</source>
-        <translation>%1 traída a %2: %3 archivos, verificados.</translation>
-    </message>
-    <message>
-        <source>Delete a session</source>
-        <translation>Eliminar una sesión</translation>
-    </message>
-    <message>
-        <source>Delete %1 from %2? This cannot be undone.</source>
-        <translation>¿Eliminar %1 de %2? No se puede deshacer.</translation>
-    </message>
-    <message>
-        <source>Deleting %1</source>
-        <translation>Eliminando %1</translation>
     </message>
     <message>
         <source>Distance: %1 m</source>
@@ -615,44 +562,12 @@
         <translation>Medir la distancia entre dos puntos del modelo (M)</translation>
     </message>
     <message>
-        <source>%1: %2 points at %3 cm.</source>
-        <translation>%1: %2 puntos a %3 cm.</translation>
-    </message>
-    <message>
-        <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
-        <translation>Alineado a mano en %1 (motor: ajuste %2, RMSE %3 mm, margen %4); incertidumbre %5 mm.</translation>
-    </message>
-    <message>
-        <source>Rename workspace to %1</source>
-        <translation>Renombrar el espacio de trabajo a %1</translation>
-    </message>
-    <message>
-        <source>Include workspace</source>
-        <translation>Incluir el espacio de trabajo</translation>
-    </message>
-    <message>
-        <source>Leave out workspace</source>
-        <translation>Excluir el espacio de trabajo</translation>
-    </message>
-    <message>
         <source>&amp;Undo</source>
         <translation>&amp;Deshacer</translation>
     </message>
     <message>
         <source>&amp;Redo</source>
         <translation>&amp;Rehacer</translation>
-    </message>
-    <message>
-        <source>Workspaces</source>
-        <translation>Espacios de trabajo</translation>
-    </message>
-    <message>
-        <source>Writing the pack with the edits</source>
-        <translation>Escribiendo el paquete con los cambios</translation>
-    </message>
-    <message>
-        <source>%1 workspaces written to %2 (SHA-256 %3).</source>
-        <translation>%1 espacios de trabajo escritos en %2 (SHA-256 %3).</translation>
     </message>
     <message>
         <source>Section &amp;Box Around Selection</source>
@@ -673,62 +588,6 @@
     <message>
         <source>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepares construction sites for mixed reality and reviews what a HoloLens 2 recorded against the building model.&lt;/p&gt;&lt;p&gt;Built with %2.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Plumb Studio %1&lt;/h3&gt;&lt;p&gt;Prepara obras para la realidad mixta y revisa lo que grabó un HoloLens 2 frente al modelo del edificio.&lt;/p&gt;&lt;p&gt;Compilado con %2.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)</source>
-        <translation>ajuste %1, RMSE %2 mm (pose revisada: %3, %4 mm)</translation>
-    </message>
-    <message>
-        <source>Previewing the workspaces</source>
-        <translation>Vista previa de los espacios de trabajo</translation>
-    </message>
-    <message>
-        <source>Preview: %1 cells kept, %2 of %3 probes in %4 workspaces, %5 of %6 sight lines visible (%7).</source>
-        <translation>Vista previa: %1 celdas conservadas, %2 de %3 sondas en %4 espacios de trabajo, %5 de %6 líneas de visión visibles (%7).</translation>
-    </message>
-    <message>
-        <source>probes and sight lines reused</source>
-        <translation>sondas y líneas de visión reutilizadas</translation>
-    </message>
-    <message>
-        <source>probes reused, sight lines tested again</source>
-        <translation>sondas reutilizadas, líneas de visión comprobadas de nuevo</translation>
-    </message>
-    <message>
-        <source>all computed</source>
-        <translation>todo calculado</translation>
-    </message>
-    <message>
-        <source>Merge workspaces %1 and %2</source>
-        <translation>Unir los espacios de trabajo %1 y %2</translation>
-    </message>
-    <message>
-        <source>Split workspace %1</source>
-        <translation>Dividir el espacio de trabajo %1</translation>
-    </message>
-    <message>
-        <source>%1: %2 workspaces; %3 rebuilt, %4 shell rays cast anew for %5 probes (%6 probes reused).</source>
-        <translation>%1: %2 espacios de trabajo; %3 reconstruidos, %4 rayos de envolvente lanzados de nuevo para %5 sondas (%6 sondas reutilizadas).</translation>
-    </message>
-    <message>
-        <source>Edits of the project</source>
-        <translation>Ediciones del proyecto</translation>
-    </message>
-    <message>
-        <source>The project merges or splits workspaces, which needs the model the pack was prepared from. Open that model, then the project again.</source>
-        <translation>El proyecto une o divide espacios de trabajo, lo que necesita el modelo con el que se preparó el paquete. Abra ese modelo y luego el proyecto de nuevo.</translation>
-    </message>
-    <message>
-        <source>Applying the project&apos;s workspace edits</source>
-        <translation>Aplicando las ediciones de espacios de trabajo del proyecto</translation>
-    </message>
-    <message>
-        <source>Align by hand</source>
-        <translation>Alinear a mano</translation>
-    </message>
-    <message>
-        <source>Select the room the session was recorded in, in the Pack dock&apos;s list of workspaces, then try again.</source>
-        <translation>Seleccione la sala en la que se grabó la sesión en la lista de espacios de trabajo del panel Paquete y vuelva a intentarlo.</translation>
     </message>
     <message>
         <source>Printed side of the next marker placed (0.10 to 0.25 m recommended; at least 0.05 m)</source>
@@ -761,38 +620,6 @@
     <message>
         <source>The pack&apos;s QR codes at their true printed size, one per page, with where each one goes</source>
         <translation>Los códigos QR del paquete a su tamaño real de impresión, uno por página, con dónde va cada uno</translation>
-    </message>
-    <message>
-        <source>Open the session first (File &gt; Open Session).</source>
-        <translation>Abra primero la sesión (Archivo &gt; Abrir sesión).</translation>
-    </message>
-    <message>
-        <source>Place a marker</source>
-        <translation>Colocar un marcador</translation>
-    </message>
-    <message>
-        <source>%1
-
-Click a flat part of a wall or floor that the pack&apos;s rooms see, away from corners and openings.</source>
-        <translation>%1
-
-Haga clic en una parte plana de una pared o del suelo que vean las salas del paquete, lejos de esquinas y aberturas.</translation>
-    </message>
-    <message>
-        <source>Place marker %1</source>
-        <translation>Colocar el marcador %1</translation>
-    </message>
-    <message>
-        <source>Marker %1 placed on %2.</source>
-        <translation>Marcador %1 colocado en %2.</translation>
-    </message>
-    <message>
-        <source>Writing the marker sheet %1</source>
-        <translation>Escribiendo la hoja de marcadores %1</translation>
-    </message>
-    <message>
-        <source>Marker sheet written to %1.</source>
-        <translation>Hoja de marcadores escrita en %1.</translation>
     </message>
 </context>
 <context>
@@ -1037,10 +864,211 @@ Haga clic en una parte plana de una pared o del suelo que vean las salas del paq
     </message>
 </context>
 <context>
+    <name>plumb::studio::ReviewWork</name>
+    <message>
+        <source>Align by hand</source>
+        <translation>Alinear a mano</translation>
+    </message>
+    <message>
+        <source>Select the room the session was recorded in, in the Pack dock&apos;s list of workspaces, then try again.</source>
+        <translation>Seleccione la sala en la que se grabó la sesión en la lista de espacios de trabajo del panel Paquete y vuelva a intentarlo.</translation>
+    </message>
+    <message>
+        <source>fitness %1, RMSE %2 mm (reviewed pose: %3, %4 mm)</source>
+        <translation>ajuste %1, RMSE %2 mm (pose revisada: %3, %4 mm)</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>Abrir una sesión</translation>
+    </message>
+    <message>
+        <source>A review needs the model and its pack: open or build the pack first.</source>
+        <translation>Una revisión necesita el modelo y su paquete: abra o cree primero el paquete.</translation>
+    </message>
+    <message>
+        <source>Tolerances</source>
+        <translation>Tolerancias</translation>
+    </message>
+    <message>
+        <source>Reviewing %1</source>
+        <translation>Revisando %1</translation>
+    </message>
+    <message>
+        <source>Session %1 reviewed: %2 elements in view.</source>
+        <translation>Sesión %1 revisada: %2 elementos a la vista.</translation>
+    </message>
+    <message>
+        <source>Aligned by hand in %1 (engine: fitness %2, RMSE %3 mm, margin %4); uncertainty %5 mm.</source>
+        <translation>Alineado a mano en %1 (motor: ajuste %2, RMSE %3 mm, margen %4); incertidumbre %5 mm.</translation>
+    </message>
+    <message>
+        <source>Placed by QR markers in %1: fitness %2, RMSE %3 mm, margin %4; uncertainty %5 mm.</source>
+        <translation>Colocado con marcadores QR en %1: ajuste %2, RMSE %3 mm, margen %4; incertidumbre %5 mm.</translation>
+    </message>
+    <message>
+        <source>Registered in %1 from QR markers refined on the geometry: fitness %2, RMSE %3 mm, margin %4; uncertainty %5 mm.</source>
+        <translation>Registrado en %1 a partir de marcadores QR, refinado con la geometría: ajuste %2, RMSE %3 mm, margen %4; incertidumbre %5 mm.</translation>
+    </message>
+    <message>
+        <source>Registered in %1: fitness %2, RMSE %3 mm, margin to the runner-up %4; uncertainty %5 mm.</source>
+        <translation>Registrado en %1: ajuste %2, RMSE %3 mm, margen sobre el segundo candidato %4; incertidumbre %5 mm.</translation>
+    </message>
+    <message>
+        <source>Open the session first (File &gt; Open Session).</source>
+        <translation>Abra primero la sesión (Archivo &gt; Abrir sesión).</translation>
+    </message>
+    <message>
+        <source>Exporting %1</source>
+        <translation>Exportando %1</translation>
+    </message>
+    <message>
+        <source>Exported %1.</source>
+        <translation>%1 exportado.</translation>
+    </message>
+</context>
+<context>
     <name>plumb::studio::SceneView</name>
     <message>
         <source>Deviation (mm)</source>
         <translation>Desviación (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::TaskRunner</name>
+    <message>
+        <source>Busy</source>
+        <translation>Ocupado</translation>
+    </message>
+    <message>
+        <source>Wait for %1 to finish, or cancel it (Esc).</source>
+        <translation>Espere a que termine %1 o cancélelo (Esc).</translation>
+    </message>
+    <message>
+        <source>%1: cancelled, nothing was written.</source>
+        <translation>%1: cancelado, no se escribió nada.</translation>
+    </message>
+    <message>
+        <source>%1 failed.</source>
+        <translation>%1 falló.</translation>
+    </message>
+    <message>
+        <source>%1 failed</source>
+        <translation>%1 falló</translation>
+    </message>
+    <message>
+        <source>%1: done.</source>
+        <translation>%1: hecho.</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelado</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::WorkspaceWork</name>
+    <message>
+        <source>Rename workspace to %1</source>
+        <translation>Renombrar el espacio de trabajo a %1</translation>
+    </message>
+    <message>
+        <source>Include workspace</source>
+        <translation>Incluir el espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Leave out workspace</source>
+        <translation>Excluir el espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Invalid parameter</source>
+        <translation>Parámetro no válido</translation>
+    </message>
+    <message>
+        <source>Previewing the workspaces</source>
+        <translation>Vista previa de los espacios de trabajo</translation>
+    </message>
+    <message>
+        <source>Preview: %1 cells kept, %2 of %3 probes in %4 workspaces, %5 of %6 sight lines visible (%7).</source>
+        <translation>Vista previa: %1 celdas conservadas, %2 de %3 sondas en %4 espacios de trabajo, %5 de %6 líneas de visión visibles (%7).</translation>
+    </message>
+    <message>
+        <source>probes and sight lines reused</source>
+        <translation>sondas y líneas de visión reutilizadas</translation>
+    </message>
+    <message>
+        <source>probes reused, sight lines tested again</source>
+        <translation>sondas reutilizadas, líneas de visión comprobadas de nuevo</translation>
+    </message>
+    <message>
+        <source>all computed</source>
+        <translation>todo calculado</translation>
+    </message>
+    <message>
+        <source>Place a marker</source>
+        <translation>Colocar un marcador</translation>
+    </message>
+    <message>
+        <source>%1
+
+Click a flat part of a wall or floor that the pack&apos;s rooms see, away from corners and openings.</source>
+        <translation>%1
+
+Haga clic en una parte plana de una pared o del suelo que vean las salas del paquete, lejos de esquinas y aberturas.</translation>
+    </message>
+    <message>
+        <source>Place marker %1</source>
+        <translation>Colocar el marcador %1</translation>
+    </message>
+    <message>
+        <source>Marker %1 placed on %2.</source>
+        <translation>Marcador %1 colocado en %2.</translation>
+    </message>
+    <message>
+        <source>Writing the marker sheet %1</source>
+        <translation>Escribiendo la hoja de marcadores %1</translation>
+    </message>
+    <message>
+        <source>Marker sheet written to %1.</source>
+        <translation>Hoja de marcadores escrita en %1.</translation>
+    </message>
+    <message>
+        <source>Workspaces</source>
+        <translation>Espacios de trabajo</translation>
+    </message>
+    <message>
+        <source>Merge workspaces %1 and %2</source>
+        <translation>Unir los espacios de trabajo %1 y %2</translation>
+    </message>
+    <message>
+        <source>Split workspace %1</source>
+        <translation>Dividir el espacio de trabajo %1</translation>
+    </message>
+    <message>
+        <source>%1: %2 workspaces; %3 rebuilt, %4 shell rays cast anew for %5 probes (%6 probes reused).</source>
+        <translation>%1: %2 espacios de trabajo; %3 reconstruidos, %4 rayos de envolvente lanzados de nuevo para %5 sondas (%6 sondas reutilizadas).</translation>
+    </message>
+    <message>
+        <source>Edits of the project</source>
+        <translation>Ediciones del proyecto</translation>
+    </message>
+    <message>
+        <source>The project merges or splits workspaces, which needs the model the pack was prepared from. Open that model, then the project again.</source>
+        <translation>El proyecto une o divide espacios de trabajo, lo que necesita el modelo con el que se preparó el paquete. Abra ese modelo y luego el proyecto de nuevo.</translation>
+    </message>
+    <message>
+        <source>Applying the project&apos;s workspace edits</source>
+        <translation>Aplicando las ediciones de espacios de trabajo del proyecto</translation>
+    </message>
+    <message>
+        <source>Writing the pack with the edits</source>
+        <translation>Escribiendo el paquete con los cambios</translation>
+    </message>
+    <message>
+        <source>%1 workspaces written to %2 (SHA-256 %3).</source>
+        <translation>%1 espacios de trabajo escritos en %2 (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>%1: %2 points at %3 cm.</source>
+        <translation>%1: %2 puntos a %3 cm.</translation>
     </message>
 </context>
 </TS>

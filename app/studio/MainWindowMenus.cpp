@@ -12,12 +12,14 @@
 #include <QUndoStack>
 
 #include "headset/markers/Marker.h"
-#include "studio/BackgroundTask.h"
 #include "studio/Language.h"
 #include "studio/MainWindow.h"
 #include "studio/ModelTreePanel.h"
 #include "studio/PackPanel.h"
+#include "studio/ReviewWork.h"
 #include "studio/SceneView.h"
+#include "studio/TaskRunner.h"
+#include "studio/WorkspaceWork.h"
 #include "studio/document/SiteDocument.h"
 
 namespace plumb::studio {
@@ -41,7 +43,7 @@ void MainWindow::createFileMenu() {
   });
   recent_ = file->addMenu(tr("Recent Projects"));
   QAction* save = file->addAction(tr("&Save Project"), this, [this] {
-    QString path = document_->projectPath();
+    QString path = parts_.document->projectPath();
     if (path.isEmpty())
       path = dialogs_->saveFileName(this, tr("Save the project as"),
                                     tr("Plumb projects (*.plumbsite)"));
@@ -68,7 +70,7 @@ void MainWindow::createFileMenu() {
   });
   openSession_ = file->addAction(tr("Open &Session..."), this, [this] {
     const QString folder = dialogs_->existingFolder(this, tr("Open a recorded session"));
-    if (!folder.isEmpty()) openSession(folder);
+    if (!folder.isEmpty()) reviews_->openSession(folder);
   });
   openSession_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   file->addSeparator();
@@ -77,9 +79,9 @@ void MainWindow::createFileMenu() {
         this, tr("Export the review"),
         tr("PDF report (*.pdf);;Element table (*.csv);;BCF 2.1 (*.bcf);;BCF 3.0 (*.bcfzip);;"
            "Deviation points (*.ply)"));
-    if (!path.isEmpty()) exportReport(path);
+    if (!path.isEmpty()) reviews_->exportReport(path);
   });
-  exportReport_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  exportReport_->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -87,26 +89,26 @@ void MainWindow::createFileMenu() {
 
 void MainWindow::createEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  QAction* undo = parts_.undo->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  QAction* redo = parts_.undo->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
-  edit->addAction(tr("&Find Element"), this, [this] { tree_->searchField()->setFocus(); })
+  edit->addAction(tr("&Find Element"), this, [this] { parts_.tree->searchField()->setFocus(); })
       ->setShortcut(QKeySequence::Find);
 }
 
 QToolBar* MainWindow::createViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName(QStringLiteral("viewMenu"));
-  view->addAction(tr("&Reset Camera"), this, [this] { scene_->resetCamera(); })
+  view->addAction(tr("&Reset Camera"), this, [this] { parts_.scene->resetCamera(); })
       ->setShortcut(QKeySequence(Qt::Key_Home));
-  view->addAction(tr("&Hide Points"), this, [this] { scene_->clearOverlay(); });
+  view->addAction(tr("&Hide Points"), this, [this] { parts_.scene->clearOverlay(); });
   // A horizontal section, as a plan cut: everything above the height is cut away.
   section_ = view->addAction(tr("&Section"), this, [this](bool on) {
-    scene_->setSection(on ? std::optional<double>(sectionHeight_->value()) : std::nullopt);
+    parts_.scene->setSection(on ? std::optional<double>(sectionHeight_->value()) : std::nullopt);
   });
   section_->setCheckable(true);
   section_->setShortcut(QKeySequence(Qt::Key_S));
@@ -123,7 +125,7 @@ QToolBar* MainWindow::createViewMenu() {
   sectionHeight_->setToolTip(tr("Section height (model frame)"));
   toolbar->addWidget(sectionHeight_);
   connect(sectionHeight_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double h) {
-    if (section_->isChecked()) scene_->setSection(h);
+    if (section_->isChecked()) parts_.scene->setSection(h);
   });
   // A section box, as in a coordination viewer: only what lies around the selection is kept.
   sectionBox_ = view->addAction(tr("Section &Box Around Selection"), this, [this](bool on) {
@@ -131,10 +133,10 @@ QToolBar* MainWindow::createViewMenu() {
     if (on) box = selectionBox();
     if (on && !box) {
       sectionBox_->setChecked(false);
-      status_->setText(tr("Select an element or a workspace first."));
+      parts_.status->setText(tr("Select an element or a workspace first."));
       return;
     }
-    scene_->setSectionBox(box);
+    parts_.scene->setSectionBox(box);
   });
   sectionBox_->setCheckable(true);
   sectionBox_->setShortcut(QKeySequence(Qt::Key_B));
@@ -143,8 +145,8 @@ QToolBar* MainWindow::createViewMenu() {
          "workspace, with a margin (B)"));
   toolbar->addAction(sectionBox_);
   QAction* measure = toolbar->addAction(tr("&Measure"), this, [this] {
-    scene_->startMeasuring();
-    status_->setText(tr("Measure: click two points on the model."));
+    parts_.scene->startMeasuring();
+    parts_.status->setText(tr("Measure: click two points on the model."));
   });
   measure->setShortcut(QKeySequence(Qt::Key_M));
   measure->setToolTip(tr("Measure the distance between two points on the model (M)"));
@@ -164,17 +166,15 @@ QMenu* MainWindow::createToolsMenu(QToolBar* toolbar) {
       tr("Printed side of the next marker placed (0.10 to 0.25 m "
          "recommended; at least 0.05 m)"));
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-  buildPack_ = tools->addAction(tr("&Build Pack..."), pack_, &PackPanel::buildRequested);
-  buildPack_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
-  cancel_ = tools->addAction(tr("&Cancel Task"), this, [this] {
-    if (task_) task_->cancel();
-  });
+  buildPack_ = tools->addAction(tr("&Build Pack..."), parts_.pack, &PackPanel::buildRequested);
+  buildPack_->setShortcut(QKeySequence(QStringLiteral("Ctrl+B")));
+  cancel_ = tools->addAction(tr("&Cancel Task"), this, [this] { parts_.tasks->cancel(); });
   cancel_->setShortcut(QKeySequence(Qt::Key_Escape));
   tools->addSeparator();
   placeMarker_ = tools->addAction(tr("Place &Marker"), this, [this] {
-    if (!document_->regrouped() || !document_->model()) return;
-    scene_->startPlacingMarker();
-    status_->setText(tr("Place a marker: click the wall (or floor) it goes on."));
+    if (!parts_.document->regrouped() || !parts_.document->model()) return;
+    parts_.scene->startPlacingMarker();
+    parts_.status->setText(tr("Place a marker: click the wall (or floor) it goes on."));
   });
   placeMarker_->setShortcut(QKeySequence(Qt::Key_Q));
   placeMarker_->setToolTip(
@@ -183,7 +183,7 @@ QMenu* MainWindow::createToolsMenu(QToolBar* toolbar) {
   markerSheet_ = tools->addAction(tr("Export Marker &Sheet..."), this, [this] {
     const QString path =
         dialogs_->saveFileName(this, tr("Save the marker sheet as"), tr("PDF (*.pdf)"));
-    if (!path.isEmpty()) exportMarkerSheet(path);
+    if (!path.isEmpty()) workspaces_->exportMarkerSheet(path);
   });
   markerSheet_->setToolTip(
       tr("The pack's QR codes at their true printed size, one per page, "
@@ -209,7 +209,7 @@ void MainWindow::createLanguageMenu(QMenu* tools) {
     a->setObjectName(QStringLiteral("language-") + code);
     connect(a, &QAction::triggered, this, [this, code = code] {
       setLanguageSetting(code);
-      status_->setText(tr("Plumb Studio speaks the new language from its next start."));
+      parts_.status->setText(tr("Plumb Studio speaks the new language from its next start."));
     });
   }
 }

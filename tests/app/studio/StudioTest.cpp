@@ -48,6 +48,7 @@
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "report/ReviewPresentation.h"
+#include "studio/DeviceWork.h"
 #include "studio/DevicesPanel.h"
 #include "studio/Language.h"
 
@@ -56,7 +57,9 @@
 #include "studio/ModelTreePanel.h"
 #include "studio/PackPanel.h"
 #include "studio/ReviewPanel.h"
+#include "studio/ReviewWork.h"
 #include "studio/SceneView.h"
+#include "studio/WorkspaceWork.h"
 #include "studio/document/SiteDocument.h"
 
 namespace {
@@ -510,7 +513,7 @@ class PackWorkflow : public StudioWorkflow {
     QCOMPARE(window_->document()->regrouped()->markers.size(), before);
     window_->undoStack()->redo();
     QCOMPARE(window_->document()->regrouped()->markers.size(), before + 1);
-    window_->exportMarkerSheet(file(QStringLiteral("markers.pdf")));
+    window_->workspaces()->exportMarkerSheet(file(QStringLiteral("markers.pdf")));
     QVERIFY(waitFor(QStringLiteral("marker sheet")));
     QVERIFY(QFileInfo(file(QStringLiteral("markers.pdf"))).size() > 1000);
     window_->undoStack()->undo();
@@ -551,7 +554,7 @@ class ReviewWorkflow : public StudioWorkflow {
     QVERIFY(copyFolder(site(QStringLiteral("session")), file(QStringLiteral("session"))));
     {
       StallMeter stalls;
-      window_->openSession(file(QStringLiteral("session")));
+      window_->reviews()->openSession(file(QStringLiteral("session")));
       QVERIFY(waitFor(QStringLiteral("review")));
       std::printf("longest event-loop stall while reviewing: %lld ms\n", stalls.longestMs());
     }
@@ -616,7 +619,7 @@ class ReviewWorkflow : public StudioWorkflow {
     const Eigen::Matrix4d engine = window_->document()->reviewPose();
     // Live feedback: at the pose as registered it is the engine's own fitness and RMSE; a
     // turn of 3 degrees makes both worse; turned back, they are as before.
-    const std::optional<plumb::Fitness> registered = window_->liveAlignment();
+    const std::optional<plumb::Fitness> registered = window_->reviews()->liveAlignment();
     QVERIFY(registered.has_value());
     const plumb::RegistrationResult& result =
         window_->document()->review()->registration.registration.result;
@@ -628,7 +631,7 @@ class ReviewWorkflow : public StudioWorkflow {
                             .arg(result.fitness)
                             .arg(result.inlierRmse)));
     for (int i = 0; i < 30; ++i) window_->reviewPanel()->nudge(3, +1);
-    const std::optional<plumb::Fitness> turned = window_->liveAlignment();
+    const std::optional<plumb::Fitness> turned = window_->reviews()->liveAlignment();
     QVERIFY(window_->reviewPanel()->alignmentFeedback().contains(QStringLiteral("fitness")));
     std::printf(
         "live alignment: fitness %.3f, RMSE %.1f mm as registered; %.3f, %.1f mm turned "
@@ -637,7 +640,7 @@ class ReviewWorkflow : public StudioWorkflow {
     QVERIFY(turned->share < registered->share - 0.05);
     QVERIFY(turned->tightShare < registered->tightShare);
     for (int i = 0; i < 30; ++i) window_->reviewPanel()->nudge(3, -1);
-    QVERIFY(std::abs(window_->liveAlignment()->share - registered->share) < 1e-6);
+    QVERIFY(std::abs(window_->reviews()->liveAlignment()->share - registered->share) < 1e-6);
     window_->reviewPanel()->nudge(0, +1);
     window_->reviewPanel()->nudge(0, +1);
     QTest::mouseClick(window_->reviewPanel()->applyNudgeButton(), Qt::LeftButton);
@@ -651,7 +654,7 @@ class ReviewWorkflow : public StudioWorkflow {
         plumb::readSessionLog(file(QStringLiteral("session/plumb-session.log")).toStdString());
     QCOMPARE(QString::fromStdString(log.records.back().value("method", "")),
              QStringLiteral("manual"));
-    window_->openSession(file(QStringLiteral("session")));
+    window_->reviews()->openSession(file(QStringLiteral("session")));
     QVERIFY(waitFor(QStringLiteral("re-registered review")));
     QVERIFY((window_->document()->reviewPose() - engine).norm() < 1e-3);
 
@@ -660,7 +663,7 @@ class ReviewWorkflow : public StudioWorkflow {
     // and nudges change it.
     const int room = window_->document()->review()->registration.registration.result.workspace;
     window_->packPanel()->workspaces()->setCurrentRow(room);
-    window_->alignInRoom(room);
+    window_->reviews()->alignInRoom(room);
     QVERIFY(waitFor(QStringLiteral("aligned by hand")));
     QCOMPARE(window_->document()
                  ->review()
@@ -668,18 +671,18 @@ class ReviewWorkflow : public StudioWorkflow {
                  .toString(),
              QStringLiteral("manual"));
     QCOMPARE(window_->document()->review()->registration.registration.result.workspace, room);
-    const std::optional<plumb::Fitness> placed = window_->liveAlignment();
+    const std::optional<plumb::Fitness> placed = window_->reviews()->liveAlignment();
     QVERIFY(placed.has_value());
     window_->reviewPanel()->nudge(0, +1);
-    QVERIFY(window_->liveAlignment()->share != placed->share ||
-            window_->liveAlignment()->rmse != placed->rmse);
+    QVERIFY(window_->reviews()->liveAlignment()->share != placed->share ||
+            window_->reviews()->liveAlignment()->rmse != placed->rmse);
     std::printf("aligned by hand in room %d: fitness %.3f at the room's middle, before nudging\n",
                 room, placed->share);
-    window_->openSession(file(QStringLiteral("session")));
+    window_->reviews()->openSession(file(QStringLiteral("session")));
     QVERIFY(waitFor(QStringLiteral("re-registered review again")));
 
     for (const char* name : {"review.pdf", "elements.csv", "issues.bcf", "deviation.ply"}) {
-      window_->exportReport(file(QString::fromLatin1(name)));
+      window_->reviews()->exportReport(file(QString::fromLatin1(name)));
       QVERIFY(waitFor(QString::fromLatin1(name)));
       QVERIFY2(QFileInfo(file(QString::fromLatin1(name))).size() > 100, name);
     }
@@ -727,12 +730,12 @@ class DevicesWorkflow : public StudioWorkflow {
     dialogs_.setNextDevice({QStringLiteral("hl2"), url, QStringLiteral("coordinator")});
     dialogs_.setNextPassword(QStringLiteral("s3cret"));
     dialogs_.setNextAnswer(true);  // trust the certificate shown
-    window_->addDevice();
+    window_->devices()->addDevice();
     QVERIFY(waitFor(QStringLiteral("add device")));
     QCOMPARE(window_->devicesPanel()->currentDevice(), QStringLiteral("hl2"));
     QCOMPARE(plumb::device::findProfile(QStringLiteral("hl2"))->fingerprint, fingerprint);
 
-    window_->pushToDevice();
+    window_->devices()->pushToDevice();
     QVERIFY(waitFor(QStringLiteral("push")));
     // A session recorded on the headset (the emulator's scripted session), then listed.
     {
@@ -742,19 +745,19 @@ class DevicesWorkflow : public StudioWorkflow {
                   .value(QStringLiteral("recorded"))
                   .toBool());
     }
-    window_->refreshSessions();
+    window_->devices()->refreshSessions();
     QVERIFY(waitFor(QStringLiteral("sessions")));
     QCOMPARE(window_->devicesPanel()->sessions()->topLevelItemCount(), 1);
     const QString session = window_->devicesPanel()->selectedSession();
     QDir().mkpath(file(QStringLiteral("pulled")));
-    window_->pullFromDevice(session, file(QStringLiteral("pulled")));
+    window_->devices()->pullFromDevice(session, file(QStringLiteral("pulled")));
     QVERIFY(waitFor(QStringLiteral("pull")));
     QVERIFY(QFileInfo::exists(
         file(QStringLiteral("pulled/") + session + QStringLiteral("/plumb-session.log"))));
     window_->devicesPanel()->parentWidget()->raise();
     screenshot(QStringLiteral("4-devices"));
     dialogs_.setNextAnswer(true);  // confirm the deletion
-    window_->deleteFromDevice(session);
+    window_->devices()->deleteFromDevice(session);
     QVERIFY(waitFor(QStringLiteral("delete")));
     QVERIFY(waitFor(QStringLiteral("sessions after delete")));
     QCOMPARE(window_->devicesPanel()->sessions()->topLevelItemCount(), 0);
@@ -780,9 +783,10 @@ class ProjectWorkflow : public StudioWorkflow {
     window_->document()->setDevicePassword(QStringLiteral("hl2"), QStringLiteral("s3cret"));
     window_->packPanel()->field(QStringLiteral("probe"))->setValue(0.6);
     QVERIFY(copyFolder(site(QStringLiteral("session")), file(QStringLiteral("session"))));
-    window_->openSession(file(QStringLiteral("session")));
+    window_->reviews()->openSession(file(QStringLiteral("session")));
     QVERIFY(waitFor(QStringLiteral("review")));
-    window_->openSession(file(QStringLiteral("session")));  // reviewed twice, listed once
+    window_->reviews()->openSession(
+        file(QStringLiteral("session")));  // reviewed twice, listed once
     QVERIFY(waitFor(QStringLiteral("review again")));
     const QString project = file(QStringLiteral("site.plumbsite"));
     window_->saveProject(project);
