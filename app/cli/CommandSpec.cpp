@@ -14,6 +14,11 @@ bool inAlternative(const CommandSpec& command, const QString& name) {
                      [&](const QStringList& set) { return set.contains(name); });
 }
 
+OptionSpec valueOption(OptionKind kind, const QStringList& names, const QString& valueName,
+                       const QString& help, const QString& fallback) {
+  return OptionSpec{names, valueName, help, fallback, kind, false, {}};
+}
+
 }  // namespace
 
 QString helpRow(const QString& label, const QString& description) {
@@ -61,24 +66,18 @@ OptionSpec flag(const QStringList& names, const QString& help) {
   return OptionSpec{names, {}, help, {}, OptionKind::Flag, false, {}};
 }
 
-OptionSpec text(const QStringList& names, const QString& valueName, const QString& help,
-                const QString& fallback) {
-  return OptionSpec{names, valueName, help, fallback, OptionKind::Text, false, {}};
+// The value options, one per kind.
+OptionSpec text(const QStringList& n, const QString& v, const QString& h, const QString& f) {
+  return valueOption(OptionKind::Text, n, v, h, f);
 }
-
-OptionSpec path(const QStringList& names, const QString& valueName, const QString& help,
-                const QString& fallback) {
-  return OptionSpec{names, valueName, help, fallback, OptionKind::Path, false, {}};
+OptionSpec path(const QStringList& n, const QString& v, const QString& h, const QString& f) {
+  return valueOption(OptionKind::Path, n, v, h, f);
 }
-
-OptionSpec number(const QStringList& names, const QString& valueName, const QString& help,
-                  const QString& fallback) {
-  return OptionSpec{names, valueName, help, fallback, OptionKind::Number, false, {}};
+OptionSpec number(const QStringList& n, const QString& v, const QString& h, const QString& f) {
+  return valueOption(OptionKind::Number, n, v, h, f);
 }
-
-OptionSpec integer(const QStringList& names, const QString& valueName, const QString& help,
-                   const QString& fallback) {
-  return OptionSpec{names, valueName, help, fallback, OptionKind::Integer, false, {}};
+OptionSpec integer(const QStringList& n, const QString& v, const QString& h, const QString& f) {
+  return valueOption(OptionKind::Integer, n, v, h, f);
 }
 
 std::vector<OptionSpec> operator+(std::vector<OptionSpec> options,
