@@ -6,7 +6,8 @@ plumb_test(desktop_import_test integration SOURCES ImportTest.cpp LIBS plumb_des
 plumb_test(desktop_prepare_shared_test integration SOURCES PrepareSharedModelsTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_synth_test unit SOURCES synth/BuildingSynthTest.cpp synth/SynthWritersTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_prepare_synth_test integration SOURCES PrepareSynthTest.cpp LIBS plumb_desktop)
-plumb_test(desktop_sim_test unit SOURCES sim/LongThrowModelTest.cpp LIBS plumb_desktop)
+plumb_test(desktop_sim_test unit SOURCES sim/LongThrowModelTest.cpp sim/SweepTrajectoryTest.cpp
+  LIBS plumb_desktop)
 plumb_test(desktop_deviation_test unit SOURCES DeviationCloudCompareTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_closest_triangles_test unit SOURCES ClosestTrianglesTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_marker_view_test unit SOURCES MarkerViewTest.cpp LIBS plumb_desktop)
