@@ -50,6 +50,7 @@ void writeReports(const Arguments& args, const ReviewRequest& request, const Rev
   report.sessionFolder = request.registration.sessionFolder.toStdString();
   report.siteName = args.text("site").toStdString();
   if (args.isSet("author")) report.author = args.text("author").toStdString();
+  if (args.isSet("bcf3-colour")) report.bcf3Colouring = Bcf3Colouring::SchemaColour;
   exportReview(outcome, exports, report, progress);
 }
 
@@ -88,6 +89,10 @@ Command reviewCommand() {
        path({"csv"}, "F", "Write one row per observed element to F."),
        path({"bcf"}, "F", "Write the findings as BCF 2.1 to F."),
        path({"bcf3"}, "F", "Write the findings as BCF 3.0 to F."),
+       flag({"bcf3-colour"},
+            "Also colour the elements in BCF 3.0 viewpoints, as the 3.0 schema writes it. By "
+            "default they are selected only: @thatopen/components and bcf-js cannot read 3.0 "
+            "colours."),
        path({"ply"}, "F",
             "Write the deviation points to F (PLY, float property 'deviation' in metres)."),
        text({"author"}, "EMAIL",

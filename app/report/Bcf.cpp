@@ -71,7 +71,7 @@ XmlNode markup(const BcfProject& project, const BcfTopic& t, BcfVersion version)
   return root;
 }
 
-XmlNode visualization(const BcfTopic& t, BcfVersion version) {
+XmlNode visualization(const BcfTopic& t, BcfVersion version, Bcf3Colouring colouring) {
   const bool v3 = version == BcfVersion::V3_0;
   XmlNode root(QStringLiteral("VisualizationInfo"));
   root.setAttribute(QStringLiteral("Guid"), q(t.viewpointGuid));
@@ -83,7 +83,7 @@ XmlNode visualization(const BcfTopic& t, BcfVersion version) {
   }
   components.add(QStringLiteral("Visibility"))
       .setAttribute(QStringLiteral("DefaultVisibility"), QStringLiteral("true"));
-  if (!t.ifcGuids.empty()) {
+  if (!t.ifcGuids.empty() && (!v3 || colouring == Bcf3Colouring::SchemaColour)) {
     XmlNode& colour = components.add(QStringLiteral("Coloring")).add(QStringLiteral("Color"));
     colour.setAttribute(QStringLiteral("Color"), QStringLiteral("E8412C"));
     XmlNode& coloured = v3 ? colour.add(QStringLiteral("Components")) : colour;  // 3.0 wraps them
@@ -172,7 +172,7 @@ std::string isoUtcNow() {
 }
 
 void writeBcf(const std::string& path, const BcfProject& project,
-              const std::vector<BcfTopic>& topics, BcfVersion version) {
+              const std::vector<BcfTopic>& topics, BcfVersion version, Bcf3Colouring colouring) {
   const bool v3 = version == BcfVersion::V3_0;
   std::vector<ZipEntry> entries;
   XmlNode versionDoc(QStringLiteral("Version"));
@@ -210,7 +210,8 @@ void writeBcf(const std::string& path, const BcfProject& project,
     entries.push_back({folder, {}});
     entries.push_back({folder + "markup.bcf", writeXml(markup(project, t, version))});
     if (t.camera)
-      entries.push_back({folder + "viewpoint.bcfv", writeXml(visualization(t, version))});
+      entries.push_back(
+          {folder + "viewpoint.bcfv", writeXml(visualization(t, version, colouring))});
     if (!t.snapshotPng.empty()) entries.push_back({folder + "snapshot.png", t.snapshotPng});
   }
   writeZipAtomically(path, entries);

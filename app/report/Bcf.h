@@ -18,6 +18,16 @@ namespace plumb {
 
 enum class BcfVersion { V2_1, V3_0 };
 
+/// How a BCF 3.0 viewpoint marks its elements (2.1 viewpoints always select and colour them).
+enum class Bcf3Colouring {
+  /// Selected, not coloured: valid 3.0 that every reader Plumb is tested with reads (default).
+  SelectionOnly,
+  /// Also coloured, as the 3.0 schema writes it (Color > Components > Component). The readers
+  /// many web tools are built on (@thatopen/components 3.4.8, @parametricos/bcf-js 0.2.6)
+  /// expect 2.1's Color > Component there and fail on the whole archive.
+  SchemaColour,
+};
+
 struct BcfCamera {
   Vec3d viewPoint = Vec3d::Zero();
   Vec3d direction = Vec3d::UnitX();
@@ -46,7 +56,8 @@ struct BcfProject {
 
 /// Writes `topics` as a BCF archive at `path` (temporary file, then rename). Throws Error.
 void writeBcf(const std::string& path, const BcfProject& project,
-              const std::vector<BcfTopic>& topics, BcfVersion version);
+              const std::vector<BcfTopic>& topics, BcfVersion version,
+              Bcf3Colouring colouring = Bcf3Colouring::SelectionOnly);
 
 /// A BCF archive as read: every XML document as a tree, every other file as bytes, and the
 /// topics as Plumb understands them.
@@ -68,7 +79,7 @@ void writeBcfArchive(const std::string& path, const BcfArchive& archive);
 /// linked element. Empty when it qualifies.
 std::vector<std::string> procoreProblems(const BcfArchive& archive);
 
-/// A name-based (version 5) UUID: the same element of the same session gets the same topic.
+/// A name-based (version 5) UUID: the same name always gets the same UUID.
 std::string stableUuid(const std::string& name);
 /// The current time, ISO 8601 UTC.
 std::string isoUtcNow();

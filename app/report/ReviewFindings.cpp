@@ -3,6 +3,7 @@
 #include <QBuffer>
 #include <QFileInfo>
 #include <cmath>
+#include <map>
 
 #include "report/ReviewPresentation.h"
 #include "report/ReviewReport.h"
@@ -153,18 +154,37 @@ QImage findingSnapshot(const ReviewOutcome& review, const ReviewFinding& finding
   return renderSnapshot(layers, view);
 }
 
+std::string findingKey(const ReviewOutcome& review, const ReviewFinding& finding) {
+  if (finding.kind == ReviewFinding::Kind::Element)
+    return "element|" + review.model.elements[finding.element].globalId + "|" +
+           elementStatusName(review.elements[finding.element].status);
+  constexpr double kPlaceM = 0.5;
+  const Vec3d centre =
+      review.unexpected[finding.cluster].centroid.cast<double>() + review.model.origin;
+  std::string key = "unexpected";
+  for (int k = 0; k < 3; ++k) key += "|" + std::to_string(std::lround(centre[k] / kPlaceM));
+  return key;
+}
+
+std::string projectKey(const ReviewReportOptions& options) {
+  return "project|" +
+         (options.siteName.empty()
+              ? QFileInfo(QString::fromStdString(options.modelPath)).fileName().toStdString()
+              : options.siteName);
+}
+
 std::vector<BcfTopic> reviewBcfTopics(const ReviewOutcome& review,
                                       const ReviewReportOptions& options) {
   std::vector<BcfTopic> topics;
   const std::string created = isoUtcNow();
+  std::map<std::string, int> keysUsed;
   for (const ReviewFinding& f : reviewFindings(review)) {
     BcfTopic t;
     const ModelElement& m = review.model.elements[f.element];
-    // The same finding of the same session keeps its GUID when the report is made again.
-    const std::string key =
-        options.sessionFolder + "|" +
-        (f.kind == ReviewFinding::Kind::Element ? "element|" + m.globalId
-                                                : "unexpected|" + std::to_string(f.cluster));
+    // The same finding keeps its GUID in a later session; two clusters in one place are told
+    // apart by their order.
+    std::string key = findingKey(review, f);
+    if (const int seen = keysUsed[key]++; seen > 0) key += "|" + std::to_string(seen);
     t.guid = stableUuid(key);
     t.viewpointGuid = stableUuid(key + "|viewpoint");
     t.title = f.title;
@@ -194,10 +214,10 @@ void writeReviewBcf(const std::string& path, const ReviewOutcome& review,
   project.name = options.siteName.empty()
                      ? QFileInfo(QString::fromStdString(options.modelPath)).fileName().toStdString()
                      : options.siteName;
-  project.projectId = stableUuid("project|" + options.modelPath);
+  project.projectId = stableUuid(projectKey(options));
   project.modelFilename =
       QFileInfo(QString::fromStdString(options.modelPath)).fileName().toStdString();
-  writeBcf(path, project, reviewBcfTopics(review, options), version);
+  writeBcf(path, project, reviewBcfTopics(review, options), version, options.bcf3Colouring);
 }
 
 }  // namespace plumb

@@ -19,6 +19,7 @@ struct ReviewReportOptions {
   double colourRangeM = 0.05;  ///< Deviation colour scale: -range blue .. +range red.
   int snapshotWidth = 800, snapshotHeight = 600;
   double fieldOfViewDeg = 55;  ///< Vertical; inside BCF 2.1's 45 to 60.
+  Bcf3Colouring bcf3Colouring = Bcf3Colouring::SelectionOnly;
 };
 
 /// What a report calls out: every element out of tolerance or missing, then every unexpected
@@ -38,6 +39,14 @@ BcfCamera findingCamera(const ReviewOutcome& review, const ReviewFinding& findin
                         const ReviewReportOptions& options);
 QImage findingSnapshot(const ReviewOutcome& review, const ReviewFinding& finding,
                        const ReviewReportOptions& options);
+
+/// The key a finding's topic GUID is made from, so that the same finding in a later session
+/// keeps its topic: an element's by its GlobalId and its kind (out of tolerance, missing); an
+/// unexpected cluster's by its place (its centre on a 0.5 m grid, BIM frame). Nothing of the
+/// session (folder, date) is in it.
+std::string findingKey(const ReviewOutcome& review, const ReviewFinding& finding);
+/// The key of the project: the site (its name, else the model's file name, not its path).
+std::string projectKey(const ReviewReportOptions& options);
 
 std::vector<BcfTopic> reviewBcfTopics(const ReviewOutcome& review,
                                       const ReviewReportOptions& options);

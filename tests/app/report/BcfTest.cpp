@@ -132,11 +132,20 @@ TEST(Bcf, PlumbArchivesValidateAgainstTheOfficialSchemas) {
   TempDir dir;
   const std::vector<BcfTopic> topics = {sampleTopic(1), sampleTopic(2)};
   BcfProject project{stableUuid("sample project"), "Sample site", "model.ifc"};
-  for (const BcfVersion version : {BcfVersion::V2_1, BcfVersion::V3_0}) {
+  struct Form {
+    BcfVersion version;
+    Bcf3Colouring colouring;
+    const char* name;
+  };
+  for (const Form& form : {Form{BcfVersion::V2_1, Bcf3Colouring::SelectionOnly, "2.1"},
+                           Form{BcfVersion::V3_0, Bcf3Colouring::SelectionOnly, "3.0"},
+                           Form{BcfVersion::V3_0, Bcf3Colouring::SchemaColour, "3.0-colour"}}) {
+    SCOPED_TRACE(form.name);
+    const BcfVersion version = form.version;
     const bool v3 = version == BcfVersion::V3_0;
-    const std::string path = dir.file(v3 ? "issues3.bcf" : "issues.bcf");
-    writeBcf(path, project, topics, version);
-    const std::string extracted = dir.file(v3 ? "x3" : "x2");
+    const std::string path = dir.file(std::string("issues-") + form.name + ".bcf");
+    writeBcf(path, project, topics, version, form.colouring);
+    const std::string extracted = dir.file(std::string("x-") + form.name);
     ASSERT_EQ(std::system(("mkdir -p '" + extracted + "' && cd '" + extracted + "' && unzip -q '" +
                            path + "'")
                               .c_str()),
@@ -149,6 +158,13 @@ TEST(Bcf, PlumbArchivesValidateAgainstTheOfficialSchemas) {
       files.emplace_back(t.guid + "/viewpoint.bcfv", "visinfo.xsd");
     }
     expectValid(schemas + (v3 ? "/3.0" : "/2.1"), extracted, files);
+    // 2.1 colours its elements; 3.0 only when asked (the web readers fail on 3.0 colours).
+    const bool coloured = !v3 || form.colouring == Bcf3Colouring::SchemaColour;
+    const BcfArchive written = readBcf(path);
+    const XmlNode& viewpoint = written.documents.at(topics[0].guid + "/viewpoint.bcfv");
+    EXPECT_EQ(
+        viewpoint.child(QStringLiteral("Components"))->child(QStringLiteral("Coloring")) != nullptr,
+        coloured);
     // Folders are entries of their own, with "/" separators.
     bool folderEntry = false;
     for (const ZipEntry& e : readZip(path))
