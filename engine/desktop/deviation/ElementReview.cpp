@@ -109,7 +109,10 @@ std::vector<SightLine> traceSightLines(const Model& model, const RayScene& scene
       if (!hit.hit() || hit.triangle >= model.triangleElement.size()) continue;
       SightLine& s = lines[i];
       s.element = model.triangleElement[hit.triangle];
-      if (range > hit.distance + options.throughM)
+      // How far beyond the element the point lies, across its surface: a wall built a few
+      // centimetres back, seen at a slant, puts its points further along the sight line.
+      const float beyondM = (range - hit.distance) * std::fabs(hit.normal.dot(direction));
+      if (beyondM > options.throughM)
         s.sight = Sight::Through;
       else if (std::fabs(range - hit.distance) <= options.bandM)
         s.sight = Sight::Seen;

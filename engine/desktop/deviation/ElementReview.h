@@ -23,8 +23,9 @@ enum class ElementStatus { Within, OutOfTolerance, NotObserved, Missing, Uncerta
 const char* elementStatusName(ElementStatus status);  ///< "within", "out of tolerance", ...
 
 struct ReviewOptions {
-  float bandM = 0.15f;        ///< Points this close to an element are its points.
-  float throughM = 0.10f;     ///< A point this far beyond the predicted element passed through it.
+  float bandM = 0.15f;  ///< Points this close to an element are its points.
+  /// A point this far beyond the predicted element, across its surface, passed through it.
+  float throughM = 0.10f;
   std::size_t minRays = 30;   ///< Fewer sight lines meant for an element: not observed.
   double missingShare = 0.5;  ///< Share of its sight lines passing through it: missing.
   /// Limits of the robust deviation (median signed distance) and of flatness, by IFC type.
