@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything Plumb needs on a fresh Debian 12 machine (run as root), then the npm
-# package web-ifc for the IFC reader. Safe to run again: it installs only what is missing.
+# package web-ifc for the IFC reader and, for the BCF tests, two web BCF readers. Safe to run
+# again: it installs only what is missing.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -41,5 +42,13 @@ if [ ! -f "$ifc/node_modules/web-ifc/package.json" ] || [ "$ifc/package-lock.jso
   echo "setup: installing web-ifc (npm ci)"
   (cd "$ifc" && npm ci --no-audit --no-fund --loglevel=error)
   touch "$ifc/node_modules"
+fi
+# The BCF readers web tools are built on, for the BCF tests (tests/app/report/bcf-readers).
+readers="$root/tests/app/report/bcf-readers"
+if [ ! -f "$readers/node_modules/@thatopen/components/package.json" ] ||
+  [ "$readers/package-lock.json" -nt "$readers/node_modules" ]; then
+  echo "setup: installing the BCF readers (npm ci)"
+  (cd "$readers" && npm ci --no-audit --no-fund --loglevel=error)
+  touch "$readers/node_modules"
 fi
 echo "setup: done"

@@ -1,0 +1,216 @@
+// Plumb's BCF as the readers that coordinators' web tools are built on see it: That Open
+// Company's @thatopen/components and @parametricos/bcf-js (pinned in bcf-readers/, installed by
+// tools/setup.sh). A session is simulated with a wall built 5 cm off and another wall missing,
+// reviewed at its true pose, and its BCF 2.1 and 3.0 read by both readers: every topic with its
+// title, status, element, camera and snapshot as Plumb wrote them. Sites: the generated lab and,
+// where ../shared is present, the shared IFC houses.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "TestSupport.h"
+#include "report/Bcf.h"
+
+namespace plumb {
+namespace {
+
+const std::string kReaders = std::string(PLUMB_SOURCE_DIR) + "/tests/app/report/bcf-readers";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs a command, its output into `out`; its exit status.
+int run(const std::string& command, const std::string& out) {
+  const int raw = std::system((command + " >'" + out + "' 2>'" + out + ".err'").c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+QJsonObject jsonOf(const std::string& text) {
+  return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
+}
+
+// `plumb ARGS`, which must succeed; its standard output.
+std::string plumbOk(const std::string& args, const test::TempDir& dir) {
+  const std::string out = dir.file("plumb.out");
+  const int status = run(std::string(PLUMB_CLI) + " " + args, out);
+  EXPECT_EQ(status, 0) << "plumb " << args << "\n" << slurp(out + ".err");
+  return slurp(out);
+}
+
+// What a reader saw of `archive`, as its script prints it.
+QJsonObject readWith(const std::string& script, const std::string& archive,
+                     const std::string& version, const test::TempDir& dir) {
+  const std::string out = dir.file("reader.json");
+  const int status =
+      run("node '" + kReaders + "/" + script + "' '" + archive + "' " + version, out);
+  EXPECT_EQ(status, 0) << script << ": " << slurp(out + ".err");
+  return jsonOf(slurp(out));
+}
+
+const char* const kScripts[] = {"read-with-thatopen.mjs", "read-with-bcfjs.mjs"};
+
+double distance(const QJsonArray& a, const Vec3d& b) {
+  if (a.size() != 3) return 1e9;
+  return (Vec3d(a[0].toDouble(), a[1].toDouble(), a[2].toDouble()) - b).norm();
+}
+
+// Both readers read every topic of `archive` as Plumb wrote it.
+void expectReadersSeeWhatPlumbWrote(const std::string& archive, const std::string& version,
+                                    const test::TempDir& dir) {
+  const BcfArchive written = readBcf(archive);
+  ASSERT_FALSE(written.topics.empty()) << archive;
+  for (const char* script : kScripts) {
+    SCOPED_TRACE(std::string(script) + " on BCF " + version);
+    const QJsonObject seen = readWith(script, archive, version, dir);
+    ASSERT_TRUE(seen.value("error").isNull()) << seen.value("error").toString().toStdString();
+    const QJsonArray topics = seen.value("topics").toArray();
+    ASSERT_EQ(std::size_t(topics.size()), written.topics.size());
+    for (const BcfTopic& t : written.topics) {
+      const auto at = std::find_if(topics.begin(), topics.end(), [&](const QJsonValue& v) {
+        return v.toObject().value("guid").toString().toStdString() == t.guid;
+      });
+      ASSERT_NE(at, topics.end()) << t.guid;
+      const QJsonObject r = at->toObject();
+      EXPECT_EQ(r.value("title").toString().toStdString(), t.title);
+      EXPECT_EQ(r.value("status").toString().toStdString(), t.topicStatus);
+      const QJsonArray selection = r.value("selection").toArray();
+      ASSERT_EQ(std::size_t(selection.size()), t.ifcGuids.size()) << t.title;
+      for (int i = 0; i < selection.size(); ++i)
+        EXPECT_EQ(selection[i].toString().toStdString(), t.ifcGuids[std::size_t(i)]);
+      ASSERT_TRUE(t.camera.has_value());
+      const QJsonObject camera = r.value("camera").toObject();
+      EXPECT_LT(distance(camera.value("viewPoint").toArray(), t.camera->viewPoint), 1e-6);
+      EXPECT_LT(distance(camera.value("direction").toArray(), t.camera->direction.normalized()),
+                1e-6);
+      EXPECT_EQ(std::size_t(r.value("snapshotBytes").toInt()), t.snapshotPng.size());
+    }
+  }
+}
+
+// The two walls of a room seen best: the first is built 5 cm off, the second is missing.
+struct WallsChanged {
+  std::string moved, removed;
+};
+
+WallsChanged wallsSeenBest(const QJsonObject& review) {
+  std::vector<std::pair<double, std::string>> walls;
+  for (const QJsonValue& v : review.value("elements").toArray()) {
+    const QJsonObject e = v.toObject();
+    const QString status = e.value("status").toString();
+    if (e.value("type").toString().startsWith("IfcWall") &&
+        (status == "within" || status == "uncertain"))
+      walls.emplace_back(e.value("observedAreaM2").toDouble(),
+                         e.value("globalId").toString().toStdString());
+  }
+  std::sort(walls.rbegin(), walls.rend());
+  if (walls.size() < 2) return {};
+  return {walls[0].second, walls[1].second};
+}
+
+struct ReviewedSite {
+  std::string bcf21, bcf30, bcf30Coloured;
+  WallsChanged walls;
+  QJsonObject review;  ///< plumb review --json of the changed site.
+};
+
+// Prepares `model`, simulates room `room`, changes the two walls seen best, simulates again and
+// reviews that at its true pose, writing BCF 2.1, 3.0 and 3.0 with colours.
+ReviewedSite reviewChangedSite(const std::string& model, int room, const test::TempDir& dir) {
+  ReviewedSite site;
+  const std::string pack = dir.file("site.plumbpack");
+  plumbOk("prepare '" + model + "' -o " + pack + " -q", dir);
+  const std::string common = "--model '" + model + "' --pack " + pack;
+  const std::string sim = "simulate " + common + " --room " + std::to_string(room) + " --seed 1";
+  plumbOk(sim + " -o " + dir.file("before") + " -q", dir);
+  const std::string reviewBefore = "review " + common + " --session " + dir.file("before") +
+                                   " --pose-file " + dir.file("before/truth.json") + " --json -q";
+  site.walls = wallsSeenBest(jsonOf(plumbOk(reviewBefore, dir)));
+  if (site.walls.moved.empty()) return site;
+  {
+    std::ofstream spec(dir.file("changes.json"));
+    spec << R"({"remove": [")" << site.walls.removed << R"("], "move": [{"globalId": ")"
+         << site.walls.moved << R"(", "offsetM": [0.05, 0.05, 0]}]})";
+  }
+  plumbOk(sim + " --deviations " + dir.file("changes.json") + " -o " + dir.file("after") + " -q",
+          dir);
+  site.bcf21 = dir.file("findings.bcf");
+  site.bcf30 = dir.file("findings3.bcf");
+  site.bcf30Coloured = dir.file("findings3-coloured.bcf");
+  const std::string review = "review " + common + " --session " + dir.file("after") +
+                             " --pose-file " + dir.file("after/truth.json");
+  site.review = jsonOf(
+      plumbOk(review + " --bcf " + site.bcf21 + " --bcf3 " + site.bcf30 + " --json -q", dir));
+  plumbOk(review + " --bcf3 " + site.bcf30Coloured + " --bcf3-colour -q", dir);
+  return site;
+}
+
+std::string statusOf(const QJsonObject& review, const std::string& globalId) {
+  for (const QJsonValue& v : review.value("elements").toArray())
+    if (v.toObject().value("globalId").toString().toStdString() == globalId)
+      return v.toObject().value("status").toString().toStdString();
+  return "not in view";
+}
+
+class BcfReaders : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::system("command -v node > /dev/null 2>&1") != 0)
+      GTEST_SKIP() << "node is not installed (tools/setup.sh installs it)";
+    if (!std::filesystem::exists(kReaders + "/node_modules/@thatopen/components") ||
+        !std::filesystem::exists(kReaders + "/node_modules/@parametricos/bcf-js"))
+      GTEST_SKIP() << "the BCF readers are not installed in " << kReaders
+                   << " (tools/setup.sh installs them)";
+  }
+
+  // Both readers read the 2.1 and 3.0 findings of the site; the 3.0 colours they cannot read.
+  static void expectFindingsRead(const std::string& model, int room) {
+    test::TempDir dir;
+    const ReviewedSite site = reviewChangedSite(model, room, dir);
+    ASSERT_FALSE(site.walls.moved.empty()) << model << ": fewer than two walls in view";
+    const std::string moved = statusOf(site.review, site.walls.moved);
+    const std::string removed = statusOf(site.review, site.walls.removed);
+    std::printf("%s: the wall 5 cm off is %s, the wall taken out is %s\n",
+                std::filesystem::path(model).filename().c_str(), moved.c_str(), removed.c_str());
+    EXPECT_EQ(moved, "out of tolerance");
+    // Where another surface stands just behind a wall taken out, the review cannot tell and
+    // says so; it must not call it within.
+    EXPECT_TRUE(removed == "missing" || removed == "uncertain") << removed;
+    expectReadersSeeWhatPlumbWrote(site.bcf21, "2.1", dir);
+    expectReadersSeeWhatPlumbWrote(site.bcf30, "3.0", dir);
+    // Why 3.0 viewpoints are not coloured by default: the schema's colours stop both readers.
+    for (const char* script : kScripts)
+      EXPECT_FALSE(readWith(script, site.bcf30Coloured, "3.0", dir).value("error").isNull())
+          << script << " now reads BCF 3.0 colours: colour them by default again";
+  }
+};
+
+TEST_F(BcfReaders, TheGeneratedLabsFindingsReadInBoth) {
+  test::TempDir dir;
+  plumbOk("synth lab --rooms 4 --seed 3 -o " + dir.file("site"), dir);
+  expectFindingsRead(dir.file("site/model.glb"), 1);
+}
+
+TEST_F(BcfReaders, TheSharedHousesFindingsReadInBoth) {
+  PLUMB_REQUIRE_SHARED(ifc, "ifc");
+  for (const char* house : {"AC20-FZK-Haus.ifc", "duplex.ifc"}) {
+    SCOPED_TRACE(house);
+    expectFindingsRead(ifc + "/" + house, 0);
+  }
+}
+
+}  // namespace
+}  // namespace plumb
