@@ -165,15 +165,20 @@ std::string statusOf(const QJsonObject& review, const std::string& globalId) {
   return "not in view";
 }
 
+// Why the web readers cannot run here; empty when they can.
+std::string readersMissing() {
+  if (std::system("command -v node > /dev/null 2>&1") != 0)
+    return "node is not installed (tools/setup.sh installs it)";
+  if (!std::filesystem::exists(kReaders + "/node_modules/@thatopen/components") ||
+      !std::filesystem::exists(kReaders + "/node_modules/@parametricos/bcf-js"))
+    return "the BCF readers are not installed in " + kReaders + " (tools/setup.sh installs them)";
+  return {};
+}
+
 class BcfReaders : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (std::system("command -v node > /dev/null 2>&1") != 0)
-      GTEST_SKIP() << "node is not installed (tools/setup.sh installs it)";
-    if (!std::filesystem::exists(kReaders + "/node_modules/@thatopen/components") ||
-        !std::filesystem::exists(kReaders + "/node_modules/@parametricos/bcf-js"))
-      GTEST_SKIP() << "the BCF readers are not installed in " << kReaders
-                   << " (tools/setup.sh installs them)";
+    if (const std::string why = readersMissing(); !why.empty()) GTEST_SKIP() << why;
   }
 
   // Both readers read the 2.1 and 3.0 findings of the site; the 3.0 colours they cannot read.
@@ -210,6 +215,41 @@ TEST_F(BcfReaders, TheSharedHousesFindingsReadInBoth) {
     SCOPED_TRACE(house);
     expectFindingsRead(ifc + "/" + house, 0);
   }
+}
+
+// The same findings of a later session (another capture of the same site) keep their topic
+// GUIDs, so a tracker updates its topics instead of filling with duplicates.
+TEST(BcfTopics, AFindingKeepsItsTopicInALaterSession) {
+  test::TempDir dir;
+  plumbOk("synth lab --rooms 4 --seed 3 -o " + dir.file("site"), dir);
+  const ReviewedSite first = reviewChangedSite(dir.file("site/model.glb"), 1, dir);
+  ASSERT_FALSE(first.walls.moved.empty());
+  const std::string model = dir.file("site/model.glb"), pack = dir.file("site.plumbpack");
+  // Another capture of the room (seed 4) that sees both changed walls again.
+  plumbOk("simulate --model " + model + " --pack " + pack + " --room 1 --seed 4 --deviations " +
+              dir.file("changes.json") + " -o " + dir.file("later") + " -q",
+          dir);
+  const std::string later = dir.file("later.bcf");
+  plumbOk("review --model " + model + " --pack " + pack + " --session " + dir.file("later") +
+              " --pose-file " + dir.file("later/truth.json") + " --bcf " + later + " -q",
+          dir);
+  const BcfArchive a = readBcf(first.bcf21), b = readBcf(later);
+  ASSERT_FALSE(a.topics.empty());
+  for (const std::string& element : {first.walls.moved, first.walls.removed}) {
+    const auto topicOf = [&](const BcfArchive& archive) {
+      for (const BcfTopic& t : archive.topics)
+        if (t.ifcGuids == std::vector<std::string>{element}) return t.guid;
+      return std::string();
+    };
+    ASSERT_FALSE(topicOf(a).empty()) << element;
+    EXPECT_EQ(topicOf(b), topicOf(a)) << element;
+  }
+  const auto projectId = [](const BcfArchive& archive) {
+    return archive.documents.at("project.bcfp")
+        .child(QStringLiteral("Project"))
+        ->attribute(QStringLiteral("ProjectId"));
+  };
+  EXPECT_EQ(projectId(b), projectId(a));
 }
 
 }  // namespace
