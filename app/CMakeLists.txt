@@ -35,6 +35,7 @@ plumb_set_warnings(plumb_app_core)
 # snapshots both carry. Needs Qt's GUI module but no display (the offscreen platform).
 add_library(plumb_report STATIC
   report/Bcf.cpp
+  report/BcfUpdate.cpp
   report/AtomicPdf.cpp
   report/MarkerSheet.cpp
   report/ReviewFindings.cpp

@@ -1,3 +1,4 @@
+#include <QFileInfo>
 #include <QJsonObject>
 
 #include "cli/CliSupport.h"
@@ -5,6 +6,7 @@
 #include "cli/CommonOptions.h"
 #include "core/PoseFile.h"
 #include "core/ReviewJob.h"
+#include "report/BcfUpdate.h"
 #include "report/ReviewExport.h"
 
 namespace plumb::cli {
@@ -54,6 +56,31 @@ void writeReports(const Arguments& args, const ReviewRequest& request, const Rev
   exportReview(outcome, exports, report, progress);
 }
 
+// The coordinator's archive (--bcf-in), brought up to date with this review, to --bcf-out.
+QJsonObject updateCoordinatorBcf(const Arguments& args, const ReviewRequest& request,
+                                 const ReviewOutcome& outcome) {
+  ReviewReportOptions report = withDefaults({});
+  report.modelPath = request.modelPath.toStdString();
+  report.sessionFolder = request.registration.sessionFolder.toStdString();
+  report.siteName = args.text("site").toStdString();
+  if (args.isSet("author")) report.author = args.text("author").toStdString();
+  BcfArchive archive = readBcf(args.text("bcf-in").toStdString());
+  BcfUpdateOptions options;
+  options.date = isoUtcNow();
+  options.sessionName = QFileInfo(request.registration.sessionFolder).fileName().toStdString();
+  options.closeVerified = args.isSet("close-verified");
+  const BcfUpdateSummary s = updateBcf(archive, outcome, report, options);
+  writeBcfArchive(args.text("bcf-out").toStdString(), archive);
+  if (!args.isSet("json") && !s.note.empty()) printLine(QString::fromStdString("BCF: " + s.note));
+  return {{"verified", s.verified},
+          {"stillOut", s.stillOut},
+          {"added", s.added},
+          {"closed", s.closed},
+          {"closedStatus", QString::fromStdString(s.closedStatus)},
+          {"note", QString::fromStdString(s.note)},
+          {"archive", args.text("bcf-out")}};
+}
+
 int runReviewCommand(const Arguments& args) {
   ReviewRequest request;
   request.modelPath = args.text("model");
@@ -64,10 +91,17 @@ int runReviewCommand(const Arguments& args) {
   if (args.isSet("pose-file")) request.manualPose = readPoseFile(args.text("pose-file"));
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
+  if (args.isSet("bcf-in") != args.isSet("bcf-out"))
+    throw UsageError(
+        "--bcf-in and --bcf-out go together: the updated archive is written to "
+        "--bcf-out, never over the coordinator's file");
   const Progress progress = consoleProgress(args.isSet("quiet"));
   const ReviewOutcome outcome = runReview(request, progress);
   writeReports(args, request, outcome, progress);
-  return printOutcome(args, outcome.summary, [&] { printFindings(outcome); });
+  QJsonObject summary = outcome.summary;
+  if (args.isSet("bcf-in"))
+    summary.insert(QStringLiteral("bcfUpdate"), updateCoordinatorBcf(args, request, outcome));
+  return printOutcome(args, summary, [&] { printFindings(outcome); });
 }
 
 }  // namespace
@@ -77,7 +111,10 @@ Command reviewCommand() {
       "review",
       "Register a session and compare it with the model, element by element.",
       {},
-      {modelOption("The building model."), packOption(), sessionOption(), workspaceOption(),
+      {modelOption("The building model."),
+       packOption(),
+       sessionOption(),
+       workspaceOption(),
        nearOption(),
        path({"pose-file"}, "FILE",
             "Review in this pose instead of the engine's: JSON with \"T_bim_from_world\", 16 "
@@ -93,13 +130,22 @@ Command reviewCommand() {
             "Also colour the elements in BCF 3.0 viewpoints, as the 3.0 schema writes it. By "
             "default they are selected only: @thatopen/components and bcf-js cannot read 3.0 "
             "colours."),
+       path({"bcf-in"}, "F",
+            "A coordinator's BCF archive (2.1 or 3.0, as a tracker edited it) to bring up to "
+            "date: comments on the findings still there and on the elements now within "
+            "tolerance (labelled verified), new topics for new findings."),
+       path({"bcf-out"}, "F", "Where the updated --bcf-in archive goes, in its own BCF version."),
+       flag({"close-verified"},
+            "Also close the verified topics, with the closed status the archive's extensions "
+            "name."),
        path({"ply"}, "F",
             "Write the deviation points to F (PLY, float property 'deviation' in metres)."),
        text({"author"}, "EMAIL",
             "E-mail address the BCF topics are created by (default: $PLUMB_AUTHOR, else "
             "user@host)."),
        text({"site"}, "NAME", "Site name on the reports (default: the model's file name)."),
-       jsonFlag(), quietFlag()}};
+       jsonFlag(),
+       quietFlag()}};
   return {spec, runReviewCommand};
 }
 

@@ -203,6 +203,9 @@ void writeBcf(const std::string& path, const BcfProject& project,
         statuses.add(QStringLiteral("TopicStatus"), q(t.topicStatus));
       }
     }
+    // A status to close topics with, for the tracker and for a later review (BcfUpdate).
+    if (std::find(seenStatuses.begin(), seenStatuses.end(), "Closed") == seenStatuses.end())
+      statuses.add(QStringLiteral("TopicStatus"), QStringLiteral("Closed"));
     entries.push_back({"extensions.xml", writeXml(extensions)});
   }
   for (const BcfTopic& t : topics) {
@@ -238,6 +241,17 @@ BcfArchive readBcf(const std::string& path) {
       archive.topics.push_back(readTopic(archive, folder, doc));
   }
   return archive;
+}
+
+void addBcfTopic(BcfArchive& archive, const BcfProject& project, const BcfTopic& topic,
+                 BcfVersion version, Bcf3Colouring colouring) {
+  const std::string folder = topic.guid + "/";
+  archive.folders.push_back(folder);
+  archive.documents[folder + "markup.bcf"] = markup(project, topic, version);
+  if (topic.camera)
+    archive.documents[folder + "viewpoint.bcfv"] = visualization(topic, version, colouring);
+  if (!topic.snapshotPng.empty()) archive.files[folder + "snapshot.png"] = topic.snapshotPng;
+  archive.topics.push_back(topic);
 }
 
 void writeBcfArchive(const std::string& path, const BcfArchive& archive) {

@@ -71,6 +71,9 @@ struct BcfArchive {
 
 /// Throws Error naming the file (and the entry) when it is not a readable BCF archive.
 BcfArchive readBcf(const std::string& path);
+/// Adds `topic` to `archive` as its own folder (markup, viewpoint, snapshot) in `version`.
+void addBcfTopic(BcfArchive& archive, const BcfProject& project, const BcfTopic& topic,
+                 BcfVersion version, Bcf3Colouring colouring = Bcf3Colouring::SelectionOnly);
 /// Writes an archive read with readBcf back out, every document re-serialized.
 void writeBcfArchive(const std::string& path, const BcfArchive& archive);
 

@@ -6,6 +6,9 @@ plumb_test(app_bcf_test unit SOURCES report/BcfTest.cpp LIBS plumb_report)
 plumb_test(app_bcf_readers_test integration SOURCES report/BcfReadersTest.cpp
   LIBS Qt5::Core plumb_report)
 add_dependencies(app_bcf_readers_test plumb)
+plumb_test(app_bcf_round_trip_test integration SOURCES report/BcfRoundTripTest.cpp
+  LIBS Qt5::Core plumb_report)
+add_dependencies(app_bcf_round_trip_test plumb)
 plumb_test(app_report_test unit
   SOURCES report/ReviewPresentationTest.cpp report/ReviewExportTest.cpp LIBS plumb_report)
 plumb_test(app_service_path_test unit SOURCES service/LocalStatePathTest.cpp LIBS plumb_service)

@@ -18,50 +18,23 @@
 #include <fstream>
 #include <sstream>
 
+#include "BcfSites.h"
 #include "TestSupport.h"
 #include "report/Bcf.h"
 
 namespace plumb {
 namespace {
 
-const std::string kReaders = std::string(PLUMB_SOURCE_DIR) + "/tests/app/report/bcf-readers";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs a command, its output into `out`; its exit status.
-int run(const std::string& command, const std::string& out) {
-  const int raw = std::system((command + " >'" + out + "' 2>'" + out + ".err'").c_str());
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
-
-QJsonObject jsonOf(const std::string& text) {
-  return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
-}
-
-// `plumb ARGS`, which must succeed; its standard output.
-std::string plumbOk(const std::string& args, const test::TempDir& dir) {
-  const std::string out = dir.file("plumb.out");
-  const int status = run(std::string(PLUMB_CLI) + " " + args, out);
-  EXPECT_EQ(status, 0) << "plumb " << args << "\n" << slurp(out + ".err");
-  return slurp(out);
-}
-
-// What a reader saw of `archive`, as its script prints it.
-QJsonObject readWith(const std::string& script, const std::string& archive,
-                     const std::string& version, const test::TempDir& dir) {
-  const std::string out = dir.file("reader.json");
-  const int status =
-      run("node '" + kReaders + "/" + script + "' '" + archive + "' " + version, out);
-  EXPECT_EQ(status, 0) << script << ": " << slurp(out + ".err");
-  return jsonOf(slurp(out));
-}
-
-const char* const kScripts[] = {"read-with-thatopen.mjs", "read-with-bcfjs.mjs"};
+using test::jsonOf;
+using test::kScripts;
+using test::plumbOk;
+using test::readersMissing;
+using test::readWith;
+using test::run;
+using test::slurp;
+using test::statusOf;
+using test::WallsChanged;
+using test::wallsSeenBest;
 
 double distance(const QJsonArray& a, const Vec3d& b) {
   if (a.size() != 3) return 1e9;
@@ -101,26 +74,6 @@ void expectReadersSeeWhatPlumbWrote(const std::string& archive, const std::strin
   }
 }
 
-// The two walls of a room seen best: the first is built 5 cm off, the second is missing.
-struct WallsChanged {
-  std::string moved, removed;
-};
-
-WallsChanged wallsSeenBest(const QJsonObject& review) {
-  std::vector<std::pair<double, std::string>> walls;
-  for (const QJsonValue& v : review.value("elements").toArray()) {
-    const QJsonObject e = v.toObject();
-    const QString status = e.value("status").toString();
-    if (e.value("type").toString().startsWith("IfcWall") &&
-        (status == "within" || status == "uncertain"))
-      walls.emplace_back(e.value("observedAreaM2").toDouble(),
-                         e.value("globalId").toString().toStdString());
-  }
-  std::sort(walls.rbegin(), walls.rend());
-  if (walls.size() < 2) return {};
-  return {walls[0].second, walls[1].second};
-}
-
 struct ReviewedSite {
   std::string bcf21, bcf30, bcf30Coloured;
   WallsChanged walls;
@@ -140,11 +93,7 @@ ReviewedSite reviewChangedSite(const std::string& model, int room, const test::T
                                    " --pose-file " + dir.file("before/truth.json") + " --json -q";
   site.walls = wallsSeenBest(jsonOf(plumbOk(reviewBefore, dir)));
   if (site.walls.moved.empty()) return site;
-  {
-    std::ofstream spec(dir.file("changes.json"));
-    spec << R"({"remove": [")" << site.walls.removed << R"("], "move": [{"globalId": ")"
-         << site.walls.moved << R"(", "offsetM": [0.05, 0.05, 0]}]})";
-  }
+  test::writeChanges(dir.file("changes.json"), site.walls);
   plumbOk(sim + " --deviations " + dir.file("changes.json") + " -o " + dir.file("after") + " -q",
           dir);
   site.bcf21 = dir.file("findings.bcf");
@@ -156,23 +105,6 @@ ReviewedSite reviewChangedSite(const std::string& model, int room, const test::T
       plumbOk(review + " --bcf " + site.bcf21 + " --bcf3 " + site.bcf30 + " --json -q", dir));
   plumbOk(review + " --bcf3 " + site.bcf30Coloured + " --bcf3-colour -q", dir);
   return site;
-}
-
-std::string statusOf(const QJsonObject& review, const std::string& globalId) {
-  for (const QJsonValue& v : review.value("elements").toArray())
-    if (v.toObject().value("globalId").toString().toStdString() == globalId)
-      return v.toObject().value("status").toString().toStdString();
-  return "not in view";
-}
-
-// Why the web readers cannot run here; empty when they can.
-std::string readersMissing() {
-  if (std::system("command -v node > /dev/null 2>&1") != 0)
-    return "node is not installed (tools/setup.sh installs it)";
-  if (!std::filesystem::exists(kReaders + "/node_modules/@thatopen/components") ||
-      !std::filesystem::exists(kReaders + "/node_modules/@parametricos/bcf-js"))
-    return "the BCF readers are not installed in " + kReaders + " (tools/setup.sh installs them)";
-  return {};
 }
 
 class BcfReaders : public ::testing::Test {

@@ -1,0 +1,234 @@
+#include "report/BcfUpdate.h"
+
+#include <QString>
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+#include "desktop/deviation/ElementReview.h"
+
+namespace plumb {
+namespace {
+
+QString q(const std::string& text) {
+  return QString::fromStdString(text);
+}
+
+std::string mm(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", metres * 1000);
+  return text;
+}
+
+/// Inserts `child` into `parent` before the first child named in `later` (the elements the
+/// schema puts after it), else last; returns it.
+XmlNode& insertBefore(XmlNode& parent, XmlNode child, std::initializer_list<const char*> later) {
+  const auto at =
+      std::find_if(parent.children.begin(), parent.children.end(), [&](const XmlNode& c) {
+        return std::any_of(later.begin(), later.end(),
+                           [&](const char* name) { return c.name == QLatin1String(name); });
+      });
+  return *parent.children.insert(at, std::move(child));
+}
+
+/// The child named `name`, made where the schema wants it when there is none.
+XmlNode& childMade(XmlNode& parent, const char* name, std::initializer_list<const char*> later) {
+  for (XmlNode& c : parent.children)
+    if (c.name == QLatin1String(name)) return c;
+  return insertBefore(parent, XmlNode(QLatin1String(name)), later);
+}
+
+// A Topic's children that come after its Labels (markup.xsd, 2.1 and 3.0).
+const std::initializer_list<const char*> kAfterLabels = {
+    "CreationDate",       "CreationAuthor", "ModifiedDate",  "ModifiedAuthor", "DueDate",
+    "AssignedTo",         "Stage",          "Description",   "BimSnippet",     "DocumentReference",
+    "DocumentReferences", "RelatedTopic",   "RelatedTopics", "Comments",       "Viewpoints"};
+
+void addComment(XmlNode& markup, bool v3, const std::string& guid, const std::string& date,
+                const std::string& author, const std::string& text) {
+  XmlNode comment(QStringLiteral("Comment"));
+  comment.setAttribute(QStringLiteral("Guid"), q(guid));
+  comment.add(QStringLiteral("Date"), q(date));
+  comment.add(QStringLiteral("Author"), q(author));
+  comment.add(QStringLiteral("Comment"), q(text));
+  XmlNode* topic = nullptr;
+  for (XmlNode& c : markup.children)
+    if (c.name == QLatin1String("Topic")) topic = &c;
+  if (topic == nullptr) return;
+  if (v3) {  // Topic > Comments > Comment, before Viewpoints
+    childMade(*topic, "Comments", {"Viewpoints"}).children.push_back(std::move(comment));
+  } else {  // Markup > Comment, after Topic and the comments before it
+    insertBefore(markup, std::move(comment), {"Viewpoints"});
+  }
+}
+
+void addLabel(XmlNode& topic, bool v3, const std::string& label) {
+  if (v3) {
+    XmlNode& labels = childMade(topic, "Labels", kAfterLabels);
+    for (const XmlNode& l : labels.children)
+      if (l.text == q(label)) return;
+    labels.add(QStringLiteral("Label"), q(label));
+    return;
+  }
+  for (const XmlNode& c : topic.children)
+    if (c.name == QLatin1String("Labels") && c.text == q(label)) return;
+  insertBefore(topic, XmlNode(QStringLiteral("Labels"), q(label)), kAfterLabels);
+}
+
+/// A 3.0 archive's extensions list `value` under `list` (TopicTypes, TopicStatuses or
+/// TopicLabels), the list made in schema order when there is none.
+void listInExtensions(BcfArchive& archive, const char* list, const char* item,
+                      const std::string& value) {
+  const auto doc = archive.documents.find("extensions.xml");
+  if (doc == archive.documents.end()) return;
+  static const std::vector<const char*> order = {"TopicTypes",  "TopicStatuses", "Priorities",
+                                                 "TopicLabels", "Users",         "SnippetTypes",
+                                                 "Stages"};
+  XmlNode* values = nullptr;
+  for (XmlNode& c : doc->second.children)
+    if (c.name == QLatin1String(list)) values = &c;
+  if (values == nullptr) {
+    const auto mine = std::find_if(order.begin(), order.end(), [&](const char* n) {
+      return QLatin1String(n) == QLatin1String(list);
+    });
+    auto at = doc->second.children.end();
+    for (auto it = doc->second.children.begin(); it != doc->second.children.end(); ++it)
+      if (std::find_if(mine, order.end(),
+                       [&](const char* n) { return it->name == QLatin1String(n); }) !=
+              order.end() &&
+          it->name != QLatin1String(list)) {
+        at = it;
+        break;
+      }
+    values = &*doc->second.children.insert(at, XmlNode(QLatin1String(list)));
+  }
+  for (const XmlNode& v : values->children)
+    if (v.text == q(value)) return;
+  values->add(QLatin1String(item), q(value));
+}
+
+XmlNode* topicNode(XmlNode& markup) {
+  for (XmlNode& c : markup.children)
+    if (c.name == QLatin1String("Topic")) return &c;
+  return nullptr;
+}
+
+std::string figures(const ElementReview& r) {
+  if (r.status == ElementStatus::Missing)
+    return std::to_string(r.expectedRays ? 100 * r.throughRays / r.expectedRays : 0) +
+           " % of its sight lines pass through where it should be";
+  return "position " + mm(r.positionDeviationM) + " (tolerance " + mm(r.toleranceM) +
+         "), median |d| " + mm(r.figures.medianAbsM);
+}
+
+/// The model element a topic selects first.
+std::optional<std::size_t> elementIndex(const ReviewOutcome& review,
+                                        const std::vector<std::string>& ifcGuids) {
+  if (ifcGuids.empty()) return std::nullopt;
+  for (std::size_t e = 0; e < review.model.elements.size(); ++e)
+    if (review.model.elements[e].globalId == ifcGuids.front()) return e;
+  return std::nullopt;
+}
+
+/// The element each Plumb-made topic selects, by GlobalId, with its folder.
+std::map<std::string, std::vector<std::string>> topicsByElement(const BcfArchive& archive) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const BcfTopic& t : archive.topics)
+    if (!t.ifcGuids.empty()) out[t.ifcGuids.front()].push_back(t.guid);
+  return out;
+}
+
+}  // namespace
+
+std::string closedStatusOf(const BcfArchive& archive) {
+  std::vector<QString> statuses;
+  if (const auto doc = archive.documents.find("extensions.xml"); doc != archive.documents.end()) {
+    if (const XmlNode* list = doc->second.child(QStringLiteral("TopicStatuses")))
+      for (const XmlNode* s : list->childrenNamed(QStringLiteral("TopicStatus")))
+        statuses.push_back(s->text);
+  } else if (const auto xsd = archive.files.find("extensions.xsd"); xsd != archive.files.end()) {
+    // 2.1: the TopicStatus enumeration of the project's extension schema.
+    const std::string& text = xsd->second;
+    const std::size_t type = text.find("name=\"TopicStatus\"");
+    for (std::size_t at = text.find("value=\"", type);
+         type != std::string::npos && at != std::string::npos &&
+         at < text.find("</xs:simpleType>", type);
+         at = text.find("value=\"", at + 7))
+      statuses.push_back(q(text.substr(at + 7, text.find('"', at + 7) - at - 7)));
+  } else {
+    return "Closed";  // 2.1 without an extension schema: any status is allowed
+  }
+  for (const char* wanted : {"closed", "resolved", "solved", "done"})
+    for (const QString& s : statuses)
+      if (s.compare(QLatin1String(wanted), Qt::CaseInsensitive) == 0) return s.toStdString();
+  return {};
+}
+
+BcfUpdateSummary updateBcf(BcfArchive& archive, const ReviewOutcome& review,
+                           const ReviewReportOptions& report, const BcfUpdateOptions& options) {
+  BcfUpdateSummary summary;
+  const bool v3 = archive.versionId.rfind("3.", 0) == 0;
+  const BcfVersion version = v3 ? BcfVersion::V3_0 : BcfVersion::V2_1;
+  const std::string on = " on " + options.date + ", session " + options.sessionName;
+  std::map<std::string, std::size_t> byGuid;  // topic GUID -> index in archive.topics
+  for (std::size_t i = 0; i < archive.topics.size(); ++i) byGuid[archive.topics[i].guid] = i;
+  const auto markupOf = [&](const std::string& guid) -> XmlNode& {
+    return archive.documents.at(guid + "/markup.bcf");
+  };
+  const auto comment = [&](const std::string& guid, const std::string& text) {
+    addComment(markupOf(guid), v3, stableUuid(guid + "|comment|" + options.date + text),
+               options.date, report.author, text);
+  };
+  // Findings of this review: still there, or new.
+  std::vector<BcfTopic> found = reviewBcfTopics(review, report);
+  for (BcfTopic& t : found) {
+    if (byGuid.count(t.guid) == 0) {
+      BcfProject project;  // the archive's own project file stays as it is
+      addBcfTopic(archive, project, t, version, report.bcf3Colouring);
+      listInExtensions(archive, "TopicTypes", "TopicType", t.topicType);
+      listInExtensions(archive, "TopicStatuses", "TopicStatus", t.topicStatus);
+      ++summary.added;
+      continue;
+    }
+    std::string text = "Plumb: still " + t.title + on;
+    if (const std::optional<std::size_t> e = elementIndex(review, t.ifcGuids))
+      text = "Plumb: still " + std::string(elementStatusName(review.elements[*e].status)) + on +
+             ": " + figures(review.elements[*e]);
+    comment(t.guid, text);
+    ++summary.stillOut;
+  }
+  // Topics whose element is now within tolerance: verified.
+  const std::string closed = options.closeVerified ? closedStatusOf(archive) : std::string();
+  const auto topics = topicsByElement(archive);
+  for (std::size_t e = 0; e < review.model.elements.size(); ++e) {
+    const ElementReview& r = review.elements[e];
+    const auto it = topics.find(review.model.elements[e].globalId);
+    if (it == topics.end()) continue;
+    if (r.status == ElementStatus::Uncertain) {
+      for (const std::string& guid : it->second)
+        comment(guid, "Plumb: could not confirm" + on + ": uncertain, " + figures(r));
+      continue;
+    }
+    if (r.status != ElementStatus::Within) continue;
+    for (const std::string& guid : it->second) {
+      comment(guid, "Plumb: verified within tolerance" + on + ": " + figures(r));
+      XmlNode* topic = topicNode(markupOf(guid));
+      if (topic == nullptr) continue;
+      addLabel(*topic, v3, "verified");
+      listInExtensions(archive, "TopicLabels", "TopicLabel", "verified");
+      ++summary.verified;
+      if (!closed.empty()) {
+        topic->setAttribute(QStringLiteral("TopicStatus"), q(closed));
+        archive.topics[byGuid[guid]].topicStatus = closed;
+        ++summary.closed;
+      }
+    }
+  }
+  summary.closedStatus = closed;
+  if (options.closeVerified && closed.empty() && summary.verified > 0)
+    summary.note = "the project's extensions name no closed status; verified topics stay open";
+  return summary;
+}
+
+}  // namespace plumb
