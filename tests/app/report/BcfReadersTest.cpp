@@ -30,8 +30,6 @@ using test::kScripts;
 using test::plumbOk;
 using test::readersMissing;
 using test::readWith;
-using test::run;
-using test::slurp;
 using test::statusOf;
 using test::WallsChanged;
 using test::wallsSeenBest;

@@ -43,6 +43,7 @@ std::vector<std::string> commentsOf(const BcfArchive& archive, const std::string
     if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
       nodes = list->childrenNamed(QStringLiteral("Comment"));
   std::vector<std::string> texts;
+  texts.reserve(nodes.size());
   for (const XmlNode* c : nodes)
     texts.push_back(c->childText(QStringLiteral("Comment")).toStdString());
   return texts;

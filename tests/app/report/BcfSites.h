@@ -55,7 +55,7 @@ struct WallsChanged {
 inline std::string seenBest(const QJsonObject& review, const std::vector<QString>& types,
                             bool withinOnly, const std::string& except = {}) {
   std::pair<double, std::string> best{-1.0, {}};
-  for (const QJsonValue& v : review.value("elements").toArray()) {
+  for (const QJsonValue v : review.value("elements").toArray()) {
     const QJsonObject e = v.toObject();
     const QString status = e.value("status").toString();
     const std::string id = e.value("globalId").toString().toStdString();
@@ -87,7 +87,7 @@ inline void writeChanges(const std::string& path, const WallsChanged& walls,
 }
 
 inline std::string statusOf(const QJsonObject& review, const std::string& globalId) {
-  for (const QJsonValue& v : review.value("elements").toArray())
+  for (const QJsonValue v : review.value("elements").toArray())
     if (v.toObject().value("globalId").toString().toStdString() == globalId)
       return v.toObject().value("status").toString().toStdString();
   return "not in view";
