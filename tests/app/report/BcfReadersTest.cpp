@@ -141,7 +141,12 @@ TEST_F(BcfReaders, TheGeneratedLabsFindingsReadInBoth) {
 
 TEST_F(BcfReaders, TheSharedHousesFindingsReadInBoth) {
   PLUMB_REQUIRE_SHARED(ifc, "ifc");
-  for (const char* house : {"AC20-FZK-Haus.ifc", "duplex.ifc"}) {
+  // The shared IFC models with two walls in view of their first room (revit_quantities has no
+  // room Plumb finds; tested_sample_project shows one wall). Left out: example.ifc, whose wall
+  // taken out the review still calls within (35 % of its sight lines pass through, 12 % of it
+  // is observed), a review miss that issue 16's as-built work has to answer.
+  for (const char* house : {"AC20-FZK-Haus.ifc", "AC11-FZK-Haus-IFC.ifc", "duplex.ifc",
+                            "IfcOpenHouse_IFC4.ifc", "AC90R1-niedriha-V2-2x3.ifc"}) {
     SCOPED_TRACE(house);
     expectFindingsRead(ifc + "/" + house, 0);
   }
