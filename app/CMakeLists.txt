@@ -36,6 +36,7 @@ plumb_set_warnings(plumb_app_core)
 add_library(plumb_report STATIC
   report/Bcf.cpp
   report/BcfUpdate.cpp
+  report/SiteTopics.cpp
   report/AtomicPdf.cpp
   report/MarkerSheet.cpp
   report/ReviewFindings.cpp
@@ -143,6 +144,7 @@ add_library(plumb_studio STATIC
   studio/MainWindowMenus.cpp
   studio/ReviewWork.cpp
   studio/TaskRunner.cpp
+  studio/TopicsPanel.cpp
   studio/WorkspaceWork.cpp
   studio/Language.cpp
   studio/ModelTreePanel.cpp

@@ -621,6 +621,22 @@
         <source>The pack&apos;s QR codes at their true printed size, one per page, with where each one goes</source>
         <translation>Die QR-Codes des Pakets in echter Druckgröße, einer pro Seite, mit dem Ort, an den jeder gehört</translation>
     </message>
+    <message>
+        <source>Topics</source>
+        <translation>Themen</translation>
+    </message>
+    <message>
+        <source>Open &amp;Topics (BCF)...</source>
+        <translation>&amp;Themen öffnen (BCF)...</translation>
+    </message>
+    <message>
+        <source>Open the site&apos;s topics</source>
+        <translation>Die Themen der Baustelle öffnen</translation>
+    </message>
+    <message>
+        <source>BCF archives (*.bcf *.bcfzip)</source>
+        <translation>BCF-Archive (*.bcf *.bcfzip)</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -925,6 +941,18 @@
         <source>Exported %1.</source>
         <translation>%1 exportiert.</translation>
     </message>
+    <message>
+        <source>Open topics</source>
+        <translation>Themen öffnen</translation>
+    </message>
+    <message>
+        <source>Open the site&apos;s model first: topics are shown on its elements.</source>
+        <translation>Öffnen Sie zuerst das Modell der Baustelle: Themen werden an seinen Elementen gezeigt.</translation>
+    </message>
+    <message>
+        <source>Topics of %1: %2.</source>
+        <translation>Themen von %1: %2.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>
@@ -962,6 +990,41 @@
     <message>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::TopicsPanel</name>
+    <message>
+        <source>Open a BCF archive of the site (File &gt; Open Topics).</source>
+        <translation>Öffnen Sie ein BCF-Archiv der Baustelle (Datei &gt; Themen öffnen).</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Titel</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Element</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Comments</source>
+        <translation>Kommentare</translation>
+    </message>
+    <message>
+        <source>Topics in %1: %2</source>
+        <translation>Themen in %1: %2</translation>
     </message>
 </context>
 <context>

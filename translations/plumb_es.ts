@@ -621,6 +621,22 @@
         <source>The pack&apos;s QR codes at their true printed size, one per page, with where each one goes</source>
         <translation>Los códigos QR del paquete a su tamaño real de impresión, uno por página, con dónde va cada uno</translation>
     </message>
+    <message>
+        <source>Topics</source>
+        <translation>Temas</translation>
+    </message>
+    <message>
+        <source>Open &amp;Topics (BCF)...</source>
+        <translation>Abrir &amp;temas (BCF)...</translation>
+    </message>
+    <message>
+        <source>Open the site&apos;s topics</source>
+        <translation>Abrir los temas de la obra</translation>
+    </message>
+    <message>
+        <source>BCF archives (*.bcf *.bcfzip)</source>
+        <translation>Archivos BCF (*.bcf *.bcfzip)</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -925,6 +941,18 @@
         <source>Exported %1.</source>
         <translation>%1 exportado.</translation>
     </message>
+    <message>
+        <source>Open topics</source>
+        <translation>Abrir temas</translation>
+    </message>
+    <message>
+        <source>Open the site&apos;s model first: topics are shown on its elements.</source>
+        <translation>Abra primero el modelo de la obra: los temas se muestran sobre sus elementos.</translation>
+    </message>
+    <message>
+        <source>Topics of %1: %2.</source>
+        <translation>Temas de %1: %2.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>
@@ -962,6 +990,41 @@
     <message>
         <source>cancelled</source>
         <translation>cancelado</translation>
+    </message>
+</context>
+<context>
+    <name>plumb::studio::TopicsPanel</name>
+    <message>
+        <source>Open a BCF archive of the site (File &gt; Open Topics).</source>
+        <translation>Abra un archivo BCF de la obra (Archivo &gt; Abrir temas).</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Título</translation>
+    </message>
+    <message>
+        <source>Element</source>
+        <translation>Elemento</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Sala</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Fecha</translation>
+    </message>
+    <message>
+        <source>Comments</source>
+        <translation>Comentarios</translation>
+    </message>
+    <message>
+        <source>Topics in %1: %2</source>
+        <translation>Temas en %1: %2</translation>
     </message>
 </context>
 <context>

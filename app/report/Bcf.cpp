@@ -130,6 +130,16 @@ BcfTopic readTopic(const BcfArchive& archive, const std::string& folder, const X
     for (const XmlNode* label : l->childrenNamed(QStringLiteral("Label")))
       t.labels.push_back(s(label->text));
   }
+  t.modifiedDate = s(topic->childText(QStringLiteral("ModifiedDate")));
+  t.assignedTo = s(topic->childText(QStringLiteral("AssignedTo")));
+  // 2.1 lists comments in Markup, 3.0 inside Topic > Comments.
+  std::vector<const XmlNode*> comments = root.childrenNamed(QStringLiteral("Comment"));
+  if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
+    comments = list->childrenNamed(QStringLiteral("Comment"));
+  for (const XmlNode* c : comments)
+    t.comments.push_back({s(c->childText(QStringLiteral("Date"))),
+                          s(c->childText(QStringLiteral("Author"))),
+                          s(c->childText(QStringLiteral("Comment")))});
   // 2.1 lists viewpoints in Markup, 3.0 inside Topic.
   const XmlNode* viewpoint = root.child(QStringLiteral("Viewpoints"));
   if (const XmlNode* inTopic = topic->child(QStringLiteral("Viewpoints")))

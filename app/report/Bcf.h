@@ -36,6 +36,11 @@ struct BcfCamera {
   double aspectRatio = 4.0 / 3.0;
 };
 
+/// A comment on a topic, as a tracker or a later review (BcfUpdate) wrote it.
+struct BcfComment {
+  std::string date, author, text;
+};
+
 struct BcfTopic {
   std::string guid;  ///< UUID, lowercase.
   std::string title, description, topicType, topicStatus;
@@ -46,6 +51,9 @@ struct BcfTopic {
   std::optional<BcfCamera> camera;
   std::string viewpointGuid;
   std::string snapshotPng;  ///< PNG bytes; empty for none.
+  // As read (writeBcf writes none of these):
+  std::string modifiedDate, assignedTo;
+  std::vector<BcfComment> comments;  ///< In the archive's order: the topic's history.
 };
 
 struct BcfProject {

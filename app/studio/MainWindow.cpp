@@ -44,6 +44,7 @@
 #include "studio/ReviewWork.h"
 #include "studio/SceneView.h"
 #include "studio/TaskRunner.h"
+#include "studio/TopicsPanel.h"
 #include "studio/WorkspaceWork.h"
 #include "studio/document/SiteDocument.h"
 
@@ -74,6 +75,7 @@ MainWindow::MainWindow(std::unique_ptr<Dialogs> dialogs, QWidget* parent)
   parts_.pack = new PackPanel(this);
   parts_.review = new ReviewPanel(this);
   parts_.devices = new DevicesPanel(this);
+  parts_.topics = new TopicsPanel(this);
   parts_.status = new QLabel(tr("Open a model to start (File > Open Model)."), this);
   parts_.undo = new QUndoStack(this);
   parts_.tasks = new TaskRunner(this, dialogs_.get(), parts_.status, progress_);
@@ -111,12 +113,16 @@ void MainWindow::createDocks() {
       dock(parts_.review, tr("Review"), "reviewDock", Qt::BottomDockWidgetArea);
   QDockWidget* devicesDock =
       dock(parts_.devices, tr("Devices"), "devicesDock", Qt::RightDockWidgetArea);
+  // Beside the Pack and Devices docks: below, a tab bar would take the Review dock's rows.
+  QDockWidget* topicsDock =
+      dock(parts_.topics, tr("Topics"), "topicsDock", Qt::RightDockWidgetArea);
   // The right docks run the window's full height: the Pack dock's parameters need it.
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   tabifyDockWidget(packDock, devicesDock);
+  tabifyDockWidget(devicesDock, topicsDock);
   packDock->raise();
   auto* view = menuBar()->findChild<QMenu*>(QStringLiteral("viewMenu"));
-  for (QDockWidget* d : {treeDock, packDock, devicesDock, reviewDock})
+  for (QDockWidget* d : {treeDock, packDock, devicesDock, reviewDock, topicsDock})
     view->addAction(d->toggleViewAction());
   QSettings settings;
   resize(1400, 900);
@@ -142,10 +148,12 @@ void MainWindow::connectParts() {
     tree->selectElement(e);
     scene->highlightElement(e);
   });
-  connect(parts_.review, &ReviewPanel::elementActivated, this, [tree, scene](int e) {
+  const auto flyTo = [tree, scene](int e) {
     tree->selectElement(e);
     scene->flyToElement(e);
-  });
+  };
+  connect(parts_.review, &ReviewPanel::elementActivated, this, flyTo);
+  connect(parts_.topics, &TopicsPanel::elementActivated, this, flyTo);
   PackPanel* pack = parts_.pack;
   connect(pack, &PackPanel::buildRequested, this, [this] {
     const QString path =

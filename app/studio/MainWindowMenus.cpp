@@ -74,6 +74,11 @@ void MainWindow::createFileMenu() {
   });
   openSession_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   file->addSeparator();
+  file->addAction(tr("Open &Topics (BCF)..."), this, [this] {
+    const QString path = dialogs_->openFileName(this, tr("Open the site's topics"),
+                                                tr("BCF archives (*.bcf *.bcfzip)"));
+    if (!path.isEmpty()) reviews_->openTopics(path);
+  });
   exportReport_ = file->addAction(tr("&Export Report..."), this, [this] {
     const QString path = dialogs_->saveFileName(
         this, tr("Export the review"),

@@ -6,17 +6,20 @@
 #include <QSortFilterProxyModel>
 
 #include "core/AlignmentFeedback.h"
+#include "core/ErrorText.h"
 #include "core/ReviewJob.h"
 #include "core/SessionTimeline.h"
 #include "desktop/deviation/Tolerances.h"
 #include "report/ReviewExport.h"
 #include "report/ReviewPresentation.h"
+#include "report/SiteTopics.h"
 #include "studio/Dialogs.h"
 #include "studio/ModelTreePanel.h"
 #include "studio/PackPanel.h"
 #include "studio/ReviewPanel.h"
 #include "studio/SceneView.h"
 #include "studio/TaskRunner.h"
+#include "studio/TopicsPanel.h"
 #include "studio/document/SiteDocument.h"
 
 namespace plumb::studio {
@@ -212,6 +215,26 @@ void ReviewWork::showFrame(int frame) {
   if (!timeline || frame < 0 || std::size_t(frame) >= timeline->frames()) return;
   const TimelineFrame f = timeline->frame(std::size_t(frame));
   parts_.scene->showFrame(f.eye, f.farCorners, f.points);
+}
+
+void ReviewWork::openTopics(const QString& path) {
+  if (!parts_.document->model()) {
+    parts_.dialogs->error(parts_.window, tr("Open topics"),
+                          tr("Open the site's model first: topics are shown on its elements."));
+    return;
+  }
+  try {
+    const BcfArchive archive = readBcf(path.toStdString());
+    const std::shared_ptr<const Pack> pack = parts_.document->regrouped();
+    const std::vector<SiteTopic> topics =
+        siteTopics(archive, *parts_.document->model(), pack.get());
+    parts_.topics->showTopics(topics, QFileInfo(path).fileName());
+    parts_.topics->parentWidget()->raise();
+    parts_.status->setText(
+        tr("Topics of %1: %2.").arg(QFileInfo(path).fileName()).arg(topics.size()));
+  } catch (const Error& e) {
+    parts_.dialogs->error(parts_.window, tr("Open topics"), userMessage(e));
+  }
 }
 
 }  // namespace plumb::studio

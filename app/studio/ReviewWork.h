@@ -35,6 +35,9 @@ class ReviewWork : public QObject {
   std::optional<Fitness> liveAlignment() const;
   /// By extension: .pdf, .csv, .bcf, .bcfzip, .ply (a background task).
   void exportReport(const QString& path);
+  /// Lists the topics of a BCF archive of the site (2.1 or 3.0) in the Topics dock, with the
+  /// element and room of each; a dialog names the file when it cannot be read.
+  void openTopics(const QString& path);
 
  private:
   void showAlignmentFeedback();

@@ -17,6 +17,7 @@ class ReviewPanel;
 class SceneView;
 class SiteDocument;
 class TaskRunner;
+class TopicsPanel;
 
 struct StudioParts {
   QWidget* window = nullptr;  ///< The dialogs' parent.
@@ -28,6 +29,7 @@ struct StudioParts {
   PackPanel* pack = nullptr;
   ReviewPanel* review = nullptr;
   DevicesPanel* devices = nullptr;
+  TopicsPanel* topics = nullptr;
   QLabel* status = nullptr;  ///< The status bar's text.
   QUndoStack* undo = nullptr;
 };

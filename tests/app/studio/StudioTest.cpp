@@ -31,6 +31,7 @@
 #include <QSortFilterProxyModel>
 #include <QStandardPaths>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -47,6 +48,7 @@
 #include "device/DeviceProfiles.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
+#include "report/Bcf.h"
 #include "report/ReviewPresentation.h"
 #include "studio/DeviceWork.h"
 #include "studio/DevicesPanel.h"
@@ -59,6 +61,7 @@
 #include "studio/ReviewPanel.h"
 #include "studio/ReviewWork.h"
 #include "studio/SceneView.h"
+#include "studio/TopicsPanel.h"
 #include "studio/WorkspaceWork.h"
 #include "studio/document/SiteDocument.h"
 
@@ -686,6 +689,37 @@ class ReviewWorkflow : public StudioWorkflow {
       QVERIFY(waitFor(QString::fromLatin1(name)));
       QVERIFY2(QFileInfo(file(QString::fromLatin1(name))).size() > 100, name);
     }
+    // The Topics dock lists a BCF's topics with their elements and rooms; a row flies to its
+    // element. The archive: one topic on the element the review saw best, as a tracker has it.
+    const plumb::Model& model = window_->document()->review()->model;
+    const std::vector<plumb::ElementReview>& judged = window_->document()->review()->elements;
+    std::size_t best = 0;
+    for (std::size_t e = 0; e < judged.size(); ++e)
+      if (judged[e].observedAreaM2 > judged[best].observedAreaM2) best = e;
+    plumb::BcfTopic topic;
+    topic.guid = plumb::stableUuid("studio topic");
+    topic.viewpointGuid = plumb::stableUuid("studio topic viewpoint");
+    topic.title = "Check " + model.elements[best].name;
+    topic.topicType = "Issue";
+    topic.topicStatus = "Open";
+    topic.author = "coordinator@example.com";
+    topic.creationDate = "2026-12-18T10:00:00Z";
+    topic.ifcGuids = {model.elements[best].globalId};
+    topic.camera = plumb::BcfCamera{};
+    const QString archive = file(QStringLiteral("site-topics.bcf"));
+    plumb::writeBcf(archive.toStdString(), {plumb::stableUuid("studio"), "Lab", ""}, {topic},
+                    plumb::BcfVersion::V2_1);
+    window_->reviews()->openTopics(archive);
+    QTableWidget* topics = window_->parts().topics->table();
+    QCOMPARE(topics->rowCount(), 1);
+    QCOMPARE(topics->item(0, 1)->text().toStdString(), topic.title);
+    QCOMPARE(topics->item(0, 2)->text().toStdString(), model.elements[best].name);
+    QVERIFY2(!topics->item(0, 3)->text().isEmpty(), "no room for the topic's element");
+    window_->modelTree()->selectElement(-1);
+    QTest::mouseClick(topics->viewport(), Qt::LeftButton, Qt::NoModifier,
+                      topics->visualItemRect(topics->item(0, 0)).center());
+    QTRY_COMPARE(window_->modelTree()->selectedElement(), int(best));
+    screenshot(QStringLiteral("3c-topics"));
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 };
