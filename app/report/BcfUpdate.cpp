@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "desktop/deviation/ElementReview.h"
 
@@ -131,14 +132,6 @@ std::optional<std::size_t> elementIndex(const ReviewOutcome& review,
   return std::nullopt;
 }
 
-/// The element each Plumb-made topic selects, by GlobalId, with its folder.
-std::map<std::string, std::vector<std::string>> topicsByElement(const BcfArchive& archive) {
-  std::map<std::string, std::vector<std::string>> out;
-  for (const BcfTopic& t : archive.topics)
-    if (!t.ifcGuids.empty()) out[t.ifcGuids.front()].push_back(t.guid);
-  return out;
-}
-
 }  // namespace
 
 std::string closedStatusOf(const BcfArchive& archive) {
@@ -165,69 +158,102 @@ std::string closedStatusOf(const BcfArchive& archive) {
   return {};
 }
 
-BcfUpdateSummary updateBcf(BcfArchive& archive, const ReviewOutcome& review,
-                           const ReviewReportOptions& report, const BcfUpdateOptions& options) {
-  BcfUpdateSummary summary;
-  const bool v3 = archive.versionId.rfind("3.", 0) == 0;
-  const BcfVersion version = v3 ? BcfVersion::V3_0 : BcfVersion::V2_1;
-  const std::string on = " on " + options.date + ", session " + options.sessionName;
-  std::map<std::string, std::size_t> byGuid;  // topic GUID -> index in archive.topics
-  for (std::size_t i = 0; i < archive.topics.size(); ++i) byGuid[archive.topics[i].guid] = i;
-  const auto markupOf = [&](const std::string& guid) -> XmlNode& {
+namespace {
+
+struct UpdateContext {
+  BcfArchive& archive;
+  const ReviewOutcome& review;
+  const ReviewReportOptions& report;
+  const BcfUpdateOptions& options;
+  bool v3 = false;
+  std::string on;  ///< " on DATE, session NAME"
+
+  XmlNode& markupOf(const std::string& guid) const {
     return archive.documents.at(guid + "/markup.bcf");
-  };
-  const auto comment = [&](const std::string& guid, const std::string& text) {
+  }
+  void comment(const std::string& guid, const std::string& text) const {
     addComment(markupOf(guid), v3, stableUuid(guid + "|comment|" + options.date + text),
                options.date, report.author, text);
-  };
-  // Findings of this review: still there, or new.
-  std::vector<BcfTopic> found = reviewBcfTopics(review, report);
-  for (BcfTopic& t : found) {
-    if (byGuid.count(t.guid) == 0) {
-      BcfProject project;  // the archive's own project file stays as it is
-      addBcfTopic(archive, project, t, version, report.bcf3Colouring);
-      listInExtensions(archive, "TopicTypes", "TopicType", t.topicType);
-      listInExtensions(archive, "TopicStatuses", "TopicStatus", t.topicStatus);
+  }
+};
+
+// This review's findings: a comment with the new figures on those the archive has, a topic for
+// each new one.
+void commentOnFindings(const UpdateContext& c, BcfUpdateSummary& summary) {
+  std::set<std::string> known;
+  for (const BcfTopic& t : c.archive.topics) known.insert(t.guid);
+  for (const BcfTopic& t : reviewBcfTopics(c.review, c.report)) {
+    if (known.count(t.guid) == 0) {
+      addBcfTopic(c.archive, BcfProject{}, t, c.v3 ? BcfVersion::V3_0 : BcfVersion::V2_1,
+                  c.report.bcf3Colouring);
+      listInExtensions(c.archive, "TopicTypes", "TopicType", t.topicType);
+      listInExtensions(c.archive, "TopicStatuses", "TopicStatus", t.topicStatus);
       ++summary.added;
       continue;
     }
-    std::string text = "Plumb: still " + t.title + on;
-    if (const std::optional<std::size_t> e = elementIndex(review, t.ifcGuids))
-      text = "Plumb: still " + std::string(elementStatusName(review.elements[*e].status)) + on +
-             ": " + figures(review.elements[*e]);
-    comment(t.guid, text);
+    std::string text = "Plumb: still " + t.title + c.on;
+    if (const std::optional<std::size_t> e = elementIndex(c.review, t.ifcGuids))
+      text = "Plumb: still " + std::string(elementStatusName(c.review.elements[*e].status)) + c.on +
+             ": " + figures(c.review.elements[*e]);
+    c.comment(t.guid, text);
     ++summary.stillOut;
   }
-  // Topics whose element is now within tolerance: verified.
-  const std::string closed = options.closeVerified ? closedStatusOf(archive) : std::string();
-  const auto topics = topicsByElement(archive);
-  for (std::size_t e = 0; e < review.model.elements.size(); ++e) {
-    const ElementReview& r = review.elements[e];
-    const auto it = topics.find(review.model.elements[e].globalId);
-    if (it == topics.end()) continue;
-    if (r.status == ElementStatus::Uncertain) {
-      for (const std::string& guid : it->second)
-        comment(guid, "Plumb: could not confirm" + on + ": uncertain, " + figures(r));
-      continue;
-    }
-    if (r.status != ElementStatus::Within) continue;
-    for (const std::string& guid : it->second) {
-      comment(guid, "Plumb: verified within tolerance" + on + ": " + figures(r));
-      XmlNode* topic = topicNode(markupOf(guid));
+}
+
+// Plumb's earlier topics whose element this review finds within tolerance (verified, and
+// closed when asked) or cannot judge (uncertain).
+void verifyFixed(const UpdateContext& c,
+                 const std::map<std::string, std::vector<std::size_t>>& plumbTopics,
+                 BcfUpdateSummary& summary) {
+  const std::string closed = c.options.closeVerified ? closedStatusOf(c.archive) : std::string();
+  for (std::size_t e = 0; e < c.review.model.elements.size(); ++e) {
+    const ElementReview& r = c.review.elements[e];
+    const auto it = plumbTopics.find(c.review.model.elements[e].globalId);
+    if (it == plumbTopics.end()) continue;
+    for (const std::size_t index : it->second) {
+      BcfTopic& t = c.archive.topics[index];
+      if (r.status == ElementStatus::Uncertain)
+        c.comment(t.guid, "Plumb: could not confirm" + c.on + ": uncertain, " + figures(r));
+      if (r.status != ElementStatus::Within) continue;
+      c.comment(t.guid, "Plumb: verified within tolerance" + c.on + ": " + figures(r));
+      XmlNode* topic = topicNode(c.markupOf(t.guid));
       if (topic == nullptr) continue;
-      addLabel(*topic, v3, "verified");
-      listInExtensions(archive, "TopicLabels", "TopicLabel", "verified");
+      addLabel(*topic, c.v3, "verified");
+      listInExtensions(c.archive, "TopicLabels", "TopicLabel", "verified");
       ++summary.verified;
-      if (!closed.empty()) {
-        topic->setAttribute(QStringLiteral("TopicStatus"), q(closed));
-        archive.topics[byGuid[guid]].topicStatus = closed;
-        ++summary.closed;
-      }
+      if (closed.empty()) continue;
+      topic->setAttribute(QStringLiteral("TopicStatus"), q(closed));
+      t.topicStatus = closed;
+      ++summary.closed;
     }
   }
   summary.closedStatus = closed;
-  if (options.closeVerified && closed.empty() && summary.verified > 0)
+  if (c.options.closeVerified && closed.empty() && summary.verified > 0)
     summary.note = "the project's extensions name no closed status; verified topics stay open";
+}
+
+}  // namespace
+
+BcfUpdateSummary updateBcf(BcfArchive& archive, const ReviewOutcome& review,
+                           const ReviewReportOptions& report, const BcfUpdateOptions& options) {
+  const UpdateContext c{archive,
+                        review,
+                        report,
+                        options,
+                        archive.versionId.rfind("3.", 0) == 0,
+                        " on " + options.date + ", session " + options.sessionName};
+  // Only Plumb's own topics (labelled Plumb) are verified: a tracker's topic on an element may
+  // be about anything.
+  std::map<std::string, std::vector<std::size_t>> plumbTopics;
+  for (std::size_t i = 0; i < archive.topics.size(); ++i) {
+    const BcfTopic& t = archive.topics[i];
+    if (!t.ifcGuids.empty() &&
+        std::find(t.labels.begin(), t.labels.end(), "Plumb") != t.labels.end())
+      plumbTopics[t.ifcGuids.front()].push_back(i);
+  }
+  BcfUpdateSummary summary;
+  commentOnFindings(c, summary);  // after the map: new topics are not verified in their review
+  verifyFixed(c, plumbTopics, summary);
   return summary;
 }
 

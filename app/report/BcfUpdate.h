@@ -8,8 +8,8 @@
 //   status the project's extensions name. The coordinator decides.
 // - one that the review could not judge (uncertain) gets "could not confirm" and its figures;
 // - a new finding gets a new topic.
-// Topics are matched by their GUIDs, which Plumb derives from the finding (findingKey), and by
-// the element they select.
+// Topics are matched by their GUIDs, which Plumb derives from the finding (findingKey); only
+// Plumb's own topics (labelled Plumb) are verified, by the element they select.
 
 #include <string>
 

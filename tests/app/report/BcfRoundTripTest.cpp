@@ -21,10 +21,12 @@ using test::plumbOk;
 
 const char* const kTrackerComment = "Contractor: the wall was rebuilt on its line.";
 
-// The topic selecting `element`.
+// Plumb's topic selecting `element` (labelled Plumb, as Plumb writes them).
 const BcfTopic* topicOf(const BcfArchive& archive, const std::string& element) {
   for (const BcfTopic& t : archive.topics)
-    if (!t.ifcGuids.empty() && t.ifcGuids.front() == element) return &t;
+    if (!t.ifcGuids.empty() && t.ifcGuids.front() == element &&
+        std::find(t.labels.begin(), t.labels.end(), "Plumb") != t.labels.end())
+      return &t;
   return nullptr;
 }
 
@@ -145,6 +147,19 @@ TEST_P(BcfRoundTrip, AFixedWallIsVerifiedAndAMissingElementStaysOpen) {
 
   // 2. The tracker closes the wall's topic and comments on the missing element's.
   editAsATracker(archive, wallGuid, missingGuid, v3);
+  // and the tracker's own topic on the same wall, about something else.
+  BcfTopic paint;
+  paint.guid = stableUuid("tracker topic");
+  paint.viewpointGuid = stableUuid("tracker topic viewpoint");
+  paint.title = "Paint the wall white";
+  paint.topicType = "Issue";
+  paint.topicStatus = "Open";
+  paint.author = "coordinator@example.com";
+  paint.creationDate = "2026-12-19T09:05:00Z";
+  paint.ifcGuids = {walls.moved};
+  paint.camera = BcfCamera{};
+  addBcfTopic(archive, BcfProject{}, paint, v3 ? BcfVersion::V3_0 : BcfVersion::V2_1);
+  guids.insert(paint.guid);
   const std::string edited = dir.file("edited.bcf");
   writeBcfArchive(edited, archive);
 
@@ -173,6 +188,8 @@ TEST_P(BcfRoundTrip, AFixedWallIsVerifiedAndAMissingElementStaysOpen) {
             verified->labels.end());
   EXPECT_TRUE(contains(commentsOf(after, wallGuid), "verified within tolerance"));
   EXPECT_EQ(open->topicStatus, "Open");
+  // The tracker's own topic on the wall is not Plumb's to verify.
+  EXPECT_TRUE(commentsOf(after, paint.guid).empty());
   const std::vector<std::string> history = commentsOf(after, missingGuid);
   EXPECT_TRUE(contains(history, kTrackerComment));  // the tracker's comment is kept,
   EXPECT_TRUE(contains(history, "still missing"));  // then the new figures
