@@ -37,6 +37,17 @@ void printFindings(const ReviewOutcome& outcome) {
   }
 }
 
+// What the reports and the BCF update say of who, where and how: one set for both.
+ReviewReportOptions reportOptions(const Arguments& args, const ReviewRequest& request) {
+  ReviewReportOptions report;
+  report.modelPath = request.modelPath.toStdString();
+  report.sessionFolder = request.registration.sessionFolder.toStdString();
+  report.siteName = args.text("site").toStdString();
+  if (args.isSet("author")) report.author = args.text("author").toStdString();
+  if (args.isSet("bcf3-colour")) report.bcf3Colouring = Bcf3Colouring::SchemaColour;
+  return withDefaults(report);
+}
+
 void writeReports(const Arguments& args, const ReviewRequest& request, const ReviewOutcome& outcome,
                   const Progress& progress) {
   std::vector<ReviewExport> exports;
@@ -47,23 +58,13 @@ void writeReports(const Arguments& args, const ReviewRequest& request, const Rev
                                                           {"pdf", ReviewFormat::Pdf}};
   for (const auto& [name, format] : options)
     if (args.isSet(name)) exports.push_back({format, args.text(name).toStdString()});
-  ReviewReportOptions report;
-  report.modelPath = request.modelPath.toStdString();
-  report.sessionFolder = request.registration.sessionFolder.toStdString();
-  report.siteName = args.text("site").toStdString();
-  if (args.isSet("author")) report.author = args.text("author").toStdString();
-  if (args.isSet("bcf3-colour")) report.bcf3Colouring = Bcf3Colouring::SchemaColour;
-  exportReview(outcome, exports, report, progress);
+  exportReview(outcome, exports, reportOptions(args, request), progress);
 }
 
 // The coordinator's archive (--bcf-in), brought up to date with this review, to --bcf-out.
 QJsonObject updateCoordinatorBcf(const Arguments& args, const ReviewRequest& request,
                                  const ReviewOutcome& outcome) {
-  ReviewReportOptions report = withDefaults({});
-  report.modelPath = request.modelPath.toStdString();
-  report.sessionFolder = request.registration.sessionFolder.toStdString();
-  report.siteName = args.text("site").toStdString();
-  if (args.isSet("author")) report.author = args.text("author").toStdString();
+  const ReviewReportOptions report = reportOptions(args, request);
   BcfArchive archive = readBcf(args.text("bcf-in").toStdString());
   BcfUpdateOptions options;
   options.date = isoUtcNow();
