@@ -24,7 +24,7 @@ std::string mm(double metres) {
 
 /// Inserts `child` into `parent` before the first child named in `later` (the elements the
 /// schema puts after it), else last; returns it.
-XmlNode& insertBefore(XmlNode& parent, XmlNode child, std::initializer_list<const char*> later) {
+XmlNode& insertBefore(XmlNode& parent, XmlNode child, const std::vector<const char*>& later) {
   const auto at =
       std::find_if(parent.children.begin(), parent.children.end(), [&](const XmlNode& c) {
         return std::any_of(later.begin(), later.end(),
@@ -34,17 +34,23 @@ XmlNode& insertBefore(XmlNode& parent, XmlNode child, std::initializer_list<cons
 }
 
 /// The child named `name`, made where the schema wants it when there is none.
-XmlNode& childMade(XmlNode& parent, const char* name, std::initializer_list<const char*> later) {
+XmlNode& childMade(XmlNode& parent, const char* name, const std::vector<const char*>& later) {
   for (XmlNode& c : parent.children)
     if (c.name == QLatin1String(name)) return c;
   return insertBefore(parent, XmlNode(QLatin1String(name)), later);
 }
 
 // A Topic's children that come after its Labels (markup.xsd, 2.1 and 3.0).
-const std::initializer_list<const char*> kAfterLabels = {
+const std::vector<const char*> kAfterLabels = {
     "CreationDate",       "CreationAuthor", "ModifiedDate",  "ModifiedAuthor", "DueDate",
     "AssignedTo",         "Stage",          "Description",   "BimSnippet",     "DocumentReference",
     "DocumentReferences", "RelatedTopic",   "RelatedTopics", "Comments",       "Viewpoints"};
+
+XmlNode* topicNode(XmlNode& markup) {
+  for (XmlNode& c : markup.children)
+    if (c.name == QLatin1String("Topic")) return &c;
+  return nullptr;
+}
 
 void addComment(XmlNode& markup, bool v3, const std::string& guid, const std::string& date,
                 const std::string& author, const std::string& text) {
@@ -53,9 +59,7 @@ void addComment(XmlNode& markup, bool v3, const std::string& guid, const std::st
   comment.add(QStringLiteral("Date"), q(date));
   comment.add(QStringLiteral("Author"), q(author));
   comment.add(QStringLiteral("Comment"), q(text));
-  XmlNode* topic = nullptr;
-  for (XmlNode& c : markup.children)
-    if (c.name == QLatin1String("Topic")) topic = &c;
+  XmlNode* topic = topicNode(markup);
   if (topic == nullptr) return;
   if (v3) {  // Topic > Comments > Comment, before Viewpoints
     childMade(*topic, "Comments", {"Viewpoints"}).children.push_back(std::move(comment));
@@ -83,36 +87,18 @@ void listInExtensions(BcfArchive& archive, const char* list, const char* item,
                       const std::string& value) {
   const auto doc = archive.documents.find("extensions.xml");
   if (doc == archive.documents.end()) return;
+  // Extensions' lists in schema order: a list made anew goes before those after it.
   static const std::vector<const char*> order = {"TopicTypes",  "TopicStatuses", "Priorities",
                                                  "TopicLabels", "Users",         "SnippetTypes",
                                                  "Stages"};
-  XmlNode* values = nullptr;
-  for (XmlNode& c : doc->second.children)
-    if (c.name == QLatin1String(list)) values = &c;
-  if (values == nullptr) {
-    const auto mine = std::find_if(order.begin(), order.end(), [&](const char* n) {
-      return QLatin1String(n) == QLatin1String(list);
-    });
-    auto at = doc->second.children.end();
-    for (auto it = doc->second.children.begin(); it != doc->second.children.end(); ++it)
-      if (std::find_if(mine, order.end(),
-                       [&](const char* n) { return it->name == QLatin1String(n); }) !=
-              order.end() &&
-          it->name != QLatin1String(list)) {
-        at = it;
-        break;
-      }
-    values = &*doc->second.children.insert(at, XmlNode(QLatin1String(list)));
-  }
+  const auto mine = std::find_if(order.begin(), order.end(), [&](const char* n) {
+    return QLatin1String(n) == QLatin1String(list);
+  });
+  const std::vector<const char*> later(mine == order.end() ? order.end() : mine + 1, order.end());
+  XmlNode* values = &childMade(doc->second, list, later);
   for (const XmlNode& v : values->children)
     if (v.text == q(value)) return;
   values->add(QLatin1String(item), q(value));
-}
-
-XmlNode* topicNode(XmlNode& markup) {
-  for (XmlNode& c : markup.children)
-    if (c.name == QLatin1String("Topic")) return &c;
-  return nullptr;
 }
 
 std::string figures(const ElementReview& r) {
