@@ -82,23 +82,15 @@ struct ReviewedSite {
 // reviews that at its true pose, writing BCF 2.1, 3.0 and 3.0 with colours.
 ReviewedSite reviewChangedSite(const std::string& model, int room, const test::TempDir& dir) {
   ReviewedSite site;
-  const std::string pack = dir.file("site.plumbpack");
-  plumbOk("prepare '" + model + "' -o " + pack + " -q", dir);
-  const std::string common = "--model '" + model + "' --pack " + pack;
-  const std::string sim = "simulate " + common + " --room " + std::to_string(room) + " --seed 1";
-  plumbOk(sim + " -o " + dir.file("before") + " -q", dir);
-  const std::string reviewBefore = "review " + common + " --session " + dir.file("before") +
-                                   " --pose-file " + dir.file("before/truth.json") + " --json -q";
-  site.walls = wallsSeenBest(jsonOf(plumbOk(reviewBefore, dir)));
+  const test::TestSite prepared = test::preparedSite(model, dir);
+  site.walls =
+      wallsSeenBest(jsonOf(plumbOk(prepared.capture("before", room, 1) + " --json -q", dir)));
   if (site.walls.moved.empty()) return site;
   test::writeChanges(dir.file("changes.json"), site.walls);
-  plumbOk(sim + " --deviations " + dir.file("changes.json") + " -o " + dir.file("after") + " -q",
-          dir);
+  const std::string review = prepared.capture("after", room, 1, dir.file("changes.json"));
   site.bcf21 = dir.file("findings.bcf");
   site.bcf30 = dir.file("findings3.bcf");
   site.bcf30Coloured = dir.file("findings3-coloured.bcf");
-  const std::string review = "review " + common + " --session " + dir.file("after") +
-                             " --pose-file " + dir.file("after/truth.json");
   site.review = jsonOf(
       plumbOk(review + " --bcf " + site.bcf21 + " --bcf3 " + site.bcf30 + " --json -q", dir));
   plumbOk(review + " --bcf3 " + site.bcf30Coloured + " --bcf3-colour -q", dir);
@@ -159,15 +151,10 @@ TEST(BcfTopics, AFindingKeepsItsTopicInALaterSession) {
   plumbOk("synth lab --rooms 4 --seed 3 -o " + dir.file("site"), dir);
   const ReviewedSite first = reviewChangedSite(dir.file("site/model.glb"), 1, dir);
   ASSERT_FALSE(first.walls.moved.empty());
-  const std::string model = dir.file("site/model.glb"), pack = dir.file("site.plumbpack");
+  const test::TestSite site{dir.file("site/model.glb"), dir.file("site.plumbpack"), &dir};
   // Another capture of the room (seed 4) that sees both changed walls again.
-  plumbOk("simulate --model " + model + " --pack " + pack + " --room 1 --seed 4 --deviations " +
-              dir.file("changes.json") + " -o " + dir.file("later") + " -q",
-          dir);
   const std::string later = dir.file("later.bcf");
-  plumbOk("review --model " + model + " --pack " + pack + " --session " + dir.file("later") +
-              " --pose-file " + dir.file("later/truth.json") + " --bcf " + later + " -q",
-          dir);
+  plumbOk(site.capture("later", 1, 4, dir.file("changes.json")) + " --bcf " + later + " -q", dir);
   const BcfArchive a = readBcf(first.bcf21), b = readBcf(later);
   ASSERT_FALSE(a.topics.empty());
   for (const std::string& element : {first.walls.moved, first.walls.removed}) {

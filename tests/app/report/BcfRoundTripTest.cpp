@@ -114,16 +114,9 @@ TEST_P(BcfRoundTrip, AFixedWallIsVerifiedAndAMissingElementStaysOpen) {
   const bool v3 = GetParam();
   test::TempDir dir;
   plumbOk("synth lab --rooms 4 --seed 3 -o " + dir.file("site"), dir);
-  const std::string model = dir.file("site/model.glb"), pack = dir.file("site.plumbpack");
-  plumbOk("prepare " + model + " -o " + pack + " -q", dir);
-  const std::string common = "--model " + model + " --pack " + pack;
+  const test::TestSite site = test::preparedSite(dir.file("site/model.glb"), dir);
   const auto simulate = [&](const std::string& name, const std::string& changes) {
-    plumbOk("simulate " + common + " --room 2 --seed 1" +
-                (changes.empty() ? "" : " --deviations " + changes) + " -o " + dir.file(name) +
-                " -q",
-            dir);
-    return "review " + common + " --session " + dir.file(name) + " --pose-file " +
-           dir.file(name + "/truth.json");
+    return site.capture(name, 2, 1, changes);  // room 2, the same capture each time
   };
   // The wall seen best is built 5 cm off; the duct or column seen best is left out (taking
   // out a second wall would leave the first alone to fix its direction, and uncertain).

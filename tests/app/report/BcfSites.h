@@ -45,6 +45,33 @@ inline std::string plumbOk(const std::string& args, const TempDir& dir) {
   return slurp(out);
 }
 
+// A site of the BCF tests: its model, and its pack prepared in the test's folder.
+struct TestSite {
+  std::string model, pack;
+  const TempDir* dir = nullptr;
+
+  /// Simulates room `room` (seed `seed`, with the deviation spec at `changes` if any) into the
+  /// folder NAME; returns the `plumb review` command of that session at its true pose
+  /// (--pose-file NAME/truth.json), for the caller to add its options to.
+  std::string capture(const std::string& name, int room, int seed,
+                      const std::string& changes = {}) const {
+    const std::string common = "--model '" + model + "' --pack " + pack;
+    plumbOk("simulate " + common + " --room " + std::to_string(room) + " --seed " +
+                std::to_string(seed) + (changes.empty() ? "" : " --deviations " + changes) +
+                " -o " + dir->file(name) + " -q",
+            *dir);
+    return "review " + common + " --session " + dir->file(name) + " --pose-file " +
+           dir->file(name + "/truth.json");
+  }
+};
+
+/// Prepares `model`'s pack in `dir`.
+inline TestSite preparedSite(const std::string& model, const TempDir& dir) {
+  TestSite site{model, dir.file("site.plumbpack"), &dir};
+  plumbOk("prepare '" + model + "' -o " + site.pack + " -q", dir);
+  return site;
+}
+
 // What a site changes: a wall built 5 cm off, and an element taken out.
 struct WallsChanged {
   std::string moved, removed;
