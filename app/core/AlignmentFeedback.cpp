@@ -18,8 +18,9 @@ AlignmentFeedback::AlignmentFeedback(const RegisterOutcome& outcome)
 AlignmentFeedback::~AlignmentFeedback() = default;
 
 Fitness AlignmentFeedback::at(const Eigen::Matrix4d& T_bim_from_world) const {
-  return fitnessOf(scan_, packFromScan(T_bim_from_world, packOrigin_, scanFromWorld_), *grid_,
-                   distances_.fit, distances_.tight);
+  return fitnessOf(scan_, packFromScan(T_bim_from_world, packOrigin_, scanFromWorld_),
+                   SurfaceCloud{model_->points, model_->normals, *grid_}, distances_.fit,
+                   distances_.onSurface);
 }
 
 }  // namespace plumb

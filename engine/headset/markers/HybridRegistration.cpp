@@ -106,13 +106,15 @@ HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
   const ScoreDistances distances = scoreDistances(options, baseM);
   const RadiusGrid fitGrid(base.points, distances.fit);
   const std::vector<Vec3f> scoreSource = stridedSubset(scan.base.points, options.scoreSourcePoints);
-  const Fitness fit = fitnessOf(scoreSource, refined, fitGrid, distances.fit, distances.tight);
+  const SurfaceCloud model{base.points, base.normals, fitGrid};
+  const Fitness fit = fitnessOf(scoreSource, refined, model, distances.fit, distances.onSurface);
   const Eigen::Matrix4d corrected = bimFromWorld(refined, room.origin, scan.scanFromWorld);
   const double moved = distanceM(corrected, markers.T_bim_from_world);
   const double turned = angleDeg(corrected, markers.T_bim_from_world);
   if (fit.share < hybrid.minFitness || moved > hybrid.correctionM ||
       turned > hybrid.correctionDeg) {
-    const Fitness atMarker = fitnessOf(scoreSource, start, fitGrid, distances.fit, distances.tight);
+    const Fitness atMarker =
+        fitnessOf(scoreSource, start, model, distances.fit, distances.onSurface);
     out.fitness = atMarker.share;
     out.inlierRmse = atMarker.rmse;
     out.reason = "marker pose; the geometry did not confirm it (fitness " +

@@ -18,7 +18,7 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
       icpSource_(stridedSubset(scan.fine.points, options.icpSourcePoints)),
       polishSource_(stridedSubset(scan.base.points, options.polishSourcePoints)),
       screenSource_(stridedSubset(scan.fine.points, options.screenSourcePoints)),
-      scanBaseGrid_(scan.base.points, distances_.tight),
+      scanBaseGrid_(scan.base.points, distances_.onSurface.reachM),
       bases_(workspaces.size()) {
   wide_.convergence = narrow_.convergence = polish_.convergence = options.icpConvergence;
   narrow_.robustScaleM = polish_.robustScaleM = options.icpRobustScaleM;
@@ -47,18 +47,23 @@ ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
   r.workspace = w;
   r.pose = pose;
   const WorkspaceBase& base = *bases_[std::size_t(w)];
-  const Fitness fit = fitnessOf(scoreSource_, pose, *base.grid, distances_.fit, distances_.tight);
+  const SurfaceCloud model{base.level->points, base.level->normals, *base.grid};
+  const Fitness fit = fitnessOf(scoreSource_, pose, model, distances_.fit, distances_.onSurface);
   r.fitness = fit.share;
   r.rmse = fit.rmse;
   // The score that decides between candidates is two-sided and tight: the scan must lie on
   // the model (within the last ICP radius) and the model around the headset must be seen.
   r.tightFitness = fit.tightShare;
-  r.coverage = visibleCoverage(SurfaceCloud{base.level->points, base.level->normals, *base.grid},
-                               scanBaseGrid_, pose.inverse(), transformPoint(pose, sensor_),
-                               options_.coverageGateM, distances_.tight, options_.coverageSamples,
-                               sightLines_, viewed_ ? &*viewed_ : nullptr);
+  r.coverage = visibleCoverage(
+      model, scanBaseGrid_, pose.inverse(), transformPoint(pose, sensor_), options_.coverageGateM,
+      distances_.onSurface, options_.coverageSamples, sightLines_, viewed_ ? &*viewed_ : nullptr);
   r.score = harmonicMean(r.tightFitness, r.coverage);
   return r;
+}
+
+ExclusiveSupport PoseRefiner::exclusive(const ScoredPose& a, const ScoredPose& b) const {
+  return exclusiveSupport(scoreSource_, a.pose, *bases_[std::size_t(a.workspace)]->grid, b.pose,
+                          *bases_[std::size_t(b.workspace)]->grid, distances_.fit);
 }
 
 ScoredPose PoseRefiner::refine(int w, const YawPose& start) const {

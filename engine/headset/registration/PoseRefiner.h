@@ -50,6 +50,9 @@ class PoseRefiner {
   ScoredPose polish(const ScoredPose& pose) const;
   /// The two-sided score of `pose` in workspace `w`.
   ScoredPose score(int w, const Eigen::Matrix4f& pose) const;
+  /// What `a` explains of the scored subset of the base scan that `b` does not, and the
+  /// reverse, within the fit distance (both workspaces loaded).
+  ExclusiveSupport exclusive(const ScoredPose& a, const ScoredPose& b) const;
   /// Share of a subset of the fine scan within the widest ICP radius of `w`'s fine model: how
   /// much a start explains before ICP.
   double screen(int w, const Eigen::Matrix4f& pose) const;

@@ -17,6 +17,7 @@ ScoreDistances scoreDistances(const RegistrationOptions& options, float baseM) {
   ScoreDistances d;
   d.fit = options.inlierFactor * baseM;
   d.tight = options.icpRadiusFactors.empty() ? d.fit : options.icpRadiusFactors.back() * baseM;
+  d.onSurface = {std::min(baseM, d.fit), d.tight};
   return d;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "headset/registration/PoseSeparation.h"
+#include "headset/registration/Scoring.h"
 
 namespace plumb {
 
@@ -107,6 +108,15 @@ struct RegistrationOptions {
   /// Relative score lead over the runner-up; below: ambiguous. A symmetric room's turned pose
   /// scores within 3 % of the true one; near-identical lab rooms differ by 8 %.
   double minMargin = 0.1;
+  /// Within that margin the pose is still registered when the scan's disagreement between
+  /// the two poses favours it clearly (disagreementFavoursBest): it explains at least this
+  /// share of the scan that the runner-up does not...
+  double minExclusiveShare = 0.02;
+  /// ...and the runner-up explains at most this ratio of that which the best does not.
+  double maxExclusiveRatio = 0.25;
+  /// A refused scan whose plan structure (ScanStructure.h) is weaker than this is told to
+  /// scan the corners.
+  double minPlanStructure = 0.05;
 
   std::uint64_t seed = 1;
 };
@@ -116,6 +126,10 @@ struct RegistrationOptions {
 struct ScoreDistances {
   float fit = 0;
   float tight = 0;
+  /// A scan point lies on the model surface when a model point is within the base voxel (the
+  /// sampling spacing) and the tight distance of its plane (and a model point is shown by a
+  /// scan point so placed).
+  SurfaceTolerance onSurface;
 };
 ScoreDistances scoreDistances(const RegistrationOptions& options, float baseM);
 

@@ -32,32 +32,51 @@ double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose
 }
 
 Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                  const RadiusGrid& grid, float distanceM, float tightDistanceM) {
+                  const SurfaceCloud& model, float distanceM, const SurfaceTolerance& tightM) {
   Fitness out;
   if (points.empty()) return out;
   std::size_t inliers = 0, tight = 0;
   double squared = 0;
   const float r2 = distanceM * distanceM;
-  const float t2 = tightDistanceM * tightDistanceM;
   for (const Vec3f& p : points) {
+    const Vec3f moved = transformPoint(pose, p);
     float best = r2;
+    std::uint32_t nearest = 0;
     bool found = false;
-    grid.forEachWithin(transformPoint(pose, p), distanceM, [&](std::uint32_t, float d2) {
+    model.grid.forEachWithin(moved, distanceM, [&](std::uint32_t i, float d2) {
       if (d2 < best) {
         best = d2;
+        nearest = i;
         found = true;
       }
     });
-    if (found) {
-      ++inliers;
-      squared += best;
-      tight += best <= t2 ? 1 : 0;
-    }
+    if (!found) continue;
+    ++inliers;
+    squared += best;
+    const float offset = std::fabs(model.normals[nearest].dot(moved - model.points[nearest]));
+    tight += best <= tightM.reachM * tightM.reachM && offset <= tightM.planeM ? 1 : 0;
   }
   const double n = double(points.size());
   out.share = double(inliers) / n;
   out.rmse = inliers ? std::sqrt(squared / double(inliers)) : 0.0;
   out.tightShare = double(tight) / n;
+  return out;
+}
+
+ExclusiveSupport exclusiveSupport(const std::vector<Vec3f>& points, const Eigen::Matrix4f& first,
+                                  const RadiusGrid& firstGrid, const Eigen::Matrix4f& second,
+                                  const RadiusGrid& secondGrid, float distanceM) {
+  ExclusiveSupport out;
+  if (points.empty()) return out;
+  std::size_t firstOnly = 0, secondOnly = 0;
+  for (const Vec3f& p : points) {
+    const bool onFirst = firstGrid.anyWithin(transformPoint(first, p), distanceM);
+    const bool onSecond = secondGrid.anyWithin(transformPoint(second, p), distanceM);
+    firstOnly += onFirst && !onSecond ? 1 : 0;
+    secondOnly += onSecond && !onFirst ? 1 : 0;
+  }
+  out.firstOnly = double(firstOnly) / double(points.size());
+  out.secondOnly = double(secondOnly) / double(points.size());
   return out;
 }
 
@@ -93,11 +112,23 @@ bool lineBlocked(const Vec3f& origin, const Vec3f& end, const SurfaceCloud& mode
   return blocked;
 }
 
+/// True when a point of `scanGrid` lies on the surface through `q` with normal `n`, within
+/// `tolerance`.
+bool surfaceShown(const RadiusGrid& scanGrid, const Vec3f& q, const Vec3f& n,
+                  const SurfaceTolerance& tolerance) {
+  bool shown = false;
+  const std::vector<Vec3f>& scan = scanGrid.points();
+  scanGrid.forEachWithin(q, tolerance.reachM, [&](std::uint32_t i, float) {
+    if (!shown && std::fabs(n.dot(scan[i] - q)) <= tolerance.planeM) shown = true;
+  });
+  return shown;
+}
+
 }  // namespace
 
 double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
                        const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
-                       float distanceM, int samples, const SightLineOptions& options,
+                       const SurfaceTolerance& shown, int samples, const SightLineOptions& options,
                        const ViewedDirections* viewed) {
   std::vector<std::uint32_t> inRange;
   const float r2 = rangeM * rangeM;
@@ -116,7 +147,10 @@ double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
     const Vec3f& q = model.points[inRange[k]];
     if (lineBlocked(origin, q, model, options)) continue;
     ++visible;
-    seen += scanGrid.anyWithin(transformPoint(scanFromModel, q), distanceM) ? 1 : 0;
+    seen += surfaceShown(scanGrid, transformPoint(scanFromModel, q),
+                         toScan * model.normals[inRange[k]], shown)
+                ? 1
+                : 0;
   }
   return visible ? double(seen) / double(visible) : 0.0;
 }

@@ -28,28 +28,51 @@ double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose
 std::size_t countWithinBeating(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
                                const RadiusGrid& grid, float distanceM, std::size_t beat);
 
-struct Fitness {
-  double share = 0;       ///< Of the points with a grid point within the distance.
-  double rmse = 0;        ///< RMS distance of those to their nearest grid point, metres.
-  double tightShare = 0;  ///< Of the points with a grid point within the tight distance.
-};
-
-/// How well `points` (moved by `pose`) lie on the grid's points, within `distanceM` and within
-/// `tightDistanceM` (<= distanceM), in one pass.
-Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                  const RadiusGrid& grid, float distanceM, float tightDistanceM);
-
-/// Share of the model points within `gateM` (horizontally) of `centre` that have a moved scan
-/// point within `distanceM`: how much of what the room should show the scan did show.
-double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanGrid,
-                  const Vec3f& centre, float gateM, float distanceM);
-
 /// A model surface as registration sees it: points with unit normals and a grid over them.
 struct SurfaceCloud {
   const std::vector<Vec3f>& points;
   const std::vector<Vec3f>& normals;
   const RadiusGrid& grid;
 };
+
+/// When a point lies on a surface: a sample of it within reachM (about the sampling spacing),
+/// and within planeM of the plane through that sample, along its normal.
+struct SurfaceTolerance {
+  float reachM = 0;
+  float planeM = 0;
+};
+
+struct Fitness {
+  double share = 0;       ///< Of the points with a grid point within the distance.
+  double rmse = 0;        ///< RMS distance of those to their nearest grid point, metres.
+  double tightShare = 0;  ///< Of the points with a grid point within the tight distance.
+};
+
+/// How well `points` (moved by `pose`) lie on `model`, in one pass: the share with a model
+/// point within `distanceM`, and the share whose nearest model point is within `tight` of
+/// it (reach, and plane along that point's normal; tight.reachM <= distanceM). Along the
+/// normal, because the model is sampled about as finely as the tight distance: a scan point
+/// on the surface may lie farther than that from every sample.
+Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
+                  const SurfaceCloud& model, float distanceM, const SurfaceTolerance& tight);
+
+/// What each of two poses explains that the other does not, as shares of the points.
+struct ExclusiveSupport {
+  double firstOnly = 0;   ///< On the first pose's model within the distance, not the second's.
+  double secondOnly = 0;  ///< The reverse.
+};
+
+/// The points that lie on one pose's model and not on the other's: where two poses that fit
+/// about as well disagree, and which of them the disagreement favours. Each pose maps
+/// `points` into its own grid's frame (two rooms, or one room twice).
+ExclusiveSupport exclusiveSupport(const std::vector<Vec3f>& points, const Eigen::Matrix4f& first,
+                                  const RadiusGrid& firstGrid, const Eigen::Matrix4f& second,
+                                  const RadiusGrid& secondGrid, float distanceM);
+
+/// Share of the model points within `gateM` (horizontally) of `centre` that have a moved scan
+/// point within `distanceM`: how much of what the room should show the scan did show.
+double coverageOf(const std::vector<Vec3f>& modelPoints, const RadiusGrid& scanGrid,
+                  const Vec3f& centre, float gateM, float distanceM);
 
 struct SightLineOptions {
   float stepM = 0.075f;    ///< Sampling step along a sight line (the base voxel).
@@ -60,13 +83,15 @@ struct SightLineOptions {
 };
 
 /// Share of the model that the sensor at `origin` could see (within `rangeM`, facing it, and
-/// with a clear line of sight past the other model surfaces) that has a scan point within
-/// `distanceM` in `scanGrid`, which is in the scan frame: `scanFromModel` maps model points
-/// into it. About `samples` model points are tested. With `viewed`, only model points in the
-/// directions the capture looked in count (in the scan frame, from the headset).
+/// with a clear line of sight past the other model surfaces) that the scan shows: a scan
+/// point of `scanGrid` on its surface within `shown`. `scanGrid` is in the scan frame:
+/// `scanFromModel` maps model points into it. About `samples` model points are tested. With
+/// `viewed`, only model points in the directions the capture looked in count (in the scan frame,
+/// from the headset).
 double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
                        const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
-                       float distanceM, int samples, const SightLineOptions& options = {},
+                       const SurfaceTolerance& shown, int samples,
+                       const SightLineOptions& options = {},
                        const ViewedDirections* viewed = nullptr);
 
 /// Every `stride`-th point, with the stride chosen to keep about `count` points.

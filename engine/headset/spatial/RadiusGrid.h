@@ -39,6 +39,7 @@ class RadiusGrid {
               std::vector<Neighbor>& out) const;
 
   float cellSize() const { return cellSize_; }
+  const std::vector<Vec3f>& points() const { return points_; }
 
  private:
   struct Slot {

@@ -48,13 +48,57 @@ TEST(Scoring, FitnessCountsBothDistancesInOnePass) {
   for (std::size_t i = 0; i < room.points.size() && scan.size() < 100; i += 7)
     if (room.points[i].z() == 0.0f) scan.push_back(room.points[i] + Vec3f(0, 0, 0.02f));
   ASSERT_EQ(scan.size(), 100u);
-  const Fitness fit = fitnessOf(scan, Eigen::Matrix4f::Identity(), grid, 0.1f, 0.01f);
+  const SurfaceCloud model{room.points, room.normals, grid};
+  const Fitness fit = fitnessOf(scan, Eigen::Matrix4f::Identity(), model, 0.1f, {0.1f, 0.01f});
   EXPECT_DOUBLE_EQ(fit.share, 1.0);
   EXPECT_DOUBLE_EQ(fit.tightShare, 0.0);
   EXPECT_NEAR(fit.rmse, 0.02, 1e-4);
   Eigen::Matrix4f lifted = Eigen::Matrix4f::Identity();
   lifted(2, 3) = -0.02f;  // moved back onto the floor
-  EXPECT_DOUBLE_EQ(fitnessOf(scan, lifted, grid, 0.1f, 0.01f).tightShare, 1.0);
+  EXPECT_DOUBLE_EQ(fitnessOf(scan, lifted, model, 0.1f, {0.1f, 0.01f}).tightShare, 1.0);
+  // On the floor between its samples (7.5 cm apart), away from the walls: 5.3 cm from the
+  // nearest, more than the tight distance, yet on the surface.
+  std::vector<Vec3f> inner;
+  for (const Vec3f& p : room.points)
+    if (p.z() == 0.0f && p.x() > 1 && p.x() < 2.5f && p.y() > 1 && p.y() < 3) inner.push_back(p);
+  Eigen::Matrix4f between = Eigen::Matrix4f::Identity();
+  between(0, 3) = between(1, 3) = 0.0375f;
+  const Fitness shifted = fitnessOf(inner, between, model, 0.1f, {0.1f, 0.01f});
+  EXPECT_GT(shifted.rmse, 0.03);
+  EXPECT_DOUBLE_EQ(shifted.tightShare, 1.0);
+}
+
+TEST(Scoring, ExclusiveSupportIsWhereTwoPosesDisagree) {
+  const Surface room = partitionedRoom();
+  const RadiusGrid grid(room.points, 0.1f);
+  const std::vector<Vec3f> scan = stridedSubset(room.points, 4000);
+  // Half a turn about the room's centre puts every wall on a wall; the partition (y 0-3 m at
+  // x = 3) lands at y 1-4 m.
+  Eigen::Matrix4f turned = Eigen::Matrix4f::Identity();
+  turned.topLeftCorner<3, 3>() = Eigen::AngleAxisf(float(M_PI), Vec3f::UnitZ()).toRotationMatrix();
+  turned.topRightCorner<3, 1>() = Vec3f(6, 4, 0);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  // Its part from 0.1 to 0.9 m, off the floor and ceiling, lies on nothing turned; its points
+  // within 5 cm of the wall at y = 0 or of y = 1 m land near a surface.
+  auto shareOfPartition = [&](float fromY, float toY, float marginZ) {
+    std::size_t n = 0;
+    for (const Vec3f& p : scan)
+      n += std::fabs(p.x() - 3.0f) < 0.1f && p.y() > fromY && p.y() < toY && p.z() > marginZ &&
+                   p.z() < 2.8f - marginZ
+               ? 1
+               : 0;
+    return double(n) / double(scan.size());
+  };
+  const ExclusiveSupport e = exclusiveSupport(scan, identity, grid, turned, grid, 0.05f);
+  EXPECT_GT(e.firstOnly, shareOfPartition(0.1f, 0.9f, 0.1f));
+  EXPECT_LT(e.firstOnly, shareOfPartition(-0.1f, 1.1f, -0.1f));
+  EXPECT_DOUBLE_EQ(e.secondOnly, 0.0);
+  const ExclusiveSupport reversed = exclusiveSupport(scan, turned, grid, identity, grid, 0.05f);
+  EXPECT_DOUBLE_EQ(reversed.firstOnly, e.secondOnly);
+  EXPECT_DOUBLE_EQ(reversed.secondOnly, e.firstOnly);
+  // The same pose twice disagrees nowhere.
+  const ExclusiveSupport same = exclusiveSupport(scan, identity, grid, identity, grid, 0.05f);
+  EXPECT_DOUBLE_EQ(same.firstOnly + same.secondOnly, 0.0);
 }
 
 TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
@@ -85,7 +129,7 @@ TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
   const RadiusGrid scanGrid(scan, 0.0375f);
   SightLineOptions lines;
   const double full = visibleCoverage(model, scanGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
-                                      0.0375f, 4000, lines);
+                                      {0.1f, 0.0375f}, 4000, lines);
   EXPECT_GT(full, 0.97) << "the hidden part must not count as missed";
 
   // A scan missing the far wall's visible part covers less, by about that part's share.
@@ -94,7 +138,7 @@ TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
     if (p.y() > 0.01f) partial.push_back(p);
   const RadiusGrid partialGrid(partial, 0.0375f);
   const double less = visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
-                                      0.0375f, 4000, lines);
+                                      {0.1f, 0.0375f}, 4000, lines);
   EXPECT_LT(less, full - 0.05);
   EXPECT_GT(less, 0.3);
 
@@ -104,15 +148,16 @@ TEST(Scoring, CoverageCountsOnlyWhatTheSensorCouldSee) {
   // looked at, and their wall points as missed). Looking there and seeing something else still
   // counts as missed.
   const ViewedDirections lookedAway(partial, sensor);
-  const double whereLooked = visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(),
-                                             sensor, 3.5f, 0.0375f, 4000, lines, &lookedAway);
+  const double whereLooked =
+      visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
+                      {0.1f, 0.0375f}, 4000, lines, &lookedAway);
   std::printf("coverage: full %.3f, half scan %.3f, half scan where it looked %.3f\n", full, less,
               whereLooked);
   EXPECT_GT(whereLooked, less + 0.05);
   EXPECT_GT(whereLooked, 0.9);
   const ViewedDirections everywhere(scan, sensor);
   EXPECT_NEAR(visibleCoverage(model, partialGrid, Eigen::Matrix4f::Identity(), sensor, 3.5f,
-                              0.0375f, 4000, lines, &everywhere),
+                              {0.1f, 0.0375f}, 4000, lines, &everywhere),
               less, 0.02);
 }
 
