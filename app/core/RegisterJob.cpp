@@ -110,7 +110,9 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
       {"margin", r.margin},
       {"runnerUp", QJsonObject{{"kind", QString::fromLatin1(runnerUpKindName(r.runnerUpKind))},
                                {"workspace", r.runnerUpWorkspace},
-                               {"fitness", r.runnerUpFitness}}},
+                               {"fitness", r.runnerUpFitness},
+                               {"bestOnlyShare", r.bestOnlyShare},
+                               {"runnerUpOnlyShare", r.runnerUpOnlyShare}}},
       {"reason", QString::fromStdString(r.reason)},
       {"guidance", QString::fromStdString(r.guidance)},
       {"twins", twins},
@@ -121,7 +123,8 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
                            {"basePoints", double(s.scan.base.points.size())},
                            {"finePoints", double(s.scan.fine.points.size())},
                            {"coarsePoints", double(s.scan.coarse.points.size())},
-                           {"missingHeadingsDeg", missing}}},
+                           {"missingHeadingsDeg", missing},
+                           {"planStructure", s.scan.structure.weakestShare}}},
   };
 }
 

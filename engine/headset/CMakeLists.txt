@@ -37,6 +37,7 @@ add_library(plumb_headset STATIC
   registration/RegistrationFrames.cpp
   registration/RegistrationOptions.cpp
   registration/ScanPreparation.cpp
+  registration/ScanStructure.cpp
   registration/Scoring.cpp
   registration/ViewedDirections.cpp
   registration/Twins.cpp

@@ -46,6 +46,11 @@ const char* registrationRefusalText(RegistrationRefusal refusal) {
   return "";
 }
 
+bool disagreementFavoursBest(const DecisionRunnerUp& runnerUp, const RegistrationOptions& o) {
+  return runnerUp.bestOnly >= o.minExclusiveShare &&
+         runnerUp.runnerUpOnly <= o.maxExclusiveRatio * runnerUp.bestOnly;
+}
+
 Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp,
                       const RegistrationOptions& options) {
   Decision d;
@@ -53,7 +58,7 @@ Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp
   if (best.score <= 0 || best.fitness < options.minFitness || best.score < options.minScore) {
     d.status = RegistrationStatus::Failed;
     d.refusal = RegistrationRefusal::ExplainsTooLittle;
-  } else if (d.margin < options.minMargin) {
+  } else if (d.margin < options.minMargin && !disagreementFavoursBest(runnerUp, options)) {
     d.status = RegistrationStatus::Ambiguous;
     d.refusal = runnerUp.kind == RunnerUpKind::SameRoom ? RegistrationRefusal::SameRoomAlternative
                                                         : RegistrationRefusal::OtherRoomAlternative;

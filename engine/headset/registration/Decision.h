@@ -42,6 +42,10 @@ struct DecisionBest {
 struct DecisionRunnerUp {
   double score = 0;
   RunnerUpKind kind = RunnerUpKind::None;
+  /// Shares of the scan on the best pose's model and not on the runner-up's (bestOnly), and
+  /// the reverse (ExclusiveSupport): where the two disagree.
+  double bestOnly = 0;
+  double runnerUpOnly = 0;
 };
 
 struct Decision {
@@ -50,9 +54,14 @@ struct Decision {
   double margin = 0;  ///< (best score - runner-up score) / best score; 0 when the best is 0.
 };
 
+/// True when the scan's disagreement between the two poses favours the best one clearly: it
+/// explains at least options.minExclusiveShare of the scan that the runner-up does not, and
+/// the runner-up explains at most options.maxExclusiveRatio of that the best one does not.
+bool disagreementFavoursBest(const DecisionRunnerUp& runnerUp, const RegistrationOptions& options);
+
 /// Failed when the best pose's score is 0, its fitness below options.minFitness or its score
-/// below options.minScore; otherwise ambiguous when the margin is below options.minMargin;
-/// otherwise registered.
+/// below options.minScore; otherwise ambiguous when the margin is below options.minMargin and
+/// the disagreement does not favour the best pose; otherwise registered.
 Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp,
                       const RegistrationOptions& options);
 

@@ -90,16 +90,22 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
   std::vector<ScoredPose> outcomes(tasks.size());
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) { outcomes[i] = tasks[i](); });
 
+  // Any alternative may prove the better pose once refined: RANSAC's other pose, or a turn of
+  // a leader that was itself a symmetric mistake. The one that wins is polished too.
+  std::size_t winner = 0;
+  for (std::size_t i = 1; i < outcomes.size(); ++i)
+    if (outcomes[i].score > outcomes[winner].score) winner = i;
+  if (winner != 0) {
+    outcomes[winner] = refiner.polish(outcomes[winner]);
+    std::swap(outcomes[0], outcomes[winner]);
+  }
   SettledPoses out;
   out.best = outcomes[0];
-  if (leaders.size() > 1) {
+  if (leaders.size() > 1 &&
+      distinctPoses(out.best.pose, leaders[1].pose, o.distinctPose, refiner.sensor())) {
     out.runnerUp = leaders[1];
     out.runnerUpKind = RunnerUpKind::OtherRoom;
   }
-  // RANSAC's other pose may turn out the better one once refined.
-  if (!alternatives.empty() && alternatives.front().fromRansac &&
-      outcomes[1].score > out.best.score)
-    std::swap(outcomes[1], out.best);
   for (std::size_t i = 1; i < outcomes.size(); ++i) {
     if (distinctPoses(out.best.pose, outcomes[i].pose, o.distinctPose, refiner.sensor()) &&
         outcomes[i].score > out.runnerUp.score) {
@@ -107,6 +113,8 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
       out.runnerUpKind = RunnerUpKind::SameRoom;
     }
   }
+  if (out.runnerUpKind != RunnerUpKind::None)
+    out.evidence = refiner.exclusive(out.best, out.runnerUp);
   return out;
 }
 

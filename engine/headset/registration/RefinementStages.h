@@ -38,12 +38,16 @@ struct SettledPoses {
   ScoredPose best;
   ScoredPose runnerUp;  ///< workspace -1 and score 0 when there is none.
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
+  /// What the best explains that the runner-up does not, and the reverse (zero without one).
+  ExclusiveSupport evidence;
 };
 
 /// Side by side: the polish of the leader (leaders.front()) and the refinement of the
-/// alternatives. RANSAC's pose wins when it scores above the polished leader. The runner-up is
+/// alternatives. An alternative that scores above the polished leader wins, and is polished
+/// in turn. The runner-up is
 /// the second leader (another room) or, when one scores higher, an alternative distinct from
-/// the winner (options.distinctPose).
+/// the winner (options.distinctPose). A second leader at the winner's place is not one: two
+/// workspaces that overlap (a kitchen and the open plan it is part of) give the same answer.
 SettledPoses settle(const std::vector<ScoredPose>& leaders,
                     const std::vector<Alternative>& alternatives, const PoseRefiner& refiner,
                     const RegistrationOptions& options);

@@ -30,6 +30,8 @@ void describe(const SettledPoses& settled, const Pack& pack, const PreparedScan&
   result.runnerUpWorkspace = settled.runnerUp.workspace;
   result.runnerUpFitness = settled.runnerUp.fitness;
   result.runnerUpScore = settled.runnerUp.score;
+  result.bestOnlyShare = settled.evidence.firstOnly;
+  result.runnerUpOnlyShare = settled.evidence.secondOnly;
 }
 
 /// When the best room has twins the prior allows, the answer is theirs to choose: every one with
@@ -67,6 +69,14 @@ void nameTwins(const std::vector<TwinPair>& pairs, const Pack& pack, const Prepa
   result.reason = std::string(registrationRefusalText(result.refusal)) + ": " + names +
                   "; say which (--near or --workspace) or scan a marker";
   result.twins = std::move(answers);
+}
+
+/// What the wearer can do about a refusal: scan the corners when the scan cannot fix a pose
+/// in plan, and look where the capture has not.
+std::string refusalGuidance(const PreparedScan& scan, const RegistrationOptions& o) {
+  std::string out = structureGuidance(scan.structure, o.minPlanStructure);
+  if (!out.empty() && !scan.captureGuidance.empty()) out += "; ";
+  return out + scan.captureGuidance;
 }
 
 void refuse(RegistrationResult& result, RegistrationRefusal refusal) {
@@ -140,16 +150,18 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
 
   describe(settled, pack_, scan, result);
   const Decision decision = decideStatus({settled.best.fitness, settled.best.score},
-                                         {settled.runnerUp.score, settled.runnerUpKind}, o);
+                                         {settled.runnerUp.score, settled.runnerUpKind,
+                                          settled.evidence.firstOnly, settled.evidence.secondOnly},
+                                         o);
   result.status = decision.status;
   result.margin = decision.margin;
   result.refusal = decision.refusal;
   result.reason = registrationRefusalText(decision.refusal);
   if (result.status != RegistrationStatus::Failed)
     nameTwins(twins_, pack_, scan, settled.best.pose, o, result);
-  if (result.status != RegistrationStatus::Registered && !scan.captureGuidance.empty()) {
-    result.guidance = scan.captureGuidance;
-    result.reason += "; " + result.guidance;
+  if (result.status != RegistrationStatus::Registered) {
+    result.guidance = refusalGuidance(scan, o);
+    if (!result.guidance.empty()) result.reason += "; " + result.guidance;
   }
   result.totalSeconds = secondsSince(start);
   return result;

@@ -49,11 +49,16 @@ struct RegistrationResult {
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
   int runnerUpWorkspace = -1;
   double runnerUpFitness = 0;
+  /// Shares of the scan on this pose's model and not on the runner-up's, and the reverse.
+  double bestOnlyShare = 0;
+  double runnerUpOnlyShare = 0;
   RegistrationRefusal refusal = RegistrationRefusal::None;  ///< Why not `registered`.
   /// registrationRefusalText(refusal), and when refused with a capture that misses part of
   /// the room, what to do about it (guidance).
   std::string reason;
-  std::string guidance;  ///< captureGuidance of the scan when refused; empty otherwise.
+  /// When refused: scan the corners (too little structure, ScanStructure.h) and the scan's
+  /// captureGuidance; empty otherwise.
+  std::string guidance;
   /// With refusal TwinRooms: the best room and each of its twins the prior allows, best first.
   std::vector<TwinAnswer> twins;
   std::vector<RegistrationCandidate> candidates;  ///< Best first.

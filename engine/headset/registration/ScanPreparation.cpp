@@ -56,6 +56,7 @@ PreparedScan prepareScan(const FusedScan& fused, const PackParameters& parameter
   scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, CloudContent::Points);
   scan.fine =
       buildFeatureCloud(p, v, float(parameters.fineM), parameters, CloudContent::NormalsAndFpfh);
+  scan.structure = planStructure(scan.fine.normals);
   scan.coarse = buildFeatureCloud(
       p, v, float(parameters.coarseM), parameters,
       usesCoarseDescriptors(options) ? CloudContent::NormalsAndFpfh : CloudContent::Points);

@@ -10,6 +10,7 @@
 #include "headset/pack/Pack.h"
 #include "headset/registration/FeatureCloud.h"
 #include "headset/registration/RegistrationOptions.h"
+#include "headset/registration/ScanStructure.h"
 
 namespace plumb {
 
@@ -21,6 +22,7 @@ struct PreparedScan {
   Eigen::Matrix4d scanFromWorld = Eigen::Matrix4d::Identity();
   /// What the capture misses, in the wearer's terms (captureGuidance); empty when complete.
   std::string captureGuidance;
+  PlanStructure structure;  ///< Of the fine level's normals: can the scan fix a pose in plan?
   std::size_t inputPoints = 0;
   double seconds = 0;
 };

@@ -22,4 +22,5 @@ plumb_test(headset_session_log_test unit SOURCES session/SessionLogTest.cpp LIBS
 plumb_test(headset_marker_pose_test unit SOURCES markers/MarkerPoseTest.cpp LIBS plumb_headset)
 plumb_test(headset_registration_rules_test unit
   SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp
-          registration/RegistrationFramesTest.cpp LIBS plumb_headset)
+          registration/RegistrationFramesTest.cpp registration/ScanStructureTest.cpp
+  LIBS plumb_headset)

@@ -89,6 +89,40 @@ TEST(Decision, ARunnerUpThatScoresHigherGivesANegativeMargin) {
   EXPECT_NEAR(d.margin, -0.1, 1e-12);
 }
 
+TEST(Decision, AClearDisagreementRegistersWithinTheMargin) {
+  const RegistrationOptions o = defaults();
+  DecisionRunnerUp turned = runnerUpAt(0.8, o.minMargin / 2, RunnerUpKind::SameRoom);
+  // The best pose explains 5 % of the scan the turned one does not, the turned one 1 %.
+  turned.bestOnly = 0.05;
+  turned.runnerUpOnly = 0.01;
+  ASSERT_TRUE(disagreementFavoursBest(turned, o));
+  const Decision d = decideStatus({0.9, 0.8}, turned, o);
+  EXPECT_EQ(d.status, RegistrationStatus::Registered);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::None);
+  EXPECT_NEAR(d.margin, o.minMargin / 2, 1e-12);
+}
+
+TEST(Decision, ADisagreementThatIsSmallOrTwoSidedStaysAmbiguous) {
+  const RegistrationOptions o = defaults();
+  DecisionRunnerUp runnerUp = runnerUpAt(0.8, o.minMargin / 2, RunnerUpKind::OtherRoom);
+  runnerUp.bestOnly = o.minExclusiveShare - kJustBelow;  // too little to tell
+  EXPECT_EQ(decideStatus({0.9, 0.8}, runnerUp, o).status, RegistrationStatus::Ambiguous);
+  runnerUp.bestOnly = 0.1;  // each explains much the other does not
+  runnerUp.runnerUpOnly = o.maxExclusiveRatio * 0.1 + 1e-6;
+  EXPECT_EQ(decideStatus({0.9, 0.8}, runnerUp, o).status, RegistrationStatus::Ambiguous);
+  runnerUp.runnerUpOnly = o.maxExclusiveRatio * 0.1;  // inclusive at the ratio
+  EXPECT_EQ(decideStatus({0.9, 0.8}, runnerUp, o).status, RegistrationStatus::Registered);
+}
+
+TEST(Decision, ADisagreementDoesNotRescueAPoseThatExplainsTooLittle) {
+  const RegistrationOptions o = defaults();
+  DecisionRunnerUp runnerUp = runnerUpAt(0.5, 0.0, RunnerUpKind::SameRoom);
+  runnerUp.bestOnly = 0.3;
+  const Decision d = decideStatus({0.9, o.minScore - kJustBelow}, runnerUp, o);
+  EXPECT_EQ(d.status, RegistrationStatus::Failed);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::ExplainsTooLittle);
+}
+
 TEST(Decision, AZeroScoreFailsEvenWithNoMinimum) {
   RegistrationOptions o = defaults();
   o.minFitness = o.minScore = 0;  // a pose that explains nothing is not a pose
