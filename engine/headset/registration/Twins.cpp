@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "headset/registration/Icp.h"
+#include "headset/registration/PoseSeparation.h"
 #include "headset/registration/Scoring.h"
 #include "headset/registration/WorkspaceIndex.h"
 
@@ -147,6 +148,11 @@ std::vector<TwinPair> findTwins(const std::vector<std::unique_ptr<WorkspaceIndex
     const TwinPair best =
         bestTurn(a, b, shells[std::size_t(a)], shells[std::size_t(b)], icp, searchM, planeM, o);
     if (best.fitness < o.minFitness) return;
+    // Two workspaces in one place (a room split by the preparation, or an open plan and its
+    // kitchen) are one room: a scan there has one answer.
+    if (!distinctPoses(Eigen::Matrix4f::Identity(), best.bFromA, registration.distinctPose,
+                       shells[std::size_t(a)].box.center()))
+      return;
     const std::lock_guard<std::mutex> lock(guard);
     found.push_back(best);
   });

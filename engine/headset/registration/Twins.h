@@ -9,7 +9,8 @@
 // vertical, its bounding boxes' centres put together, refined by point-to-plane ICP on the
 // fine level, and kept when each shell lies on the other (both ways): each point within the
 // last ICP radius of the other's surface, along its normal, as a registered scan must lie on its
-// room. Twins turned by other than a quarter turn are not found.
+// room. Twins turned by other than a quarter turn are not found, and two workspaces in one
+// place (a room the preparation split) are not twins.
 
 #include <memory>
 #include <vector>

@@ -302,7 +302,8 @@ int workspaceWestOf(const Pack& pack, float x) {
 
 // Twins are found from the model alone: the second room is the first turned 180 degrees. A
 // sweep in either answers `ambiguous` and names both with their poses, the right one among
-// them; told which room (a prior), it registers. Two rooms of different size have no twin.
+// them; told which room (a prior), it registers. Two rooms of different size have no twin, nor
+// has a room that two workspaces share.
 TEST(SimulateRegister, TwinRoomsAreNamedAndAPriorResolvesThem) {
   const Model model = test::twinRoomsModel();
   const SitePreparation prep = prepareSite(model, PackParameters{});
@@ -364,6 +365,12 @@ TEST(SimulateRegister, TwinRoomsAreNamedAndAPriorResolvesThem) {
     EXPECT_EQ(other.workspace, 1 - west);
     EXPECT_FALSE(right(other.T_bim_from_world));
   }
+
+  // The same room in two workspaces (as a preparation may split a room) is one room, not twins.
+  Pack doubled = prep.pack;
+  doubled.workspaces = {prep.pack.workspaces[std::size_t(west)],
+                        prep.pack.workspaces[std::size_t(west)]};
+  EXPECT_TRUE(RegistrationModel(doubled, RegistrationOptions{}).twins().empty());
 
   const Model unlike = test::twinRoomsModel(true);
   const SitePreparation unlikePrep = prepareSite(unlike, PackParameters{});
