@@ -1,42 +1,63 @@
 #!/usr/bin/env python3
-"""The trade-off of registration's decision rule, calibrated on some buildings, tested on others.
+"""Registration's decision rule calibrated on some buildings and tested on the others.
 
-Reads the per-trial CSVs that `plumb bench registration --csv FILE` writes (FILE.trials.csv) and,
-for each pair of thresholds (minScore, minMargin), prints the share of trials the rule would
-register rightly (< 5 cm at the headset and < 1 degree, as the bench counts success) and wrongly, on the training
-buildings and on each held-out building. A building is named by its CSV's file name up to the
-first '-' (AC20-FZK-Haus-mixed.csv.trials.csv: give --name-parts 3 for 'AC20-FZK-Haus').
+Reads the per-trial CSVs that `plumb bench registration --csv FILE` writes (FILE.trials.csv),
+one or more per building, and judges decideStatus's rule (RegistrationOptions::minScore,
+minMargin, minExclusiveShare and maxExclusiveRatio) again on the scores each trial recorded:
 
-  tools/decision-table.py --train apt-mixed.csv.trials.csv lab-mixed.csv.trials.csv \
-      --test AC20-FZK-Haus-mixed.csv.trials.csv duplex-mixed.csv.trials.csv
+  registered when score >= minScore and fitness >= minFitness, and either the margin is at
+  least minMargin or the disagreement favours the best pose (best_only >= minExclusiveShare
+  and runner_up_only <= maxExclusiveRatio x best_only).
 
-The rule judged is decideStatus's (RegistrationOptions::minScore and minMargin) on the final
-score and margin the bench recorded; trials whose search found nothing (score 0) stay refused.
+Trials in rooms with a twin keep the outcome they had (the twin rule answers those). Right is
+as the bench counts success: < 5 cm at the headset and < 1 degree.
+
+For every combination of the candidate thresholds it counts, on the training buildings, the
+trials registered right and wrong. It picks the combination with no wrong answer in training
+that registers most (ties: the stricter), and prints it with the rates on every training
+building and every held-out one, then the trade-off table of the leading combinations.
+
+  tools/decision-table.py --train apt=apt-standard.csv.trials.csv,apt-mixed.csv.trials.csv \\
+      lab=lab-standard.csv.trials.csv --test AC20=AC20-standard.csv.trials.csv
+
+A building is NAME=CSV[,CSV...]; keep two versions of one house on the same side.
 """
 import argparse
 import csv
-import os
+import itertools
+
+MIN_FITNESS = 0.25  # RegistrationOptions::minFitness (not calibrated here)
 
 
 def is_right(row):
-    # As the bench counts success: the pose, measured at the headset in the BIM frame (a right
-    # pose labelled with an overlapping workspace is right).
     return float(row["t_err_m"]) < 0.05 and float(row["r_err_deg"]) < 1.0
 
 
-def read(paths):
+def read_building(spec):
+    name, paths = spec.split("=", 1)
     rows = []
-    for path in paths:
+    for path in paths.split(","):
         with open(path, newline="") as f:
             rows += [r for r in csv.DictReader(f) if r["method"] == "plumb"]
-    return rows
+    return name, rows
 
 
-def rates(rows, min_score, min_margin):
+def registered(row, rule):
+    min_score, min_margin, min_exclusive, max_ratio = rule
+    if row.get("twin") == "1":
+        return row["status"] == "registered"
+    score, margin = float(row["score"]), float(row["margin"])
+    if score <= 0 or score < min_score or float(row["fitness"]) < MIN_FITNESS:
+        return False
+    best_only, runner_only = float(row["best_only"]), float(row["runner_up_only"])
+    favours = best_only >= min_exclusive and runner_only <= max_ratio * best_only
+    return margin >= min_margin or favours
+
+
+def rates(rows, rule):
     right = wrong = 0
     for r in rows:
-        score, margin = float(r["score"]), float(r["margin"])
-        if score <= 0 or score < min_score or margin < min_margin:
+        if not registered(r, rule):
             continue
         if is_right(r):
             right += 1
@@ -46,28 +67,52 @@ def rates(rows, min_score, min_margin):
     return right / n, wrong / n
 
 
+def floats(text):
+    return [float(x) for x in text.split(",")]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--train", nargs="+", required=True)
-    parser.add_argument("--test", nargs="+", required=True)
-    parser.add_argument("--scores", default="0.3,0.4,0.5,0.6")
-    parser.add_argument("--margins", default="0.1,0.15,0.2,0.25")
+    parser.add_argument("--train", nargs="+", required=True, metavar="NAME=CSV[,CSV]")
+    parser.add_argument("--test", nargs="+", required=True, metavar="NAME=CSV[,CSV]")
+    parser.add_argument("--scores", default="0.5,0.55,0.6,0.65,0.7,0.75,0.8")
+    parser.add_argument("--margins", default="0.05,0.1,0.15,0.2,0.3")
+    parser.add_argument("--exclusive", default="0.01,0.02,0.03,0.05,0.08,1")
+    parser.add_argument("--ratios", default="0.1,0.25,0.5")
+    parser.add_argument("--rows", type=int, default=12, help="trade-off rows printed")
     args = parser.parse_args()
-    train = read(args.train)
-    tests = {os.path.basename(p).split(".csv")[0]: read([p]) for p in args.test}
-    print(f"train: {len(train)} trials; " +
-          "; ".join(f"{k}: {len(v)} trials" for k, v in tests.items()))
-    header = "minScore minMargin | train right wrong | " + " | ".join(
-        f"{k} right wrong" for k in tests)
-    print(header)
-    for s in [float(x) for x in args.scores.split(",")]:
-        for m in [float(x) for x in args.margins.split(",")]:
-            ok, bad = rates(train, s, m)
-            line = f"{s:8.2f} {m:9.2f} | {ok:11.1%} {bad:5.1%}"
-            for rows in tests.values():
-                o, b = rates(rows, s, m)
-                line += f" | {o:6.1%} {b:5.1%}"
-            print(line)
+    train = dict(read_building(s) for s in args.train)
+    test = dict(read_building(s) for s in args.test)
+    rules = list(itertools.product(floats(args.scores), floats(args.margins),
+                                   floats(args.exclusive), floats(args.ratios)))
+
+    def pooled(rule, buildings):
+        # Every building weighs the same, whatever its number of trials.
+        per = [rates(rows, rule) for rows in buildings.values()]
+        return (sum(p[0] for p in per) / len(per), max(p[1] for p in per))
+
+    scored = [(rule, *pooled(rule, train)) for rule in rules]
+    safe = [s for s in scored if s[2] == 0]
+    # Most registered right without a wrong answer; ties go to the stricter rule.
+    safe.sort(key=lambda s: (-s[1], -s[0][0], -s[0][1], -s[0][2], s[0][3]))
+    chosen = safe[0][0] if safe else min(scored, key=lambda s: (s[2], -s[1]))[0]
+    print("trials: " + ", ".join(f"{k} {len(v)}" for k, v in {**train, **test}.items()))
+    print("chosen on the training buildings (minScore, minMargin, minExclusiveShare, "
+          f"maxExclusiveRatio): {chosen}")
+    for label, buildings in (("train", train), ("held out", test)):
+        for name, rows in buildings.items():
+            ok, bad = rates(rows, chosen)
+            print(f"  {label:8} {name:14} right {ok:6.1%}  wrong {bad:5.1%}")
+    print("\ntrade-off (train: mean right over buildings, worst wrong; then each held-out one)")
+    print("minScore minMargin minExcl ratio | train right worst-wrong | " +
+          " | ".join(f"{k} right wrong" for k in test))
+    leading = sorted(scored, key=lambda s: (s[2], -s[1]))[:args.rows]
+    for rule, ok, bad in leading:
+        line = f"{rule[0]:8.2f} {rule[1]:9.2f} {rule[2]:7.2f} {rule[3]:5.2f} | {ok:11.1%} {bad:11.1%}"
+        for rows in test.values():
+            o, b = rates(rows, rule)
+            line += f" | {o:6.1%} {b:5.1%}"
+        print(line)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "core/RegisterJob.h"
@@ -124,7 +125,8 @@ std::string summaryCsv(const std::vector<MethodSummary>& methods) {
 std::string trialsCsv(const std::vector<MethodSummary>& methods) {
   std::string out =
       "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
-      "margin,truth_rank,truth_coarse_rank,capture,as_built,twin,twin_named_right\n";
+      "margin,truth_rank,truth_coarse_rank,capture,as_built,twin,twin_named_right,fitness,"
+      "coverage,runner_up_kind,runner_up_room,best_only,runner_up_only,plan_structure\n";
   for (const MethodSummary& m : methods) {
     for (std::size_t k = 0; k < m.trials.size(); ++k) {
       const TrialOutcome& o = m.trials[k];
@@ -136,7 +138,14 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
       for (double v : {o.score, o.margin}) out += "," + QString::number(v, 'g', 6).toStdString();
       out += "," + std::to_string(o.truthRank) + "," + std::to_string(o.truthCoarseRank) + "," +
              captureKindName(o.capture) + "," + (o.asBuilt ? "mixed" : "none") + "," +
-             (o.twin ? "1" : "0") + "," + (o.twinNamedRight ? "1" : "0") + "\n";
+             (o.twin ? "1" : "0") + "," + (o.twinNamedRight ? "1" : "0");
+      for (double v : {o.fitness, o.coverage})
+        out += "," + QString::number(v, 'g', 6).toStdString();
+      out += std::string(",") + runnerUpKindName(o.runnerUpKind) + "," +
+             std::to_string(o.runnerUpRoom);
+      for (double v : {o.bestOnly, o.runnerUpOnly, o.planStructure})
+        out += "," + QString::number(v, 'g', 6).toStdString();
+      out += "\n";
     }
   }
   return out;
@@ -151,11 +160,28 @@ double quantile(std::vector<double> v, double q) {
   return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
 }
 
+std::vector<int> trialRooms(const Pack& pack) {
+  std::map<std::string, std::pair<std::uint32_t, int>> bySpace;  // most probes, workspace
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w)
+    for (const PackSpaceLink& link : pack.workspaces[w].spaces) {
+      auto& [probes, workspace] = bySpace[link.globalId];
+      if (link.probeCount > probes) {
+        probes = link.probeCount;
+        workspace = int(w);
+      }
+    }
+  std::vector<int> rooms;
+  for (const auto& [space, best] : bySpace) rooms.push_back(best.second);
+  if (rooms.empty())
+    for (std::size_t w = 0; w < pack.workspaces.size(); ++w) rooms.push_back(int(w));
+  return rooms;
+}
+
 RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt19937_64& rng,
                                 CaptureKind kind, bool asBuilt) {
+  const std::vector<int> rooms = trialRooms(pack);
   SimulationOptions sim;
-  sim.workspace =
-      int(std::uniform_int_distribution<std::size_t>(0, pack.workspaces.size() - 1)(rng));
+  sim.workspace = rooms[std::uniform_int_distribution<std::size_t>(0, rooms.size() - 1)(rng)];
   sim.seed = rng();
   drawCapture(kind, sim.seed ^ 0x9E3779B97F4A7C15ull, sim);
   if (asBuilt)
@@ -324,6 +350,12 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     o.score = r.score;
     o.margin = r.margin;
     o.runnerUpKind = r.runnerUpKind;
+    o.runnerUpRoom = r.runnerUpWorkspace;
+    o.fitness = r.fitness;
+    o.coverage = r.coverage;
+    o.bestOnly = r.bestOnlyShare;
+    o.runnerUpOnly = r.runnerUpOnlyShare;
+    o.planStructure = scan.structure.weakestShare;
     o.stages.push_back({"features", scan.seconds});
     o.stages.insert(o.stages.end(), r.stages.begin(), r.stages.end());
     for (std::size_t c = 0; c < r.candidates.size(); ++c) {

@@ -56,6 +56,10 @@ struct TrialOutcome {
   int truthCoarseRank = -1;  ///< Its rank in the coarse stage (the top ones go on).
   double score = 0, margin = 0;
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
+  int runnerUpRoom = -1;
+  double fitness = 0, coverage = 0;
+  double bestOnly = 0, runnerUpOnly = 0;  ///< RegistrationResult::bestOnlyShare and the reverse.
+  double planStructure = 0;               ///< PlanStructure::weakestShare of the scan.
   double peerTransform[16] = {};  ///< A peer's answer (pack frame <- scan frame), row-major.
   bool success = false;           ///< Registered, < 5 cm and < 1 degree at the headset.
   bool falseConfident = false;    ///< Registered with a wrong room or pose.
@@ -76,9 +80,14 @@ struct MethodSummary {
 std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest& request,
                                                  const Progress& progress);
 
-/// One random trial's capture: a room of `pack` and a seed drawn from `rng`, and a capture of
-/// `kind` drawn from that seed (the rooms and seeds do not depend on the kind), with `asBuilt`
-/// a site that differs from the model (drawAsBuilt), simulated and fused.
+/// The rooms trials are drawn from: for each IfcSpace the pack's workspaces lie in, the
+/// workspace with most of its probes in it (a space is where people work; a workspace found
+/// under a roof or in a shaft is not); every workspace when the model has no spaces.
+std::vector<int> trialRooms(const Pack& pack);
+
+/// One random trial's capture: a room of `pack` (from trialRooms) and a seed drawn from `rng`, and
+/// a capture of `kind` drawn from that seed (the rooms and seeds do not depend on the kind), with
+/// `asBuilt` a site that differs from the model (drawAsBuilt), simulated and fused.
 struct RandomSweep {
   int workspace = -1;
   Simulation simulation;

@@ -41,6 +41,8 @@ plumb_test(app_nudged_pose_test unit SOURCES core/NudgedPoseTest.cpp LIBS plumb_
 plumb_test(app_alignment_feedback_test unit SOURCES core/AlignmentFeedbackTest.cpp
   LIBS plumb_app_core)
 plumb_test(app_pose_file_test unit SOURCES core/PoseFileTest.cpp LIBS plumb_app_core)
+plumb_test(app_registration_bench_test unit SOURCES core/RegistrationBenchTest.cpp
+  LIBS plumb_app_core)
 plumb_test(app_workspace_edits_test unit SOURCES core/WorkspaceEditsTest.cpp LIBS plumb_app_core)
 plumb_test(app_session_timeline_test unit SOURCES core/SessionTimelineTest.cpp LIBS plumb_app_core)
 plumb_test(app_markers_test unit SOURCES core/MarkersTest.cpp LIBS plumb_report)
