@@ -102,16 +102,19 @@ struct RegistrationOptions {
   /// same-room alternatives.
   PoseSeparation distinctPose;
   double minFitness = 0.25;  ///< Below: failed.
-  /// Below: failed. Calibrated on 50 simulated apartment sweeps (seed 7): every correct pose
-  /// scored 0.606 or more, every wrong one 0.585 or less.
-  double minScore = 0.6;
+  /// Below: failed. Calibrated by tools/decision-table.py on 48 trials each (standard and
+  /// mixed captures, seed 42) of the apartment and duplex, held out the lab and FZK-Haus: with
+  /// points on the surface along its normal (SurfaceTolerance) correct poses score 0.9-0.99.
+  double minScore = 0.9;
   /// Relative score lead over the runner-up; below: ambiguous. A symmetric room's turned pose
-  /// scores within 3 % of the true one; near-identical lab rooms differ by 8 %.
+  /// scores within 3 % of the true one.
   double minMargin = 0.1;
   /// Within that margin the pose is still registered when the scan's disagreement between
   /// the two poses favours it clearly (disagreementFavoursBest): it explains at least this
-  /// share of the scan that the runner-up does not...
-  double minExclusiveShare = 0.02;
+  /// share of the scan that the runner-up does not... Off (1: never) by default: on the
+  /// duplex's two units the runner-up room is often refined to a wrong pose of its own, and
+  /// the disagreement then favours the wrong room (the calibration above turns it off).
+  double minExclusiveShare = 1.0;
   /// ...and the runner-up explains at most this ratio of that which the best does not.
   double maxExclusiveRatio = 0.25;
   /// A refused scan whose plan structure (ScanStructure.h) is weaker than this is told to

@@ -10,8 +10,13 @@ namespace {
 
 constexpr double kJustBelow = 1e-9;
 
+/// The rule with thresholds the scores below sit around (minScore 0.6, the disagreement rule
+/// on at 2 %); the tests read every threshold from the options, whatever the shipped values.
 RegistrationOptions defaults() {
-  return RegistrationOptions{};
+  RegistrationOptions o;
+  o.minScore = 0.6;
+  o.minExclusiveShare = 0.02;
+  return o;
 }
 
 /// A runner-up whose score gives `margin` against a best of `bestScore`.
