@@ -18,13 +18,13 @@ ShellSamples sampleShell(const RayScene& scene, const std::vector<Vec3f>& probes
   const float maxRange = parameters.maxRangeM > 0 ? float(parameters.maxRangeM)
                                                   : std::numeric_limits<float>::infinity();
   const std::size_t n = probes.size();
-  // Probes go in blocks: the block's hits are cast in parallel, then its front hits appended in
+  // Probes go in blocks: the block's hits are cast in parallel, then its first hits appended in
   // probe and ray order, so the output is the same whatever the thread count.
   const auto perProbe = std::size_t(rays);
   const std::size_t kBlock = std::max<std::size_t>(1, (std::size_t(1) << 20) / perProbe);
   std::vector<Vec3f> points(kBlock * perProbe);
   std::vector<std::uint32_t> triangles(kBlock * perProbe);
-  std::vector<std::uint32_t> frontHits(kBlock);
+  std::vector<std::uint32_t> firstHits(kBlock);
   ShellSamples out;
   out.points.reserve(n * perProbe);
   out.triangles.reserve(n * perProbe);
@@ -39,25 +39,25 @@ ShellSamples sampleShell(const RayScene& scene, const std::vector<Vec3f>& probes
         for (std::size_t r = 0; r < perProbe; ++r) {
           const Vec3f direction = rotation * lattice[r];
           const RayHit hit = scene.intersect(probes[p], direction, maxRange);
-          if (!hit.hit() || !hit.frontFace(direction)) continue;
+          if (!hit.hit()) continue;
           points[slot + kept] = probes[p] + hit.distance * direction;
           triangles[slot + kept] = hit.triangle;
           ++kept;
         }
-        frontHits[p - begin] = kept;
+        firstHits[p - begin] = kept;
       }
     });
     scene.countRays((end - begin) * perProbe);
     std::vector<std::size_t> offset(end - begin + 1, out.points.size());
     for (std::size_t p = begin; p < end; ++p)
-      offset[p - begin + 1] = offset[p - begin] + frontHits[p - begin];
+      offset[p - begin + 1] = offset[p - begin] + firstHits[p - begin];
     out.points.resize(offset.back());
     out.triangles.resize(offset.back());
     out.probes.resize(offset.back());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 16), [&](const auto& range) {
       for (std::size_t p = range.begin(); p != range.end(); ++p) {
         const std::size_t slot = (p - begin) * perProbe, at = offset[p - begin];
-        const std::size_t kept = frontHits[p - begin];
+        const std::size_t kept = firstHits[p - begin];
         std::copy_n(points.begin() + slot, kept, out.points.begin() + at);
         std::copy_n(triangles.begin() + slot, kept, out.triangles.begin() + at);
         std::fill_n(out.probes.begin() + at, kept, std::uint32_t(p));

@@ -1,8 +1,10 @@
 #pragma once
 // Step 4 of METHOD.md section 1: the inner shell of a workspace. From every probe, `rays`
 // directions uniform on the sphere (a Fibonacci lattice under a random rotation per probe);
-// only the first hit of each, and only when it is a front face: this keeps what a person in the
-// room sees and never reaches wall cavities or hidden installations.
+// only the first hit of each: what a person in the room sees, never a wall cavity or a hidden
+// installation behind it. Whichever way the triangle hit is wound: IFC exports wind faces
+// inward often enough (duplex's upper party wall faces away from unit B), and the sensor sees a
+// surface either way. (Probes inside solids are already refused by the probe field.)
 
 #include <cstdint>
 #include <vector>
