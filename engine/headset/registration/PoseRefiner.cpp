@@ -1,5 +1,7 @@
 #include "headset/registration/PoseRefiner.h"
 
+#include <cmath>
+
 namespace plumb {
 
 PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
@@ -48,7 +50,8 @@ ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
   r.pose = pose;
   const WorkspaceBase& base = *bases_[std::size_t(w)];
   const SurfaceCloud model{base.level->points, base.level->normals, *base.grid};
-  const Fitness fit = fitnessOf(scoreSource_, pose, model, distances_.fit, distances_.onSurface);
+  const Fitness fit = fitnessOf(scoreSource_, pose, model, distances_.fit, distances_.onSurface,
+                                [&](const Vec3f& q) { return onOtherWorkspace(w, q); });
   r.fitness = fit.share;
   r.rmse = fit.rmse;
   // The score that decides between candidates is two-sided and tight: the scan must lie on
@@ -59,6 +62,26 @@ ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
       distances_.onSurface, options_.coverageSamples, sightLines_, viewed_ ? &*viewed_ : nullptr);
   r.score = harmonicMean(r.tightFitness, r.coverage);
   return r;
+}
+
+bool PoseRefiner::onOtherWorkspace(int w, const Vec3f& q) const {
+  const float reachM = float(pack_.parameters.fineM);
+  const float planeM = distances_.tight;
+  for (std::size_t v = 0; v < workspaces_.size(); ++v) {
+    if (int(v) == w) continue;
+    const PackWorkspace& room = pack_.workspaces[v];
+    if ((q.array() < room.boundsMin.array() - reachM).any() ||
+        (q.array() > room.boundsMax.array() + reachM).any())
+      continue;
+    const WorkspaceIndex& index = *workspaces_[v];
+    bool on = false;
+    index.fineGrid->forEachWithin(q, reachM, [&](std::uint32_t i, float) {
+      if (!on && std::fabs(index.fine->normals[i].dot(q - index.fine->points[i])) <= planeM)
+        on = true;
+    });
+    if (on) return true;
+  }
+  return false;
 }
 
 ExclusiveSupport PoseRefiner::exclusive(const ScoredPose& a, const ScoredPose& b) const {

@@ -56,6 +56,9 @@ class PoseRefiner {
   /// Share of a subset of the fine scan within the widest ICP radius of `w`'s fine model: how
   /// much a start explains before ICP.
   double screen(int w, const Eigen::Matrix4f& pose) const;
+  /// True when `q` (pack frame) lies on the fine surface of a workspace other than `w`,
+  /// within the fine voxel and the tight distance of its plane.
+  bool onOtherWorkspace(int w, const Vec3f& q) const;
   /// The headset's place in the scan frame.
   const Vec3f& sensor() const { return sensor_; }
 

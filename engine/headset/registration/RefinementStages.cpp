@@ -80,18 +80,25 @@ std::vector<Alternative> sameRoomAlternatives(const ScoredPose& leader, const St
 }
 
 SettledPoses settle(const std::vector<ScoredPose>& leaders,
-                    const std::vector<Alternative>& alternatives, const PoseRefiner& refiner,
-                    const RegistrationOptions& o) {
+                    const std::vector<Alternative>& alternatives,
+                    const std::vector<Alternative>& runnerUpAlternatives,
+                    const PoseRefiner& refiner, const RegistrationOptions& o) {
   const ScoredPose& leader = leaders.front();
   std::vector<std::function<ScoredPose()>> tasks;
-  tasks.push_back([&] { return refiner.polish(leader); });
+  tasks.emplace_back([&] { return refiner.polish(leader); });
   for (const Alternative& alternative : alternatives)
-    tasks.push_back([&] { return refiner.refine(leader.workspace, alternative.start); });
+    tasks.emplace_back([&] { return refiner.refine(leader.workspace, alternative.start); });
+  if (leaders.size() > 1) {
+    const ScoredPose& second = leaders[1];
+    tasks.emplace_back([&] { return second; });
+    for (const Alternative& alternative : runnerUpAlternatives)
+      tasks.emplace_back([&] { return refiner.refine(second.workspace, alternative.start); });
+  }
   std::vector<ScoredPose> outcomes(tasks.size());
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) { outcomes[i] = tasks[i](); });
 
-  // Any alternative may prove the better pose once refined: RANSAC's other pose, or a turn of
-  // a leader that was itself a symmetric mistake. The one that wins is polished too.
+  // Any pose may prove the better one once refined: RANSAC's other pose, a turn of a leader
+  // that was itself a symmetric mistake, or the second room turned. The winner is polished.
   std::size_t winner = 0;
   for (std::size_t i = 1; i < outcomes.size(); ++i)
     if (outcomes[i].score > outcomes[winner].score) winner = i;
@@ -101,17 +108,15 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
   }
   SettledPoses out;
   out.best = outcomes[0];
-  if (leaders.size() > 1 &&
-      distinctPoses(out.best.pose, leaders[1].pose, o.distinctPose, refiner.sensor())) {
-    out.runnerUp = leaders[1];
-    out.runnerUpKind = RunnerUpKind::OtherRoom;
-  }
+  // The runner-up: the best distinct pose (a pose at the winner's place, as in two workspaces
+  // that overlap, is the same answer).
   for (std::size_t i = 1; i < outcomes.size(); ++i) {
-    if (distinctPoses(out.best.pose, outcomes[i].pose, o.distinctPose, refiner.sensor()) &&
-        outcomes[i].score > out.runnerUp.score) {
-      out.runnerUp = outcomes[i];
-      out.runnerUpKind = RunnerUpKind::SameRoom;
-    }
+    if (!distinctPoses(out.best.pose, outcomes[i].pose, o.distinctPose, refiner.sensor()) ||
+        outcomes[i].score <= out.runnerUp.score)
+      continue;
+    out.runnerUp = outcomes[i];
+    out.runnerUpKind = outcomes[i].workspace == out.best.workspace ? RunnerUpKind::SameRoom
+                                                                   : RunnerUpKind::OtherRoom;
   }
   if (out.runnerUpKind != RunnerUpKind::None)
     out.evidence = refiner.exclusive(out.best, out.runnerUp);

@@ -42,14 +42,16 @@ struct SettledPoses {
   ExclusiveSupport evidence;
 };
 
-/// Side by side: the polish of the leader (leaders.front()) and the refinement of the
-/// alternatives. An alternative that scores above the polished leader wins, and is polished
-/// in turn. The runner-up is
-/// the second leader (another room) or, when one scores higher, an alternative distinct from
-/// the winner (options.distinctPose). A second leader at the winner's place is not one: two
-/// workspaces that overlap (a kitchen and the open plan it is part of) give the same answer.
+/// Side by side: the polish of the leader (leaders.front()) and the refinement of its
+/// `alternatives`, and the second leader with its own `runnerUpAlternatives` refined (the
+/// second room turned: when two rooms are alike, the second's first pose may be a turned
+/// mistake, and the ambiguity must be judged against its true one). Whichever scores best
+/// wins, and is polished. The runner-up is the best of the others distinct from the winner
+/// (options.distinctPose): a pose at the winner's place (workspaces that overlap) is the
+/// same answer.
 SettledPoses settle(const std::vector<ScoredPose>& leaders,
-                    const std::vector<Alternative>& alternatives, const PoseRefiner& refiner,
-                    const RegistrationOptions& options);
+                    const std::vector<Alternative>& alternatives,
+                    const std::vector<Alternative>& runnerUpAlternatives,
+                    const PoseRefiner& refiner, const RegistrationOptions& options);
 
 }  // namespace plumb

@@ -145,14 +145,20 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const std::vector<Alternative> alternatives =
       sameRoomAlternatives(leader, precision.poses[std::size_t(leader.workspace)],
                            pack_.workspaces[std::size_t(leader.workspace)], refiner, o);
-  const SettledPoses settled = settle(leaders, alternatives, refiner, o);
+  std::vector<Alternative> runnerUpAlternatives;
+  if (leaders.size() > 1)
+    runnerUpAlternatives =
+        sameRoomAlternatives(leaders[1], precision.poses[std::size_t(leaders[1].workspace)],
+                             pack_.workspaces[std::size_t(leaders[1].workspace)], refiner, o);
+  const SettledPoses settled = settle(leaders, alternatives, runnerUpAlternatives, refiner, o);
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
   describe(settled, pack_, scan, result);
-  const Decision decision = decideStatus({settled.best.fitness, settled.best.score},
-                                         {settled.runnerUp.score, settled.runnerUpKind,
-                                          settled.evidence.firstOnly, settled.evidence.secondOnly},
-                                         o);
+  const Decision decision =
+      decideStatus({settled.best.fitness, settled.best.score, scan.structure.weakestShare},
+                   {settled.runnerUp.score, settled.runnerUpKind, settled.evidence.firstOnly,
+                    settled.evidence.secondOnly},
+                   o);
   result.status = decision.status;
   result.margin = decision.margin;
   result.refusal = decision.refusal;
