@@ -42,6 +42,8 @@ const char* registrationRefusalText(RegistrationRefusal refusal) {
       return "another room fits nearly as well";
     case RegistrationRefusal::TwinRooms:
       return "this room has a twin";
+    case RegistrationRefusal::TooLittleStructure:
+      return "the walls seen run too few ways to fix where the scan is";
   }
   return "";
 }
@@ -58,6 +60,9 @@ Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp
   if (best.score <= 0 || best.fitness < options.minFitness || best.score < options.minScore) {
     d.status = RegistrationStatus::Failed;
     d.refusal = RegistrationRefusal::ExplainsTooLittle;
+  } else if (best.planStructure < options.minPlanStructure) {
+    d.status = RegistrationStatus::Failed;
+    d.refusal = RegistrationRefusal::TooLittleStructure;
   } else if (d.margin < options.minMargin && !disagreementFavoursBest(runnerUp, options)) {
     d.status = RegistrationStatus::Ambiguous;
     d.refusal = runnerUp.kind == RunnerUpKind::SameRoom ? RegistrationRefusal::SameRoomAlternative

@@ -28,6 +28,7 @@ enum class RegistrationRefusal {
   SameRoomAlternative,   ///< A distinct pose in the same room scores nearly as well.
   OtherRoomAlternative,  ///< Another room scores nearly as well.
   TwinRooms,             ///< The room has a twin (Twins.h): the answer names them all.
+  TooLittleStructure,    ///< The surfaces seen cannot fix the pose in plan (ScanStructure.h).
 };
 /// The refusal in plain English, for logs and the JSON report ("" for None).
 const char* registrationRefusalText(RegistrationRefusal refusal);
@@ -36,6 +37,8 @@ const char* registrationRefusalText(RegistrationRefusal refusal);
 struct DecisionBest {
   double fitness = 0;  ///< Share of scan points on the model (RegistrationResult::fitness).
   double score = 0;    ///< Two-sided score (RegistrationResult::score).
+  /// The scan's PlanStructure::weakestShare: 0.5 for walls all round, 0 for one direction.
+  double planStructure = 0.5;
 };
 
 /// What the decision knows of the runner-up: score 0 and kind None when there is none.
@@ -60,8 +63,9 @@ struct Decision {
 bool disagreementFavoursBest(const DecisionRunnerUp& runnerUp, const RegistrationOptions& options);
 
 /// Failed when the best pose's score is 0, its fitness below options.minFitness or its score
-/// below options.minScore; otherwise ambiguous when the margin is below options.minMargin and
-/// the disagreement does not favour the best pose; otherwise registered.
+/// below options.minScore, or when the scan's plan structure is below options.minPlanStructure;
+/// otherwise ambiguous when the margin is below options.minMargin and the disagreement does not
+/// favour the best pose; otherwise registered.
 Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp,
                       const RegistrationOptions& options);
 

@@ -117,8 +117,8 @@ struct RegistrationOptions {
   double minExclusiveShare = 1.0;
   /// ...and the runner-up explains at most this ratio of that which the best does not.
   double maxExclusiveRatio = 0.25;
-  /// A refused scan whose plan structure (ScanStructure.h) is weaker than this is told to
-  /// scan the corners.
+  /// A scan whose plan structure (ScanStructure.h) is weaker than this fails: its walls run
+  /// too few ways to fix the pose (one wall, a corridor); it is told to scan the corners.
   double minPlanStructure = 0.05;
 
   std::uint64_t seed = 1;
