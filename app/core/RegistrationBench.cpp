@@ -155,7 +155,7 @@ double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   const double at = q * double(v.size() - 1);
-  const std::size_t lo = std::size_t(at);
+  const auto lo = std::size_t(at);
   const std::size_t hi = std::min(v.size() - 1, lo + 1);
   return v[lo] + (v[hi] - v[lo]) * (at - double(lo));
 }
@@ -171,6 +171,7 @@ std::vector<int> trialRooms(const Pack& pack) {
       }
     }
   std::vector<int> rooms;
+  rooms.reserve(std::max(bySpace.size(), pack.workspaces.size()));
   for (const auto& [space, best] : bySpace) rooms.push_back(best.second);
   if (rooms.empty())
     for (std::size_t w = 0; w < pack.workspaces.size(); ++w) rooms.push_back(int(w));

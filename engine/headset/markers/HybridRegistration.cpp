@@ -91,7 +91,7 @@ HybridPose combineWithMarkers(const HybridRoom& room, const PreparedScan& scan,
   // Multi-scale ICP from the marker pose against the markers' workspace (scan frame ->
   // pack frame, as registration works).
   const PackLevel& base = *room.base;
-  const float baseM = float(room.baseM);
+  const auto baseM = float(room.baseM);
   const Eigen::Matrix4f start =
       packFromScan(markers.T_bim_from_world, room.origin, scan.scanFromWorld);
   IcpOptions icp;

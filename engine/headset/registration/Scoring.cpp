@@ -32,7 +32,8 @@ double shareWithin(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose
 }
 
 Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                  const SurfaceCloud& model, float distanceM, const SurfaceTolerance& tightM) {
+                  const SurfaceCloud& model, float distanceM, const SurfaceTolerance& tightM,
+                  const std::function<bool(const Vec3f&)>& elsewhere) {
   Fitness out;
   if (points.empty()) return out;
   std::size_t inliers = 0, tight = 0;
@@ -50,13 +51,20 @@ Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
         found = true;
       }
     });
+    const bool onRoom =
+        found && best <= tightM.reachM * tightM.reachM &&
+        std::fabs(model.normals[nearest].dot(moved - model.points[nearest])) <= tightM.planeM;
+    if (!onRoom && elsewhere && elsewhere(moved)) {
+      ++inliers;
+      ++tight;
+      continue;
+    }
     if (!found) continue;
     ++inliers;
     squared += best;
-    const float offset = std::fabs(model.normals[nearest].dot(moved - model.points[nearest]));
-    tight += best <= tightM.reachM * tightM.reachM && offset <= tightM.planeM ? 1 : 0;
+    tight += onRoom ? 1 : 0;
   }
-  const double n = double(points.size());
+  const auto n = double(points.size());
   out.share = double(inliers) / n;
   out.rmse = inliers ? std::sqrt(squared / double(inliers)) : 0.0;
   out.tightShare = double(tight) / n;

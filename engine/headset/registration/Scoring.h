@@ -3,6 +3,7 @@
 // candidates and decide their status. All clouds are in the frames the pose maps between
 // (scan frame -> pack), metres.
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -53,8 +54,13 @@ struct Fitness {
 /// it (reach, and plane along that point's normal; tight.reachM <= distanceM). Along the
 /// normal, because the model is sampled about as finely as the tight distance: a scan point
 /// on the surface may lie farther than that from every sample.
+///
+/// With `elsewhere`, a point on no surface of `model` that `elsewhere` says lies on the rest
+/// of the building (given the moved point) counts as on the model, at both distances: a room
+/// is searched alone, but what the scan saw through its door is the building too.
 Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
-                  const SurfaceCloud& model, float distanceM, const SurfaceTolerance& tight);
+                  const SurfaceCloud& model, float distanceM, const SurfaceTolerance& tight,
+                  const std::function<bool(const Vec3f&)>& elsewhere = {});
 
 /// What each of two poses explains that the other does not, as shares of the points.
 struct ExclusiveSupport {

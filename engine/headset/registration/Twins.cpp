@@ -86,7 +86,7 @@ std::vector<std::pair<int, int>> similarPairs(
         continue;
       const Vec3f sa = boxes[std::size_t(a)].sizes(), sb = boxes[std::size_t(b)].sizes();
       if (sizesMatch(sa, sb, 0, o.sizeToleranceM) || sizesMatch(sa, sb, 1, o.sizeToleranceM))
-        out.push_back({a, b});
+        out.emplace_back(a, b);
     }
   }
   return out;

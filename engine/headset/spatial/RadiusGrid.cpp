@@ -26,7 +26,7 @@ RadiusGrid::RadiusGrid(const std::vector<Vec3f>& points, float cellSizeM)
     }
   }
   // The bitmap is kept up to 2^24 cells (2 MB).
-  constexpr double kMaxBitmapCells = double(1 << 24);
+  constexpr auto kMaxBitmapCells = double(1 << 24);
   double boxCells = n > 0 ? 1.0 : 0.0;
   for (int a = 0; a < 3; ++a) boxCells *= double(high[a] - low[a] + 1);
   if (n > 0 && boxCells <= kMaxBitmapCells) {

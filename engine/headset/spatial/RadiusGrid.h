@@ -70,8 +70,9 @@ class RadiusGrid {
 };
 
 inline std::size_t RadiusGrid::bitOf(int ix, int iy, int iz) const {
-  const std::uint32_t x = std::uint32_t(ix - low_[0]), y = std::uint32_t(iy - low_[1]),
-                      z = std::uint32_t(iz - low_[2]);
+  const auto x = std::uint32_t(ix - low_[0]);
+  const auto y = std::uint32_t(iy - low_[1]);
+  const auto z = std::uint32_t(iz - low_[2]);
   if (x >= extent_[0] || y >= extent_[1] || z >= extent_[2]) return kOutside;
   return (std::size_t(z) * extent_[1] + y) * extent_[0] + x;
 }

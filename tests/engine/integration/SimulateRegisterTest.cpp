@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <tbb/global_control.h>
 
 #include "ContentError.h"
@@ -51,7 +53,7 @@ TEST(SimulateRegister, FusedScanLiesOnTheModelUnderTheTruePose) {
     const Vec3f q = (p.head<3>() - site.building.model.origin).cast<float>();
     near += scene.closest(q, 0.03f).found() ? 1 : 0;
   }
-  const double share = double(near) / double((fused.points.size() + 6) / 7);
+  const double share = double(near) / std::ceil(double(fused.points.size()) / 7.0);
   std::printf("%zu fused points, %.3f within 3 cm of the model under the true pose\n",
               fused.points.size(), share);
   EXPECT_GT(share, 0.9);

@@ -14,11 +14,12 @@ namespace {
 
 struct Surface {
   std::vector<Vec3f> points, normals;
-  void face(Vec3f origin, Vec3f a, Vec3f b, Vec3f normal, float spacing) {
+  void face(const Vec3f& origin, const Vec3f& a, const Vec3f& b, const Vec3f& normal,
+            float spacing) {
     const int na = int(a.norm() / spacing), nb = int(b.norm() / spacing);
     for (int i = 0; i <= na; ++i)
       for (int j = 0; j <= nb; ++j) {
-        points.push_back(origin + a * (float(i) / float(na)) + b * (float(j) / float(nb)));
+        points.emplace_back(origin + a * (float(i) / float(na)) + b * (float(j) / float(nb)));
         normals.push_back(normal);
       }
   }
@@ -46,7 +47,7 @@ TEST(Scoring, FitnessCountsBothDistancesInOnePass) {
   // Floor samples raised by 2 cm: inside 10 cm, outside the tight 1 cm.
   std::vector<Vec3f> scan;
   for (std::size_t i = 0; i < room.points.size() && scan.size() < 100; i += 7)
-    if (room.points[i].z() == 0.0f) scan.push_back(room.points[i] + Vec3f(0, 0, 0.02f));
+    if (room.points[i].z() == 0.0f) scan.emplace_back(room.points[i] + Vec3f(0, 0, 0.02f));
   ASSERT_EQ(scan.size(), 100u);
   const SurfaceCloud model{room.points, room.normals, grid};
   const Fitness fit = fitnessOf(scan, Eigen::Matrix4f::Identity(), model, 0.1f, {0.1f, 0.01f});
@@ -168,7 +169,7 @@ TEST(Scoring, ViewedDirectionsAreTheBinsTheScanFills) {
   for (int k = -40; k <= 40; ++k)
     for (int r = 0; r < 5; ++r) {
       const float a = float(k) * float(M_PI) / 180.0f;
-      points.push_back(headset + (2.0f + 0.1f * float(r)) * Vec3f(std::cos(a), std::sin(a), 0));
+      points.emplace_back(headset + (2.0f + 0.1f * float(r)) * Vec3f(std::cos(a), std::sin(a), 0));
     }
   const ViewedDirections viewed(points, headset);
   EXPECT_TRUE(viewed.contains({1, 0, 0}));
