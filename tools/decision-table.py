@@ -3,9 +3,11 @@
 
 Reads the per-trial CSVs that `plumb bench registration --csv FILE` writes (FILE.trials.csv),
 one or more per building, and judges decideStatus's rule (RegistrationOptions::minScore,
-minMargin, minExclusiveShare and maxExclusiveRatio) again on the scores each trial recorded:
+minMargin, minExclusiveShare, maxExclusiveRatio and minPlanStructure) again on the scores each
+trial recorded:
 
-  registered when score >= minScore and fitness >= minFitness, and either the margin is at
+  registered when score >= minScore, fitness >= minFitness and the plan structure is at least
+  minPlanStructure, and either the margin is at
   least minMargin or the disagreement favours the best pose (best_only >= minExclusiveShare
   and runner_up_only <= maxExclusiveRatio x best_only).
 
@@ -43,11 +45,13 @@ def read_building(spec):
 
 
 def registered(row, rule):
-    min_score, min_margin, min_exclusive, max_ratio = rule
+    min_score, min_margin, min_exclusive, max_ratio, min_structure = rule
     if row.get("twin") == "1":
         return row["status"] == "registered"
     score, margin = float(row["score"]), float(row["margin"])
     if score <= 0 or score < min_score or float(row["fitness"]) < MIN_FITNESS:
+        return False
+    if float(row["plan_structure"]) < min_structure:
         return False
     best_only, runner_only = float(row["best_only"]), float(row["runner_up_only"])
     favours = best_only >= min_exclusive and runner_only <= max_ratio * best_only
@@ -79,12 +83,16 @@ def main():
     parser.add_argument("--margins", default="0.05,0.1,0.15,0.2,0.3")
     parser.add_argument("--exclusive", default="0.01,0.02,0.03,0.05,0.08,1")
     parser.add_argument("--ratios", default="0.1,0.25,0.5")
+    parser.add_argument("--structures", default="0,0.02,0.04,0.06,0.08")
     parser.add_argument("--rows", type=int, default=12, help="trade-off rows printed")
+    parser.add_argument("--rule", help="also report this rule (minScore,minMargin,"
+                        "minExclusiveShare,maxExclusiveRatio,minPlanStructure) per building and CSV")
     args = parser.parse_args()
     train = dict(read_building(s) for s in args.train)
     test = dict(read_building(s) for s in args.test)
     rules = list(itertools.product(floats(args.scores), floats(args.margins),
-                                   floats(args.exclusive), floats(args.ratios)))
+                                   floats(args.exclusive), floats(args.ratios),
+                                   floats(args.structures)))
 
     def pooled(rule, buildings):
         # Every building weighs the same, whatever its number of trials.
@@ -94,21 +102,31 @@ def main():
     scored = [(rule, *pooled(rule, train)) for rule in rules]
     safe = [s for s in scored if s[2] == 0]
     # Most registered right without a wrong answer; ties go to the stricter rule.
-    safe.sort(key=lambda s: (-s[1], -s[0][0], -s[0][1], -s[0][2], s[0][3]))
+    safe.sort(key=lambda s: (-s[1], -s[0][0], -s[0][1], -s[0][2], s[0][3], -s[0][4]))
     chosen = safe[0][0] if safe else min(scored, key=lambda s: (s[2], -s[1]))[0]
     print("trials: " + ", ".join(f"{k} {len(v)}" for k, v in {**train, **test}.items()))
     print("chosen on the training buildings (minScore, minMargin, minExclusiveShare, "
-          f"maxExclusiveRatio): {chosen}")
+          f"maxExclusiveRatio, minPlanStructure): {chosen}")
     for label, buildings in (("train", train), ("held out", test)):
         for name, rows in buildings.items():
             ok, bad = rates(rows, chosen)
             print(f"  {label:8} {name:14} right {ok:6.1%}  wrong {bad:5.1%}")
+    if args.rule:
+        rule = tuple(floats(args.rule))
+        print(f"\nthe rule {rule}, per building and CSV:")
+        for spec in args.train + args.test:
+            name, paths = spec.split("=", 1)
+            for path in paths.split(","):
+                _, rows = read_building(f"{name}={path}")
+                ok, bad = rates(rows, rule)
+                print(f"  {name:14} {path:40} {len(rows):3} trials  right {ok:6.1%}  wrong {bad:5.1%}")
     print("\ntrade-off (train: mean right over buildings, worst wrong; then each held-out one)")
-    print("minScore minMargin minExcl ratio | train right worst-wrong | " +
+    print("minScore minMargin minExcl ratio struct | train right worst-wrong | " +
           " | ".join(f"{k} right wrong" for k in test))
     leading = sorted(scored, key=lambda s: (s[2], -s[1]))[:args.rows]
     for rule, ok, bad in leading:
-        line = f"{rule[0]:8.2f} {rule[1]:9.2f} {rule[2]:7.2f} {rule[3]:5.2f} | {ok:11.1%} {bad:11.1%}"
+        line = (f"{rule[0]:8.2f} {rule[1]:9.2f} {rule[2]:7.2f} {rule[3]:5.2f} {rule[4]:6.2f} | "
+                f"{ok:11.1%} {bad:11.1%}")
         for rows in test.values():
             o, b = rates(rows, rule)
             line += f" | {o:6.1%} {b:5.1%}"
