@@ -74,7 +74,7 @@ void nameTwins(const std::vector<TwinPair>& pairs, const Pack& pack, const Prepa
 /// What the wearer can do about a refusal: scan the corners when the scan cannot fix a pose
 /// in plan, and look where the capture has not.
 std::string refusalGuidance(const PreparedScan& scan, const RegistrationOptions& o) {
-  std::string out = structureGuidance(scan.structure, o.minPlanStructure);
+  std::string out = structureGuidance(scan.structure, o.structureGuidanceBelow);
   if (!out.empty() && !scan.captureGuidance.empty()) out += "; ";
   return out + scan.captureGuidance;
 }

@@ -102,24 +102,28 @@ struct RegistrationOptions {
   /// same-room alternatives.
   PoseSeparation distinctPose;
   double minFitness = 0.25;  ///< Below: failed.
-  /// Below: failed. Calibrated by tools/decision-table.py on 48 trials each (standard and
-  /// mixed captures, seed 42) of the apartment and duplex, held out the lab and FZK-Haus: with
-  /// points on the surface along its normal (SurfaceTolerance) correct poses score 0.9-0.99.
+  /// The decision's thresholds were calibrated together by tools/decision-table.py on 48
+  /// trials each (standard and mixed captures, seed 42) of the apartment, duplex, AC90R1 and
+  /// the DAE house, and tested on the lab, both FZK-Haus files, IfcOpenHouse, the sample
+  /// project and example.ifc (README: the calibration table).
+  /// Below: failed. With points on the surface along its normal (SurfaceTolerance) correct
+  /// poses score 0.9-0.99.
   double minScore = 0.9;
-  /// Relative score lead over the runner-up; below: ambiguous. A symmetric room's turned pose
-  /// scores within 3 % of the true one.
+  /// Relative score lead over the runner-up; below: ambiguous, unless the disagreement below
+  /// favours the best pose. A symmetric room's turned pose scores within 3 % of the true one.
   double minMargin = 0.1;
   /// Within that margin the pose is still registered when the scan's disagreement between
   /// the two poses favours it clearly (disagreementFavoursBest): it explains at least this
-  /// share of the scan that the runner-up does not... Off (1: never) by default: on the
-  /// duplex's two units the runner-up room is often refined to a wrong pose of its own, and
-  /// the disagreement then favours the wrong room (the calibration above turns it off).
-  double minExclusiveShare = 1.0;
+  /// share of the scan that the runner-up does not...
+  double minExclusiveShare = 0.01;
   /// ...and the runner-up explains at most this ratio of that which the best does not.
   double maxExclusiveRatio = 0.25;
   /// A scan whose plan structure (ScanStructure.h) is weaker than this fails: its walls run
-  /// too few ways to fix the pose (one wall, a corridor); it is told to scan the corners.
-  double minPlanStructure = 0.05;
+  /// too few ways to fix the pose. 0 (off): the calibration found no level that refused more
+  /// wrong answers than right ones on the training buildings.
+  double minPlanStructure = 0.0;
+  /// A refused scan whose plan structure is weaker than this is told to scan the corners.
+  double structureGuidanceBelow = 0.05;
 
   std::uint64_t seed = 1;
 };

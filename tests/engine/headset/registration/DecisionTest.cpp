@@ -128,6 +128,21 @@ TEST(Decision, ADisagreementDoesNotRescueAPoseThatExplainsTooLittle) {
   EXPECT_EQ(d.refusal, RegistrationRefusal::ExplainsTooLittle);
 }
 
+TEST(Decision, WallsThatRunTooFewWaysFailWithTheirOwnReason) {
+  RegistrationOptions o = defaults();
+  o.minPlanStructure = 0.05;
+  const Decision corridor = decideStatus({0.95, 0.95, o.minPlanStructure - kJustBelow}, {}, o);
+  EXPECT_EQ(corridor.status, RegistrationStatus::Failed);
+  EXPECT_EQ(corridor.refusal, RegistrationRefusal::TooLittleStructure);
+  EXPECT_STREQ(registrationRefusalText(corridor.refusal),
+               "the walls seen run too few ways to fix where the scan is");
+  EXPECT_EQ(decideStatus({0.95, 0.95, o.minPlanStructure}, {}, o).status,
+            RegistrationStatus::Registered);
+  // A score that explains too little is said first.
+  EXPECT_EQ(decideStatus({0.95, o.minScore - kJustBelow, 0.0}, {}, o).refusal,
+            RegistrationRefusal::ExplainsTooLittle);
+}
+
 TEST(Decision, AZeroScoreFailsEvenWithNoMinimum) {
   RegistrationOptions o = defaults();
   o.minFitness = o.minScore = 0;  // a pose that explains nothing is not a pose
