@@ -65,7 +65,7 @@ ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
 }
 
 bool PoseRefiner::onOtherWorkspace(int w, const Vec3f& q) const {
-  const float reachM = float(pack_.parameters.fineM);
+  const auto reachM = float(pack_.parameters.fineM);
   const float planeM = distances_.tight;
   for (std::size_t v = 0; v < workspaces_.size(); ++v) {
     if (int(v) == w) continue;

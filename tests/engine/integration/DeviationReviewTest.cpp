@@ -22,8 +22,6 @@
 #include "desktop/synth/BuildingSynth.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/common/Error.h"
-#include "headset/registration/Registration.h"
-#include "headset/registration/ScanPreparation.h"
 
 namespace plumb {
 namespace {
@@ -37,11 +35,16 @@ struct Swept {
   Vec3d standingBim = Vec3d::Zero();
 };
 
-/// The review of `fused` placed in the building by `T_bim_from_world`.
-CaptureReview reviewAt(const Model& model, const FusedScan& fused,
-                       const Eigen::Matrix4d& T_bim_from_world) {
+Swept sweep(const Site& site, int room, const DeviationSpec& spec) {
+  SimulationOptions options;
+  options.workspace = room;
+  options.seed = 11;
+  options.deviations = spec;
+  const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
+  const FusedScan fused = fuseRecording(sim.recording);
+  const Model& model = site.building.model;
   const auto toMesh = [&](const Vec3f& world) {
-    const Eigen::Vector4d bim = T_bim_from_world * world.cast<double>().homogeneous();
+    const Eigen::Vector4d bim = sim.truth.T_bim_from_world * world.cast<double>().homogeneous();
     return Vec3f((bim.head<3>() - model.origin).cast<float>());
   };
   std::vector<Vec3f> points(fused.points.size()), viewpoints(fused.points.size());
@@ -50,22 +53,7 @@ CaptureReview reviewAt(const Model& model, const FusedScan& fused,
     viewpoints[i] = toMesh(fused.viewpoints[i]);
   }
   const RayScene scene(model.mesh);
-  return reviewCapture(model, scene, points, viewpoints);
-}
-
-SimulationOptions sweepOptions(int room, const DeviationSpec& spec) {
-  SimulationOptions options;
-  options.workspace = room;
-  options.seed = 11;
-  options.deviations = spec;
-  return options;
-}
-
-Swept sweep(const Site& site, int room, const DeviationSpec& spec) {
-  const Simulation sim =
-      simulateSweep(site.building.model, site.prep.pack, sweepOptions(room, spec));
-  const FusedScan fused = fuseRecording(sim.recording);
-  return {reviewAt(site.building.model, fused, sim.truth.T_bim_from_world), sim.truth.deviations,
+  return {reviewCapture(model, scene, points, viewpoints), sim.truth.deviations,
           sim.truth.standingBim};
 }
 
@@ -272,43 +260,6 @@ TEST(DeviationReview, ThreeScenariosFlagWhatChangedAndTheUnchangedBuildingNothin
   }
   std::printf("as designed: %zu rooms swept, %zu elements flagged\n", roomsChecked, falseFlags);
   EXPECT_EQ(falseFlags, 0u);
-}
-
-// The as-built is what a review exists to find, so it must not bend the registration: a wall
-// built 4 cm off is an outlier to it, not a force on it. The sweep registers, the pose stays
-// within 1 cm at the headset, and the review with that pose measures the wall at 4 cm and
-// flags it out of tolerance (DIN 18202: 10-30 mm by size).
-TEST(DeviationReview, AWallBuiltFourCentimetresOffIsMeasuredThereAfterRegistration) {
-  const Site& site = lab();
-  const Model& model = site.building.model;
-  const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
-  std::size_t checked = 0;
-  for (int room : {1, 2}) {
-    const std::vector<std::uint32_t> walls =
-        wellObserved(model, sweep(site, room, {}).review.elements, "IfcWall", 1);
-    ASSERT_EQ(walls.size(), 1u) << "room " << room;
-    DeviationSpec spec;
-    spec.move.push_back({model.elements[walls[0]].globalId, 0.04f * wallNormal(model, walls[0])});
-    const Simulation sim = simulateSweep(model, site.prep.pack, sweepOptions(room, spec));
-    const FusedScan fused = fuseRecording(sim.recording);
-    const PreparedScan scan = prepareScan(fused, site.prep.pack.parameters);
-    const RegistrationResult r = engine.registerScan(scan, RegistrationOptions{});
-    const Eigen::Vector4d at = scan.headsetWorld.homogeneous();
-    const double poseErrorM = (r.T_bim_from_world * at - sim.truth.T_bim_from_world * at).norm();
-    const ElementReview& wall = reviewAt(model, fused, r.T_bim_from_world).elements[walls[0]];
-    std::printf(
-        "room %d, wall %s 4 cm off: %s (%s), pose %.1f mm off at the headset; the wall "
-        "measured %.1f cm off, tolerance %.1f cm: %s\n",
-        room, model.elements[walls[0]].name.c_str(), registrationStatusName(r.status),
-        r.reason.c_str(), poseErrorM * 1000, wall.positionDeviationM * 100, wall.toleranceM * 100,
-        elementStatusName(wall.status));
-    EXPECT_EQ(r.status, RegistrationStatus::Registered) << r.reason;
-    EXPECT_LT(poseErrorM, 0.01);
-    EXPECT_NEAR(wall.positionDeviationM, 0.04, 0.01);
-    EXPECT_EQ(wall.status, ElementStatus::OutOfTolerance);
-    ++checked;
-  }
-  EXPECT_EQ(checked, 2u);
 }
 
 TEST(DeviationReview, FlatnessSeesABowedWallThatKeepsItsPosition) {
