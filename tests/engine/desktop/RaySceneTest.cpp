@@ -29,7 +29,7 @@ TEST(RayScene, HitsFrontFacesFromOutsideAndBackFacesFromInside) {
   EXPECT_FALSE(scene.intersect(Vec3f(-2, 0.5f, 0.5f), dir, 1.5f).hit());
 }
 
-TEST(RayScene, ShellSamplerCountsItsRaysAndKeepsOnlyFrontHits) {
+TEST(RayScene, ShellSamplerCountsItsRaysAndKeepsEachFirstHitWhicheverWayItFaces) {
   const Model model = unitBox();
   const RayScene scene(model.mesh);
   PackParameters parameters;
@@ -37,11 +37,18 @@ TEST(RayScene, ShellSamplerCountsItsRaysAndKeepsOnlyFrontHits) {
   const std::vector<Vec3f> probes = {Vec3f(0.5f, 0.5f, 0.5f), Vec3f(-0.2f, 0.5f, 0.5f)};
   const ShellSamples shell = sampleShell(scene, probes, {1, 2}, parameters);
   EXPECT_EQ(scene.raysCast(), 100u);
-  // From inside the box every ray meets a back face; from just outside a face about a third to a
-  // half meet a front face.
-  for (std::uint32_t p : shell.probes) EXPECT_EQ(p, 1u);
-  EXPECT_GT(shell.points.size(), 10u);
-  EXPECT_LT(shell.points.size(), 30u);
+  // Inside the box every ray's first hit is a face wound away from it, and is kept: a surface
+  // is seen whichever way its triangles are wound (IFC exports wind some inward). From just
+  // outside a face about a third to a half of the rays meet the box.
+  std::size_t inside = 0, outside = 0;
+  for (std::size_t k = 0; k < shell.points.size(); ++k) {
+    const Vec3f& q = shell.points[k];
+    EXPECT_TRUE((q.array() >= -1e-4f).all() && (q.array() <= 1 + 1e-4f).all());
+    (shell.probes[k] == 0 ? inside : outside) += 1;
+  }
+  EXPECT_EQ(inside, 50u);
+  EXPECT_GT(outside, 10u);
+  EXPECT_LT(outside, 30u);
 }
 
 TEST(RayScene, OcclusionAndClosestPoint) {
