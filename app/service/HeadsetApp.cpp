@@ -8,6 +8,8 @@
 #include "core/ErrorText.h"
 #include "core/RegisterJob.h"
 #include "core/SimulateJob.h"
+#include "headset/capture/CaptureGuidance.h"
+#include "headset/capture/ScanFusion.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/common/Sha256.h"
@@ -251,7 +253,8 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     simulate.options.workspace = request.value("workspace", 0);
     simulate.options.seed = request.value("seed", std::uint64_t(1));
     fs::create_directories(work);
-    runSimulate(simulate, Progress{});
+    const SimulateOutcome captured = runSimulate(simulate, Progress{});
+    outcome["captureGuidance"] = followCapture(captured.simulation.recording);
 
     setEngineState("registering");
     RegisterRequest registration;
@@ -277,6 +280,23 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
   status_["lastSession"] = outcome;
   status_["engine"] = {{"state", "idle"}};
   writeStatus();
+}
+
+std::string HeadsetApp::followCapture(const Recording& recording) {
+  // As on the device, frames are fused as they arrive, and status.json tells the wearer what
+  // is still missing every few frames.
+  constexpr std::size_t kEveryFrames = 5;
+  ScanFusion fusion;
+  std::string guidance;
+  for (std::size_t k = 0; k < recording.frames.size(); ++k) {
+    fusion.addFrame(recording.frames[k], recording.lut, recording.rig2cam);
+    if ((k + 1) % kEveryFrames != 0 && k + 1 != recording.frames.size()) continue;
+    guidance = liveGuidance(fusion);
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_["engine"] = {{"state", "capturing"}, {"frames", k + 1}, {"guidance", guidance}};
+    writeStatus();
+  }
+  return guidance;
 }
 
 void HeadsetApp::setEngineState(const std::string& state) {

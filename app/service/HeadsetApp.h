@@ -10,7 +10,8 @@
 //     a room of the as-built scene (the simulator), capture the sweep, register it with the
 //     active pack, and record it to LocalState\sessions\<YYYY-MM-DD-HHMMSS>\ in StreamRecorder
 //     layout with Plumb's log and a manifest of every file's size and SHA-256. The session is
-//     recorded elsewhere and moved in whole.
+//     recorded elsewhere and moved in whole. While it captures, the frames are fused as they
+//     arrive and status.json says what is still missing (engine.guidance: live guidance).
 // The work runs on one worker thread; the Device Portal only tells it which folder changed.
 
 #include <QString>
@@ -21,6 +22,10 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
+
+namespace plumb {
+struct Recording;
+}
 
 namespace plumb::service {
 
@@ -54,6 +59,9 @@ class HeadsetApp {
   void scanRequests();
   void activate(const std::filesystem::path& upload);
   void recordSession(const std::filesystem::path& request);
+  /// Fuses the capture frame by frame as the device does, telling status.json every few frames
+  /// what is still missing (engine.guidance); returns what is missing at the end.
+  std::string followCapture(const Recording& recording);
   void setEngineState(const std::string& state);
   void writeStatus();  // with mutex_ held
 

@@ -62,6 +62,10 @@ std::string guidanceText(const MissingView& view) {
          " degrees and look at the walls there" + notScanned;
 }
 
+std::string liveGuidance(const ScanFusion& fusion) {
+  return captureGuidance(fusion.coverage());
+}
+
 std::string captureGuidance(const FusedScan& fused) {
   const std::optional<MissingView> view = widestMissingView(fused, FusionOptions{}.sectorMinPoints);
   return view ? guidanceText(*view) : std::string();

@@ -29,4 +29,8 @@ std::string guidanceText(const MissingView& view);
 /// The guidance for `fused` with the default sector minimum, empty when nothing is missing.
 std::string captureGuidance(const FusedScan& fused);
 
+/// The guidance while sweeping, from what `fusion` has fused so far (live capture guidance):
+/// the same words the refusal would carry if the capture stopped now.
+std::string liveGuidance(const ScanFusion& fusion);
+
 }  // namespace plumb

@@ -96,8 +96,17 @@ bool ScanFusion::agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm,
   return agreeing >= options_.minAgreeingNeighbours;
 }
 
-FusedScan ScanFusion::result() const {
+FusedScan ScanFusion::coverage() const {
   FusedScan out;
+  out.framesUsed = frames_;
+  out.pointsPerSector = sectors_;
+  out.firstGazeHeadingDeg = firstGazeHeadingDeg_;
+  out.lastGazeHeadingDeg = lastGazeHeadingDeg_;
+  return out;
+}
+
+FusedScan ScanFusion::result() const {
+  FusedScan out = coverage();
   out.points.reserve(order_.size());
   out.viewpoints.reserve(order_.size());
   for (std::uint64_t key : order_) {
@@ -105,10 +114,6 @@ FusedScan ScanFusion::result() const {
     out.points.push_back(s.point);
     out.viewpoints.push_back(s.viewpoint);
   }
-  out.framesUsed = frames_;
-  out.pointsPerSector = sectors_;
-  out.firstGazeHeadingDeg = firstGazeHeadingDeg_;
-  out.lastGazeHeadingDeg = lastGazeHeadingDeg_;
   return out;
 }
 

@@ -54,6 +54,9 @@ class ScanFusion {
   void addFrame(const DepthFrame& frame, const std::vector<Eigen::Vector3f>& lut,
                 const Eigen::Matrix4d& rig2cam);
   FusedScan result() const;
+  /// The result without its points: the frames, the points per heading sector and the gazes.
+  /// Cheap, for telling the wearer while sweeping what is still missing.
+  FusedScan coverage() const;
   std::size_t pointCount() const { return samples_.size(); }
 
  private:

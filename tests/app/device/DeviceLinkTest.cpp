@@ -295,6 +295,8 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   ASSERT_EQ(r.status, 0) << r.err;
   const QJsonObject recorded = json(r.out);
   EXPECT_EQ(recorded.value("registration").toString().toStdString(), "registered");
+  // What the capture still missed when it stopped (live guidance's last words; a whole turn).
+  EXPECT_TRUE(recorded.value("captureGuidance").isString()) << r.out;
   const std::string session = recorded.value("name").toString().toStdString();
 
   r = run(cli + " sessions --device hl2 --json", work);

@@ -218,10 +218,47 @@ TEST(SimulateRegister, APartialSweepSaysWhichWayToTurn) {
   EXPECT_NE(scan.captureGuidance.find("degrees of the room are not scanned yet"),
             std::string::npos);
   if (r.status != RegistrationStatus::Registered) {
-    EXPECT_EQ(r.guidance, scan.captureGuidance);
+    EXPECT_NE(r.guidance.find(scan.captureGuidance), std::string::npos);
     EXPECT_NE(r.reason.find(scan.captureGuidance), std::string::npos);
   } else {
     EXPECT_EQ(r.guidance, "");
+  }
+}
+
+// Live capture guidance: fused frame by frame as on the device, the capture says while it
+// sweeps what is still missing. The missing part shrinks as the head turns, and when the
+// capture stops the words are the ones a refusal would carry; a whole turn ends with nothing
+// left to say.
+TEST(SimulateRegister, LiveGuidanceFollowsTheSweep) {
+  const Site& site = lab();
+  for (const double turnDeg : {180.0, 360.0}) {
+    SimulationOptions options = sweepIn(1, 41);
+    options.sweep.turnDeg = turnDeg;
+    const Simulation sim = simulateSweep(site.building.model, site.prep.pack, options);
+    ScanFusion fusion;
+    double firstMissingDeg = 0, lastMissingDeg = 0;
+    std::string firstWords;
+    for (const DepthFrame& frame : sim.recording.frames) {
+      fusion.addFrame(frame, sim.recording.lut, sim.recording.rig2cam);
+      const std::optional<MissingView> view =
+          widestMissingView(fusion.coverage(), FusionOptions{}.sectorMinPoints);
+      lastMissingDeg = view ? view->widthDeg : 0;
+      if (firstWords.empty()) {
+        firstWords = liveGuidance(fusion);
+        firstMissingDeg = lastMissingDeg;
+      }
+    }
+    const std::string lastWords = liveGuidance(fusion);
+    std::printf("a %.0f-degree turn: first \"%s\", last \"%s\"\n", turnDeg, firstWords.c_str(),
+                lastWords.c_str());
+    EXPECT_NE(firstWords.find("not scanned yet"), std::string::npos);
+    EXPECT_LT(lastMissingDeg, firstMissingDeg);
+    EXPECT_EQ(lastWords, captureGuidance(fuseRecording(sim.recording)));
+    if (turnDeg == 360.0) {
+      EXPECT_EQ(lastWords, "");
+    } else {
+      EXPECT_NE(lastWords, "");
+    }
   }
 }
 
