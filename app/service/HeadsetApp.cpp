@@ -57,7 +57,7 @@ std::string copyHashing(const fs::path& from, const fs::path& to) {
   std::vector<char> buffer(1 << 20);
   while (in && out) {
     in.read(buffer.data(), std::streamsize(buffer.size()));
-    const std::size_t got = std::size_t(in.gcount());
+    const auto got = std::size_t(in.gcount());
     hash.update(buffer.data(), got);
     out.write(buffer.data(), std::streamsize(got));
   }

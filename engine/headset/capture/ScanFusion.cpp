@@ -33,10 +33,10 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
   const std::size_t pixels = std::size_t(kLongThrowWidth) * kLongThrowHeight;
   if (frame.depthMm.size() != pixels || lut.size() != pixels) return;
   const Eigen::Matrix4d cam2world = frame.rig2world * rig2cam.inverse();
-  const Eigen::Matrix3f R = cam2world.topLeftCorner<3, 3>().cast<float>();
+  const Eigen::Matrix3f rotation = cam2world.topLeftCorner<3, 3>().cast<float>();
   const Vec3f sensor = cam2world.topRightCorner<3, 1>().cast<float>();
   // Gaze heading: the camera's forward axis about world +Y, 0 along -Z.
-  const Vec3f forward = R.col(2);
+  const Vec3f forward = rotation.col(2);
   const double heading = std::atan2(-forward.x(), -forward.z()) * 180.0 / M_PI;
   const double wrapped = heading < 0 ? heading + 360.0 : heading;
   const double step = 360.0 / double(sectors_.size());
@@ -64,7 +64,7 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
     if (range < options_.minRangeM || range > options_.maxRangeM) continue;
     if (options_.minAgreeingNeighbours > 0 && !agreesWithNeighbours(frame.depthMm, i)) continue;
     const Vec3f inCamera = range * lut[i];
-    const Vec3f p = R * inCamera + sensor;
+    const Vec3f p = rotation * inCamera + sensor;
     ++sector;
     const std::uint64_t key = voxelKey(keyRotation * inCamera + keyOffset, inverse);
     const auto [it, inserted] = samples_.try_emplace(key, Sample{p, sensor, range});
@@ -80,7 +80,7 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
 bool ScanFusion::agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm,
                                       std::size_t i) const {
   const int x = int(i % kLongThrowWidth), y = int(i / kLongThrowWidth);
-  const float range = float(depthMm[i]);
+  const auto range = float(depthMm[i]);
   const float tolerance = 1000.0f * options_.agreeM + options_.agreeShare * range;
   int agreeing = 0;
   for (int dy = -1; dy <= 1; ++dy) {

@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <poll.h>
-#include <signal.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
 
 #include <QCoreApplication>
 #include <QJsonArray>
@@ -73,6 +73,7 @@ class Headset {
                                        "0"};
       args.insert(args.end(), extra.begin(), extra.end());
       std::vector<char*> argv;
+      argv.reserve(args.size() + 1);
       for (std::string& a : args) argv.push_back(a.data());
       argv.push_back(nullptr);
       execv(PLUMB_HEADSET, argv.data());
@@ -126,8 +127,9 @@ class CuttingProxy {
     sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    bind(listener_, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    listen(listener_, 64);
+    if (bind(listener_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+        listen(listener_, 64) != 0)
+      ADD_FAILURE() << "the cutting proxy cannot listen on loopback";
     socklen_t size = sizeof address;
     getsockname(listener_, reinterpret_cast<sockaddr*>(&address), &size);
     port_ = ntohs(address.sin_port);
@@ -184,7 +186,7 @@ class CuttingProxy {
           done = true;
           break;
         }
-        std::size_t send = std::size_t(n);
+        auto send = std::size_t(n);
         {
           std::lock_guard<std::mutex> lock(mutex_);
           // side 0 reads from the client: bytes going upstream.
@@ -240,31 +242,34 @@ class DeviceLink : public ::testing::Test {
     static char name[] = "device_link_test";
     static char* argv[] = {name, nullptr};
     if (!QCoreApplication::instance()) new QCoreApplication(argc, argv);
-    dir_ = new plumb::test::TempDir;
+    siteDir = new plumb::test::TempDir;
     const std::string cli = PLUMB_CLI;
-    ASSERT_EQ(run(cli + " synth lab --rooms 4 --seed 3 -o " + dir_->file("site"), *dir_).status, 0);
+    ASSERT_EQ(
+        run(cli + " synth lab --rooms 4 --seed 3 -o " + siteDir->file("site"), *siteDir).status, 0);
     for (const char* seed : {"1", "2"}) {
       const Result prep =
-          run(cli + " prepare " + dir_->file("site/model.glb") + " -q -o " +
-                  dir_->file(std::string("site-") + seed + ".plumbpack") + " --seed " + seed,
-              *dir_);
+          run(cli + " prepare " + siteDir->file("site/model.glb") + " -q -o " +
+                  siteDir->file(std::string("site-") + seed + ".plumbpack") + " --seed " + seed,
+              *siteDir);
       ASSERT_EQ(prep.status, 0) << prep.err;
     }
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static std::string pack(int i) { return dir_->file("site-" + std::to_string(i) + ".plumbpack"); }
+  static void TearDownTestSuite() { delete siteDir; }
+  static std::string pack(int i) {
+    return siteDir->file("site-" + std::to_string(i) + ".plumbpack");
+  }
   static QString qpack(int i) { return QString::fromStdString(pack(i)); }
-  static plumb::test::TempDir* dir_;
+  static plumb::test::TempDir* siteDir;
 };
-plumb::test::TempDir* DeviceLink::dir_ = nullptr;
+plumb::test::TempDir* DeviceLink::siteDir = nullptr;
 
 PortalClient client(const DeviceProfile& profile, const char* password = "s3cret") {
-  return PortalClient(profile, QString::fromLatin1(password), nullptr);
+  return {profile, QString::fromLatin1(password), nullptr};
 }
 
 TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   const plumb::test::TempDir work;
-  Headset headset(work.path() / "device", {"--scene", dir_->file("site/model.glb")});
+  Headset headset(work.path() / "device", {"--scene", siteDir->file("site/model.glb")});
   ASSERT_GT(headset.port, 0);
   const std::string env =
       "PLUMB_CONFIG_DIR=" + work.file("config") + " PLUMB_DEVICE_PASSWORD=s3cret ";
@@ -319,7 +324,7 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   r = run(cli + " pull " + session + " --device hl2 -o " + work.file("pulled") + " -q", work);
   EXPECT_NE(r.status, 0) << "a pull never writes into a folder that holds data";
 
-  r = run(cli + " review --pack " + pack(1) + " --model " + dir_->file("site/model.glb") +
+  r = run(cli + " review --pack " + pack(1) + " --model " + siteDir->file("site/model.glb") +
               " --session " + work.file("pulled") + " --json -q",
           work);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -335,7 +340,7 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
 
 TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
   const plumb::test::TempDir work;
-  Headset headset(work.path() / "device", {"--scene", dir_->file("site/model.glb")});
+  Headset headset(work.path() / "device", {"--scene", siteDir->file("site/model.glb")});
   ASSERT_GT(headset.port, 0);
   PortalClient direct = client(headset.profile());
   plumb::device::LinkOptions options;
@@ -557,7 +562,7 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
               "403")
         << name;
   }
-  for (const char* name : {"../../evil", "..\\\\..\\\\evil", "/tmp/evil", "CON"})
+  for (const char* name : {"../../evil", R"(..\\..\\evil)", "/tmp/evil", "CON"})
     EXPECT_EQ(curlStatus(auth + csrf + "-F 'file=@" + work.file("payload.bin") + ";filename=" +
                              name + "' '" + files + "&path=%5CLocalState%5Cpacks&extract=false'",
                          work),
