@@ -292,16 +292,18 @@ std::string HeadsetApp::followCapture(const Recording& recording) {
     fusion.addFrame(recording.frames[k], recording.lut, recording.rig2cam);
     if ((k + 1) % kEveryFrames != 0 && k + 1 != recording.frames.size()) continue;
     guidance = liveGuidance(fusion);
-    std::lock_guard<std::mutex> lock(mutex_);
-    status_["engine"] = {{"state", "capturing"}, {"frames", k + 1}, {"guidance", guidance}};
-    writeStatus();
+    setEngine({{"state", "capturing"}, {"frames", k + 1}, {"guidance", guidance}});
   }
   return guidance;
 }
 
 void HeadsetApp::setEngineState(const std::string& state) {
+  setEngine({{"state", state}});
+}
+
+void HeadsetApp::setEngine(nlohmann::json engine) {
   std::lock_guard<std::mutex> lock(mutex_);
-  status_["engine"] = {{"state", state}};
+  status_["engine"] = std::move(engine);
   writeStatus();
 }
 

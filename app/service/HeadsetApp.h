@@ -63,6 +63,8 @@ class HeadsetApp {
   /// what is still missing (engine.guidance); returns what is missing at the end.
   std::string followCapture(const Recording& recording);
   void setEngineState(const std::string& state);
+  /// status.json's engine record, written at once.
+  void setEngine(nlohmann::json engine);
   void writeStatus();  // with mutex_ held
 
   HeadsetAppConfig config_;

@@ -141,15 +141,13 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   }
   PoseRefiner refiner(pack_, file_, workspaces_, scan, input.sensor, o);
   const std::vector<ScoredPose> leaders = refineLeaders(precision, refiner, o);
-  const ScoredPose& leader = leaders.front();
-  const std::vector<Alternative> alternatives =
-      sameRoomAlternatives(leader, precision.poses[std::size_t(leader.workspace)],
-                           pack_.workspaces[std::size_t(leader.workspace)], refiner, o);
-  std::vector<Alternative> runnerUpAlternatives;
-  if (leaders.size() > 1)
-    runnerUpAlternatives =
-        sameRoomAlternatives(leaders[1], precision.poses[std::size_t(leaders[1].workspace)],
-                             pack_.workspaces[std::size_t(leaders[1].workspace)], refiner, o);
+  const auto alternativesOf = [&](const ScoredPose& p) {
+    const auto w = std::size_t(p.workspace);
+    return sameRoomAlternatives(p, precision.poses[w], pack_.workspaces[w], refiner, o);
+  };
+  const std::vector<Alternative> alternatives = alternativesOf(leaders.front());
+  const std::vector<Alternative> runnerUpAlternatives =
+      leaders.size() > 1 ? alternativesOf(leaders[1]) : std::vector<Alternative>{};
   const SettledPoses settled = settle(leaders, alternatives, runnerUpAlternatives, refiner, o);
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
