@@ -77,7 +77,11 @@ std::vector<OptionSpec> ransacOptions() {
           number({QStringLiteral("icp-robust-scale")}, QStringLiteral("M"),
                  QStringLiteral("Geman-McClure scale of the narrow ICP phases (m); 0: least "
                                 "squares."),
-                 QString::number(double(defaults.icpRobustScaleM)))};
+                 QString::number(double(defaults.icpRobustScaleM))),
+          integer({QStringLiteral("set-aside")}, QStringLiteral("N"),
+                  QStringLiteral("Elements built off their design set aside at most while the "
+                                 "winner is polished; 0: every surface pulls on the pose."),
+                  QString::number(defaults.polishOutliers.maxElements))};
 }
 
 void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
@@ -85,6 +89,7 @@ void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
   options.fineIterations = args.integer(QStringLiteral("fine-iterations"));
   options.fineCandidates = args.integer(QStringLiteral("candidates"));
   options.icpRobustScaleM = float(args.number(QStringLiteral("icp-robust-scale")));
+  options.polishOutliers.maxElements = args.integer(QStringLiteral("set-aside"));
 }
 
 std::vector<OptionSpec> engineOptions() {

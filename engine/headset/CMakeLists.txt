@@ -27,6 +27,7 @@ add_library(plumb_headset STATIC
   pack/PackReader.cpp
   registration/FeatureCloud.cpp
   registration/FeatureIndex.cpp
+  registration/ElementOutliers.cpp
   registration/Icp.cpp
   registration/Decision.cpp
   registration/PoseRefiner.cpp

@@ -45,11 +45,14 @@ void PoseRefiner::loadBase(int w) {
 }
 
 ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {
+  const WorkspaceBase& base = *bases_[std::size_t(w)];
+  return score(w, pose, SurfaceCloud{base.level->points, base.level->normals, *base.grid});
+}
+
+ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose, const SurfaceCloud& model) const {
   ScoredPose r;
   r.workspace = w;
   r.pose = pose;
-  const WorkspaceBase& base = *bases_[std::size_t(w)];
-  const SurfaceCloud model{base.level->points, base.level->normals, *base.grid};
   const Fitness fit = fitnessOf(scoreSource_, pose, model, distances_.fit, distances_.onSurface,
                                 [&](const Vec3f& q) { return onOtherWorkspace(w, q); });
   r.fitness = fit.share;
@@ -106,10 +109,20 @@ ScoredPose PoseRefiner::refine(int w, const YawPose& start) const {
 
 ScoredPose PoseRefiner::polish(const ScoredPose& leader) const {
   const WorkspaceBase& base = *bases_[std::size_t(leader.workspace)];
-  return score(leader.workspace,
-               icpPointToPlane(polishSource_, base.level->points, base.level->normals, *base.grid,
-                               leader.pose, polish_)
-                   .transform);
+  const OutlierPolish polished = polishAroundOutliers(
+      polishSource_, *base.level, *base.grid, leader.pose, polish_, options_.polishOutliers);
+  ScoredPose plain = score(leader.workspace, polished.plainPose);
+  if (polished.setAside.empty()) return plain;
+  // Scored against the model as built, so that an honest pose does not lose to the pulled one;
+  // but never above the pulled pose's score against the design, so that a wrong pose cannot
+  // explain its misfit away by moving elements.
+  const PackLevel asBuilt = withElementsMoved(*base.level, polished.setAside);
+  const RadiusGrid grid(asBuilt.points, distances_.fit);
+  ScoredPose built =
+      score(leader.workspace, polished.pose, SurfaceCloud{asBuilt.points, asBuilt.normals, grid});
+  if (built.score <= plain.score) return built;
+  plain.pose = polished.pose;
+  return plain;
 }
 
 double PoseRefiner::screen(int w, const Eigen::Matrix4f& pose) const {

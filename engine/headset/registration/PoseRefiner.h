@@ -50,6 +50,8 @@ class PoseRefiner {
   ScoredPose polish(const ScoredPose& pose) const;
   /// The two-sided score of `pose` in workspace `w`.
   ScoredPose score(int w, const Eigen::Matrix4f& pose) const;
+  /// The same against `model`, a copy of `w`'s base level (elements moved as built).
+  ScoredPose score(int w, const Eigen::Matrix4f& pose, const SurfaceCloud& model) const;
   /// What `a` explains of the scored subset of the base scan that `b` does not, and the
   /// reverse, within the fit distance (both workspaces loaded).
   ExclusiveSupport exclusive(const ScoredPose& a, const ScoredPose& b) const;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "headset/registration/ElementOutliers.h"
 #include "headset/registration/PoseSeparation.h"
 #include "headset/registration/Scoring.h"
 
@@ -96,6 +97,8 @@ struct RegistrationOptions {
   // --- Polish of the winner ---------------------------------------------------------------
   int polishSourcePoints = 4000;
   int polishIterationsPerPhase = 6;
+  /// Elements built off their design set aside while polishing (ElementOutliers.h).
+  ElementOutlierOptions polishOutliers;
 
   // --- Decision (decideStatus) ------------------------------------------------------------
   /// When two poses are distinct: for RANSAC's runner-up, the verified hypotheses and the
