@@ -1,3 +1,4 @@
 # Whole-chain tests across the desktop and headset engines, with generated ground truth.
 plumb_test(engine_simulate_register_test integration SOURCES SimulateRegisterTest.cpp LIBS plumb_desktop)
 plumb_test(engine_deviation_review_test integration SOURCES DeviationReviewTest.cpp LIBS plumb_desktop)
+plumb_test(engine_moved_wall_test integration SOURCES MovedWallTest.cpp LIBS plumb_desktop)

@@ -14,6 +14,7 @@
 #include <random>
 #include <set>
 
+#include "AsBuiltChoice.h"
 #include "LabSite.h"
 #include "desktop/deviation/ElementReview.h"
 #include "desktop/prep/SitePreparation.h"
@@ -27,7 +28,10 @@ namespace plumb {
 namespace {
 
 using Site = test::LabSite;
+using test::flagged;
 using test::lab;
+using test::wallNormal;
+using test::wellObserved;
 
 struct Swept {
   CaptureReview review;
@@ -55,40 +59,6 @@ Swept sweep(const Site& site, int room, const DeviationSpec& spec) {
   const RayScene scene(model.mesh);
   return {reviewCapture(model, scene, points, viewpoints), sim.truth.deviations,
           sim.truth.standingBim};
-}
-
-bool flagged(const ElementReview& r) {
-  return r.status == ElementStatus::OutOfTolerance || r.status == ElementStatus::Missing;
-}
-
-/// The horizontal direction a wall faces: the normal of its largest vertical triangle.
-Vec3f wallNormal(const Model& model, std::uint32_t element) {
-  Vec3f best = Vec3f::UnitX();
-  float area = 0;
-  for (std::size_t t = 0; t < model.mesh.triangles.size(); ++t) {
-    if (model.triangleElement[t] != element) continue;
-    const Triangle& tri = model.mesh.triangles[t];
-    const Vec3f& a = model.mesh.vertices[tri[0]];
-    const Vec3f n = (model.mesh.vertices[tri[1]] - a).cross(model.mesh.vertices[tri[2]] - a);
-    if (std::fabs(n.z()) < 0.1f * n.norm() && n.norm() > area) area = n.norm(), best = n;
-  }
-  return Vec3f(best.x(), best.y(), 0).normalized();
-}
-
-/// The first `count` elements of `type` that the as-designed sweep found within tolerance,
-/// best observed first.
-std::vector<std::uint32_t> wellObserved(const Model& model, const std::vector<ElementReview>& clean,
-                                        const std::string& type, std::size_t count) {
-  std::vector<std::uint32_t> found;
-  for (std::uint32_t e = 0; e < model.elements.size(); ++e)
-    if (clean[e].status == ElementStatus::Within && model.elements[e].type == type &&
-        clean[e].observedShare > 0.3)
-      found.push_back(e);
-  std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return clean[a].expectedRays > clean[b].expectedRays;
-  });
-  if (found.size() > count) found.resize(count);
-  return found;
 }
 
 struct Scenario {
@@ -326,7 +296,7 @@ TEST(DeviationReview, AnElementThatAloneFixesADirectionWouldAbsorbItsOwnDeviatio
                         const Vec3f& u, const Vec3f& v) {
     for (float a = 0; a < 1; a += 0.02f)
       for (float b = 0; b < 1; b += 0.02f) {
-        points.push_back(origin + a * u + b * v);
+        points.emplace_back(origin + a * u + b * v);
         normals.push_back(normal);
         residuals.push_back(0.003f * std::sin(float(points.size())));
         elements.push_back(element);
