@@ -71,12 +71,12 @@ std::vector<ElementResidual> elementResiduals(const std::vector<Vec3f>& source,
                                               const Eigen::Matrix4f& pose, const PackLevel& level,
                                               const RadiusGrid& grid, float pairRadiusM,
                                               std::vector<ElementPair>* pairs) {
-  const Eigen::Matrix3f R = pose.topLeftCorner<3, 3>();
+  const Eigen::Matrix3f rotation = pose.topLeftCorner<3, 3>();
   const Vec3f t = pose.topRightCorner<3, 1>();
   std::map<std::uint32_t, Pairs> byElement;
   if (pairs) pairs->assign(source.size(), ElementPair{});
   for (std::size_t i = 0; i < source.size(); ++i) {
-    const Vec3f p = R * source[i] + t;
+    const Vec3f p = rotation * source[i] + t;
     std::uint32_t best = kNoPair;
     float bestD2 = pairRadiusM * pairRadiusM;
     grid.forEachWithin(p, pairRadiusM, [&](std::uint32_t j, float d2) {
@@ -90,6 +90,7 @@ std::vector<ElementResidual> elementResiduals(const std::vector<Vec3f>& source,
     if (pairs) (*pairs)[i] = {element, level.normals[best]};
   }
   std::vector<ElementResidual> out;
+  out.reserve(byElement.size());
   for (auto& [element, on] : byElement) out.push_back(summarise(element, on));
   std::stable_sort(out.begin(), out.end(), [](const ElementResidual& a, const ElementResidual& b) {
     return std::fabs(a.medianM) > std::fabs(b.medianM);
