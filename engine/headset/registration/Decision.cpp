@@ -63,7 +63,8 @@ Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp
   } else if (best.planStructure < options.minPlanStructure) {
     d.status = RegistrationStatus::Failed;
     d.refusal = RegistrationRefusal::TooLittleStructure;
-  } else if (d.margin < options.minMargin && !disagreementFavoursBest(runnerUp, options)) {
+  } else if (d.margin < options.minMargin &&
+             (runnerUp.elsewhere || !disagreementFavoursBest(runnerUp, options))) {
     d.status = RegistrationStatus::Ambiguous;
     d.refusal = runnerUp.kind == RunnerUpKind::SameRoom ? RegistrationRefusal::SameRoomAlternative
                                                         : RegistrationRefusal::OtherRoomAlternative;

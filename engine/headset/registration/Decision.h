@@ -49,6 +49,9 @@ struct DecisionRunnerUp {
   /// the reverse (ExclusiveSupport): where the two disagree.
   double bestOnly = 0;
   double runnerUpOnly = 0;
+  /// Another place of a long room (RoomSlides.h): it could not win, so within the margin the
+  /// answer is ambiguous whatever the disagreement says.
+  bool elsewhere = false;
 };
 
 struct Decision {
@@ -64,8 +67,8 @@ bool disagreementFavoursBest(const DecisionRunnerUp& runnerUp, const Registratio
 
 /// Failed when the best pose's score is 0, its fitness below options.minFitness or its score
 /// below options.minScore, or when the scan's plan structure is below options.minPlanStructure;
-/// otherwise ambiguous when the margin is below options.minMargin and the disagreement does not
-/// favour the best pose; otherwise registered.
+/// otherwise ambiguous when the margin is below options.minMargin and the runner-up is elsewhere
+/// in the room or the disagreement does not favour the best pose; otherwise registered.
 Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp,
                       const RegistrationOptions& options);
 

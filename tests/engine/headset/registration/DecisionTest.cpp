@@ -107,6 +107,22 @@ TEST(Decision, AClearDisagreementRegistersWithinTheMargin) {
   EXPECT_NEAR(d.margin, o.minMargin / 2, 1e-12);
 }
 
+TEST(Decision, AnotherPlaceOfTheRoomWithinTheMarginIsAmbiguousWhateverTheDisagreement) {
+  const RegistrationOptions o = defaults();
+  DecisionRunnerUp place = runnerUpAt(0.8, o.minMargin / 2, RunnerUpKind::SameRoom);
+  place.bestOnly = 0.05;
+  place.runnerUpOnly = 0.01;
+  place.elsewhere = true;  // it could not have won: the disagreement cannot settle it
+  ASSERT_TRUE(disagreementFavoursBest(place, o));
+  const Decision d = decideStatus({0.9, 0.8}, place, o);
+  EXPECT_EQ(d.status, RegistrationStatus::Ambiguous);
+  EXPECT_EQ(d.refusal, RegistrationRefusal::SameRoomAlternative);
+  // Beyond the margin it is no rival.
+  DecisionRunnerUp far = runnerUpAt(0.8, 1.5 * o.minMargin, RunnerUpKind::SameRoom);
+  far.elsewhere = true;
+  EXPECT_EQ(decideStatus({0.9, 0.8}, far, o).status, RegistrationStatus::Registered);
+}
+
 TEST(Decision, ADisagreementThatIsSmallOrTwoSidedStaysAmbiguous) {
   const RegistrationOptions o = defaults();
   DecisionRunnerUp runnerUp = runnerUpAt(0.8, o.minMargin / 2, RunnerUpKind::OtherRoom);
