@@ -81,7 +81,11 @@ std::vector<OptionSpec> ransacOptions() {
           integer({QStringLiteral("set-aside")}, QStringLiteral("N"),
                   QStringLiteral("Elements built off their design set aside at most while the "
                                  "winner is polished; 0: every surface pulls on the pose."),
-                  QString::number(defaults.polishOutliers.maxElements))};
+                  QString::number(defaults.polishOutliers.maxElements)),
+          integer({QStringLiteral("slides")}, QStringLiteral("N"),
+                  QStringLiteral("Other places of a long room tried as alternatives to the "
+                                 "leader's (a corridor alike along its length); 0: none."),
+                  QString::number(defaults.maxSlides))};
 }
 
 void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
@@ -90,6 +94,7 @@ void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
   options.fineCandidates = args.integer(QStringLiteral("candidates"));
   options.icpRobustScaleM = float(args.number(QStringLiteral("icp-robust-scale")));
   options.polishOutliers.maxElements = args.integer(QStringLiteral("set-aside"));
+  options.maxSlides = args.integer(QStringLiteral("slides"));
 }
 
 std::vector<OptionSpec> engineOptions() {

@@ -34,6 +34,7 @@ add_library(plumb_headset STATIC
   registration/PoseSeparation.cpp
   registration/Ransac.cpp
   registration/RefinementStages.cpp
+  registration/RoomSlides.cpp
   registration/Registration.cpp
   registration/RegistrationFrames.cpp
   registration/RegistrationOptions.cpp

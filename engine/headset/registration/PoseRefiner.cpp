@@ -20,6 +20,7 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
       icpSource_(stridedSubset(scan.fine.points, options.icpSourcePoints)),
       polishSource_(stridedSubset(scan.base.points, options.polishSourcePoints)),
       screenSource_(stridedSubset(scan.fine.points, options.screenSourcePoints)),
+      quickSource_(stridedSubset(scan.fine.points, options.quickScreenPoints)),
       scanBaseGrid_(scan.base.points, distances_.onSurface.reachM),
       bases_(workspaces.size()) {
   wide_.convergence = narrow_.convergence = polish_.convergence = options.icpConvergence;
@@ -126,10 +127,16 @@ ScoredPose PoseRefiner::polish(const ScoredPose& leader) const {
 }
 
 double PoseRefiner::screen(int w, const Eigen::Matrix4f& pose) const {
-  const float distanceM = options_.icpRadiusFactors.empty()
-                              ? distances_.fit
-                              : options_.icpRadiusFactors.front() * baseM_;
-  return shareWithin(screenSource_, pose, *workspaces_[std::size_t(w)]->fineGrid, distanceM);
+  return shareWithin(screenSource_, pose, *workspaces_[std::size_t(w)]->fineGrid, screenM());
+}
+
+double PoseRefiner::quickScreen(int w, const Eigen::Matrix4f& pose) const {
+  return shareWithin(quickSource_, pose, *workspaces_[std::size_t(w)]->fineGrid, screenM());
+}
+
+float PoseRefiner::screenM() const {
+  return options_.icpRadiusFactors.empty() ? distances_.fit
+                                           : options_.icpRadiusFactors.front() * baseM_;
 }
 
 }  // namespace plumb

@@ -58,6 +58,8 @@ class PoseRefiner {
   /// Share of a subset of the fine scan within the widest ICP radius of `w`'s fine model: how
   /// much a start explains before ICP.
   double screen(int w, const Eigen::Matrix4f& pose) const;
+  /// The same from fewer points (options.quickScreenPoints), for many starts.
+  double quickScreen(int w, const Eigen::Matrix4f& pose) const;
   /// True when `q` (pack frame) lies on the fine surface of a workspace other than `w`,
   /// within the fine voxel and the tight distance of its plane.
   bool onOtherWorkspace(int w, const Vec3f& q) const;
@@ -65,6 +67,8 @@ class PoseRefiner {
   const Vec3f& sensor() const { return sensor_; }
 
  private:
+  float screenM() const;  ///< The widest ICP radius: what a screen counts as explained.
+
   const Pack& pack_;
   const PackFile* file_;
   const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces_;
@@ -73,7 +77,7 @@ class PoseRefiner {
   float baseM_;
   ScoreDistances distances_;
   IcpOptions wide_, narrow_, polish_;
-  std::vector<Vec3f> scoreSource_, icpSource_, polishSource_, screenSource_;
+  std::vector<Vec3f> scoreSource_, icpSource_, polishSource_, screenSource_, quickSource_;
   RadiusGrid scanBaseGrid_;                 ///< The whole base scan, in its own frame.
   std::optional<ViewedDirections> viewed_;  ///< With options.coverageWhereLooked.
   SightLineOptions sightLines_;

@@ -84,6 +84,13 @@ bool distinctPoses(const YawPose& a, const YawPose& b, const PoseSeparation& sep
          std::fabs(wrapAngle(a.yawRad - b.yawRad)) > separation.rotationRad;
 }
 
+YawPose yawPoseOf(const Eigen::Matrix4f& m) {
+  YawPose p;
+  p.yawRad = std::atan2(m(1, 0), m(0, 0));
+  p.translation = m.topRightCorner<3, 1>();
+  return p;
+}
+
 Eigen::Matrix4f YawPose::matrix() const {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
   m.topLeftCorner<3, 3>() = Eigen::AngleAxisf(yawRad, Vec3f::UnitZ()).toRotationMatrix();

@@ -35,6 +35,9 @@ struct YawPose {
   Vec3f apply(const Vec3f& p) const;
 };
 
+/// The heading and translation of `m` (a rotation about Z and a translation).
+YawPose yawPoseOf(const Eigen::Matrix4f& m);
+
 struct RansacOptions {
   int iterations = 10000;
   float inlierDistanceM = 0.45f;    ///< Correspondence inlier threshold (1.5 x voxel).

@@ -6,15 +6,10 @@
 #include <cmath>
 #include <functional>
 
+#include "headset/registration/RoomSlides.h"
+
 namespace plumb {
 namespace {
-
-YawPose yawPoseOf(const Eigen::Matrix4f& m) {
-  YawPose p;
-  p.yawRad = std::atan2(m(1, 0), m(0, 0));
-  p.translation = m.topRightCorner<3, 1>();
-  return p;
-}
 
 /// The turns about the room's centre worth trying: half a turn, and quarter turns too in a
 /// room about as wide as it is deep.
@@ -59,7 +54,7 @@ std::vector<ScoredPose> refineLeaders(const PrecisionStageResult& precision, Pos
 
 std::vector<Alternative> sameRoomAlternatives(const ScoredPose& leader, const StagePose& ransac,
                                               const PackWorkspace& room, const PoseRefiner& refiner,
-                                              const RegistrationOptions& o) {
+                                              const RegistrationOptions& o, bool withSlides) {
   std::vector<Alternative> out;
   if (ransac.hasRunnerUp) out.push_back({ransac.runnerUp, true});
   // Turned: the leader, and RANSAC's other pose (which may prove the better one once refined,
@@ -76,6 +71,9 @@ std::vector<Alternative> sameRoomAlternatives(const ScoredPose& leader, const St
         out.push_back({start, false});
     }
   }
+  if (!withSlides) return out;
+  for (const YawPose& slide : roomSlides(leader, room, refiner, o))
+    out.push_back({slide, false, false});
   return out;
 }
 
@@ -85,14 +83,21 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
                     const PoseRefiner& refiner, const RegistrationOptions& o) {
   const ScoredPose& leader = leaders.front();
   std::vector<std::function<ScoredPose()>> tasks;
+  std::vector<char> mayWin;  // not vector<bool>: its elements swap
   tasks.emplace_back([&] { return refiner.polish(leader); });
-  for (const Alternative& alternative : alternatives)
+  mayWin.push_back(1);
+  for (const Alternative& alternative : alternatives) {
     tasks.emplace_back([&] { return refiner.refine(leader.workspace, alternative.start); });
+    mayWin.push_back(alternative.mayWin ? 1 : 0);
+  }
   if (leaders.size() > 1) {
     const ScoredPose& second = leaders[1];
     tasks.emplace_back([&] { return second; });
-    for (const Alternative& alternative : runnerUpAlternatives)
+    mayWin.push_back(1);
+    for (const Alternative& alternative : runnerUpAlternatives) {
       tasks.emplace_back([&] { return refiner.refine(second.workspace, alternative.start); });
+      mayWin.push_back(alternative.mayWin ? 1 : 0);
+    }
   }
   std::vector<ScoredPose> outcomes(tasks.size());
   tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t i) { outcomes[i] = tasks[i](); });
@@ -101,10 +106,11 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
   // that was itself a symmetric mistake, or the second room turned. The winner is polished.
   std::size_t winner = 0;
   for (std::size_t i = 1; i < outcomes.size(); ++i)
-    if (outcomes[i].score > outcomes[winner].score) winner = i;
+    if (mayWin[i] != 0 && outcomes[i].score > outcomes[winner].score) winner = i;
   if (winner != 0) {
     outcomes[winner] = refiner.polish(outcomes[winner]);
     std::swap(outcomes[0], outcomes[winner]);
+    std::swap(mayWin[0], mayWin[winner]);
   }
   SettledPoses out;
   out.best = outcomes[0];
@@ -115,6 +121,11 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
         outcomes[i].score <= out.runnerUp.score)
       continue;
     out.runnerUp = outcomes[i];
+    // Another place of a long room out of the sensor's sight of this one.
+    const float apartM = (transformPoint(out.best.pose, refiner.sensor()) -
+                          transformPoint(outcomes[i].pose, refiner.sensor()))
+                             .norm();
+    out.runnerUpElsewhere = mayWin[i] == 0 && apartM >= o.slideMinApartM;
     out.runnerUpKind = outcomes[i].workspace == out.best.workspace ? RunnerUpKind::SameRoom
                                                                    : RunnerUpKind::OtherRoom;
   }

@@ -22,6 +22,10 @@ std::vector<ScoredPose> refineLeaders(const PrecisionStageResult& precision, Pos
 struct Alternative {
   YawPose start;
   bool fromRansac = false;  ///< RANSAC's best distinct pose (always refined).
+  /// False for another place of a long room (RoomSlides.h): it may make the answer ambiguous
+  /// but never wins, since in a building that is one workspace of rooms alike such a place
+  /// outscored the truth more often than it found it.
+  bool mayWin = true;
 };
 
 /// The other poses worth a look in the leader's room, so that a room that looks the same
@@ -30,14 +34,18 @@ struct Alternative {
 /// the room's centre by half a turn, and by quarter turns in a room whose sides are within
 /// options.quarterTurnAspect of each other. A turned start is kept only when it explains at
 /// least options.alternativeScreenShare of what the leader explains (PoseRefiner::screen).
+/// Then, `withSlides`, the other places of a long room (roomSlides), which only rival the
+/// winner.
 std::vector<Alternative> sameRoomAlternatives(const ScoredPose& leader, const StagePose& ransac,
                                               const PackWorkspace& room, const PoseRefiner& refiner,
-                                              const RegistrationOptions& options);
+                                              const RegistrationOptions& options, bool withSlides);
 
 struct SettledPoses {
   ScoredPose best;
   ScoredPose runnerUp;  ///< workspace -1 and score 0 when there is none.
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
+  /// The runner-up is another place of a long room, options.slideMinApartM or more away.
+  bool runnerUpElsewhere = false;
   /// What the best explains that the runner-up does not, and the reverse (zero without one).
   ExclusiveSupport evidence;
 };

@@ -1,6 +1,8 @@
 #include "headset/registration/Registration.h"
 
 #include <chrono>
+#include <cmath>
+#include <string>
 
 #include "headset/registration/RefinementStages.h"
 #include "headset/registration/SearchStages.h"
@@ -73,6 +75,22 @@ void nameTwins(const std::vector<TwinPair>& pairs, const Pack& pack, const Prepa
 
 /// What the wearer can do about a refusal: scan the corners when the scan cannot fix a pose
 /// in plan, and look where the capture has not.
+/// When the runner-up is the same view elsewhere in the winner's room (a corridor alike along
+/// its length), where it is and what to do.
+std::string elsewhereGuidance(const SettledPoses& settled, const Pack& pack, const Vec3f& sensor,
+                              const RegistrationOptions& o) {
+  if (settled.runnerUpKind != RunnerUpKind::SameRoom) return {};
+  const float apartM =
+      (transformPoint(settled.best.pose, sensor) - transformPoint(settled.runnerUp.pose, sensor))
+          .head<2>()
+          .norm();
+  if (apartM < o.slideSeparation.translationM) return {};
+  const std::string& room = pack.workspaces[std::size_t(settled.best.workspace)].name;
+  return "the same view is seen " + std::to_string(int(std::lround(apartM))) + " m away in " +
+         room + ": scan towards something only this place has (a door, a junction, the end of " +
+         "the room)";
+}
+
 std::string refusalGuidance(const PreparedScan& scan, const RegistrationOptions& o) {
   std::string out = structureGuidance(scan.structure, o.structureGuidanceBelow);
   if (!out.empty() && !scan.captureGuidance.empty()) out += "; ";
@@ -141,13 +159,14 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   }
   PoseRefiner refiner(pack_, file_, workspaces_, scan, input.sensor, o);
   const std::vector<ScoredPose> leaders = refineLeaders(precision, refiner, o);
-  const auto alternativesOf = [&](const ScoredPose& p) {
+  // The other places of a long room rival the leader only: they make an answer ambiguous.
+  const auto alternativesOf = [&](const ScoredPose& p, bool withSlides) {
     const auto w = std::size_t(p.workspace);
-    return sameRoomAlternatives(p, precision.poses[w], pack_.workspaces[w], refiner, o);
+    return sameRoomAlternatives(p, precision.poses[w], pack_.workspaces[w], refiner, o, withSlides);
   };
-  const std::vector<Alternative> alternatives = alternativesOf(leaders.front());
+  const std::vector<Alternative> alternatives = alternativesOf(leaders.front(), true);
   const std::vector<Alternative> runnerUpAlternatives =
-      leaders.size() > 1 ? alternativesOf(leaders[1]) : std::vector<Alternative>{};
+      leaders.size() > 1 ? alternativesOf(leaders[1], false) : std::vector<Alternative>{};
   const SettledPoses settled = settle(leaders, alternatives, runnerUpAlternatives, refiner, o);
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
@@ -155,7 +174,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const Decision decision =
       decideStatus({settled.best.fitness, settled.best.score, scan.structure.weakestShare},
                    {settled.runnerUp.score, settled.runnerUpKind, settled.evidence.firstOnly,
-                    settled.evidence.secondOnly},
+                    settled.evidence.secondOnly, settled.runnerUpElsewhere},
                    o);
   result.status = decision.status;
   result.margin = decision.margin;
@@ -164,7 +183,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   if (result.status != RegistrationStatus::Failed)
     nameTwins(twins_, pack_, scan, settled.best.pose, o, result);
   if (result.status != RegistrationStatus::Registered) {
-    result.guidance = refusalGuidance(scan, o);
+    result.guidance = elsewhereGuidance(settled, pack_, input.sensor, o);
+    const std::string more = refusalGuidance(scan, o);
+    if (!result.guidance.empty() && !more.empty()) result.guidance += "; ";
+    result.guidance += more;
     if (!result.guidance.empty()) result.reason += "; " + result.guidance;
   }
   result.totalSeconds = secondsSince(start);

@@ -56,8 +56,9 @@ struct RegistrationResult {
   /// registrationRefusalText(refusal), and when refused with a capture that misses part of
   /// the room, what to do about it (guidance).
   std::string reason;
-  /// When refused: scan the corners (too little structure, ScanStructure.h) and the scan's
-  /// captureGuidance; empty otherwise.
+  /// When refused: where else the same view is seen (a corridor alike along its length), scan
+  /// the corners (too little structure, ScanStructure.h) and the scan's captureGuidance; empty
+  /// otherwise.
   std::string guidance;
   /// With refusal TwinRooms: the best room and each of its twins the prior allows, best first.
   std::vector<TwinAnswer> twins;

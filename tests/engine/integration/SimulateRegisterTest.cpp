@@ -67,7 +67,8 @@ struct Trial {
 };
 
 Trial simulateAndRegister(const Model& model, const Pack& pack, const RegistrationModel& engine,
-                          int room, std::uint64_t seed) {
+                          int room, std::uint64_t seed,
+                          const RegistrationOptions& registration = {}) {
   SimulationOptions options;
   options.workspace = room;
   options.seed = seed;
@@ -75,7 +76,7 @@ Trial simulateAndRegister(const Model& model, const Pack& pack, const Registrati
   const FusedScan fused = fuseRecording(sim.recording);
   const PreparedScan scan = prepareScan(fused, pack.parameters);
   Trial t;
-  t.result = engine.registerScan(scan, RegistrationOptions{});
+  t.result = engine.registerScan(scan, registration);
   t.translationM = (t.result.T_bim_from_world.topRightCorner<3, 1>() -
                     sim.truth.T_bim_from_world.topRightCorner<3, 1>())
                        .norm();
@@ -427,6 +428,49 @@ TEST(SimulateRegister, SymmetricRoomIsAmbiguous) {
     EXPECT_NE(t.result.status, RegistrationStatus::Registered);
     EXPECT_EQ(t.result.runnerUpKind, RunnerUpKind::SameRoom);
   }
+}
+
+// A standing sweep in a corridor sees a few metres of it, and the same few metres stand
+// elsewhere along it: without looking at the corridor's other places, three of six sweeps in the
+// lab's corridor registered 4.6 to 24 m from where they were, with margins up to 0.24. The other
+// places rival the leader; where one fits as well the answer is `ambiguous` and says where else
+// the view is seen. (One of the six is still wrong: issue 16's closing note.)
+TEST(SimulateRegister, TheCorridorsOtherPlacesTurnConfidentMistakesIntoAmbiguity) {
+  const Site& site = lab();
+  int corridor = 0;
+  const auto length = [&](int w) {
+    const PackWorkspace& room = site.prep.pack.workspaces[std::size_t(w)];
+    return (room.boundsMax - room.boundsMin).head<2>().maxCoeff();
+  };
+  for (int w = 1; w < int(site.prep.pack.workspaces.size()); ++w)
+    if (length(w) > length(corridor)) corridor = w;
+  RegistrationOptions noSlides;
+  noSlides.maxSlides = 0;
+  struct Count {
+    int right = 0, wrong = 0, elsewhere = 0;
+  };
+  std::vector<Count> counts;
+  for (const RegistrationOptions& options : {RegistrationOptions{}, noSlides}) {
+    const RegistrationModel engine(site.prep.pack, options);
+    Count c;
+    for (std::uint64_t seed : {3u, 7u, 11u, 19u, 29u, 31u}) {
+      const Trial t =
+          simulateAndRegister(site.building.model, site.prep.pack, engine, corridor, seed, options);
+      if (t.result.status == RegistrationStatus::Registered) (t.correct() ? c.right : c.wrong) += 1;
+      if (t.result.status != RegistrationStatus::Ambiguous ||
+          t.result.runnerUpKind != RunnerUpKind::SameRoom)
+        continue;
+      std::printf("  %s\n", t.result.reason.c_str());
+      c.elsewhere += t.result.reason.find("the same view is seen") != std::string::npos ? 1 : 0;
+    }
+    std::printf("corridor %d (%.0f m), %s: %d right, %d wrong, %d ambiguous naming a place\n",
+                corridor, length(corridor), options.maxSlides ? "its other places" : "without them",
+                c.right, c.wrong, c.elsewhere);
+    counts.push_back(c);
+  }
+  EXPECT_LT(counts[0].wrong, counts[1].wrong);
+  EXPECT_GE(counts[0].right, counts[1].right);
+  EXPECT_GE(counts[0].elsewhere, counts[1].wrong - counts[0].wrong);
 }
 
 TEST(SimulateRegister, AMarkerResolvesTheSymmetricRoomAndTheGeometryCorrectsItsPitch) {
