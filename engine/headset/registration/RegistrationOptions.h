@@ -94,18 +94,18 @@ struct RegistrationOptions {
   /// leader explains within the widest ICP radius: below it, it cannot tie after ICP.
   double alternativeScreenShare = 0.5;
   /// Other places of a long room (RoomSlides.h): in rooms at least this long, the headset put
-  /// at the room's probes every slideStepM, at least slideMinApartM from where the leader puts
-  /// it (out of the sensor's sight of it: twice coverageGateM), kept when the place explains
-  /// slideScreenShare of what the leader explains (a quick screen of quickScreenPoints fine
-  /// points), at most maxSlides, each slideSeparation from the others. Within the margin such a
-  /// place makes the answer ambiguous whatever the disagreement says.
+  /// at the room's probes every slideStepM, kept when the place explains slideScreenShare of
+  /// what the leader explains (a quick screen of quickScreenPoints fine points), at most
+  /// maxSlides, each slideSeparation from the others. Within the margin such a place
+  /// slideMinApartM or more away (out of the sensor's sight of the leader's: twice
+  /// coverageGateM) makes the answer ambiguous whatever the disagreement says.
   float slideMinRoomM = 8.0f;
   float slideMinApartM = 7.0f;
   float slideStepM = 1.0f;
   double slideScreenShare = 0.8;
   int maxSlides = 2;
   int quickScreenPoints = 400;
-  PoseSeparation slideSeparation{3.5f, 0.5f};
+  PoseSeparation slideSeparation{1.0f, 0.5f};
 
   // --- Polish of the winner ---------------------------------------------------------------
   int polishSourcePoints = 4000;

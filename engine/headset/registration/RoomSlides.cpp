@@ -44,7 +44,7 @@ std::vector<YawPose> roomSlides(const ScoredPose& leader, const PackWorkspace& r
   for (const Vec3f& place : places(room, o.slideStepM)) {
     for (const float turn : {0.0f, 3.14159265f}) {
       const Eigen::Matrix4f start = movedTo(leader.pose, headset, place, turn);
-      if ((place - headset).head<2>().norm() < o.slideMinApartM) continue;
+      if (!distinctPoses(leader.pose, start, o.distinctPose, refiner.sensor())) continue;
       const double share = refiner.quickScreen(leader.workspace, start);
       if (share >= o.slideScreenShare * leaderShare) fits.emplace_back(share, start);
     }

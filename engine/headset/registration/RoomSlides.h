@@ -18,10 +18,9 @@
 
 namespace plumb {
 
-/// Starts at the other places of `room` (the leader's workspace), options.slideMinApartM or
-/// more from the leader's, whose screen is at least options.slideScreenShare of the leader's,
-/// distinct from each other, best first, at most options.maxSlides; none in a room shorter than
-/// options.slideMinRoomM.
+/// Starts at the other places of `room` (the leader's workspace) whose screen is at least
+/// options.slideScreenShare of the leader's, distinct from the leader and from each other, best
+/// first, at most options.maxSlides; none in a room shorter than options.slideMinRoomM.
 std::vector<YawPose> roomSlides(const ScoredPose& leader, const PackWorkspace& room,
                                 const PoseRefiner& refiner, const RegistrationOptions& options);
 
