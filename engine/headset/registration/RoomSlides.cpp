@@ -60,6 +60,7 @@ std::vector<YawPose> roomSlides(const ScoredPose& leader, const PackWorkspace& r
     if (distinct) kept.push_back(start);
   }
   std::vector<YawPose> out;
+  out.reserve(kept.size());
   for (const Eigen::Matrix4f& k : kept) out.push_back(yawPoseOf(k));
   return out;
 }
