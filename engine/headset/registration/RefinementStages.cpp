@@ -121,11 +121,11 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
         outcomes[i].score <= out.runnerUp.score)
       continue;
     out.runnerUp = outcomes[i];
-    // Another place of a long room out of the sensor's sight of this one.
-    const float apartM = (transformPoint(out.best.pose, refiner.sensor()) -
+    out.runnerUpApartM = (transformPoint(out.best.pose, refiner.sensor()) -
                           transformPoint(outcomes[i].pose, refiner.sensor()))
                              .norm();
-    out.runnerUpElsewhere = mayWin[i] == 0 && apartM >= o.slideMinApartM;
+    // Another place of a long room out of the sensor's sight of this one.
+    out.runnerUpElsewhere = mayWin[i] == 0 && out.runnerUpApartM >= o.slideMinApartM;
     out.runnerUpKind = outcomes[i].workspace == out.best.workspace ? RunnerUpKind::SameRoom
                                                                    : RunnerUpKind::OtherRoom;
   }

@@ -44,6 +44,7 @@ struct SettledPoses {
   ScoredPose best;
   ScoredPose runnerUp;  ///< workspace -1 and score 0 when there is none.
   RunnerUpKind runnerUpKind = RunnerUpKind::None;
+  float runnerUpApartM = 0;  ///< How far apart the two put the headset (0 without one).
   /// The runner-up is another place of a long room, options.slideMinApartM or more away.
   bool runnerUpElsewhere = false;
   /// What the best explains that the runner-up does not, and the reverse (zero without one).

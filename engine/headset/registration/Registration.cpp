@@ -73,24 +73,21 @@ void nameTwins(const std::vector<TwinPair>& pairs, const Pack& pack, const Prepa
   result.twins = std::move(answers);
 }
 
-/// What the wearer can do about a refusal: scan the corners when the scan cannot fix a pose
-/// in plan, and look where the capture has not.
 /// When the runner-up is the same view elsewhere in the winner's room (a corridor alike along
 /// its length), where it is and what to do.
-std::string elsewhereGuidance(const SettledPoses& settled, const Pack& pack, const Vec3f& sensor,
+std::string elsewhereGuidance(const SettledPoses& settled, const Pack& pack,
                               const RegistrationOptions& o) {
-  if (settled.runnerUpKind != RunnerUpKind::SameRoom) return {};
-  const float apartM =
-      (transformPoint(settled.best.pose, sensor) - transformPoint(settled.runnerUp.pose, sensor))
-          .head<2>()
-          .norm();
-  if (apartM < o.slideSeparation.translationM) return {};
+  if (settled.runnerUpKind != RunnerUpKind::SameRoom ||
+      settled.runnerUpApartM < o.slideSeparation.translationM)
+    return {};
   const std::string& room = pack.workspaces[std::size_t(settled.best.workspace)].name;
-  return "the same view is seen " + std::to_string(int(std::lround(apartM))) + " m away in " +
-         room + ": scan towards something only this place has (a door, a junction, the end of " +
-         "the room)";
+  return "the same view is seen " + std::to_string(int(std::lround(settled.runnerUpApartM))) +
+         " m away in " + room + ": scan towards something only this place has (a door, a " +
+         "junction, the end of the room)";
 }
 
+/// What the wearer can do about a refusal: scan the corners when the scan cannot fix a pose
+/// in plan, and look where the capture has not.
 std::string refusalGuidance(const PreparedScan& scan, const RegistrationOptions& o) {
   std::string out = structureGuidance(scan.structure, o.structureGuidanceBelow);
   if (!out.empty() && !scan.captureGuidance.empty()) out += "; ";
@@ -183,7 +180,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   if (result.status != RegistrationStatus::Failed)
     nameTwins(twins_, pack_, scan, settled.best.pose, o, result);
   if (result.status != RegistrationStatus::Registered) {
-    result.guidance = elsewhereGuidance(settled, pack_, input.sensor, o);
+    result.guidance = elsewhereGuidance(settled, pack_, o);
     const std::string more = refusalGuidance(scan, o);
     if (!result.guidance.empty() && !more.empty()) result.guidance += "; ";
     result.guidance += more;
