@@ -126,7 +126,7 @@ BcfTopic readTopic(const BcfArchive& archive, const std::string& folder, const X
   t.creationDate = s(topic->childText(QStringLiteral("CreationDate")));
   t.author = s(topic->childText(QStringLiteral("CreationAuthor")));
   for (const XmlNode* l : topic->childrenNamed(QStringLiteral("Labels"))) {
-    if (l->children.empty()) t.labels.push_back(s(l->text));
+    if (l->children.empty() && !l->text.isEmpty()) t.labels.push_back(s(l->text));  // 2.1
     for (const XmlNode* label : l->childrenNamed(QStringLiteral("Label")))
       t.labels.push_back(s(label->text));
   }
@@ -245,12 +245,18 @@ BcfArchive readBcf(const std::string& path) {
   if (version == archive.documents.end())
     throw Error(ErrorCode::UnsupportedFormat, path, "not a BCF archive (no bcf.version)");
   archive.versionId = s(version->second.attribute(QStringLiteral("VersionId")));
+  archive.topics = bcfTopicsOf(archive);
+  return archive;
+}
+
+std::vector<BcfTopic> bcfTopicsOf(const BcfArchive& archive) {
+  std::vector<BcfTopic> topics;
   for (const auto& [name, doc] : archive.documents) {
     const std::string folder = folderOf(name);
     if (name == folder + "markup.bcf" && !folder.empty())
-      archive.topics.push_back(readTopic(archive, folder, doc));
+      topics.push_back(readTopic(archive, folder, doc));
   }
-  return archive;
+  return topics;
 }
 
 void addBcfTopic(BcfArchive& archive, const BcfProject& project, const BcfTopic& topic,

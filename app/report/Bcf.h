@@ -79,6 +79,8 @@ struct BcfArchive {
 
 /// Throws Error naming the file (and the entry) when it is not a readable BCF archive.
 BcfArchive readBcf(const std::string& path);
+/// The topics of an archive's documents, one per markup.bcf, in folder order (readBcf's).
+std::vector<BcfTopic> bcfTopicsOf(const BcfArchive& archive);
 /// Adds `topic` to `archive` as its own folder (markup, viewpoint, snapshot) in `version`.
 void addBcfTopic(BcfArchive& archive, const BcfProject& project, const BcfTopic& topic,
                  BcfVersion version, Bcf3Colouring colouring = Bcf3Colouring::SelectionOnly);

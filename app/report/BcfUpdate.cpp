@@ -8,6 +8,7 @@
 #include <set>
 
 #include "desktop/deviation/ElementReview.h"
+#include "report/BcfExtensions.h"
 
 namespace plumb {
 namespace {
@@ -121,26 +122,13 @@ std::optional<std::size_t> elementIndex(const ReviewOutcome& review,
 }  // namespace
 
 std::string closedStatusOf(const BcfArchive& archive) {
-  std::vector<QString> statuses;
-  if (const auto doc = archive.documents.find("extensions.xml"); doc != archive.documents.end()) {
-    if (const XmlNode* list = doc->second.child(QStringLiteral("TopicStatuses")))
-      for (const XmlNode* s : list->childrenNamed(QStringLiteral("TopicStatus")))
-        statuses.push_back(s->text);
-  } else if (const auto xsd = archive.files.find("extensions.xsd"); xsd != archive.files.end()) {
-    // 2.1: the TopicStatus enumeration of the project's extension schema.
-    const std::string& text = xsd->second;
-    const std::size_t type = text.find("name=\"TopicStatus\"");
-    for (std::size_t at = text.find("value=\"", type);
-         type != std::string::npos && at != std::string::npos &&
-         at < text.find("</xs:simpleType>", type);
-         at = text.find("value=\"", at + 7))
-      statuses.push_back(q(text.substr(at + 7, text.find('"', at + 7) - at - 7)));
-  } else {
-    return "Closed";  // 2.1 without an extension schema: any status is allowed
-  }
+  const std::optional<BcfExtensionLists> extensions = bcfExtensionsOf(archive);
+  if (!extensions) return "Closed";  // 2.1 without an extension schema: any status is allowed
+  const std::vector<std::string>* statuses = extensions->find("TopicStatuses");
+  if (statuses == nullptr) return {};
   for (const char* wanted : {"closed", "resolved", "solved", "done"})
-    for (const QString& s : statuses)
-      if (s.compare(QLatin1String(wanted), Qt::CaseInsensitive) == 0) return s.toStdString();
+    for (const std::string& s : *statuses)
+      if (q(s).compare(QLatin1String(wanted), Qt::CaseInsensitive) == 0) return s;
   return {};
 }
 
