@@ -35,7 +35,13 @@ plumb_set_warnings(plumb_app_core)
 # snapshots both carry. Needs Qt's GUI module but no display (the offscreen platform).
 add_library(plumb_report STATIC
   report/Bcf.cpp
+  report/BcfConvert.cpp
+  report/BcfExtensions.cpp
+  report/BcfMerge.cpp
+  report/BcfMarkupConvert.cpp
   report/BcfUpdate.cpp
+  report/BcfViewpointConvert.cpp
+  report/CoordinatorBcf.cpp
   report/SiteTopics.cpp
   report/AtomicPdf.cpp
   report/MarkerSheet.cpp

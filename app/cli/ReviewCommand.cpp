@@ -1,4 +1,5 @@
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonObject>
 
 #include "cli/CliSupport.h"
@@ -6,7 +7,7 @@
 #include "cli/CommonOptions.h"
 #include "core/PoseFile.h"
 #include "core/ReviewJob.h"
-#include "report/BcfUpdate.h"
+#include "report/CoordinatorBcf.h"
 #include "report/ReviewExport.h"
 
 namespace plumb::cli {
@@ -51,35 +52,56 @@ ReviewReportOptions reportOptions(const Arguments& args, const ReviewRequest& re
 void writeReports(const Arguments& args, const ReviewRequest& request, const ReviewOutcome& outcome,
                   const Progress& progress) {
   std::vector<ReviewExport> exports;
+  const bool updating = args.isSet("bcf-in");  // then --bcf and --bcf3 name the update's versions
   const std::pair<const char*, ReviewFormat> options[] = {{"csv", ReviewFormat::Csv},
                                                           {"ply", ReviewFormat::Ply},
                                                           {"bcf", ReviewFormat::Bcf21},
                                                           {"bcf3", ReviewFormat::Bcf30},
                                                           {"pdf", ReviewFormat::Pdf}};
-  for (const auto& [name, format] : options)
-    if (args.isSet(name)) exports.push_back({format, args.text(name).toStdString()});
+  for (const auto& [name, format] : options) {
+    const bool bcf = format == ReviewFormat::Bcf21 || format == ReviewFormat::Bcf30;
+    if (args.isSet(name) && !(bcf && updating))
+      exports.push_back({format, args.text(name).toStdString()});
+  }
   exportReview(outcome, exports, reportOptions(args, request), progress);
 }
 
-// The coordinator's archive (--bcf-in), brought up to date with this review, to --bcf-out.
-QJsonObject updateCoordinatorBcf(const Arguments& args, const ReviewRequest& request,
-                                 const ReviewOutcome& outcome) {
-  const ReviewReportOptions report = reportOptions(args, request);
-  BcfArchive archive = readBcf(args.text("bcf-in").toStdString());
-  BcfUpdateOptions options;
-  options.date = isoUtcNow();
-  options.sessionName = QFileInfo(request.registration.sessionFolder).fileName().toStdString();
-  options.closeVerified = args.isSet("close-verified");
-  const BcfUpdateSummary s = updateBcf(archive, outcome, report, options);
-  writeBcfArchive(args.text("bcf-out").toStdString(), archive);
-  if (!args.isSet("json") && !s.note.empty()) printLine(QString::fromStdString("BCF: " + s.note));
+// The coordinator's archive or folder of archives (--bcf-in), brought up to date with this
+// review: to --bcf-out in its own version, to --bcf as 2.1, to --bcf3 as 3.0.
+QJsonObject updateCoordinatorArchives(const Arguments& args, const ReviewRequest& request,
+                                      const ReviewOutcome& outcome) {
+  CoordinatorBcfRequest update;
+  update.input = args.text("bcf-in").toStdString();
+  const std::pair<const char*, std::optional<BcfVersion>> outputs[] = {
+      {"bcf-out", std::nullopt}, {"bcf", BcfVersion::V2_1}, {"bcf3", BcfVersion::V3_0}};
+  for (const auto& [name, version] : outputs)
+    if (args.isSet(name)) update.outputs.push_back({args.text(name).toStdString(), version});
+  update.update.date = isoUtcNow();
+  update.update.sessionName =
+      QFileInfo(request.registration.sessionFolder).fileName().toStdString();
+  update.update.closeVerified = args.isSet("close-verified");
+  const CoordinatorBcfResult r =
+      updateCoordinatorBcf(update, outcome, reportOptions(args, request));
+  const BcfUpdateSummary& s = r.summary;
+  std::vector<std::string> notes = r.notes;
+  if (!s.note.empty()) notes.insert(notes.begin(), s.note);
+  if (!args.isSet("json"))
+    for (const std::string& n : notes) printLine(QString::fromStdString("BCF: " + n));
+  QJsonArray inputs, written, said;
+  for (const std::string& in : r.inputs) inputs.append(QString::fromStdString(in));
+  for (const auto& [path, version] : r.written)
+    written.append(QJsonObject{{"path", QString::fromStdString(path)},
+                               {"version", QString::fromStdString(version)}});
+  for (const std::string& n : notes) said.append(QString::fromStdString(n));
   return {{"verified", s.verified},
           {"stillOut", s.stillOut},
           {"added", s.added},
           {"closed", s.closed},
           {"closedStatus", QString::fromStdString(s.closedStatus)},
-          {"note", QString::fromStdString(s.note)},
-          {"archive", args.text("bcf-out")}};
+          {"inputs", inputs},
+          {"topicsInSeveral", r.topicsInSeveral},
+          {"written", written},
+          {"notes", said}};
 }
 
 int runReviewCommand(const Arguments& args) {
@@ -92,16 +114,18 @@ int runReviewCommand(const Arguments& args) {
   if (args.isSet("pose-file")) request.manualPose = readPoseFile(args.text("pose-file"));
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
-  if (args.isSet("bcf-in") != args.isSet("bcf-out"))
+  if (args.isSet("bcf-out") && !args.isSet("bcf-in"))
+    throw UsageError("--bcf-out writes the update of a --bcf-in archive; give --bcf-in too");
+  if (args.isSet("bcf-in") && !args.isSet("bcf-out") && !args.isSet("bcf") && !args.isSet("bcf3"))
     throw UsageError(
-        "--bcf-in and --bcf-out go together: the updated archive is written to "
-        "--bcf-out, never over the coordinator's file");
+        "--bcf-in needs somewhere to write the update: --bcf-out F (its own version), --bcf F "
+        "(2.1) or --bcf3 F (3.0); the coordinator's file is never written over");
   const Progress progress = consoleProgress(args.isSet("quiet"));
   const ReviewOutcome outcome = runReview(request, progress);
   writeReports(args, request, outcome, progress);
   QJsonObject summary = outcome.summary;
   if (args.isSet("bcf-in"))
-    summary.insert(QStringLiteral("bcfUpdate"), updateCoordinatorBcf(args, request, outcome));
+    summary.insert(QStringLiteral("bcfUpdate"), updateCoordinatorArchives(args, request, outcome));
   return printOutcome(args, summary, [&] { printFindings(outcome); });
 }
 
@@ -125,17 +149,22 @@ Command reviewCommand() {
             "preset file."),
        path({"pdf"}, "F", "Write the PDF report to F."),
        path({"csv"}, "F", "Write one row per observed element to F."),
-       path({"bcf"}, "F", "Write the findings as BCF 2.1 to F."),
-       path({"bcf3"}, "F", "Write the findings as BCF 3.0 to F."),
+       path({"bcf"}, "F",
+            "Write the findings as BCF 2.1 to F; with --bcf-in, the updated archive as 2.1."),
+       path({"bcf3"}, "F",
+            "Write the findings as BCF 3.0 to F; with --bcf-in, the updated archive as 3.0."),
        flag({"bcf3-colour"},
             "Also colour the elements in BCF 3.0 viewpoints, as the 3.0 schema writes it. By "
             "default they are selected only: @thatopen/components and bcf-js cannot read 3.0 "
             "colours."),
        path({"bcf-in"}, "F",
-            "A coordinator's BCF archive (2.1 or 3.0, as a tracker edited it) to bring up to "
-            "date: comments on the findings still there and on the elements now within "
-            "tolerance (labelled verified), new topics for new findings."),
-       path({"bcf-out"}, "F", "Where the updated --bcf-in archive goes, in its own BCF version."),
+            "A coordinator's BCF archive (2.1 or 3.0, as a tracker edited it), or a folder of "
+            "them (merged: a topic in several keeps its latest copy and all their comments), "
+            "to bring up to date: comments on the findings still there and on the elements "
+            "now within tolerance (labelled verified), new topics for new findings."),
+       path({"bcf-out"}, "F",
+            "Where the updated --bcf-in archive goes, in its own BCF version (3.0 when a "
+            "folder mixes both)."),
        flag({"close-verified"},
             "Also close the verified topics, with the closed status the archive's extensions "
             "name."),

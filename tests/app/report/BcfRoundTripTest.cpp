@@ -6,9 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <QDateTime>
 #include <QJsonObject>
+#include <filesystem>
 #include <set>
 
+#include "BcfSchemas.h"
 #include "BcfSites.h"
 #include "TestSupport.h"
 #include "report/Bcf.h"
@@ -56,30 +59,112 @@ bool contains(const std::vector<std::string>& texts, const std::string& part) {
                      [&](const std::string& t) { return t.find(part) != std::string::npos; });
 }
 
-// What a tracker does: closes the wall's topic and comments on the missing element's, in the form
-// of the official test cases (a Comment with Date, Author and Comment).
-void editAsATracker(BcfArchive& archive, const std::string& closeGuid,
-                    const std::string& commentGuid, bool v3) {
-  topicNode(archive, closeGuid)
-      .setAttribute(QStringLiteral("TopicStatus"), QStringLiteral("Closed"));
+// What a tracker does, in the form of the official test cases: closes a topic, or comments on
+// one (a Comment with Date, Author and Comment).
+// A date `minutes` after now (Plumb's topics are created now).
+QString minutesFromNow(int minutes) {
+  return QDateTime::currentDateTimeUtc().addSecs(60 * minutes).toString(Qt::ISODate);
+}
+
+void closeAsATracker(BcfArchive& archive, const std::string& guid, const QString& modified = {}) {
+  XmlNode& topic = topicNode(archive, guid);
+  topic.setAttribute(QStringLiteral("TopicStatus"), QStringLiteral("Closed"));
+  if (modified.isEmpty()) return;
+  auto at = std::find_if(topic.children.begin(), topic.children.end(), [](const XmlNode& c) {
+    return c.name == QLatin1String("CreationAuthor");
+  });
+  topic.children.insert(at + 1, XmlNode(QStringLiteral("ModifiedDate"), modified));
+}
+
+void commentAsATracker(BcfArchive& archive, const std::string& guid, bool v3,
+                       const char* text = kTrackerComment,
+                       const QString& date = QStringLiteral("2026-12-19T09:00:00Z")) {
   XmlNode comment(QStringLiteral("Comment"));
-  comment.setAttribute(QStringLiteral("Guid"),
-                       QStringLiteral("3b5e5d6c-8c1e-4c36-9a43-0b7f3c1f2a11"));
-  comment.add(QStringLiteral("Date"), QStringLiteral("2026-12-19T09:00:00Z"));
+  comment.setAttribute(QStringLiteral("Guid"), QString::fromStdString(stableUuid(text)));
+  comment.add(QStringLiteral("Date"), date);
   comment.add(QStringLiteral("Author"), QStringLiteral("coordinator@example.com"));
-  comment.add(QStringLiteral("Comment"), QLatin1String(kTrackerComment));
+  comment.add(QStringLiteral("Comment"), QLatin1String(text));
   if (v3) {
-    XmlNode& topic = topicNode(archive, commentGuid);
+    XmlNode& topic = topicNode(archive, guid);
     auto at = std::find_if(topic.children.begin(), topic.children.end(),
                            [](const XmlNode& c) { return c.name == QLatin1String("Viewpoints"); });
-    XmlNode comments(QStringLiteral("Comments"));
-    comments.children.push_back(comment);
-    topic.children.insert(at, comments);
+    XmlNode* comments = nullptr;
+    for (XmlNode& c : topic.children)
+      if (c.name == QLatin1String("Comments")) comments = &c;
+    if (comments == nullptr)
+      comments = &*topic.children.insert(at, XmlNode(QStringLiteral("Comments")));
+    comments->children.push_back(comment);
   } else {
-    XmlNode& markup = archive.documents.at(commentGuid + "/markup.bcf");
+    XmlNode& markup = archive.documents.at(guid + "/markup.bcf");
     auto at = std::find_if(markup.children.begin(), markup.children.end(),
                            [](const XmlNode& c) { return c.name == QLatin1String("Viewpoints"); });
     markup.children.insert(at, comment);
+  }
+}
+
+// A tracker's own topic on the wall, about something else.
+BcfTopic paintTheWall(const std::string& wall) {
+  BcfTopic paint;
+  paint.guid = stableUuid("tracker topic");
+  paint.viewpointGuid = stableUuid("tracker topic viewpoint");
+  paint.title = "Paint the wall white";
+  paint.topicType = "Issue";
+  paint.topicStatus = "Open";
+  paint.author = "coordinator@example.com";
+  paint.creationDate = "2026-12-19T09:05:00Z";
+  paint.ifcGuids = {wall};
+  paint.camera = BcfCamera{};
+  return paint;
+}
+
+// What the first review and the tracker left: the topics, the wall's and the missing one's.
+struct Before {
+  std::string wall, missing, paint;  ///< Topic GUIDs.
+  std::string moved, removed;        ///< Element GlobalIds.
+  std::set<std::string> guids;
+};
+
+std::set<std::string> lowerGuids(const BcfArchive& archive) {
+  std::set<std::string> guids;
+  for (const BcfTopic& t : archive.topics)
+    guids.insert(QString::fromStdString(t.guid).toLower().toStdString());
+  return guids;
+}
+
+// The update of the tracker's archive with the later review: the wall verified (and still
+// closed, as the tracker left it), the missing element open with the tracker's comment and the
+// new figures, the tracker's own topic untouched, every topic kept and none added.
+void expectBroughtUpToDate(const BcfArchive& after, const Before& b) {
+  EXPECT_EQ(lowerGuids(after), b.guids);  // the same topics: none lost, none duplicated
+  const BcfTopic* verified = topicOf(after, b.moved);
+  const BcfTopic* open = topicOf(after, b.removed);
+  ASSERT_TRUE(verified && open);
+  EXPECT_EQ(verified->guid, b.wall);
+  EXPECT_EQ(open->guid, b.missing);
+  EXPECT_EQ(verified->topicStatus, "Closed");  // as the tracker left it
+  EXPECT_NE(std::find(verified->labels.begin(), verified->labels.end(), "verified"),
+            verified->labels.end());
+  EXPECT_TRUE(contains(commentsOf(after, b.wall), "verified within tolerance"));
+  EXPECT_EQ(open->topicStatus, "Open");
+  // The tracker's own topic on the wall is not Plumb's to verify.
+  EXPECT_TRUE(commentsOf(after, b.paint).empty());
+  const std::vector<std::string> history = commentsOf(after, b.missing);
+  EXPECT_TRUE(contains(history, kTrackerComment));  // the tracker's comment is kept,
+  EXPECT_TRUE(contains(history, "still missing"));  // then the new figures
+  EXPECT_TRUE(contains(history, "sight lines pass through"));
+}
+
+// Both web readers read `archive`, every topic.
+void expectReadersRead(const std::string& archive, bool v3, std::size_t topics,
+                       const test::TempDir& dir) {
+  if (const std::string why = test::readersMissing(); !why.empty()) {
+    std::printf("web readers skipped: %s\n", why.c_str());
+    return;
+  }
+  for (const char* script : test::kScripts) {
+    const QJsonObject seen = test::readWith(script, archive, v3 ? "3.0" : "2.1", dir);
+    EXPECT_TRUE(seen.value("error").isNull()) << script << " on " << archive;
+    EXPECT_EQ(std::size_t(seen.value("topics").toArray().size()), topics) << script;
   }
 }
 
@@ -134,70 +219,75 @@ TEST_P(BcfRoundTrip, AFixedWallIsVerifiedAndAMissingElementStaysOpen) {
   const BcfTopic* wall = topicOf(archive, walls.moved);
   const BcfTopic* missing = topicOf(archive, walls.removed);
   ASSERT_TRUE(wall && missing) << "the first review did not find both changes";
-  const std::string wallGuid = wall->guid, missingGuid = missing->guid;
-  std::set<std::string> guids;
-  for (const BcfTopic& t : archive.topics) guids.insert(t.guid);
+  Before before{wall->guid, missing->guid, {}, walls.moved, walls.removed, lowerGuids(archive)};
 
-  // 2. The tracker closes the wall's topic and comments on the missing element's.
-  editAsATracker(archive, wallGuid, missingGuid, v3);
-  // and the tracker's own topic on the same wall, about something else.
-  BcfTopic paint;
-  paint.guid = stableUuid("tracker topic");
-  paint.viewpointGuid = stableUuid("tracker topic viewpoint");
-  paint.title = "Paint the wall white";
-  paint.topicType = "Issue";
-  paint.topicStatus = "Open";
-  paint.author = "coordinator@example.com";
-  paint.creationDate = "2026-12-19T09:05:00Z";
-  paint.ifcGuids = {walls.moved};
-  paint.camera = BcfCamera{};
+  // 2. The tracker closes the wall's topic and comments on the missing element's, and adds a
+  //    topic of its own on the same wall.
+  const BcfArchive unedited = archive;
+  closeAsATracker(archive, before.wall);
+  commentAsATracker(archive, before.missing, v3);
+  const BcfTopic paint = paintTheWall(walls.moved);
   addBcfTopic(archive, BcfProject{}, paint, v3 ? BcfVersion::V3_0 : BcfVersion::V2_1);
-  guids.insert(paint.guid);
+  before.paint = paint.guid;
+  before.guids.insert(paint.guid);
   const std::string edited = dir.file("edited.bcf");
   writeBcfArchive(edited, archive);
 
-  // 3. and 4. A later session has the wall fixed; its review brings the archive up to date.
+  // 3. and 4. A later session has the wall fixed; its review brings the archive up to date,
+  //    in the archive's version (--bcf-out) and in the other (--bcf or --bcf3).
   test::writeChanges(dir.file("later.json"), walls, true);
   const std::string later = simulate("later", dir.file("later.json"));
-  const std::string updated = dir.file("updated.bcf");
+  const std::string updated = dir.file("updated.bcf"), other = dir.file("other-version.bcf");
   const QJsonObject summary =
-      jsonOf(plumbOk(later + " --bcf-in " + edited + " --bcf-out " + updated + " --json -q", dir));
+      jsonOf(plumbOk(later + " --bcf-in " + edited + " --bcf-out " + updated +
+                         (v3 ? " --bcf " : " --bcf3 ") + other + " --json -q",
+                     dir));
   const QJsonObject counts = summary.value("bcfUpdate").toObject();
   std::printf("BCF %s: %d verified, %d still out, %d added, %d closed\n", v3 ? "3.0" : "2.1",
               counts.value("verified").toInt(), counts.value("stillOut").toInt(),
               counts.value("added").toInt(), counts.value("closed").toInt());
   const BcfArchive after = readBcf(updated);
   EXPECT_EQ(after.versionId, v3 ? "3.0" : "2.1");  // the input's version
-  std::set<std::string> afterGuids;
-  for (const BcfTopic& t : after.topics) afterGuids.insert(t.guid);
-  EXPECT_EQ(afterGuids, guids);  // the same topics: none lost, none duplicated
-  const BcfTopic* verified = topicOf(after, walls.moved);
-  const BcfTopic* open = topicOf(after, walls.removed);
-  ASSERT_TRUE(verified && open);
-  EXPECT_EQ(verified->guid, wallGuid);
-  EXPECT_EQ(open->guid, missingGuid);
-  EXPECT_EQ(verified->topicStatus, "Closed");  // as the tracker left it
-  EXPECT_NE(std::find(verified->labels.begin(), verified->labels.end(), "verified"),
-            verified->labels.end());
-  EXPECT_TRUE(contains(commentsOf(after, wallGuid), "verified within tolerance"));
-  EXPECT_EQ(open->topicStatus, "Open");
-  // The tracker's own topic on the wall is not Plumb's to verify.
-  EXPECT_TRUE(commentsOf(after, paint.guid).empty());
-  const std::vector<std::string> history = commentsOf(after, missingGuid);
-  EXPECT_TRUE(contains(history, kTrackerComment));  // the tracker's comment is kept,
-  EXPECT_TRUE(contains(history, "still missing"));  // then the new figures
-  EXPECT_TRUE(contains(history, "sight lines pass through"));
+  expectBroughtUpToDate(after, before);
   expectMarkupsValid(updated, v3, dir);
-  // The web readers read the archive as the tracker and Plumb left it.
-  if (const std::string why = test::readersMissing(); why.empty()) {
-    for (const char* script : test::kScripts) {
-      const QJsonObject seen = test::readWith(script, updated, v3 ? "3.0" : "2.1", dir);
-      EXPECT_TRUE(seen.value("error").isNull()) << script;
-      EXPECT_EQ(std::size_t(seen.value("topics").toArray().size()), guids.size()) << script;
-    }
-  } else {
-    std::printf("web readers skipped: %s\n", why.c_str());
+  expectReadersRead(updated, v3, before.guids.size(), dir);
+  // The same update in the other version: valid against its schemas, read by both readers.
+  const BcfArchive converted = readBcf(other);
+  EXPECT_EQ(converted.versionId, v3 ? "2.1" : "3.0");
+  expectBroughtUpToDate(converted, before);
+  std::string why;
+  if (test::bcfSchemasAvailable(why)) {
+    for (const std::string& f : test::bcfSchemaFailures(other, v3 ? "2.1" : "3.0", other + ".x"))
+      ADD_FAILURE() << "the update in the other version: " << f;
   }
+  expectReadersRead(other, !v3, before.guids.size(), dir);
+
+  // The tracker's edits in two archives of a folder (two people's copies), merged: one closed
+  // the wall's topic (later than the other copy changed it) and commented on the missing
+  // element's; the other commented on it later, and added its own topic.
+  const std::string folder = dir.file("tracker-exports");
+  std::filesystem::create_directories(folder);
+  BcfArchive closedCopy = unedited, commentedCopy = unedited;
+  const char* const onOrder = "Site: the duct is on order.";
+  closeAsATracker(closedCopy, before.wall, minutesFromNow(3));
+  commentAsATracker(closedCopy, before.missing, v3, onOrder, minutesFromNow(1));
+  commentAsATracker(commentedCopy, before.missing, v3, kTrackerComment, minutesFromNow(2));
+  addBcfTopic(commentedCopy, BcfProject{}, paint, v3 ? BcfVersion::V3_0 : BcfVersion::V2_1);
+  writeBcfArchive(folder + "/a-commented.bcf", commentedCopy);
+  writeBcfArchive(folder + "/b-closed.bcf", closedCopy);
+  const std::string merged = dir.file("merged.bcf");
+  const QJsonObject fromFolder =
+      jsonOf(plumbOk(later + " --bcf-in " + folder + " --bcf-out " + merged + " --json -q", dir));
+  EXPECT_EQ(fromFolder.value("bcfUpdate").toObject().value("inputs").toArray().size(), 2);
+  EXPECT_EQ(fromFolder.value("bcfUpdate").toObject().value("topicsInSeveral").toInt(),
+            int(before.guids.size()) - 1);  // all but the tracker's own
+  const BcfArchive mergedArchive = readBcf(merged);
+  expectBroughtUpToDate(mergedArchive, before);
+  const std::vector<std::string> mergedHistory = commentsOf(mergedArchive, before.missing);
+  ASSERT_GE(mergedHistory.size(), 3u);  // both people's comments in date order, then Plumb's
+  EXPECT_EQ(mergedHistory[0], onOrder);
+  EXPECT_EQ(mergedHistory[1], kTrackerComment);
+  expectMarkupsValid(merged, v3, dir);
 
   // --close-verified closes the verified topic with the status the extensions name.
   const std::string closing = dir.file("closing.bcf");
