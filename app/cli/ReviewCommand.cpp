@@ -93,15 +93,11 @@ QJsonObject updateCoordinatorArchives(const Arguments& args, const ReviewRequest
     written.append(QJsonObject{{"path", QString::fromStdString(path)},
                                {"version", QString::fromStdString(version)}});
   for (const std::string& n : notes) said.append(QString::fromStdString(n));
-  return {{"verified", s.verified},
-          {"stillOut", s.stillOut},
-          {"added", s.added},
-          {"closed", s.closed},
-          {"closedStatus", QString::fromStdString(s.closedStatus)},
-          {"inputs", inputs},
-          {"topicsInSeveral", r.topicsInSeveral},
-          {"written", written},
-          {"notes", said}};
+  return {{"verified", s.verified}, {"stillOut", s.stillOut},
+          {"added", s.added},       {"matchedByPlace", s.matchedByPlace},
+          {"closed", s.closed},     {"closedStatus", QString::fromStdString(s.closedStatus)},
+          {"inputs", inputs},       {"topicsInSeveral", r.topicsInSeveral},
+          {"written", written},     {"notes", said}};
 }
 
 int runReviewCommand(const Arguments& args) {

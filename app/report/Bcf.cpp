@@ -130,6 +130,12 @@ BcfTopic readTopic(const BcfArchive& archive, const std::string& folder, const X
     for (const XmlNode* label : l->childrenNamed(QStringLiteral("Label")))
       t.labels.push_back(s(label->text));
   }
+  if (std::find(t.labels.begin(), t.labels.end(), "Plumb") != t.labels.end()) {
+    static const QRegularExpression centred(
+        QStringLiteral("centred at \\(([-+0-9.eE]+), ([-+0-9.eE]+), ([-+0-9.eE]+)\\)"));
+    if (const QRegularExpressionMatch m = centred.match(q(t.description)); m.hasMatch())
+      t.place = Vec3d(m.captured(1).toDouble(), m.captured(2).toDouble(), m.captured(3).toDouble());
+  }
   t.modifiedDate = s(topic->childText(QStringLiteral("ModifiedDate")));
   t.assignedTo = s(topic->childText(QStringLiteral("AssignedTo")));
   // 2.1 lists comments in Markup, 3.0 inside Topic > Comments.

@@ -51,6 +51,9 @@ struct BcfTopic {
   std::optional<BcfCamera> camera;
   std::string viewpointGuid;
   std::string snapshotPng;  ///< PNG bytes; empty for none.
+  /// Of Plumb's unexpected objects: the centre it reported (BIM frame). Written in the
+  /// description ("centred at (x, y, z)"), and read back from it for topics labelled Plumb.
+  std::optional<Vec3d> place;
   // As read (writeBcf writes none of these):
   std::string modifiedDate, assignedTo;
   std::vector<BcfComment> comments;  ///< In the archive's order: the topic's history.

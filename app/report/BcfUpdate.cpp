@@ -151,12 +151,53 @@ struct UpdateContext {
   }
 };
 
-// This review's findings: a comment with the new figures on those the archive has, a topic for
-// each new one.
+/// Plumb's earlier topic on the same unexpected object as `t`: the nearest whose reported
+/// centre is within kSamePlaceM of `t`'s, of those not `taken` (already matched, or the GUID of
+/// another finding of this review).
+constexpr double kSamePlaceM = 0.5;
+const BcfTopic* samePlace(const BcfArchive& archive, const BcfTopic& t,
+                          const std::set<std::string>& taken) {
+  const BcfTopic* nearest = nullptr;
+  double best = kSamePlaceM;
+  for (const BcfTopic& other : archive.topics) {
+    if (!other.place || taken.count(other.guid) > 0 ||
+        std::find(other.labels.begin(), other.labels.end(), "unexpected") == other.labels.end())
+      continue;
+    if (const double d = (*other.place - *t.place).norm(); d <= best) {
+      best = d;
+      nearest = &other;
+    }
+  }
+  return nearest;
+}
+
+std::string stillThere(const UpdateContext& c, const BcfTopic& t) {
+  if (t.place) {
+    char centre[96];
+    std::snprintf(centre, sizeof centre, ", centred at (%.2f, %.2f, %.2f)", t.place->x(),
+                  t.place->y(), t.place->z());
+    return "Plumb: still there" + c.on + ": " + t.title + centre;
+  }
+  if (const std::optional<std::size_t> e = elementIndex(c.review, t.ifcGuids))
+    return "Plumb: still " + std::string(elementStatusName(c.review.elements[*e].status)) + c.on +
+           ": " + figures(c.review.elements[*e]);
+  return "Plumb: still " + t.title + c.on;
+}
+
+// This review's findings: a comment with the new figures on those the archive has (an
+// unexpected object by its GUID, else by its place), a topic for each new one.
 void commentOnFindings(const UpdateContext& c, BcfUpdateSummary& summary) {
-  std::set<std::string> known;
+  std::set<std::string> known, taken;
   for (const BcfTopic& t : c.archive.topics) known.insert(t.guid);
-  for (const BcfTopic& t : reviewBcfTopics(c.review, c.report)) {
+  std::vector<BcfTopic> findings = reviewBcfTopics(c.review, c.report);
+  for (const BcfTopic& t : findings) taken.insert(t.guid);
+  for (BcfTopic& t : findings) {
+    if (known.count(t.guid) == 0 && t.place)
+      if (const BcfTopic* same = samePlace(c.archive, t, taken)) {
+        t.guid = same->guid;
+        taken.insert(t.guid);
+        ++summary.matchedByPlace;
+      }
     if (known.count(t.guid) == 0) {
       addBcfTopic(c.archive, BcfProject{}, t, c.v3 ? BcfVersion::V3_0 : BcfVersion::V2_1,
                   c.report.bcf3Colouring);
@@ -165,11 +206,7 @@ void commentOnFindings(const UpdateContext& c, BcfUpdateSummary& summary) {
       ++summary.added;
       continue;
     }
-    std::string text = "Plumb: still " + t.title + c.on;
-    if (const std::optional<std::size_t> e = elementIndex(c.review, t.ifcGuids))
-      text = "Plumb: still " + std::string(elementStatusName(c.review.elements[*e].status)) + c.on +
-             ": " + figures(c.review.elements[*e]);
-    c.comment(t.guid, text);
+    c.comment(t.guid, stillThere(c, t));
     ++summary.stillOut;
   }
 }
@@ -216,13 +253,16 @@ BcfUpdateSummary updateBcf(BcfArchive& archive, const ReviewOutcome& review,
                         options,
                         archive.versionId.rfind("3.", 0) == 0,
                         " on " + options.date + ", session " + options.sessionName};
-  // Only Plumb's own topics (labelled Plumb) are verified: a tracker's topic on an element may
-  // be about anything.
+  // Only Plumb's own topics on elements (labelled Plumb, not unexpected) are verified: a
+  // tracker's topic on an element may be about anything, and an unexpected object's selects
+  // the element it stands by, which says nothing of the object.
   std::map<std::string, std::vector<std::size_t>> plumbTopics;
+  const auto labelled = [](const BcfTopic& t, const char* label) {
+    return std::find(t.labels.begin(), t.labels.end(), label) != t.labels.end();
+  };
   for (std::size_t i = 0; i < archive.topics.size(); ++i) {
     const BcfTopic& t = archive.topics[i];
-    if (!t.ifcGuids.empty() &&
-        std::find(t.labels.begin(), t.labels.end(), "Plumb") != t.labels.end())
+    if (!t.ifcGuids.empty() && labelled(t, "Plumb") && !labelled(t, "unexpected"))
       plumbTopics[t.ifcGuids.front()].push_back(i);
   }
   BcfUpdateSummary summary;

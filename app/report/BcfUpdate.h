@@ -8,8 +8,10 @@
 //   status the project's extensions name. The coordinator decides.
 // - one that the review could not judge (uncertain) gets "could not confirm" and its figures;
 // - a new finding gets a new topic.
-// Topics are matched by their GUIDs, which Plumb derives from the finding (findingKey); only
-// Plumb's own topics (labelled Plumb) are verified, by the element they select.
+// Topics are matched by their GUIDs, which Plumb derives from the finding (findingKey); an
+// unexpected object whose GUID is new (its centre fell in another 0.5 m cell) is matched to
+// Plumb's earlier topic on an object centred within 0.5 m of it. Only Plumb's own topics
+// (labelled Plumb) are verified, by the element they select.
 
 #include <string>
 
@@ -28,6 +30,7 @@ struct BcfUpdateSummary {
   int verified = 0;          ///< Topics whose element is now within tolerance.
   int stillOut = 0;          ///< Findings still there (out of tolerance or missing).
   int added = 0;             ///< New topics.
+  int matchedByPlace = 0;    ///< Of the stillOut, unexpected objects found by their place.
   int closed = 0;            ///< Of the verified, closed (closeVerified).
   std::string closedStatus;  ///< The status they were closed with; empty when none.
   std::string note;          ///< Why verified topics were left open, when they were.

@@ -197,6 +197,8 @@ std::vector<BcfTopic> reviewBcfTopics(const ReviewOutcome& review,
                              ? std::string(elementStatusName(review.elements[f.element].status))
                              : std::string("unexpected")};
     t.ifcGuids = {m.globalId};
+    if (f.kind == ReviewFinding::Kind::Unexpected)
+      t.place = review.unexpected[f.cluster].centroid.cast<double>() + review.model.origin;
     t.camera = findingCamera(review, f, options);
     QByteArray png;
     QBuffer buffer(&png);

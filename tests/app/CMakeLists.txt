@@ -1,7 +1,9 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
 plumb_test(app_cli_test integration SOURCES cli/CliTest.cpp LIBS Qt5::Core plumb_report)
 add_dependencies(app_cli_test plumb)
-plumb_test(app_bcf_test unit SOURCES report/BcfTest.cpp report/BcfConvertTest.cpp LIBS plumb_report)
+plumb_test(app_bcf_test unit
+  SOURCES report/BcfTest.cpp report/BcfConvertTest.cpp report/CoordinatorBcfTest.cpp
+  LIBS plumb_report)
 # Plumb's BCF read by the web readers pinned in report/bcf-readers (node; tools/setup.sh).
 plumb_test(app_bcf_readers_test integration SOURCES report/BcfReadersTest.cpp
   LIBS Qt5::Core plumb_report)
