@@ -114,6 +114,38 @@
         <source>&lt;p&gt;%1 presents a certificate Plumb has not seen before.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Compare it with the fingerprint the headset shows (Device Portal, Security). Trust it and remember it?&lt;/p&gt;</source>
         <translation>&lt;p&gt;%1 zeigt ein Zertifikat, das Plumb noch nicht kennt.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Vergleichen Sie es mit dem Fingerabdruck, den das Headset zeigt (Device Portal, Sicherheit). Vertrauen und merken?&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Update the topics</source>
+        <translation>Themen aktualisieren</translation>
+    </message>
+    <message>
+        <source>Plumb adds this review to the topics of %1: the figures of findings still there, &apos;verified&apos; on elements now within tolerance, new topics for new findings. The result is a new file; %1 stays as it is.</source>
+        <translation>Plumb ergänzt die Themen von %1 um diese Prüfung: die Werte der noch bestehenden Befunde, „verified“ bei Bauteilen, die jetzt in der Toleranz liegen, neue Themen für neue Befunde. Das Ergebnis ist eine neue Datei; %1 bleibt unverändert.</translation>
+    </message>
+    <message>
+        <source>As the archive</source>
+        <translation>Wie das Archiv</translation>
+    </message>
+    <message>
+        <source>BCF 2.1</source>
+        <translation>BCF 2.1</translation>
+    </message>
+    <message>
+        <source>BCF 3.0</source>
+        <translation>BCF 3.0</translation>
+    </message>
+    <message>
+        <source>Close the topics verified within tolerance</source>
+        <translation>In der Toleranz bestätigte Themen schließen</translation>
+    </message>
+    <message>
+        <source>With the closed status the archive&apos;s extensions name. Left unticked, the coordinator decides in the tracker.</source>
+        <translation>Mit dem Abschlussstatus, den die Erweiterungen des Archivs nennen. Ohne Haken entscheidet die Koordination im Tracker.</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
 </context>
 <context>
     <name>plumb::ErrorText</name>
@@ -637,6 +669,18 @@
         <source>BCF archives (*.bcf *.bcfzip)</source>
         <translation>BCF-Archive (*.bcf *.bcfzip)</translation>
     </message>
+    <message>
+        <source>&amp;Update Topics from Review...</source>
+        <translation>Themen aus der Prüfung &amp;aktualisieren...</translation>
+    </message>
+    <message>
+        <source>The coordinator&apos;s topics</source>
+        <translation>Die Themen der Koordination</translation>
+    </message>
+    <message>
+        <source>Write the updated topics to</source>
+        <translation>Aktualisierte Themen schreiben nach</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -953,6 +997,22 @@
         <source>Topics of %1: %2.</source>
         <translation>Themen von %1: %2.</translation>
     </message>
+    <message>
+        <source>Update the topics</source>
+        <translation>Themen aktualisieren</translation>
+    </message>
+    <message>
+        <source>Review a session first: its findings update the topics.</source>
+        <translation>Prüfen Sie zuerst eine Sitzung: Ihre Befunde aktualisieren die Themen.</translation>
+    </message>
+    <message>
+        <source>Updating the topics of %1</source>
+        <translation>Themen von %1 werden aktualisiert</translation>
+    </message>
+    <message>
+        <source>Topics updated in %1: %2 verified, %3 still out, %4 new, %5 closed.</source>
+        <translation>Themen in %1 aktualisiert: %2 bestätigt, %3 weiterhin abweichend, %4 neu, %5 geschlossen.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>
@@ -1025,6 +1085,14 @@
     <message>
         <source>Topics in %1: %2</source>
         <translation>Themen in %1: %2</translation>
+    </message>
+    <message>
+        <source>Assigned to</source>
+        <translation>Zugewiesen an</translation>
+    </message>
+    <message>
+        <source>Topics in %1: %2 (%3 notes on the update; hover for them)</source>
+        <translation>Themen in %1: %2 (%3 Hinweise zur Aktualisierung; darauf zeigen, um sie zu lesen)</translation>
     </message>
 </context>
 <context>

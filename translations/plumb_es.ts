@@ -114,6 +114,38 @@
         <source>&lt;p&gt;%1 presents a certificate Plumb has not seen before.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Compare it with the fingerprint the headset shows (Device Portal, Security). Trust it and remember it?&lt;/p&gt;</source>
         <translation>&lt;p&gt;%1 presenta un certificado que Plumb no ha visto antes.&lt;/p&gt;&lt;p&gt;SHA-256:&lt;br&gt;&lt;tt&gt;%2&lt;/tt&gt;&lt;/p&gt;&lt;p&gt;Compárelo con la huella que muestran las gafas (Device Portal, Seguridad). ¿Confiar en él y recordarlo?&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Update the topics</source>
+        <translation>Actualizar los temas</translation>
+    </message>
+    <message>
+        <source>Plumb adds this review to the topics of %1: the figures of findings still there, &apos;verified&apos; on elements now within tolerance, new topics for new findings. The result is a new file; %1 stays as it is.</source>
+        <translation>Plumb añade esta revisión a los temas de %1: las cifras de los hallazgos que siguen, «verified» en los elementos que ahora están dentro de la tolerancia, temas nuevos para los hallazgos nuevos. El resultado es un archivo nuevo; %1 queda como está.</translation>
+    </message>
+    <message>
+        <source>As the archive</source>
+        <translation>Como el archivo</translation>
+    </message>
+    <message>
+        <source>BCF 2.1</source>
+        <translation>BCF 2.1</translation>
+    </message>
+    <message>
+        <source>BCF 3.0</source>
+        <translation>BCF 3.0</translation>
+    </message>
+    <message>
+        <source>Close the topics verified within tolerance</source>
+        <translation>Cerrar los temas verificados dentro de la tolerancia</translation>
+    </message>
+    <message>
+        <source>With the closed status the archive&apos;s extensions name. Left unticked, the coordinator decides in the tracker.</source>
+        <translation>Con el estado de cierre que nombran las extensiones del archivo. Sin marcar, la coordinación decide en el gestor de incidencias.</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Versión</translation>
+    </message>
 </context>
 <context>
     <name>plumb::ErrorText</name>
@@ -637,6 +669,18 @@
         <source>BCF archives (*.bcf *.bcfzip)</source>
         <translation>Archivos BCF (*.bcf *.bcfzip)</translation>
     </message>
+    <message>
+        <source>&amp;Update Topics from Review...</source>
+        <translation>&amp;Actualizar los temas con la revisión...</translation>
+    </message>
+    <message>
+        <source>The coordinator&apos;s topics</source>
+        <translation>Los temas de la coordinación</translation>
+    </message>
+    <message>
+        <source>Write the updated topics to</source>
+        <translation>Escribir los temas actualizados en</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::ModelTreePanel</name>
@@ -953,6 +997,22 @@
         <source>Topics of %1: %2.</source>
         <translation>Temas de %1: %2.</translation>
     </message>
+    <message>
+        <source>Update the topics</source>
+        <translation>Actualizar los temas</translation>
+    </message>
+    <message>
+        <source>Review a session first: its findings update the topics.</source>
+        <translation>Revise primero una sesión: sus hallazgos actualizan los temas.</translation>
+    </message>
+    <message>
+        <source>Updating the topics of %1</source>
+        <translation>Actualizando los temas de %1</translation>
+    </message>
+    <message>
+        <source>Topics updated in %1: %2 verified, %3 still out, %4 new, %5 closed.</source>
+        <translation>Temas actualizados en %1: %2 verificados, %3 siguen fuera, %4 nuevos, %5 cerrados.</translation>
+    </message>
 </context>
 <context>
     <name>plumb::studio::SceneView</name>
@@ -1025,6 +1085,14 @@
     <message>
         <source>Topics in %1: %2</source>
         <translation>Temas en %1: %2</translation>
+    </message>
+    <message>
+        <source>Assigned to</source>
+        <translation>Asignado a</translation>
+    </message>
+    <message>
+        <source>Topics in %1: %2 (%3 notes on the update; hover for them)</source>
+        <translation>Temas en %1: %2 (%3 notas sobre la actualización; pase el ratón para verlas)</translation>
     </message>
 </context>
 <context>

@@ -101,7 +101,8 @@ void saveSiteProject(const SiteProject& project, const QString& path) {
                          {"parameters", parameters},
                          {"workspaceEdits", editsToJson(project.edits)},
                          {"devices", array(project.devices)},
-                         {"sessions", array(sessions)}};
+                         {"sessions", array(sessions)},
+                         {"topics", relativeTo(base, project.topicsPath)}};
   writeFileAtomically(path.toStdString(), QJsonDocument(root).toJson().toStdString());
 }
 
@@ -142,6 +143,7 @@ SiteProject loadSiteProject(const QString& path) {
     project.devices << v.toString();
   for (const QJsonValue& v : root.value(QStringLiteral("sessions")).toArray())
     project.sessions << resolved(base, v.toString());
+  project.topicsPath = resolved(base, root.value(QStringLiteral("topics")).toString());
   return project;
 }
 

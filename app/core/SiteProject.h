@@ -1,8 +1,8 @@
 #pragma once
 // A Plumb Studio project (.plumbsite, JSON): the model (path and SHA-256), the preparation
 // parameters, the pack and the edits of its workspaces, the device profiles' names (never
-// passwords) and the sessions reviewed. Saved atomically; read with errors that name the file and
-// the problem.
+// passwords), the sessions reviewed and the site's topics (a BCF archive). Saved atomically; read
+// with errors that name the file and the problem.
 
 #include <QString>
 #include <QStringList>
@@ -20,6 +20,7 @@ struct SiteProject {
   WorkspaceEdits edits;  ///< Of the pack's workspaces, replayed on opening.
   QStringList devices;
   QStringList sessions;  ///< Folders reviewed, oldest first.
+  QString topicsPath;    ///< The BCF archive the Topics dock lists; empty for none.
 };
 
 /// Paths are stored relative to the project file's folder when they lie under it.

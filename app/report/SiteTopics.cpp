@@ -39,6 +39,7 @@ std::vector<SiteTopic> siteTopics(const BcfArchive& archive, const Model& model,
     row.date = t.modifiedDate.empty() ? t.creationDate : t.modifiedDate;
     if (!t.comments.empty() && t.comments.back().date > row.date) row.date = t.comments.back().date;
     row.history = t.comments;
+    row.assignedTo = t.assignedTo;
     if (!t.ifcGuids.empty()) {
       row.elementName = t.ifcGuids.front();
       if (const auto it = byGlobalId.find(t.ifcGuids.front()); it != byGlobalId.end()) {

@@ -1,7 +1,8 @@
 #pragma once
 // The BCF topics of a site as Studio's Topics dock lists them: each topic's status, title, the
 // element it selects (found in the model by GlobalId), the room it is in (the pack workspace
-// around the element), its latest date and its history (the comments, oldest first).
+// around the element), whom it is assigned to, its latest date and its history (the comments,
+// oldest first).
 
 #include <optional>
 #include <string>
@@ -19,6 +20,7 @@ struct SiteTopic {
   std::string elementName;               ///< Or the GlobalId, when the model lacks it.
   std::string room;                      ///< The workspace's name; empty when none holds it.
   std::string date;                      ///< Modified, else created (ISO 8601).
+  std::string assignedTo;                ///< Whom the tracker assigned it to; empty when none.
   std::vector<BcfComment> history;
 };
 

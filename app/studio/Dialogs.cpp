@@ -1,10 +1,13 @@
 #include "studio/Dialogs.h"
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QInputDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 
@@ -47,6 +50,34 @@ class SystemDialogs : public Dialogs {
     QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     if (dialog.exec() != QDialog::Accepted || name->text().trimmed().isEmpty()) return std::nullopt;
     return NewDevice{name->text().trimmed(), url->text().trimmed(), user->text().trimmed()};
+  }
+  std::optional<TopicUpdate> topicUpdate(QWidget* parent, const QString& archive) override {
+    QDialog dialog(parent);
+    dialog.setWindowTitle(QObject::tr("Update the topics"));
+    auto* about = new QLabel(
+        QObject::tr("Plumb adds this review to the topics of %1: the figures of findings still "
+                    "there, 'verified' on elements now within tolerance, new topics for new "
+                    "findings. The result is a new file; %1 stays as it is.")
+            .arg(archive),
+        &dialog);
+    about->setWordWrap(true);
+    auto* version = new QComboBox(&dialog);
+    version->addItems(
+        {QObject::tr("As the archive"), QObject::tr("BCF 2.1"), QObject::tr("BCF 3.0")});
+    auto* close = new QCheckBox(QObject::tr("Close the topics verified within tolerance"), &dialog);
+    close->setToolTip(
+        QObject::tr("With the closed status the archive's extensions name. Left unticked, the "
+                    "coordinator decides in the tracker."));
+    auto* form = new QFormLayout(&dialog);
+    form->addRow(about);
+    form->addRow(QObject::tr("Version"), version);
+    form->addRow(close);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addRow(buttons);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+    return TopicUpdate{TopicUpdate::Version(version->currentIndex()), close->isChecked()};
   }
   QString password(QWidget* parent, const QString& device) override {
     return QInputDialog::getText(

@@ -27,6 +27,14 @@ class Dialogs {
   virtual std::optional<NewDevice> newDevice(QWidget* parent) = 0;
   /// The Device Portal password of `device` (kept in memory only); empty when cancelled.
   virtual QString password(QWidget* parent, const QString& device) = 0;
+  /// How a coordinator's topics are brought up to date with the review.
+  struct TopicUpdate {
+    enum class Version { AsTheArchive, Bcf21, Bcf30 } version = Version::AsTheArchive;
+    bool closeVerified = false;  ///< Close the topics now verified within tolerance.
+  };
+  /// Asks how to update the topics of `archive` (its file name) with the review; nothing when
+  /// cancelled.
+  virtual std::optional<TopicUpdate> topicUpdate(QWidget* parent, const QString& archive) = 0;
   /// Trust on first use: shows the certificate's fingerprint; true trusts and pins it.
   virtual bool trustCertificate(QWidget* parent, const QString& device,
                                 const QString& fingerprint) = 0;

@@ -237,6 +237,7 @@ void MainWindow::updateActions() {
   const bool packOpen = !parts_.document->packPath().isEmpty();
   openSession_->setEnabled(idle && parts_.document->model() && packOpen);
   exportReport_->setEnabled(idle && parts_.document->review() != nullptr);
+  updateTopics_->setEnabled(idle && parts_.document->review() != nullptr);
   cancel_->setEnabled(!idle);
   parts_.devices->setBusy(!idle, packOpen);
 }
@@ -284,10 +285,15 @@ void MainWindow::openModel(const QString& path) {
 }
 
 void MainWindow::openNext(const SiteDocument::NextStep& next) {
-  if (next.kind == SiteDocument::NextStep::Kind::None) return;
-  const bool pack = next.kind == SiteDocument::NextStep::Kind::OpenPack;
+  using Kind = SiteDocument::NextStep::Kind;
+  if (next.kind == Kind::None) return;
   QMetaObject::invokeMethod(
-      this, [this, pack, path = next.path] { pack ? openPack(path) : reviews_->openSession(path); },
+      this,
+      [this, kind = next.kind, path = next.path] {
+        if (kind == Kind::OpenPack) openPack(path);
+        if (kind == Kind::OpenSession) reviews_->openSession(path);
+        if (kind == Kind::OpenTopics) reviews_->openTopics(path);
+      },
       Qt::QueuedConnection);
 }
 

@@ -99,7 +99,8 @@ class MainWindow : public QMainWindow {
   QAction *placeMarker_ = nullptr, *markerSheet_ = nullptr;
   QDoubleSpinBox* markerSize_ = nullptr;
   QDoubleSpinBox* sectionHeight_ = nullptr;
-  QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *cancel_;
+  QAction *openModel_, *openPack_, *openSession_, *buildPack_, *exportReport_, *updateTopics_,
+      *cancel_;
   QMenu* recent_ = nullptr;
 };
 

@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -78,6 +79,23 @@ void MainWindow::createFileMenu() {
     const QString path = dialogs_->openFileName(this, tr("Open the site's topics"),
                                                 tr("BCF archives (*.bcf *.bcfzip)"));
     if (!path.isEmpty()) reviews_->openTopics(path);
+  });
+  updateTopics_ = file->addAction(tr("&Update Topics from Review..."), this, [this] {
+    QString input = parts_.document->topicsPath();
+    if (input.isEmpty())
+      input = dialogs_->openFileName(this, tr("The coordinator's topics"),
+                                     tr("BCF archives (*.bcf *.bcfzip)"));
+    if (input.isEmpty()) return;
+    const std::optional<Dialogs::TopicUpdate> how =
+        dialogs_->topicUpdate(this, QFileInfo(input).fileName());
+    if (!how) return;
+    const QString output = dialogs_->saveFileName(this, tr("Write the updated topics to"),
+                                                  tr("BCF archives (*.bcf *.bcfzip)"));
+    if (output.isEmpty()) return;
+    std::optional<BcfVersion> version;
+    if (how->version == Dialogs::TopicUpdate::Version::Bcf21) version = BcfVersion::V2_1;
+    if (how->version == Dialogs::TopicUpdate::Version::Bcf30) version = BcfVersion::V3_0;
+    reviews_->updateTopics(input, output, version, how->closeVerified);
   });
   exportReport_ = file->addAction(tr("&Export Report..."), this, [this] {
     const QString path = dialogs_->saveFileName(

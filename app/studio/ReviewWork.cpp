@@ -10,6 +10,7 @@
 #include "core/ReviewJob.h"
 #include "core/SessionTimeline.h"
 #include "desktop/deviation/Tolerances.h"
+#include "report/CoordinatorBcf.h"
 #include "report/ReviewExport.h"
 #include "report/ReviewPresentation.h"
 #include "report/SiteTopics.h"
@@ -210,6 +211,45 @@ void ReviewWork::exportReport(const QString& path) {
       [this, path] { parts_.status->setText(tr("Exported %1.").arg(path)); });
 }
 
+void ReviewWork::updateTopics(const QString& input, const QString& output,
+                              std::optional<BcfVersion> version, bool closeVerified) {
+  const std::shared_ptr<const ReviewOutcome> review = parts_.document->review();
+  if (!review) {
+    parts_.dialogs->error(parts_.window, tr("Update the topics"),
+                          tr("Review a session first: its findings update the topics."));
+    return;
+  }
+  ReviewReportOptions options;
+  options.modelPath = parts_.document->modelPath().toStdString();
+  options.sessionFolder = parts_.document->sessionFolder().toStdString();
+  CoordinatorBcfRequest request;
+  request.input = input.toStdString();
+  request.outputs = {{output.toStdString(), version}};
+  request.update.date = isoUtcNow();
+  request.update.sessionName = QFileInfo(parts_.document->sessionFolder()).fileName().toStdString();
+  request.update.closeVerified = closeVerified;
+  auto result = std::make_shared<CoordinatorBcfResult>();
+  parts_.tasks->run(
+      tr("Updating the topics of %1").arg(QFileInfo(input).fileName()),
+      [review, options, request, result](const Progress&) {
+        *result = updateCoordinatorBcf(request, *review, withDefaults(options));
+      },
+      [this, result, output] {
+        const BcfUpdateSummary& s = result->summary;
+        QStringList notes;
+        if (!s.note.empty()) notes << QString::fromStdString(s.note);
+        for (const std::string& n : result->notes) notes << QString::fromStdString(n);
+        openTopics(output, notes);
+        parts_.status->setText(
+            tr("Topics updated in %1: %2 verified, %3 still out, %4 new, %5 closed.")
+                .arg(QFileInfo(output).fileName())
+                .arg(s.verified)
+                .arg(s.stillOut)
+                .arg(s.added)
+                .arg(s.closed));
+      });
+}
+
 void ReviewWork::showFrame(int frame) {
   const std::shared_ptr<const SessionTimeline> timeline = parts_.document->timeline();
   if (!timeline || frame < 0 || std::size_t(frame) >= timeline->frames()) return;
@@ -217,7 +257,7 @@ void ReviewWork::showFrame(int frame) {
   parts_.scene->showFrame(f.eye, f.farCorners, f.points);
 }
 
-void ReviewWork::openTopics(const QString& path) {
+void ReviewWork::openTopics(const QString& path, const QStringList& notes) {
   if (!parts_.document->model()) {
     parts_.dialogs->error(parts_.window, tr("Open topics"),
                           tr("Open the site's model first: topics are shown on its elements."));
@@ -228,8 +268,9 @@ void ReviewWork::openTopics(const QString& path) {
     const std::shared_ptr<const Pack> pack = parts_.document->regrouped();
     const std::vector<SiteTopic> topics =
         siteTopics(archive, *parts_.document->model(), pack.get());
-    parts_.topics->showTopics(topics, QFileInfo(path).fileName());
+    parts_.topics->showTopics(topics, QFileInfo(path).fileName(), notes);
     parts_.topics->parentWidget()->raise();
+    parts_.document->setTopicsPath(path);
     parts_.status->setText(
         tr("Topics of %1: %2.").arg(QFileInfo(path).fileName()).arg(topics.size()));
   } catch (const Error& e) {

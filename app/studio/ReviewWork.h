@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "headset/registration/Scoring.h"
+#include "report/Bcf.h"
 #include "studio/StudioParts.h"
 
 namespace plumb::studio {
@@ -37,7 +38,12 @@ class ReviewWork : public QObject {
   void exportReport(const QString& path);
   /// Lists the topics of a BCF archive of the site (2.1 or 3.0) in the Topics dock, with the
   /// element and room of each; a dialog names the file when it cannot be read.
-  void openTopics(const QString& path);
+  void openTopics(const QString& path, const QStringList& notes = {});
+  /// Brings the coordinator's archive at `input` (or every archive of that folder) up to date
+  /// with the review, into the new file `output` (a background task, as plumb review
+  /// --bcf-in), then lists its topics. `version`: none for the input's.
+  void updateTopics(const QString& input, const QString& output, std::optional<BcfVersion> version,
+                    bool closeVerified);
 
  private:
   void showAlignmentFeedback();

@@ -25,10 +25,10 @@ QString historyText(const SiteTopic& t) {
 TopicsPanel::TopicsPanel(QWidget* parent)
     : QWidget(parent),
       source_(new QLabel(tr("Open a BCF archive of the site (File > Open Topics)."), this)),
-      table_(new QTableWidget(0, 6, this)) {
+      table_(new QTableWidget(0, 7, this)) {
   source_->setWordWrap(true);
-  table_->setHorizontalHeaderLabels(
-      {tr("Status"), tr("Title"), tr("Element"), tr("Room"), tr("Date"), tr("Comments")});
+  table_->setHorizontalHeaderLabels({tr("Status"), tr("Title"), tr("Element"), tr("Room"),
+                                     tr("Assigned to"), tr("Date"), tr("Comments")});
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->horizontalHeader()->setStretchLastSection(true);
@@ -46,15 +46,21 @@ TopicsPanel::TopicsPanel(QWidget* parent)
   });
 }
 
-void TopicsPanel::showTopics(const std::vector<SiteTopic>& topics, const QString& source) {
+void TopicsPanel::showTopics(const std::vector<SiteTopic>& topics, const QString& source,
+                             const QStringList& notes) {
   topics_ = topics;
   table_->setSortingEnabled(false);
   table_->setRowCount(int(topics.size()));
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const SiteTopic& t = topics[i];
     const QString history = historyText(t);
-    const QStringList cells = {q(t.status), q(t.title), q(t.elementName),
-                               q(t.room),   q(t.date),  QString::number(t.history.size())};
+    const QStringList cells = {q(t.status),
+                               q(t.title),
+                               q(t.elementName),
+                               q(t.room),
+                               q(t.assignedTo),
+                               q(t.date),
+                               QString::number(t.history.size())};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       item->setData(Qt::UserRole, qulonglong(i));
@@ -64,7 +70,13 @@ void TopicsPanel::showTopics(const std::vector<SiteTopic>& topics, const QString
   }
   table_->setSortingEnabled(true);
   table_->resizeColumnsToContents();
-  source_->setText(tr("Topics in %1: %2").arg(source).arg(topics.size()));
+  source_->setText(notes.isEmpty() ? tr("Topics in %1: %2").arg(source).arg(topics.size())
+                                   : tr("Topics in %1: %2 (%3 notes on the update; hover "
+                                        "for them)")
+                                         .arg(source)
+                                         .arg(topics.size())
+                                         .arg(notes.size()));
+  source_->setToolTip(notes.join(QLatin1Char('\n')));
 }
 
 }  // namespace plumb::studio

@@ -44,12 +44,13 @@ void SiteDocument::setPackPath(const QString& path) {
 
 SiteDocument::NextStep SiteDocument::takeStepAfterModel() {
   const bool demoPack = std::exchange(demoPackPending_, false);
-  if ((pendingEdits_ || demoPack) && !packPath_.isEmpty())
+  if ((pendingEdits_ || demoPack || topicsPending_) && !packPath_.isEmpty())
     return {NextStep::Kind::OpenPack, packPath_};
   return takeStepAfterPack();
 }
 
 SiteDocument::NextStep SiteDocument::takeStepAfterPack() {
+  if (std::exchange(topicsPending_, false)) return {NextStep::Kind::OpenTopics, topicsPath_};
   if (pendingSession_.isEmpty()) return {};
   NextStep step{NextStep::Kind::OpenSession, pendingSession_};
   pendingSession_.clear();
@@ -124,6 +125,7 @@ SiteProject SiteDocument::project(const QString& modelSha256) const {
   project.modelSha256 = modelSha256;
   project.packPath = packPath_;
   project.sessions = sessionsReviewed_;
+  project.topicsPath = topicsPath_;
   return project;
 }
 
@@ -135,6 +137,8 @@ void SiteDocument::setProjectPath(const QString& path) {
 void SiteDocument::projectOpened(const SiteProject& project, const QString& path) {
   packPath_ = QFileInfo::exists(project.packPath) ? project.packPath : QString();
   sessionsReviewed_ = project.sessions;
+  topicsPath_ = QFileInfo::exists(project.topicsPath) ? project.topicsPath : QString();
+  topicsPending_ = !topicsPath_.isEmpty();
   expectedModelSha_ = project.modelSha256;
   pendingEdits_.reset();
   if (!project.edits.empty()) pendingEdits_ = project.edits;

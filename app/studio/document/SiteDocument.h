@@ -26,9 +26,10 @@ namespace plumb::studio {
 class SiteDocument : public QObject {
   Q_OBJECT
  public:
-  /// What to open once a model is in: a project's pack (for its edits) or the demo's session.
+  /// What to open once a model is in: a project's pack (for its edits and the rooms of its
+  /// topics), then the demo's session or the project's topics.
   struct NextStep {
-    enum class Kind { None, OpenPack, OpenSession } kind = Kind::None;
+    enum class Kind { None, OpenPack, OpenSession, OpenTopics } kind = Kind::None;
     QString path;
   };
 
@@ -50,6 +51,9 @@ class SiteDocument : public QObject {
   QString sessionFolder() const { return sessionFolder_; }
   /// Each folder reviewed once, the latest last (as the project lists them).
   const QStringList& sessionsReviewed() const { return sessionsReviewed_; }
+  /// The BCF archive the Topics dock lists; empty before one.
+  QString topicsPath() const { return topicsPath_; }
+  void setTopicsPath(const QString& path) { topicsPath_ = path; }
 
   /// The model at `path` is open, with the preparer indexed on it. False when the project
   /// opened was saved with another file (its SHA-256 differs); that expectation is then dropped.
@@ -111,8 +115,8 @@ class SiteDocument : public QObject {
   SiteProject project(const QString& modelSha256) const;
   /// The project is saved at `path` (or was opened from it).
   void setProjectPath(const QString& path);
-  /// Takes a project's pack (when it exists), sessions and model checksum; its edits wait for
-  /// its pack. The model (project.modelPath) is for the window to open.
+  /// Takes a project's pack (when it exists), sessions, topics and model checksum; its edits
+  /// and topics wait for its pack. The model (project.modelPath) is for the window to open.
   void projectOpened(const SiteProject& project, const QString& path);
   /// A project's edits, once its pack is open; nothing when none wait.
   std::optional<WorkspaceEdits> takePendingEdits();
@@ -143,6 +147,8 @@ class SiteDocument : public QObject {
   std::optional<WorkspaceEdits> pendingEdits_;
   bool demoPackPending_ = false;
   QString pendingSession_;
+  QString topicsPath_;
+  bool topicsPending_ = false;  ///< A project's topics, to list once its pack is in.
   QHash<QString, QString> passwords_;
 };
 

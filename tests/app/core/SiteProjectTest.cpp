@@ -28,6 +28,7 @@ TEST(SiteProject, RoundTripsWithPathsRelativeToTheProject) {
   project.edits.names = {{0, "Kitchen"}, {3, "Hall"}};
   project.edits.excluded = {2};
   project.sessions = QStringList{base + "/sessions/2026-12-16-101500"};
+  project.topicsPath = base + "/bcf/site-topics.bcf";
   const QString path = base + "/site.plumbsite";
   plumb::saveSiteProject(project, path);
   const std::string text = plumb::test::readFile(path.toStdString());
@@ -40,6 +41,8 @@ TEST(SiteProject, RoundTripsWithPathsRelativeToTheProject) {
   EXPECT_EQ(back.parameters.rays, 321);
   EXPECT_EQ(back.devices, project.devices);
   EXPECT_EQ(back.sessions, project.sessions);
+  EXPECT_EQ(back.topicsPath, project.topicsPath);
+  EXPECT_NE(text.find("\"bcf/site-topics.bcf\""), std::string::npos) << text;
   EXPECT_EQ(back.edits.regroupings, project.edits.regroupings);
   EXPECT_EQ(back.edits.names, project.edits.names);
   EXPECT_EQ(back.edits.excluded, project.edits.excluded);

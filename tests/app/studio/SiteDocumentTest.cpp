@@ -80,6 +80,32 @@ TEST(SiteDocument, AProjectOpensItsPackOnceTheModelIsInAndItsEditsOnceThePackIs)
   EXPECT_EQ(saved.sessions, project.sessions);
 }
 
+TEST(SiteDocument, AProjectListsItsTopicsOnceItsPackIsInForTheirRooms) {
+  const plumb::test::TempDir dir;
+  const QString base = QString::fromStdString(dir.path().string());
+  const QString pack = base + "/site.plumbpack", topics = base + "/site-topics.bcf";
+  for (const QString& path : {pack, topics}) {
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  }
+  plumb::SiteProject project;
+  project.packPath = pack;
+  project.topicsPath = topics;  // no edits: the pack opens for the topics' rooms
+  SiteDocument document;
+  document.projectOpened(project, base + "/site.plumbsite");
+  EXPECT_EQ(document.takeStepAfterModel().kind, Kind::OpenPack);
+  const SiteDocument::NextStep next = document.takeStepAfterPack();
+  EXPECT_EQ(next.kind, Kind::OpenTopics);
+  EXPECT_EQ(next.path, topics);
+  EXPECT_EQ(document.takeStepAfterPack().kind, Kind::None);
+  EXPECT_EQ(document.project("").topicsPath, topics);
+  // Topics whose file is gone are not opened, nor kept in the project.
+  project.topicsPath = base + "/gone.bcf";
+  document.projectOpened(project, base + "/site.plumbsite");
+  EXPECT_EQ(document.takeStepAfterPack().kind, Kind::None);
+  EXPECT_TRUE(document.project("").topicsPath.isEmpty());
+}
+
 TEST(SiteDocument, AProjectWhosePackIsGoneOpensNoPackAndAChangedModelIsSaidOnce) {
   plumb::SiteProject project;
   project.packPath = "/no/such/site.plumbpack";

@@ -42,6 +42,7 @@
 #include <deque>
 
 #include "core/ErrorText.h"
+#include "core/SiteProject.h"
 #include "desktop/deviation/Tolerances.h"
 #include "desktop/import/ModelImporter.h"
 #include "device/DeviceLink.h"
@@ -50,6 +51,7 @@
 #include "headset/session/SessionLog.h"
 #include "report/Bcf.h"
 #include "report/ReviewPresentation.h"
+#include "report/ReviewReport.h"
 #include "studio/DeviceWork.h"
 #include "studio/DevicesPanel.h"
 #include "studio/Language.h"
@@ -83,6 +85,44 @@ class StudioWorkflow : public QObject {
 
   QString file(const QString& name) const { return QDir(dir_.path()).filePath(name); }
   static QString site(const QString& name) { return SiteFixture::file(name); }
+  // What a tracker does: assigns a topic (Topic > AssignedTo, after CreationAuthor).
+  static void assignAsATracker(const QString& archive, const std::string& guid,
+                               const QString& who) {
+    plumb::BcfArchive bcf = plumb::readBcf(archive.toStdString());
+    for (plumb::XmlNode& topic : bcf.documents.at(guid + "/markup.bcf").children) {
+      if (topic.name != QLatin1String("Topic")) continue;
+      auto at = std::find_if(
+          topic.children.begin(), topic.children.end(),
+          [](const plumb::XmlNode& c) { return c.name == QLatin1String("CreationAuthor"); });
+      topic.children.insert(at + 1, plumb::XmlNode(QStringLiteral("AssignedTo"), who));
+    }
+    plumb::writeBcfArchive(archive.toStdString(), bcf);
+  }
+  // File > Update Topics from Review on the topics the dock lists: a new archive, in the version
+  // asked for, with the tracker's topic and one for each of the review's findings; it is the
+  // project's topics from then on.
+  void updatesTheTopicsFromTheReview(const QString& archive) {
+    QAction* update = nullptr;
+    for (QAction* a : window_->findChildren<QAction*>())
+      if (a->text() == MainWindow::tr("&Update Topics from Review...")) update = a;
+    QVERIFY(update != nullptr && update->isEnabled());
+    const QString updated = file(QStringLiteral("updated-topics.bcf"));
+    dialogs_.setNextTopicUpdate({DialogAnswers::TopicUpdate::Version::Bcf30, false});
+    dialogs_.setNextFileName(updated);
+    update->trigger();
+    QVERIFY(waitFor(QStringLiteral("topics updated")));
+    QCOMPARE(dialogs_.unused(), std::size_t(0));
+    const plumb::BcfArchive written = plumb::readBcf(updated.toStdString());
+    QCOMPARE(QString::fromStdString(written.versionId), QStringLiteral("3.0"));
+    const std::size_t findings = plumb::reviewFindings(*window_->document()->review()).size();
+    QCOMPARE(written.topics.size(), findings + 1);
+    QCOMPARE(std::size_t(window_->parts().topics->table()->rowCount()), findings + 1);
+    QCOMPARE(window_->document()->topicsPath(), updated);
+    QVERIFY(plumb::readBcf(archive.toStdString()).topics.size() == 1);  // left as it was
+    const QString project = file(QStringLiteral("topics.plumbsite"));
+    window_->saveProject(project);
+    QCOMPARE(plumb::loadSiteProject(project).topicsPath, updated);
+  }
   bool waitFor(const QString& what, int timeoutMs = 240000) {
     QSignalSpy spy(window_.get(), &MainWindow::taskFinished);
     if (!spy.wait(timeoutMs)) return false;
@@ -520,17 +560,20 @@ class ReviewWorkflow : public StudioWorkflow {
     const QString archive = file(QStringLiteral("site-topics.bcf"));
     plumb::writeBcf(archive.toStdString(), {plumb::stableUuid("studio"), "Lab", ""}, {topic},
                     plumb::BcfVersion::V2_1);
+    assignAsATracker(archive, topic.guid, QStringLiteral("contractor@example.com"));
     window_->reviews()->openTopics(archive);
     QTableWidget* topics = window_->parts().topics->table();
     QCOMPARE(topics->rowCount(), 1);
     QCOMPARE(topics->item(0, 1)->text().toStdString(), topic.title);
     QCOMPARE(topics->item(0, 2)->text().toStdString(), model.elements[best].name);
     QVERIFY2(!topics->item(0, 3)->text().isEmpty(), "no room for the topic's element");
+    QCOMPARE(topics->item(0, 4)->text(), QStringLiteral("contractor@example.com"));
     window_->modelTree()->selectElement(-1);
     QTest::mouseClick(topics->viewport(), Qt::LeftButton, Qt::NoModifier,
                       topics->visualItemRect(topics->item(0, 0)).center());
     QTRY_COMPARE(window_->modelTree()->selectedElement(), int(best));
     screenshot(QStringLiteral("3c-topics"));
+    updatesTheTopicsFromTheReview(archive);
     QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
   }
 };

@@ -28,18 +28,22 @@ namespace studio_test {
 class DialogAnswers {
  public:
   using NewDevice = plumb::studio::Dialogs::NewDevice;
+  using TopicUpdate = plumb::studio::Dialogs::TopicUpdate;
   void setNextFileName(const QString& path) { fileNames_.push_back(path); }
   /// Yes or no, to a confirmation or to the certificate a headset shows.
   void setNextAnswer(bool yes) { answers_.push_back(yes); }
   void setNextDevice(const NewDevice& device) { devices_.push_back(device); }
   void setNextPassword(const QString& password) { passwords_.push_back(password); }
+  void setNextTopicUpdate(const TopicUpdate& how) { topicUpdates_.push_back(how); }
   QString takeFileName() { return take(fileNames_).value_or(QString()); }
   bool takeAnswer() { return take(answers_).value_or(false); }
   std::optional<NewDevice> takeDevice() { return take(devices_); }
   QString takePassword() { return take(passwords_).value_or(QString()); }
+  std::optional<TopicUpdate> takeTopicUpdate() { return take(topicUpdates_); }
   /// How many answers no dialog asked for.
   std::size_t unused() const {
-    return fileNames_.size() + answers_.size() + devices_.size() + passwords_.size();
+    return fileNames_.size() + answers_.size() + devices_.size() + passwords_.size() +
+           topicUpdates_.size();
   }
   void clear() { *this = DialogAnswers(); }
 
@@ -54,6 +58,7 @@ class DialogAnswers {
   std::deque<QString> fileNames_, passwords_;
   std::deque<bool> answers_;
   std::deque<NewDevice> devices_;
+  std::deque<TopicUpdate> topicUpdates_;
 };
 
 // Answers the dialogs from a DialogAnswers and collects error dialogs instead of showing them.
@@ -73,6 +78,9 @@ class PresetDialogs : public plumb::studio::Dialogs {
   bool confirm(QWidget*, const QString&, const QString&) override { return answers_->takeAnswer(); }
   std::optional<NewDevice> newDevice(QWidget*) override { return answers_->takeDevice(); }
   QString password(QWidget*, const QString&) override { return answers_->takePassword(); }
+  std::optional<TopicUpdate> topicUpdate(QWidget*, const QString&) override {
+    return answers_->takeTopicUpdate();
+  }
   bool trustCertificate(QWidget*, const QString&, const QString&) override {
     return answers_->takeAnswer();
   }
