@@ -58,7 +58,7 @@ WorkspaceEdits editsFromJson(const QJsonObject& json, const QString& path) {
     return v.toInt();
   };
   WorkspaceEdits edits;
-  for (const QJsonValue& v : json.value(QStringLiteral("regroupings")).toArray()) {
+  for (const QJsonValue v : json.value(QStringLiteral("regroupings")).toArray()) {
     const QJsonObject step = v.toObject();
     if (step.contains(QStringLiteral("merge"))) {
       const QJsonArray pair = step.value(QStringLiteral("merge")).toArray();
@@ -80,7 +80,7 @@ WorkspaceEdits editsFromJson(const QJsonObject& json, const QString& path) {
       throw bad("a name is not a workspace index with a text");
     edits.names[at] = it.value().toString().toStdString();
   }
-  for (const QJsonValue& v : json.value(QStringLiteral("excluded")).toArray())
+  for (const QJsonValue v : json.value(QStringLiteral("excluded")).toArray())
     edits.excluded.insert(index(v));
   return edits;
 }
@@ -139,9 +139,9 @@ SiteProject loadSiteProject(const QString& path) {
     }
   }
   project.edits = editsFromJson(root.value(QStringLiteral("workspaceEdits")).toObject(), path);
-  for (const QJsonValue& v : root.value(QStringLiteral("devices")).toArray())
+  for (const QJsonValue v : root.value(QStringLiteral("devices")).toArray())
     project.devices << v.toString();
-  for (const QJsonValue& v : root.value(QStringLiteral("sessions")).toArray())
+  for (const QJsonValue v : root.value(QStringLiteral("sessions")).toArray())
     project.sessions << resolved(base, v.toString());
   project.topicsPath = resolved(base, root.value(QStringLiteral("topics")).toString());
   return project;

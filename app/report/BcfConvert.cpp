@@ -178,7 +178,7 @@ BcfConversion convertBcf(const BcfArchive& archive, BcfVersion version, Bcf3Colo
     XmlNode info(QStringLiteral("DocumentInfo"));
     info.children.push_back(std::move(c.documentList));
     out.documents["documents.xml"] = std::move(info);
-    out.folders.push_back("documents/");
+    out.folders.emplace_back("documents/");
   }
   convertExtensions(c);
   if (c.toV3()) lowerCaseGuids(out);

@@ -38,7 +38,7 @@ void collectEnumerations(const XmlNode& node, BcfExtensionLists& lists) {
 /// archive holds that file, else "extensions.xsd".
 std::string extensionSchemaName(const BcfArchive& archive) {
   if (const auto p = archive.documents.find("project.bcfp"); p != archive.documents.end()) {
-    const std::string named = p->second.childText(QStringLiteral("ExtensionSchema")).toStdString();
+    std::string named = p->second.childText(QStringLiteral("ExtensionSchema")).toStdString();
     if (!named.empty() && archive.files.count(named) > 0) return named;
   }
   return "extensions.xsd";

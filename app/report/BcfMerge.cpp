@@ -149,7 +149,7 @@ void mergeDocuments(MergeContext& m, const BcfArchive& from) {
   for (const auto& [name, bytes] : from.files)
     if (name.rfind("documents/", 0) == 0) m.into.files.try_emplace(name, bytes);
   if (std::find(m.into.folders.begin(), m.into.folders.end(), "documents/") == m.into.folders.end())
-    m.into.folders.push_back("documents/");
+    m.into.folders.emplace_back("documents/");
 }
 
 std::string projectOf(const BcfArchive& a) {

@@ -58,7 +58,7 @@ CoordinatorBcfResult updateCoordinatorBcf(const CoordinatorBcfRequest& request,
   for (const NamedBcfArchive& a : archives)
     if (bcfVersionOf(a.archive) != version) {
       version = BcfVersion::V3_0;
-      result.notes.push_back("the archives are in BCF 2.1 and 3.0; they are merged as 3.0");
+      result.notes.emplace_back("the archives are in BCF 2.1 and 3.0; they are merged as 3.0");
       break;
     }
   BcfMergeResult merged = mergeBcf(archives, version, report.bcf3Colouring);

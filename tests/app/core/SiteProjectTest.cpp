@@ -62,15 +62,15 @@ TEST(SiteProject, RefusesBadFilesNamingThem) {
     }
   };
   expectError("not json", plumb::ErrorCode::FileUnreadable);
-  expectError("{\"something\": 1}", plumb::ErrorCode::FileUnreadable);
-  expectError("{\"plumbSite\": 99}", plumb::ErrorCode::UnsupportedVersion);
-  expectError("{\"plumbSite\": 1, \"parameters\": {\"probe\": -3}}",
+  expectError(R"({"something": 1})", plumb::ErrorCode::FileUnreadable);
+  expectError(R"({"plumbSite": 99})", plumb::ErrorCode::UnsupportedVersion);
+  expectError(R"({"plumbSite": 1, "parameters": {"probe": -3}})",
               plumb::ErrorCode::InvalidArgument);
-  expectError("{\"plumbSite\": 1, \"workspaceEdits\": {\"regroupings\": [{\"merge\": [1]}]}}",
+  expectError(R"({"plumbSite": 1, "workspaceEdits": {"regroupings": [{"merge": [1]}]}})",
               plumb::ErrorCode::InvalidArgument);
-  expectError("{\"plumbSite\": 1, \"workspaceEdits\": {\"excluded\": [-2]}}",
+  expectError(R"({"plumbSite": 1, "workspaceEdits": {"excluded": [-2]}})",
               plumb::ErrorCode::InvalidArgument);
-  expectError("{\"plumbSite\": 1, \"workspaceEdits\": {\"names\": {\"x\": \"Hall\"}}}",
+  expectError(R"({"plumbSite": 1, "workspaceEdits": {"names": {"x": "Hall"}}})",
               plumb::ErrorCode::InvalidArgument);
   EXPECT_THROW(plumb::loadSiteProject(QString::fromStdString(dir.file("absent.plumbsite"))),
                plumb::Error);

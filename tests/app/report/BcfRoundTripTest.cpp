@@ -63,7 +63,7 @@ bool contains(const std::vector<std::string>& texts, const std::string& part) {
 // one (a Comment with Date, Author and Comment).
 // A date `minutes` after now (Plumb's topics are created now).
 QString minutesFromNow(int minutes) {
-  return QDateTime::currentDateTimeUtc().addSecs(60 * minutes).toString(Qt::ISODate);
+  return QDateTime::currentDateTimeUtc().addSecs(60LL * minutes).toString(Qt::ISODate);
 }
 
 void closeAsATracker(BcfArchive& archive, const std::string& guid, const QString& modified = {}) {
