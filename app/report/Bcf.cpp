@@ -109,11 +109,6 @@ bool isXmlDocument(const std::string& name) {
   return false;
 }
 
-std::string folderOf(const std::string& name) {
-  const auto slash = name.rfind('/');
-  return slash == std::string::npos ? std::string() : name.substr(0, slash + 1);
-}
-
 BcfTopic readTopic(const BcfArchive& archive, const std::string& folder, const XmlNode& root) {
   BcfTopic t;
   const XmlNode* topic = root.child(QStringLiteral("Topic"));
@@ -255,10 +250,15 @@ BcfArchive readBcf(const std::string& path) {
   return archive;
 }
 
+std::string bcfFolderOf(const std::string& entry) {
+  const auto slash = entry.rfind('/');
+  return slash == std::string::npos ? std::string() : entry.substr(0, slash + 1);
+}
+
 std::vector<BcfTopic> bcfTopicsOf(const BcfArchive& archive) {
   std::vector<BcfTopic> topics;
   for (const auto& [name, doc] : archive.documents) {
-    const std::string folder = folderOf(name);
+    const std::string folder = bcfFolderOf(name);
     if (name == folder + "markup.bcf" && !folder.empty())
       topics.push_back(readTopic(archive, folder, doc));
   }

@@ -82,6 +82,8 @@ struct BcfArchive {
 
 /// Throws Error naming the file (and the entry) when it is not a readable BCF archive.
 BcfArchive readBcf(const std::string& path);
+/// The folder of an archive entry ("<guid>/" of "<guid>/markup.bcf"); empty at the root.
+std::string bcfFolderOf(const std::string& entry);
 /// The topics of an archive's documents, one per markup.bcf, in folder order (readBcf's).
 std::vector<BcfTopic> bcfTopicsOf(const BcfArchive& archive);
 /// Adds `topic` to `archive` as its own folder (markup, viewpoint, snapshot) in `version`.

@@ -12,11 +12,6 @@ bool endsWith(const std::string& text, const std::string& end) {
   return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
 }
 
-std::string folderOf(const std::string& name) {
-  const auto slash = name.rfind('/');
-  return slash == std::string::npos ? std::string() : name.substr(0, slash + 1);
-}
-
 /// Width over height of a PNG, from its header; none when `png` is not one.
 std::optional<double> pngAspect(const std::string& png) {
   if (png.size() < 24 || png.compare(1, 3, "PNG") != 0) return std::nullopt;
@@ -81,7 +76,7 @@ template <typename Map>
 Map withLowerFolders(Map&& entries) {
   Map out;
   for (auto& [name, value] : entries) {
-    const std::string folder = folderOf(name);
+    const std::string folder = bcfFolderOf(name);
     const bool topicFolder = folder.size() == 37 && folder.find('/') == 36;
     out.emplace(topicFolder ? QString::fromStdString(folder).toLower().toStdString() +
                                   name.substr(folder.size())
@@ -105,14 +100,15 @@ void convertViewpoints(BcfConvertContext& c) {
   for (const auto& [name, doc] : c.in.documents)
     if (endsWith(name, "/markup.bcf"))
       for (const XmlNode* entry : markupViewpoints(doc))
-        snapshotOf[folderOf(name) +
+        snapshotOf[bcfFolderOf(name) +
                    entry->childText(QStringLiteral("Viewpoint")).trimmed().toStdString()] =
-            folderOf(name) + entry->childText(QStringLiteral("Snapshot")).trimmed().toStdString();
+            bcfFolderOf(name) +
+            entry->childText(QStringLiteral("Snapshot")).trimmed().toStdString();
   for (const auto& [name, doc] : c.in.documents) {
     if (!endsWith(name, ".bcfv")) continue;
     const auto snapshot = snapshotOf.find(name);
     const auto png = c.in.files.find(
-        snapshot != snapshotOf.end() ? snapshot->second : folderOf(name) + "snapshot.png");
+        snapshot != snapshotOf.end() ? snapshot->second : bcfFolderOf(name) + "snapshot.png");
     std::optional<double> aspect;
     if (png != c.in.files.end()) aspect = pngAspect(png->second);
     if (!aspect && c.toV3())
@@ -169,7 +165,7 @@ BcfConversion convertBcf(const BcfArchive& archive, BcfVersion version, Bcf3Colo
     } else if (name == "project.bcfp") {
       out.documents[name] = convertedProject(doc, c);
     } else if (endsWith(name, "/markup.bcf")) {
-      out.documents[name] = convertedMarkup(doc, folderOf(name), c);
+      out.documents[name] = convertedMarkup(doc, bcfFolderOf(name), c);
     } else if (name != "extensions.xml" && name != "documents.xml" && !endsWith(name, ".bcfv")) {
       out.documents[name] = doc;
     }

@@ -22,17 +22,11 @@ QDateTime dateOf(const QString& text) {
   return QDateTime::fromString(text.trimmed(), Qt::ISODateWithMs);
 }
 
-XmlNode* topicIn(XmlNode& markup) {
-  for (XmlNode& c : markup.children)
-    if (c.name == QLatin1String("Topic")) return &c;
-  return nullptr;
-}
-
 /// Removes and returns the children named `item` of `markup` (2.1) or of Topic > `list` (3.0).
 std::vector<XmlNode> take(XmlNode& markup, bool v3, const char* list, const char* item) {
   XmlNode* parent = &markup;
   if (v3) {
-    XmlNode* topic = topicIn(markup);
+    XmlNode* topic = markup.child(QStringLiteral("Topic"));
     parent = nullptr;
     if (topic != nullptr)
       for (XmlNode& c : topic->children)
@@ -44,7 +38,7 @@ std::vector<XmlNode> take(XmlNode& markup, bool v3, const char* list, const char
     (c.name == QLatin1String(item) ? taken : kept).push_back(std::move(c));
   parent->children = std::move(kept);
   if (v3 && parent->children.empty()) {
-    XmlNode* topic = topicIn(markup);
+    XmlNode* topic = markup.child(QStringLiteral("Topic"));
     topic->children.erase(
         std::remove_if(topic->children.begin(), topic->children.end(),
                        [&](const XmlNode& c) { return c.name == QLatin1String(list); }),
@@ -61,7 +55,8 @@ void put(XmlNode& markup, bool v3, const char* list, std::vector<XmlNode> nodes)
     std::move(nodes.begin(), nodes.end(), std::back_inserter(markup.children));
     return;
   }
-  if (XmlNode* topic = topicIn(markup)) topic->add(QLatin1String(list)).children = std::move(nodes);
+  if (XmlNode* topic = markup.child(QStringLiteral("Topic")))
+    topic->add(QLatin1String(list)).children = std::move(nodes);
 }
 
 /// The last time a topic changed: its ModifiedDate, its latest comment, its CreationDate.

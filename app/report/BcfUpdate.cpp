@@ -47,12 +47,6 @@ const std::vector<const char*> kAfterLabels = {
     "AssignedTo",         "Stage",          "Description",   "BimSnippet",     "DocumentReference",
     "DocumentReferences", "RelatedTopic",   "RelatedTopics", "Comments",       "Viewpoints"};
 
-XmlNode* topicNode(XmlNode& markup) {
-  for (XmlNode& c : markup.children)
-    if (c.name == QLatin1String("Topic")) return &c;
-  return nullptr;
-}
-
 void addComment(XmlNode& markup, bool v3, const std::string& guid, const std::string& date,
                 const std::string& author, const std::string& text) {
   XmlNode comment(QStringLiteral("Comment"));
@@ -60,7 +54,7 @@ void addComment(XmlNode& markup, bool v3, const std::string& guid, const std::st
   comment.add(QStringLiteral("Date"), q(date));
   comment.add(QStringLiteral("Author"), q(author));
   comment.add(QStringLiteral("Comment"), q(text));
-  XmlNode* topic = topicNode(markup);
+  XmlNode* topic = markup.child(QStringLiteral("Topic"));
   if (topic == nullptr) return;
   if (v3) {  // Topic > Comments > Comment, before Viewpoints
     childMade(*topic, "Comments", {"Viewpoints"}).children.push_back(std::move(comment));
@@ -227,7 +221,7 @@ void verifyFixed(const UpdateContext& c,
         c.comment(t.guid, "Plumb: could not confirm" + c.on + ": uncertain, " + figures(r));
       if (r.status != ElementStatus::Within) continue;
       c.comment(t.guid, "Plumb: verified within tolerance" + c.on + ": " + figures(r));
-      XmlNode* topic = topicNode(c.markupOf(t.guid));
+      XmlNode* topic = c.markupOf(t.guid).child(QStringLiteral("Topic"));
       if (topic == nullptr) continue;
       addLabel(*topic, c.v3, "verified");
       listInExtensions(c.archive, "TopicLabels", "TopicLabel", "verified");

@@ -34,6 +34,12 @@ const XmlNode* XmlNode::child(const QString& childName) const {
   return nullptr;
 }
 
+XmlNode* XmlNode::child(const QString& childName) {
+  for (XmlNode& c : children)
+    if (c.name == childName) return &c;
+  return nullptr;
+}
+
 std::vector<const XmlNode*> XmlNode::childrenNamed(const QString& childName) const {
   std::vector<const XmlNode*> out;
   for (const XmlNode& c : children)

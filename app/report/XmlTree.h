@@ -24,6 +24,7 @@ struct XmlNode {
   XmlNode& setAttribute(const QString& key, const QString& value);
   QString attribute(const QString& key) const;
   const XmlNode* child(const QString& childName) const;  ///< The first so named, or nullptr.
+  XmlNode* child(const QString& childName);
   std::vector<const XmlNode*> childrenNamed(const QString& childName) const;
   QString childText(const QString& childName) const;
   bool operator==(const XmlNode& other) const;
