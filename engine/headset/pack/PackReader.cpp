@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -109,10 +111,24 @@ class ManifestParser {
     const std::uint64_t bytes = items * itemBytes;
     if (offset % 8 != 0 || offset > contentSize_ || bytes > contentSize_ - offset)
       fail(std::string("array '") + key + "' lies outside the content");
+    claim(offset, bytes, std::string("array '") + key + "'");
     return offset;
   }
 
+  /// Claims `bytes` of the content at `offset` for `what`. No two arrays, nor an array and the
+  /// manifest, may share bytes: a pack whose arrays overlap could ask for far more memory than
+  /// it holds.
+  void claim(std::uint64_t offset, std::uint64_t bytes, const std::string& what) const {
+    if (bytes == 0) return;
+    const auto next = claimed_.lower_bound(offset);
+    const bool overlapsNext = next != claimed_.end() && next->first < offset + bytes;
+    const bool overlapsPrevious = next != claimed_.begin() && std::prev(next)->second > offset;
+    if (overlapsNext || overlapsPrevious) fail(what + " overlaps another array or the manifest");
+    claimed_.emplace(offset, offset + bytes);
+  }
+
  private:
+  mutable std::map<std::uint64_t, std::uint64_t> claimed_;  ///< Offset -> end of each array.
   std::uint64_t contentSize_;
   std::string label_;
 };
@@ -124,10 +140,20 @@ void readArray(const ContentSource& source, std::uint64_t offset, std::uint64_t 
   source.read(offset, out.data(), out.size() * sizeof(S));
 }
 
+// No coordinate in a pack lies this far from the model's origin: a building, not a planet.
+constexpr float kFarthestM = 1e5f;
+
+/// Reads `items` vectors and refuses the pack, naming array `what`, when one of them is not
+/// finite or has a component beyond `limit`.
 void readVectors(const ContentSource& source, std::uint64_t offset, std::uint64_t items,
-                 std::vector<Vec3f>& out) {
+                 std::vector<Vec3f>& out, const char* what, float limit, const std::string& label) {
   static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Vec3f must be three packed floats");
   readArray(source, offset, items, 1, out);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (!out[i].allFinite() || out[i].cwiseAbs().maxCoeff() > limit)
+      throw Error(ErrorCode::Corrupt, label,
+                  std::string("array '") + what + "' holds a value that is not finite or " +
+                      "beyond " + std::to_string(int(limit)) + " at item " + std::to_string(i));
 }
 
 void parseParameters(const ManifestParser& m, const json& p, PackParameters& out) {
@@ -170,8 +196,8 @@ PackLevelLayout parseLevelLayout(const ManifestParser& m, const json& j, PackLev
 void readLevelArrays(const ContentSource& source, const PackLevelLayout& layout,
                      std::size_t elementCount, bool elements, bool fpfh, const std::string& label,
                      PackLevel& out) {
-  readVectors(source, layout.points, layout.count, out.points);
-  readVectors(source, layout.normals, layout.count, out.normals);
+  readVectors(source, layout.points, layout.count, out.points, "points", kFarthestM, label);
+  readVectors(source, layout.normals, layout.count, out.normals, "normals", 1.01f, label);
   if (elements) {
     readArray(source, layout.elements, layout.count, 1, out.elements);
     for (std::uint32_t e : out.elements) {
@@ -203,6 +229,7 @@ ParsedPack parseManifest(const ContentSource& source, std::uint64_t contentSize,
   if (root.is_discarded()) throw Error(ErrorCode::Corrupt, label, "manifest is not valid JSON");
 
   const ManifestParser m(contentSize, label);
+  m.claim(0, 8 + manifestSize, "the manifest");
   ParsedPack parsed;
   Pack& pack = parsed.pack;
   pack.manifestJson = text;
@@ -272,7 +299,8 @@ ParsedPack parseManifest(const ContentSource& source, std::uint64_t contentSize,
     }
     const json& probes = m.member(w, "probes");
     const std::uint64_t probeCount = m.count(probes, "count");
-    readVectors(source, m.array(probes, "offset", probeCount, 12), probeCount, ws.probes);
+    readVectors(source, m.array(probes, "offset", probeCount, 12), probeCount, ws.probes, "probes",
+                kFarthestM, label);
     const json& levels = m.member(w, "levels");
     std::array<PackLevelLayout, kPackLevelCount> layout;
     for (int l = 0; l < kPackLevelCount; ++l) {

@@ -11,3 +11,5 @@ plumb_test(desktop_sim_test unit SOURCES sim/LongThrowModelTest.cpp sim/SweepTra
 plumb_test(desktop_deviation_test unit SOURCES DeviationCloudCompareTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_closest_triangles_test unit SOURCES ClosestTrianglesTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_marker_view_test unit SOURCES MarkerViewTest.cpp LIBS plumb_desktop)
+# Files that lie (issue: hardening): part of the fault-injection suite, ctest -L fault.
+plumb_test(desktop_pack_lies_test fault SOURCES PackLiesTest.cpp LIBS plumb_desktop)
