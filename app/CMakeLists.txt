@@ -63,6 +63,7 @@ find_package(OpenSSL REQUIRED)
 add_library(plumb_service STATIC
   service/DeviceCertificate.cpp
   service/HeadsetApp.cpp
+  service/HeadsetStatus.cpp
   service/LocalStatePath.cpp
   service/PortalServer.cpp
 )

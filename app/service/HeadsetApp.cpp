@@ -17,6 +17,7 @@
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "headset/session/SessionManifest.h"
+#include "service/HeadsetStatus.h"
 
 namespace plumb::service {
 namespace {
@@ -29,6 +30,15 @@ constexpr std::size_t kPackHistory = 20;
 std::string message(const std::exception& e) {
   if (const auto* error = dynamic_cast<const Error*>(&e)) return userMessage(*error).toStdString();
   return e.what();
+}
+
+/// `text` with every `path` in it written as `as`: status.json names no absolute device paths.
+std::string withPathAs(std::string text, const fs::path& path, const std::string& as) {
+  const std::string absolute = path.string();
+  for (std::size_t at = text.find(absolute); !absolute.empty() && at != std::string::npos;
+       at = text.find(absolute, at + as.size()))
+    text.replace(at, absolute.size(), as);
+  return text;
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
@@ -80,22 +90,7 @@ HeadsetApp::HeadsetApp(HeadsetAppConfig config) : config_(std::move(config)) {
              {"packs", json::array()},
              {"engine", {{"state", "idle"}}},
              {"scriptedSessions", !config_.sceneModel.isEmpty()}};
-  try {
-    std::ifstream in(config_.localState / kStatusFileName);
-    if (in) {
-      const json previous = json::parse(in);
-      const json& active = previous.value("activePack", json());
-      if (active.is_object() &&
-          sha256OfFile((config_.localState / "active" / active.value("file", "")).string()) ==
-              active.value("sha256", "")) {
-        status_["activePack"] = active;
-      }
-      status_["lastSession"] = previous.value("lastSession", json());
-      status_["packs"] = previous.value("packs", json::array());
-    }
-  } catch (const std::exception&) {
-    // A damaged status file: start with no active pack rather than trust it.
-  }
+  status_ = loadHeadsetStatus(config_.localState, std::move(status_));
   {
     std::lock_guard<std::mutex> lock(mutex_);
     writeStatus();
@@ -141,8 +136,13 @@ void HeadsetApp::run() {
     queue_.pop_front();
     busy_ = true;
     lock.unlock();
-    if (folder == config_.localState / "packs") scanPacks();
-    if (folder == config_.localState / "requests") scanRequests();
+    try {
+      if (folder == config_.localState / "packs") scanPacks();
+      if (folder == config_.localState / "requests") scanRequests();
+    } catch (const std::exception& e) {
+      // Whatever went wrong, the app stays up and says so; the next change is looked at anew.
+      setEngine({{"state", "idle"}, {"lastError", said(e)}});
+    }
     lock.lock();
     busy_ = false;
     if (queue_.empty()) idle_.notify_all();
@@ -191,7 +191,7 @@ void HeadsetApp::activate(const fs::path& upload) {
     std::error_code ec;
     fs::remove(copy, ec);
     verdict["verdict"] = "refused";
-    verdict["reason"] = message(e);
+    verdict["reason"] = said(e);
     std::lock_guard<std::mutex> lock(mutex_);
     status_["packs"].push_back(verdict);
     writeStatus();
@@ -273,7 +273,7 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
   } catch (const std::exception& e) {
     fs::remove_all(work, ec);
     outcome["recorded"] = false;
-    outcome["error"] = message(e);
+    outcome["error"] = said(e);
   }
   outcome["finished"] = utcNow();
   std::lock_guard<std::mutex> lock(mutex_);
@@ -307,10 +307,24 @@ void HeadsetApp::setEngine(nlohmann::json engine) {
   writeStatus();
 }
 
+std::string HeadsetApp::said(const std::exception& e) const {
+  return withPathAs(withPathAs(message(e), config_.localState, "LocalState"), config_.workFolder,
+                    "the recording folder");
+}
+
 void HeadsetApp::writeStatus() {
   json& packs = status_["packs"];
   while (packs.size() > kPackHistory) packs.erase(packs.begin());
-  writeFileAtomically((config_.localState / kStatusFileName).string(), status_.dump(1));
+  // Names that are not UTF-8 are written with replacement characters, never refused.
+  const std::string text = status_.dump(1, ' ', false, json::error_handler_t::replace);
+  try {
+    writeFileAtomically((config_.localState / kStatusFileName).string(), text);
+    statusWriteError_.clear();
+  } catch (const Error& e) {
+    // A full disk: the last good status.json stays (it is replaced only whole), the app runs on
+    // with this state in memory, and writes it again at the next change.
+    statusWriteError_ = e.detail();
+  }
 }
 
 }  // namespace plumb::service

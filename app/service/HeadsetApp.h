@@ -66,6 +66,8 @@ class HeadsetApp {
   /// status.json's engine record, written at once.
   void setEngine(nlohmann::json engine);
   void writeStatus();  // with mutex_ held
+  /// What status.json says of `e`: its message, with device paths relative to LocalState.
+  std::string said(const std::exception& e) const;
 
   HeadsetAppConfig config_;
   mutable std::mutex mutex_;
@@ -74,6 +76,7 @@ class HeadsetApp {
   bool busy_ = false;
   bool stopping_ = false;
   nlohmann::json status_;
+  std::string statusWriteError_;  ///< Why status.json could not be written last; empty if it was.
   std::map<std::string, std::string> seenPacks_;  ///< Upload name -> size and time looked at.
   std::thread worker_;
 };

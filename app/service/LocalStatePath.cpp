@@ -53,12 +53,47 @@ bool crossesLink(const std::filesystem::path& root, const std::vector<std::strin
   return false;
 }
 
+/// The UTF-16 code units of valid UTF-8 `text` (what Windows counts a name's length in).
+std::size_t utf16Units(std::string_view text) {
+  std::size_t units = 0;
+  for (unsigned char c : text)
+    if ((c & 0xC0) != 0x80) units += c >= 0xF0 ? 2 : 1;  // lead bytes; 4-byte ones are pairs
+  return units;
+}
+
 }  // namespace
+
+bool validUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    const std::size_t length = c < 0x80         ? 1
+                               : (c >> 5) == 6  ? 2
+                               : (c >> 4) == 14 ? 3
+                               : (c >> 3) == 30 ? 4
+                                                : 0;
+    if (length == 0 || i + length > text.size()) return false;
+    std::uint32_t code = length == 1 ? c : c & (0x7F >> length);
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    static const std::uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+      return false;  // overlong, beyond Unicode, or a UTF-16 surrogate
+    i += length;
+  }
+  return true;
+}
 
 std::string componentProblem(const std::string& name) {
   if (name.empty()) return "an empty name";
   if (name == "." || name == "..") return "'" + name + "' (a relative step)";
-  if (name.size() > 255) return "a name longer than 255 characters";
+  if (!validUtf8(name)) return "a name that is not valid UTF-8";
+  if (utf16Units(name) > 255) return "a name longer than 255 characters";
+  if (name.size() > 255)
+    return "a name of " + std::to_string(name.size()) +
+           " bytes in UTF-8 (this emulator's storage holds names up to 255 bytes)";
   for (unsigned char c : name) {
     if (c < 0x20) return "a control character in '" + name + "'";
     if (std::string_view("<>:\"/\\|?*").find(char(c)) != std::string_view::npos)

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace plumb::service {
 
@@ -17,6 +18,9 @@ struct ConfinedPath {
   std::filesystem::path path;  ///< Absolute, inside <root>/LocalState.
   std::string wdpFolder;       ///< The folder as WDP writes it: "\LocalState\packs".
 };
+
+/// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or bytes beyond U+10FFFF).
+bool validUtf8(std::string_view text);
 
 /// Why a name was refused ("" when it is acceptable as one path component).
 std::string componentProblem(const std::string& name);

@@ -7,7 +7,9 @@
 #include <strings.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -41,8 +43,12 @@ const char* statusText(int status) {
       return "Not Found";
     case 409:
       return "Conflict";
+    case 411:
+      return "Length Required";
     case 413:
       return "Payload Too Large";
+    case 507:
+      return "Insufficient Storage";
     default:
       return "Internal Server Error";
   }
@@ -124,6 +130,22 @@ std::uint64_t folderBytes(const fs::path& folder) {
   return total;
 }
 
+// The origin ("http://host:port") a Referer names, or the Origin header itself.
+std::string originOf(const httplib::Request& req) {
+  if (req.has_header("Origin")) return req.get_header_value("Origin");
+  const std::string referer = req.get_header_value("Referer");
+  const std::size_t scheme = referer.find("://");
+  if (scheme == std::string::npos) return referer;
+  return referer.substr(0, referer.find('/', scheme + 3));
+}
+
+// Whether every query parameter (name and value) is UTF-8, as the file names they carry must be.
+bool utf8Parameters(const httplib::Request& req) {
+  if (!validUtf8(req.path)) return false;
+  return std::all_of(req.params.begin(), req.params.end(),
+                     [](const auto& p) { return validUtf8(p.first) && validUtf8(p.second); });
+}
+
 }  // namespace
 
 struct PortalServer::Impl {
@@ -191,7 +213,20 @@ struct PortalServer::Impl {
       fail(res, 401, "authentication required");
       return httplib::Server::HandlerResponse::Handled;
     }
-    if (!overHttps) return httplib::Server::HandlerResponse::Unhandled;
+    if (!utf8Parameters(req)) {
+      fail(res, 400, "the request's parameters are not UTF-8");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (!overHttps) {
+      // Plain HTTP has no CSRF token: a browser's cross-site request names its origin, and a
+      // state change from another origin is refused. Scripted clients send none.
+      const std::string origin = originOf(req);
+      if (hasBody && !origin.empty() && origin != "http://" + req.get_header_value("Host")) {
+        fail(res, 403, "a request from another site (" + origin + ") is refused");
+        return httplib::Server::HandlerResponse::Handled;
+      }
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
     const std::string cookie = cookieValue(req, "CSRF-Token");
     if (!hasBody) {
       if (cookie.empty() || !knownCsrfToken(cookie))
@@ -250,6 +285,21 @@ struct PortalServer::Impl {
         confineFile(config.root, req.get_param_value("path"), req.get_param_value(name), why);
     if (!file) fail(res, 403, std::string(name) + " refused: " + why);
     return file;
+  }
+
+  // The app's own files, which the portal serves but never changes: the verified active pack
+  // and status.json (README: the active pack is always whole and verified).
+  bool appOwned(const ConfinedPath& target) const {
+    const fs::path localState = config.root / "LocalState";
+    const fs::path relative = target.path.lexically_relative(localState);
+    const auto first = relative.begin();
+    return first != relative.end() && (*first == "active" || relative == "status.json");
+  }
+
+  bool refuseAppOwned(const ConfinedPath& target, httplib::Response& res) const {
+    if (!appOwned(target)) return false;
+    fail(res, 403, "\\LocalState\\active and status.json are the app's own; only it writes them");
+    return true;
   }
 
   // --- answers --------------------------------------------------------------------------
@@ -333,7 +383,7 @@ struct PortalServer::Impl {
 
   void remove(const httplib::Request& req, httplib::Response& res) {
     const auto file = fileParameter(req, res);
-    if (!file) return;
+    if (!file || refuseAppOwned(*file, res)) return;
     std::lock_guard<std::mutex> lock(writeMutex);
     std::error_code ec;
     const auto status = fs::symlink_status(file->path, ec);
@@ -352,7 +402,7 @@ struct PortalServer::Impl {
     const auto from = fileParameter(req, res);
     if (!from) return;
     const auto to = fileParameter(req, res, "newfilename");
-    if (!to) return;
+    if (!to || refuseAppOwned(*from, res) || refuseAppOwned(*to, res)) return;
     std::lock_guard<std::mutex> lock(writeMutex);
     std::error_code ec;
     if (!fs::is_regular_file(from->path, ec)) return fail(res, 404, "no such file");
@@ -366,7 +416,10 @@ struct PortalServer::Impl {
   void upload(const httplib::Request& req, httplib::Response& res,
               const httplib::ContentReader& reader) {
     const auto folder = folderParameter(req, res);
-    if (!folder) return;
+    if (!folder || refuseAppOwned(*folder, res)) return;
+    if (!req.has_header("Content-Length") &&
+        req.get_header_value("Transfer-Encoding").find("chunked") == std::string::npos)
+      return fail(res, 411, "an upload needs a Content-Length or a chunked body");
     if (!req.has_param("extract"))
       return fail(res, 400, "Missing extraction flag from http request");
     if (req.get_param_value("extract") != "false")
@@ -391,6 +444,8 @@ struct PortalServer::Impl {
     };
     std::vector<std::unique_ptr<Part>> parts;
     std::string refused;
+    int refusedStatus = 403;
+    bool storageFull = false;  // the device's storage, not the quota
     std::uint64_t written = 0;
     bool overQuota = false;
     const bool complete = reader(
@@ -398,8 +453,11 @@ struct PortalServer::Impl {
           std::string why;
           const auto target =
               confineFile(config.root, req.get_param_value("path"), header.filename, why);
-          if (!target) {
-            refused = "filename refused: " + why;
+          if (!target || appOwned(*target)) {
+            refused =
+                "filename refused: " +
+                (target ? std::string("status.json is the app's own; only it writes it") : why);
+            refusedStatus = validUtf8(header.filename) ? 403 : 400;
             return false;
           }
           auto part = std::make_unique<Part>();
@@ -407,6 +465,7 @@ struct PortalServer::Impl {
           part->temporary = config.uploadFolder / ("upload-" + randomHex(8));
           part->out.open(part->temporary, std::ios::binary | std::ios::trunc);
           if (!part->out) {
+            storageFull = errno == ENOSPC || errno == EDQUOT;
             refused = "cannot store the upload";
             return false;
           }
@@ -421,11 +480,13 @@ struct PortalServer::Impl {
             return false;
           }
           parts.back()->out.write(data, std::streamsize(size));
+          if (!parts.back()->out) storageFull = storageFull || errno == ENOSPC || errno == EDQUOT;
           return bool(parts.back()->out);
         });
     bool stored = complete && !parts.empty();
     for (auto& part : parts) {
       part->out.flush();
+      if (!part->out) storageFull = storageFull || errno == ENOSPC || errno == EDQUOT;
       stored = stored && bool(part->out);
       part->out.close();
     }
@@ -437,7 +498,8 @@ struct PortalServer::Impl {
     }
     for (auto& part : parts) fs::remove(part->temporary, ec);
     if (!stored) {
-      if (!refused.empty()) return fail(res, 403, refused);
+      if (storageFull) return fail(res, 507, "device storage full; nothing was stored");
+      if (!refused.empty()) return fail(res, refusedStatus, refused);
       if (overQuota)
         return fail(
             res, 413,
@@ -476,6 +538,11 @@ struct PortalServer::Impl {
     server.Post(kFilesPattern,
                 [this](const httplib::Request& req, httplib::Response& res,
                        const httplib::ContentReader& reader) { upload(req, res, reader); });
+    // An exception in a handler is answered without its text (which may name device paths).
+    server.set_exception_handler(
+        [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+          fail(res, 500, "the request could not be handled");
+        });
     server.set_payload_max_length(std::size_t(config.quotaBytes) + (1u << 20));
     server.set_read_timeout(30, 0);
     server.set_write_timeout(30, 0);

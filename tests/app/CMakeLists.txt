@@ -48,3 +48,14 @@ plumb_test(app_registration_bench_test unit SOURCES core/RegistrationBenchTest.c
 plumb_test(app_workspace_edits_test unit SOURCES core/WorkspaceEditsTest.cpp LIBS plumb_app_core)
 plumb_test(app_session_timeline_test unit SOURCES core/SessionTimelineTest.cpp LIBS plumb_app_core)
 plumb_test(app_markers_test unit SOURCES core/MarkersTest.cpp LIBS plumb_report)
+# The fault-injection suite of the headset service (ctest -L fault). As root it runs in a
+# private mount namespace, where it mounts the small tmpfs of its full-disk case.
+plumb_test(app_service_fault_test fault SOURCES service/ServiceFaultTest.cpp
+  LIBS plumb_service plumb_desktop)
+add_dependencies(app_service_fault_test plumb-headset)
+target_compile_definitions(app_service_fault_test PRIVATE PLUMB_HEADSET="$<TARGET_FILE:plumb-headset>")
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(app_service_fault_test PRIVATE PkgConfig::TEST_HTTPLIB)
+set_tests_properties(app_service_fault_test PROPERTIES COMMAND
+  "sh;-c;if [ \"$(id -u)\" = 0 ]; then exec unshare -m --propagation private \"$0\"; else exec \"$0\"; fi;$<TARGET_FILE:app_service_fault_test>")

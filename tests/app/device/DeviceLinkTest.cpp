@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "TestSupport.h"
+#include "app/HeadsetProcess.h"
 #include "device/DeviceError.h"
 #include "device/DeviceLink.h"
 #include "headset/session/SessionManifest.h"
@@ -52,68 +53,15 @@ QJsonObject json(const std::string& text) {
   return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
 }
 
-// plumb-headset as a child process, on a free loopback port.
-class Headset {
+// plumb-headset as a child process, with the desktop's profile of it.
+class Headset : public plumb::test::HeadsetProcess {
  public:
-  Headset(const fs::path& root, const std::vector<std::string>& extra = {}) : root_(root) {
-    fs::create_directories(root);
-    std::ofstream(root.string() + ".password") << "s3cret\n";
-    const std::string log = root.string() + ".log";
-    pid_ = fork();
-    if (pid_ == 0) {
-      std::freopen(log.c_str(), "w", stdout);
-      std::vector<std::string> args = {PLUMB_HEADSET,
-                                       "--root",
-                                       root.string(),
-                                       "--user",
-                                       "coordinator",
-                                       "--password-file",
-                                       root.string() + ".password",
-                                       "--http-port",
-                                       "0"};
-      args.insert(args.end(), extra.begin(), extra.end());
-      std::vector<char*> argv;
-      argv.reserve(args.size() + 1);
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv(PLUMB_HEADSET, argv.data());
-      _exit(127);
-    }
-    for (int i = 0; i < 200 && httpPort == 0; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      std::ifstream in(log);
-      std::string line;
-      while (std::getline(in, line)) {
-        if (line.find("SHA-256 ") != std::string::npos)
-          fingerprint = line.substr(line.find("SHA-256 ") + 8);
-        if (line.rfind("listening on https://127.0.0.1:", 0) == 0)
-          port = std::stoi(line.substr(line.rfind(':') + 1));
-        if (line.rfind("listening on http://127.0.0.1:", 0) == 0)
-          httpPort = std::stoi(line.substr(line.rfind(':') + 1));
-      }
-    }
-    for (const auto& entry : fs::directory_iterator(root / "LocalAppData"))
-      localState = entry.path() / "LocalState";
-  }
-  ~Headset() {
-    kill(pid_, SIGTERM);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  std::string url() const { return "https://127.0.0.1:" + std::to_string(port); }
+  using HeadsetProcess::HeadsetProcess;
   DeviceProfile profile(int throughPort = 0) const {
     return {QStringLiteral("emulator"),
             QStringLiteral("https://127.0.0.1:%1").arg(throughPort ? throughPort : port),
             QStringLiteral("coordinator"), QString::fromStdString(fingerprint)};
   }
-
-  int port = 0, httpPort = 0;
-  std::string fingerprint;
-  fs::path localState;
-
- private:
-  fs::path root_;
-  pid_t pid_ = -1;
 };
 
 // A TCP proxy on loopback that cuts one connection once it has carried a given number of
