@@ -7,6 +7,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QSet>
+#include <QTemporaryDir>
 #include <QThread>
 #include <filesystem>
 #include <fstream>
@@ -249,11 +250,17 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
       manifestBytes.toStdString(),
       QStringLiteral("%1 of %2").arg(kSessionManifestName, session).toStdString());
 
-  const QString partial = QDir::cleanPath(QDir(folder).absolutePath()) + QStringLiteral(".partial");
+  // A folder of its own beside the target, made new (mkdtemp): nothing already there, a link
+  // least of all, is followed, emptied or written into.
+  QTemporaryDir fresh(QDir::cleanPath(QDir(folder).absolutePath()) +
+                      QStringLiteral(".partial-XXXXXX"));
+  if (!fresh.isValid())
+    throw DeviceError(
+        Kind::Refused,
+        QStringLiteral("cannot make a folder beside %1: %2").arg(folder, fresh.errorString()));
+  const QString partial = fresh.path();
   PullOutcome out;
   try {
-    QDir(partial).removeRecursively();
-    QDir().mkpath(partial);
     qint64 total = 0, done = 0;
     for (const SessionManifestFile& f : manifest.files) total += qint64(f.size);
     for (const SessionManifestFile& f : manifest.files) {
@@ -307,6 +314,10 @@ PullOutcome pullSession(PortalClient& client, const QString& session, const QStr
     throw;
   }
   if (target.exists()) QDir().rmdir(folder);
+  QFile::setPermissions(partial, QFileDevice::ReadOwner | QFileDevice::WriteOwner |
+                                     QFileDevice::ExeOwner | QFileDevice::ReadGroup |
+                                     QFileDevice::ExeGroup | QFileDevice::ReadOther |
+                                     QFileDevice::ExeOther);  // as mkdir makes folders, not 0700
   std::error_code ec;
   std::filesystem::rename(partial.toStdString(), QDir(folder).absolutePath().toStdString(), ec);
   if (ec)

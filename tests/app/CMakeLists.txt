@@ -16,6 +16,8 @@ plumb_test(app_report_test unit
 plumb_test(app_service_path_test unit SOURCES service/LocalStatePathTest.cpp LIBS plumb_service)
 plumb_test(app_device_link_test integration SOURCES device/DeviceLinkTest.cpp LIBS plumb_device)
 add_dependencies(app_device_link_test plumb plumb-headset)
+# Its attack and cut cases, and a pull beside a planted link, are part of ctest -L fault.
+set_property(TEST app_device_link_test APPEND PROPERTY LABELS fault)
 target_compile_definitions(app_device_link_test PRIVATE PLUMB_HEADSET="$<TARGET_FILE:plumb-headset>")
 
 # Plumb Studio's GUI tests: the real main window under Xvfb (VTK cannot render on Qt's

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -41,6 +42,11 @@ std::string utcNow() {
 }
 
 SessionLogWriter::SessionLogWriter(const std::string& path) : path_(path) {
+  // A log that is a link would have Plumb append wherever it points: refused.
+  std::error_code ec;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec)))
+    throw Error(ErrorCode::WriteFailed, path,
+                "is a link; Plumb appends only to a session's own log file");
   file_ = std::fopen(path.c_str(), "ab");
   if (file_ == nullptr)
     throw Error(ErrorCode::WriteFailed, path, std::string("cannot open: ") + std::strerror(errno));

@@ -53,6 +53,15 @@ QJsonObject json(const std::string& text) {
   return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
 }
 
+// The folders a pull into `name` made beside it and left ("name.partial-XXXXXX").
+std::vector<std::string> partialsOf(const plumb::test::TempDir& work, const std::string& name) {
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(work.path()))
+    if (entry.path().filename().string().rfind(name + ".partial-", 0) == 0)
+      left.push_back(entry.path().filename().string());
+  return left;
+}
+
 // plumb-headset as a child process, with the desktop's profile of it.
 class Headset : public plumb::test::HeadsetProcess {
  public:
@@ -263,12 +272,20 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   EXPECT_GT(sessions.at(0).toObject().value("fitness").toDouble(), 0.3);
   EXPECT_FALSE(sessions.at(0).toObject().value("started").toString().isEmpty());
 
+  // A link where an older Plumb put its partial pull, into a folder of the user's: a pull
+  // neither empties nor writes through it (it uses a new folder of its own).
+  fs::create_directories(work.file("victim"));
+  std::ofstream(work.file("victim/keep.txt")) << "the user's";
+  fs::create_directory_symlink(work.file("victim"), work.file("pulled.partial"));
   r = run(cli + " pull " + session + " --device hl2 -o " + work.file("pulled") + " --json -q",
           work);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(json(r.out).value("verified").toBool());
   EXPECT_TRUE(fs::exists(work.file("pulled/plumb-session.log")));
-  EXPECT_FALSE(fs::exists(work.file("pulled.partial")));
+  EXPECT_EQ(plumb::test::readFile(work.file("victim/keep.txt")), "the user's");
+  EXPECT_EQ(std::distance(fs::directory_iterator(work.file("victim")), fs::directory_iterator()),
+            1);
+  EXPECT_TRUE(partialsOf(work, "pulled").empty());
   r = run(cli + " pull " + session + " --device hl2 -o " + work.file("pulled") + " -q", work);
   EXPECT_NE(r.status, 0) << "a pull never writes into a folder that holds data";
 
@@ -332,7 +349,7 @@ TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
       ++failedClearly;
       EXPECT_NE(e.message().indexOf("emulator"), -1) << "the error names the device: " << e.what();
       EXPECT_FALSE(fs::exists(work.file("pull-" + std::to_string(i)))) << "no half-pulled session";
-      EXPECT_FALSE(fs::exists(work.file("pull-" + std::to_string(i) + ".partial")));
+      EXPECT_TRUE(partialsOf(work, "pull-" + std::to_string(i)).empty());
     }
     cutsFired += proxy.fired();
     // Whatever happened, the headset's active pack is a whole, verified one.

@@ -19,6 +19,8 @@ plumb_test(headset_registration_core_test unit SOURCES registration/Registration
 plumb_test(headset_scoring_test unit SOURCES registration/ScoringTest.cpp LIBS plumb_headset)
 plumb_test(headset_feature_index_test unit SOURCES registration/FeatureIndexTest.cpp LIBS plumb_headset)
 plumb_test(headset_session_log_test unit SOURCES session/SessionLogTest.cpp LIBS plumb_headset)
+# Its link case is one of the fault-injection suite's (ctest -L fault).
+set_property(TEST headset_session_log_test APPEND PROPERTY LABELS fault)
 plumb_test(headset_marker_pose_test unit SOURCES markers/MarkerPoseTest.cpp LIBS plumb_headset)
 plumb_test(headset_registration_rules_test unit
   SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp

@@ -134,5 +134,23 @@ TEST(SessionLog, OtherFilesAreRefusedClearly) {
   }
 }
 
+// A session's log that is a link (planted to make plumb register --record append elsewhere) is
+// refused, naming it, and what it points to is left as it was.
+TEST(SessionLog, ALogThatIsALinkIsNotWrittenThrough) {
+  test::TempDir dir;
+  const std::string outside = dir.file("outside.txt");
+  std::ofstream(outside) << "not Plumb's";
+  std::filesystem::create_symlink(outside, dir.file("plumb-session.log"));
+  try {
+    SessionLogWriter writer(dir.file("plumb-session.log"));
+    writer.append({{"type", "registration"}});
+    FAIL() << "a linked log was written";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.path(), dir.file("plumb-session.log"));
+    EXPECT_NE(std::string(e.what()).find("link"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::readFile(outside), "not Plumb's");
+}
+
 }  // namespace
 }  // namespace plumb
