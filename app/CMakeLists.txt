@@ -65,6 +65,7 @@ add_library(plumb_service STATIC
   service/HeadsetApp.cpp
   service/HeadsetStatus.cpp
   service/LocalStatePath.cpp
+  service/LoginThrottle.cpp
   service/PortalServer.cpp
 )
 target_link_libraries(plumb_service PUBLIC plumb_app_core PRIVATE PkgConfig::HTTPLIB OpenSSL::SSL

@@ -5,12 +5,14 @@
 #include <openssl/evp.h>
 #include <openssl/rand.h>
 #include <strings.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -21,6 +23,7 @@
 
 #include "headset/common/Error.h"
 #include "service/LocalStatePath.h"
+#include "service/LoginThrottle.h"
 
 namespace plumb::service {
 namespace {
@@ -30,6 +33,12 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 constexpr const char* kFilesPattern = "/api/filesystem/apps/file";
+constexpr std::size_t kWorkers = 256;      ///< Per port.
+constexpr time_t kReadTimeoutSeconds = 5;  ///< Between two reads of a request, headers or body.
+/// Connections the kernel queues until they are accepted. Debian's httplib (a shared library)
+/// listens with 5, so a burst of connections (an attacker's, say) fills the queue and a
+/// legitimate client's waits out a SYN retry (1 s, then 3 s).
+constexpr int kListenBacklog = 1024;
 
 const char* statusText(int status) {
   switch (status) {
@@ -47,6 +56,8 @@ const char* statusText(int status) {
       return "Length Required";
     case 413:
       return "Payload Too Large";
+    case 429:
+      return "Too Many Requests";
     case 507:
       return "Insufficient Storage";
     default:
@@ -154,40 +165,39 @@ struct PortalServer::Impl {
   std::unique_ptr<httplib::Server> http;
   std::vector<std::thread> threads;
 
-  std::mutex authMutex;
-  std::map<std::string, int> failures;  ///< By remote address.
+  LoginThrottle throttle;
   std::mutex csrfMutex;
   std::map<std::string, Clock::time_point> csrfTokens;  ///< Issued by this run.
   std::mutex writeMutex;                                ///< One change to LocalState at a time.
 
-  explicit Impl(PortalConfig c) : config(std::move(c)) {}
+  explicit Impl(PortalConfig c)
+      : config(std::move(c)),
+        throttle({config.freeFailures, config.firstDelaySeconds, config.maxDelaySeconds,
+                  config.maxUserDelaySeconds}) {}
 
   // --- security -------------------------------------------------------------------------
 
-  bool authorized(const httplib::Request& req) {
+  enum class Login { Ok, Missing, Wrong, Throttled };
+
+  /// Whether the request's credentials are right; `retryAfter` the seconds to wait when the
+  /// attempt came inside its back-off window (then the password is not even checked).
+  Login login(const httplib::Request& req, int& retryAfter) {
     // A request without credentials is how every browser starts (it asks after the 401); only
     // wrong credentials count as a failed attempt.
-    if (!req.has_header("Authorization")) return false;
-    const bool ok = equalInConstantTime(basicCredentials(req.get_header_value("Authorization")),
-                                        config.user + ":" + config.password);
-    int failed = 0;
-    {
-      std::lock_guard<std::mutex> lock(authMutex);
-      if (ok) {
-        failures.erase(req.remote_addr);
-        return true;
-      }
-      failed = ++failures[req.remote_addr];
+    if (!req.has_header("Authorization")) return Login::Missing;
+    const std::string credentials = basicCredentials(req.get_header_value("Authorization"));
+    const std::string user = credentials.substr(0, credentials.find(':'));
+    const auto now = LoginThrottle::Clock::now();
+    if (const double wait = throttle.waitSeconds(req.remote_addr, user, now); wait > 0) {
+      retryAfter = int(std::ceil(wait));
+      return Login::Throttled;
     }
-    // Repeated failures from one address are answered more and more slowly.
-    if (failed > config.freeFailures) {
-      double delay = config.firstDelaySeconds;
-      for (int i = config.freeFailures + 1; i < failed && delay < config.maxDelaySeconds; ++i)
-        delay *= 2;
-      std::this_thread::sleep_for(
-          std::chrono::duration<double>(std::min(delay, config.maxDelaySeconds)));
+    if (equalInConstantTime(credentials, config.user + ":" + config.password)) {
+      throttle.succeeded(req.remote_addr);
+      return Login::Ok;
     }
-    return false;
+    throttle.failed(req.remote_addr, user, now);
+    return Login::Wrong;
   }
 
   bool knownCsrfToken(const std::string& token) {
@@ -208,7 +218,14 @@ struct PortalServer::Impl {
                                          bool overHttps) {
     const bool hasBody = req.method != "GET" && req.method != "HEAD";
     if (hasBody) res.set_header("Connection", "close");  // an unread body ends the connection
-    if (!authorized(req)) {
+    int retryAfter = 0;
+    const Login who = login(req, retryAfter);
+    if (who == Login::Throttled) {
+      res.set_header("Retry-After", std::to_string(retryAfter));
+      fail(res, 429, "too many failed logins; try again in " + std::to_string(retryAfter) + " s");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    if (who != Login::Ok) {
       res.set_header("WWW-Authenticate", "Basic realm=\"Windows Device Portal\"");
       fail(res, 401, "authentication required");
       return httplib::Server::HandlerResponse::Handled;
@@ -544,17 +561,29 @@ struct PortalServer::Impl {
           fail(res, 500, "the request could not be handled");
         });
     server.set_payload_max_length(std::size_t(config.quotaBytes) + (1u << 20));
-    server.set_read_timeout(30, 0);
+    // Enough workers that connections left idle or fed slowly (each holds one until its read
+    // times out) leave room for everyone else, and a read timeout short enough to free them.
+    server.new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
+    server.set_read_timeout(kReadTimeoutSeconds, 0);
+    server.set_keep_alive_timeout(kReadTimeoutSeconds);
     server.set_write_timeout(30, 0);
   }
 
   int start(httplib::Server& server, const std::string& host, int port) {
+    // httplib's own options (SO_REUSEADDR), and the listening socket kept to deepen its queue.
+    socket_t listening = -1;
+    server.set_socket_options([&listening](socket_t sock) {
+      const int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+      listening = sock;
+    });
     const int bound = port == 0                         ? server.bind_to_any_port(host)
                       : server.bind_to_port(host, port) ? port
                                                         : -1;
     if (bound <= 0)
       throw Error(ErrorCode::InvalidArgument, "",
                   "cannot listen on " + host + ":" + std::to_string(port));
+    if (listening >= 0) ::listen(listening, kListenBacklog);  // again: Linux takes the new size
     threads.emplace_back([&server] { server.listen_after_bind(); });
     return bound;
   }

@@ -30,11 +30,13 @@ struct PortalConfig {
   std::string user;
   std::string password;
   std::uint64_t quotaBytes = 8ull << 30;  ///< Most that LocalState may hold.
-  /// Failed logins from one address before answers are delayed; each further failure doubles
-  /// the delay, from `firstDelaySeconds` up to `maxDelaySeconds`.
+  /// Failed logins (per address, per user) before the next attempt must wait; each further
+  /// failure doubles the wait, from `firstDelaySeconds` up to `maxDelaySeconds` per address and
+  /// `maxUserDelaySeconds` per user (see LoginThrottle). An early attempt gets 429 at once.
   int freeFailures = 3;
   double firstDelaySeconds = 0.5;
   double maxDelaySeconds = 8.0;
+  double maxUserDelaySeconds = 2.0;
   /// Called after an upload or rename has put files in `folder` (a LocalState folder).
   std::function<void(const std::filesystem::path& folder)> onFilesChanged;
 };

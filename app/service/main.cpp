@@ -2,6 +2,7 @@
 // Windows Device Portal. Here it runs as an emulator on loopback, with the sensor simulator
 // standing in for the depth camera.
 
+#include <pthread.h>
 #include <signal.h>
 
 #include <QCommandLineParser>
@@ -21,9 +22,15 @@ namespace {
 constexpr const char* kPackageFullName =
     "Plumb.Headset_" PLUMB_VERSION_STRING ".0_arm64__p1umbh0l0s2e7";
 
-volatile sig_atomic_t stopRequested = 0;
-void onSignal(int) {
-  stopRequested = 1;
+/// SIGINT and SIGTERM, which only the main thread takes (sigwait): blocked before any thread
+/// starts, so that every thread inherits the block and none of the server's hundreds of
+/// workers swallows the signal that should stop the service.
+sigset_t stopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
 }
 
 int fail(const QString& text) {
@@ -34,6 +41,8 @@ int fail(const QString& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const sigset_t stop = stopSignals();
+  pthread_sigmask(SIG_BLOCK, &stop, nullptr);
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("plumb-headset"));
   QCoreApplication::setApplicationVersion(QStringLiteral(PLUMB_VERSION_STRING));
@@ -123,9 +132,8 @@ int main(int argc, char** argv) {
     }
     std::fflush(stdout);
 
-    signal(SIGINT, onSignal);
-    signal(SIGTERM, onSignal);
-    while (!stopRequested) pause();
+    int signal = 0;
+    sigwait(&stop, &signal);
     server.stop();
     headset.waitUntilIdle();
     return 0;

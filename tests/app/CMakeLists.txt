@@ -13,7 +13,8 @@ plumb_test(app_bcf_round_trip_test integration SOURCES report/BcfRoundTripTest.c
 add_dependencies(app_bcf_round_trip_test plumb)
 plumb_test(app_report_test unit
   SOURCES report/ReviewPresentationTest.cpp report/ReviewExportTest.cpp LIBS plumb_report)
-plumb_test(app_service_path_test unit SOURCES service/LocalStatePathTest.cpp LIBS plumb_service)
+plumb_test(app_service_path_test unit
+  SOURCES service/LocalStatePathTest.cpp service/LoginThrottleTest.cpp LIBS plumb_service)
 plumb_test(app_device_link_test integration SOURCES device/DeviceLinkTest.cpp LIBS plumb_device)
 add_dependencies(app_device_link_test plumb plumb-headset)
 # Its attack and cut cases, and a pull beside a planted link, are part of ctest -L fault.
@@ -58,6 +59,7 @@ add_dependencies(app_service_fault_test plumb-headset)
 target_compile_definitions(app_service_fault_test PRIVATE PLUMB_HEADSET="$<TARGET_FILE:plumb-headset>")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(app_service_fault_test PRIVATE PkgConfig::TEST_HTTPLIB)
+find_package(OpenSSL REQUIRED)
+target_link_libraries(app_service_fault_test PRIVATE PkgConfig::TEST_HTTPLIB OpenSSL::SSL OpenSSL::Crypto)
 set_tests_properties(app_service_fault_test PROPERTIES COMMAND
   "sh;-c;if [ \"$(id -u)\" = 0 ]; then exec unshare -m --propagation private \"$0\"; else exec \"$0\"; fi;$<TARGET_FILE:app_service_fault_test>")

@@ -24,6 +24,7 @@ class HeadsetProcess {
     std::filesystem::create_directories(root);
     std::ofstream(root.string() + ".password") << "s3cret\n";
     const std::string log = root.string() + ".log";
+    std::fflush(nullptr);  // else the child writes this process's unflushed output again
     pid_ = fork();
     if (pid_ == 0) {
       std::freopen(log.c_str(), "w", stdout);

@@ -480,16 +480,14 @@ TEST_F(DeviceLink, AttacksAreAnsweredWithTheRightStatusAndWriteNothing) {
                            "&path=%5CLocalState%5Cpacks&extract=false'",
                        work),
             "401");
-  // Repeated failures are answered more and more slowly (a lower bound: no flakiness).
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < 3; ++i)
-    EXPECT_EQ(curlStatus("-u coordinator:guess" + std::to_string(i) + " " + headset.url() +
-                             "/api/app/packagemanager/packages",
-                         work),
-              "401");
-  // Failures 3, 4 and 5 from this address: answered at once, after 0.5 s, after 1 s.
-  EXPECT_GE(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.5);
-  EXPECT_EQ(curlStatus(auth + headset.url() + "/api/app/packagemanager/packages", work), "200");
+  // A third failure opens a back-off window: the next attempt, even with the right password,
+  // is answered at once with 429 and Retry-After (no worker waits), and once the window has
+  // passed the owner gets in.
+  const std::string packages = headset.url() + "/api/app/packagemanager/packages";
+  EXPECT_EQ(curlStatus("-u coordinator:guess " + packages, work), "401");
+  EXPECT_EQ(curlStatus(auth + packages, work), "429");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // Retry-After: 1
+  EXPECT_EQ(curlStatus(auth + packages, work), "200");
   // CSRF: missing, stale (another device's), forged (cookie and header agree but never issued).
   EXPECT_EQ(curlStatus(auth + upload + "&path=%5CLocalState%5Cpacks&extract=false'", work), "403");
   EXPECT_EQ(curlStatus(auth + "-b CSRF-Token=" + stale + " -H 'X-CSRF-Token: " + stale + "' " +

@@ -12,19 +12,22 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "TestSupport.h"
 #include "app/HeadsetProcess.h"
 #include "engine/desktop/SamplePack.h"
 #include "headset/session/SessionManifest.h"
 
-// After Eigen: httplib brings <resolv.h>, whose _res macro breaks Eigen's headers.
+// After Eigen: httplib brings <resolv.h>, whose _res macro breaks Eigen's headers. (Its
+// pkg-config flags turn TLS on, for the clients of the HTTPS port.)
 #include <httplib.h>
 
 namespace plumb {
@@ -32,6 +35,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using std::chrono::milliseconds;
 using test::HeadsetProcess;
 
 std::string percentEncoded(const std::string& text) {
@@ -353,6 +357,78 @@ TEST(ServiceFaults, AFullDiskNeitherStopsItNorLosesItsLastGoodState) {
   fs::remove(filler);
   ASSERT_EQ(Portal(headset->httpPort).upload("\\LocalState\\packs", "junk.plumbpack", "junk"), 200);
   EXPECT_EQ(verdictOn(localState, "junk.plumbpack"), "refused");
+}
+
+// A connection that connects and then says nothing (idle), or sends the start of a request and
+// then a header line now and then (slow), as an attacker holding the server's workers does.
+int openConnection(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(std::uint16_t(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// The latency of one legitimate request (seconds; -1 when it got no 200 within 10 s).
+template <class Client>
+double legitimateLatency(Client& client) {
+  client.set_basic_auth("coordinator", "s3cret");
+  client.set_connection_timeout(10, 0);
+  client.set_read_timeout(10, 0);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = client.Get("/api/app/packagemanager/packages");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r && r->status == 200 ? seconds : -1;
+}
+
+TEST(ServiceFaults, IdleAndSlowConnectionsDoNotKeepOthersWaiting) {
+  test::TempDir dir;
+  const fs::path root = dir.file("device");
+  auto headset = started(root);
+  for (const bool tls : {true, false}) {
+    SCOPED_TRACE(tls ? "HTTPS" : "HTTP");
+    const int port = tls ? headset->port : headset->httpPort;
+    std::vector<int> idle, slow;
+    for (int i = 0; i < 200; ++i) idle.push_back(openConnection(port));
+    for (int i = 0; i < 20; ++i) {
+      slow.push_back(openConnection(port));
+      const std::string start = tls ? std::string("\x16\x03\x01") : "GET / HTTP/1.1\r\n";
+      send(slow.back(), start.data(), start.size(), MSG_NOSIGNAL);
+    }
+    std::atomic<bool> holding{true};
+    std::thread feeder([&] {  // a header line (or a byte of handshake) every 2 s
+      while (holding) {
+        for (int fd : slow) send(fd, "X", 1, MSG_NOSIGNAL);
+        for (int i = 0; i < 20 && holding; ++i) std::this_thread::sleep_for(milliseconds(100));
+      }
+    });
+    std::this_thread::sleep_for(milliseconds(500));  // all of them held
+    double latency = -1;
+    if (tls) {
+      httplib::SSLClient client("127.0.0.1", port);
+      client.enable_server_certificate_verification(false);
+      latency = legitimateLatency(client);
+    } else {
+      httplib::Client client("127.0.0.1", port);
+      latency = legitimateLatency(client);
+    }
+    std::printf(
+        "%s: a legitimate request answered in %.3f s while 200 idle and 20 slow "
+        "connections were held\n",
+        tls ? "HTTPS" : "HTTP", latency);
+    EXPECT_GE(latency, 0) << "no answer within 10 s";
+    holding = false;
+    feeder.join();
+    for (int fd : idle) close(fd);
+    for (int fd : slow) close(fd);
+  }
+  ASSERT_NO_FATAL_FAILURE(expectUpAndRestarts(headset, root, "idle and slow connections"));
 }
 
 }  // namespace
