@@ -50,7 +50,7 @@ void throwIfCancelled(const Progress& progress, const QString& what) {
 std::string readWholeFile(const QString& path) {
   std::ifstream in(path.toStdString(), std::ios::binary);
   if (!in) throw Error(ErrorCode::FileNotFound, path.toStdString(), "cannot open the pack");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 QString sessionFolder(const QString& session) {
@@ -97,7 +97,7 @@ PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progre
 
   for (int cycle = 0;; ++cycle) {
     QSet<QString> earlier;
-    for (const QJsonValue& v :
+    for (const QJsonValue v :
          headsetStatus(client, options).value(QStringLiteral("packs")).toArray())
       earlier.insert(verdictKey(v.toObject()));
     // Under a name the app ignores, then renamed: the app never sees a partial pack.
@@ -143,7 +143,7 @@ PushOutcome pushPack(PortalClient& client, const QString& packPath, const Progre
       const QJsonObject status = headsetStatus(client, options);
       const QJsonObject active = status.value(QStringLiteral("activePack")).toObject();
       if (active.value(QStringLiteral("sha256")).toString() == out.sha256) return out;
-      for (const QJsonValue& v : status.value(QStringLiteral("packs")).toArray()) {
+      for (const QJsonValue v : status.value(QStringLiteral("packs")).toArray()) {
         const QJsonObject verdict = v.toObject();
         if (earlier.contains(verdictKey(verdict)) ||
             verdict.value(QStringLiteral("file")).toString() != name ||
@@ -360,7 +360,7 @@ QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 s
   waited.start();
   while (waited.elapsed() < timeoutSeconds * 1000) {
     QThread::msleep(250);
-    const QJsonObject last = headsetStatus(client).value(QStringLiteral("lastSession")).toObject();
+    QJsonObject last = headsetStatus(client).value(QStringLiteral("lastSession")).toObject();
     if (last.value(QStringLiteral("request")).toString() != request) continue;
     if (!last.value(QStringLiteral("recorded")).toBool())
       throw DeviceError(Kind::Refused, QStringLiteral("the scripted session on %1 failed: %2")

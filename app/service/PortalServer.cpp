@@ -144,7 +144,7 @@ std::uint64_t folderBytes(const fs::path& folder) {
 // The origin ("http://host:port") a Referer names, or the Origin header itself.
 std::string originOf(const httplib::Request& req) {
   if (req.has_header("Origin")) return req.get_header_value("Origin");
-  const std::string referer = req.get_header_value("Referer");
+  std::string referer = req.get_header_value("Referer");
   const std::size_t scheme = referer.find("://");
   if (scheme == std::string::npos) return referer;
   return referer.substr(0, referer.find('/', scheme + 3));
@@ -557,7 +557,7 @@ struct PortalServer::Impl {
                        const httplib::ContentReader& reader) { upload(req, res, reader); });
     // An exception in a handler is answered without its text (which may name device paths).
     server.set_exception_handler(
-        [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+        [](const httplib::Request&, httplib::Response& res, const std::exception_ptr&) {
           fail(res, 500, "the request could not be handled");
         });
     server.set_payload_max_length(std::size_t(config.quotaBytes) + (1u << 20));

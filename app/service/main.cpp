@@ -3,7 +3,8 @@
 // standing in for the depth camera.
 
 #include <pthread.h>
-#include <signal.h>
+
+#include <csignal>
 
 #include <QCommandLineParser>
 #include <QCoreApplication>

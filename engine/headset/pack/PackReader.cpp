@@ -99,7 +99,7 @@ class ManifestParser {
     if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
         !v[2].is_number())
       fail(std::string("'") + key + "' is not three numbers");
-    return Vec3f(v[0].get<float>(), v[1].get<float>(), v[2].get<float>());
+    return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
   }
 
   /// The offset of array `key` of `items` items of `itemBytes`, checked against the content.
@@ -307,7 +307,7 @@ ParsedPack parseManifest(const ContentSource& source, std::uint64_t contentSize,
       PackLevel& level = ws.levels[std::size_t(l)];
       layout[std::size_t(l)] =
           parseLevelLayout(m, m.member(levels, packLevelName(PackLevelId(l))), level);
-      const PackLevelId id = PackLevelId(l);
+      const auto id = PackLevelId(l);
       if (id == PackLevelId::Base && !load.baseLevel) continue;
       readLevelArrays(source, layout[std::size_t(l)], pack.elements.size(), load.elements,
                       id != PackLevelId::Coarse || load.coarseFeatures, label, level);

@@ -78,7 +78,8 @@ SessionLog readSessionLog(const std::string& path) {
 
 SessionLog parseSessionLog(const std::string& bytes, const std::string& label) {
   const std::string& path = label;
-  if (!bytes.empty() && std::memcmp(bytes.data(), kMagic, std::min<std::size_t>(4, bytes.size())))
+  if (!bytes.empty() &&
+      std::memcmp(bytes.data(), kMagic, std::min<std::size_t>(4, bytes.size())) != 0)
     throw Error(ErrorCode::FileUnreadable, path, "not a Plumb session log");
   SessionLog log;
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());

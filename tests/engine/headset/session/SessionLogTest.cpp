@@ -31,7 +31,7 @@ std::vector<nlohmann::json> sampleRecords() {
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void writeAll(const std::string& path, const std::string& bytes) {
