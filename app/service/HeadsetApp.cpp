@@ -315,15 +315,16 @@ std::string HeadsetApp::said(const std::exception& e) const {
 void HeadsetApp::writeStatus() {
   json& packs = status_["packs"];
   while (packs.size() > kPackHistory) packs.erase(packs.begin());
+  status_.erase("statusNotWritten");
   // Names that are not UTF-8 are written with replacement characters, never refused.
   const std::string text = status_.dump(1, ' ', false, json::error_handler_t::replace);
   try {
     writeFileAtomically((config_.localState / kStatusFileName).string(), text);
-    statusWriteError_.clear();
   } catch (const Error& e) {
     // A full disk: the last good status.json stays (it is replaced only whole), the app runs on
-    // with this state in memory, and writes it again at the next change.
-    statusWriteError_ = e.detail();
+    // with this state in memory (status() says why it is not on disk), and writes it again at
+    // the next change.
+    status_["statusNotWritten"] = withPathAs(e.detail(), config_.localState, "LocalState");
   }
 }
 

@@ -75,8 +75,7 @@ class HeadsetApp {
   std::deque<std::filesystem::path> queue_;
   bool busy_ = false;
   bool stopping_ = false;
-  nlohmann::json status_;
-  std::string statusWriteError_;  ///< Why status.json could not be written last; empty if it was.
+  nlohmann::json status_;  ///< With "statusNotWritten" (why) while the disk refuses status.json.
   std::map<std::string, std::string> seenPacks_;  ///< Upload name -> size and time looked at.
   std::thread worker_;
 };

@@ -156,12 +156,6 @@ std::string verdictOn(const fs::path& localState, const std::string& name) {
   return {};
 }
 
-std::string samplePackBytes() {
-  std::string bytes;
-  serializePack(samplePack(), bytes);
-  return bytes;
-}
-
 // Starts the service on `root` and waits until it answers.
 std::unique_ptr<HeadsetProcess> started(const fs::path& root) {
   auto headset = std::make_unique<HeadsetProcess>(root);
@@ -211,7 +205,7 @@ TEST(ServiceFaults, ADamagedStatusIsSetAsideAndRebuiltFromDisk) {
   test::TempDir dir;
   const fs::path root = dir.file("device");
   auto headset = started(root);
-  const std::string pack = samplePackBytes();
+  const std::string pack = bytesOf(samplePack());
   ASSERT_EQ(Portal(headset->httpPort).upload("\\LocalState\\packs", "site.plumbpack", pack), 200);
   const json active = statusWhen(
       headset->localState, [](const json& s) { return s["activePack"].is_object(); })["activePack"];
@@ -245,7 +239,7 @@ TEST(ServiceFaults, TheAppsOwnFilesAreNotWritableThroughThePortal) {
   const fs::path root = dir.file("device");
   auto headset = started(root);
   Portal portal(headset->httpPort);
-  ASSERT_EQ(portal.upload("\\LocalState\\packs", "site.plumbpack", samplePackBytes()), 200);
+  ASSERT_EQ(portal.upload("\\LocalState\\packs", "site.plumbpack", bytesOf(samplePack())), 200);
   const json before =
       statusWhen(headset->localState, [](const json& s) { return s["activePack"].is_object(); });
   const std::string activeFile = before["activePack"]["file"];
@@ -325,7 +319,7 @@ TEST(ServiceFaults, AFullDiskNeitherStopsItNorLosesItsLastGoodState) {
   auto headset = started(root);
   const fs::path localState = headset->localState;
   Portal portal(headset->httpPort);
-  const std::string pack = samplePackBytes();
+  const std::string pack = bytesOf(samplePack());
   ASSERT_EQ(portal.upload("\\LocalState\\packs", "site.plumbpack", pack), 200);
   const json good =
       statusWhen(localState, [](const json& s) { return s["activePack"].is_object(); });

@@ -16,12 +16,6 @@
 namespace plumb {
 namespace {
 
-std::string bytesOf(const Pack& pack) {
-  std::string bytes;
-  serializePack(pack, bytes);
-  return bytes;
-}
-
 // The error reading `bytes` (with or without the content hash), or "" when it was accepted.
 std::string refusal(const std::string& bytes, bool verifyHash = true) {
   try {

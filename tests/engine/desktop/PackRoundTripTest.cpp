@@ -16,12 +16,6 @@
 namespace plumb {
 namespace {
 
-std::string bytesOf(const Pack& pack) {
-  std::string bytes;
-  serializePack(pack, bytes);
-  return bytes;
-}
-
 Pack parse(const std::string& bytes) {
   return readPackBytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(),
                        "t.plumbpack");

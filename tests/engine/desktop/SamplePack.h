@@ -56,4 +56,11 @@ inline Pack samplePack() {
   return pack;
 }
 
+/// `pack` as the writer writes it.
+inline std::string bytesOf(const Pack& pack) {
+  std::string bytes;
+  serializePack(pack, bytes);
+  return bytes;
+}
+
 }  // namespace plumb
