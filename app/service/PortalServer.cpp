@@ -76,6 +76,21 @@ void fail(httplib::Response& res, int status, const std::string& reason) {
                   "application/json");
 }
 
+// As fail, for a request whose body is not read to its end: the answer is written whole, and
+// then the connection ends, so that what is left of the body is never read as requests.
+// (httplib keeps a connection open unless the client asked otherwise; a content provider that
+// reports failure once it has written everything is its one way to end it from a handler.)
+void failAndClose(httplib::Response& res, int status, const std::string& reason) {
+  fail(res, status, reason);
+  auto body = std::make_shared<std::string>(std::move(res.body));
+  res.body.clear();
+  res.set_content_provider(body->size(), "application/json",
+                           [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             sink.write(body->data() + offset, length);
+                             return false;  // written: now end the connection
+                           });
+}
+
 std::string randomHex(std::size_t bytes) {
   std::vector<unsigned char> raw(bytes);
   RAND_bytes(raw.data(), int(raw.size()));
@@ -452,8 +467,9 @@ struct PortalServer::Impl {
     const std::uint64_t declared =
         std::strtoull(req.get_header_value("Content-Length").c_str(), nullptr, 10);
     if (declared > free)
-      return fail(res, 413,
-                  "the upload exceeds the storage quota (" + std::to_string(free) + " bytes free)");
+      return failAndClose(
+          res, 413,
+          "the upload exceeds the storage quota (" + std::to_string(free) + " bytes free)");
 
     struct Part {
       fs::path temporary, target;
@@ -515,14 +531,14 @@ struct PortalServer::Impl {
     }
     for (auto& part : parts) fs::remove(part->temporary, ec);
     if (!stored) {
-      if (storageFull) return fail(res, 507, "device storage full; nothing was stored");
-      if (!refused.empty()) return fail(res, refusedStatus, refused);
+      if (storageFull) return failAndClose(res, 507, "device storage full; nothing was stored");
+      if (!refused.empty()) return failAndClose(res, refusedStatus, refused);
       if (overQuota)
-        return fail(
+        return failAndClose(
             res, 413,
             "the upload exceeds the storage quota (" + std::to_string(free) + " bytes free)");
-      if (parts.empty() && complete) return fail(res, 400, "the body holds no file");
-      return fail(res, 400, "the upload was incomplete; nothing was stored");
+      if (parts.empty() && complete) return failAndClose(res, 400, "the body holds no file");
+      return failAndClose(res, 400, "the upload was incomplete; nothing was stored");
     }
     res.status = 200;
     if (config.onFilesChanged) config.onFilesChanged(folder->path);

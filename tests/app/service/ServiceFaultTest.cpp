@@ -368,6 +368,56 @@ int openConnection(int port) {
   return fd;
 }
 
+// A chunked upload refused part way (over the quota) ends its connection: what is left of the
+// body, here holding what looks like requests, is never read as requests (it was: three "414
+// URI Too Long" answers followed the 413).
+TEST(ServiceFaults, ARefusedChunkedUploadEndsItsConnection) {
+  test::TempDir dir;
+  const fs::path root = dir.file("device");
+  auto headset =
+      std::make_unique<HeadsetProcess>(root, std::vector<std::string>{"--quota-mb", "1"});
+  ASSERT_TRUE(headset->alive()) << headset->ending();
+  Portal portal(headset->httpPort);
+  const int fd = openConnection(headset->httpPort);
+  ASSERT_GE(fd, 0);
+  const std::string head =
+      "POST /api/filesystem/apps/file" + portal.query("\\LocalState", "&extract=false") +
+      " HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Basic " + kCredentials +
+      "\r\nContent-Type: multipart/form-data; boundary=x\r\nTransfer-Encoding: chunked\r\n\r\n";
+  const auto chunk = [](const std::string& bytes) {
+    char size[32];
+    std::snprintf(size, sizeof size, "%zx\r\n", bytes.size());
+    return size + bytes + "\r\n";
+  };
+  std::string body = chunk(
+      "--x\r\nContent-Disposition: form-data; name=\"file\"; filename=\"a.bin\"\r\n"
+      "Content-Type: application/octet-stream\r\n\r\n");
+  const std::string smuggled = "GET /api/app/packagemanager/packages HTTP/1.1\r\nHost: x\r\n\r\n";
+  for (int i = 0; i < 40; ++i) body += chunk(std::string(65536, 'A') + smuggled);
+  send(fd, head.data(), head.size(), MSG_NOSIGNAL);
+  for (std::size_t at = 0; at < body.size();) {  // until the service stops reading
+    const ssize_t sent = send(fd, body.data() + at, body.size() - at, MSG_NOSIGNAL);
+    if (sent <= 0) break;
+    at += std::size_t(sent);
+  }
+  std::string reply;
+  pollfd p{fd, POLLIN, 0};
+  char buffer[4096];
+  while (poll(&p, 1, 5000) > 0) {
+    const ssize_t got = recv(fd, buffer, sizeof buffer, 0);
+    if (got <= 0) break;
+    reply.append(buffer, std::size_t(got));
+  }
+  close(fd);
+  EXPECT_EQ(reply.substr(0, 12), "HTTP/1.1 413") << reply.substr(0, 300);
+  std::size_t answers = 0;
+  for (std::size_t at = reply.find("HTTP/1.1 "); at != std::string::npos;
+       at = reply.find("HTTP/1.1 ", at + 1))
+    ++answers;
+  EXPECT_EQ(answers, 1u) << reply.substr(0, 600);
+  ASSERT_NO_FATAL_FAILURE(expectUpAndRestarts(headset, root, "a refused chunked upload"));
+}
+
 // The latency of one legitimate request (seconds; -1 when it got no 200 within 10 s).
 template <class Client>
 double legitimateLatency(Client& client) {
