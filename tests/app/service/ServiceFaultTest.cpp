@@ -104,26 +104,44 @@ class Portal {
 // "coordinator:s3cret" in base64, for requests written by hand.
 constexpr const char* kCredentials = "Y29vcmRpbmF0b3I6czNjcmV0";
 
-// Sends `request` on a new connection to the plain HTTP port and returns what comes back
-// within 10 s (the service's own read timeout is 30 s).
-std::string sendByHand(int port, const std::string& request) {
+// A connection that connects and then says nothing (idle), or sends the start of a request and
+// then a header line now and then (slow), as an attacker holding the server's workers does.
+int openConnection(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(std::uint16_t(port));
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  std::string reply;
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
-      send(fd, request.data(), request.size(), 0) == ssize_t(request.size())) {
-    pollfd p{fd, POLLIN, 0};
-    char buffer[4096];
-    while (poll(&p, 1, 10000) > 0) {
-      const ssize_t got = recv(fd, buffer, sizeof buffer, 0);
-      if (got <= 0) break;
-      reply.append(buffer, std::size_t(got));
-      if (reply.find("\r\n\r\n") != std::string::npos) break;
-    }
+  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    close(fd);
+    return -1;
   }
+  return fd;
+}
+
+// Sends `request` on a new connection to the plain HTTP port and returns what comes back
+// within 10 s (the service's own read timeout is 30 s).
+/// What comes back on `fd` until it closes, nothing comes for `quietMs`, or (with
+/// `headersOnly`) the first answer's headers are in.
+std::string received(int fd, int quietMs, bool headersOnly) {
+  std::string reply;
+  pollfd p{fd, POLLIN, 0};
+  char buffer[4096];
+  while (poll(&p, 1, quietMs) > 0) {
+    const ssize_t got = recv(fd, buffer, sizeof buffer, 0);
+    if (got <= 0) break;
+    reply.append(buffer, std::size_t(got));
+    if (headersOnly && reply.find("\r\n\r\n") != std::string::npos) break;
+  }
+  return reply;
+}
+
+std::string sendByHand(int port, const std::string& request) {
+  const int fd = openConnection(port);
+  if (fd < 0) return {};
+  std::string reply;
+  if (send(fd, request.data(), request.size(), 0) == ssize_t(request.size()))
+    reply = received(fd, 10000, true);
   close(fd);
   return reply;
 }
@@ -353,21 +371,6 @@ TEST(ServiceFaults, AFullDiskNeitherStopsItNorLosesItsLastGoodState) {
   EXPECT_EQ(verdictOn(localState, "junk.plumbpack"), "refused");
 }
 
-// A connection that connects and then says nothing (idle), or sends the start of a request and
-// then a header line now and then (slow), as an attacker holding the server's workers does.
-int openConnection(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(std::uint16_t(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    close(fd);
-    return -1;
-  }
-  return fd;
-}
-
 // A chunked upload refused part way (over the quota) ends its connection: what is left of the
 // body, here holding what looks like requests, is never read as requests (it was: three "414
 // URI Too Long" answers followed the 413).
@@ -400,14 +403,7 @@ TEST(ServiceFaults, ARefusedChunkedUploadEndsItsConnection) {
     if (sent <= 0) break;
     at += std::size_t(sent);
   }
-  std::string reply;
-  pollfd p{fd, POLLIN, 0};
-  char buffer[4096];
-  while (poll(&p, 1, 5000) > 0) {
-    const ssize_t got = recv(fd, buffer, sizeof buffer, 0);
-    if (got <= 0) break;
-    reply.append(buffer, std::size_t(got));
-  }
+  const std::string reply = received(fd, 5000, false);
   close(fd);
   EXPECT_EQ(reply.substr(0, 12), "HTTP/1.1 413") << reply.substr(0, 300);
   std::size_t answers = 0;
