@@ -83,16 +83,14 @@ QJsonObject updateCoordinatorArchives(const Arguments& args, const ReviewRequest
   const CoordinatorBcfResult r =
       updateCoordinatorBcf(update, outcome, reportOptions(args, request));
   const BcfUpdateSummary& s = r.summary;
-  std::vector<std::string> notes = r.notes;
-  if (!s.note.empty()) notes.insert(notes.begin(), s.note);
   if (!args.isSet("json"))
-    for (const std::string& n : notes) printLine(QString::fromStdString("BCF: " + n));
+    for (const std::string& n : r.notes) printLine(QString::fromStdString("BCF: " + n));
   QJsonArray inputs, written, said;
   for (const std::string& in : r.inputs) inputs.append(QString::fromStdString(in));
   for (const auto& [path, version] : r.written)
     written.append(QJsonObject{{"path", QString::fromStdString(path)},
                                {"version", QString::fromStdString(version)}});
-  for (const std::string& n : notes) said.append(QString::fromStdString(n));
+  for (const std::string& n : r.notes) said.append(QString::fromStdString(n));
   return {{"verified", s.verified}, {"stillOut", s.stillOut},
           {"added", s.added},       {"matchedByPlace", s.matchedByPlace},
           {"closed", s.closed},     {"closedStatus", QString::fromStdString(s.closedStatus)},

@@ -133,11 +133,7 @@ BcfTopic readTopic(const BcfArchive& archive, const std::string& folder, const X
   }
   t.modifiedDate = s(topic->childText(QStringLiteral("ModifiedDate")));
   t.assignedTo = s(topic->childText(QStringLiteral("AssignedTo")));
-  // 2.1 lists comments in Markup, 3.0 inside Topic > Comments.
-  std::vector<const XmlNode*> comments = root.childrenNamed(QStringLiteral("Comment"));
-  if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
-    comments = list->childrenNamed(QStringLiteral("Comment"));
-  for (const XmlNode* c : comments)
+  for (const XmlNode* c : bcfMarkupComments(root))
     t.comments.push_back({s(c->childText(QStringLiteral("Date"))),
                           s(c->childText(QStringLiteral("Author"))),
                           s(c->childText(QStringLiteral("Comment")))});
@@ -248,6 +244,14 @@ BcfArchive readBcf(const std::string& path) {
   archive.versionId = s(version->second.attribute(QStringLiteral("VersionId")));
   archive.topics = bcfTopicsOf(archive);
   return archive;
+}
+
+std::vector<const XmlNode*> bcfMarkupComments(const XmlNode& markup) {
+  // 2.1 lists comments in Markup, 3.0 inside Topic > Comments.
+  if (const XmlNode* topic = markup.child(QStringLiteral("Topic")))
+    if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
+      return list->childrenNamed(QStringLiteral("Comment"));
+  return markup.childrenNamed(QStringLiteral("Comment"));
 }
 
 std::string bcfFolderOf(const std::string& entry) {

@@ -82,6 +82,8 @@ struct BcfArchive {
 
 /// Throws Error naming the file (and the entry) when it is not a readable BCF archive.
 BcfArchive readBcf(const std::string& path);
+/// The comments of a markup, in either version: 2.1's Markup > Comment, 3.0's Topic > Comments.
+std::vector<const XmlNode*> bcfMarkupComments(const XmlNode& markup);
 /// The folder of an archive entry ("<guid>/" of "<guid>/markup.bcf"); empty at the root.
 std::string bcfFolderOf(const std::string& entry);
 /// The topics of an archive's documents, one per markup.bcf, in folder order (readBcf's).

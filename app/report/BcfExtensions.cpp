@@ -94,10 +94,7 @@ void usedInTopic(const XmlNode& markup, bool withUsers, BcfExtensionLists& used)
   if (!withUsers) return;
   for (const char* who : {"CreationAuthor", "ModifiedAuthor", "AssignedTo"})
     used.add("Users", text(*topic, who));
-  std::vector<const XmlNode*> comments = markup.childrenNamed(QStringLiteral("Comment"));
-  if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
-    comments = list->childrenNamed(QStringLiteral("Comment"));
-  for (const XmlNode* c : comments)
+  for (const XmlNode* c : bcfMarkupComments(markup))
     for (const char* who : {"Author", "ModifiedAuthor"}) used.add("Users", text(*c, who));
 }
 

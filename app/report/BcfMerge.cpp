@@ -66,10 +66,7 @@ QDateTime lastChange(const XmlNode& markup) {
   if (topic == nullptr) return last;
   for (const char* field : {"CreationDate", "ModifiedDate"})
     last = std::max(last, dateOf(topic->childText(QLatin1String(field))));
-  std::vector<const XmlNode*> comments = markup.childrenNamed(QStringLiteral("Comment"));
-  if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
-    comments = list->childrenNamed(QStringLiteral("Comment"));
-  for (const XmlNode* c : comments) {
+  for (const XmlNode* c : bcfMarkupComments(markup)) {
     last = std::max(last, dateOf(c->childText(QStringLiteral("Date"))));
     last = std::max(last, dateOf(c->childText(QStringLiteral("ModifiedDate"))));
   }

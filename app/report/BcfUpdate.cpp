@@ -83,13 +83,13 @@ void listInExtensions(BcfArchive& archive, const char* list, const char* item,
   const auto doc = archive.documents.find("extensions.xml");
   if (doc == archive.documents.end()) return;
   // Extensions' lists in schema order: a list made anew goes before those after it.
-  static const std::vector<const char*> order = {"TopicTypes",  "TopicStatuses", "Priorities",
-                                                 "TopicLabels", "Users",         "SnippetTypes",
-                                                 "Stages"};
-  const auto mine = std::find_if(order.begin(), order.end(), [&](const char* n) {
-    return QLatin1String(n) == QLatin1String(list);
+  const std::vector<BcfExtensionKind>& kinds = bcfExtensionKinds();
+  const auto mine = std::find_if(kinds.begin(), kinds.end(), [&](const BcfExtensionKind& k) {
+    return QLatin1String(k.list) == QLatin1String(list);
   });
-  const std::vector<const char*> later(mine == order.end() ? order.end() : mine + 1, order.end());
+  std::vector<const char*> later;
+  for (auto k = mine == kinds.end() ? kinds.end() : mine + 1; k != kinds.end(); ++k)
+    later.push_back(k->list);
   XmlNode* values = &childMade(doc->second, list, later);
   for (const XmlNode& v : values->children)
     if (v.text == q(value)) return;

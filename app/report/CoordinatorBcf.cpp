@@ -65,6 +65,7 @@ CoordinatorBcfResult updateCoordinatorBcf(const CoordinatorBcfRequest& request,
   result.topicsInSeveral = merged.topicsInSeveral;
   result.notes.insert(result.notes.end(), merged.notes.begin(), merged.notes.end());
   result.summary = updateBcf(merged.archive, review, report, request.update);
+  if (!result.summary.note.empty()) result.notes.insert(result.notes.begin(), result.summary.note);
   for (const CoordinatorBcfOutput& out : request.outputs) {
     const BcfVersion v = out.version.value_or(version);
     BcfConversion c = convertBcf(merged.archive, v, report.bcf3Colouring);

@@ -31,8 +31,10 @@ struct CoordinatorBcfResult {
   BcfUpdateSummary summary;
   std::vector<std::string> inputs;                           ///< The archives read.
   std::vector<std::pair<std::string, std::string>> written;  ///< Path, BCF version.
-  int topicsInSeveral = 0;         ///< Topics more than one input archive held (merged).
-  std::vector<std::string> notes;  ///< Versions, conversions, merges: what changed, and why.
+  int topicsInSeveral = 0;  ///< Topics more than one input archive held (merged).
+  /// The update's own note (why verified topics stayed open), then versions, conversions and
+  /// merges: what changed, and why.
+  std::vector<std::string> notes;
 };
 
 /// Throws Error naming the file when an input cannot be read or an output written; an output

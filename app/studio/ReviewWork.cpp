@@ -237,7 +237,6 @@ void ReviewWork::updateTopics(const QString& input, const QString& output,
       [this, result, output] {
         const BcfUpdateSummary& s = result->summary;
         QStringList notes;
-        if (!s.note.empty()) notes << QString::fromStdString(s.note);
         for (const std::string& n : result->notes) notes << QString::fromStdString(n);
         openTopics(output, notes);
         parts_.status->setText(

@@ -42,11 +42,8 @@ XmlNode& topicNode(BcfArchive& archive, const std::string& guid) {
 
 // The comments of a topic, in order (2.1: Markup > Comment; 3.0: Topic > Comments > Comment).
 std::vector<std::string> commentsOf(const BcfArchive& archive, const std::string& guid) {
-  const XmlNode& markup = archive.documents.at(guid + "/markup.bcf");
-  std::vector<const XmlNode*> nodes = markup.childrenNamed(QStringLiteral("Comment"));
-  if (const XmlNode* topic = markup.child(QStringLiteral("Topic")))
-    if (const XmlNode* list = topic->child(QStringLiteral("Comments")))
-      nodes = list->childrenNamed(QStringLiteral("Comment"));
+  const std::vector<const XmlNode*> nodes =
+      bcfMarkupComments(archive.documents.at(guid + "/markup.bcf"));
   std::vector<std::string> texts;
   texts.reserve(nodes.size());
   for (const XmlNode* c : nodes)
