@@ -175,10 +175,9 @@ void HeadsetApp::activate(const fs::path& upload) {
     const Pack pack = readPackFile(copy.string());  // format, version, every hash
     const std::string activeName = sha256.substr(0, 16) + ".plumbpack";
     fs::rename(copy, activeFolder / activeName);
-    json active = {{"file", activeName},        {"uploadedAs", name},
-                   {"sha256", sha256},          {"contentSha256", pack.contentSha256},
-                   {"source", pack.sourceName}, {"workspaces", pack.workspaces.size()},
-                   {"activatedAt", utcNow()}};
+    json active = activePackRecord(activeName, sha256, pack);
+    active["uploadedAs"] = name;
+    active["activatedAt"] = utcNow();
     verdict["verdict"] = "active";
     std::lock_guard<std::mutex> lock(mutex_);
     status_["activePack"] = active;

@@ -29,10 +29,7 @@ json activePackOnDisk(const fs::path& localState) {
     try {
       const std::string sha256 = sha256OfFile(file.string());
       if (file.filename() != sha256.substr(0, 16) + ".plumbpack") continue;
-      const Pack pack = readPackFile(file.string());
-      return {{"file", file.filename().string()},     {"sha256", sha256},
-              {"contentSha256", pack.contentSha256},  {"source", pack.sourceName},
-              {"workspaces", pack.workspaces.size()}, {"activatedAt", nullptr}};
+      return activePackRecord(file.filename().string(), sha256, readPackFile(file.string()));
     } catch (const std::exception&) {
       continue;  // not a pack the app made
     }
@@ -70,6 +67,15 @@ json rebuilt(const fs::path& localState, json status, const std::string& why) {
 }
 
 }  // namespace
+
+json activePackRecord(const std::string& file, const std::string& sha256, const Pack& pack) {
+  return {{"file", file},
+          {"sha256", sha256},
+          {"contentSha256", pack.contentSha256},
+          {"source", pack.sourceName},
+          {"workspaces", pack.workspaces.size()},
+          {"activatedAt", nullptr}};
+}
 
 std::string statusShapeProblem(const json& status) {
   if (!status.is_object()) return "not a JSON object";

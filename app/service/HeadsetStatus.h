@@ -8,7 +8,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+namespace plumb {
+struct Pack;
+}
+
 namespace plumb::service {
+
+/// status.json's record of the pack active as `file` in active/ (its SHA-256 `sha256`); its
+/// activation time is for the caller to set.
+nlohmann::json activePackRecord(const std::string& file, const std::string& sha256,
+                                const Pack& pack);
 
 /// Why `status` is not the shape the app writes; empty when it is.
 std::string statusShapeProblem(const nlohmann::json& status);
