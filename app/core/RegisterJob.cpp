@@ -199,18 +199,17 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const RegistrationModel model(pack, options, &file);
   progress.update("reading recording", 0.0);
   const auto readStart = Clock::now();
-  // The frames are dropped once fused, as the headset fuses them while they arrive.
-  auto recording =
-      std::make_unique<Recording>(readRecording(request.sessionFolder.toStdString(), progress));
+  // Opening lists the frames; each is read when it is fused and dropped after, as the headset
+  // fuses frames while they arrive, so a long recording is never held whole.
+  const RecordingReader recording(request.sessionFolder.toStdString());
   const double readSeconds = secondsSince(readStart);
   progress.update("fusing depth frames", 0.0);
   const auto fuseStart = Clock::now();
-  FusedScan fused = fuseRecording(*recording, request.fusion);
+  FusedScan fused = fuseRecording(recording, request.fusion, progress);
   const double fuseSeconds = secondsSince(fuseStart);
   RegisterOutcome out;
-  out.recordingWarnings = recording->warnings;
-  if (request.keepRecording) out.recording = std::move(recording);
-  recording.reset();
+  out.recordingWarnings = recording.warnings();
+  if (request.keepRecording) out.recording = std::make_shared<Recording>(recording.readAll());
   out.registration = registerFusedScan(model, std::move(fused), fuseSeconds, options, progress);
   int markerRoom = -1;  // the markers' room, and its base level once read
   std::shared_ptr<const PackLevel> markerRoomBase;

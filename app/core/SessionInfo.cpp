@@ -4,7 +4,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 
-#include "headset/capture/Recording.h"
+#include "headset/capture/RecordingReader.h"
 #include "headset/session/SessionLog.h"
 
 namespace plumb {
@@ -36,25 +36,27 @@ std::optional<RecordedRegistration> recordedRegistration(const SessionLog& log) 
 }
 
 QJsonObject sessionInfo(const QString& folder, const Progress& progress) {
-  const Recording recording = readRecording(folder.toStdString(), progress);
+  // The poses and timestamps only: no depth image is read.
+  progress.update("reading recording", 0.0);
+  const RecordingReader recording(folder.toStdString());
+  const std::size_t frames = recording.frameCount();
   QJsonObject out;
   out.insert(QStringLiteral("folder"), folder);
-  out.insert(QStringLiteral("frames"), double(recording.frames.size()));
-  out.insert(QStringLiteral("skippedFrames"), double(recording.skippedFrames));
+  out.insert(QStringLiteral("frames"), double(frames));
+  out.insert(QStringLiteral("skippedFrames"), double(recording.skippedFrames()));
   double pathM = 0;
-  for (std::size_t i = 1; i < recording.frames.size(); ++i)
-    pathM += (recording.frames[i].rig2world.topRightCorner<3, 1>() -
-              recording.frames[i - 1].rig2world.topRightCorner<3, 1>())
+  for (std::size_t i = 1; i < frames; ++i)
+    pathM += (recording.rig2world(i).topRightCorner<3, 1>() -
+              recording.rig2world(i - 1).topRightCorner<3, 1>())
                  .norm();
   const double seconds =
-      recording.frames.size() > 1
-          ? double(recording.frames.back().timestamp - recording.frames.front().timestamp) / 1e7
-          : 0.0;  // FILETIME: 100 ns units
+      frames > 1 ? double(recording.timestamp(frames - 1) - recording.timestamp(0)) / 1e7
+                 : 0.0;  // FILETIME: 100 ns units
   out.insert(QStringLiteral("durationS"), seconds);
-  out.insert(QStringLiteral("poses"), double(recording.frames.size()));
+  out.insert(QStringLiteral("poses"), double(frames));
   out.insert(QStringLiteral("headPathM"), pathM);
   QJsonArray warnings;
-  for (const std::string& w : recording.warnings) warnings.append(QString::fromStdString(w));
+  for (const std::string& w : recording.warnings()) warnings.append(QString::fromStdString(w));
   const QString logPath = QDir(folder).filePath(QString::fromLatin1(kSessionLogName));
   QJsonObject log;
   if (QFileInfo::exists(logPath)) {

@@ -22,8 +22,8 @@ QJsonObject replaySession(const ReplayRequest& request, const Progress& progress
   const PackFile file(request.packPath.toStdString(), registrationPackLoad(request.options));
   const RegistrationModel model(file.pack(), request.options, &file);
   progress.update("reading recording", 0.0);
-  const Recording recording = readRecording(request.sessionFolder.toStdString(), progress);
-  const int frames = int(recording.frames.size());
+  const RecordingReader recording(request.sessionFolder.toStdString());
+  const int frames = int(recording.frameCount());
   const int last = request.lastFrame < 0 ? frames - 1 : request.lastFrame;
   if (request.firstFrame < 0 || request.firstFrame > last || last >= frames || request.step < 1)
     throw Error(ErrorCode::InvalidArgument, request.sessionFolder.toStdString(),
@@ -32,10 +32,10 @@ QJsonObject replaySession(const ReplayRequest& request, const Progress& progress
                     std::to_string(frames) + " frames");
   const std::optional<RecordedRegistration> recorded = recordedRegistration(request.sessionFolder);
   const std::optional<Eigen::Matrix4d> truth = sessionTruthPose(request.sessionFolder);
-  const std::uint64_t t0 = recording.frames[std::size_t(request.firstFrame)].timestamp;
-  Recording sweep;
-  sweep.lut = recording.lut;
-  sweep.rig2cam = recording.rig2cam;
+  const std::uint64_t t0 = recording.timestamp(std::size_t(request.firstFrame));
+  // One fusion grows frame by frame, as on the headset: each step adds its frames to what the
+  // steps before fused, and no frame is held once fused.
+  ScanFusion fusion(request.fusion);
   QJsonArray steps;
   QJsonObject final;
   int firstRegistered = -1;
@@ -44,18 +44,18 @@ QJsonObject replaySession(const ReplayRequest& request, const Progress& progress
   bool finalRegistered = false;
   for (int upTo = request.firstFrame; upTo <= last;) {
     const int next = std::min(last, upTo + request.step - 1);
-    for (int f = upTo; f <= next; ++f) sweep.frames.push_back(recording.frames[std::size_t(f)]);
+    for (int f = upTo; f <= next; ++f)
+      fusion.addFrame(recording.frame(std::size_t(f)), recording.lut(), recording.rig2cam());
     progress.update("replaying frame " + std::to_string(next),
                     double(next - request.firstFrame + 1) / double(last - request.firstFrame + 1));
-    FusedScan fused = fuseRecording(sweep, request.fusion);
+    FusedScan fused = fusion.result();
     const SessionRegistration s =
         registerFusedScan(model, std::move(fused), 0.0, request.options, {});
     const RegistrationResult& r = s.result;
-    const DepthFrame& frame = recording.frames[std::size_t(next)];
-    const Eigen::Vector3d head = frame.rig2world.topRightCorner<3, 1>();
+    const Eigen::Vector3d head = recording.rig2world(std::size_t(next)).topRightCorner<3, 1>();
     QJsonObject step{{"frame", next},
                      {"framesUsed", next - request.firstFrame + 1},
-                     {"timeS", double(frame.timestamp - t0) / 1e7},
+                     {"timeS", double(recording.timestamp(std::size_t(next)) - t0) / 1e7},
                      {"headWorld", QJsonArray{head.x(), head.y(), head.z()}},
                      {"status", QString::fromLatin1(registrationStatusName(r.status))},
                      {"workspaceName", QString::fromStdString(r.workspaceName)},

@@ -9,6 +9,8 @@ find_package(Threads REQUIRED)
 add_library(plumb_headset STATIC
   capture/Recording.cpp
   capture/RecordingText.cpp
+  capture/RecordingReader.cpp
+  capture/ByteSource.cpp
   capture/PvStream.cpp
   capture/StreamRecorderTar.cpp
   capture/ScanFusion.cpp

@@ -101,8 +101,8 @@ std::optional<PvStream> readPvStream(const std::string& folder) {
 std::vector<std::vector<std::uint8_t>> readPvFramesGrey(const std::string& folder,
                                                         const PvStream& stream) {
   const std::string path = joinPath(folder, kPvTar);
-  const std::string archive = readWholeFile(path);
-  const TarIndex index = indexTar(archive, path);
+  const FileByteSource archive(path);
+  const TarIndex index = indexTar(archive);
   std::map<std::string, const TarEntry*> byName;
   for (const TarEntry& entry : index.files)
     byName[std::filesystem::path(entry.name).filename().string()] = &entry;
@@ -120,7 +120,8 @@ std::vector<std::vector<std::uint8_t>> readPvFramesGrey(const std::string& folde
                       std::to_string(pixels * 4) + " (BGRA8 " + std::to_string(stream.width) +
                       " x " + std::to_string(stream.height) + ")");
     std::vector<std::uint8_t> grey(pixels);
-    const auto* bgra = reinterpret_cast<const std::uint8_t*>(archive.data() + entry.offset);
+    const std::string image = archive.read(entry.offset, std::size_t(entry.size));
+    const auto* bgra = reinterpret_cast<const std::uint8_t*>(image.data());
     for (std::size_t p = 0; p < pixels; ++p)  // Rec. 601 luma
       grey[p] =
           std::uint8_t((29 * bgra[4 * p] + 150 * bgra[4 * p + 1] + 77 * bgra[4 * p + 2]) >> 8);

@@ -53,15 +53,18 @@ struct Recording {
   Eigen::Matrix4d cameraToWorld(std::size_t frame) const;
 };
 
-/// Reads the StreamRecorder folder `folder` (layout above). Reports "reading depth frames" per
-/// frame through `progress` and throws Error(Cancelled) when it is cancelled.
+/// Reads the StreamRecorder folder `folder` (layout above) whole, every frame in memory (about
+/// 370 KB a frame with its AB image); RecordingReader reads one frame at a time instead, for
+/// work that need not hold them all. Reports "reading depth frames" per frame through
+/// `progress` and throws Error(Cancelled) when it is cancelled.
 ///
 /// Frames whose timestamp has no rig2world line are skipped, counted in `skippedFrames` and
 /// noted in `warnings`. Throws Error naming the exact file and the problem for: a missing folder
 /// or file (FileNotFound), a truncated tar or PGM (Truncated), a tar with a bad header checksum or
 /// field, a PGM with a wrong header, a LUT of the wrong size, unparsable extrinsics or rig2world
 /// lines (Corrupt or Truncated), and a recording without frames (FileUnreadable). It never
-/// crashes on any input bytes.
+/// crashes on any input bytes, and reads an archive by its headers, so that an entry that
+/// declares gigabytes is skipped unread.
 Recording readRecording(const std::string& folder, const Progress& progress = {});
 
 /// Reads a "Depth Long Throw_lut.bin" on its own (320 x 288 rays, as in Recording::lut).

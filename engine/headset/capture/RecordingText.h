@@ -1,5 +1,6 @@
 #pragma once
-// What the readers and writers of a StreamRecorder recording's files share: whole-file reads
+// What the readers and writers of a StreamRecorder recording's files share: the files' names,
+// whole-file reads
 // with errors that name the file, and the text numbers of its pose files (16 numbers read
 // row-major, written in their shortest exact form).
 
@@ -10,7 +11,18 @@
 
 #include <Eigen/Core>
 
+#include "headset/capture/Recording.h"
+
 namespace plumb::recording {
+
+// The Long Throw files of a recording folder, and their sizes (see Recording.h).
+constexpr const char* kTarName = "Depth Long Throw.tar";
+constexpr const char* kLutName = "Depth Long Throw_lut.bin";
+constexpr const char* kExtrinsicsName = "Depth Long Throw_extrinsics.txt";
+constexpr const char* kRig2WorldName = "Depth Long Throw_rig2world.txt";
+constexpr std::size_t kPixels = std::size_t(kLongThrowWidth) * kLongThrowHeight;
+constexpr std::size_t kLutBytes = kPixels * 3 * sizeof(float);
+constexpr std::size_t kSampleBytes = kPixels * 2;
 
 std::string joinPath(const std::string& folder, const char* name);
 /// Throws Error(FileNotFound / FileUnreadable) naming `path`.

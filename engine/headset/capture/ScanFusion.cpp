@@ -124,4 +124,16 @@ FusedScan fuseRecording(const Recording& recording, const FusionOptions& options
   return fusion.result();
 }
 
+FusedScan fuseRecording(const RecordingReader& reader, const FusionOptions& options,
+                        const Progress& progress) {
+  ScanFusion fusion(options);
+  const std::size_t frames = reader.frameCount();
+  for (std::size_t i = 0; i < frames; ++i) {
+    progress.update("fusing depth frames", double(i) / double(frames));
+    fusion.addFrame(reader.frame(i), reader.lut(), reader.rig2cam());
+  }
+  progress.update("fusing depth frames", 1.0);
+  return fusion.result();
+}
+
 }  // namespace plumb

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "headset/capture/Recording.h"
+#include "headset/capture/RecordingReader.h"
+#include "headset/common/Progress.h"
 #include "headset/geometry/PointCloud.h"
 
 namespace plumb {
@@ -78,5 +80,10 @@ class ScanFusion {
 
 /// Fuses every frame of `recording`.
 FusedScan fuseRecording(const Recording& recording, const FusionOptions& options = {});
+/// Fuses every frame of `reader`, reading one frame at a time, so that memory follows the
+/// scanned surface and not the recording's length. Reports "fusing depth frames" per frame and
+/// throws Error(Cancelled) when `progress` is cancelled.
+FusedScan fuseRecording(const RecordingReader& reader, const FusionOptions& options = {},
+                        const Progress& progress = {});
 
 }  // namespace plumb

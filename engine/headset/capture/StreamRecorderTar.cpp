@@ -10,6 +10,8 @@ namespace plumb {
 namespace {
 
 constexpr std::size_t kBlock = 512;
+/// A GNU long name or a pax header is a few hundred bytes; more is not a name.
+constexpr std::uint64_t kMaxNameRecordBytes = std::uint64_t{64} * 1024;
 
 // Header fields: offset and width in bytes.
 constexpr std::size_t kNameAt = 0, kNameLen = 100;
@@ -27,7 +29,7 @@ using Byte = unsigned char;
 /// A NUL-terminated field of at most `width` bytes.
 std::string fieldText(const Byte* field, std::size_t width) {
   const Byte* end = std::find(field, field + width, Byte(0));
-  return std::string(reinterpret_cast<const char*>(field), std::size_t(end - field));
+  return {reinterpret_cast<const char*>(field), std::size_t(end - field)};
 }
 
 /// A numeric header field: octal digits (leading spaces, ended by NUL or space) or GNU base-256
@@ -86,7 +88,7 @@ std::string headerName(const Byte* block) {
 }
 
 /// The "path" record of a pax extended header, or "" when it has none.
-std::string paxPath(std::string_view data, const std::string& label, std::size_t at) {
+std::string paxPath(std::string_view data, const std::string& label, std::uint64_t at) {
   std::string path;
   std::size_t i = 0;
   while (i < data.size()) {
@@ -120,29 +122,31 @@ void writeOctal(char* field, std::size_t width, std::uint64_t value) {
 
 }  // namespace
 
-TarIndex indexTar(std::string_view archive, const std::string& label, bool keepCompleteEntries) {
+TarIndex indexTar(const ByteSource& archive, bool keepCompleteEntries) {
+  const std::string& label = archive.label();
+  const std::uint64_t archiveSize = archive.size();
   TarIndex index;
   // A cut archive: thrown, or noted and the listing stops.
   const auto cut = [&](const std::string& why) {
     if (!keepCompleteEntries) throw Error(ErrorCode::Truncated, label, why);
     index.truncation = why;
   };
-  const Byte* bytes = reinterpret_cast<const Byte*>(archive.data());
-  std::size_t pos = 0;
+  std::uint64_t pos = 0;
   std::string pendingName;  // from a GNU 'L' entry or a pax 'path' record, for the next entry
   bool pending = false;
   while (true) {
-    if (pos == archive.size()) {
+    if (pos == archiveSize) {
       if (pending) cut("the archive ends after a long-name entry, before the entry it names");
       index.endMarker = false;
       break;
     }
-    if (archive.size() - pos < kBlock) {
+    if (archiveSize - pos < kBlock) {
       cut("the archive ends inside the header at byte " + std::to_string(pos) + " (" +
-          std::to_string(archive.size() - pos) + " of 512 bytes)");
+          std::to_string(archiveSize - pos) + " of 512 bytes)");
       break;
     }
-    const Byte* block = bytes + pos;
+    const std::string header = archive.read(pos, kBlock);
+    const Byte* block = reinterpret_cast<const Byte*>(header.data());
     if (allZero(block)) {
       index.endMarker = true;
       break;
@@ -153,25 +157,31 @@ TarIndex indexTar(std::string_view archive, const std::string& label, bool keepC
     if (!parseNumber(block + kSizeAt, kSizeLen, size))
       throw Error(ErrorCode::Corrupt, label,
                   "bad size field in the header at byte " + std::to_string(pos));
-    const std::size_t dataAt = pos + kBlock;
+    const std::uint64_t dataAt = pos + kBlock;
     const std::uint64_t padded = (size + kBlock - 1) / kBlock * kBlock;
     std::string name = headerName(block);
     // The data must be there; only the zero padding after the last entry may be cut.
-    const bool paddingCut = padded > archive.size() - dataAt;
-    if (size > archive.size() - dataAt) {
+    const bool paddingCut = padded > archiveSize - dataAt;
+    if (size > archiveSize - dataAt) {
       cut("entry '" + name + "' at byte " + std::to_string(pos) + " declares " +
           std::to_string(size) + " bytes but the archive ends " +
-          std::to_string(archive.size() - dataAt) + " bytes after its header");
+          std::to_string(archiveSize - dataAt) + " bytes after its header");
       break;
     }
     if (paddingCut) cut("the archive ends inside the padding of entry '" + name + "'");
-    const std::string_view data = archive.substr(dataAt, std::size_t(size));
     const char type = char(block[kTypeAt]);
+    const bool names = type == 'L' || type == 'x';
+    if (names && size > kMaxNameRecordBytes)
+      throw Error(ErrorCode::Corrupt, label,
+                  "the long-name entry at byte " + std::to_string(pos) + " declares " +
+                      std::to_string(size) + " bytes (at most " +
+                      std::to_string(kMaxNameRecordBytes) + ")");
     if (type == 'L') {
-      pendingName = std::string(data.substr(0, data.find('\0')));
+      const std::string data = archive.read(dataAt, std::size_t(size));
+      pendingName = data.substr(0, data.find('\0'));
       pending = true;
     } else if (type == 'x') {
-      const std::string path = paxPath(data, label, dataAt);
+      const std::string path = paxPath(archive.read(dataAt, std::size_t(size)), label, dataAt);
       if (!path.empty()) {
         pendingName = path;
         pending = true;
@@ -183,12 +193,16 @@ TarIndex indexTar(std::string_view archive, const std::string& label, bool keepC
       pending = false;
       const bool regular = type == '0' || type == '\0' || type == '7';
       if (regular && !name.empty() && name.back() != '/')
-        index.files.push_back({name, dataAt, std::size_t(size)});
+        index.files.push_back({name, dataAt, size});
     }
     if (paddingCut) break;
-    pos = dataAt + std::size_t(padded);
+    pos = dataAt + padded;
   }
   return index;
+}
+
+TarIndex indexTar(std::string_view archive, const std::string& label, bool keepCompleteEntries) {
+  return indexTar(MemoryByteSource(archive, label), keepCompleteEntries);
 }
 
 void TarWriter::add(const std::string& name, std::string_view data, std::uint64_t mtimeS) {
@@ -209,7 +223,7 @@ void TarWriter::add(const std::string& name, std::string_view data, std::uint64_
     shortName = name.substr(split + 1);
   }
   char header[kBlock] = {};
-  std::memcpy(header + kNameAt, shortName.data(), shortName.size());
+  std::copy_n(shortName.data(), shortName.size(), header + kNameAt);
   writeOctal(header + kModeAt, kIdLen, 0644);
   writeOctal(header + kUidAt, kIdLen, 0);
   writeOctal(header + kGidAt, kIdLen, 0);
@@ -222,11 +236,11 @@ void TarWriter::add(const std::string& name, std::string_view data, std::uint64_
   }
   writeOctal(header + kMtimeAt, kMtimeLen, std::min<std::uint64_t>(mtimeS, 077777777777));
   header[kTypeAt] = '0';
-  std::memcpy(header + kMagicAt, "ustar\0", 6);
-  std::memcpy(header + kVersionAt, "00", 2);
+  std::copy_n("ustar\0", 6, header + kMagicAt);
+  std::copy_n("00", 2, header + kVersionAt);
   writeOctal(header + kDevMajorAt, kIdLen, 0);
   writeOctal(header + kDevMinorAt, kIdLen, 0);
-  std::memcpy(header + kPrefixAt, prefix.data(), prefix.size());
+  std::copy_n(prefix.data(), prefix.size(), header + kPrefixAt);
   std::memset(header + kChecksumAt, ' ', kChecksumLen);
   std::uint64_t sum = 0;
   for (char c : header) sum += Byte(c);

@@ -1,10 +1,12 @@
 #pragma once
-// The tar archives of a StreamRecorder recording ("Depth Long Throw.tar", "PV.tar"): reading an
-// archive held in memory and writing a ustar archive.
+// The tar archives of a StreamRecorder recording ("Depth Long Throw.tar", "PV.tar"): listing an
+// archive read by position (from its file, one header at a time, or from memory) and writing a
+// ustar archive.
 //
 // The reader understands ustar (POSIX and GNU magic) and plain v7 headers, GNU 'L' long names and
 // pax 'path' records. It checks every header checksum and every size against the end of the
-// archive before it uses them, so it never reads outside the bytes it was given.
+// archive before it uses them, so it never reads outside the bytes it was given, and it reads
+// only the headers: an entry's data is skipped, however large it says it is.
 
 #include <cstddef>
 #include <cstdint>
@@ -12,12 +14,14 @@
 #include <string_view>
 #include <vector>
 
+#include "headset/capture/ByteSource.h"
+
 namespace plumb {
 
 struct TarEntry {
-  std::string name;        ///< Full name inside the archive (ustar prefix joined with '/').
-  std::size_t offset = 0;  ///< Where the entry's data starts in the archive bytes.
-  std::size_t size = 0;    ///< Size of the data in bytes.
+  std::string name;          ///< Full name inside the archive (ustar prefix joined with '/').
+  std::uint64_t offset = 0;  ///< Where the entry's data starts in the archive bytes.
+  std::uint64_t size = 0;    ///< Size of the data in bytes (checked to lie inside the archive).
 };
 
 struct TarIndex {
@@ -31,10 +35,12 @@ struct TarIndex {
 };
 
 /// Lists the regular files of the tar archive `archive`; directories, links and other entry types
-/// are skipped. `label` names the archive in errors. When the archive ends inside a header or an
-/// entry's data it throws Error(Truncated), or, with `keepCompleteEntries`, stops there and says
-/// so in TarIndex::truncation (a recorder that died mid-frame). Throws Error(Corrupt) for a bad
-/// checksum or header field.
+/// are skipped. The source's label names the archive in errors. When the archive ends inside a
+/// header or an entry's data it throws Error(Truncated), or, with `keepCompleteEntries`, stops
+/// there and says so in TarIndex::truncation (a recorder that died mid-frame). Throws
+/// Error(Corrupt) for a bad checksum or header field, and for a long-name record over 64 KiB.
+TarIndex indexTar(const ByteSource& archive, bool keepCompleteEntries = false);
+/// The same for an archive held in memory; `label` names it in errors.
 TarIndex indexTar(std::string_view archive, const std::string& label,
                   bool keepCompleteEntries = false);
 

@@ -4,6 +4,10 @@ plumb_test(headset_radius_grid_test unit SOURCES spatial/RadiusGridTest.cpp LIBS
 plumb_test(headset_voxel_test unit SOURCES spatial/VoxelDecimationTest.cpp LIBS plumb_headset)
 plumb_test(headset_normals_test unit SOURCES features/NormalsTest.cpp LIBS plumb_headset)
 plumb_test(headset_recording_test unit SOURCES capture/RecordingTest.cpp LIBS plumb_headset)
+# The frame-by-frame reader; its sparse-archive and lying-entry cases are hardening cases too.
+plumb_test(headset_recording_reader_test unit SOURCES capture/RecordingReaderTest.cpp
+  LIBS plumb_headset)
+set_property(TEST headset_recording_reader_test APPEND PROPERTY LABELS fault)
 plumb_test(headset_capture_guidance_test unit SOURCES capture/CaptureGuidanceTest.cpp LIBS plumb_headset)
 plumb_test(headset_includes_test unit SOURCES HeadsetIncludesTest.cpp)
 
