@@ -20,15 +20,35 @@ namespace {
 
 constexpr std::uint64_t kFirstTimestamp = 134'100'000'000'000'000ull;  // FILETIME, late 2025
 
+/// True when the surface at `floor` is one to stand on: no other upward-facing surface lies 0.1
+/// to 1.5 m below it. A table, a bed or a sofa stands on a floor that close below; a slab has
+/// only its own underside there (and the layers of its build-up within 0.1 m), then the storey
+/// below or nothing.
+bool floorToStandOn(const RayScene& scene, const Vec3f& floor) {
+  const Vec3f down = -Vec3f::UnitZ();
+  constexpr float kStep = 1e-3f, kLayersM = 0.1f, kObjectM = 1.5f;
+  float travelled = kStep;
+  for (int surfaces = 0; surfaces < 8; ++surfaces) {
+    const RayHit hit = scene.intersect(floor + travelled * down, down);
+    if (!hit.hit() || travelled + hit.distance > kObjectM) return true;
+    travelled += hit.distance;
+    if (hit.frontFace(down) && travelled > kLayersM) return false;
+    travelled += kStep;
+  }
+  return true;
+}
+
 /// The standing points of `workspace`: the floor below each probe with a floor 1 to 2.2 m below
-/// it and at least 0.6 m of clearance (or, when none has, below any probe over a floor).
+/// it, at least 0.6 m of clearance, and nothing but a floor to stand on (not a table or a bed);
+/// or, when no probe has all of these, below any probe over a surface.
 std::vector<Vec3f> standingFloors(const PackWorkspace& ws, const RayScene& scene) {
   std::vector<Vec3f> floors;
   for (const Vec3f& p : ws.probes) {
     const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
     if (!down.hit() || down.distance < 1.0f || down.distance > 2.2f) continue;
     if (scene.closest(p, 0.6f).found()) continue;
-    floors.push_back(p - Vec3f(0, 0, down.distance));
+    const Vec3f floor = p - Vec3f(0, 0, down.distance);
+    if (floorToStandOn(scene, floor)) floors.push_back(floor);
   }
   if (floors.empty()) {
     for (const Vec3f& p : ws.probes) {

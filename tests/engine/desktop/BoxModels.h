@@ -28,7 +28,9 @@ inline std::uint32_t addBoxElement(ModelBuilder& builder, const std::string& typ
 
 /// Two rooms of 4 x 4 x 2.7 m side by side along x, joined by a door, with floor and roof
 /// slabs, 0.2 m walls, and (when `hiddenPipe`) a pipe running inside the middle wall.
-inline Model twoRoomModel(bool hiddenPipe) {
+/// `furnish` adds more elements before the model is built.
+template <class Furnish>
+Model twoRoomModel(bool hiddenPipe, Furnish&& furnish) {
   ModelBuilder b;
   const double t = 0.2, h = 2.7;
   addBoxElement(b, "IfcSlab", "Floor", {-t, -t, -0.25}, {8 + 2 * t, 4 + t, 0});
@@ -61,9 +63,14 @@ inline Model twoRoomModel(bool hiddenPipe) {
            2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     b.addSpace(space, v, idx);
   }
+  furnish(b);
   Model m = b.build("two-rooms", "test");
   m.sha256 = "test";
   return m;
+}
+
+inline Model twoRoomModel(bool hiddenPipe) {
+  return twoRoomModel(hiddenPipe, [](ModelBuilder&) {});
 }
 
 /// A closed, empty rectangular room of 6 x 4 x 2.8 m: turned by 180 degrees it looks the same.

@@ -7,6 +7,7 @@ plumb_test(desktop_prepare_shared_test integration SOURCES PrepareSharedModelsTe
 plumb_test(desktop_synth_test unit SOURCES synth/BuildingSynthTest.cpp synth/SynthWritersTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_prepare_synth_test integration SOURCES PrepareSynthTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_sim_test unit SOURCES sim/LongThrowModelTest.cpp sim/SweepTrajectoryTest.cpp
+  sim/StandingPlaceTest.cpp
   LIBS plumb_desktop)
 plumb_test(desktop_deviation_test unit SOURCES DeviationCloudCompareTest.cpp LIBS plumb_desktop)
 plumb_test(desktop_closest_triangles_test unit SOURCES ClosestTrianglesTest.cpp LIBS plumb_desktop)
