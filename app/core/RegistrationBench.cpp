@@ -18,6 +18,7 @@
 #include "desktop/sim/AsBuiltVariety.h"
 #include "desktop/sim/SensorSimulator.h"
 #include "headset/capture/ScanFusion.h"
+#include "headset/common/AtomicFile.h"
 #include "headset/features/Fpfh.h"
 #include "headset/pack/PackReader.h"
 
@@ -384,6 +385,9 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
       progress.update("engine memory", double(k) / request.trials);
       const QString session = QDir(request.workFolder).filePath(QStringLiteral("session%1").arg(k));
       writeRecording(simulated.recording, session.toStdString());
+      // With the truth beside it, a trial can be looked into: plumb review --pose-file.
+      writeFileAtomically(QDir(session).filePath(QStringLiteral("truth.json")).toStdString(),
+                          simulated.truthJson());
       out.peakRssMb = std::max(
           out.peakRssMb, engineProcessPeakMb(request.plumbExecutable, request.packPath, session));
     }
