@@ -34,20 +34,7 @@ std::uint64_t peakRssBytes() {
   return std::uint64_t(usage.ru_maxrss) * 1024;  // kilobytes on Linux
 }
 
-class RecordingReaderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = dir_.file("2023-05-04-101500");
-    writeRecording(original_, folder_);
-  }
-  std::string path(const char* name) const {
-    return (std::filesystem::path(folder_) / name).string();
-  }
-
-  TempDir dir_;
-  std::string folder_;
-  Recording original_ = syntheticRecording();
-};
+class RecordingReaderTest : public RecordingFolder {};
 
 TEST_F(RecordingReaderTest, ListsTheFramesAndReadsEachWhenAsked) {
   const RecordingReader reader(folder_);

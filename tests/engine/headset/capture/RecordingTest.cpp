@@ -21,20 +21,7 @@ namespace {
 
 using namespace test;
 
-class RecordingFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    folder_ = dir_.file("2023-05-04-101500");
-    writeRecording(original_, folder_);
-  }
-  std::string path(const char* name) const {
-    return (std::filesystem::path(folder_) / name).string();
-  }
-
-  test::TempDir dir_;
-  std::string folder_;
-  Recording original_ = syntheticRecording();
-};
+class RecordingFiles : public RecordingFolder {};
 
 TEST_F(RecordingFiles, RoundTripIsBitExact) {
   const Recording read = readRecording(folder_);

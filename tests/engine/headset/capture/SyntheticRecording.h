@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <Eigen/Geometry>
 
+#include "TestSupport.h"
 #include "headset/capture/Recording.h"
 #include "headset/common/Error.h"
 
@@ -99,5 +101,21 @@ inline void rechecksum(std::string& tar, std::size_t at, bool signedSum = false)
 inline std::string pgm(const std::string& header, std::size_t sampleBytes) {
   return header + std::string(sampleBytes, '\x01');
 }
+
+/// The synthetic recording written into a fresh folder for each test.
+class RecordingFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = dir_.file("2023-05-04-101500");
+    writeRecording(original_, folder_);
+  }
+  std::string path(const char* name) const {
+    return (std::filesystem::path(folder_) / name).string();
+  }
+
+  TempDir dir_;
+  std::string folder_;
+  Recording original_ = syntheticRecording();
+};
 
 }  // namespace plumb::test
