@@ -85,7 +85,12 @@ std::vector<OptionSpec> ransacOptions() {
           integer({QStringLiteral("slides")}, QStringLiteral("N"),
                   QStringLiteral("Other places of a long room tried as alternatives to the "
                                  "leader's (a corridor alike along its length); 0: none."),
-                  QString::number(defaults.maxSlides))};
+                  QString::number(defaults.maxSlides)),
+          number({QStringLiteral("hidden-margin")}, QStringLiteral("M"),
+                 QStringLiteral("A model surface with a scan point this much nearer on its sight "
+                                "line is hidden (clutter, people) and not counted as unseen; 0: "
+                                "every visible surface counts."),
+                 QString::number(double(defaults.hiddenMarginM)))};
 }
 
 void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
@@ -95,6 +100,7 @@ void readRansacOptions(const Arguments& args, RegistrationOptions& options) {
   options.icpRobustScaleM = float(args.number(QStringLiteral("icp-robust-scale")));
   options.polishOutliers.maxElements = args.integer(QStringLiteral("set-aside"));
   options.maxSlides = args.integer(QStringLiteral("slides"));
+  options.hiddenMarginM = float(args.number(QStringLiteral("hidden-margin")));
 }
 
 std::vector<OptionSpec> engineOptions() {

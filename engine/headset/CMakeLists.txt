@@ -44,6 +44,7 @@ add_library(plumb_headset STATIC
   registration/ScanStructure.cpp
   registration/Scoring.cpp
   registration/ViewedDirections.cpp
+  registration/ScanDepthMap.cpp
   registration/Twins.cpp
   registration/SearchStages.cpp
   registration/WorkspaceIndex.cpp

@@ -53,7 +53,7 @@ std::vector<Vec3f> standingFloors(const PackWorkspace& ws, const RayScene& scene
   if (floors.empty()) {
     for (const Vec3f& p : ws.probes) {
       const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
-      if (down.hit() && down.distance < 2.5f) floors.push_back(p - Vec3f(0, 0, down.distance));
+      if (down.hit() && down.distance < 2.5f) floors.emplace_back(p - Vec3f(0, 0, down.distance));
     }
   }
   if (floors.empty())
@@ -193,7 +193,7 @@ Eigen::Matrix4d bimFromCaptureStart(double headingDeg, const Vec3d& eyeBim) {
 /// One depth frame's rays cast into the as-built scene from `camToScene` (camera -> mesh).
 CleanFrame castDepthFrame(const RayScene& scene, const AsBuiltScene& asBuilt,
                           const std::vector<Vec3f>& lut, const Eigen::Matrix4d& camToScene) {
-  const Eigen::Matrix3f R = camToScene.topLeftCorner<3, 3>().cast<float>();
+  const Eigen::Matrix3f rotation = camToScene.topLeftCorner<3, 3>().cast<float>();
   const Vec3f origin = camToScene.topRightCorner<3, 1>().cast<float>();
   const std::size_t pixels = lut.size();
   CleanFrame clean;
@@ -204,14 +204,14 @@ CleanFrame castDepthFrame(const RayScene& scene, const AsBuiltScene& asBuilt,
   clean.element.assign(pixels, -1);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const auto& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const Vec3f dir = R * lut[i];
+      const Vec3f dir = rotation * lut[i];
       const RayHit hit = scene.intersect(origin, dir);
       if (!hit.hit()) continue;
       const Vec3f facing = hit.normal.dot(dir) < 0 ? hit.normal : Vec3f(-hit.normal);
       clean.rangeM[i] = hit.distance;
       clean.incidenceCos[i] = -facing.dot(dir);
       clean.pointCam[i] = hit.distance * lut[i];
-      clean.normalCam[i] = R.transpose() * facing;
+      clean.normalCam[i] = rotation.transpose() * facing;
       clean.element[i] = asBuilt.triangleElement[hit.triangle];
     }
   });

@@ -37,6 +37,8 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
   sightLines_.stepM = sightLines_.radiusM = baseM_;  // stepped and blocked at the base spacing
   if (options.coverageWhereLooked)
     viewed_.emplace(scan.base.points, sensor, options.viewedBinDeg, options.viewedMinPoints);
+  if (options.hiddenMarginM > 0)
+    depths_.emplace(scan.base.points, sensor, baseM_, options.hiddenMarginM, options.depthBinDeg);
 }
 
 PoseRefiner::~PoseRefiner() = default;
@@ -61,9 +63,10 @@ ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose, const SurfaceC
   // The score that decides between candidates is two-sided and tight: the scan must lie on
   // the model (within the last ICP radius) and the model around the headset must be seen.
   r.tightFitness = fit.tightShare;
-  r.coverage = visibleCoverage(
-      model, scanBaseGrid_, pose.inverse(), transformPoint(pose, sensor_), options_.coverageGateM,
-      distances_.onSurface, options_.coverageSamples, sightLines_, viewed_ ? &*viewed_ : nullptr);
+  r.coverage =
+      visibleCoverage(model, scanBaseGrid_, pose.inverse(), transformPoint(pose, sensor_),
+                      options_.coverageGateM, distances_.onSurface, options_.coverageSamples,
+                      sightLines_, viewed_ ? &*viewed_ : nullptr, depths_ ? &*depths_ : nullptr);
   r.score = harmonicMean(r.tightFitness, r.coverage);
   return r;
 }
@@ -89,8 +92,13 @@ bool PoseRefiner::onOtherWorkspace(int w, const Vec3f& q) const {
 }
 
 ExclusiveSupport PoseRefiner::exclusive(const ScoredPose& a, const ScoredPose& b) const {
-  return exclusiveSupport(scoreSource_, a.pose, *bases_[std::size_t(a.workspace)]->grid, b.pose,
-                          *bases_[std::size_t(b.workspace)]->grid, distances_.fit);
+  // Each pose is credited with what the rest of the building explains at it, as its fitness
+  // is: a scan that sees through a door must not favour the pose that puts a wall there.
+  return exclusiveSupport(
+      scoreSource_, a.pose, *bases_[std::size_t(a.workspace)]->grid, b.pose,
+      *bases_[std::size_t(b.workspace)]->grid, distances_.fit,
+      [&](const Vec3f& q) { return onOtherWorkspace(a.workspace, q); },
+      [&](const Vec3f& q) { return onOtherWorkspace(b.workspace, q); });
 }
 
 ScoredPose PoseRefiner::refine(int w, const YawPose& start) const {

@@ -80,6 +80,7 @@ class PoseRefiner {
   std::vector<Vec3f> scoreSource_, icpSource_, polishSource_, screenSource_, quickSource_;
   RadiusGrid scanBaseGrid_;                 ///< The whole base scan, in its own frame.
   std::optional<ViewedDirections> viewed_;  ///< With options.coverageWhereLooked.
+  std::optional<ScanDepthMap> depths_;      ///< With options.hiddenMarginM > 0.
   SightLineOptions sightLines_;
   std::vector<std::unique_ptr<WorkspaceBase>> bases_;
 };

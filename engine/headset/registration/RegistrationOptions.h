@@ -55,7 +55,7 @@ struct RegistrationOptions {
   float inlierFactor = 1.5f;  ///< RANSAC and fitness inlier distance, x level voxel.
 
   // --- Precision stage: the coarse stage's best workspaces --------------------------------
-  int fineCandidates = 10;      ///< Workspaces passed from the coarse to the precision stage.
+  int fineCandidates = 16;      ///< Workspaces passed from the coarse to the precision stage.
   int fineIterations = 100000;  ///< RANSAC iterations per candidate.
   /// Model points this close to the headset should be seen (horizontally in the precision
   /// stage's ranking, in 3D in the final score's visible coverage).
@@ -84,6 +84,12 @@ struct RegistrationOptions {
   bool coverageWhereLooked = true;
   double viewedBinDeg = 10.0;
   int viewedMinPoints = 3;
+  /// The final score's coverage does not count a model surface hidden behind what the scan saw
+  /// (ScanDepthMap: a scan point more than hiddenMarginM nearer along its sight line, in bins
+  /// of depthBinDeg): clutter, people and walls built nearer hide the design, they do not
+  /// refute the pose. 0: every visible model surface counts.
+  float hiddenMarginM = 0.15f;
+  double depthBinDeg = 1.0;
 
   // --- Same-room alternatives: symmetric turns and RANSAC's other pose --------------------
   /// Quarter turns are tried only in a room whose shorter side is at least this share of its
@@ -119,9 +125,10 @@ struct RegistrationOptions {
   PoseSeparation distinctPose;
   double minFitness = 0.25;  ///< Below: failed.
   /// The decision's thresholds were calibrated together by tools/decision-table.py on 48
-  /// trials each (standard and mixed captures, seed 42) of the apartment, duplex, AC90R1 and
-  /// the DAE house, and tested on the lab, both FZK-Haus files, IfcOpenHouse, the sample
-  /// project and example.ifc (README: the calibration table).
+  /// trials each (24 standard sweeps as designed, 24 mixed captures at mixed as-built sites,
+  /// seed 42) of the apartment, duplex, AC90R1 and the DAE house, and tested on the lab, both
+  /// FZK-Haus files, IfcOpenHouse, the sample project and example.ifc
+  /// (tools/registration-across-buildings.sh; README: the calibration table).
   /// Below: failed. With points on the surface along its normal (SurfaceTolerance) correct
   /// poses score 0.9-0.99.
   double minScore = 0.9;
@@ -132,8 +139,10 @@ struct RegistrationOptions {
   /// the two poses favours it clearly (disagreementFavoursBest): it explains at least this
   /// share of the scan that the runner-up does not...
   double minExclusiveShare = 0.01;
-  /// ...and the runner-up explains at most this ratio of that which the best does not.
-  double maxExclusiveRatio = 0.25;
+  /// ...and the runner-up explains at most this ratio of that which the best does not (0.25
+  /// until the as-built sites joined the calibration: at 0.25 a DAE-house sweep registered
+  /// 14 cm off, its runner-up explaining 0.13 of what it did).
+  double maxExclusiveRatio = 0.1;
   /// A scan whose plan structure (ScanStructure.h) is weaker than this fails: its walls run
   /// too few ways to fix the pose. 0 (off): the calibration found no level that refused more
   /// wrong answers than right ones on the training buildings.

@@ -73,13 +73,19 @@ Fitness fitnessOf(const std::vector<Vec3f>& points, const Eigen::Matrix4f& pose,
 
 ExclusiveSupport exclusiveSupport(const std::vector<Vec3f>& points, const Eigen::Matrix4f& first,
                                   const RadiusGrid& firstGrid, const Eigen::Matrix4f& second,
-                                  const RadiusGrid& secondGrid, float distanceM) {
+                                  const RadiusGrid& secondGrid, float distanceM,
+                                  const std::function<bool(const Vec3f&)>& firstElsewhere,
+                                  const std::function<bool(const Vec3f&)>& secondElsewhere) {
   ExclusiveSupport out;
   if (points.empty()) return out;
+  const auto explains = [&](const RadiusGrid& grid, const Vec3f& q,
+                            const std::function<bool(const Vec3f&)>& elsewhere) {
+    return grid.anyWithin(q, distanceM) || (elsewhere && elsewhere(q));
+  };
   std::size_t firstOnly = 0, secondOnly = 0;
   for (const Vec3f& p : points) {
-    const bool onFirst = firstGrid.anyWithin(transformPoint(first, p), distanceM);
-    const bool onSecond = secondGrid.anyWithin(transformPoint(second, p), distanceM);
+    const bool onFirst = explains(firstGrid, transformPoint(first, p), firstElsewhere);
+    const bool onSecond = explains(secondGrid, transformPoint(second, p), secondElsewhere);
     firstOnly += onFirst && !onSecond ? 1 : 0;
     secondOnly += onSecond && !onFirst ? 1 : 0;
   }
@@ -137,7 +143,7 @@ bool surfaceShown(const RadiusGrid& scanGrid, const Vec3f& q, const Vec3f& n,
 double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
                        const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
                        const SurfaceTolerance& shown, int samples, const SightLineOptions& options,
-                       const ViewedDirections* viewed) {
+                       const ViewedDirections* viewed, const ScanDepthMap* hiddenBy) {
   std::vector<std::uint32_t> inRange;
   const float r2 = rangeM * rangeM;
   const Eigen::Matrix3f toScan = scanFromModel.topLeftCorner<3, 3>();
@@ -154,11 +160,12 @@ double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
   for (std::size_t k = 0; k < inRange.size(); k += stride) {
     const Vec3f& q = model.points[inRange[k]];
     if (lineBlocked(origin, q, model, options)) continue;
+    const Vec3f inScan = transformPoint(scanFromModel, q);
+    const bool shownHere =
+        surfaceShown(scanGrid, inScan, toScan * model.normals[inRange[k]], shown);
+    if (!shownHere && hiddenBy && hiddenBy->hides(inScan)) continue;
     ++visible;
-    seen += surfaceShown(scanGrid, transformPoint(scanFromModel, q),
-                         toScan * model.normals[inRange[k]], shown)
-                ? 1
-                : 0;
+    seen += shownHere ? 1 : 0;
   }
   return visible ? double(seen) / double(visible) : 0.0;
 }

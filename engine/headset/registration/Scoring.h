@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "headset/geometry/PointCloud.h"
+#include "headset/registration/ScanDepthMap.h"
 #include "headset/registration/ViewedDirections.h"
 #include "headset/spatial/RadiusGrid.h"
 
@@ -70,10 +71,14 @@ struct ExclusiveSupport {
 
 /// The points that lie on one pose's model and not on the other's: where two poses that fit
 /// about as well disagree, and which of them the disagreement favours. Each pose maps
-/// `points` into its own grid's frame (two rooms, or one room twice).
+/// `points` into its own grid's frame (two rooms, or one room twice). With `firstElsewhere`
+/// and `secondElsewhere`, a moved point that another part of the building explains (the
+/// corridor seen through a door) counts as explained by that pose too, as in fitnessOf.
 ExclusiveSupport exclusiveSupport(const std::vector<Vec3f>& points, const Eigen::Matrix4f& first,
                                   const RadiusGrid& firstGrid, const Eigen::Matrix4f& second,
-                                  const RadiusGrid& secondGrid, float distanceM);
+                                  const RadiusGrid& secondGrid, float distanceM,
+                                  const std::function<bool(const Vec3f&)>& firstElsewhere = {},
+                                  const std::function<bool(const Vec3f&)>& secondElsewhere = {});
 
 /// Share of the model points within `gateM` (horizontally) of `centre` that have a moved scan
 /// point within `distanceM`: how much of what the room should show the scan did show.
@@ -93,12 +98,14 @@ struct SightLineOptions {
 /// point of `scanGrid` on its surface within `shown`. `scanGrid` is in the scan frame:
 /// `scanFromModel` maps model points into it. About `samples` model points are tested. With
 /// `viewed`, only model points in the directions the capture looked in count (in the scan frame,
-/// from the headset).
+/// from the headset). With `hiddenBy`, a model point that a scan point stands in front of (a
+/// crate, a person, a wall built nearer) is hidden and does not count either.
 double visibleCoverage(const SurfaceCloud& model, const RadiusGrid& scanGrid,
                        const Eigen::Matrix4f& scanFromModel, const Vec3f& origin, float rangeM,
                        const SurfaceTolerance& shown, int samples,
                        const SightLineOptions& options = {},
-                       const ViewedDirections* viewed = nullptr);
+                       const ViewedDirections* viewed = nullptr,
+                       const ScanDepthMap* hiddenBy = nullptr);
 
 /// Every `stride`-th point, with the stride chosen to keep about `count` points.
 std::vector<Vec3f> stridedSubset(const std::vector<Vec3f>& points, int count);

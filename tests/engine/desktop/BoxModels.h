@@ -7,6 +7,7 @@ namespace plumb::test {
 
 inline void addBox(ModelBuilder& builder, std::uint32_t element, const Vec3d& lo, const Vec3d& hi) {
   std::vector<Vec3d> v;
+  v.reserve(8);
   for (int i = 0; i < 8; ++i)
     v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
   // Counter-clockwise seen from outside.
@@ -56,6 +57,7 @@ Model twoRoomModel(bool hiddenPipe, Furnish&& furnish) {
     std::vector<std::uint32_t> idx;
     // Reuse the box layout for the space boundary.
     const Vec3d lo(x0, 0, 0), hi(x0 + 4, 4, h);
+    v.reserve(8);
     for (int i = 0; i < 8; ++i)
       v.emplace_back((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
                      (i & 4) ? hi.z() : lo.z());

@@ -86,7 +86,7 @@ TEST(MovedWall, AWallBuiltFourCentimetresOffIsMeasuredNotFollowed) {
   const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
   int cases = 0, measurable = 0, registered = 0;
   for (int room = 1; room < int(site.prep.pack.workspaces.size()); ++room) {
-    for (std::uint64_t seed : {11u, 23u}) {
+    for (std::uint64_t seed : {11u, 23u, 37u}) {
       const Captured clean = captureAndRegister(room, seed, {}, engine);
       const bool cleanRight = clean.result.status == RegistrationStatus::Registered &&
                               clean.result.workspace == room && clean.errorM < 0.01;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <tbb/global_control.h>
@@ -468,9 +469,11 @@ TEST(SimulateRegister, TheCorridorsOtherPlacesTurnConfidentMistakesIntoAmbiguity
                 c.right, c.wrong, c.elsewhere);
     counts.push_back(c);
   }
+  // Fewer confident mistakes, and every answer the places changed (a mistake, or a right one
+  // within the margin of a place as alike far away) became ambiguous, naming the place.
   EXPECT_LT(counts[0].wrong, counts[1].wrong);
-  EXPECT_GE(counts[0].right, counts[1].right);
-  EXPECT_GE(counts[0].elsewhere, counts[1].wrong - counts[0].wrong);
+  EXPECT_GE(counts[0].elsewhere,
+            (counts[1].wrong - counts[0].wrong) + std::max(0, counts[1].right - counts[0].right));
 }
 
 TEST(SimulateRegister, AMarkerResolvesTheSymmetricRoomAndTheGeometryCorrectsItsPitch) {

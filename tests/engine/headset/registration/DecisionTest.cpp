@@ -97,9 +97,10 @@ TEST(Decision, ARunnerUpThatScoresHigherGivesANegativeMargin) {
 TEST(Decision, AClearDisagreementRegistersWithinTheMargin) {
   const RegistrationOptions o = defaults();
   DecisionRunnerUp turned = runnerUpAt(0.8, o.minMargin / 2, RunnerUpKind::SameRoom);
-  // The best pose explains 5 % of the scan the turned one does not, the turned one 1 %.
+  // The best pose explains 5 % of the scan the turned one does not, the turned one half the
+  // largest ratio of that.
   turned.bestOnly = 0.05;
-  turned.runnerUpOnly = 0.01;
+  turned.runnerUpOnly = 0.05 * o.maxExclusiveRatio / 2;
   ASSERT_TRUE(disagreementFavoursBest(turned, o));
   const Decision d = decideStatus({0.9, 0.8}, turned, o);
   EXPECT_EQ(d.status, RegistrationStatus::Registered);
@@ -111,7 +112,7 @@ TEST(Decision, AnotherPlaceOfTheRoomWithinTheMarginIsAmbiguousWhateverTheDisagre
   const RegistrationOptions o = defaults();
   DecisionRunnerUp place = runnerUpAt(0.8, o.minMargin / 2, RunnerUpKind::SameRoom);
   place.bestOnly = 0.05;
-  place.runnerUpOnly = 0.01;
+  place.runnerUpOnly = 0.05 * o.maxExclusiveRatio / 2;
   place.elsewhere = true;  // it could not have won: the disagreement cannot settle it
   ASSERT_TRUE(disagreementFavoursBest(place, o));
   const Decision d = decideStatus({0.9, 0.8}, place, o);

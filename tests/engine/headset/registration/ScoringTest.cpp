@@ -185,3 +185,54 @@ TEST(Scoring, ViewedDirectionsAreTheBinsTheScanFills) {
 
 }  // namespace
 }  // namespace plumb
+
+namespace plumb {
+namespace {
+
+// A crate in front of the wall hides part of it: with the scan's depth map, that part is
+// hidden, not missed, and the coverage of the true pose stays whole. A wall the scan sees
+// through (nothing in front, the room beyond instead) still counts as missed.
+TEST(Scoring, AWallHiddenBehindACrateIsNotCountedAsUnseen) {
+  Surface wall;  // 4 x 2.5 m at x = 3, facing the sensor at the origin
+  wall.face({3, -2, 0}, {0, 4, 0}, {0, 0, 2.5f}, {-1, 0, 0}, 0.075f);
+  const RadiusGrid wallGrid(wall.points, 0.1125f);
+  const SurfaceCloud model{wall.points, wall.normals, wallGrid};
+  const Vec3f sensor(0, 0, 1.6f);
+  // The crate's front, 0.8 x 0.8 m at x = 2 (y in [-0.4, 0.4], z in [0.8, 1.6]), hides a part
+  // of the wall from the sensor; that part is not in the scan.
+  const auto behindCrate = [&](const Vec3f& q) {
+    const float t = (2.0f - sensor.x()) / (q.x() - sensor.x());
+    const Vec3f at = sensor + t * (q - sensor);
+    return std::fabs(at.y()) <= 0.4f && at.z() >= 0.8f && at.z() <= 1.6f;
+  };
+  std::vector<Vec3f> scan, seeThrough;
+  for (const Vec3f& q : wall.points) {
+    if (!behindCrate(q)) scan.push_back(q);
+    seeThrough.push_back(behindCrate(q) ? Vec3f(q.x() + 2.0f, q.y(), q.z()) : q);
+  }
+  Surface crate;
+  crate.face({2, -0.4f, 0.8f}, {0, 0.8f, 0}, {0, 0, 0.8f}, {-1, 0, 0}, 0.075f);
+  const std::size_t hidden = wall.points.size() - scan.size();
+  ASSERT_GT(hidden, 50u);
+  scan.insert(scan.end(), crate.points.begin(), crate.points.end());
+  const RadiusGrid scanGrid(scan, 0.0375f), seeThroughGrid(seeThrough, 0.0375f);
+  const Eigen::Matrix4f identity = Eigen::Matrix4f::Identity();
+  const SurfaceTolerance shown{0.1f, 0.0375f};
+  const double without = visibleCoverage(model, scanGrid, identity, sensor, 5.0f, shown, 4000);
+  const ScanDepthMap depths(scan, sensor, 0.075f, 0.15f);
+  const double with =
+      visibleCoverage(model, scanGrid, identity, sensor, 5.0f, shown, 4000, {}, nullptr, &depths);
+  const ScanDepthMap beyond(seeThrough, sensor, 0.075f, 0.15f);
+  const double seenThrough = visibleCoverage(model, seeThroughGrid, identity, sensor, 5.0f, shown,
+                                             4000, {}, nullptr, &beyond);
+  std::printf("coverage with a crate: %.3f counting the hidden part, %.3f not; seen through %.3f\n",
+              without, with, seenThrough);
+  // Counted, the hidden part is missed (but for its rim, shown by the points beside it).
+  const double hiddenShare = double(hidden) / double(wall.points.size());
+  EXPECT_LT(without, 1.0 - 0.5 * hiddenShare);
+  EXPECT_GT(with, 0.98);
+  EXPECT_DOUBLE_EQ(seenThrough, without);
+}
+
+}  // namespace
+}  // namespace plumb
