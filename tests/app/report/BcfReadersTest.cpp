@@ -152,19 +152,33 @@ TEST(BcfTopics, AFindingKeepsItsTopicInALaterSession) {
   const ReviewedSite first = reviewChangedSite(dir.file("site/model.glb"), 1, dir);
   ASSERT_FALSE(first.walls.moved.empty());
   const test::TestSite site{dir.file("site/model.glb"), dir.file("site.plumbpack"), &dir};
-  // Another capture of the room (seed 4) that sees both changed walls again.
-  const std::string later = dir.file("later.bcf");
-  plumbOk(site.capture("later", 1, 4, dir.file("changes.json")) + " --bcf " + later + " -q", dir);
-  const BcfArchive a = readBcf(first.bcf21), b = readBcf(later);
+  const BcfArchive a = readBcf(first.bcf21);
   ASSERT_FALSE(a.topics.empty());
+  const auto topicOf = [](const BcfArchive& archive, const std::string& element) {
+    for (const BcfTopic& t : archive.topics)
+      if (t.ifcGuids == std::vector<std::string>{element}) return t.guid;
+    return std::string();
+  };
+  const auto seesBoth = [&](const BcfArchive& archive) {
+    return !topicOf(archive, first.walls.moved).empty() &&
+           !topicOf(archive, first.walls.removed).empty();
+  };
+  // Another capture of the room, from another standing point: the first seed from 4 whose
+  // capture sees both changed walls again.
+  const std::string later = dir.file("later.bcf");
+  BcfArchive b;
+  // Few standing points see both: the review reads a moved wall by how it is seen.
+  int seed = 4;
+  for (; seed < 16 && !seesBoth(b); ++seed) {
+    plumbOk(site.capture("later", 1, seed, dir.file("changes.json")) + " --bcf " + later + " -q",
+            dir);
+    b = readBcf(later);
+  }
+  std::printf("the later capture that sees both changed walls: seed %d\n", seed - 1);
+  ASSERT_TRUE(seesBoth(b)) << "no later capture in seeds 4-15 sees both changed walls";
   for (const std::string& element : {first.walls.moved, first.walls.removed}) {
-    const auto topicOf = [&](const BcfArchive& archive) {
-      for (const BcfTopic& t : archive.topics)
-        if (t.ifcGuids == std::vector<std::string>{element}) return t.guid;
-      return std::string();
-    };
-    ASSERT_FALSE(topicOf(a).empty()) << element;
-    EXPECT_EQ(topicOf(b), topicOf(a)) << element;
+    ASSERT_FALSE(topicOf(a, element).empty()) << element;
+    EXPECT_EQ(topicOf(b, element), topicOf(a, element)) << element;
   }
   const auto projectId = [](const BcfArchive& archive) {
     return archive.documents.at("project.bcfp")
