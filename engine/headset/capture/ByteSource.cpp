@@ -26,7 +26,7 @@ FileByteSource::FileByteSource(const std::string& path) : ByteSource(path) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(ErrorCode::FileNotFound, path, "no such file in the recording");
   in_.open(path, std::ios::binary | std::ios::ate);
-  if (!in_) throw Error(ErrorCode::FileUnreadable, path, "cannot be opened");
+  if (!in_) throw Error(ErrorCode::FileNotFound, path, "cannot be opened");
   const std::streamoff end = in_.tellg();
   if (end < 0) throw Error(ErrorCode::FileUnreadable, path, "read error");
   size_ = std::uint64_t(end);

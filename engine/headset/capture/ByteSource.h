@@ -48,8 +48,8 @@ class MemoryByteSource final : public ByteSource {
 /// A file opened for reading. Not safe to read from two threads at once.
 class FileByteSource final : public ByteSource {
  public:
-  /// Throws Error(FileNotFound, path) when there is no regular file at `path`, and
-  /// Error(FileUnreadable, path) when it cannot be opened.
+  /// Throws Error(FileNotFound, path) when there is no regular file at `path` or it cannot be
+  /// opened, and Error(FileUnreadable, path) when its size cannot be read.
   explicit FileByteSource(const std::string& path);
   std::uint64_t size() const override { return size_; }
 

@@ -2,9 +2,8 @@
 
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 
-#include "headset/common/Error.h"
+#include "headset/capture/ByteSource.h"
 
 namespace plumb::recording {
 
@@ -13,19 +12,8 @@ std::string joinPath(const std::string& folder, const char* name) {
 }
 
 std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw Error(ErrorCode::FileNotFound, path, "no such file in the recording");
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw Error(ErrorCode::FileNotFound, path, "cannot be opened");
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw Error(ErrorCode::FileUnreadable, path, "read error");
-  // Read straight into one buffer of the file's size (a string stream would grow and copy it).
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.seekg(0, std::ios::beg);
-  if (size > 0 && !in.read(bytes.data(), size))
-    throw Error(ErrorCode::FileUnreadable, path, "read error");
-  return bytes;
+  const FileByteSource file(path);
+  return file.read(0, std::size_t(file.size()));
 }
 
 namespace {

@@ -1,8 +1,7 @@
 #pragma once
 // What the readers and writers of a StreamRecorder recording's files share: the files' names,
-// whole-file reads
-// with errors that name the file, and the text numbers of its pose files (16 numbers read
-// row-major, written in their shortest exact form).
+// whole-file reads with errors that name the file, and the text numbers of its pose files (16
+// numbers read row-major, written in their shortest exact form).
 
 #include <cstdint>
 #include <string>
