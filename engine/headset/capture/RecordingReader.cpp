@@ -260,12 +260,20 @@ void RecordingReader::open(const ByteSource& lut, const ByteSource& extrinsics,
                 "none of the " + std::to_string(depthFrames) + " depth frames has a pose");
 }
 
+const RecordingReader::FrameIndex& RecordingReader::indexOf(std::size_t frame) const {
+  if (frame >= frames_.size())
+    throw Error(ErrorCode::InvalidArgument, tar_->label(),
+                "frame " + std::to_string(frame) + " of a recording with " +
+                    std::to_string(frames_.size()) + " frames");
+  return frames_[frame];
+}
+
 std::uint64_t RecordingReader::timestamp(std::size_t frame) const {
-  return frames_.at(frame).timestamp;
+  return indexOf(frame).timestamp;
 }
 
 const Eigen::Matrix4d& RecordingReader::rig2world(std::size_t frame) const {
-  return frames_.at(frame).rig2world;
+  return indexOf(frame).rig2world;
 }
 
 std::vector<std::uint16_t> RecordingReader::readImage(const TarEntry& entry) const {
@@ -278,11 +286,7 @@ std::vector<std::uint16_t> RecordingReader::readImage(const TarEntry& entry) con
 }
 
 DepthFrame RecordingReader::frame(std::size_t frame) const {
-  if (frame >= frames_.size())
-    throw Error(ErrorCode::InvalidArgument, tar_->label(),
-                "frame " + std::to_string(frame) + " of a recording with " +
-                    std::to_string(frames_.size()) + " frames");
-  const FrameIndex& index = frames_[frame];
+  const FrameIndex& index = indexOf(frame);
   DepthFrame out;
   out.timestamp = index.timestamp;
   out.rig2world = index.rig2world;

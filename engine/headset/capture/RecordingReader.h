@@ -47,11 +47,12 @@ class RecordingReader {
   const Eigen::Matrix4d& rig2cam() const { return rig2cam_; }
   /// Frames with a depth image and a pose, in timestamp order.
   std::size_t frameCount() const { return frames_.size(); }
+  /// Frame `frame`'s timestamp and pose, without reading its images. These and frame() throw
+  /// Error(InvalidArgument) when `frame` is out of range.
   std::uint64_t timestamp(std::size_t frame) const;
   const Eigen::Matrix4d& rig2world(std::size_t frame) const;
-  /// Reads frame `frame`'s images from the archive. Throws Error(InvalidArgument) when `frame`
-  /// is out of range, and Error naming the archive and the entry for an image that is damaged,
-  /// truncated or larger than a Long Throw image can be.
+  /// Reads frame `frame`'s images from the archive. Throws Error naming the archive and the
+  /// entry for an image that is damaged, truncated or larger than a Long Throw image can be.
   DepthFrame frame(std::size_t frame) const;
   /// Frames left out because no pose has their timestamp, as Recording::skippedFrames.
   std::size_t skippedFrames() const { return skippedFrames_; }
@@ -69,6 +70,7 @@ class RecordingReader {
     std::optional<TarEntry> activeBrightness;
   };
   void open(const ByteSource& lut, const ByteSource& extrinsics, const ByteSource& rig2world);
+  const FrameIndex& indexOf(std::size_t frame) const;
   std::vector<std::uint16_t> readImage(const TarEntry& entry) const;
 
   std::unique_ptr<ByteSource> tar_;
