@@ -201,15 +201,18 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const auto readStart = Clock::now();
   // Opening lists the frames; each is read when it is fused and dropped after, as the headset
   // fuses frames while they arrive, so a long recording is never held whole.
+  // A recording kept for the caller (Studio's timeline) is read whole once and fused from memory.
   const RecordingReader recording(request.sessionFolder.toStdString());
+  RegisterOutcome out;
+  if (request.keepRecording)
+    out.recording = std::make_shared<Recording>(recording.readAll(progress));
   const double readSeconds = secondsSince(readStart);
   progress.update("fusing depth frames", 0.0);
   const auto fuseStart = Clock::now();
-  FusedScan fused = fuseRecording(recording, request.fusion, progress);
+  FusedScan fused = out.recording ? fuseRecording(*out.recording, request.fusion)
+                                  : fuseRecording(recording, request.fusion, progress);
   const double fuseSeconds = secondsSince(fuseStart);
-  RegisterOutcome out;
   out.recordingWarnings = recording.warnings();
-  if (request.keepRecording) out.recording = std::make_shared<Recording>(recording.readAll());
   out.registration = registerFusedScan(model, std::move(fused), fuseSeconds, options, progress);
   int markerRoom = -1;  // the markers' room, and its base level once read
   std::shared_ptr<const PackLevel> markerRoomBase;
