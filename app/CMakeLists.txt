@@ -57,18 +57,30 @@ target_link_libraries(plumb_report PUBLIC plumb_app_core Qt5::Gui PRIVATE PkgCon
 plumb_set_warnings(plumb_report)
 
 # plumb-headset: the headset app's behaviour (pack activation, status, scripted sessions) behind
-# an emulated Windows Device Portal. httplib and OpenSSL stay inside service/.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# an emulated Windows Device Portal. The portal (its HTTP server, libmicrohttpd behind
+# service/HttpServer.h, and the file API on top) is a library of its own, so that a fuzz target
+# can take it without the app. libmicrohttpd and OpenSSL stay inside service/.
+pkg_check_modules(MICROHTTPD REQUIRED IMPORTED_TARGET libmicrohttpd)
 find_package(OpenSSL REQUIRED)
+add_library(plumb_portal STATIC
+  service/HttpServer.cpp
+  service/LocalStatePath.cpp
+  service/LoginThrottle.cpp
+  service/MultipartReader.cpp
+  service/PortalAnswers.cpp
+  service/PortalServer.cpp
+  service/PortalUpload.cpp
+)
+target_include_directories(plumb_portal PUBLIC ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(plumb_portal PUBLIC plumb_headset PRIVATE PkgConfig::MICROHTTPD
+                      OpenSSL::Crypto)
+plumb_set_warnings(plumb_portal)
 add_library(plumb_service STATIC
   service/DeviceCertificate.cpp
   service/HeadsetApp.cpp
   service/HeadsetStatus.cpp
-  service/LocalStatePath.cpp
-  service/LoginThrottle.cpp
-  service/PortalServer.cpp
 )
-target_link_libraries(plumb_service PUBLIC plumb_app_core PRIVATE PkgConfig::HTTPLIB OpenSSL::SSL
+target_link_libraries(plumb_service PUBLIC plumb_app_core plumb_portal PRIVATE OpenSSL::SSL
                       OpenSSL::Crypto)
 plumb_set_warnings(plumb_service)
 add_executable(plumb-headset service/main.cpp)

@@ -14,7 +14,7 @@ packages=(
   libembree-dev libassimp-dev libopencv-dev
   # app (Qt 5, VTK 9 built against Qt 5; VTK's CMake config needs MPI headers)
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5svg5-dev libvtk9-dev libvtk9-qt-dev
-  libopenmpi-dev libcpp-httplib-dev libssl-dev libgl1-mesa-dri
+  libopenmpi-dev libmicrohttpd-dev libcpp-httplib-dev libssl-dev libgl1-mesa-dri
   # reports: BCF archives (zip), fonts for headless PDF rendering
   libminizip-dev fonts-dejavu-core
   # tests, references and peers

@@ -8,9 +8,10 @@
 // growing delays after repeated failures; the CSRF-Token cookie and X-CSRF-Token header on
 // every non-GET request over HTTPS; plain HTTP on loopback only, when asked. Uploads stream to
 // a temporary file outside LocalState and appear whole or not at all; a storage quota bounds
-// them.
+// them. The HTTP server's own limits (connections per client, header size and deadline) are
+// HttpServer's.
 //
-// httplib and OpenSSL stay behind this header.
+// libmicrohttpd and OpenSSL stay behind this header.
 
 #include <cstdint>
 #include <filesystem>

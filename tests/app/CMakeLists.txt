@@ -61,5 +61,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(OpenSSL REQUIRED)
 target_link_libraries(app_service_fault_test PRIVATE PkgConfig::TEST_HTTPLIB OpenSSL::SSL OpenSSL::Crypto)
+# The headset service's HTTP server under connections that abuse it (idle, slow, floods).
+plumb_test(app_service_connections_test fault SOURCES service/ServiceConnectionsTest.cpp)
+add_dependencies(app_service_connections_test plumb-headset)
+target_compile_definitions(app_service_connections_test PRIVATE
+  PLUMB_HEADSET="$<TARGET_FILE:plumb-headset>")
+target_link_libraries(app_service_connections_test PRIVATE PkgConfig::TEST_HTTPLIB OpenSSL::SSL
+  OpenSSL::Crypto)
 set_tests_properties(app_service_fault_test PROPERTIES COMMAND
   "sh;-c;if [ \"$(id -u)\" = 0 ]; then exec unshare -m --propagation private \"$0\"; else exec \"$0\"; fi;$<TARGET_FILE:app_service_fault_test>")

@@ -84,6 +84,8 @@ class HeadsetProcess {
   }
   std::string url() const { return "https://127.0.0.1:" + std::to_string(port); }
 
+  pid_t pid() const { return pid_; }
+
   int port = 0, httpPort = 0;
   std::string fingerprint;
   std::filesystem::path localState;

@@ -4,15 +4,11 @@
 // app's own files written through the portal, cross-site requests on the plain HTTP port, and
 // uploads without a length. Each case fails on the service as it was before its fix.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <poll.h>
 #include <sys/mount.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -23,6 +19,7 @@
 
 #include "TestSupport.h"
 #include "app/HeadsetProcess.h"
+#include "app/service/RawHttp.h"
 #include "engine/desktop/SamplePack.h"
 #include "headset/session/SessionManifest.h"
 
@@ -35,8 +32,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using std::chrono::milliseconds;
 using test::HeadsetProcess;
+using test::kCredentials;
+using test::openConnection;
+using test::received;
+using test::sendByHand;
 
 std::string percentEncoded(const std::string& text) {
   static const char* digits = "0123456789ABCDEF";
@@ -100,51 +100,6 @@ class Portal {
   httplib::Client client_;
   std::string package_, last_;
 };
-
-// "coordinator:s3cret" in base64, for requests written by hand.
-constexpr const char* kCredentials = "Y29vcmRpbmF0b3I6czNjcmV0";
-
-// A connection that connects and then says nothing (idle), or sends the start of a request and
-// then a header line now and then (slow), as an attacker holding the server's workers does.
-int openConnection(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(std::uint16_t(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-    close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-// Sends `request` on a new connection to the plain HTTP port and returns what comes back
-// within 10 s (the service's own read timeout is 30 s).
-/// What comes back on `fd` until it closes, nothing comes for `quietMs`, or (with
-/// `headersOnly`) the first answer's headers are in.
-std::string received(int fd, int quietMs, bool headersOnly) {
-  std::string reply;
-  pollfd p{fd, POLLIN, 0};
-  char buffer[4096];
-  while (poll(&p, 1, quietMs) > 0) {
-    const ssize_t got = recv(fd, buffer, sizeof buffer, 0);
-    if (got <= 0) break;
-    reply.append(buffer, std::size_t(got));
-    if (headersOnly && reply.find("\r\n\r\n") != std::string::npos) break;
-  }
-  return reply;
-}
-
-std::string sendByHand(int port, const std::string& request) {
-  const int fd = openConnection(port);
-  if (fd < 0) return {};
-  std::string reply;
-  if (send(fd, request.data(), request.size(), 0) == ssize_t(request.size()))
-    reply = received(fd, 10000, true);
-  close(fd);
-  return reply;
-}
 
 json statusOn(const fs::path& localState) {
   std::ifstream in(localState / "status.json");
@@ -373,7 +328,8 @@ TEST(ServiceFaults, AFullDiskNeitherStopsItNorLosesItsLastGoodState) {
 
 // A chunked upload refused part way (over the quota) ends its connection: what is left of the
 // body, here holding what looks like requests, is never read as requests (it was: three "414
-// URI Too Long" answers followed the 413).
+// URI Too Long" answers followed the 413). The refusal comes once the rest of the body is read
+// and discarded.
 TEST(ServiceFaults, ARefusedChunkedUploadEndsItsConnection) {
   test::TempDir dir;
   const fs::path root = dir.file("device");
@@ -397,6 +353,7 @@ TEST(ServiceFaults, ARefusedChunkedUploadEndsItsConnection) {
       "Content-Type: application/octet-stream\r\n\r\n");
   const std::string smuggled = "GET /api/app/packagemanager/packages HTTP/1.1\r\nHost: x\r\n\r\n";
   for (int i = 0; i < 40; ++i) body += chunk(std::string(65536, 'A') + smuggled);
+  body += "0\r\n\r\n";  // the body ends, as a chunked body does: the refusal is answered then
   send(fd, head.data(), head.size(), MSG_NOSIGNAL);
   for (std::size_t at = 0; at < body.size();) {  // until the service stops reading
     const ssize_t sent = send(fd, body.data() + at, body.size() - at, MSG_NOSIGNAL);
@@ -412,63 +369,6 @@ TEST(ServiceFaults, ARefusedChunkedUploadEndsItsConnection) {
     ++answers;
   EXPECT_EQ(answers, 1u) << reply.substr(0, 600);
   ASSERT_NO_FATAL_FAILURE(expectUpAndRestarts(headset, root, "a refused chunked upload"));
-}
-
-// The latency of one legitimate request (seconds; -1 when it got no 200 within 10 s).
-template <class Client>
-double legitimateLatency(Client& client) {
-  client.set_basic_auth("coordinator", "s3cret");
-  client.set_connection_timeout(10, 0);
-  client.set_read_timeout(10, 0);
-  const auto start = std::chrono::steady_clock::now();
-  const auto r = client.Get("/api/app/packagemanager/packages");
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r && r->status == 200 ? seconds : -1;
-}
-
-TEST(ServiceFaults, IdleAndSlowConnectionsDoNotKeepOthersWaiting) {
-  test::TempDir dir;
-  const fs::path root = dir.file("device");
-  auto headset = started(root);
-  for (const bool tls : {true, false}) {
-    SCOPED_TRACE(tls ? "HTTPS" : "HTTP");
-    const int port = tls ? headset->port : headset->httpPort;
-    std::vector<int> idle, slow;
-    for (int i = 0; i < 200; ++i) idle.push_back(openConnection(port));
-    for (int i = 0; i < 20; ++i) {
-      slow.push_back(openConnection(port));
-      const std::string start = tls ? std::string("\x16\x03\x01") : "GET / HTTP/1.1\r\n";
-      send(slow.back(), start.data(), start.size(), MSG_NOSIGNAL);
-    }
-    std::atomic<bool> holding{true};
-    std::thread feeder([&] {  // a header line (or a byte of handshake) every 2 s
-      while (holding) {
-        for (int fd : slow) send(fd, "X", 1, MSG_NOSIGNAL);
-        for (int i = 0; i < 20 && holding; ++i) std::this_thread::sleep_for(milliseconds(100));
-      }
-    });
-    std::this_thread::sleep_for(milliseconds(500));  // all of them held
-    double latency = -1;
-    if (tls) {
-      httplib::SSLClient client("127.0.0.1", port);
-      client.enable_server_certificate_verification(false);
-      latency = legitimateLatency(client);
-    } else {
-      httplib::Client client("127.0.0.1", port);
-      latency = legitimateLatency(client);
-    }
-    std::printf(
-        "%s: a legitimate request answered in %.3f s while 200 idle and 20 slow "
-        "connections were held\n",
-        tls ? "HTTPS" : "HTTP", latency);
-    EXPECT_GE(latency, 0) << "no answer within 10 s";
-    holding = false;
-    feeder.join();
-    for (int fd : idle) close(fd);
-    for (int fd : slow) close(fd);
-  }
-  ASSERT_NO_FATAL_FAILURE(expectUpAndRestarts(headset, root, "idle and slow connections"));
 }
 
 }  // namespace
