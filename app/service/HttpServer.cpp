@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <optional>
@@ -223,9 +224,25 @@ struct HttpServer::Impl {
     } catch (...) {
       return queue(connection, plainError(500, "the request could not be handled"));
     }
-    if (!answer.body) return queue(connection, std::move(answer.response));
+    if (!answer.body) return answerBeforeBody(connection, *req, std::move(answer.response), state);
     state.body = std::move(answer.body);
     return MHD_YES;  // libmicrohttpd sends "100 Continue" when the client waits for it
+  }
+
+  // An answer that does not take the body. Closing a connection with unread bytes resets it,
+  // and over TLS the client often loses the answer to that reset: so a body that follows is
+  // read and discarded first, up to `drainBytes`. A client that waits for "100 Continue"
+  // sends none, and a larger body is answered at once.
+  MHD_Result answerBeforeBody(MHD_Connection* connection, const HttpRequest& req,
+                              HttpResponse response, RequestState& state) const {
+    const bool chunked = req.header("Transfer-Encoding").find("chunked") != std::string::npos;
+    const std::uint64_t declared = std::strtoull(req.header("Content-Length").c_str(), nullptr, 10);
+    const bool waits = strcasecmp(req.header("Expect").c_str(), "100-continue") == 0;
+    if ((!chunked && declared == 0) || waits || declared > limits.drainBytes)
+      return queue(connection, std::move(response));
+    response.closeConnection = true;
+    state.refusal = std::move(response);
+    return MHD_YES;
   }
 
   MHD_Result more(const char* data, std::size_t size, RequestState& state) {
@@ -245,6 +262,7 @@ struct HttpServer::Impl {
 
   MHD_Result last(MHD_Connection* connection, RequestState& state) {
     if (state.refusal) return queue(connection, std::move(*state.refusal));
+    if (!state.body) return MHD_NO;
     try {
       return queue(connection, state.body->finish(true));
     } catch (...) {

@@ -13,10 +13,13 @@
 // - a connection that neither sends nor takes a byte for `idleSeconds` is closed.
 //
 // A handler answers once a request's headers are in: at once, or by handing back a reader for
-// the body. An answer given before the body is read ends the connection after it (a client
-// that waits for "100 Continue" never sends the body). A reader that refuses part way has its
-// refusal answered once the rest of the body is read and discarded, up to `drainBytes`; beyond
-// that the connection is closed unanswered (libmicrohttpd 0.9.75 cannot answer mid-body).
+// the body. An answer that does not take the body is given once the body has been read and
+// discarded, up to `drainBytes` (closing a connection on unread bytes resets it, and a TLS
+// client then often loses the answer); a client that waits for "100 Continue" is answered at
+// once and never sends the body. A reader that refuses part way has its refusal answered in
+// the same way, once the rest of the body is discarded; beyond `drainBytes` the connection is
+// closed unanswered (libmicrohttpd 0.9.75 cannot answer mid-body). Such answers end their
+// connection.
 
 #include <cstdint>
 #include <functional>
@@ -83,7 +86,7 @@ struct HttpLimits {
   std::size_t headerCount = 100;
   double headerDeadlineSeconds = 10;
   unsigned idleSeconds = 10;
-  std::uint64_t drainBytes = 16 << 20;
+  std::uint64_t drainBytes = 64 << 20;
 };
 
 struct TlsIdentity {

@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -201,37 +202,53 @@ TEST_F(ServiceConnections, HeadersAreLimitedInCountAndSize) {
   EXPECT_LT(grew, 16 << 10);
 }
 
-// An upload refused before its body is read (here, cross-site) is answered while the client is
-// still sending, and the client gets the status: curl without "Expect: 100-continue" saw the
-// connection reset (status 000) instead, most of the time.
-TEST_F(ServiceConnections, AnEarlyRefusalReachesAClientStillSending) {
-  const std::string body = dir.file("big.bin");
-  {
-    std::ofstream out(body, std::ios::binary);
-    const std::string block(1 << 20, 'b');
-    for (int i = 0; i < 30; ++i) out.write(block.data(), std::streamsize(block.size()));
-  }
-  const std::string url = "http://127.0.0.1:" + std::to_string(headset->httpPort) +
-                          "/api/filesystem/apps/file?knownfolderid=LocalAppData&packagefullname=x"
-                          "&path=%5CLocalState&extract=false";
-  int refused = 0;
-  std::string statuses;
-  for (int i = 0; i < 10; ++i) {
-    const std::string command =
-        "curl -s -o /dev/null -w '%{http_code}' -u coordinator:s3cret "
-        "-H 'Expect:' -H 'Origin: http://evil.example' -F 'file=@" +
-        body + "' '" + url + "'";
+// The statuses curl reports for `times` uploads of `file` (curl's "000": no answer).
+std::vector<std::string> curlStatuses(const std::string& options, const std::string& file,
+                                      const std::string& url, int times) {
+  std::vector<std::string> statuses;
+  const std::string command = "curl -sk -o /dev/null -w '%{http_code}' -u coordinator:s3cret " +
+                              options + " -F 'file=@" + file + "' '" + url + "'";
+  for (int i = 0; i < times; ++i) {
     FILE* curl = popen(command.c_str(), "r");
-    ASSERT_NE(curl, nullptr);
+    if (curl == nullptr) return statuses;
     char status[16] = {};
     const std::size_t got = std::fread(status, 1, sizeof status - 1, curl);
     pclose(curl);
-    statuses += std::string(status, got) + " ";
-    refused += std::string(status, got) == "403";
+    statuses.emplace_back(status, got);
   }
-  std::printf("a 30 MB cross-site upload, 10 times: statuses %s\n", statuses.c_str());
-  EXPECT_EQ(refused, 10) << statuses;
-  EXPECT_FALSE(fs::exists(headset->localState / "big.bin"));
+  return statuses;
+}
+
+// An upload refused before its body is read (cross-site on plain HTTP, without a CSRF token
+// over HTTPS) reaches a client that does not wait for "100 Continue" and is still sending: the
+// body is discarded first. Over HTTPS, curl saw the connection reset (status 000) instead, in
+// about half of its tries.
+TEST_F(ServiceConnections, AnEarlyRefusalReachesAClientStillSending) {
+  const std::string query =
+      "/api/filesystem/apps/file?knownfolderid=LocalAppData&"
+      "packagefullname=x&path=%5CLocalState&extract=false";
+  for (const int megabytes : {3, 30}) {
+    const std::string file = dir.file(std::to_string(megabytes) + ".bin");
+    {
+      std::ofstream out(file, std::ios::binary);
+      const std::string block(1 << 20, 'b');
+      for (int i = 0; i < megabytes; ++i) out.write(block.data(), std::streamsize(block.size()));
+    }
+    for (const bool tls : {true, false}) {
+      const std::string url = (tls ? "https://127.0.0.1:" + std::to_string(headset->port)
+                                   : "http://127.0.0.1:" + std::to_string(headset->httpPort)) +
+                              query;
+      const std::string options =
+          tls ? "-H 'Expect:'" : "-H 'Expect:' -H 'Origin: http://x.example'";
+      const std::vector<std::string> statuses = curlStatuses(options, file, url, 8);
+      std::string seen;
+      for (const std::string& status : statuses) seen += status + " ";
+      std::printf("%s, a %d MB upload refused before its body, 8 times: %s\n",
+                  tls ? "HTTPS" : "HTTP", megabytes, seen.c_str());
+      EXPECT_EQ(std::count(statuses.begin(), statuses.end(), "403"), 8) << seen;
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(headset->localState / "packs"));
 }
 
 }  // namespace
