@@ -61,6 +61,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(OpenSSL REQUIRED)
 target_link_libraries(app_service_fault_test PRIVATE PkgConfig::TEST_HTTPLIB OpenSSL::SSL OpenSSL::Crypto)
+plumb_test(app_multipart_reader_test unit SOURCES service/MultipartReaderTest.cpp
+  LIBS plumb_portal)
 # The headset service's HTTP server under connections that abuse it (idle, slow, floods).
 plumb_test(app_service_connections_test fault SOURCES service/ServiceConnectionsTest.cpp)
 add_dependencies(app_service_connections_test plumb-headset)
