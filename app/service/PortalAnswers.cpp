@@ -38,12 +38,11 @@ const char* statusText(int status) {
 void fail(HttpResponse& res, int status, const std::string& reason) {
   res.status = status;
   res.contentType = "application/json";
-  res.body = nlohmann::json{
-      {"Code", status},
-      {"CodeText", statusText(status)},
-      {"Reason", reason},
-      {"Success",
-       false}}.dump();
+  // A reason may quote what the client sent, which need not be UTF-8: such bytes are shown as
+  // U+FFFD rather than thrown about.
+  const nlohmann::json body = {
+      {"Code", status}, {"CodeText", statusText(status)}, {"Reason", reason}, {"Success", false}};
+  res.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 HttpResponse refusalAndClose(int status, const std::string& reason) {

@@ -78,7 +78,7 @@ std::uint64_t fileTime(const fs::path& path) {
 
 void jsonAnswer(HttpResponse& res, const json& body) {
   res.contentType = "application/json";
-  res.body = body.dump();
+  res.body = body.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 // Bytes free on the disk that holds `folder` (the most when it cannot be told).

@@ -161,6 +161,12 @@ TEST(ServiceFaults, NamesThatAreNotUtf8AreRefusedAndNeverAbortIt) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400);
   EXPECT_FALSE(r->has_header("EXCEPTION_WHAT"));
+  // Nor in the method (found by fuzz_portal_request: the refusal quoting it threw, 500).
+  const std::string odd = sendByHand(headset->httpPort,
+                                     "POST\xff\xfe /api/x HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                                     "Authorization: Basic " +
+                                         std::string(kCredentials) + "\r\n\r\n");
+  EXPECT_EQ(odd.substr(0, 12), "HTTP/1.1 404") << odd.substr(0, 200);
   ASSERT_NO_FATAL_FAILURE(expectUpAndRestarts(headset, root, "a name that is not UTF-8"));
   // Such a name left in packs/ by other means: the app records it (replacement characters)
   // and stays up, now and at every start.
