@@ -24,8 +24,8 @@ constexpr const char* kPackageFullName =
     "Plumb.Headset_" PLUMB_VERSION_STRING ".0_arm64__p1umbh0l0s2e7";
 
 /// SIGINT and SIGTERM, which only the main thread takes (sigwait): blocked before any thread
-/// starts, so that every thread inherits the block and none of the server's hundreds of
-/// workers swallows the signal that should stop the service.
+/// starts, so that every thread inherits the block and none of the server's threads swallows
+/// the signal that should stop the service.
 sigset_t stopSignals() {
   sigset_t set;
   sigemptyset(&set);
