@@ -81,19 +81,19 @@ class ServiceConnections : public ::testing::Test {
  protected:
   void SetUp() override {
     std::signal(SIGPIPE, SIG_IGN);  // the service closes connections the test still writes to
-    headset = std::make_unique<HeadsetProcess>(dir.file("device"));
-    ASSERT_TRUE(headset->alive()) << headset->ending();
-    ASSERT_GT(headset->httpPort, 0);
+    headset_ = std::make_unique<HeadsetProcess>(dir_.file("device"));
+    ASSERT_TRUE(headset_->alive()) << headset_->ending();
+    ASSERT_GT(headset_->httpPort, 0);
   }
   void TearDown() override {
-    if (!headset) return;
-    ASSERT_TRUE(headset->alive()) << "it ended: " << headset->ending();
-    EXPECT_GE(legitimateLatency(headset->httpPort, false), 0) << "it no longer answers";
+    if (!headset_) return;
+    ASSERT_TRUE(headset_->alive()) << "it ended: " << headset_->ending();
+    EXPECT_GE(legitimateLatency(headset_->httpPort, false), 0) << "it no longer answers";
   }
   std::string statusLine(const std::string& reply) { return reply.substr(0, 12); }
 
-  test::TempDir dir;
-  std::unique_ptr<HeadsetProcess> headset;
+  test::TempDir dir_;
+  std::unique_ptr<HeadsetProcess> headset_;
 };
 
 // 200 idle and 20 slow connections, each from an address of its own (so that no per-client
@@ -101,8 +101,10 @@ class ServiceConnections : public ::testing::Test {
 TEST_F(ServiceConnections, IdleAndSlowConnectionsDoNotKeepOthersWaiting) {
   for (const bool tls : {true, false}) {
     SCOPED_TRACE(tls ? "HTTPS" : "HTTP");
-    const int port = tls ? headset->port : headset->httpPort;
+    const int port = tls ? headset_->port : headset_->httpPort;
     std::vector<int> idle, slow;
+    idle.reserve(200);
+    slow.reserve(20);
     for (int i = 0; i < 200; ++i) idle.push_back(openConnection(port, clientAddress(1, i).c_str()));
     for (int i = 0; i < 20; ++i) {
       slow.push_back(openConnection(port, clientAddress(10, i).c_str()));
@@ -137,11 +139,12 @@ TEST_F(ServiceConnections, IdleAndSlowConnectionsDoNotKeepOthersWaiting) {
 // everyone else is still answered.
 TEST_F(ServiceConnections, OneClientCannotTakeEveryConnection) {
   std::vector<int> mine;
-  for (int i = 0; i < 100; ++i) mine.push_back(openConnection(headset->httpPort, "127.0.0.2"));
+  mine.reserve(100);
+  for (int i = 0; i < 100; ++i) mine.push_back(openConnection(headset_->httpPort, "127.0.0.2"));
   std::this_thread::sleep_for(milliseconds(500));
   int held = 0;
   for (int fd : mine) held += fd >= 0 && !closedByPeer(fd);
-  const double latency = legitimateLatency(headset->httpPort, false);
+  const double latency = legitimateLatency(headset_->httpPort, false);
   std::printf("one client opened 100 connections: %d held; another answered in %.3f s\n", held,
               latency);
   EXPECT_LE(held, 32);
@@ -153,7 +156,7 @@ TEST_F(ServiceConnections, OneClientCannotTakeEveryConnection) {
 // A request whose headers trickle in, a line every half second (never idle long enough for the
 // idle timeout), is cut once its headers are 10 s late.
 TEST_F(ServiceConnections, HeadersThatTrickleAreCutAtTheirDeadline) {
-  const int fd = openConnection(headset->httpPort, "127.0.0.3");
+  const int fd = openConnection(headset_->httpPort, "127.0.0.3");
   ASSERT_GE(fd, 0);
   const std::string start = "GET /api/app/packagemanager/packages HTTP/1.1\r\nHost: x\r\n";
   send(fd, start.data(), start.size(), MSG_NOSIGNAL);
@@ -179,12 +182,12 @@ TEST_F(ServiceConnections, HeadersAreLimitedInCountAndSize) {
       std::string(kCredentials) + "\r\n";
   std::string many = line;
   for (int i = 0; i < 200; ++i) many += "X-" + std::to_string(i) + ": v\r\n";
-  EXPECT_EQ(statusLine(test::sendByHand(headset->httpPort, many + "\r\n")), "HTTP/1.1 431");
+  EXPECT_EQ(statusLine(test::sendByHand(headset_->httpPort, many + "\r\n")), "HTTP/1.1 431");
   const std::string large = line + "X-Large: " + std::string(20 << 10, 'v') + "\r\n\r\n";
-  EXPECT_EQ(statusLine(test::sendByHand(headset->httpPort, large)), "HTTP/1.1 431");
+  EXPECT_EQ(statusLine(test::sendByHand(headset_->httpPort, large)), "HTTP/1.1 431");
 
-  const long before = memoryKb(headset->pid(), "VmHWM:");
-  const int fd = openConnection(headset->httpPort);
+  const long before = memoryKb(headset_->pid(), "VmHWM:");
+  const int fd = openConnection(headset_->httpPort);
   ASSERT_GE(fd, 0);
   send(fd, line.data(), line.size(), MSG_NOSIGNAL);
   const std::string header = "X-Flood: " + std::string(1000, 'f') + "\r\n";
@@ -195,7 +198,7 @@ TEST_F(ServiceConnections, HeadersAreLimitedInCountAndSize) {
   }
   const std::string reply = received(fd, 2000, true);
   close(fd);
-  const long grew = memoryKb(headset->pid(), "VmHWM:") - before;
+  const long grew = memoryKb(headset_->pid(), "VmHWM:") - before;
   std::printf("a flood of headers: %zu bytes sent before it stopped reading; peak grew %ld kB\n",
               sent, grew);
   EXPECT_EQ(statusLine(reply), "HTTP/1.1 431") << reply.substr(0, 200);
@@ -228,15 +231,15 @@ TEST_F(ServiceConnections, AnEarlyRefusalReachesAClientStillSending) {
       "/api/filesystem/apps/file?knownfolderid=LocalAppData&"
       "packagefullname=x&path=%5CLocalState&extract=false";
   for (const int megabytes : {3, 30}) {
-    const std::string file = dir.file(std::to_string(megabytes) + ".bin");
+    const std::string file = dir_.file(std::to_string(megabytes) + ".bin");
     {
       std::ofstream out(file, std::ios::binary);
       const std::string block(1 << 20, 'b');
       for (int i = 0; i < megabytes; ++i) out.write(block.data(), std::streamsize(block.size()));
     }
     for (const bool tls : {true, false}) {
-      const std::string url = (tls ? "https://127.0.0.1:" + std::to_string(headset->port)
-                                   : "http://127.0.0.1:" + std::to_string(headset->httpPort)) +
+      const std::string url = (tls ? "https://127.0.0.1:" + std::to_string(headset_->port)
+                                   : "http://127.0.0.1:" + std::to_string(headset_->httpPort)) +
                               query;
       const std::string options =
           tls ? "-H 'Expect:'" : "-H 'Expect:' -H 'Origin: http://x.example'";
@@ -248,7 +251,7 @@ TEST_F(ServiceConnections, AnEarlyRefusalReachesAClientStillSending) {
       EXPECT_EQ(std::count(statuses.begin(), statuses.end(), "403"), 8) << seen;
     }
   }
-  EXPECT_TRUE(fs::is_empty(headset->localState / "packs"));
+  EXPECT_TRUE(fs::is_empty(headset_->localState / "packs"));
 }
 
 }  // namespace
