@@ -187,8 +187,8 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
   sim.seed = rng();
   drawCapture(kind, sim.seed ^ 0x9E3779B97F4A7C15ull, sim);
   if (asBuilt)
-    sim.deviations = drawAsBuilt(model, pack.workspaces[std::size_t(sim.workspace)],
-                                 sim.seed ^ 0xC2B2AE3D27D4EB4Full);
+    sim.deviations =
+        drawAsBuilt(model, pack, std::size_t(sim.workspace), sim.seed ^ 0xC2B2AE3D27D4EB4Full);
   RandomSweep out;
   out.workspace = sim.workspace;
   out.simulation = simulateSweep(model, pack, sim);

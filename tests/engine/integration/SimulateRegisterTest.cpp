@@ -304,12 +304,11 @@ TEST(SimulateRegister, CaptureKindsDrawWhatTheySay) {
 TEST(SimulateRegister, AsBuiltSitesAreDrawnFromTheRoomsGeometry) {
   const Site& site = lab();
   const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
-  const PackWorkspace& room = site.prep.pack.workspaces[1];
-  const RoomElements elements = roomElements(site.building.model, room);
+  const RoomElements elements = roomElements(site.building.model, site.prep.pack, 1);
   ASSERT_GE(elements.walls.size(), 2u);
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     SimulationOptions options = sweepIn(1, 40 + seed);
-    options.deviations = drawAsBuilt(site.building.model, room, seed);
+    options.deviations = drawAsBuilt(site.building.model, site.prep.pack, 1, seed);
     ASSERT_EQ(options.deviations.move.size(), 1u);
     const float offset = options.deviations.move[0].offsetM.norm();
     EXPECT_GE(offset, 0.015f);
