@@ -11,6 +11,7 @@ int runSimulateCommand(const Arguments& args) {
   request.modelPath = args.text("model");
   request.packPath = args.text("pack");
   request.deviationsPath = args.text("deviations");
+  request.randomAsBuilt = args.isSet("random-as-built");
   request.lutPath = args.text("lut");
   request.outputFolder = args.text("output");
   request.renderMarkers = !args.isSet("no-pv");
@@ -49,6 +50,10 @@ Command simulateCommand() {
               "First gaze heading in degrees (BIM frame, from +X, counter-clockwise); random by "
               "default."),
        path({"deviations"}, "FILE", "Deviation spec (JSON): clutter, removed and moved elements."),
+       flag({"random-as-built"},
+            "A site that differs from the model, drawn from the seed for the room (--room): one "
+            "wall built 1.5 to 10 cm off, half the time a small element missing, one or two "
+            "pieces of clutter. truth.json lists them."),
        path({"lut"}, "FILE",
             "A real 'Depth Long Throw_lut.bin' instead of the synthetic ray table."),
        integer({"seed"}, "S", "Random seed (standing point, heading, noise).", "1"),

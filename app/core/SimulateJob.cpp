@@ -4,6 +4,7 @@
 #include <QFile>
 
 #include "desktop/import/ModelImporter.h"
+#include "desktop/sim/AsBuiltVariety.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
@@ -28,6 +29,16 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   SimulationOptions options = request.options;
   if (!request.deviationsPath.isEmpty())
     options.deviations = readDeviationSpec(request.deviationsPath.toStdString());
+  if (request.randomAsBuilt) {
+    if (!request.deviationsPath.isEmpty())
+      throw Error(ErrorCode::InvalidArgument, request.deviationsPath.toStdString(),
+                  "a deviation spec and a random as-built site exclude each other");
+    if (options.workspace < 0 || options.workspace >= int(pack.workspaces.size()))
+      throw Error(ErrorCode::InvalidArgument, request.packPath.toStdString(),
+                  "a random as-built site is drawn for a room: give --room, one of the pack's " +
+                      std::to_string(pack.workspaces.size()) + " workspaces");
+    options.deviations = drawAsBuilt(model, pack, std::size_t(options.workspace), options.seed);
+  }
   if (!request.lutPath.isEmpty()) options.lut = readRayTable(request.lutPath);
   if (request.renderMarkers) options.pvMarkers = pack.markers;
   SimulateOutcome out;

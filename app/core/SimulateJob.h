@@ -13,7 +13,10 @@ struct SimulateRequest {
   QString modelPath;
   QString packPath;
   QString deviationsPath;  ///< Empty: the as-built equals the BIM.
-  QString lutPath;         ///< Empty: the synthetic ray table.
+  /// A site that differs from the model, drawn with the seed for the room (drawAsBuilt, as the
+  /// registration bench's mixed sites): instead of `deviationsPath`; needs a workspace.
+  bool randomAsBuilt = false;
+  QString lutPath;  ///< Empty: the synthetic ray table.
   QString outputFolder;
   SimulationOptions options;
   /// The pack's markers are printed on the as-built walls: the PV camera sees them (a PV

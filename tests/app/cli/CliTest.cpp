@@ -263,6 +263,12 @@ TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
   EXPECT_NE(missing.err.find("no-such.plumbpack"), std::string::npos) << missing.err;
   const Result noModel = plumb("prepare " + dir_->file("no-such.glb") + " -o " + never, *dir_);
   EXPECT_EQ(noModel.status, 2) << noModel.err;
+  // A random as-built site is drawn for a room: a standing point alone is refused, saying so.
+  const Result noRoom = plumb("simulate --model " + model + " --pack " + pack +
+                                  " --pose 1,2,0,0 --random-as-built -o " + never + " -q",
+                              *dir_);
+  EXPECT_EQ(noRoom.status, 2) << noRoom.err;
+  EXPECT_NE(noRoom.err.find("--room"), std::string::npos) << noRoom.err;
 }
 
 // Every command's help, and the list of commands, come from the option tables.
