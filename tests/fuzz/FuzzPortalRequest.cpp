@@ -32,33 +32,44 @@ namespace fs = std::filesystem;
 
 constexpr const char* kPackage = "Plumb.Fuzz_1.0.0.0_x64__fuzz";
 
-struct Portal {
-  fs::path root;
-  std::unique_ptr<plumb::service::PortalServer> server;
-  int port = 0;
-};
-
-Portal& portal() {
-  static Portal p = [] {
-    Portal made;
+// The portal every input goes to, started once and stopped (its LocalState removed) at exit.
+class Portal {
+ public:
+  Portal() {
     std::string pattern = (fs::temp_directory_path() / "plumb-fuzz-portal-XXXXXX").string();
-    made.root = mkdtemp(pattern.data());
+    root_ = mkdtemp(pattern.data());
     plumb::service::PortalConfig config;
-    config.root = made.root / "LocalAppData";
-    config.uploadFolder = made.root / "uploads";
+    config.root = root_ / "LocalAppData";
+    config.uploadFolder = root_ / "uploads";
     config.packageFullName = kPackage;
     config.user = "coordinator";
     config.password = "s3cret";
     config.quotaBytes = 1 << 20;
     config.freeFailures = 1 << 30;  // no back-off: each input is judged on its own
-    made.server = std::make_unique<plumb::service::PortalServer>(config);
+    server_ = std::make_unique<plumb::service::PortalServer>(config);
     const fs::path localState = config.root / "LocalState";
     fs::create_directories(localState / "packs");
     fs::create_directories(localState / "sessions");
     std::ofstream(localState / "packs" / "site.plumbpack") << "a pack to download";
-    made.port = made.server->startHttp(0);
-    return made;
-  }();
+    port_ = server_->startHttp(0);
+  }
+  ~Portal() {
+    server_.reset();
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  Portal(const Portal&) = delete;
+  Portal& operator=(const Portal&) = delete;
+  int port() const { return port_; }
+
+ private:
+  fs::path root_;
+  std::unique_ptr<plumb::service::PortalServer> server_;
+  int port_ = 0;
+};
+
+Portal& portal() {
+  static Portal p;
   return p;
 }
 
@@ -127,7 +138,7 @@ bool stillAnswers(int port) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const int fd = connectTo(portal().port);
+  const int fd = connectTo(portal().port());
   if (fd < 0) __builtin_trap();  // the server no longer accepts
   std::size_t at = 0;
   while (at < size) {
@@ -142,6 +153,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!reply.empty() && reply.rfind("HTTP/1.", 0) != 0) __builtin_trap();
   if (reply.find("the request could not be handled") != std::string::npos) __builtin_trap();
   if (reply.find("EXCEPTION_WHAT") != std::string::npos) __builtin_trap();
-  if (!stillAnswers(portal().port)) __builtin_trap();  // stuck, or it no longer accepts
+  if (!stillAnswers(portal().port())) __builtin_trap();  // stuck, or it no longer accepts
   return 0;
 }
