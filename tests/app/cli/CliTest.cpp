@@ -1,9 +1,9 @@
 // The `plumb` command line as users and scripts call it.
 
 #include <gtest/gtest.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <csignal>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -46,30 +46,28 @@ QJsonObject json(const std::string& text) {
 class Cli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new plumb::test::TempDir;
-    const Result synth = plumb("synth lab --rooms 4 --seed 3 -o " + dir_->file("site"), *dir_);
+    siteDir = new plumb::test::TempDir;
+    const Result synth =
+        plumb("synth lab --rooms 4 --seed 3 -o " + siteDir->file("site"), *siteDir);
     ASSERT_EQ(synth.status, 0) << synth.err;
-    const Result prep =
-        plumb("prepare " + dir_->file("site/model.glb") + " -o " + dir_->file("site.plumbpack") +
-                  " --json -q --export-probes " + dir_->file("probes.csv"),
-              *dir_);
+    const Result prep = plumb("prepare " + siteDir->file("site/model.glb") + " -o " +
+                                  siteDir->file("site.plumbpack") + " --json -q --export-probes " +
+                                  siteDir->file("probes.csv"),
+                              *siteDir);
     ASSERT_EQ(prep.status, 0) << prep.err;
-    summary_ = new QJsonObject(json(prep.out));
+    prepareSummary = new QJsonObject(json(prep.out));
   }
   static void TearDownTestSuite() {
-    delete summary_;
-    delete dir_;
+    delete prepareSummary;
+    delete siteDir;
   }
-  static plumb::test::TempDir* dir_;
-  static QJsonObject* summary_;
+  static inline plumb::test::TempDir* siteDir = nullptr;
+  static inline QJsonObject* prepareSummary = nullptr;
 };
 
-plumb::test::TempDir* Cli::dir_ = nullptr;
-QJsonObject* Cli::summary_ = nullptr;
-
 TEST_F(Cli, SynthWritesModelAndTruth) {
-  EXPECT_TRUE(std::filesystem::exists(dir_->file("site/model.glb")));
-  const QJsonObject truth = json(slurp(dir_->file("site/truth.json")));
+  EXPECT_TRUE(std::filesystem::exists(siteDir->file("site/model.glb")));
+  const QJsonObject truth = json(slurp(siteDir->file("site/truth.json")));
   EXPECT_EQ(truth.value("rooms").toArray().size(), 4);
   const QJsonObject room = truth.value("rooms").toArray().at(0).toObject();
   for (const char* key : {"id", "name", "footprint", "floor", "ceiling"})
@@ -78,7 +76,7 @@ TEST_F(Cli, SynthWritesModelAndTruth) {
 }
 
 TEST_F(Cli, PrepareJsonHasTheFigures) {
-  const QJsonObject& s = *summary_;
+  const QJsonObject& s = *prepareSummary;
   EXPECT_GE(s.value("workspaceCount").toInt(), 3);
   EXPECT_GT(s.value("probeCount").toInt(), 100);
   const QJsonObject points = s.value("pointsPerLevel").toObject();
@@ -93,7 +91,7 @@ TEST_F(Cli, PrepareJsonHasTheFigures) {
 }
 
 TEST_F(Cli, ProbesCsvListsEveryProbe) {
-  std::ifstream in(dir_->file("probes.csv"));
+  std::ifstream in(siteDir->file("probes.csv"));
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "x,y,z,workspace");
@@ -106,17 +104,17 @@ TEST_F(Cli, ProbesCsvListsEveryProbe) {
     (w >= 0 ? kept : discarded)++;
     EXPECT_GE(w, -1);
   }
-  EXPECT_EQ(rows, summary_->value("probeCandidates").toInt());
+  EXPECT_EQ(rows, prepareSummary->value("probeCandidates").toInt());
   EXPECT_GT(discarded, 0);
   EXPECT_GT(kept, 0);
 }
 
 TEST_F(Cli, InspectVerifiesTheHash) {
-  const Result r = plumb("inspect " + dir_->file("site.plumbpack") + " --json", *dir_);
+  const Result r = plumb("inspect " + siteDir->file("site.plumbpack") + " --json", *siteDir);
   ASSERT_EQ(r.status, 0) << r.err;
   const QJsonObject o = json(r.out);
   EXPECT_TRUE(o.value("verified").toBool());
-  EXPECT_EQ(o.value("contentSha256").toString(), summary_->value("contentSha256").toString());
+  EXPECT_EQ(o.value("contentSha256").toString(), prepareSummary->value("contentSha256").toString());
   const QJsonObject manifest = o.value("manifest").toObject();
   EXPECT_EQ(manifest.value("format").toString(), "plumbpack");
   EXPECT_TRUE(manifest.value("parameters").toObject().contains("fpfhRadiusFactor"));
@@ -124,46 +122,46 @@ TEST_F(Cli, InspectVerifiesTheHash) {
   // The lab's rooms are all different: it lists its twin rooms, none.
   ASSERT_TRUE(o.value("twins").isArray());
   EXPECT_EQ(o.value("twins").toArray().size(), 0);
-  const Result text = plumb("inspect " + dir_->file("site.plumbpack"), *dir_);
+  const Result text = plumb("inspect " + siteDir->file("site.plumbpack"), *siteDir);
   EXPECT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("verified"), std::string::npos);
   EXPECT_NE(text.out.find("Twin rooms (a scan of one fits the other): 0"), std::string::npos);
 }
 
 TEST_F(Cli, ExportWritesReadablePly) {
-  const Result r =
-      plumb("export " + dir_->file("site.plumbpack") + " --ply " + dir_->file("ply"), *dir_);
+  const Result r = plumb(
+      "export " + siteDir->file("site.plumbpack") + " --ply " + siteDir->file("ply"), *siteDir);
   ASSERT_EQ(r.status, 0) << r.err;
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_->file("ply"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(siteDir->file("ply"))) {
     ++files;
     const std::string text = slurp(entry.path().string());
     EXPECT_EQ(text.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
     EXPECT_NE(text.find("property uint element"), std::string::npos);
     EXPECT_NE(text.find("property float nx"), std::string::npos);
   }
-  EXPECT_EQ(files, 3 * summary_->value("workspaceCount").toInt());
+  EXPECT_EQ(files, 3 * prepareSummary->value("workspaceCount").toInt());
 }
 
 TEST_F(Cli, DamagedPackIsRefusedWithTheFileName) {
-  const std::string bytes = slurp(dir_->file("site.plumbpack"));
-  const std::string cut = dir_->file("cut.plumbpack");
+  const std::string bytes = slurp(siteDir->file("site.plumbpack"));
+  const std::string cut = siteDir->file("cut.plumbpack");
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  const Result r = plumb("inspect " + cut, *dir_);
+  const Result r = plumb("inspect " + cut, *siteDir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("cut.plumbpack"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("incomplete"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, BadModelIsRefusedWithTheFileNameAndNothingIsWritten) {
-  const std::string model = dir_->file("broken.ifc");
+  const std::string model = siteDir->file("broken.ifc");
   std::ofstream(model) << "ISO-10303-21;\nHEADER;\nnot really\n";
-  const Result r = plumb("prepare " + model + " -o " + dir_->file("broken.plumbpack"), *dir_);
+  const Result r = plumb("prepare " + model + " -o " + siteDir->file("broken.plumbpack"), *siteDir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("broken.ifc"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_->file("broken.plumbpack")));
+  EXPECT_FALSE(std::filesystem::exists(siteDir->file("broken.plumbpack")));
   const Result bad =
-      plumb("prepare " + dir_->file("site/model.glb") + " -o x.plumbpack --rays abc", *dir_);
+      plumb("prepare " + siteDir->file("site/model.glb") + " -o x.plumbpack --rays abc", *siteDir);
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("--rays"), std::string::npos) << bad.err;
 }
@@ -180,14 +178,14 @@ bool waitForLine(int fd, const std::string& text) {
 }
 
 TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
-  const std::string pack = dir_->file("cancelled.plumbpack");
+  const std::string pack = siteDir->file("cancelled.plumbpack");
   int progress[2];
   ASSERT_EQ(pipe(progress), 0);
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(progress[1], STDERR_FILENO);  // the progress lines, one per stage
     close(progress[0]);
-    const std::string model = dir_->file("site/model.glb");
+    const std::string model = siteDir->file("site/model.glb");
     execl(PLUMB_CLI, PLUMB_CLI, "prepare", model.c_str(), "-o", pack.c_str(), "--rays", "20000",
           static_cast<char*>(nullptr));
     _exit(127);
@@ -203,22 +201,22 @@ TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_FALSE(std::filesystem::exists(pack));
-  for (const auto& entry : std::filesystem::directory_iterator(dir_->path()))
+  for (const auto& entry : std::filesystem::directory_iterator(siteDir->path()))
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
 }
 
 TEST_F(Cli, UsageErrorsExitWithOne) {
-  EXPECT_EQ(plumb("", *dir_).status, 1);
-  EXPECT_EQ(plumb("frobnicate", *dir_).status, 1);
-  EXPECT_EQ(plumb("prepare --no-such-option", *dir_).status, 1);
-  EXPECT_EQ(plumb("prepare --help", *dir_).status, 0);
+  EXPECT_EQ(plumb("", *siteDir).status, 1);
+  EXPECT_EQ(plumb("frobnicate", *siteDir).status, 1);
+  EXPECT_EQ(plumb("prepare --no-such-option", *siteDir).status, 1);
+  EXPECT_EQ(plumb("prepare --help", *siteDir).status, 0);
 }
 
 // One rule for every command: what is wrong with the command line exits 1, naming the option
 // and giving the command's usage line; what goes wrong while running exits 2.
 TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
-  const std::string model = dir_->file("site/model.glb"), pack = dir_->file("site.plumbpack");
-  const std::string never = dir_->file("never-written");
+  const std::string model = siteDir->file("site/model.glb"), pack = siteDir->file("site.plumbpack");
+  const std::string never = siteDir->file("never-written");
   const std::pair<std::string, std::string> cases[] = {
       {"prepare " + model, "--output"},
       {"prepare " + model + " -o " + never + " --rays abc", "--rays"},
@@ -250,7 +248,7 @@ TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
       {"record", "--device"},
   };
   for (const auto& [args, option] : cases) {
-    const Result r = plumb(args, *dir_);
+    const Result r = plumb(args, *siteDir);
     EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(option), std::string::npos) << args << "\n" << r.err;
     const std::string command = args.substr(0, args.find(' '));
@@ -258,22 +256,23 @@ TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
   }
   EXPECT_FALSE(std::filesystem::exists(never));
   // Failures while running: a missing input file.
-  const Result missing = plumb("inspect " + dir_->file("no-such.plumbpack"), *dir_);
+  const Result missing = plumb("inspect " + siteDir->file("no-such.plumbpack"), *siteDir);
   EXPECT_EQ(missing.status, 2) << missing.err;
   EXPECT_NE(missing.err.find("no-such.plumbpack"), std::string::npos) << missing.err;
-  const Result noModel = plumb("prepare " + dir_->file("no-such.glb") + " -o " + never, *dir_);
+  const Result noModel =
+      plumb("prepare " + siteDir->file("no-such.glb") + " -o " + never, *siteDir);
   EXPECT_EQ(noModel.status, 2) << noModel.err;
   // A random as-built site is drawn for a room: a standing point alone is refused, saying so.
   const Result noRoom = plumb("simulate --model " + model + " --pack " + pack +
                                   " --pose 1,2,0,0 --random-as-built -o " + never + " -q",
-                              *dir_);
+                              *siteDir);
   EXPECT_EQ(noRoom.status, 2) << noRoom.err;
   EXPECT_NE(noRoom.err.find("--room"), std::string::npos) << noRoom.err;
 }
 
 // Every command's help, and the list of commands, come from the option tables.
 TEST_F(Cli, HelpListsEveryCommandAndItsOptions) {
-  const Result list = plumb("--help", *dir_);
+  const Result list = plumb("--help", *siteDir);
   ASSERT_EQ(list.status, 0);
   for (const char* command : {"synth",
                               "prepare",
@@ -297,34 +296,34 @@ TEST_F(Cli, HelpListsEveryCommandAndItsOptions) {
                               "markers sheet",
                               "demo"}) {
     EXPECT_NE(list.out.find(std::string("  ") + command), std::string::npos) << command;
-    const Result help = plumb(std::string(command) + " --help", *dir_);
+    const Result help = plumb(std::string(command) + " --help", *siteDir);
     EXPECT_EQ(help.status, 0) << command;
     EXPECT_NE(help.out.find(std::string("Usage: plumb ") + command), std::string::npos) << help.out;
   }
-  const Result prepare = plumb("prepare --help", *dir_);
+  const Result prepare = plumb("prepare --help", *siteDir);
   EXPECT_NE(prepare.out.find("Usage: plumb prepare MODEL -o PACK"), std::string::npos)
       << prepare.out;
   for (const char* option : {"--rays", "--up-axis", "--json", "--quiet", "--export-probes"})
     EXPECT_NE(prepare.out.find(option), std::string::npos) << option;
-  const Result replay = plumb("session replay --help", *dir_);
+  const Result replay = plumb("session replay --help", *siteDir);
   for (const char* option : {"--pack", "--step", "--coarse-iterations", "--edge-tau"})
     EXPECT_NE(replay.out.find(option), std::string::npos) << option;
-  const Result session = plumb("session", *dir_);
+  const Result session = plumb("session", *siteDir);
   EXPECT_EQ(session.status, 1);
   EXPECT_NE(session.err.find("session replay DIR --pack PACK"), std::string::npos) << session.err;
 }
 
 TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
-  const std::string session = dir_->file("session");
+  const std::string session = siteDir->file("session");
   const Result sim =
-      plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
-                dir_->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q --json",
-            *dir_);
+      plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q --json",
+            *siteDir);
   ASSERT_EQ(sim.status, 0) << sim.err;
   EXPECT_EQ(json(sim.out).value("frames").toInt(), 60);
-  const Result reg = plumb("register --pack " + dir_->file("site.plumbpack") + " --session " +
+  const Result reg = plumb("register --pack " + siteDir->file("site.plumbpack") + " --session " +
                                session + " --json -q --threads 1",
-                           *dir_);
+                           *siteDir);
   ASSERT_EQ(reg.status, 0) << reg.err;
   const QJsonObject r = json(reg.out);
   for (const char* key : {"status", "workspace", "T_bim_from_world", "fitness", "inlierRmse",
@@ -342,16 +341,17 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
 
 TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   // A copy of the pack with markers (the other tests use the pack without).
-  const std::string pack = dir_->file("marked.plumbpack");
-  std::filesystem::copy_file(dir_->file("site.plumbpack"), pack,
+  const std::string pack = siteDir->file("marked.plumbpack");
+  std::filesystem::copy_file(siteDir->file("site.plumbpack"), pack,
                              std::filesystem::copy_options::overwrite_existing);
-  const Result add = plumb("markers add " + pack + " --auto 4 --json", *dir_);
+  const Result add = plumb("markers add " + pack + " --auto 4 --json", *siteDir);
   ASSERT_EQ(add.status, 0) << add.err;
   const QJsonArray markers = json(add.out).value("markers").toArray();
   ASSERT_GE(markers.size(), 2);
-  const Result sheet = plumb("markers sheet " + pack + " -o " + dir_->file("markers.pdf"), *dir_);
+  const Result sheet =
+      plumb("markers sheet " + pack + " -o " + siteDir->file("markers.pdf"), *siteDir);
   ASSERT_EQ(sheet.status, 0) << sheet.err;
-  EXPECT_GT(std::filesystem::file_size(dir_->file("markers.pdf")), 1000u);
+  EXPECT_GT(std::filesystem::file_size(siteDir->file("markers.pdf")), 1000u);
   // Refused clearly: a code too small, an unknown element, a pack that is not one.
   const Result small = plumb("markers add " + pack + " --element " +
                                  markers[0]
@@ -362,10 +362,11 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
                                      .toString()
                                      .toStdString() +
                                  " --at 0,0,0 --id X --size 0.03",
-                             *dir_);
+                             *siteDir);
   EXPECT_EQ(small.status, 2);
   EXPECT_NE(small.err.find("5 cm"), std::string::npos) << small.err;
-  const Result unknown = plumb("markers add " + pack + " --element NOPE --at 0,0,0 --id X", *dir_);
+  const Result unknown =
+      plumb("markers add " + pack + " --element NOPE --at 0,0,0 --id X", *siteDir);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("NOPE"), std::string::npos) << unknown.err;
 
@@ -378,17 +379,18 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   const double y = centre[1].toDouble() + 1.3 * facing[1].toDouble();
   const double floor = centre[2].toDouble() - 1.5;  // placed 1.5 m above the floor
   const double heading = std::atan2(-facing[1].toDouble(), -facing[0].toDouble()) * 180 / M_PI;
-  const std::string session = dir_->file("marked-session");
+  const std::string session = siteDir->file("marked-session");
   const Result sim =
-      plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + pack + " --pose " +
+      plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " + pack + " --pose " +
                 std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(floor) + "," +
                 std::to_string(heading) + " --seed 6 -o " + session + " -q --json",
-            *dir_);
+            *siteDir);
   ASSERT_EQ(sim.status, 0) << sim.err;
   const int pvFrames = json(sim.out).value("pvFrames").toInt();
   std::printf("%d PV frames with a marker in view\n", pvFrames);
   ASSERT_GT(pvFrames, 0);
-  const Result seen = plumb("session markers " + session + " --pack " + pack + " --json -q", *dir_);
+  const Result seen =
+      plumb("session markers " + session + " --pack " + pack + " --json -q", *siteDir);
   ASSERT_EQ(seen.status, 0) << seen.err;
   const QJsonObject replay = json(seen.out);
   EXPECT_GT(replay.value("detections").toArray().size(), 0);
@@ -397,7 +399,7 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   EXPECT_LT(replay.value("toDevice").toObject().value("translationM").toDouble(), 0.05);
 
   const Result reg =
-      plumb("register --pack " + pack + " --session " + session + " --json -q", *dir_);
+      plumb("register --pack " + pack + " --session " + session + " --json -q", *siteDir);
   ASSERT_EQ(reg.status, 0) << reg.err;
   const QJsonObject r = json(reg.out);
   EXPECT_EQ(r.value("method").toString(), QStringLiteral("hybrid")) << reg.out;
@@ -407,12 +409,12 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
 }
 
 TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
-  const std::string site = " --pack " + dir_->file("site.plumbpack") + " --model " +
-                           dir_->file("site/model.glb") + " --trials 2 --seed 3 -q";
-  const std::string csv = dir_->file("bench.csv");
+  const std::string site = " --pack " + siteDir->file("site.plumbpack") + " --model " +
+                           siteDir->file("site/model.glb") + " --trials 2 --seed 3 -q";
+  const std::string csv = siteDir->file("bench.csv");
   const Result run = plumb("bench registration" + site + " --memory-trials 1 --json --work " +
-                               dir_->file("bench-work") + " --csv " + csv,
-                           *dir_);
+                               siteDir->file("bench-work") + " --csv " + csv,
+                           *siteDir);
   ASSERT_EQ(run.status, 0) << run.err;
   const QJsonObject plumbMethod =
       json(run.out).value("methods").toObject().value("plumb").toObject();
@@ -433,7 +435,7 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
   EXPECT_EQ(trialRows, 2);
 
   // The whole-building ablation stands in for Plumb's stages.
-  const Result whole = plumb("bench registration" + site + " --whole-building --json", *dir_);
+  const Result whole = plumb("bench registration" + site + " --whole-building --json", *siteDir);
   ASSERT_EQ(whole.status, 0) << whole.err;
   EXPECT_EQ(json(whole.out)
                 .value("methods")
@@ -446,22 +448,23 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
 }
 
 TEST_F(Cli, ReviewWritesTheElementTable) {
-  const std::string session = dir_->file("review-session");
-  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
-                      dir_->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
-                  *dir_)
+  const std::string session = siteDir->file("review-session");
+  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                      siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
+                  *siteDir)
                 .status,
             0);
   // As the headset app would, the attempt is recorded in the session's log first.
-  const Result recorded = plumb(
-      "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " --record -q",
-      *dir_);
+  const Result recorded = plumb("register --pack " + siteDir->file("site.plumbpack") +
+                                    " --session " + session + " --record -q",
+                                *siteDir);
   ASSERT_EQ(recorded.status, 0) << recorded.err;
-  const std::string csv = dir_->file("elements.csv");
-  const Result run = plumb("review --model " + dir_->file("site/model.glb") + " --pack " +
-                               dir_->file("site.plumbpack") + " --session " + session + " --csv " +
-                               csv + " --ply " + dir_->file("deviation.ply") + " --json -q",
-                           *dir_);
+  const std::string csv = siteDir->file("elements.csv");
+  const Result run =
+      plumb("review --model " + siteDir->file("site/model.glb") + " --pack " +
+                siteDir->file("site.plumbpack") + " --session " + session + " --csv " + csv +
+                " --ply " + siteDir->file("deviation.ply") + " --json -q",
+            *siteDir);
   if (run.status == 2) {  // the sweep did not register: the review says so and writes nothing
     EXPECT_NE(run.err.find("did not register"), std::string::npos) << run.err;
     EXPECT_FALSE(std::filesystem::exists(csv));
@@ -473,7 +476,7 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   // cannot confirm (a wall that alone fixes the pose along its normal) is uncertain, and says
   // why.
   EXPECT_GT(summary.value("byStatus").toObject().value("within").toInt(), 0);
-  for (const QJsonValue& v : summary.value("flagged").toArray()) {
+  for (const auto& v : summary.value("flagged").toArray()) {
     const QJsonObject e = v.toObject();
     EXPECT_EQ(e.value("status").toString(), "uncertain")
         << e.value("name").toString().toStdString();
@@ -494,15 +497,15 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
   EXPECT_NE(header.find("median_signed_m"), std::string::npos);
   EXPECT_NE(header.find(",status"), std::string::npos);
   // The deviation points: a PLY whose float property `deviation` CloudCompare reads back.
-  const std::string ply = slurp(dir_->file("deviation.ply"));
+  const std::string ply = slurp(siteDir->file("deviation.ply"));
   EXPECT_NE(ply.find("property float deviation\n"), std::string::npos);
   if (std::filesystem::exists("/usr/bin/CloudCompare")) {
-    const std::string command = "cd '" + dir_->path().string() +
+    const std::string command = "cd '" + siteDir->path().string() +
                                 "' && QT_QPA_PLATFORM=offscreen /usr/bin/CloudCompare -SILENT "
                                 "-AUTO_SAVE OFF -C_EXPORT_FMT ASC -O deviation.ply -SAVE_CLOUDS "
                                 "FILE deviation.asc > cc.log 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0);
-    std::ifstream asc(dir_->file("deviation.asc"));
+    std::ifstream asc(siteDir->file("deviation.asc"));
     std::size_t rows = 0, withinBand = 0;
     for (std::string line; std::getline(asc, line); ++rows) {
       std::istringstream fields(line);
@@ -515,22 +518,23 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
 }
 
 TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
-  const std::string model = dir_->file("site/model.glb"), pack = dir_->file("site.plumbpack");
-  const std::string clean = dir_->file("findings-clean");
+  const std::string model = siteDir->file("site/model.glb"), pack = siteDir->file("site.plumbpack");
+  const std::string clean = siteDir->file("findings-clean");
   ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack + " --room 1 --seed 1 -o " +
                       clean + " -q",
-                  *dir_)
+                  *siteDir)
                 .status,
             0);
-  const Result asDesigned = plumb(
-      "review --pack " + pack + " --model " + model + " --session " + clean + " --json -q", *dir_);
+  const Result asDesigned =
+      plumb("review --pack " + pack + " --model " + model + " --session " + clean + " --json -q",
+            *siteDir);
   if (asDesigned.status == 2) GTEST_SKIP() << "the sweep did not register: " << asDesigned.err;
   ASSERT_EQ(asDesigned.status, 0) << asDesigned.err;
   // The best-seen element that is neither wall nor slab (registration leans on those) is moved
   // 10 cm, and a pallet put in the room.
   QString removed;
   double most = 0;
-  for (const QJsonValue& v : json(asDesigned.out).value("elements").toArray()) {
+  for (const auto& v : json(asDesigned.out).value("elements").toArray()) {
     const QJsonObject e = v.toObject();
     const QString type = e.value("type").toString();
     if (type.startsWith("IfcWall") || type == "IfcSlab" || e.value("status").toString() != "within")
@@ -541,23 +545,23 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
     }
   }
   ASSERT_FALSE(removed.isEmpty());
-  const std::string spec = dir_->file("findings-spec.json");
-  std::ofstream(spec) << "{\"move\": [{\"globalId\": \"" << removed.toStdString()
-                      << "\", \"offsetM\": [0.1, 0.05, 0]}], \"clutter\": [{\"kind\": "
-                         "\"pallet\", \"count\": 1}], \"seed\": 5}";
-  const std::string session = dir_->file("findings-session");
+  const std::string spec = siteDir->file("findings-spec.json");
+  std::ofstream(spec) << R"({"move": [{"globalId": ")" << removed.toStdString()
+                      << R"(", "offsetM": [0.1, 0.05, 0]}], "clutter": [{"kind": )"
+                         R"("pallet", "count": 1}], "seed": 5})";
+  const std::string session = siteDir->file("findings-session");
   ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack +
                       " --room 1 --seed 1 --deviations " + spec + " -o " + session + " -q",
-                  *dir_)
+                  *siteDir)
                 .status,
             0);
-  const std::string pdf = dir_->file("review.pdf"), bcf = dir_->file("review.bcf"),
-                    bcf3 = dir_->file("review3.bcf"), csv = dir_->file("review.csv");
+  const std::string pdf = siteDir->file("review.pdf"), bcf = siteDir->file("review.bcf"),
+                    bcf3 = siteDir->file("review3.bcf"), csv = siteDir->file("review.csv");
   // The coordinator knows the room: the review searches it only. A name the pack does not list
   // is refused with the names it does.
   const Result unknown = plumb("review --pack " + pack + " --model " + model + " --session " +
                                    session + " --workspace no-such-room -q",
-                               *dir_);
+                               *siteDir);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("has no workspace 'no-such-room'"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find(pack), std::string::npos) << unknown.err;
@@ -565,7 +569,7 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
       plumb("review --pack " + pack + " --model " + model + " --session " + session +
                 " --workspace 1 --tolerance din18202-finished --pdf " + pdf + " --bcf " + bcf +
                 " --bcf3 " + bcf3 + " --csv " + csv + " --author coordinator@example.com --json -q",
-            *dir_);
+            *siteDir);
   ASSERT_EQ(run.status, 0) << run.err;
   const QJsonObject summary = json(run.out);
   const QJsonArray searched =
@@ -574,14 +578,14 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   EXPECT_EQ(summary.value("registration").toObject().value("workspace").toInt(), 1);
   EXPECT_EQ(summary.value("tolerancePreset").toString(), "din18202-finished");
   bool found = false;
-  for (const QJsonValue& v : summary.value("flagged").toArray())
+  for (const auto& v : summary.value("flagged").toArray())
     found = found || (v.toObject().value("globalId").toString() == removed &&
                       v.toObject().value("status").toString() == "out of tolerance" &&
                       v.toObject().value("positionDeviationM").toDouble() > 0.05);
   EXPECT_TRUE(found) << "the moved element is not reported out of tolerance";
   const int unexpected = summary.value("unexpected").toArray().size();
   // Every element's figures are in the JSON, in view or not.
-  for (const QJsonValue& v : summary.value("elements").toArray())
+  for (const auto& v : summary.value("elements").toArray())
     for (const char* key : {"globalId", "status", "positionDeviationM", "observedShare",
                             "toleranceM", "uncertaintyM", "p95AbsM"})
       EXPECT_TRUE(v.toObject().contains(key)) << key;
@@ -589,7 +593,7 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   // BCF: one topic per finding, Procore's profile met, each linked to an element.
   const plumb::BcfArchive archive = plumb::readBcf(bcf);
   int findings = 0;
-  for (const QJsonValue& v : summary.value("flagged").toArray())
+  for (const auto& v : summary.value("flagged").toArray())
     findings += v.toObject().value("status").toString() != "uncertain" ? 1 : 0;
   EXPECT_EQ(int(archive.topics.size()), findings + unexpected);
   const std::vector<std::string> problems = plumb::procoreProblems(archive);
@@ -610,7 +614,7 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   if (!schemas.empty() && std::filesystem::exists(schemas) &&
       std::system("command -v xmllint > /dev/null 2>&1") == 0) {
     for (const auto& [file, folder] : {std::pair{bcf, "2.1"}, std::pair{bcf3, "3.0"}}) {
-      const std::string out = dir_->file(std::string("unzipped-") + folder);
+      const std::string out = siteDir->file(std::string("unzipped-") + folder);
       ASSERT_EQ(
           std::system(
               ("mkdir -p '" + out + "' && cd '" + out + "' && unzip -q -o '" + file + "'").c_str()),
@@ -638,13 +642,13 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   ASSERT_TRUE(std::filesystem::exists(pdf));
   if (std::system("command -v pdftoppm > /dev/null 2>&1") == 0) {
     ASSERT_EQ(
-        std::system(
-            ("pdftoppm -r 40 -png -f 1 -l 2 '" + pdf + "' '" + dir_->file("page") + "'").c_str()),
+        std::system(("pdftoppm -r 40 -png -f 1 -l 2 '" + pdf + "' '" + siteDir->file("page") + "'")
+                        .c_str()),
         0);
-    EXPECT_TRUE(std::filesystem::exists(dir_->file("page-1.png")));
-    ASSERT_EQ(std::system(("pdftotext '" + pdf + "' '" + dir_->file("review.txt") + "'").c_str()),
-              0);
-    const std::string text = slurp(dir_->file("review.txt"));
+    EXPECT_TRUE(std::filesystem::exists(siteDir->file("page-1.png")));
+    ASSERT_EQ(
+        std::system(("pdftotext '" + pdf + "' '" + siteDir->file("review.txt") + "'").c_str()), 0);
+    const std::string text = slurp(siteDir->file("review.txt"));
     EXPECT_NE(text.find("Plumb deviation review"), std::string::npos);
     EXPECT_NE(text.find("Summary by status"), std::string::npos);
     EXPECT_NE(text.find("Deviation histogram"), std::string::npos);
@@ -660,18 +664,18 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
 
   // A tolerance preset that does not exist is refused before anything is written.
   const Result bad = plumb("review --pack " + pack + " --model " + model + " --session " + session +
-                               " --tolerance din0000 --pdf " + dir_->file("never.pdf") + " -q",
-                           *dir_);
+                               " --tolerance din0000 --pdf " + siteDir->file("never.pdf") + " -q",
+                           *siteDir);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("din0000"), std::string::npos) << bad.err;
-  EXPECT_FALSE(std::filesystem::exists(dir_->file("never.pdf")));
+  EXPECT_FALSE(std::filesystem::exists(siteDir->file("never.pdf")));
 
   // A pose given by hand: the simulator's own truth.json is such a file. The review uses it
   // (method "manual") and finds the moved element again; a file that is no rigid pose is
   // refused, naming it.
   const Result byHand = plumb("review --pack " + pack + " --model " + model + " --session " +
                                   session + " --pose-file " + session + "/truth.json --json -q",
-                              *dir_);
+                              *siteDir);
   ASSERT_EQ(byHand.status, 0) << byHand.err;
   const QJsonObject handSummary = json(byHand.out);
   const QJsonObject handRegistration = handSummary.value("registration").toObject();
@@ -679,34 +683,35 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   EXPECT_LT(handRegistration.value("errorToTruth").toObject().value("translationM").toDouble(1),
             1e-9);
   bool movedFound = false;
-  for (const QJsonValue& v : handSummary.value("flagged").toArray())
+  for (const auto& v : handSummary.value("flagged").toArray())
     movedFound = movedFound || v.toObject().value("globalId").toString() == removed;
   EXPECT_TRUE(movedFound);
-  const std::string scaled = dir_->file("scaled-pose.json");
-  std::ofstream(scaled) << "{\"T_bim_from_world\": [2,0,0,0, 0,2,0,0, 0,0,2,0, 0,0,0,1]}";
+  const std::string scaled = siteDir->file("scaled-pose.json");
+  std::ofstream(scaled) << R"({"T_bim_from_world": [2,0,0,0, 0,2,0,0, 0,0,2,0, 0,0,0,1]})";
   const Result notRigid = plumb("review --pack " + pack + " --model " + model + " --session " +
                                     session + " --pose-file " + scaled + " -q",
-                                *dir_);
+                                *siteDir);
   EXPECT_EQ(notRigid.status, 2);
   EXPECT_NE(notRigid.err.find(scaled), std::string::npos) << notRigid.err;
   EXPECT_NE(notRigid.err.find("not a rotation"), std::string::npos) << notRigid.err;
 }
 
 TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
-  const std::string session = dir_->file("replay-session"), pack = dir_->file("site.plumbpack");
-  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " + pack +
+  const std::string session = siteDir->file("replay-session"),
+                    pack = siteDir->file("site.plumbpack");
+  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " + pack +
                       " --room 1 --seed 1 -o " + session + " -q",
-                  *dir_)
+                  *siteDir)
                 .status,
             0);
   const Result recorded =
-      plumb("register --pack " + pack + " --session " + session + " --record --json -q", *dir_);
+      plumb("register --pack " + pack + " --session " + session + " --record --json -q", *siteDir);
   ASSERT_EQ(recorded.status, 0) << recorded.err;
   if (json(recorded.out).value("status").toString() != "registered")
     GTEST_SKIP() << "the sweep did not register";
   // Frame by frame, from the start: the last step is the recorded pose, found again.
   const Result replay =
-      plumb("session replay " + session + " --pack " + pack + " --step 20 --json -q", *dir_);
+      plumb("session replay " + session + " --pack " + pack + " --step 20 --json -q", *siteDir);
   ASSERT_EQ(replay.status, 0) << replay.err;
   QJsonObject r = json(replay.out);
   const QJsonArray steps = r.value("steps").toArray();
@@ -722,7 +727,7 @@ TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
   // From a later start and another seed: still the same pose.
   const Result later = plumb("session replay " + session + " --pack " + pack +
                                  " --first-frame 30 --step 30 --seed 9 --json -q",
-                             *dir_);
+                             *siteDir);
   ASSERT_EQ(later.status, 0) << later.err;
   r = json(later.out);
   EXPECT_EQ(r.value("firstFrame").toInt(), 30);
@@ -740,30 +745,30 @@ TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
     log.append(record);
   }
   const Result disagree =
-      plumb("session replay " + session + " --pack " + pack + " --step 60 -q", *dir_);
+      plumb("session replay " + session + " --pack " + pack + " --step 60 -q", *siteDir);
   ASSERT_EQ(disagree.status, 0) << disagree.err;
   EXPECT_NE(disagree.out.find("DISAGREEMENT"), std::string::npos) << disagree.out;
   EXPECT_NE(disagree.out.find("10.0"), std::string::npos) << disagree.out;  // cm off
   // A frame range outside the recording is refused.
   const Result outside =
-      plumb("session replay " + session + " --pack " + pack + " --first-frame 70 -q", *dir_);
+      plumb("session replay " + session + " --pack " + pack + " --first-frame 70 -q", *siteDir);
   EXPECT_EQ(outside.status, 2);
   EXPECT_NE(outside.err.find("60 frames"), std::string::npos) << outside.err;
 }
 
 TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
-  const std::string session = dir_->file("session-info");
-  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
-                      dir_->file("site.plumbpack") + " --room 1 --seed 2 -o " + session + " -q",
-                  *dir_)
+  const std::string session = siteDir->file("session-info");
+  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                      siteDir->file("site.plumbpack") + " --room 1 --seed 2 -o " + session + " -q",
+                  *siteDir)
                 .status,
             0);
-  ASSERT_EQ(plumb("register --pack " + dir_->file("site.plumbpack") + " --session " + session +
+  ASSERT_EQ(plumb("register --pack " + siteDir->file("site.plumbpack") + " --session " + session +
                       " --record -q",
-                  *dir_)
+                  *siteDir)
                 .status,
             0);
-  const Result whole = plumb("session info " + session + " --json -q", *dir_);
+  const Result whole = plumb("session info " + session + " --json -q", *siteDir);
   ASSERT_EQ(whole.status, 0) << whole.err;
   QJsonObject info = json(whole.out);
   EXPECT_EQ(info.value("frames").toInt(), 60);
@@ -773,7 +778,7 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   EXPECT_EQ(info.value("log").toObject().value("byType").toObject().value("session").toInt(), 1);
   EXPECT_TRUE(info.value("complete").toBool());
   // Options may come before the action.
-  const Result optionsFirst = plumb("session --json -q info " + session, *dir_);
+  const Result optionsFirst = plumb("session --json -q info " + session, *siteDir);
   ASSERT_EQ(optionsFirst.status, 0) << optionsFirst.err;
   EXPECT_EQ(json(optionsFirst.out).value("frames").toInt(), 60);
   // The headset died: the archive cut at 70 %, the log inside its record.
@@ -782,7 +787,7 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   std::ofstream(tar, std::ios::binary | std::ios::trunc)
       << tarBytes.substr(0, tarBytes.size() * 7 / 10);
   std::ofstream(log, std::ios::binary | std::ios::trunc) << logBytes.substr(0, logBytes.size() - 5);
-  const Result cut = plumb("session info " + session + " --json -q", *dir_);
+  const Result cut = plumb("session info " + session + " --json -q", *siteDir);
   ASSERT_EQ(cut.status, 0) << cut.err;
   info = json(cut.out);
   EXPECT_FALSE(info.value("complete").toBool());
@@ -793,10 +798,10 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
 }
 
 TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
-  const std::string session = dir_->file("session-cut");
-  ASSERT_EQ(plumb("simulate --model " + dir_->file("site/model.glb") + " --pack " +
-                      dir_->file("site.plumbpack") + " --room 0 -o " + session + " -q",
-                  *dir_)
+  const std::string session = siteDir->file("session-cut");
+  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                      siteDir->file("site.plumbpack") + " --room 0 -o " + session + " -q",
+                  *siteDir)
                 .status,
             0);
   const std::string tar = session + "/Depth Long Throw.tar";
@@ -805,8 +810,8 @@ TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   // the loss is reported with the file's name.
   std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
   const Result r = plumb(
-      "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q --json",
-      *dir_);
+      "register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " -q --json",
+      *siteDir);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("Depth Long Throw.tar is cut short"), std::string::npos) << r.err;
   const QJsonObject summary = json(r.out);
@@ -815,8 +820,9 @@ TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   EXPECT_GT(summary.value("scan").toObject().value("frames").toInt(), 10);
   // Cut before its first complete frame there is nothing to use: a clear error naming the file.
   std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, 1000);
-  const Result none = plumb(
-      "register --pack " + dir_->file("site.plumbpack") + " --session " + session + " -q", *dir_);
+  const Result none =
+      plumb("register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " -q",
+            *siteDir);
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.err.find("Depth Long Throw.tar"), std::string::npos) << none.err;
 }
