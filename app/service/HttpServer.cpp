@@ -21,28 +21,42 @@
 
 namespace plumb::service {
 
+namespace {
+
+// The first field called `name` in `fields` (names compared ignoring case with `anyCase`), or
+// null.
+const std::string* fieldValue(const HttpFields& fields, const std::string& name, bool anyCase) {
+  for (const auto& [key, value] : fields)
+    if (anyCase ? strcasecmp(key.c_str(), name.c_str()) == 0 : key == name) return &value;
+  return nullptr;
+}
+
+}  // namespace
+
 bool HttpRequest::hasParam(const std::string& name) const {
-  for (const auto& [key, value] : query)
-    if (key == name) return true;
-  return false;
+  return fieldValue(query, name, false) != nullptr;
 }
 
 std::string HttpRequest::param(const std::string& name) const {
-  for (const auto& [key, value] : query)
-    if (key == name) return value;
-  return {};
+  const std::string* value = fieldValue(query, name, false);
+  return value ? *value : std::string();
 }
 
 bool HttpRequest::hasHeader(const std::string& name) const {
-  for (const auto& [key, value] : headers)
-    if (strcasecmp(key.c_str(), name.c_str()) == 0) return true;
-  return false;
+  return fieldValue(headers, name, true) != nullptr;
 }
 
 std::string HttpRequest::header(const std::string& name) const {
-  for (const auto& [key, value] : headers)
-    if (strcasecmp(key.c_str(), name.c_str()) == 0) return value;
-  return {};
+  const std::string* value = fieldValue(headers, name, true);
+  return value ? *value : std::string();
+}
+
+bool HttpRequest::chunked() const {
+  return header("Transfer-Encoding").find("chunked") != std::string::npos;
+}
+
+std::uint64_t HttpRequest::declaredLength() const {
+  return std::strtoull(header("Content-Length").c_str(), nullptr, 10);
 }
 
 void HttpResponse::setHeader(const std::string& name, const std::string& value) {
@@ -235,8 +249,8 @@ struct HttpServer::Impl {
   // sends none, and a larger body is answered at once.
   MHD_Result answerBeforeBody(MHD_Connection* connection, const HttpRequest& req,
                               HttpResponse response, RequestState& state) const {
-    const bool chunked = req.header("Transfer-Encoding").find("chunked") != std::string::npos;
-    const std::uint64_t declared = std::strtoull(req.header("Content-Length").c_str(), nullptr, 10);
+    const bool chunked = req.chunked();
+    const std::uint64_t declared = req.declaredLength();
     const bool waits = strcasecmp(req.header("Expect").c_str(), "100-continue") == 0;
     if ((!chunked && declared == 0) || waits || declared > limits.drainBytes)
       return queue(connection, std::move(response));

@@ -45,6 +45,10 @@ struct HttpRequest {
   std::string param(const std::string& name) const;
   bool hasHeader(const std::string& name) const;  ///< Case-insensitive.
   std::string header(const std::string& name) const;
+  /// Whether the body comes in chunks (Transfer-Encoding names "chunked").
+  bool chunked() const;
+  /// The length its Content-Length declares (0 when it declares none).
+  std::uint64_t declaredLength() const;
 };
 
 struct HttpResponse {

@@ -391,7 +391,7 @@ struct PortalServer::Impl {
     HttpResponse& res = answer.response;
     const auto folder = folderParameter(req, res);
     if (!folder || refuseAppOwned(*folder, res)) return answer;
-    const bool chunked = req.header("Transfer-Encoding").find("chunked") != std::string::npos;
+    const bool chunked = req.chunked();
     if (!req.hasHeader("Content-Length") && !chunked) {
       fail(res, 411, "an upload needs a Content-Length or a chunked body");
       return answer;
@@ -415,15 +415,14 @@ struct PortalServer::Impl {
       fail(res, 400, "expected a multipart/form-data body with a boundary");
       return answer;
     }
-    const std::uint64_t declared =
-        chunked ? 0 : std::strtoull(req.header("Content-Length").c_str(), nullptr, 10);
+    const std::uint64_t declared = chunked ? 0 : req.declaredLength();
     if (declared > diskFreeBytes(config.uploadFolder)) {
       fail(res, 507, "device storage full; nothing was stored");
       return answer;
     }
     std::uint64_t free = 0;
-    // A chunked body does not say how long it is: it reserves all that is free.
-    if (!quota.reserve(chunked ? 0 : declared, plan.reservedBytes, free)) {
+    // A chunked body does not say how long it is (declared 0): it reserves all that is free.
+    if (!quota.reserve(declared, plan.reservedBytes, free)) {
       fail(res, 413,
            "the upload exceeds the storage quota (" + std::to_string(free) + " bytes free)");
       return answer;
