@@ -34,6 +34,7 @@ add_library(plumb_headset STATIC
   registration/Decision.cpp
   registration/PoseRefiner.cpp
   registration/PoseSeparation.cpp
+  registration/PriorSearch.cpp
   registration/Ransac.cpp
   registration/RefinementStages.cpp
   registration/RoomSlides.cpp

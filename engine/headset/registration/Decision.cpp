@@ -44,6 +44,10 @@ const char* registrationRefusalText(RegistrationRefusal refusal) {
       return "this room has a twin";
     case RegistrationRefusal::TooLittleStructure:
       return "the walls seen run too few ways to fix where the scan is";
+    case RegistrationRefusal::NoRoomNearPrior:
+      return "no room of the pack is near the expected pose";
+    case RegistrationRefusal::PriorDisagrees:
+      return "the scan fits the model only away from the expected pose";
   }
   return "";
 }

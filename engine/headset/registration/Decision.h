@@ -29,6 +29,8 @@ enum class RegistrationRefusal {
   OtherRoomAlternative,  ///< Another room scores nearly as well.
   TwinRooms,             ///< The room has a twin (Twins.h): the answer names them all.
   TooLittleStructure,    ///< The surfaces seen cannot fix the pose in plan (ScanStructure.h).
+  NoRoomNearPrior,       ///< No workspace the prior allows is near the expected place.
+  PriorDisagrees,        ///< The scan fits the model only beyond the prior's reach.
 };
 /// The refusal in plain English, for logs and the JSON report ("" for None).
 const char* registrationRefusalText(RegistrationRefusal refusal);

@@ -101,14 +101,18 @@ ExclusiveSupport PoseRefiner::exclusive(const ScoredPose& a, const ScoredPose& b
       [&](const Vec3f& q) { return onOtherWorkspace(b.workspace, q); });
 }
 
-ScoredPose PoseRefiner::refine(int w, const YawPose& start) const {
+Eigen::Matrix4f PoseRefiner::alignWide(int w, const YawPose& start) const {
   const WorkspaceIndex& ws = *workspaces_[std::size_t(w)];
+  if (wide_.phases.empty()) return start.matrix();
+  return icpPointToPlane(icpSource_, ws.fine->points, ws.fine->normals, *ws.fineGrid,
+                         start.matrix(), wide_)
+      .transform;
+}
+
+ScoredPose PoseRefiner::refine(int w, const YawPose& start) const {
   const WorkspaceBase& base = *bases_[std::size_t(w)];
   // A few thousand points fix six unknowns well; the winner is polished afterwards.
-  Eigen::Matrix4f pose = start.matrix();
-  if (!wide_.phases.empty())
-    pose = icpPointToPlane(icpSource_, ws.fine->points, ws.fine->normals, *ws.fineGrid, pose, wide_)
-               .transform;
+  Eigen::Matrix4f pose = alignWide(w, start);
   if (!narrow_.phases.empty())
     pose = icpPointToPlane(icpSource_, base.level->points, base.level->normals, *base.grid, pose,
                            narrow_)

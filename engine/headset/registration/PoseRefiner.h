@@ -46,7 +46,10 @@ class PoseRefiner {
   /// Multi-scale ICP from `start`: the wide phases against the fine model, the narrow ones
   /// against the base model, from a strided subset of the fine scan; then scored.
   ScoredPose refine(int w, const YawPose& start) const;
-  /// The narrow phases again, from a larger subset of the base scan; then scored.
+  /// The wide phases alone (no base level needed), unscored.
+  Eigen::Matrix4f alignWide(int w, const YawPose& start) const;
+  /// The narrow phases again, from a larger subset of the base scan; then scored. Only the
+  /// workspace and the pose of `pose` are read.
   ScoredPose polish(const ScoredPose& pose) const;
   /// The two-sided score of `pose` in workspace `w`.
   ScoredPose score(int w, const Eigen::Matrix4f& pose) const;

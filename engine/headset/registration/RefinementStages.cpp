@@ -112,6 +112,11 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
     std::swap(outcomes[0], outcomes[winner]);
     std::swap(mayWin[0], mayWin[winner]);
   }
+  return settledFrom(outcomes, mayWin, refiner, o);
+}
+
+SettledPoses settledFrom(const std::vector<ScoredPose>& outcomes, const std::vector<char>& mayWin,
+                         const PoseRefiner& refiner, const RegistrationOptions& o) {
   SettledPoses out;
   out.best = outcomes[0];
   // The runner-up: the best distinct pose (a pose at the winner's place, as in two workspaces

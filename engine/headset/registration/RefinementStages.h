@@ -63,4 +63,9 @@ SettledPoses settle(const std::vector<ScoredPose>& leaders,
                     const std::vector<Alternative>& runnerUpAlternatives,
                     const PoseRefiner& refiner, const RegistrationOptions& options);
 
+/// Refined and scored poses settled, the first being the best (polished): the runner-up is the
+/// best of the others distinct from it, `mayWin[i]` 0 marking another place of a long room.
+SettledPoses settledFrom(const std::vector<ScoredPose>& outcomes, const std::vector<char>& mayWin,
+                         const PoseRefiner& refiner, const RegistrationOptions& options);
+
 }  // namespace plumb

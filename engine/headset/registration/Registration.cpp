@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "headset/common/Error.h"
+#include "headset/registration/PriorSearch.h"
 #include "headset/registration/RefinementStages.h"
 #include "headset/registration/SearchStages.h"
 #include "headset/registration/WorkspaceIndex.h"
@@ -94,6 +96,35 @@ std::string refusalGuidance(const PreparedScan& scan, const RegistrationOptions&
   return out + scan.captureGuidance;
 }
 
+/// The status of the settled poses (decideStatus).
+void decide(const SettledPoses& settled, const PreparedScan& scan, const RegistrationOptions& o,
+            RegistrationResult& result) {
+  const Decision decision =
+      decideStatus({settled.best.fitness, settled.best.score, scan.structure.weakestShare},
+                   {settled.runnerUp.score, settled.runnerUpKind, settled.evidence.firstOnly,
+                    settled.evidence.secondOnly, settled.runnerUpElsewhere},
+                   o);
+  result.status = decision.status;
+  result.margin = decision.margin;
+  result.refusal = decision.refusal;
+  result.reason = registrationRefusalText(decision.refusal);
+}
+
+/// A refusal's guidance, joined to its reason.
+void explainRefusal(const SettledPoses& settled, const Pack& pack, const PreparedScan& scan,
+                    const RegistrationOptions& o, RegistrationResult& result) {
+  if (result.status == RegistrationStatus::Registered) return;
+  result.guidance = elsewhereGuidance(settled, pack, o);
+  const std::string more = refusalGuidance(scan, o);
+  if (!result.guidance.empty() && !more.empty()) result.guidance += "; ";
+  result.guidance += more;
+  if (!result.guidance.empty()) result.reason += "; " + result.guidance;
+}
+
+std::string centimetresText(double metres) {
+  return std::to_string(int(std::lround(metres * 100.0))) + " cm";
+}
+
 void refuse(RegistrationResult& result, RegistrationRefusal refusal) {
   result.status = RegistrationStatus::Failed;
   result.refusal = refusal;
@@ -134,6 +165,10 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     refuse(result, RegistrationRefusal::EmptyInput);
     return result;
   }
+  if (o.prior.pose) return registerNearPrior(scan, o, progress);
+  if (!scan.fine.points.empty() && scan.fine.fpfh.empty())
+    throw Error(ErrorCode::InvalidArgument, {},
+                "the scan was prepared for a search near a pose prior: it has no descriptors");
   progress.update("coarse search", 0.0);
   const SearchInput input = prepareSearch(scan, workspaces_, o);
   const CoarseStageResult coarse = coarseStage(scan, input, workspaces_, o);
@@ -168,25 +203,52 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
   describe(settled, pack_, scan, result);
-  const Decision decision =
-      decideStatus({settled.best.fitness, settled.best.score, scan.structure.weakestShare},
-                   {settled.runnerUp.score, settled.runnerUpKind, settled.evidence.firstOnly,
-                    settled.evidence.secondOnly, settled.runnerUpElsewhere},
-                   o);
-  result.status = decision.status;
-  result.margin = decision.margin;
-  result.refusal = decision.refusal;
-  result.reason = registrationRefusalText(decision.refusal);
+  decide(settled, scan, o, result);
   if (result.status != RegistrationStatus::Failed)
     nameTwins(twins_, pack_, scan, settled.best.pose, o, result);
-  if (result.status != RegistrationStatus::Registered) {
-    result.guidance = elsewhereGuidance(settled, pack_, o);
-    const std::string more = refusalGuidance(scan, o);
-    if (!result.guidance.empty() && !more.empty()) result.guidance += "; ";
-    result.guidance += more;
-    if (!result.guidance.empty()) result.reason += "; " + result.guidance;
-  }
+  explainRefusal(settled, pack_, scan, o, result);
   result.totalSeconds = secondsSince(start);
+  return result;
+}
+
+RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan,
+                                                        const RegistrationOptions& o,
+                                                        const Progress& progress) const {
+  RegistrationResult result;
+  result.searchedNearPrior = true;
+  const auto start = Clock::now();
+  progress.update("search near the expected pose", 0.0);
+  const PosePrior& prior = *o.prior.pose;
+  const Eigen::Matrix4f expected =
+      packFromScan(prior.T_bim_from_world, pack_.origin, scan.scanFromWorld);
+  // The scan frame's origin is where the headset was (RegistrationFrames.h).
+  PoseRefiner refiner(pack_, file_, workspaces_, scan, Vec3f::Zero(), o);
+  const PriorSearchResult found = searchNearPrior(expected, pack_, refiner, o);
+  result.stages.push_back({"near prior", secondsSince(start)});
+  result.totalSeconds = secondsSince(start);
+  if (found.workspaces.empty()) {
+    refuse(result, RegistrationRefusal::NoRoomNearPrior);
+    result.reason += "; register without it (tracking may have jumped)";
+    return result;
+  }
+  describe(found.settled, pack_, scan, result);
+  result.priorMovedM = found.movedM;
+  result.priorTurnedDeg = found.turnedDeg;
+  decide(found.settled, scan, o, result);
+  // A pose found beyond what the prior allows (ICP pulled by a surface built elsewhere, or
+  // tracking that jumped) is not an answer to this prior.
+  if (result.status != RegistrationStatus::Failed &&
+      (found.movedM > prior.radiusM + o.priorStepM || found.turnedDeg > prior.headingDeg + 1.0f)) {
+    refuse(result, RegistrationRefusal::PriorDisagrees);
+    result.reason += " (" + centimetresText(found.movedM) + " and " +
+                     std::to_string(int(std::lround(found.turnedDeg))) + " degrees from it)";
+  }
+  // Refused for the prior, the prior is what to act on (not the capture).
+  if (result.refusal != RegistrationRefusal::PriorDisagrees)
+    explainRefusal(found.settled, pack_, scan, o, result);
+  if (result.refusal == RegistrationRefusal::ExplainsTooLittle ||
+      result.refusal == RegistrationRefusal::PriorDisagrees)
+    result.reason += "; if tracking was lost or jumped, register without the expected pose";
   return result;
 }
 

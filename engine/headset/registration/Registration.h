@@ -5,7 +5,8 @@
 // best candidates at the fine level, then multi-scale point-to-plane ICP at the base level.
 // The result says `registered` only when the pose fits well and no other room, and no other
 // pose in the same room (a symmetry, a featureless corridor), fits nearly as well; otherwise
-// `ambiguous` or `failed`, never a confident guess.
+// `ambiguous` or `failed`, never a confident guess. With a pose prior (a walk's last pose and
+// its tracking since) a local search near it replaces the searches (PriorSearch.h).
 //
 // The stages, each a function with a typed result:
 //   prepareSearch -> coarseStage -> precisionStage     (SearchStages.h)
@@ -55,6 +56,10 @@ class RegistrationModel {
                                   const Progress& progress = {}) const;
 
  private:
+  /// registerScan with options.prior.pose: the local search (PriorSearch.h).
+  RegistrationResult registerNearPrior(const PreparedScan& scan, const RegistrationOptions& options,
+                                       const Progress& progress) const;
+
   const Pack& pack_;
   const PackFile* file_;
   std::vector<std::unique_ptr<WorkspaceIndex>> workspaces_;

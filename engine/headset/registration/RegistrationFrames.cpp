@@ -34,4 +34,12 @@ Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromScan, const Vec3d& p
   return bimFromPack * packFromScan.cast<double>() * scanFromWorld;
 }
 
+Eigen::Matrix4d turnedAndMoved(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& placeBim,
+                               double yawRad, const Vec3d& shiftBim) {
+  Eigen::Matrix4d change = Eigen::Matrix4d::Identity();
+  change.topLeftCorner<3, 3>() = Eigen::AngleAxisd(yawRad, Vec3d::UnitZ()).toRotationMatrix();
+  change.topRightCorner<3, 1>() = placeBim - change.topLeftCorner<3, 3>() * placeBim + shiftBim;
+  return change * T_bim_from_world;
+}
+
 }  // namespace plumb

@@ -27,4 +27,10 @@ Eigen::Matrix4f packFromScan(const Eigen::Matrix4d& T_bim_from_world, const Vec3
 Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromScan, const Vec3d& packOrigin,
                              const Eigen::Matrix4d& scanFromWorld);
 
+/// `T_bim_from_world` turned by `yawRad` about the vertical through `placeBim` (BIM frame, Z
+/// up), then moved by `shiftBim`: the pose that drifted tracking, or a prior off by that much,
+/// gives.
+Eigen::Matrix4d turnedAndMoved(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& placeBim,
+                               double yawRad, const Vec3d& shiftBim);
+
 }  // namespace plumb

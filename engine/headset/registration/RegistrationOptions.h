@@ -3,7 +3,10 @@
 // stages (Registration.h) take them from here; nothing is buried in the code.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "headset/registration/ElementOutliers.h"
 #include "headset/registration/PoseSeparation.h"
@@ -11,13 +14,26 @@
 
 namespace plumb {
 
+/// Where the headset is expected to be: the last registered pose moved by the headset's
+/// tracking since (a walk), a marker, a pose set by hand. The truth is taken to be within
+/// radiusM of the headset's place it gives and headingDeg of its heading.
+struct PosePrior {
+  Eigen::Matrix4d T_bim_from_world = Eigen::Matrix4d::Identity();
+  /// 0.5 m: 40 m of a walk at the 1.27 % drift of tracking without world locking
+  /// (FIELD-FACTS.md), where re-anchoring is advised. 5 degrees: no public figure; at 3.5 m
+  /// (the range gate) it moves a wall 31 cm, beyond ICP's widest radius.
+  float radiusM = 0.5f;
+  float headingDeg = 5.0f;
+};
+
 /// What is known of the capture before it is registered: the workspaces it may have been taken
-/// in (the user names the room; later: a marker, a walk's storey), searched alone, and the room
+/// in (the user names the room; later: a marker, a walk's storey), searched alone, the room
 /// the user is near (the last registered room, one picked in Studio), which decides between
-/// twin rooms.
+/// twin rooms, and the pose expected, which turns the search into a local one (PriorSearch.h).
 struct RegistrationPrior {
   std::vector<int> workspaces;  ///< Empty: any workspace.
   int near = -1;                ///< Among twins, this one (-1: none).
+  std::optional<PosePrior> pose;
   RegistrationPrior();
   bool allows(int workspace) const;
 };
@@ -90,6 +106,14 @@ struct RegistrationOptions {
   /// refute the pose. 0: every visible model surface counts.
   float hiddenMarginM = 0.15f;
   double depthBinDeg = 1.0;
+
+  // --- Search near a pose prior (PriorSearch.h) ---------------------------------------------
+  /// Starts on a grid of this step around the prior's place (within its radius), turned by
+  /// its heading either way: within ICP's widest radius of every place the prior allows.
+  float priorStepM = 0.2f;
+  /// Starts refined by ICP at most: the best screened, and the distinct others that explain
+  /// alternativeScreenShare of what its refined pose explains (they could tie with it).
+  int priorStarts = 6;
 
   // --- Same-room alternatives: symmetric turns and RANSAC's other pose --------------------
   /// Quarter turns are tried only in a room whose shorter side is at least this share of its

@@ -62,6 +62,12 @@ struct RegistrationResult {
   std::string guidance;
   /// With refusal TwinRooms: the best room and each of its twins the prior allows, best first.
   std::vector<TwinAnswer> twins;
+  /// With a pose prior, the search was local (PriorSearch.h), and: how far the pose found puts
+  /// the headset from the expected place, and how far it turns it (what tracking drifted
+  /// since the prior's pose).
+  bool searchedNearPrior = false;
+  double priorMovedM = 0;
+  double priorTurnedDeg = 0;
   std::vector<RegistrationCandidate> candidates;  ///< Best first.
   std::vector<RegistrationStage> stages;
   double totalSeconds = 0;

@@ -54,8 +54,10 @@ PreparedScan prepareScan(const FusedScan& fused, const PackParameters& parameter
   scan.captureGuidance = captureGuidance(fused);
   // The base level serves only as ICP source and for scoring: no normals needed.
   scan.base = buildFeatureCloud(p, v, float(parameters.baseM), parameters, CloudContent::Points);
+  // A search near a pose prior needs no descriptors (PriorSearch.h).
   scan.fine =
-      buildFeatureCloud(p, v, float(parameters.fineM), parameters, CloudContent::NormalsAndFpfh);
+      buildFeatureCloud(p, v, float(parameters.fineM), parameters,
+                        options.prior.pose ? CloudContent::Normals : CloudContent::NormalsAndFpfh);
   scan.structure = planStructure(scan.fine.normals);
   scan.coarse = buildFeatureCloud(
       p, v, float(parameters.coarseM), parameters,

@@ -29,8 +29,9 @@ struct PreparedScan {
 
 /// A fused capture, in the headset's world frame wherever its origin is. Its scan frame has its
 /// origin at the mean viewpoint and its +Y along the first frame's gaze: it depends on the
-/// capture alone. The coarse level gets descriptors only when `options` uses them (the reference
-/// coarse stage); otherwise it serves for scoring alone.
+/// capture alone. The fine level gets descriptors unless `options` has a pose prior (its local
+/// search needs none); the coarse level only when `options` uses them (the reference coarse
+/// stage), otherwise it serves for scoring alone.
 PreparedScan prepareScan(const FusedScan& fused, const PackParameters& parameters,
                          const RegistrationOptions& options = {});
 

@@ -2,3 +2,4 @@
 plumb_test(engine_simulate_register_test integration SOURCES SimulateRegisterTest.cpp LIBS plumb_desktop)
 plumb_test(engine_deviation_review_test integration SOURCES DeviationReviewTest.cpp LIBS plumb_desktop)
 plumb_test(engine_moved_wall_test integration SOURCES MovedWallTest.cpp LIBS plumb_desktop)
+plumb_test(engine_expected_pose_test integration SOURCES ExpectedPoseTest.cpp LIBS plumb_desktop)

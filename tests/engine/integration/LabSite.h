@@ -3,6 +3,7 @@
 // building of the whole-chain tests.
 
 #include "desktop/prep/SitePreparation.h"
+#include "desktop/sim/SensorSimulator.h"
 #include "desktop/synth/BuildingSynth.h"
 
 namespace plumb::test {
@@ -21,6 +22,14 @@ inline const LabSite& lab() {
     return s;
   }();
   return site;
+}
+
+/// A standing sweep in `room` of a pack, its noise and standing point drawn from `seed`.
+inline SimulationOptions sweepIn(int room, std::uint64_t seed) {
+  SimulationOptions options;
+  options.workspace = room;
+  options.seed = seed;
+  return options;
 }
 
 }  // namespace plumb::test

@@ -32,6 +32,7 @@ namespace {
 
 using Site = test::LabSite;
 using test::lab;
+using test::sweepIn;
 
 double rotationDeg(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
   const Eigen::Matrix3d d = a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose();
@@ -103,14 +104,6 @@ TEST(SimulateRegister, NeverConfidentlyWrongAndPreciseWhenRegistered) {
     EXPECT_TRUE(t.correct()) << t.translationM << " m, " << t.rotationDeg << " deg";
   }
   std::printf("%d of 4 lab rooms registered\n", registered);
-}
-
-/// A standing sweep in `room` of the pack, its noise and standing point drawn from `seed`.
-SimulationOptions sweepIn(int room, std::uint64_t seed) {
-  SimulationOptions options;
-  options.workspace = room;
-  options.seed = seed;
-  return options;
 }
 
 TEST(SimulateRegister, SameResultAtAnyThreadCount) {
