@@ -1,6 +1,7 @@
 #include "cli/CommonOptions.h"
 
 #include "cli/CliSupport.h"
+#include "core/PoseFile.h"
 
 namespace plumb::cli {
 
@@ -55,6 +56,29 @@ OptionSpec nearOption() {
   return text({"near"}, "WORKSPACE",
               "The room you are near (an index or a name as the pack lists it): when the room "
               "has a twin, register in this one.");
+}
+
+std::vector<OptionSpec> expectedPoseOptions() {
+  const PosePrior defaults;
+  return {path({"expected-pose"}, "FILE",
+               "The pose you expect (a file with \"T_bim_from_world\", as 'plumb register "
+               "--json' and truth.json write it): search only near it, within --expected-radius "
+               "and --expected-heading, with no kidnapped search."),
+          number({"expected-radius"}, "M",
+                 "How far from the expected pose's place the headset may be (m).",
+                 QString::number(double(defaults.radiusM))),
+          number({"expected-heading"}, "DEG",
+                 "How far from the expected pose's heading the headset may be turned (degrees).",
+                 QString::number(double(defaults.headingDeg)))};
+}
+
+void readExpectedPose(const Arguments& args, RegistrationOptions& options) {
+  if (!args.isSet("expected-pose")) return;
+  PosePrior prior;
+  prior.T_bim_from_world = readPoseFile(args.text("expected-pose"));
+  prior.radiusM = float(args.number("expected-radius"));
+  prior.headingDeg = float(args.number("expected-heading"));
+  options.prior.pose = prior;
 }
 
 OptionSpec sessionOption() {

@@ -27,6 +27,10 @@ OptionSpec packOption(const QString& help = QStringLiteral("Pack of the site."))
 OptionSpec modelOption(const QString& help);
 /// --session DIR, required.
 OptionSpec sessionOption();
+/// --expected-pose FILE, --expected-radius M, --expected-heading DEG: a pose prior
+/// (RegistrationPrior::pose), which makes registration a local search near it.
+std::vector<OptionSpec> expectedPoseOptions();
+void readExpectedPose(const Arguments& args, RegistrationOptions& options);
 /// --workspace WORKSPACE: search that workspace only (an index or a name as the pack lists it).
 OptionSpec workspaceOption();
 /// --near WORKSPACE: the room the user is near, which decides between twin rooms.

@@ -25,6 +25,10 @@ void printResult(const RegisterOutcome& outcome) {
   printLine(QStringLiteral("Registration: %1 ms (features %2 ms)")
                 .arg((outcome.registration.scan.seconds + r.totalSeconds) * 1000, 0, 'f', 0)
                 .arg(outcome.registration.scan.seconds * 1000, 0, 'f', 0));
+  if (r.searchedNearPrior)
+    printLine(QStringLiteral("From the expected pose: %1 cm, %2 deg")
+                  .arg(r.priorMovedM * 100, 0, 'f', 1)
+                  .arg(r.priorTurnedDeg, 0, 'f', 2));
   if (outcome.errorToTruth)
     printLine(QStringLiteral("Against truth.json: %1 cm, %2 deg")
                   .arg(outcome.errorToTruth->translationM * 100, 0, 'f', 2)
@@ -39,6 +43,7 @@ int runRegisterCommand(const Arguments& args) {
   request.near = args.text("near");
   request.threads = args.integer("threads");
   readEngineOptions(args, request.options, request.fusion);
+  readExpectedPose(args, request.options);
   request.recordToLog = args.isSet("record");
   const RegisterOutcome outcome = runRegister(request, consoleProgress(args.isSet("quiet")));
   for (const std::string& w : outcome.recordingWarnings)
@@ -58,7 +63,7 @@ Command registerCommand() {
           jsonFlag("Print the result as JSON."), threadsOption(),
           flag({"record"}, "Append the attempt to the session's log, as the headset app does."),
           quietFlag()} +
-          engineOptions()};
+          expectedPoseOptions() + engineOptions()};
   return {spec, runRegisterCommand};
 }
 

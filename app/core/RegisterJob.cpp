@@ -100,7 +100,7 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
     twins.append(QJsonObject{{"workspace", t.workspace},
                              {"workspaceName", QString::fromStdString(t.workspaceName)},
                              {"T_bim_from_world", rowMajor(t.T_bim_from_world)}});
-  return QJsonObject{
+  QJsonObject json{
       {"status", QString::fromLatin1(registrationStatusName(r.status))},
       {"workspace", r.workspace},
       {"workspaceName", QString::fromStdString(r.workspaceName)},
@@ -126,6 +126,10 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
                            {"missingHeadingsDeg", missing},
                            {"planStructure", s.scan.structure.weakestShare}}},
   };
+  if (r.searchedNearPrior)
+    json.insert(QStringLiteral("fromExpectedPose"),
+                QJsonObject{{"movedM", r.priorMovedM}, {"turnedDeg", r.priorTurnedDeg}});
+  return json;
 }
 
 QJsonArray rowMajor(const Eigen::Matrix4d& m) {
