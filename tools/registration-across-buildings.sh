@@ -13,29 +13,13 @@ out=${1:?output folder}
 trials=${2:-24}
 seed=${3:-42}
 root=$(cd "$(dirname "$0")/.." && pwd)
-data="$root/../shared/data"
-plumb=""
-for b in release ci; do
-  if [ -x "$root/build/$b/bin/plumb" ]; then plumb="$root/build/$b/bin/plumb"; break; fi
-done
-[ -n "$plumb" ] || { echo "no plumb built (cmake --build --preset release)" >&2; exit 1; }
-[ -d "$data/ifc" ] || { echo "no shared data at $data" >&2; exit 1; }
-mkdir -p "$out"
-declare -A models=(
-  [AC20]="$data/ifc/AC20-FZK-Haus.ifc" [AC11]="$data/ifc/AC11-FZK-Haus-IFC.ifc"
-  [AC90R1]="$data/ifc/AC90R1-niedriha-V2-2x3.ifc" [IfcOpenHouse]="$data/ifc/IfcOpenHouse_IFC4.ifc"
-  [duplex]="$data/ifc/duplex.ifc" [example]="$data/ifc/example.ifc"
-  [sample]="$data/ifc/tested_sample_project.ifc" [house]="$data/dae/small_house.world"
-)
-for kind in apartment lab; do
-  name=$([ $kind = apartment ] && echo apt || echo lab)
-  [ -f "$out/$name/model.glb" ] || "$plumb" synth $kind -o "$out/$name" > /dev/null
-  models[$name]="$out/$name/model.glb"
-done
+declare -A models
+# shellcheck source=lib/building-packs.sh
+source "$root/tools/lib/building-packs.sh"
+building_packs "$out" "$root"
 for name in "${!models[@]}"; do
   model=${models[$name]}
   pack="$out/$name.plumbpack"
-  [ -f "$pack" ] || "$plumb" prepare "$model" -o "$pack" -q > /dev/null
   for kind in standard mixed; do
     csv="$out/$name-$kind.csv"
     [ -f "$csv.trials.csv" ] && continue

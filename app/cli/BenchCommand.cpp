@@ -107,6 +107,9 @@ RegistrationBenchRequest benchRequest(const Arguments& args) {
   request.options.edgeAware = !args.isSet("no-edge-aware");
   request.options.coarseStage = !args.isSet("no-coarse-stage");
   request.wholeBuilding = args.isSet("whole-building");
+  request.expectedPoseTrials = args.isSet("expected-pose-trials");
+  request.expectedPose.radiusM = float(args.number("expected-radius"));
+  request.expectedPose.headingDeg = float(args.number("expected-heading"));
   request.peers = peers(args);
   request.peerTrials = args.integer("peer-trials");
   request.workFolder = args.text("work");
@@ -178,6 +181,14 @@ Command benchRegistrationCommand() {
                    "Single-pass RANSAC: the precision stage on every workspace."),
               flag({"whole-building"},
                    "Instead of Plumb's stages: one RANSAC over the whole building as one cloud."),
+              flag({"expected-pose-trials"},
+                   "Also register each trial near an expected pose: the truth moved within "
+                   "--expected-radius and turned within --expected-heading (method 'expected'), "
+                   "and moved 2 to 4 times the radius (method 'expected-off', to be refused)."),
+              number({"expected-radius"}, "M", "The expected pose's radius (m).",
+                     QString::number(double(PosePrior{}.radiusM))),
+              number({"expected-heading"}, "DEG", "The expected pose's heading span (degrees).",
+                     QString::number(double(PosePrior{}.headingDeg))),
               path({"csv"}, "FILE",
                    "Also write the summary to FILE and every trial to FILE with .trials.csv."),
               flag({"icp-ablation"},

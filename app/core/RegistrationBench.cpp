@@ -198,6 +198,82 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
 
 namespace {
 
+/// A trial's outcome: `r` judged against the sweep's truth (right within 5 cm and 1 degree at
+/// the headset).
+TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
+                        const RandomSweep& sweep, const RegistrationModel& engine, CaptureKind kind,
+                        bool asBuilt, double milliseconds) {
+  TrialOutcome o;
+  o.capture = kind;
+  o.asBuilt = asBuilt;
+  o.milliseconds = milliseconds;
+  o.room = sweep.workspace;
+  o.foundRoom = r.workspace;
+  o.status = registrationStatusName(r.status);
+  o.score = r.score;
+  o.margin = r.margin;
+  o.runnerUpKind = r.runnerUpKind;
+  o.runnerUpRoom = r.runnerUpWorkspace;
+  o.fitness = r.fitness;
+  o.coverage = r.coverage;
+  o.bestOnly = r.bestOnlyShare;
+  o.runnerUpOnly = r.runnerUpOnlyShare;
+  o.planStructure = scan.structure.weakestShare;
+  o.stages.push_back({"features", scan.seconds});
+  o.stages.insert(o.stages.end(), r.stages.begin(), r.stages.end());
+  for (std::size_t c = 0; c < r.candidates.size(); ++c) {
+    if (r.candidates[c].workspace != sweep.workspace) continue;
+    o.truthRank = int(c);
+    o.truthCoarseRank = 0;
+    for (const RegistrationCandidate& other : r.candidates)
+      if (other.coarseFitness > r.candidates[c].coarseFitness) ++o.truthCoarseRank;
+  }
+  const PoseError e =
+      poseError(r.T_bim_from_world, sweep.simulation.truth.T_bim_from_world, scan.headsetWorld);
+  o.translationErrorM = e.translationM;
+  o.rotationErrorDeg = e.rotationDeg;
+  const bool correct = e.translationM < 0.05 && e.rotationDeg < 1.0;
+  o.success = r.status == RegistrationStatus::Registered && correct;
+  o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
+  o.twin = !twinsOf(engine.twins(), sweep.workspace).empty();
+  for (const TwinAnswer& t : r.twins) {
+    const PoseError te =
+        poseError(t.T_bim_from_world, sweep.simulation.truth.T_bim_from_world, scan.headsetWorld);
+    o.twinNamedRight = o.twinNamedRight || (te.translationM < 0.05 && te.rotationDeg < 1.0);
+  }
+  return o;
+}
+
+/// `truth` (T_bim_from_world) moved `moveM` in plan in a random direction and turned by up to
+/// `turnDeg` either way about the headset's place (`headsetWorld`, world frame).
+Eigen::Matrix4d movedPose(const Eigen::Matrix4d& truth, const Vec3d& headsetWorld, double moveM,
+                          double turnDeg, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double direction = 2.0 * M_PI * unit(rng);
+  const double turn = (2.0 * unit(rng) - 1.0) * turnDeg * M_PI / 180.0;
+  return turnedAndMoved(truth, (truth * headsetWorld.homogeneous()).head<3>(), turn,
+                        moveM * Vec3d(std::cos(direction), std::sin(direction), 0.0));
+}
+
+/// The sweep registered again near an expected pose: the truth moved `moveM` and turned up to
+/// the prior's heading; timed from the fused scan, prepared anew without descriptors.
+TrialOutcome expectedPoseTrial(const RegistrationModel& engine, const RandomSweep& sweep,
+                               const RegistrationBenchRequest& request, CaptureKind kind,
+                               double moveM, std::mt19937_64& rng) {
+  RegistrationOptions options = request.options;
+  PosePrior prior = request.expectedPose;
+  prior.T_bim_from_world =
+      movedPose(sweep.simulation.truth.T_bim_from_world, meanViewpoint(sweep.fused.viewpoints),
+                moveM, prior.headingDeg, rng);
+  options.prior.pose = prior;
+  const auto start = std::chrono::steady_clock::now();
+  const PreparedScan scan = prepareScan(sweep.fused, engine.pack().parameters, options);
+  const RegistrationResult r = engine.registerScan(scan, options);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return judgeTrial(r, scan, sweep, engine, kind, request.asBuilt, ms);
+}
+
 /// Per capture kind tried: its trials and the rate of each outcome.
 QJsonObject byCapture(const std::vector<TrialOutcome>& trials) {
   QJsonObject out;
@@ -321,7 +397,13 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     methods.emplace_back();
     methods.back().name = peer.toStdString();
   }
-  MethodSummary& out = methods[0];  // taken once the vector no longer grows
+  const std::size_t expected = methods.size();
+  if (request.expectedPoseTrials) {
+    methods.push_back({"expected", {}, 0});
+    methods.push_back({"expected-off", {}, 0});
+  }
+  std::mt19937_64 priorRng(request.seed + 1);  // the trials stay those of a run without priors
+  MethodSummary& out = methods[0];             // taken once the vector no longer grows
   const QString packFolder = QDir(request.workFolder).filePath(QStringLiteral("pack"));
   if (!request.peers.isEmpty()) writePeerPack(pack, packFolder.toStdString());
   for (int k = 0; k < request.trials; ++k) {
@@ -341,46 +423,19 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     } else {
       r = engine.registerScan(scan, request.options);
     }
-    TrialOutcome o;
-    o.capture = kind;
-    o.asBuilt = request.asBuilt;
-    o.milliseconds =
+    const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    o.room = sweep.workspace;
-    o.foundRoom = r.workspace;
-    o.status = registrationStatusName(r.status);
-    o.score = r.score;
-    o.margin = r.margin;
-    o.runnerUpKind = r.runnerUpKind;
-    o.runnerUpRoom = r.runnerUpWorkspace;
-    o.fitness = r.fitness;
-    o.coverage = r.coverage;
-    o.bestOnly = r.bestOnlyShare;
-    o.runnerUpOnly = r.runnerUpOnlyShare;
-    o.planStructure = scan.structure.weakestShare;
-    o.stages.push_back({"features", scan.seconds});
-    o.stages.insert(o.stages.end(), r.stages.begin(), r.stages.end());
-    for (std::size_t c = 0; c < r.candidates.size(); ++c) {
-      if (r.candidates[c].workspace != sweep.workspace) continue;
-      o.truthRank = int(c);
-      o.truthCoarseRank = 0;
-      for (const RegistrationCandidate& other : r.candidates)
-        if (other.coarseFitness > r.candidates[c].coarseFitness) ++o.truthCoarseRank;
-    }
-    const PoseError e =
-        poseError(r.T_bim_from_world, simulated.truth.T_bim_from_world, scan.headsetWorld);
-    o.translationErrorM = e.translationM;
-    o.rotationErrorDeg = e.rotationDeg;
-    const bool correct = e.translationM < 0.05 && e.rotationDeg < 1.0;
-    o.success = r.status == RegistrationStatus::Registered && correct;
-    o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
-    o.twin = !twinsOf(engine.twins(), sweep.workspace).empty();
-    for (const TwinAnswer& t : r.twins) {
-      const PoseError te =
-          poseError(t.T_bim_from_world, simulated.truth.T_bim_from_world, scan.headsetWorld);
-      o.twinNamedRight = o.twinNamedRight || (te.translationM < 0.05 && te.rotationDeg < 1.0);
-    }
+    const TrialOutcome o = judgeTrial(r, scan, sweep, engine, kind, request.asBuilt, ms);
     out.trials.push_back(o);
+    if (request.expectedPoseTrials) {
+      progress.update("near an expected pose", double(k) / request.trials);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      const double radius = request.expectedPose.radiusM;
+      methods[expected].trials.push_back(expectedPoseTrial(
+          engine, sweep, request, kind, radius * std::sqrt(unit(priorRng)), priorRng));
+      methods[expected + 1].trials.push_back(expectedPoseTrial(
+          engine, sweep, request, kind, radius * (2.0 + 2.0 * unit(priorRng)), priorRng));
+    }
     if (k < request.memoryTrials && !request.plumbExecutable.isEmpty() && !wholeBuilding) {
       progress.update("engine memory", double(k) / request.trials);
       const QString session = QDir(request.workFolder).filePath(QStringLiteral("session%1").arg(k));

@@ -38,6 +38,11 @@ struct RegistrationBenchRequest {
   /// fine cloud (WholeBuildingRegistration), reported as "whole-building".
   bool wholeBuilding = false;
   QString plumbExecutable;
+  /// Each trial also registered near an expected pose with this prior's radius and heading:
+  /// method "expected" with the truth moved within the radius (uniform over its disc),
+  /// "expected-off" with it moved 2 to 4 radii, where the prior is wrong and must be refused.
+  bool expectedPoseTrials = false;
+  PosePrior expectedPose;
 };
 
 struct TrialOutcome {

@@ -339,6 +339,36 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   }
 }
 
+// A pose the wearer is expected at (a file as truth.json and --json write): the search is local,
+// the result says how far tracking was off, and a file that is not a pose is refused by name.
+TEST_F(Cli, RegisterNearAnExpectedPose) {
+  const std::string session = siteDir->file("session-expected");
+  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                      siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
+                  *siteDir)
+                .status,
+            0);
+  const std::string reg =
+      "register --pack " + siteDir->file("site.plumbpack") + " --session " + session;
+  const Result near =
+      plumb(reg + " --expected-pose " + session + "/truth.json --json -q", *siteDir);
+  ASSERT_EQ(near.status, 0) << near.err;
+  const QJsonObject r = json(near.out);
+  EXPECT_EQ(r.value("status").toString(), "registered")
+      << r.value("reason").toString().toStdString();
+  EXPECT_LT(r.value("errorToTruth").toObject().value("translationM").toDouble(), 0.02);
+  EXPECT_LT(r.value("fromExpectedPose").toObject().value("movedM").toDouble(), 0.05);
+  EXPECT_TRUE(r.value("secondsPerStage").toObject().contains("near prior"));
+  const Result text = plumb(reg + " --expected-pose " + session + "/truth.json -q", *siteDir);
+  EXPECT_NE(text.out.find("From the expected pose:"), std::string::npos) << text.out;
+
+  const std::string notPose = siteDir->file("not-a-pose.json");
+  std::ofstream(notPose) << "{\"T_bim_from_world\": [1, 2, 3]}";
+  const Result bad = plumb(reg + " --expected-pose " + notPose + " -q", *siteDir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("not-a-pose.json"), std::string::npos) << bad.err;
+}
+
 TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   // A copy of the pack with markers (the other tests use the pack without).
   const std::string pack = siteDir->file("marked.plumbpack");
@@ -433,6 +463,15 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
   int trialRows = 0;
   for (std::string line; std::getline(trials, line);) trialRows += line.rfind("plumb,", 0) == 0;
   EXPECT_EQ(trialRows, 2);
+
+  // Near an expected pose: within its reach, and 2 to 4 radii off (to be refused).
+  const Result expected =
+      plumb("bench registration" + site + " --expected-pose-trials --json", *siteDir);
+  ASSERT_EQ(expected.status, 0) << expected.err;
+  const QJsonObject methods = json(expected.out).value("methods").toObject();
+  for (const char* name : {"plumb", "expected", "expected-off"})
+    EXPECT_EQ(methods.value(name).toObject().value("trials").toInt(), 2) << name;
+  EXPECT_EQ(methods.value("expected-off").toObject().value("false_confident_rate").toDouble(), 0.0);
 
   // The whole-building ablation stands in for Plumb's stages.
   const Result whole = plumb("bench registration" + site + " --whole-building --json", *siteDir);
