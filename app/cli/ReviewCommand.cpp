@@ -106,6 +106,7 @@ int runReviewCommand(const Arguments& args) {
   request.registration.workspace = args.text("workspace");
   request.registration.near = args.text("near");
   if (args.isSet("pose-file")) request.manualPose = readPoseFile(args.text("pose-file"));
+  readExpectedPose(args, request.registration.options);
   if (args.isSet("tolerance"))
     request.review.tolerances = tolerancePreset(args.text("tolerance").toStdString());
   if (args.isSet("bcf-out") && !args.isSet("bcf-in"))
@@ -130,46 +131,52 @@ Command reviewCommand() {
       "review",
       "Register a session and compare it with the model, element by element.",
       {},
-      {modelOption("The building model."),
-       packOption(),
-       sessionOption(),
-       workspaceOption(),
-       nearOption(),
-       path({"pose-file"}, "FILE",
-            "Review in this pose instead of the engine's: JSON with \"T_bim_from_world\", 16 "
-            "numbers, row-major (as results and truth.json write it)."),
-       text({"tolerance"}, "PRESET",
-            "Tolerance preset: din18202 (default), din18202-finished, din18202-high, or a JSON "
-            "preset file."),
-       path({"pdf"}, "F", "Write the PDF report to F."),
-       path({"csv"}, "F", "Write one row per observed element to F."),
-       path({"bcf"}, "F",
-            "Write the findings as BCF 2.1 to F; with --bcf-in, the updated archive as 2.1."),
-       path({"bcf3"}, "F",
-            "Write the findings as BCF 3.0 to F; with --bcf-in, the updated archive as 3.0."),
-       flag({"bcf3-colour"},
-            "Also colour the elements in BCF 3.0 viewpoints, as the 3.0 schema writes it. By "
-            "default they are selected only: @thatopen/components and bcf-js cannot read 3.0 "
-            "colours."),
-       path({"bcf-in"}, "F",
-            "A coordinator's BCF archive (2.1 or 3.0, as a tracker edited it), or a folder of "
-            "them (merged: a topic in several keeps its latest copy and all their comments), "
-            "to bring up to date: comments on the findings still there and on the elements "
-            "now within tolerance (labelled verified), new topics for new findings."),
-       path({"bcf-out"}, "F",
-            "Where the updated --bcf-in archive goes, in its own BCF version (3.0 when a "
-            "folder mixes both)."),
-       flag({"close-verified"},
-            "Also close the verified topics, with the closed status the archive's extensions "
-            "name."),
-       path({"ply"}, "F",
-            "Write the deviation points to F (PLY, float property 'deviation' in metres)."),
-       text({"author"}, "EMAIL",
-            "E-mail address the BCF topics are created by (default: $PLUMB_AUTHOR, else "
-            "user@host)."),
-       text({"site"}, "NAME", "Site name on the reports (default: the model's file name)."),
-       jsonFlag(),
-       quietFlag()}};
+      std::vector<OptionSpec>{
+          modelOption("The building model."), packOption(), sessionOption(), workspaceOption(),
+          nearOption(),
+          path({"pose-file"}, "FILE",
+               "Review in this pose instead of the engine's: JSON with \"T_bim_from_world\", 16 "
+               "numbers, row-major (as results and truth.json write it).")} +
+          expectedPoseOptions() +
+          std::vector<OptionSpec>{
+              text({"tolerance"}, "PRESET",
+                   "Tolerance preset: din18202 (default), din18202-finished, din18202-high, or a "
+                   "JSON "
+                   "preset file."),
+              path({"pdf"}, "F", "Write the PDF report to F."),
+              path({"csv"}, "F", "Write one row per observed element to F."),
+              path(
+                  {"bcf"}, "F",
+                  "Write the findings as BCF 2.1 to F; with --bcf-in, the updated archive as 2.1."),
+              path(
+                  {"bcf3"}, "F",
+                  "Write the findings as BCF 3.0 to F; with --bcf-in, the updated archive as 3.0."),
+              flag(
+                  {"bcf3-colour"},
+                  "Also colour the elements in BCF 3.0 viewpoints, as the 3.0 schema writes it. By "
+                  "default they are selected only: @thatopen/components and bcf-js cannot read 3.0 "
+                  "colours."),
+              path(
+                  {"bcf-in"}, "F",
+                  "A coordinator's BCF archive (2.1 or 3.0, as a tracker edited it), or a folder "
+                  "of "
+                  "them (merged: a topic in several keeps its latest copy and all their comments), "
+                  "to bring up to date: comments on the findings still there and on the elements "
+                  "now within tolerance (labelled verified), new topics for new findings."),
+              path({"bcf-out"}, "F",
+                   "Where the updated --bcf-in archive goes, in its own BCF version (3.0 when a "
+                   "folder mixes both)."),
+              flag(
+                  {"close-verified"},
+                  "Also close the verified topics, with the closed status the archive's extensions "
+                  "name."),
+              path({"ply"}, "F",
+                   "Write the deviation points to F (PLY, float property 'deviation' in metres)."),
+              text({"author"}, "EMAIL",
+                   "E-mail address the BCF topics are created by (default: $PLUMB_AUTHOR, else "
+                   "user@host)."),
+              text({"site"}, "NAME", "Site name on the reports (default: the model's file name)."),
+              jsonFlag(), quietFlag()}};
   return {spec, runReviewCommand};
 }
 
