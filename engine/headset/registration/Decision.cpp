@@ -48,6 +48,9 @@ const char* registrationRefusalText(RegistrationRefusal refusal) {
       return "no room of the pack is near the expected pose";
     case RegistrationRefusal::PriorDisagrees:
       return "the scan fits the model only away from the expected pose";
+    case RegistrationRefusal::PoseNotFixed:
+      return "the surfaces seen fit as well with the pose moved a few centimetres: look at the "
+             "corners and the walls across too";
   }
   return "";
 }
@@ -67,6 +70,9 @@ Decision decideStatus(const DecisionBest& best, const DecisionRunnerUp& runnerUp
   } else if (best.planStructure < options.minPlanStructure) {
     d.status = RegistrationStatus::Failed;
     d.refusal = RegistrationRefusal::TooLittleStructure;
+  } else if (best.firmness < options.minFirmness) {
+    d.status = RegistrationStatus::Failed;
+    d.refusal = RegistrationRefusal::PoseNotFixed;
   } else if (d.margin < options.minMargin &&
              (runnerUp.elsewhere || !disagreementFavoursBest(runnerUp, options))) {
     d.status = RegistrationStatus::Ambiguous;

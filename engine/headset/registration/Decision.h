@@ -31,6 +31,7 @@ enum class RegistrationRefusal {
   TooLittleStructure,    ///< The surfaces seen cannot fix the pose in plan (ScanStructure.h).
   NoRoomNearPrior,       ///< No workspace the prior allows is near the expected place.
   PriorDisagrees,        ///< The scan fits the model only beyond the prior's reach.
+  PoseNotFixed,          ///< The pose moved a little fits as well (PoseRefiner::firmness).
 };
 /// The refusal in plain English, for logs and the JSON report ("" for None).
 const char* registrationRefusalText(RegistrationRefusal refusal);
@@ -41,6 +42,9 @@ struct DecisionBest {
   double score = 0;    ///< Two-sided score (RegistrationResult::score).
   /// The scan's PlanStructure::weakestShare: 0.5 for walls all round, 0 for one direction.
   double planStructure = 0.5;
+  /// PoseRefiner::firmness of the pose: how much of the scan's walls leave the surfaces when
+  /// the pose is moved or turned a little (1: all of it; 0: a slide the scan does not notice).
+  double firmness = 1.0;
 };
 
 /// What the decision knows of the runner-up: score 0 and kind None when there is none.

@@ -1,8 +1,22 @@
 #include "headset/registration/PoseRefiner.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace plumb {
+namespace {
+
+/// The points of `cloud` on walls (normal within 60 degrees of horizontal): what fixes a pose
+/// in plan. Floors and ceilings do not move when a pose slides, and would dilute the measure by
+/// however far the wearer looked down.
+std::vector<Vec3f> wallPoints(const FeatureCloud& cloud) {
+  std::vector<Vec3f> out;
+  for (std::size_t i = 0; i < cloud.points.size() && i < cloud.normals.size(); ++i)
+    if (std::fabs(cloud.normals[i].z()) < 0.5f) out.push_back(cloud.points[i]);
+  return out;
+}
+
+}  // namespace
 
 PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
                          const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces,
@@ -21,6 +35,7 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
       polishSource_(stridedSubset(scan.base.points, options.polishSourcePoints)),
       screenSource_(stridedSubset(scan.fine.points, options.screenSourcePoints)),
       quickSource_(stridedSubset(scan.fine.points, options.quickScreenPoints)),
+      wallSource_(stridedSubset(wallPoints(scan.fine), options.firmnessPoints)),
       scanBaseGrid_(scan.base.points, distances_.onSurface.reachM),
       bases_(workspaces.size()) {
   wide_.convergence = narrow_.convergence = polish_.convergence = options.icpConvergence;
@@ -136,6 +151,36 @@ ScoredPose PoseRefiner::polish(const ScoredPose& leader) const {
   if (built.score <= plain.score) return built;
   plain.pose = polished.pose;
   return plain;
+}
+
+double PoseRefiner::firmness(const ScoredPose& p) const {
+  const WorkspaceBase& base = *bases_[std::size_t(p.workspace)];
+  const SurfaceCloud model{base.level->points, base.level->normals, *base.grid};
+  const auto tightAt = [&](const Eigen::Matrix4f& pose) {
+    return fitnessOf(wallSource_, pose, model, distances_.fit, distances_.onSurface).tightShare;
+  };
+  const double at = tightAt(p.pose);
+  if (at <= 0) return 0;
+  std::vector<Eigen::Matrix4f> moves;
+  for (int k = 0; k < 8; ++k) {
+    const float a = float(k) * 0.7853982f;
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topRightCorner<3, 1>() = options_.firmShiftM * Vec3f(std::cos(a), std::sin(a), 0.0f);
+    moves.push_back(m);
+  }
+  const Vec3f place = transformPoint(p.pose, sensor_);
+  for (const float sign : {-1.0f, 1.0f}) {
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisf(sign * options_.firmTurnDeg * 0.01745329f, Vec3f::UnitZ())
+            .toRotationMatrix();
+    m.topRightCorner<3, 1>() = place - m.topLeftCorner<3, 3>() * place;
+    moves.push_back(m);
+  }
+  double weakest = 1.0;
+  for (const Eigen::Matrix4f& m : moves)
+    weakest = std::min(weakest, 1.0 - tightAt(m * p.pose) / at);
+  return std::max(0.0, weakest);
 }
 
 double PoseRefiner::screen(int w, const Eigen::Matrix4f& pose) const {

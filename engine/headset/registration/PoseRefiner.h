@@ -51,6 +51,11 @@ class PoseRefiner {
   /// The narrow phases again, from a larger subset of the base scan; then scored. Only the
   /// workspace and the pose of `pose` are read.
   ScoredPose polish(const ScoredPose& pose) const;
+  /// The least share of `pose`'s tight fitness (of fine scan points on walls, against the
+  /// base level) that it loses when moved options.firmShiftM along any of 8 horizontal
+  /// directions or turned options.firmTurnDeg either way about the headset: how firmly the
+  /// scan fixes it (0 when it does not notice a slide; the base level must be loaded).
+  double firmness(const ScoredPose& pose) const;
   /// The two-sided score of `pose` in workspace `w`.
   ScoredPose score(int w, const Eigen::Matrix4f& pose) const;
   /// The same against `model`, a copy of `w`'s base level (elements moved as built).
@@ -81,6 +86,7 @@ class PoseRefiner {
   ScoreDistances distances_;
   IcpOptions wide_, narrow_, polish_;
   std::vector<Vec3f> scoreSource_, icpSource_, polishSource_, screenSource_, quickSource_;
+  std::vector<Vec3f> wallSource_;           ///< Fine scan points on walls (firmness).
   RadiusGrid scanBaseGrid_;                 ///< The whole base scan, in its own frame.
   std::optional<ViewedDirections> viewed_;  ///< With options.coverageWhereLooked.
   std::optional<ScanDepthMap> depths_;      ///< With options.hiddenMarginM > 0.

@@ -21,7 +21,9 @@ Eigen::Matrix4f turnedAbout(const Eigen::Matrix4f& pose, const Vec3f& place, flo
 }
 
 /// The heading of `pose`'s rotation about Z, radians.
-float headingOf(const Eigen::Matrix4f& pose) { return std::atan2(pose(1, 0), pose(0, 0)); }
+float headingOf(const Eigen::Matrix4f& pose) {
+  return std::atan2(pose(1, 0), pose(0, 0));
+}
 
 struct ScreenedStart {
   int workspace = -1;
@@ -54,9 +56,10 @@ std::vector<ScreenedStart> screenedStarts(const std::vector<Eigen::Matrix4f>& st
   return all;
 }
 
-/// The starts worth aligning beside `leader` (aligned from the best start): those that explain at least options.alternativeScreenShare of what it
-/// explains, distinct from it and from each other (a start at a kept one's place, in any
-/// workspace, is the same answer), at most options.priorStarts - 1, best first.
+/// The starts worth aligning beside `leader` (aligned from the best start): those that explain at
+/// least options.alternativeScreenShare of what it explains, distinct from it and from each other
+/// (a start at a kept one's place, in any workspace, is the same answer), at most
+/// options.priorStarts - 1, best first.
 std::vector<ScreenedStart> rivalStarts(const std::vector<ScreenedStart>& screened,
                                        const ScreenedStart& leader, const PoseRefiner& refiner,
                                        const RegistrationOptions& o) {
@@ -100,9 +103,8 @@ std::vector<ScoredPose> distinctRivals(const std::vector<ScreenedStart>& rivals,
     if (k.workspace != leader.workspace &&
         std::find(loaded.begin(), loaded.end(), k.workspace) == loaded.end())
       loaded.push_back(k.workspace);
-  tbb::parallel_for(std::size_t(0), loaded.size(), [&](std::size_t i) {
-    refiner.loadBase(loaded[i]);
-  });
+  tbb::parallel_for(std::size_t(0), loaded.size(),
+                    [&](std::size_t i) { refiner.loadBase(loaded[i]); });
   std::vector<ScoredPose> out(kept.size());
   tbb::parallel_for(std::size_t(0), kept.size(), [&](std::size_t i) {
     out[i] = refiner.refine(kept[i].workspace, yawPoseOf(kept[i].pose));
@@ -154,9 +156,9 @@ PriorSearchResult searchNearPrior(const Eigen::Matrix4f& expected, const Pack& p
   const Vec3f place = transformPoint(expected, refiner.sensor());
   result.workspaces = workspacesNear(pack, place, prior.radiusM, o.prior);
   if (result.workspaces.empty()) return result;
-  const std::vector<ScreenedStart> screened = screenedStarts(
-      priorStarts(expected, refiner.sensor(), prior, o.priorStepM), result.workspaces, pack,
-      refiner);
+  const std::vector<ScreenedStart> screened =
+      screenedStarts(priorStarts(expected, refiner.sensor(), prior, o.priorStepM),
+                     result.workspaces, pack, refiner);
   if (screened.empty() || screened.front().share <= 0) {
     result.workspaces.clear();
     return result;
@@ -173,9 +175,9 @@ PriorSearchResult searchNearPrior(const Eigen::Matrix4f& expected, const Pack& p
   for (const ScoredPose& rival : distinctRivals(rivals, leader, refiner, o))
     outcomes.push_back(rival);
   // A rival that scores better wins, polished.
-  const auto best = std::max_element(
-      outcomes.begin(), outcomes.end(),
-      [](const ScoredPose& x, const ScoredPose& y) { return x.score < y.score; });
+  const auto best =
+      std::max_element(outcomes.begin(), outcomes.end(),
+                       [](const ScoredPose& x, const ScoredPose& y) { return x.score < y.score; });
   if (best != outcomes.begin()) {
     *best = refiner.polish(*best);
     std::iter_swap(outcomes.begin(), best);

@@ -3,8 +3,9 @@
 // headset's tracking since, a marker, a pose set by hand): a local search, with no descriptors
 // and no RANSAC. Starts on a grid around the expected place, turned either way by the prior's
 // heading, are screened in the workspaces near it; the best, and the distinct ones that could
-// tie with it, are refined by ICP and settled as the kidnapped search's are. Internal to registration;
-// RegistrationModel::registerScan runs it instead of the searches when the prior has a pose.
+// tie with it, are refined by ICP and settled as the kidnapped search's are. Internal to
+// registration; RegistrationModel::registerScan runs it instead of the searches when the prior has
+// a pose.
 
 #include <vector>
 

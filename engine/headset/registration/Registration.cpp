@@ -96,14 +96,15 @@ std::string refusalGuidance(const PreparedScan& scan, const RegistrationOptions&
   return out + scan.captureGuidance;
 }
 
-/// The status of the settled poses (decideStatus).
-void decide(const SettledPoses& settled, const PreparedScan& scan, const RegistrationOptions& o,
-            RegistrationResult& result) {
-  const Decision decision =
-      decideStatus({settled.best.fitness, settled.best.score, scan.structure.weakestShare},
-                   {settled.runnerUp.score, settled.runnerUpKind, settled.evidence.firstOnly,
-                    settled.evidence.secondOnly, settled.runnerUpElsewhere},
-                   o);
+/// The status of the settled poses (decideStatus), the best's firmness measured by `refiner`.
+void decide(const SettledPoses& settled, const PreparedScan& scan, const PoseRefiner& refiner,
+            const RegistrationOptions& o, RegistrationResult& result) {
+  result.firmness = refiner.firmness(settled.best);
+  const Decision decision = decideStatus(
+      {settled.best.fitness, settled.best.score, scan.structure.weakestShare, result.firmness},
+      {settled.runnerUp.score, settled.runnerUpKind, settled.evidence.firstOnly,
+       settled.evidence.secondOnly, settled.runnerUpElsewhere},
+      o);
   result.status = decision.status;
   result.margin = decision.margin;
   result.refusal = decision.refusal;
@@ -203,7 +204,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   result.stages.push_back({"icp", secondsSince(icpStart)});
 
   describe(settled, pack_, scan, result);
-  decide(settled, scan, o, result);
+  decide(settled, scan, refiner, o, result);
   if (result.status != RegistrationStatus::Failed)
     nameTwins(twins_, pack_, scan, settled.best.pose, o, result);
   explainRefusal(settled, pack_, scan, o, result);
@@ -234,7 +235,7 @@ RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan
   describe(found.settled, pack_, scan, result);
   result.priorMovedM = found.movedM;
   result.priorTurnedDeg = found.turnedDeg;
-  decide(found.settled, scan, o, result);
+  decide(found.settled, scan, refiner, o, result);
   // A pose found beyond what the prior allows (ICP pulled by a surface built elsewhere, or
   // tracking that jumped) is not an answer to this prior.
   if (result.status != RegistrationStatus::Failed &&

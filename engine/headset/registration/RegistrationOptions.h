@@ -171,6 +171,14 @@ struct RegistrationOptions {
   /// too few ways to fix the pose. 0 (off): the calibration found no level that refused more
   /// wrong answers than right ones on the training buildings.
   double minPlanStructure = 0.0;
+  /// A pose whose firmness (PoseRefiner::firmness: the share of its tight fit lost when moved
+  /// firmShiftM along any of 8 horizontal directions or turned firmTurnDeg about the headset,
+  /// the least of those) is below this fails: a partial view of walls that run one way, a
+  /// slide the scan does not notice. 0: off.
+  double minFirmness = 0.0;
+  float firmShiftM = 0.1f;    ///< Twice what a right pose may be off (5 cm)...
+  float firmTurnDeg = 2.0f;   ///< ...and turned (1 degree).
+  int firmnessPoints = 1000;  ///< Fine scan points on walls that measure it.
   /// A refused scan whose plan structure is weaker than this is told to scan the corners.
   double structureGuidanceBelow = 0.05;
 

@@ -41,6 +41,9 @@ struct RegistrationResult {
   /// Share of the model visible from the headset (within coverageGateM, facing it, not hidden
   /// behind other surfaces) that the scan shows.
   double coverage = 0;
+  /// PoseRefiner::firmness: how much of the scan's tight fit is lost with the pose moved 10 cm
+  /// or turned 2 degrees (the least over the directions tried).
+  double firmness = 0;
   /// Harmonic mean of the tight fitness (within the last ICP radius) and the coverage: what
   /// decides between candidates.
   double score = 0;

@@ -79,19 +79,20 @@ TEST(ExpectedPose, FindsThePoseTheKidnappedSearchFindsFromAPriorWithinItsReach) 
     ++compared;
     const RegistrationResult r =
         registerNear(engine, s, pack, truthMoved(s, 0.35, 0.7 * room, room % 2 ? 4.0 : -4.0));
-    std::printf("room %d: kidnapped %.1f cm in %.0f ms; near the prior %s %.1f cm in %.0f ms, "
-                "%.1f cm and %.1f degrees from it\n",
-                room, 100 * errorAtHeadset(s, kidnapped.T_bim_from_world),
-                1000 * kidnapped.totalSeconds, registrationStatusName(r.status),
-                100 * errorAtHeadset(s, r.T_bim_from_world), 1000 * r.totalSeconds,
-                100 * r.priorMovedM, r.priorTurnedDeg);
+    std::printf(
+        "room %d: kidnapped %.1f cm in %.0f ms; near the prior %s %.1f cm in %.0f ms, "
+        "%.1f cm and %.1f degrees from it\n",
+        room, 100 * errorAtHeadset(s, kidnapped.T_bim_from_world), 1000 * kidnapped.totalSeconds,
+        registrationStatusName(r.status), 100 * errorAtHeadset(s, r.T_bim_from_world),
+        1000 * r.totalSeconds, 100 * r.priorMovedM, r.priorTurnedDeg);
     EXPECT_EQ(r.status, RegistrationStatus::Registered) << r.reason;
     EXPECT_TRUE(r.searchedNearPrior);
     EXPECT_LT(errorAtHeadset(s, r.T_bim_from_world), 0.02);
     EXPECT_NEAR(r.priorMovedM, 0.35, 0.03);
     EXPECT_NEAR(r.priorTurnedDeg, 4.0, 0.3);
-    EXPECT_LT(errorAtHeadset(s, r.T_bim_from_world) -
-                  errorAtHeadset(s, kidnapped.T_bim_from_world),
+    // Walls all round: moved 10 cm or turned 2 degrees any way, the pose loses some of its fit.
+    EXPECT_GT(r.firmness, 0.0);
+    EXPECT_LT(errorAtHeadset(s, r.T_bim_from_world) - errorAtHeadset(s, kidnapped.T_bim_from_world),
               0.005);
   }
   EXPECT_GE(compared, 4);
@@ -112,8 +113,7 @@ TEST(ExpectedPose, AWrongPriorIsRefusedWithAReason) {
       std::printf("room %d, 1.5 m off along %.1f rad: %s (%s)\n", room, direction,
                   registrationStatusName(r.status), r.reason.c_str());
       EXPECT_NE(r.status, RegistrationStatus::Registered);
-      EXPECT_NE(r.reason.find("register without the expected pose"), std::string::npos)
-          << r.reason;
+      EXPECT_NE(r.reason.find("register without the expected pose"), std::string::npos) << r.reason;
     }
     const RegistrationResult far = registerNear(engine, s, pack, truthMoved(s, 200.0, 1.0, 0.0));
     EXPECT_EQ(far.status, RegistrationStatus::Failed);
@@ -141,8 +141,8 @@ TEST(ExpectedPose, ResolvesTwinRoomsByWhereTheWearerCameFrom) {
   EXPECT_EQ(came.workspace, room);
   EXPECT_LT(errorAtHeadset(s, came.T_bim_from_world), 0.02);
 
-  const TwinAnswer& other = kidnapped.twins[0].workspace == room ? kidnapped.twins[1]
-                                                                 : kidnapped.twins[0];
+  const TwinAnswer& other =
+      kidnapped.twins[0].workspace == room ? kidnapped.twins[1] : kidnapped.twins[0];
   const RegistrationResult there = registerNear(engine, s, prep.pack, other.T_bim_from_world);
   EXPECT_EQ(there.status, RegistrationStatus::Registered) << there.reason;
   EXPECT_EQ(there.workspace, other.workspace);
@@ -155,8 +155,8 @@ TEST(ExpectedPose, TheKidnappedSearchRefusesAScanPreparedWithoutDescriptors) {
   const test::LabSite& site = lab();
   const RegistrationModel engine(site.prep.pack, RegistrationOptions{});
   const Sweep s = sweepOf(site.building.model, site.prep.pack, 2, 5);
-  const PreparedScan bare = prepareScan(s.fused, site.prep.pack.parameters,
-                                        near(s.sim.truth.T_bim_from_world));
+  const PreparedScan bare =
+      prepareScan(s.fused, site.prep.pack.parameters, near(s.sim.truth.T_bim_from_world));
   EXPECT_TRUE(bare.fine.fpfh.empty());
   EXPECT_THROW((void)engine.registerScan(bare, RegistrationOptions{}), Error);
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "headset/registration/Decision.h"
 
 namespace plumb {
@@ -158,6 +160,24 @@ TEST(Decision, WallsThatRunTooFewWaysFailWithTheirOwnReason) {
   // A score that explains too little is said first.
   EXPECT_EQ(decideStatus({0.95, o.minScore - kJustBelow, 0.0}, {}, o).refusal,
             RegistrationRefusal::ExplainsTooLittle);
+}
+
+TEST(Decision, APoseTheScanDoesNotFixFailsWithWhatToDo) {
+  RegistrationOptions o = defaults();
+  o.minFirmness = 0.03;
+  const Decision slide = decideStatus({0.95, 0.95, 0.3, o.minFirmness - kJustBelow}, {}, o);
+  EXPECT_EQ(slide.status, RegistrationStatus::Failed);
+  EXPECT_EQ(slide.refusal, RegistrationRefusal::PoseNotFixed);
+  EXPECT_NE(std::string(registrationRefusalText(slide.refusal)).find("corners"), std::string::npos);
+  EXPECT_EQ(decideStatus({0.95, 0.95, 0.3, o.minFirmness}, {}, o).status,
+            RegistrationStatus::Registered);
+  // Walls that run too few ways are said first; off (0), firmness refuses nothing.
+  o.minPlanStructure = 0.05;
+  EXPECT_EQ(decideStatus({0.95, 0.95, 0.0, 0.0}, {}, o).refusal,
+            RegistrationRefusal::TooLittleStructure);
+  o.minPlanStructure = 0.0;
+  o.minFirmness = 0.0;
+  EXPECT_EQ(decideStatus({0.95, 0.95, 0.3, 0.0}, {}, o).status, RegistrationStatus::Registered);
 }
 
 TEST(Decision, AZeroScoreFailsEvenWithNoMinimum) {
