@@ -3,11 +3,11 @@
 
 Reads the per-trial CSVs that `plumb bench registration --csv FILE` writes (FILE.trials.csv),
 one or more per building, and judges decideStatus's rule (RegistrationOptions::minScore,
-minMargin, minExclusiveShare, maxExclusiveRatio and minPlanStructure) again on the scores each
-trial recorded:
+minMargin, minExclusiveShare, maxExclusiveRatio, minPlanStructure and minFirmness) again on the
+scores each trial recorded:
 
-  registered when score >= minScore, fitness >= minFitness and the plan structure is at least
-  minPlanStructure, and either the margin is at
+  registered when score >= minScore, fitness >= minFitness, the plan structure is at least
+  minPlanStructure and the firmness at least minFirmness, and either the margin is at
   least minMargin or the disagreement favours the best pose (best_only >= minExclusiveShare
   and runner_up_only <= maxExclusiveRatio x best_only).
 
@@ -23,6 +23,10 @@ building and every held-out one, then the trade-off table of the leading combina
       lab=lab-standard.csv.trials.csv --test AC20=AC20-standard.csv.trials.csv
 
 A building is NAME=CSV[,CSV...]; keep two versions of one house on the same side.
+
+With --leave-one-out it also chooses the rule again once per building, on all the others (train
+and test together), and reports that building with the rule it did not help choose: when the
+training buildings have no wrong answer to learn from, this is how a threshold is judged.
 """
 import argparse
 import csv
@@ -45,13 +49,15 @@ def read_building(spec):
 
 
 def registered(row, rule):
-    min_score, min_margin, min_exclusive, max_ratio, min_structure = rule
+    min_score, min_margin, min_exclusive, max_ratio, min_structure, min_firmness = rule
     if row.get("twin") == "1":
         return row["status"] == "registered"
     score, margin = float(row["score"]), float(row["margin"])
     if score <= 0 or score < min_score or float(row["fitness"]) < MIN_FITNESS:
         return False
     if float(row["plan_structure"]) < min_structure:
+        return False
+    if float(row.get("firmness", 1.0)) < min_firmness:
         return False
     best_only, runner_only = float(row["best_only"]), float(row["runner_up_only"])
     favours = best_only >= min_exclusive and runner_only <= max_ratio * best_only
@@ -71,6 +77,32 @@ def rates(rows, rule):
     return right / n, wrong / n
 
 
+def pooled(rule, buildings):
+    """Mean right over the buildings (each weighs the same, whatever its trials), worst wrong."""
+    per = [rates(rows, rule) for rows in buildings.values()]
+    return (sum(p[0] for p in per) / len(per), max(p[1] for p in per))
+
+
+def choose(scored):
+    """Most registered right without a wrong answer; ties go to the stricter rule."""
+    safe = [s for s in scored if s[2] == 0]
+    safe.sort(key=lambda s: (-s[1], -s[0][0], -s[0][1], -s[0][2], s[0][3], -s[0][4], -s[0][5]))
+    return safe[0][0] if safe else min(scored, key=lambda s: (s[2], -s[1]))[0]
+
+
+def leave_one_out(buildings, rules):
+    print("\nleave one building out (the rule chosen on the others; that building's rates):")
+    right = wrong = 0.0
+    for name, rows in buildings.items():
+        others = {k: v for k, v in buildings.items() if k != name}
+        rule = choose([(r, *pooled(r, others)) for r in rules])
+        ok, bad = rates(rows, rule)
+        right, wrong = right + ok, wrong + bad
+        print(f"  {name:14} rule {rule}  right {ok:6.1%}  wrong {bad:5.1%}")
+    n = max(1, len(buildings))
+    print(f"  mean over buildings: right {right / n:6.1%}  wrong {wrong / n:5.1%}")
+
+
 def floats(text):
     return [float(x) for x in text.split(",")]
 
@@ -84,29 +116,25 @@ def main():
     parser.add_argument("--exclusive", default="0.01,0.02,0.03,0.05,0.08,1")
     parser.add_argument("--ratios", default="0.1,0.25,0.5")
     parser.add_argument("--structures", default="0,0.02,0.04,0.06,0.08")
+    parser.add_argument("--firmness", default="0")
     parser.add_argument("--rows", type=int, default=12, help="trade-off rows printed")
+    parser.add_argument("--leave-one-out", action="store_true",
+                        help="also choose the rule once per building on all the others")
     parser.add_argument("--rule", help="also report this rule (minScore,minMargin,"
-                        "minExclusiveShare,maxExclusiveRatio,minPlanStructure) per building and CSV")
+                        "minExclusiveShare,maxExclusiveRatio,minPlanStructure,minFirmness) per "
+                        "building and CSV")
     args = parser.parse_args()
     train = dict(read_building(s) for s in args.train)
     test = dict(read_building(s) for s in args.test)
     rules = list(itertools.product(floats(args.scores), floats(args.margins),
                                    floats(args.exclusive), floats(args.ratios),
-                                   floats(args.structures)))
-
-    def pooled(rule, buildings):
-        # Every building weighs the same, whatever its number of trials.
-        per = [rates(rows, rule) for rows in buildings.values()]
-        return (sum(p[0] for p in per) / len(per), max(p[1] for p in per))
+                                   floats(args.structures), floats(args.firmness)))
 
     scored = [(rule, *pooled(rule, train)) for rule in rules]
-    safe = [s for s in scored if s[2] == 0]
-    # Most registered right without a wrong answer; ties go to the stricter rule.
-    safe.sort(key=lambda s: (-s[1], -s[0][0], -s[0][1], -s[0][2], s[0][3], -s[0][4]))
-    chosen = safe[0][0] if safe else min(scored, key=lambda s: (s[2], -s[1]))[0]
+    chosen = choose(scored)
     print("trials: " + ", ".join(f"{k} {len(v)}" for k, v in {**train, **test}.items()))
     print("chosen on the training buildings (minScore, minMargin, minExclusiveShare, "
-          f"maxExclusiveRatio, minPlanStructure): {chosen}")
+          f"maxExclusiveRatio, minPlanStructure, minFirmness): {chosen}")
     for label, buildings in (("train", train), ("held out", test)):
         for name, rows in buildings.items():
             ok, bad = rates(rows, chosen)
@@ -120,12 +148,15 @@ def main():
                 _, rows = read_building(f"{name}={path}")
                 ok, bad = rates(rows, rule)
                 print(f"  {name:14} {path:40} {len(rows):3} trials  right {ok:6.1%}  wrong {bad:5.1%}")
+    if args.leave_one_out:
+        leave_one_out({**train, **test}, rules)
     print("\ntrade-off (train: mean right over buildings, worst wrong; then each held-out one)")
-    print("minScore minMargin minExcl ratio struct | train right worst-wrong | " +
+    print("minScore minMargin minExcl ratio struct  firm | train right worst-wrong | " +
           " | ".join(f"{k} right wrong" for k in test))
     leading = sorted(scored, key=lambda s: (s[2], -s[1]))[:args.rows]
     for rule, ok, bad in leading:
-        line = (f"{rule[0]:8.2f} {rule[1]:9.2f} {rule[2]:7.2f} {rule[3]:5.2f} {rule[4]:6.2f} | "
+        line = (f"{rule[0]:8.2f} {rule[1]:9.2f} {rule[2]:7.2f} {rule[3]:5.2f} {rule[4]:6.2f} "
+                f"{rule[5]:5.2f} | "
                 f"{ok:11.1%} {bad:11.1%}")
         for rows in test.values():
             o, b = rates(rows, rule)

@@ -31,7 +31,8 @@ for name in "${!models[@]}"; do
   done
 done
 both() { echo "$1=$out/$2-standard.csv.trials.csv,$out/$2-mixed.csv.trials.csv"; }
-python3 "$root/tools/decision-table.py" --scores 0.8,0.85,0.9,0.93,0.95 --rule 0.9,0.1,0.01,0.1,0 \
+python3 "$root/tools/decision-table.py" --scores 0.8,0.85,0.9,0.93,0.95 --rule 0.9,0.1,0.01,0.1,0,0 \
+  --firmness 0,0.05,0.1,0.15,0.2,0.3 \
   --train "$(both apt apt)" "$(both duplex duplex)" "$(both AC90R1 AC90R1)" "$(both house house)" \
   --test "$(both lab lab)" \
   "FZK=$out/AC20-standard.csv.trials.csv,$out/AC20-mixed.csv.trials.csv,$out/AC11-standard.csv.trials.csv,$out/AC11-mixed.csv.trials.csv" \

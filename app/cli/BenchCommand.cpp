@@ -83,7 +83,7 @@ int runIcpAblationCommand(const Arguments& args) {
 }
 
 QStringList peers(const Arguments& args) {
-  const QStringList names = args.text("peers").split(QLatin1Char(','), Qt::SkipEmptyParts);
+  QStringList names = args.text("peers").split(QLatin1Char(','), Qt::SkipEmptyParts);
   for (const QString& p : names)
     if (p != QLatin1String("open3d") && p != QLatin1String("fgr") && p != QLatin1String("pcl"))
       throw UsageError("--peers takes open3d, fgr and pcl, not '" + p.toStdString() + "'");

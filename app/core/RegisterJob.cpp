@@ -108,6 +108,7 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
       {"fitness", r.fitness},
       {"inlierRmse", r.inlierRmse},
       {"margin", r.margin},
+      {"firmness", r.firmness},
       {"runnerUp", QJsonObject{{"kind", QString::fromLatin1(runnerUpKindName(r.runnerUpKind))},
                                {"workspace", r.runnerUpWorkspace},
                                {"fitness", r.runnerUpFitness},

@@ -127,7 +127,7 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
   std::string out =
       "method,trial,room,found_room,status,t_err_m,r_err_deg,ms,success,false_confident,score,"
       "margin,truth_rank,truth_coarse_rank,capture,as_built,twin,twin_named_right,fitness,"
-      "coverage,runner_up_kind,runner_up_room,best_only,runner_up_only,plan_structure\n";
+      "coverage,runner_up_kind,runner_up_room,best_only,runner_up_only,plan_structure,firmness\n";
   for (const MethodSummary& m : methods) {
     for (std::size_t k = 0; k < m.trials.size(); ++k) {
       const TrialOutcome& o = m.trials[k];
@@ -144,7 +144,7 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
         out += "," + QString::number(v, 'g', 6).toStdString();
       out += std::string(",") + runnerUpKindName(o.runnerUpKind) + "," +
              std::to_string(o.runnerUpRoom);
-      for (double v : {o.bestOnly, o.runnerUpOnly, o.planStructure})
+      for (double v : {o.bestOnly, o.runnerUpOnly, o.planStructure, o.firmness})
         out += "," + QString::number(v, 'g', 6).toStdString();
       out += "\n";
     }
@@ -219,6 +219,7 @@ TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
   o.bestOnly = r.bestOnlyShare;
   o.runnerUpOnly = r.runnerUpOnlyShare;
   o.planStructure = scan.structure.weakestShare;
+  o.firmness = r.firmness;
   o.stages.push_back({"features", scan.seconds});
   o.stages.insert(o.stages.end(), r.stages.begin(), r.stages.end());
   for (std::size_t c = 0; c < r.candidates.size(); ++c) {
@@ -318,6 +319,7 @@ QJsonObject MethodSummary::json() const {
                     {"truthCoarseRank", o.truthCoarseRank},
                     {"score", o.score},
                     {"margin", o.margin},
+                    {"firmness", o.firmness},
                     {"capture", QString::fromLatin1(captureKindName(o.capture))},
                     {"asBuilt", o.asBuilt},
                     {"twin", o.twin},

@@ -65,6 +65,7 @@ struct TrialOutcome {
   double fitness = 0, coverage = 0;
   double bestOnly = 0, runnerUpOnly = 0;  ///< RegistrationResult::bestOnlyShare and the reverse.
   double planStructure = 0;               ///< PlanStructure::weakestShare of the scan.
+  double firmness = 0;                    ///< RegistrationResult::firmness.
   double peerTransform[16] = {};  ///< A peer's answer (pack frame <- scan frame), row-major.
   bool success = false;           ///< Registered, < 5 cm and < 1 degree at the headset.
   bool falseConfident = false;    ///< Registered with a wrong room or pose.
