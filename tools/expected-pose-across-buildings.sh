@@ -14,7 +14,6 @@ seed=${3:-42}
 radius=${4:-0.5}
 heading=${5:-5}
 root=$(cd "$(dirname "$0")/.." && pwd)
-declare -A models
 # shellcheck source=lib/building-packs.sh
 source "$root/tools/lib/building-packs.sh"
 building_packs "$out" "$root"

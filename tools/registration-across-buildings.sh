@@ -13,7 +13,6 @@ out=${1:?output folder}
 trials=${2:-24}
 seed=${3:-42}
 root=$(cd "$(dirname "$0")/.." && pwd)
-declare -A models
 # shellcheck source=lib/building-packs.sh
 source "$root/tools/lib/building-packs.sh"
 building_packs "$out" "$root"

@@ -5,6 +5,7 @@
 # building that has none. Needs ../shared/data beside the clone.
 building_packs() {
   local out=$1 root=$2
+  declare -gA models
   local data="$root/../shared/data"
   plumb=""
   for b in release ci; do
