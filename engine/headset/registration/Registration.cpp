@@ -226,10 +226,10 @@ RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan
   PoseRefiner refiner(pack_, file_, workspaces_, scan, Vec3f::Zero(), o);
   const PriorSearchResult found = searchNearPrior(expected, pack_, refiner, o);
   result.stages.push_back({"near prior", secondsSince(start)});
-  result.totalSeconds = secondsSince(start);
   if (found.workspaces.empty()) {
     refuse(result, RegistrationRefusal::NoRoomNearPrior);
     result.reason += "; register without it (tracking may have jumped)";
+    result.totalSeconds = secondsSince(start);
     return result;
   }
   describe(found.settled, pack_, scan, result);
@@ -250,6 +250,7 @@ RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan
   if (result.refusal == RegistrationRefusal::ExplainsTooLittle ||
       result.refusal == RegistrationRefusal::PriorDisagrees)
     result.reason += "; if tracking was lost or jumped, register without the expected pose";
+  result.totalSeconds = secondsSince(start);
   return result;
 }
 
