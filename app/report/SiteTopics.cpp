@@ -11,8 +11,7 @@ std::string roomOf(const Pack& pack, const Vec3d& centreBim) {
   const PackWorkspace* best = nullptr;
   float bestVolume = 0;
   for (const PackWorkspace& w : pack.workspaces) {
-    if ((p.array() < w.boundsMin.array()).any() || (p.array() > w.boundsMax.array()).any())
-      continue;
+    if (!w.holds(p)) continue;
     const float volume = (w.boundsMax - w.boundsMin).prod();
     if (best == nullptr || volume < bestVolume) {
       best = &w;

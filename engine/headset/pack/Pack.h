@@ -52,6 +52,12 @@ struct PackWorkspace {
   std::array<PackLevel, kPackLevelCount> levels;
 
   const PackLevel& level(PackLevelId id) const { return levels[std::size_t(id)]; }
+  /// True when `place` (relative to the pack's origin) lies within the bounds grown by
+  /// `marginM` on every side.
+  bool holds(const Vec3f& place, float marginM = 0.0f) const {
+    return (place.array() >= boundsMin.array() - marginM).all() &&
+           (place.array() <= boundsMax.array() + marginM).all();
+  }
   PackLevel& level(PackLevelId id) { return levels[std::size_t(id)]; }
 };
 

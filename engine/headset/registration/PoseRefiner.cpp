@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "headset/registration/RegistrationFrames.h"
+
 namespace plumb {
 namespace {
 
@@ -91,10 +93,7 @@ bool PoseRefiner::onOtherWorkspace(int w, const Vec3f& q) const {
   const float planeM = distances_.tight;
   for (std::size_t v = 0; v < workspaces_.size(); ++v) {
     if (int(v) == w) continue;
-    const PackWorkspace& room = pack_.workspaces[v];
-    if ((q.array() < room.boundsMin.array() - reachM).any() ||
-        (q.array() > room.boundsMax.array() + reachM).any())
-      continue;
+    if (!pack_.workspaces[v].holds(q, reachM)) continue;
     const WorkspaceIndex& index = *workspaces_[v];
     bool on = false;
     index.fineGrid->forEachWithin(q, reachM, [&](std::uint32_t i, float) {
@@ -169,14 +168,8 @@ double PoseRefiner::firmness(const ScoredPose& p) const {
     moves.push_back(m);
   }
   const Vec3f place = transformPoint(p.pose, sensor_);
-  for (const float sign : {-1.0f, 1.0f}) {
-    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-    m.topLeftCorner<3, 3>() =
-        Eigen::AngleAxisf(sign * options_.firmTurnDeg * 0.01745329f, Vec3f::UnitZ())
-            .toRotationMatrix();
-    m.topRightCorner<3, 1>() = place - m.topLeftCorner<3, 3>() * place;
-    moves.push_back(m);
-  }
+  for (const float sign : {-1.0f, 1.0f})
+    moves.push_back(turnAbout(place, sign * options_.firmTurnDeg * 0.01745329f));
   double weakest = 1.0;
   for (const Eigen::Matrix4f& m : moves)
     weakest = std::min(weakest, 1.0 - tightAt(m * p.pose) / at);

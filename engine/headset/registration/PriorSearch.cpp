@@ -6,36 +6,18 @@
 #include <cmath>
 
 #include "headset/registration/PoseSeparation.h"
+#include "headset/registration/RegistrationFrames.h"
 
 namespace plumb {
 namespace {
 
 constexpr float kRadPerDeg = 3.14159265f / 180.0f;
 
-/// `pose` turned by `yawRad` about the vertical through `place` (pack frame).
-Eigen::Matrix4f turnedAbout(const Eigen::Matrix4f& pose, const Vec3f& place, float yawRad) {
-  Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
-  turn.topLeftCorner<3, 3>() = Eigen::AngleAxisf(yawRad, Vec3f::UnitZ()).toRotationMatrix();
-  turn.topRightCorner<3, 1>() = place - turn.topLeftCorner<3, 3>() * place;
-  return turn * pose;
-}
-
-/// The heading of `pose`'s rotation about Z, radians.
-float headingOf(const Eigen::Matrix4f& pose) {
-  return std::atan2(pose(1, 0), pose(0, 0));
-}
-
 struct ScreenedStart {
   int workspace = -1;
   Eigen::Matrix4f pose;
   double share = 0;
 };
-
-/// True when `place` lies within `room`'s bounds.
-bool holds(const PackWorkspace& room, const Vec3f& place) {
-  return (place.array() >= room.boundsMin.array()).all() &&
-         (place.array() <= room.boundsMax.array()).all();
-}
 
 /// Each start screened in each workspace searched whose bounds hold the place it puts the
 /// headset, best first.
@@ -45,7 +27,7 @@ std::vector<ScreenedStart> screenedStarts(const std::vector<Eigen::Matrix4f>& st
   std::vector<ScreenedStart> all;
   for (const int w : workspaces)
     for (const Eigen::Matrix4f& pose : starts)
-      if (holds(pack.workspaces[std::size_t(w)], transformPoint(pose, refiner.sensor())))
+      if (pack.workspaces[std::size_t(w)].holds(transformPoint(pose, refiner.sensor())))
         all.push_back({w, pose, 0.0});
   tbb::parallel_for(std::size_t(0), all.size(), [&](std::size_t i) {
     all[i].share = refiner.quickScreen(all[i].workspace, all[i].pose);
@@ -117,13 +99,8 @@ std::vector<ScoredPose> distinctRivals(const std::vector<ScreenedStart>& rivals,
 std::vector<int> workspacesNear(const Pack& pack, const Vec3f& place, float radiusM,
                                 const RegistrationPrior& prior) {
   std::vector<int> out;
-  for (std::size_t w = 0; w < pack.workspaces.size(); ++w) {
-    const PackWorkspace& room = pack.workspaces[w];
-    if (!prior.allows(int(w)) || (place.array() < room.boundsMin.array() - radiusM).any() ||
-        (place.array() > room.boundsMax.array() + radiusM).any())
-      continue;
-    out.push_back(int(w));
-  }
+  for (std::size_t w = 0; w < pack.workspaces.size(); ++w)
+    if (prior.allows(int(w)) && pack.workspaces[w].holds(place, radiusM)) out.push_back(int(w));
   return out;
 }
 
@@ -135,7 +112,7 @@ std::vector<Eigen::Matrix4f> priorStarts(const Eigen::Matrix4f& expected, const 
   if (prior.headingDeg > 0) turns = {0.0f, -prior.headingDeg, prior.headingDeg};
   std::vector<Eigen::Matrix4f> starts;
   for (const float turnDeg : turns) {
-    const Eigen::Matrix4f turned = turnedAbout(expected, place, turnDeg * kRadPerDeg);
+    const Eigen::Matrix4f turned = turnAbout(place, turnDeg * kRadPerDeg) * expected;
     for (int i = -steps; i <= steps; ++i) {
       for (int j = -steps; j <= steps; ++j) {
         const Vec3f shift(float(i) * stepM, float(j) * stepM, 0.0f);
@@ -185,7 +162,7 @@ PriorSearchResult searchNearPrior(const Eigen::Matrix4f& expected, const Pack& p
   result.settled = settledFrom(outcomes, std::vector<char>(outcomes.size(), 1), refiner, o);
   const Eigen::Matrix4f& found = result.settled.best.pose;
   result.movedM = (transformPoint(found, refiner.sensor()) - place).norm();
-  const float turn = headingOf(found) - headingOf(expected);
+  const float turn = yawPoseOf(found).yawRad - yawPoseOf(expected).yawRad;
   result.turnedDeg = std::fabs(std::remainder(turn, 2.0f * 3.14159265f)) / kRadPerDeg;
   return result;
 }

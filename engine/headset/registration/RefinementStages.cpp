@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 
+#include "headset/registration/RegistrationFrames.h"
 #include "headset/registration/RoomSlides.h"
 
 namespace plumb {
@@ -19,14 +20,8 @@ std::vector<Eigen::Matrix4f> symmetricTurns(const PackWorkspace& room, float qua
   const bool squarish =
       std::min(extent.x(), extent.y()) > quarterTurnAspect * std::max(extent.x(), extent.y());
   std::vector<Eigen::Matrix4f> turns;
-  for (int quarter = 1; quarter <= 3; ++quarter) {
-    if (quarter != 2 && !squarish) continue;
-    Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
-    turn.topLeftCorner<3, 3>() =
-        Eigen::AngleAxisf(float(quarter) * 1.5707963f, Vec3f::UnitZ()).toRotationMatrix();
-    turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
-    turns.push_back(turn);
-  }
+  for (int quarter = 1; quarter <= 3; ++quarter)
+    if (quarter == 2 || squarish) turns.push_back(turnAbout(centre, float(quarter) * 1.5707963f));
   return turns;
 }
 

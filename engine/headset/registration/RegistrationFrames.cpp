@@ -34,6 +34,13 @@ Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromScan, const Vec3d& p
   return bimFromPack * packFromScan.cast<double>() * scanFromWorld;
 }
 
+Eigen::Matrix4f turnAbout(const Vec3f& centre, float yawRad) {
+  Eigen::Matrix4f turn = Eigen::Matrix4f::Identity();
+  turn.topLeftCorner<3, 3>() = Eigen::AngleAxisf(yawRad, Vec3f::UnitZ()).toRotationMatrix();
+  turn.topRightCorner<3, 1>() = centre - turn.topLeftCorner<3, 3>() * centre;
+  return turn;
+}
+
 Eigen::Matrix4d turnedAndMoved(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& placeBim,
                                double yawRad, const Vec3d& shiftBim) {
   Eigen::Matrix4d change = Eigen::Matrix4d::Identity();

@@ -27,6 +27,9 @@ Eigen::Matrix4f packFromScan(const Eigen::Matrix4d& T_bim_from_world, const Vec3
 Eigen::Matrix4d bimFromWorld(const Eigen::Matrix4f& packFromScan, const Vec3d& packOrigin,
                              const Eigen::Matrix4d& scanFromWorld);
 
+/// The turn by `yawRad` about the vertical through `centre`, in a Z-up frame (scan or pack).
+Eigen::Matrix4f turnAbout(const Vec3f& centre, float yawRad);
+
 /// `T_bim_from_world` turned by `yawRad` about the vertical through `placeBim` (BIM frame, Z
 /// up), then moved by `shiftBim`: the pose that drifted tracking, or a prior off by that much,
 /// gives.
