@@ -198,8 +198,12 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
 
 namespace {
 
-/// A trial's outcome: `r` judged against the sweep's truth (right within 5 cm and 1 degree at
-/// the headset).
+/// Right, as the bench counts it: within 5 cm and 1 degree at the headset.
+bool rightPose(const PoseError& e) {
+  return e.translationM < 0.05 && e.rotationDeg < 1.0;
+}
+
+/// A trial's outcome: `r` judged against the sweep's truth (rightPose).
 TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
                         const RandomSweep& sweep, const RegistrationModel& engine, CaptureKind kind,
                         bool asBuilt, double milliseconds) {
@@ -233,14 +237,14 @@ TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
       poseError(r.T_bim_from_world, sweep.simulation.truth.T_bim_from_world, scan.headsetWorld);
   o.translationErrorM = e.translationM;
   o.rotationErrorDeg = e.rotationDeg;
-  const bool correct = e.translationM < 0.05 && e.rotationDeg < 1.0;
+  const bool correct = rightPose(e);
   o.success = r.status == RegistrationStatus::Registered && correct;
   o.falseConfident = r.status == RegistrationStatus::Registered && !correct;
   o.twin = !twinsOf(engine.twins(), sweep.workspace).empty();
   for (const TwinAnswer& t : r.twins) {
     const PoseError te =
         poseError(t.T_bim_from_world, sweep.simulation.truth.T_bim_from_world, scan.headsetWorld);
-    o.twinNamedRight = o.twinNamedRight || (te.translationM < 0.05 && te.rotationDeg < 1.0);
+    o.twinNamedRight = o.twinNamedRight || rightPose(te);
   }
   return o;
 }
@@ -464,7 +468,7 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
             poseError(peerPose(p, pack, scan), simulated.truth.T_bim_from_world, scan.headsetWorld);
         p.translationErrorM = pe.translationM;
         p.rotationErrorDeg = pe.rotationDeg;
-        const bool right = pe.translationM < 0.05 && pe.rotationDeg < 1.0;
+        const bool right = rightPose(pe);
         p.success = right;
         p.falseConfident = !right;  // the peers always answer with confidence
         methods[m].peakRssMb = std::max(methods[m].peakRssMb, p.peakRssMb);
