@@ -8,6 +8,7 @@ find_package(Threads REQUIRED)
 
 add_library(plumb_headset STATIC
   capture/Recording.cpp
+  capture/RecordingWriter.cpp
   capture/RecordingText.cpp
   capture/RecordingReader.cpp
   capture/ByteSource.cpp

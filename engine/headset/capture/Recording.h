@@ -71,9 +71,10 @@ Recording readRecording(const std::string& folder, const Progress& progress = {}
 /// Throws Error naming the file when it is missing, truncated or too long.
 std::vector<Eigen::Vector3f> readLookUpTable(const std::string& path);
 
-/// Writes `recording` in the layout above into `folder` (created when needed): a ustar tar of
-/// 512-byte blocks with correct checksums, big-endian PGMs, a little-endian LUT and text files
-/// whose numbers read back exactly (shortest round-trip form). Each file is written atomically.
+/// Writes `recording` in the layout above into `folder` (created when needed), frames in
+/// timestamp order, through RecordingWriter: a ustar tar of 512-byte blocks with correct
+/// checksums, big-endian PGMs, a little-endian LUT and text files whose numbers read back
+/// exactly (shortest round-trip form). Each file is written atomically.
 /// Throws Error(InvalidArgument) when the LUT or an image has the wrong size, when two frames
 /// share a timestamp or when there are no frames, and Error(WriteFailed) when writing fails.
 void writeRecording(const Recording& recording, const std::string& folder);

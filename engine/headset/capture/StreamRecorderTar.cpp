@@ -252,6 +252,10 @@ void TarWriter::add(const std::string& name, std::string_view data, std::uint64_
 
 std::string TarWriter::finish() {
   bytes_.append(2 * kBlock, '\0');
+  return drain();
+}
+
+std::string TarWriter::drain() {
   std::string out = std::move(bytes_);
   bytes_.clear();
   return out;

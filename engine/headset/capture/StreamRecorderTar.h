@@ -44,7 +44,8 @@ TarIndex indexTar(const ByteSource& archive, bool keepCompleteEntries = false);
 TarIndex indexTar(std::string_view archive, const std::string& label,
                   bool keepCompleteEntries = false);
 
-/// Builds a ustar archive in memory, entry by entry.
+/// Builds a ustar archive in memory, entry by entry; or streams one, when the bytes taken by
+/// drain() after each entry go to a file.
 class TarWriter {
  public:
   /// Appends a regular file (mode 0644, owner 0) named `name`, at most 255 bytes and split into
@@ -53,6 +54,8 @@ class TarWriter {
   void add(const std::string& name, std::string_view data, std::uint64_t mtimeS = 0);
   /// Appends the two zero end-of-archive blocks and returns the archive; the writer is then empty.
   std::string finish();
+  /// The archive bytes built since the last drain (whole entries); the writer keeps none.
+  std::string drain();
   /// Reserves room for `bytes` more archive bytes.
   void reserve(std::size_t bytes) { bytes_.reserve(bytes_.size() + bytes); }
 

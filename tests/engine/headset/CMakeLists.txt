@@ -3,7 +3,8 @@ plumb_test(headset_sha256_test unit SOURCES common/Sha256Test.cpp common/UtcTime
 plumb_test(headset_radius_grid_test unit SOURCES spatial/RadiusGridTest.cpp LIBS plumb_headset)
 plumb_test(headset_voxel_test unit SOURCES spatial/VoxelDecimationTest.cpp LIBS plumb_headset)
 plumb_test(headset_normals_test unit SOURCES features/NormalsTest.cpp LIBS plumb_headset)
-plumb_test(headset_recording_test unit SOURCES capture/RecordingTest.cpp LIBS plumb_headset)
+plumb_test(headset_recording_test unit
+  SOURCES capture/RecordingTest.cpp capture/RecordingWriterTest.cpp LIBS plumb_headset)
 # The frame-by-frame reader; its sparse-archive and lying-entry cases are hardening cases too.
 plumb_test(headset_recording_reader_test unit SOURCES capture/RecordingReaderTest.cpp
   LIBS plumb_headset)
