@@ -1,5 +1,6 @@
 #include "desktop/sim/AsBuiltScene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -91,6 +92,12 @@ DeviationSpec readDeviationSpec(const std::string& path) {
 
 AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
                                const std::vector<Vec3f>& floorProbes, const Vec3f& standing) {
+  return buildAsBuiltScene(model, spec, floorProbes, std::vector<Vec3f>{standing}, 1.0f);
+}
+
+AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
+                               const std::vector<Vec3f>& floorProbes,
+                               const std::vector<Vec3f>& keepClear, float clearM) {
   std::map<std::string, std::uint32_t> byId;
   for (std::uint32_t e = 0; e < model.elements.size(); ++e)
     byId.emplace(model.elements[e].globalId, e);
@@ -125,8 +132,10 @@ AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
   // Clutter on the floor below random probes of the room.
   std::vector<Vec3f> spots;
   for (const Vec3f& p : floorProbes) {
-    const Vec3f d = p - standing;
-    if (std::hypot(d.x(), d.y()) > 1.0f) spots.push_back(p);
+    const bool clear = std::none_of(keepClear.begin(), keepClear.end(), [&](const Vec3f& k) {
+      return std::hypot(p.x() - k.x(), p.y() - k.y()) <= clearM;
+    });
+    if (clear) spots.push_back(p);
   }
   if (!spec.clutter.empty() && !spots.empty()) {
     const RayScene scene(model.mesh);

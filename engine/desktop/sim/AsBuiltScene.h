@@ -64,4 +64,13 @@ struct AsBuiltScene {
 AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
                                const std::vector<Vec3f>& floorProbes, const Vec3f& standing);
 
+/// How far a walk keeps clutter from its path: the largest piece's half diagonal (a machine,
+/// 1.17 m) and a shoulder's width.
+constexpr float kClutterClearOfWalkM = 1.6f;
+
+/// The same with every point of `keepClear` (a walk's path) kept clear by `clearM`.
+AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
+                               const std::vector<Vec3f>& floorProbes,
+                               const std::vector<Vec3f>& keepClear, float clearM);
+
 }  // namespace plumb

@@ -12,55 +12,12 @@
 
 #include "desktop/raycast/RayScene.h"
 #include "desktop/sim/LongThrowLut.h"
+#include "desktop/sim/SimulatedCapture.h"
 #include "headset/common/Error.h"
 #include "headset/registration/Registration.h"
 
 namespace plumb {
 namespace {
-
-constexpr std::uint64_t kFirstTimestamp = 134'100'000'000'000'000ull;  // FILETIME, late 2025
-
-/// True when the surface at `floor` is one to stand on: no other upward-facing surface lies 0.1
-/// to 1.5 m below it. A table, a bed or a sofa stands on a floor that close below; a slab has
-/// only its own underside there (and the layers of its build-up within 0.1 m), then the storey
-/// below or nothing.
-bool floorToStandOn(const RayScene& scene, const Vec3f& floor) {
-  const Vec3f down = -Vec3f::UnitZ();
-  constexpr float kStep = 1e-3f, kLayersM = 0.1f, kObjectM = 1.5f;
-  float travelled = kStep;
-  for (int surfaces = 0; surfaces < 8; ++surfaces) {
-    const RayHit hit = scene.intersect(floor + travelled * down, down);
-    if (!hit.hit() || travelled + hit.distance > kObjectM) return true;
-    travelled += hit.distance;
-    if (hit.frontFace(down) && travelled > kLayersM) return false;
-    travelled += kStep;
-  }
-  return true;
-}
-
-/// The standing points of `workspace`: the floor below each probe with a floor 1 to 2.2 m below
-/// it, at least 0.6 m of clearance, and nothing but a floor to stand on (not a table or a bed);
-/// or, when no probe has all of these, below any probe over a surface.
-std::vector<Vec3f> standingFloors(const PackWorkspace& ws, const RayScene& scene) {
-  std::vector<Vec3f> floors;
-  for (const Vec3f& p : ws.probes) {
-    const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
-    if (!down.hit() || down.distance < 1.0f || down.distance > 2.2f) continue;
-    if (scene.closest(p, 0.6f).found()) continue;
-    const Vec3f floor = p - Vec3f(0, 0, down.distance);
-    if (floorToStandOn(scene, floor)) floors.push_back(floor);
-  }
-  if (floors.empty()) {
-    for (const Vec3f& p : ws.probes) {
-      const RayHit down = scene.intersect(p, -Vec3f::UnitZ());
-      if (down.hit() && down.distance < 2.5f) floors.emplace_back(p - Vec3f(0, 0, down.distance));
-    }
-  }
-  if (floors.empty())
-    throw Error(ErrorCode::InvalidArgument, {},
-                "workspace '" + ws.name + "' has no standing point");
-  return floors;
-}
 
 /// Where a walk of up to `maxM` from `start` ends: a standing point at least half as far whose
 /// eye point is in plain view of the start's, picked at random; `start` when there is none.
@@ -78,17 +35,6 @@ Vec3f walkEnd(const std::vector<Vec3f>& floors, const Vec3f& start, double maxM,
   if (ends.empty()) return start;
   return ends[std::uniform_int_distribution<std::size_t>(0, ends.size() - 1)(rng)];
 }
-
-nlohmann::json matrixRowMajor(const Eigen::Matrix4d& m) {
-  nlohmann::json j = nlohmann::json::array();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) j.push_back(m(r, c));
-  return j;
-}
-
-}  // namespace
-
-namespace {
 
 /// rig -> camera (OpenCV axes) for a camera looking ahead (the rig's -z), `downDeg` down, at
 /// `position` in the rig (y up).
@@ -145,10 +91,6 @@ bool markerInView(const PackMarker& marker, const Eigen::Matrix4d& T_bim_from_ca
   return u > margin && u < camera.width - margin && v > margin && v < camera.height - margin;
 }
 
-}  // namespace
-
-namespace {
-
 /// Where the capture stands (mesh frame) and, for a roam, where its walk ends; the workspace.
 struct StandingPlace {
   Vec3f standing = Vec3f::Zero();
@@ -177,46 +119,6 @@ StandingPlace standingPlace(const Model& model, const Pack& pack, const Simulati
   place.workspace = o.workspace;
   place.workspaceName = ws.name;
   return place;
-}
-
-/// T_bim_from_world for a world whose origin is the first head position at `eyeBim`, its -Z
-/// (the first gaze) along `headingDeg` in BIM (from +X, counter-clockwise).
-Eigen::Matrix4d bimFromCaptureStart(double headingDeg, const Vec3d& eyeBim) {
-  const double psi = (headingDeg - 90.0) * M_PI / 180.0;
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.topLeftCorner<3, 3>() = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                            levelFromWorld().cast<double>().topLeftCorner<3, 3>();
-  m.topRightCorner<3, 1>() = eyeBim;
-  return m;
-}
-
-/// One depth frame's rays cast into the as-built scene from `camToScene` (camera -> mesh).
-CleanFrame castDepthFrame(const RayScene& scene, const AsBuiltScene& asBuilt,
-                          const std::vector<Vec3f>& lut, const Eigen::Matrix4d& camToScene) {
-  const Eigen::Matrix3f rotation = camToScene.topLeftCorner<3, 3>().cast<float>();
-  const Vec3f origin = camToScene.topRightCorner<3, 1>().cast<float>();
-  const std::size_t pixels = lut.size();
-  CleanFrame clean;
-  clean.rangeM.assign(pixels, std::numeric_limits<float>::infinity());
-  clean.incidenceCos.assign(pixels, 0.0f);
-  clean.pointCam.assign(pixels, Vec3f::Zero());
-  clean.normalCam.assign(pixels, Vec3f::Zero());
-  clean.element.assign(pixels, -1);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pixels, 1024), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const Vec3f dir = rotation * lut[i];
-      const RayHit hit = scene.intersect(origin, dir);
-      if (!hit.hit()) continue;
-      const Vec3f facing = hit.normal.dot(dir) < 0 ? hit.normal : Vec3f(-hit.normal);
-      clean.rangeM[i] = hit.distance;
-      clean.incidenceCos[i] = -facing.dot(dir);
-      clean.pointCam[i] = hit.distance * lut[i];
-      clean.normalCam[i] = rotation.transpose() * facing;
-      clean.element[i] = asBuilt.triangleElement[hit.triangle];
-    }
-  });
-  scene.countRays(pixels);
-  return clean;
 }
 
 /// The PV camera at frame `f`, when a printed marker is in view: rendered where the head truly
@@ -305,7 +207,7 @@ Simulation simulateSweep(const Model& model, const Pack& pack, const SimulationO
     const CleanFrame clean = castDepthFrame(
         scene, asBuilt, rec.lut, meshFromBim * truth.T_bim_from_world * poses[f].truth * cam2rig);
     DepthFrame frame;
-    frame.timestamp = kFirstTimestamp + std::uint64_t(std::llround(poses[f].timeS * 1e7));
+    frame.timestamp = kSimulatedFirstTimestamp + std::uint64_t(std::llround(poses[f].timeS * 1e7));
     frame.depthMm = applyLongThrowNoise(clean, o.noise, o.seed * 1000003ull + f);
     frame.activeBrightness = activeBrightness(clean);
     frame.rig2world = poses[f].reported;
@@ -325,17 +227,7 @@ std::string Simulation::truthJson() const {
   j["headingDeg"] = truth.headingDeg;
   j["walkM"] = truth.walkM;
   j["frames"] = recording.frames.size();
-  nlohmann::json clutter = nlohmann::json::array();
-  for (const PlacedClutter& c : truth.deviations.clutter)
-    clutter.push_back({{"kind", c.kind},
-                       {"centreM", {c.centreM.x(), c.centreM.y(), c.centreM.z()}},
-                       {"sizeM", {c.sizeM.x(), c.sizeM.y(), c.sizeM.z()}},
-                       {"yawRad", c.yawRad}});
-  nlohmann::json moved = nlohmann::json::array();
-  for (const ElementMove& m : truth.deviations.moved)
-    moved.push_back(
-        {{"globalId", m.globalId}, {"offsetM", {m.offsetM.x(), m.offsetM.y(), m.offsetM.z()}}});
-  j["deviations"] = {{"clutter", clutter}, {"removed", truth.deviations.removed}, {"moved", moved}};
+  j["deviations"] = deviationsJson(truth.deviations);
   return j.dump(1) + "\n";
 }
 
