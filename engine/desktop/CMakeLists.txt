@@ -39,6 +39,11 @@ add_library(plumb_desktop STATIC
   sim/LongThrowNoise.cpp
   sim/PvRenderer.cpp
   sim/SensorSimulator.cpp
+  sim/SimulatedCapture.cpp
+  sim/WalkGraph.cpp
+  sim/WalkRoute.cpp
+  sim/WalkTrajectory.cpp
+  sim/WalkSimulator.cpp
   sim/SweepTrajectory.cpp
   sim/CaptureVariety.cpp
   sim/AsBuiltVariety.cpp

@@ -3,3 +3,4 @@ plumb_test(engine_simulate_register_test integration SOURCES SimulateRegisterTes
 plumb_test(engine_deviation_review_test integration SOURCES DeviationReviewTest.cpp LIBS plumb_desktop)
 plumb_test(engine_moved_wall_test integration SOURCES MovedWallTest.cpp LIBS plumb_desktop)
 plumb_test(engine_expected_pose_test integration SOURCES ExpectedPoseTest.cpp LIBS plumb_desktop)
+plumb_test(engine_walk_simulation_test integration SOURCES WalkSimulationTest.cpp LIBS plumb_desktop)
