@@ -16,7 +16,18 @@ int runSimulateCommand(const Arguments& args) {
   request.outputFolder = args.text("output");
   request.renderMarkers = !args.isSet("no-pv");
   request.options.seed = args.count("seed");
-  if (args.isSet("room")) {
+  if (args.isSet("walk")) {
+    request.walk = true;
+    WalkOptions& walk = request.walkOptions;
+    walk.seed = request.options.seed;
+    walk.route.seed = request.options.seed;
+    walk.route.minLengthM = args.number("walk-length");
+    walk.route.minRooms = args.integer("walk-rooms");
+    walk.motion.frameRateHz = args.number("walk-fps");
+    walk.drift.jumpsPer100M = args.number("jumps-per-100m");
+    if (args.isSet("drift")) walk.drift.driftPercent = args.number("drift");
+    walk.asBuilt = !args.isSet("as-designed");
+  } else if (args.isSet("room")) {
     request.options.workspace = args.integer("room");
   } else {
     const std::vector<double> pose = args.numbers("pose", 4);
@@ -26,9 +37,14 @@ int runSimulateCommand(const Arguments& args) {
   if (args.isSet("heading")) request.options.headingDeg = args.number("heading");
   const SimulateOutcome outcome = runSimulate(request, consoleProgress(args.isSet("quiet")));
   return printOutcome(args, outcome.summary, [&] {
-    printLine(QStringLiteral("Recording: %1 (%2 frames)")
-                  .arg(request.outputFolder)
-                  .arg(outcome.simulation.recording.frames.size()));
+    printLine(
+        QStringLiteral("Recording: %1 (%2 frames)").arg(request.outputFolder).arg(outcome.frames));
+    if (outcome.walk)
+      printLine(QStringLiteral("Walk: %1 m through %2 rooms, %3 tracking jumps, drift %4 %")
+                    .arg(outcome.walk->route.lengthM, 0, 'f', 1)
+                    .arg(outcome.walk->route.rooms.size())
+                    .arg(outcome.walk->jumps.size())
+                    .arg(outcome.walk->driftPercent, 0, 'f', 2));
     printLine(QStringLiteral("Truth: %1").arg(outcome.truthPath));
   });
 }
@@ -57,10 +73,24 @@ Command simulateCommand() {
        path({"lut"}, "FILE",
             "A real 'Depth Long Throw_lut.bin' instead of the synthetic ray table."),
        integer({"seed"}, "S", "Random seed (standing point, heading, noise).", "1"),
-       outputOption("DIR", "Recording folder to write."), jsonFlag("Print a JSON summary."),
+       outputOption("DIR", "Recording folder to write."),
+       jsonFlag("Print a JSON summary."),
        quietFlag(),
-       flag({"no-pv"}, "Write no PV stream, even when the pack's markers are in view.")},
-      {{"room"}, {"pose"}}};
+       flag({"no-pv"}, "Write no PV stream, even when the pack's markers are in view."),
+       flag({"walk"},
+            "A walkthrough instead of a sweep: from a room through the doors into room after "
+            "room, with tracking that drifts and jumps. truth.json gives every frame's pose "
+            "(framePoses)."),
+       number({"walk-length"}, "METRES", "The walk's least length.", "50"),
+       integer({"walk-rooms"}, "N", "The least number of rooms the walk enters.", "8"),
+       number({"walk-fps"}, "HZ", "Depth frames a second on the walk (1 to 5).", "5"),
+       number({"drift"}, "PERCENT",
+              "Tracking drift as a share of the distance walked; drawn from 0.3 to 1.3 by "
+              "default."),
+       number({"jumps-per-100m"}, "N", "Tracking lost and found again, on average.", "1"),
+       flag({"as-designed"},
+            "The walk's site is as designed: no wall built off, nothing missing, no clutter.")},
+      {{"room"}, {"pose"}, {"walk"}}};
   return {spec, runSimulateCommand};
 }
 

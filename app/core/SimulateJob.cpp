@@ -3,8 +3,12 @@
 #include <QDir>
 #include <QFile>
 
+#include <filesystem>
+
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/AsBuiltVariety.h"
+#include "desktop/sim/LongThrowLut.h"
+#include "headset/capture/RecordingWriter.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
@@ -22,10 +26,71 @@ std::vector<Vec3f> readRayTable(const QString& path) {
   return lut;
 }
 
+namespace {
+
+/// The record a headset writes when a session starts: which device and sensor recorded it. A
+/// new session: a log left from an earlier one in the folder would describe another capture.
+void startSessionLog(const QString& folder) {
+  const QString logPath = QDir(folder).filePath(QString::fromLatin1(kSessionLogName));
+  QFile::remove(logPath);
+  SessionLogWriter log(logPath.toStdString());
+  log.append({{"type", "session"},
+              {"device", "HoloLens 2 (simulated by plumb simulate)"},
+              {"sensor", "Depth Long Throw"}});
+}
+
+/// A walk written frame by frame into the request's folder, with its truth.
+SimulateOutcome runWalk(const SimulateRequest& request, const Model& model, const Pack& pack,
+                        const Progress& progress) {
+  if (!request.deviationsPath.isEmpty() || request.randomAsBuilt)
+    throw Error(ErrorCode::InvalidArgument, request.packPath.toStdString(),
+                "a walk draws its own as-built site in every room it enters: no deviation spec "
+                "or --random-as-built with --walk");
+  WalkOptions options = request.walkOptions;
+  options.noise = request.options.noise;
+  if (!request.lutPath.isEmpty()) options.lut = readRayTable(request.lutPath);
+  SimulateOutcome out;
+  const std::string folder = request.outputFolder.toStdString();
+  const bool folderWasThere = std::filesystem::exists(folder);
+  try {
+    RecordingWriter writer(folder, options.lut.empty() ? syntheticLongThrowLut() : options.lut,
+                           simulatedRigToCamera());
+    out.walk = simulateWalk(model, pack, options, writer, progress);
+    progress.update("writing recording", 1.0);
+    writer.finish();
+    out.frames = writer.frameCount();
+  } catch (...) {
+    std::error_code ec;
+    if (!folderWasThere) std::filesystem::remove(folder, ec);  // only when left empty
+    throw;
+  }
+  startSessionLog(request.outputFolder);
+  out.truthPath = QDir(request.outputFolder).filePath(QStringLiteral("truth.json"));
+  writeFileAtomically(out.truthPath.toStdString(), out.walk->json(pack));
+  const WalkTruth& t = *out.walk;
+  out.summary = {{"recording", request.outputFolder},
+                 {"truth", out.truthPath},
+                 {"frames", double(out.frames)},
+                 {"walk", true},
+                 {"lengthM", t.route.lengthM},
+                 {"rooms", double(t.route.rooms.size())},
+                 {"jumps", double(t.jumps.size())},
+                 {"driftPercent", t.driftPercent},
+                 {"endDriftM", t.endDriftM},
+                 {"openDoors", double(t.route.openDoors.size())},
+                 {"clutter", double(t.deviations.clutter.size())},
+                 {"removed", double(t.deviations.removed.size())},
+                 {"moved", double(t.deviations.moved.size())}};
+  return out;
+}
+
+}  // namespace
+
 SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& progress) {
   progress.update("reading model", 0.0);
   const Model model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
   const Pack pack = readPackFile(request.packPath.toStdString());
+  if (request.walk) return runWalk(request, model, pack, progress);
   SimulationOptions options = request.options;
   if (!request.deviationsPath.isEmpty())
     options.deviations = readDeviationSpec(request.deviationsPath.toStdString());
@@ -48,17 +113,8 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   if (out.simulation.pv)
     writePvStream(request.outputFolder.toStdString(), "plumb-simulated", *out.simulation.pv,
                   out.simulation.pvGrey);
-  {
-    // The record a headset writes when a session starts: which device and sensor recorded it.
-    // A new session: a log left from an earlier one in the folder would describe another sweep.
-    const QString logPath =
-        QDir(request.outputFolder).filePath(QString::fromLatin1(kSessionLogName));
-    QFile::remove(logPath);
-    SessionLogWriter log(logPath.toStdString());
-    log.append({{"type", "session"},
-                {"device", "HoloLens 2 (simulated by plumb simulate)"},
-                {"sensor", "Depth Long Throw"}});
-  }
+  startSessionLog(request.outputFolder);
+  out.frames = out.simulation.recording.frames.size();
   out.truthPath = QDir(request.outputFolder).filePath(QStringLiteral("truth.json"));
   writeFileAtomically(out.truthPath.toStdString(), out.simulation.truthJson());
   const SimulationTruth& t = out.simulation.truth;

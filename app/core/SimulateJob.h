@@ -1,11 +1,14 @@
 #pragma once
-// `plumb simulate` as a function: a simulated Long Throw sweep in one room of a pack, written as
-// a StreamRecorder recording with its truth.json.
+// `plumb simulate` as a function: a simulated Long Throw sweep in one room of a pack, or a walk
+// through many of them, written as a StreamRecorder recording with its truth.json.
 
 #include <QJsonObject>
 #include <QString>
 
+#include <optional>
+
 #include "desktop/sim/SensorSimulator.h"
+#include "desktop/sim/WalkSimulator.h"
 
 namespace plumb {
 
@@ -22,10 +25,16 @@ struct SimulateRequest {
   /// The pack's markers are printed on the as-built walls: the PV camera sees them (a PV
   /// stream is written when one is in view). False: no PV stream.
   bool renderMarkers = true;
+  /// A walk through the building's rooms instead of a sweep in one (`options` then gives only
+  /// the noise and the ray table; the walk's own seed is walkOptions.seed).
+  bool walk = false;
+  WalkOptions walkOptions;
 };
 
 struct SimulateOutcome {
-  Simulation simulation;
+  Simulation simulation;          ///< A sweep's (its recording's frames included).
+  std::optional<WalkTruth> walk;  ///< A walk's truth (its frames went to the folder).
+  std::size_t frames = 0;
   QString truthPath;
   QJsonObject summary;
 };

@@ -339,6 +339,48 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   }
 }
 
+// The walk's contract, as scripts read it: truth.json keeps the first frame's T_bim_from_world
+// at the top and gives every frame's in framePoses, with the recording's FILETIME timestamps
+// written as exact integers; a building without the rooms asked for is refused saying so.
+TEST_F(Cli, SimulateAWalkWritesEveryFramesPoseWithExactTimestamps) {
+  const std::string walk = siteDir->file("walk");
+  const std::string common = "simulate --walk --model " + siteDir->file("site/model.glb") +
+                             " --pack " + siteDir->file("site.plumbpack") + " --seed 2 -q";
+  const Result sim = plumb(
+      common + " --walk-length 12 --walk-rooms 3 --walk-fps 1 -o " + walk + " --json", *siteDir);
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const QJsonObject summary = json(sim.out);
+  EXPECT_TRUE(summary.value("walk").toBool());
+  EXPECT_GE(summary.value("lengthM").toDouble(), 12.0);
+  EXPECT_GE(summary.value("rooms").toInt(), 3);
+  const std::string text = slurp(walk + "/truth.json");
+  const QJsonObject truth = json(text);
+  const QJsonArray poses = truth.value("framePoses").toArray();
+  ASSERT_EQ(poses.size(), summary.value("frames").toInt());
+  EXPECT_EQ(truth.value("T_bim_from_world").toArray(),
+            poses[0].toObject().value("T_bim_from_world").toArray());
+  EXPECT_GE(truth.value("rooms").toArray().size(), 3);
+  // Each frame of the pose file, by its exact timestamp, has its pose in the truth.
+  std::istringstream rig2world(slurp(walk + "/Depth Long Throw_rig2world.txt"));
+  std::string line;
+  int frames = 0;
+  while (std::getline(rig2world, line)) {
+    const std::string stamp = line.substr(0, line.find(','));
+    ASSERT_EQ(stamp.size(), 18u) << line;
+    EXPECT_NE(text.find("\"timestamp\": " + stamp + ","), std::string::npos) << stamp;
+    ++frames;
+  }
+  EXPECT_EQ(frames, poses.size());
+
+  const Result tooMany =
+      plumb(common + " --walk-rooms 40 -o " + siteDir->file("walk-40"), *siteDir);
+  EXPECT_EQ(tooMany.status, 2);
+  EXPECT_NE(tooMany.err.find("40 rooms is not possible"), std::string::npos) << tooMany.err;
+  EXPECT_FALSE(std::filesystem::exists(siteDir->file("walk-40")));
+  const Result both = plumb(common + " --room 1 -o " + siteDir->file("walk-room"), *siteDir);
+  EXPECT_EQ(both.status, 1) << both.err;
+}
+
 // A pose the wearer is expected at (a file as truth.json and --json write): the search is local,
 // the result says how far tracking was off, and a file that is not a pose is refused by name.
 TEST_F(Cli, RegisterNearAnExpectedPose) {
