@@ -48,6 +48,9 @@ add_library(plumb_headset STATIC
   registration/ViewedDirections.cpp
   registration/ScanDepthMap.cpp
   registration/Twins.cpp
+  registration/DriftTrend.cpp
+  registration/WalkOdometry.cpp
+  registration/WalkRegistration.cpp
   registration/SearchStages.cpp
   registration/WorkspaceIndex.cpp
   session/SessionLog.cpp

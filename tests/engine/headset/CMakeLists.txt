@@ -29,5 +29,6 @@ set_property(TEST headset_session_log_test APPEND PROPERTY LABELS fault)
 plumb_test(headset_marker_pose_test unit SOURCES markers/MarkerPoseTest.cpp LIBS plumb_headset)
 plumb_test(headset_registration_rules_test unit
   SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp
+          registration/WalkOdometryTest.cpp registration/DriftTrendTest.cpp
           registration/RegistrationFramesTest.cpp registration/ScanStructureTest.cpp
   LIBS plumb_headset)

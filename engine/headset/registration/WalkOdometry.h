@@ -1,0 +1,48 @@
+#pragma once
+// What the headset's own tracking says of a walk, read from the recording's poses alone (no
+// images): where the head was, how far it walked, and where tracking broke. A break is a gap in
+// the frames (the device gives no pose while tracking is lost) or a step no head makes between
+// two frames (too fast, or turned too fast): after it, the world the poses are in is not the
+// one before, so a registration from before no longer holds and no capture may span it.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "headset/capture/RecordingReader.h"
+
+namespace plumb {
+
+struct OdometryOptions {
+  /// A gap longer than this many times the recording's usual frame interval, and at least
+  /// minGapS, is a loss of tracking.
+  double gapFactor = 2.5;
+  double minGapS = 0.5;
+  double maxSpeedMps = 3.0;       ///< A walker's head does not move faster between frames.
+  double maxTurnDegPerS = 300.0;  ///< Nor turn faster.
+};
+
+struct TrackingBreak {
+  std::size_t frame = 0;  ///< The first frame after the break.
+  std::uint64_t timestamp = 0;
+  /// Why: "tracking lost for 2.1 s", "the head moved 4.2 m in 0.2 s", ...
+  std::string why;
+};
+
+struct WalkOdometry {
+  std::vector<std::uint64_t> timestamps;
+  std::vector<Eigen::Vector3d> heads;  ///< Head position per frame, in the world frame.
+  std::vector<double> walkedM;         ///< Along the head's path, breaks not counted.
+  std::vector<TrackingBreak> breaks;
+  double frameIntervalS = 0.2;  ///< The usual interval (the median).
+
+  /// The last break at or before `frame` (its first frame), or 0 when none.
+  std::size_t sinceBreak(std::size_t frame) const;
+};
+
+WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options = {});
+
+}  // namespace plumb

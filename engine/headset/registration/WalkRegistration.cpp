@@ -1,0 +1,394 @@
+#include "headset/registration/WalkRegistration.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unordered_map>
+
+#include <Eigen/Geometry>
+
+#include "headset/registration/ScanPreparation.h"
+
+namespace plumb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f m", value);
+  return text;
+}
+
+/// The workspace whose probes are nearest a place (relative to the pack's origin), within 2 m.
+class RoomLocator {
+ public:
+  explicit RoomLocator(const Pack& pack) {
+    for (std::size_t w = 0; w < pack.workspaces.size(); ++w)
+      for (const Vec3f& p : pack.workspaces[w].probes) cells_[key(p)].push_back({p, int(w)});
+  }
+  int at(const Vec3f& place) const {
+    int room = -1;
+    float nearest = kReachM * kReachM;
+    const auto [cx, cy, cz] = cell(place);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells_.find(pack(cx + dx, cy + dy, cz + dz));
+          if (it == cells_.end()) continue;
+          for (const Probe& probe : it->second) {
+            const float d = (probe.place - place).squaredNorm();
+            if (d < nearest) {
+              nearest = d;
+              room = probe.workspace;
+            }
+          }
+        }
+    return room;
+  }
+
+ private:
+  static constexpr float kReachM = 2.0f;
+  struct Probe {
+    Vec3f place;
+    int workspace;
+  };
+  static std::tuple<std::int64_t, std::int64_t, std::int64_t> cell(const Vec3f& p) {
+    return {std::int64_t(std::floor(p.x() / kReachM)), std::int64_t(std::floor(p.y() / kReachM)),
+            std::int64_t(std::floor(p.z() / kReachM))};
+  }
+  static std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
+    return (x & 0x1fffff) | ((y & 0x1fffff) << 21) | ((z & 0x1fffff) << 42);
+  }
+  static std::int64_t key(const Vec3f& p) {
+    const auto [x, y, z] = cell(p);
+    return pack(x, y, z);
+  }
+  std::unordered_map<std::int64_t, std::vector<Probe>> cells_;
+};
+
+/// One pass along the walk, frame by frame, deciding when to register and with what prior.
+class WalkRun {
+  static constexpr std::size_t kMaxWindowFrames = 8;
+
+ public:
+  WalkRun(const RecordingReader& reader, const RegistrationModel& model,
+          const RegistrationOptions& options, const WalkTrackingOptions& walk,
+          const FusionOptions& fusion, const Progress& progress)
+      : reader_(reader),
+        model_(model),
+        options_(options),
+        walk_(walk),
+        fusion_(fusion),
+        progress_(progress),
+        rooms_(model.pack()) {
+    out_.odometry = walkOdometry(reader, walk.odometry);
+  }
+
+  WalkRegistration run() {
+    const auto start = Clock::now();
+    const std::size_t n = reader_.frameCount();
+    out_.trend = walk_.trend;
+    out_.livePoses.resize(n);
+    out_.hasLivePose.assign(n, 0);
+    for (std::size_t f = 0; f < n; ++f) {
+      progress_.update("registering the walk", double(f) / double(n));
+      if (brokeAt(f)) {
+        lost_ = true;
+        stretch_.clear();
+      }
+      if (const std::optional<Trigger> t = trigger(f)) attempt(f, *t);
+      if (!stretch_.empty()) {
+        out_.livePoses[f] = trendAt(f, f);
+        out_.hasLivePose[f] = 1;
+      }
+    }
+    closeSegment(n - 1);
+    listRooms();
+    out_.seconds = secondsSince(start);
+    return std::move(out_);
+  }
+
+ private:
+  struct Trigger {
+    std::string why;
+    bool kidnapped = false;
+  };
+
+  const WalkOdometry& odo() const { return out_.odometry; }
+  double timeOf(std::size_t f) const { return double(odo().timestamps[f]) * 1e-7; }
+  bool brokeAt(std::size_t f) const {
+    return std::any_of(odo().breaks.begin(), odo().breaks.end(),
+                       [&](const TrackingBreak& b) { return b.frame == f; });
+  }
+  /// The first frame of the window of `seconds` ending at `f`, within its tracking stretch.
+  /// The first frame of the window ending at `f`: at most `seconds` long and `metres` walked
+  /// (across more, tracking's drift would smear the scan), within its tracking stretch.
+  std::size_t windowStart(std::size_t f, double seconds, double metres) const {
+    std::size_t first = f;
+    const std::size_t stretch = odo().sinceBreak(f);
+    while (first > stretch && timeOf(f) - timeOf(first - 1) <= seconds &&
+           odo().walkedM[f] - odo().walkedM[first - 1] <= metres)
+      --first;
+    return first;
+  }
+  /// The trend of the stretch's registrations so far at frame `f`, turning about the head at
+  /// frame `pivot`.
+  Eigen::Matrix4d trendAt(std::size_t f, std::size_t pivot) const {
+    return driftTrendAt(stretch_, odo().walkedM[f], odo().heads[pivot], true, walk_.trend);
+  }
+  int roomAt(std::size_t f, const Eigen::Matrix4d& T) const {
+    const Vec3d head = (T * odo().heads[f].homogeneous()).head<3>() - model_.pack().origin;
+    return rooms_.at(head.cast<float>());
+  }
+
+  std::optional<Trigger> trigger(std::size_t f) const {
+    const double sinceStretch = timeOf(f) - timeOf(odo().sinceBreak(f));
+    if (!pose_) {  // never registered: the start's turn, then windows of that length
+      const bool ready =
+          odo().walkedM[f] - odo().walkedM[odo().sinceBreak(f)] >= walk_.startWalkM ||
+          sinceStretch >= walk_.startWindowS || f + 1 == reader_.frameCount();
+      const bool spaced =
+          !lastAttempt_ || timeOf(f) - timeOf(*lastAttempt_) >= 0.5 * walk_.startWindowS;
+      if (ready && spaced && sinceStretch >= walk_.minWindowS)
+        return Trigger{attempts() ? "again, further along" : "the walk's start", true};
+      return std::nullopt;
+    }
+    if (!walk_.reregister) return std::nullopt;
+    if (lost_) {  // tracking broke since the pose: register again once the window has enough
+      if (sinceStretch < walk_.minWindowS) return std::nullopt;
+      if (lastAttempt_ && *lastAttempt_ >= odo().sinceBreak(f) &&
+          odo().walkedM[f] - odo().walkedM[*lastAttempt_] < walk_.everyM)
+        return std::nullopt;
+      return Trigger{"after a tracking break (" + lastBreakWhy(f) + ")",
+                     refusals_ >= walk_.refusalsBeforeKidnapped};
+    }
+    const double walked = odo().walkedM[f] - odo().walkedM[*lastAttempt_];
+    // Within a stretch the search stays near the trend, its radius growing with the walk
+    // since the last pose: a refusal here is a poor view, not a lost pose.
+    const bool kidnapped = false;
+    if (walked >= walk_.everyM) return Trigger{"walked " + metres(walked), kidnapped};
+    const int room = roomAt(f, stretch_.empty() ? *pose_ : trendAt(f, f));
+    if (room >= 0 && room != room_ && walked >= 1.0 && sinceStretch >= walk_.minWindowS)
+      return Trigger{"entered " + model_.pack().workspaces[std::size_t(room)].name, kidnapped};
+    return std::nullopt;
+  }
+  std::string lastBreakWhy(std::size_t f) const {
+    std::string why;
+    for (const TrackingBreak& b : odo().breaks)
+      if (b.frame <= f) why = b.why;
+    return why;
+  }
+  std::size_t attempts() const { return out_.attempts.size(); }
+
+  /// The frames `first` to `last` fused; with `corrected`, each frame's pose first moved by
+  /// the trend's drift from it to `last`, so that the scan is in the world as it is at `last`.
+  FusedScan fuse(std::size_t first, std::size_t last, bool corrected) const {
+    ScanFusion fusion(fusion_);
+    const Eigen::Matrix4d atLastInverse = trendAt(last, last).inverse();
+    // At most kMaxWindowFrames, evenly spread: neighbouring frames see nearly the same.
+    const std::size_t stride =
+        std::max<std::size_t>(1, (last - first + kMaxWindowFrames) / kMaxWindowFrames);
+    for (std::size_t f = first; f <= last; ++f) {
+      if ((last - f) % stride != 0) continue;  // the last frame always
+      DepthFrame frame = reader_.frame(f);
+      if (corrected) frame.rig2world = atLastInverse * trendAt(f, last) * frame.rig2world;
+      fusion.addFrame(frame, reader_.lut(), reader_.rig2cam());
+    }
+    return fusion.result();
+  }
+
+  PosePrior priorAt(std::size_t f) const {
+    PosePrior prior;
+    prior.T_bim_from_world = stretch_.empty() ? *pose_ : trendAt(f, f);
+    const double since = odo().walkedM[f] - odo().walkedM[poseFrame_];
+    prior.radiusM = float(walk_.baseRadiusM + walk_.driftShare * since);
+    prior.headingDeg = float(walk_.baseHeadingDeg + walk_.headingDegPerM * since);
+    if (lost_) {
+      prior.radiusM += walk_.breakRadiusM;
+      prior.headingDeg += walk_.breakHeadingDeg;
+    }
+    return prior;
+  }
+
+  void attempt(std::size_t f, const Trigger& t) {
+    const auto start = Clock::now();
+    WalkAttempt a;
+    a.frame = f;
+    a.timestamp = odo().timestamps[f];
+    a.why = t.why;
+    a.kidnapped = t.kidnapped || !pose_;
+    // A kidnapped search takes the longer window (at the start, the wearer's turn standing);
+    // both end where the wearer walked windowM.
+    a.firstFrame = a.kidnapped ? windowStart(f, walk_.startWindowS, walk_.windowM)
+                               : windowStart(f, walk_.windowS, walk_.windowM);
+    a.walkedM = odo().walkedM[f];
+    a.corrected = false;
+    a.anchorWalkedM = 0.5 * (odo().walkedM[a.firstFrame] + a.walkedM);
+    RegistrationOptions o = options_;
+    o.prior.pose.reset();
+    if (!a.kidnapped) {
+      o.prior.pose = priorAt(f);
+      if (walk_.minScoreNearPrior >= 0) o.minScore = walk_.minScoreNearPrior;
+      if (walk_.minFirmnessNearPrior >= 0) o.minFirmness = walk_.minFirmnessNearPrior;
+    }
+    const FusedScan fused = fuse(a.firstFrame, f, a.corrected);
+    a.fuseSeconds = secondsSince(start);
+    const PreparedScan scan = prepareScan(fused, model_.pack().parameters, o);
+    a.prepareSeconds = secondsSince(start) - a.fuseSeconds;
+    const RegistrationResult r = model_.registerScan(scan, o);
+    a.status = r.status;
+    a.reason = r.reason;
+    a.workspace = r.workspace;
+    a.workspaceName = r.workspaceName;
+    a.T_bim_from_world = r.T_bim_from_world;
+    a.fitness = r.fitness;
+    a.inlierRmse = r.inlierRmse;
+    a.score = r.score;
+    a.coverage = r.coverage;
+    a.firmness = r.firmness;
+    a.movedM = r.priorMovedM;
+    a.turnedDeg = r.priorTurnedDeg;
+    a.accepted = r.status == RegistrationStatus::Registered && agreesWithTrend(f, a);
+    a.seconds = secondsSince(start);
+    lastAttempt_ = f;
+    if (a.accepted)
+      accept(f, a);
+    else
+      ++refusals_;
+    out_.attempts.push_back(std::move(a));
+  }
+
+  /// False, with the reason in `a`, when the stretch has a trend and `a`'s pose is far off it.
+  /// A kidnapped registration far off it starts the trend again instead: the search of the
+  /// whole pack says the walk's pose was wrong.
+  bool agreesWithTrend(std::size_t f, WalkAttempt& a) {
+    if (int(stretch_.size()) < walk_.gateAfter) return true;
+    const double sinceM = odo().walkedM[f] - stretch_.back().walkedM;
+    const double gateM = walk_.gateM + walk_.driftShare * sinceM;
+    const Eigen::Matrix4d expected = trendAt(f, f);
+    const Vec3d head = odo().heads[f];
+    const double offM = ((a.T_bim_from_world - expected) * head.homogeneous()).head<3>().norm();
+    const Eigen::Matrix3d turn =
+        a.T_bim_from_world.topLeftCorner<3, 3>() * expected.topLeftCorner<3, 3>().transpose();
+    const double offDeg = Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI;
+    if (offM <= gateM && offDeg <= walk_.gateDeg) {
+      gateRefusals_ = 0;
+      lastGated_.reset();
+      return true;
+    }
+    // A kidnapped search that disagrees, or the geometry disagreeing twice in a row on windows
+    // that share no frame (overlapping ones share their errors): the trend is what is wrong.
+    // It starts again from this registration.
+    const bool apart = !lastGated_ || a.firstFrame > *lastGated_;
+    if (apart) ++gateRefusals_;
+    lastGated_ = f;
+    if (a.kidnapped || gateRefusals_ >= 2) {
+      stretch_.clear();
+      gateRefusals_ = 0;
+      lastGated_.reset();
+      return true;
+    }
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the room's geometry puts the headset %.0f cm and %.1f degrees from where the "
+                  "walk's tracking has it; the walk keeps its pose",
+                  100 * offM, offDeg);
+    a.reason = text;
+    return false;
+  }
+
+  void accept(std::size_t f, const WalkAttempt& a) {
+    closeSegment(f - 1);
+    pose_ = a.T_bim_from_world;
+    poseFrame_ = f;
+    room_ = a.workspace;
+    refusals_ = 0;
+    lost_ = false;
+    stretch_.push_back({a.anchorWalkedM, a.T_bim_from_world});
+    open_ = WalkSegment{f, f, attempts(), a.T_bim_from_world, 0.0};
+  }
+  /// Ends the open segment at `last` (or at the frame before a break after it).
+  void closeSegment(std::size_t last) {
+    if (!open_) return;
+    for (const TrackingBreak& b : odo().breaks)
+      if (b.frame > open_->firstFrame && b.frame <= last) last = b.frame - 1;
+    open_->lastFrame = last;
+    open_->driftBoundM =
+        walk_.driftShare * (odo().walkedM[last] - odo().walkedM[open_->firstFrame]);
+    out_.segments.push_back(*open_);
+    open_.reset();
+  }
+
+  void listRooms() {
+    for (std::size_t f = 0; f < reader_.frameCount(); ++f) {
+      const std::optional<Eigen::Matrix4d> T = out_.review(f);
+      if (!T) continue;
+      const int room = roomAt(f, *T);
+      const bool known = std::any_of(out_.rooms.begin(), out_.rooms.end(),
+                                     [&](const WalkRoomVisit& v) { return v.workspace == room; });
+      if (room < 0 || known) continue;
+      out_.rooms.push_back(
+          {room, model_.pack().workspaces[std::size_t(room)].name, f, odo().timestamps[f]});
+    }
+  }
+
+  const RecordingReader& reader_;
+  const RegistrationModel& model_;
+  const RegistrationOptions& options_;
+  const WalkTrackingOptions& walk_;
+  const FusionOptions& fusion_;
+  const Progress& progress_;
+  RoomLocator rooms_;
+  WalkRegistration out_;
+  std::optional<Eigen::Matrix4d> pose_;  ///< The last accepted registration's.
+  std::vector<DriftSample> stretch_;     ///< Accepted since the last break.
+  std::size_t poseFrame_ = 0;
+  int room_ = -1;
+  bool lost_ = false;     ///< Tracking broke since pose_.
+  int refusals_ = 0;      ///< In a row.
+  int gateRefusals_ = 0;  ///< In a row, by the trend's gate, on windows apart.
+  std::optional<std::size_t> lastGated_;  ///< The last frame refused by the gate.
+  std::optional<std::size_t> lastAttempt_;
+  std::optional<WalkSegment> open_;
+};
+
+}  // namespace
+
+std::optional<Eigen::Matrix4d> WalkRegistration::live(std::size_t frame) const {
+  if (frame >= hasLivePose.size() || !hasLivePose[frame]) return std::nullopt;
+  return livePoses[frame];
+}
+
+std::optional<Eigen::Matrix4d> WalkRegistration::review(std::size_t frame) const {
+  if (frame >= odometry.walkedM.size()) return std::nullopt;
+  const std::size_t stretch = odometry.sinceBreak(frame);
+  std::size_t end = odometry.walkedM.size();
+  for (const TrackingBreak& b : odometry.breaks)
+    if (b.frame > frame) end = std::min(end, b.frame);
+  std::vector<DriftSample> samples;
+  for (const WalkAttempt& a : attempts)
+    if (a.accepted && a.frame >= stretch && a.frame < end)
+      samples.push_back({a.anchorWalkedM, a.T_bim_from_world});
+  if (samples.empty()) return std::nullopt;
+  return driftTrendAt(samples, odometry.walkedM[frame], odometry.heads[frame], false, trend);
+}
+
+std::size_t WalkRegistration::accepted() const {
+  return std::size_t(std::count_if(attempts.begin(), attempts.end(),
+                                   [](const WalkAttempt& a) { return a.accepted; }));
+}
+
+WalkRegistration registerWalk(const RecordingReader& reader, const RegistrationModel& model,
+                              const RegistrationOptions& options, const WalkTrackingOptions& walk,
+                              const FusionOptions& fusion, const Progress& progress) {
+  if (reader.frameCount() == 0) return {};
+  return WalkRun(reader, model, options, walk, fusion, progress).run();
+}
+
+}  // namespace plumb
