@@ -23,7 +23,7 @@ std::vector<Vec3f> wallPoints(const FeatureCloud& cloud) {
 PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
                          const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces,
                          const PreparedScan& scan, const Vec3f& sensor,
-                         const RegistrationOptions& options)
+                         const RegistrationOptions& options, WorkspaceBaseCache* cache)
     : pack_(pack),
       file_(file),
       workspaces_(workspaces),
@@ -39,6 +39,7 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
       quickSource_(stridedSubset(scan.fine.points, options.quickScreenPoints)),
       wallSource_(stridedSubset(wallPoints(scan.fine), options.firmnessPoints)),
       scanBaseGrid_(scan.base.points, distances_.onSurface.reachM),
+      cache_(cache),
       bases_(workspaces.size()) {
   wide_.convergence = narrow_.convergence = polish_.convergence = options.icpConvergence;
   narrow_.robustScaleM = polish_.robustScaleM = options.icpRobustScaleM;
@@ -61,7 +62,10 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
 PoseRefiner::~PoseRefiner() = default;
 
 void PoseRefiner::loadBase(int w) {
-  bases_[std::size_t(w)] = loadWorkspaceBase(pack_, file_, std::size_t(w), distances_.fit);
+  const std::size_t at = std::size_t(w);
+  bases_[at] = cache_ ? cache_->get(pack_, file_, at, distances_.fit)
+                      : std::shared_ptr<const WorkspaceBase>(
+                            loadWorkspaceBase(pack_, file_, at, distances_.fit));
 }
 
 ScoredPose PoseRefiner::score(int w, const Eigen::Matrix4f& pose) const {

@@ -34,9 +34,11 @@ class PoseRefiner {
  public:
   /// `pack`, `file`, `workspaces` and `scan` must outlive the refiner; `sensor` is the
   /// headset's place in the scan frame.
+  /// `cache`, when given, keeps the workspaces' base levels for the next registration.
   PoseRefiner(const Pack& pack, const PackFile* file,
               const std::vector<std::unique_ptr<WorkspaceIndex>>& workspaces,
-              const PreparedScan& scan, const Vec3f& sensor, const RegistrationOptions& options);
+              const PreparedScan& scan, const Vec3f& sensor, const RegistrationOptions& options,
+              WorkspaceBaseCache* cache = nullptr);
   ~PoseRefiner();
 
   /// Reads and grids workspace `w`'s base level; call before refining or scoring in it. Calls
@@ -91,7 +93,8 @@ class PoseRefiner {
   std::optional<ViewedDirections> viewed_;  ///< With options.coverageWhereLooked.
   std::optional<ScanDepthMap> depths_;      ///< With options.hiddenMarginM > 0.
   SightLineOptions sightLines_;
-  std::vector<std::unique_ptr<WorkspaceBase>> bases_;
+  WorkspaceBaseCache* cache_;
+  std::vector<std::shared_ptr<const WorkspaceBase>> bases_;
 };
 
 }  // namespace plumb

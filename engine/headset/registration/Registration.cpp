@@ -147,6 +147,7 @@ RegistrationModel::RegistrationModel(const Pack& pack, const RegistrationOptions
     : pack_(pack), file_(file) {
   const auto start = Clock::now();
   workspaces_ = buildWorkspaceIndices(pack, options);
+  baseCache_ = std::make_unique<WorkspaceBaseCache>();
   const auto twinStart = Clock::now();
   if (!workspaces_.empty())
     twins_ =
@@ -190,7 +191,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
     result.totalSeconds = secondsSince(start);
     return result;
   }
-  PoseRefiner refiner(pack_, file_, workspaces_, scan, input.sensor, o);
+  PoseRefiner refiner(pack_, file_, workspaces_, scan, input.sensor, o, baseCache_.get());
   const std::vector<ScoredPose> leaders = refineLeaders(precision, refiner, o);
   // The other places of a long room rival the leader only: they make an answer ambiguous.
   const auto alternativesOf = [&](const ScoredPose& p, bool withSlides) {
@@ -223,7 +224,7 @@ RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan
   const Eigen::Matrix4f expected =
       packFromScan(prior.T_bim_from_world, pack_.origin, scan.scanFromWorld);
   // The scan frame's origin is where the headset was (RegistrationFrames.h).
-  PoseRefiner refiner(pack_, file_, workspaces_, scan, Vec3f::Zero(), o);
+  PoseRefiner refiner(pack_, file_, workspaces_, scan, Vec3f::Zero(), o, baseCache_.get());
   const PriorSearchResult found = searchNearPrior(expected, pack_, refiner, o);
   result.stages.push_back({"near prior", secondsSince(start)});
   if (found.workspaces.empty()) {

@@ -29,6 +29,7 @@
 namespace plumb {
 
 struct WorkspaceIndex;
+class WorkspaceBaseCache;
 
 /// What of a pack registration keeps in memory: the fine and coarse points and the fine
 /// descriptors (the coarse ones only for the reference coarse stage); base levels are read on
@@ -64,6 +65,7 @@ class RegistrationModel {
   const PackFile* file_;
   std::vector<std::unique_ptr<WorkspaceIndex>> workspaces_;
   std::vector<TwinPair> twins_;
+  std::unique_ptr<WorkspaceBaseCache> baseCache_;  ///< Rooms' base levels between registrations.
   double buildSeconds_ = 0, twinSeconds_ = 0;
 };
 

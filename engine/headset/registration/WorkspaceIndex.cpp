@@ -1,5 +1,7 @@
 #include "headset/registration/WorkspaceIndex.h"
 
+#include <algorithm>
+
 #include <tbb/parallel_for.h>
 
 #include "headset/common/Error.h"
@@ -67,6 +69,30 @@ std::unique_ptr<WorkspaceBase> loadWorkspaceBase(const Pack& pack, const PackFil
   }
   out->grid = std::make_unique<RadiusGrid>(out->level->points, gridCellM);
   return out;
+}
+
+std::shared_ptr<const WorkspaceBase> WorkspaceBaseCache::get(const Pack& pack, const PackFile* file,
+                                                             std::size_t workspace,
+                                                             float gridCellM) {
+  const auto same = [&](const Entry& e) {
+    return e.workspace == workspace && e.gridCellM == gridCellM;
+  };
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = std::find_if(entries_.begin(), entries_.end(), same);
+    if (it != entries_.end()) {
+      entries_.splice(entries_.begin(), entries_, it);
+      return entries_.front().base;
+    }
+  }
+  std::shared_ptr<const WorkspaceBase> base =
+      loadWorkspaceBase(pack, file, workspace, gridCellM);  // outside the lock: it is slow
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = std::find_if(entries_.begin(), entries_.end(), same);
+  if (it != entries_.end()) return it->base;  // another thread read it meanwhile
+  entries_.push_front({workspace, gridCellM, base});
+  if (entries_.size() > capacity_) entries_.pop_back();
+  return base;
 }
 
 }  // namespace plumb

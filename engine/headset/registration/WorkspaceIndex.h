@@ -3,7 +3,10 @@
 // pack is loaded (WorkspaceIndex), and a room's dense base level read and gridded for one
 // registration (WorkspaceBase). Internal to registration.
 
+#include <cstddef>
+#include <list>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "headset/pack/Pack.h"
@@ -41,5 +44,26 @@ struct WorkspaceBase {
 /// `file` (when given); gridded with cells of `gridCellM`.
 std::unique_ptr<WorkspaceBase> loadWorkspaceBase(const Pack& pack, const PackFile* file,
                                                  std::size_t workspace, float gridCellM);
+
+/// The last few workspaces' base levels, kept from one registration to the next: a walk
+/// registers in the same few rooms again and again, and reading and gridding a room's dense
+/// level is a tenth of a registration. Safe to use from several threads.
+class WorkspaceBaseCache {
+ public:
+  explicit WorkspaceBaseCache(std::size_t capacity = 6) : capacity_(capacity) {}
+  /// loadWorkspaceBase's, from the cache when it holds it.
+  std::shared_ptr<const WorkspaceBase> get(const Pack& pack, const PackFile* file,
+                                           std::size_t workspace, float gridCellM);
+
+ private:
+  struct Entry {
+    std::size_t workspace;
+    float gridCellM;
+    std::shared_ptr<const WorkspaceBase> base;
+  };
+  std::size_t capacity_;
+  std::mutex mutex_;
+  std::list<Entry> entries_;  ///< Most recently used first.
+};
 
 }  // namespace plumb
