@@ -160,6 +160,15 @@ class WalkRun {
       return std::nullopt;
     }
     if (!walk_.reregister) return std::nullopt;
+    if (held_) {  // a view waits for a second: as soon as a window apart from it is there
+      const WalkAttempt& h = out_.attempts[*held_];
+      const bool apart = timeOf(f) - timeOf(h.frame) >= 0.5 * walk_.windowS ||
+                         odo().walkedM[f] - h.walkedM >= 0.5 * walk_.windowM;
+      if (apart && f > *lastAttempt_ && sinceStretch >= walk_.minWindowS &&
+          timeOf(f) - timeOf(*lastAttempt_) >= 0.5 * walk_.windowS)
+        return Trigger{"a second view, to confirm the one at frame " + std::to_string(h.frame),
+                       false};
+    }
     if (lost_) {  // tracking broke since the pose: register again once the window has enough
       if (sinceStretch < walk_.minWindowS) return std::nullopt;
       if (lastAttempt_ && *lastAttempt_ >= odo().sinceBreak(f) &&
@@ -232,11 +241,7 @@ class WalkRun {
     a.anchorWalkedM = 0.5 * (odo().walkedM[a.firstFrame] + a.walkedM);
     RegistrationOptions o = options_;
     o.prior.pose.reset();
-    if (!a.kidnapped) {
-      o.prior.pose = priorAt(f);
-      if (walk_.minScoreNearPrior >= 0) o.minScore = walk_.minScoreNearPrior;
-      if (walk_.minFirmnessNearPrior >= 0) o.minFirmness = walk_.minFirmnessNearPrior;
-    }
+    if (!a.kidnapped) o.prior.pose = priorAt(f);
     const FusedScan fused = fuse(a.firstFrame, f, a.corrected);
     a.fuseSeconds = secondsSince(start);
     const PreparedScan scan = prepareScan(fused, model_.pack().parameters, o);
@@ -254,53 +259,86 @@ class WalkRun {
     a.firmness = r.firmness;
     a.movedM = r.priorMovedM;
     a.turnedDeg = r.priorTurnedDeg;
-    a.accepted = r.status == RegistrationStatus::Registered && agreesWithTrend(f, a);
+    a.accepted = r.status == RegistrationStatus::Registered && taken(f, a);
     a.seconds = secondsSince(start);
     lastAttempt_ = f;
     if (a.accepted)
       accept(f, a);
+    else if (held_ && *held_ == out_.attempts.size())
+      hold(f, a);
     else
       ++refusals_;
     out_.attempts.push_back(std::move(a));
   }
 
-  /// False, with the reason in `a`, when the stretch has a trend and `a`'s pose is far off it.
-  /// A kidnapped registration far off it starts the trend again instead: the search of the
-  /// whole pack says the walk's pose was wrong.
-  bool agreesWithTrend(std::size_t f, WalkAttempt& a) {
-    if (int(stretch_.size()) < walk_.gateAfter) return true;
-    const double sinceM = odo().walkedM[f] - stretch_.back().walkedM;
-    const double gateM = walk_.gateM + walk_.driftShare * sinceM;
-    const Eigen::Matrix4d expected = trendAt(f, f);
+  /// How far pose `T` puts the head of frame `f` from where `expected` does, and how far it
+  /// turns it.
+  std::pair<double, double> offFrom(const Eigen::Matrix4d& T, const Eigen::Matrix4d& expected,
+                                    std::size_t f) const {
     const Vec3d head = odo().heads[f];
-    const double offM = ((a.T_bim_from_world - expected) * head.homogeneous()).head<3>().norm();
+    const double offM = ((T - expected) * head.homogeneous()).head<3>().norm();
     const Eigen::Matrix3d turn =
-        a.T_bim_from_world.topLeftCorner<3, 3>() * expected.topLeftCorner<3, 3>().transpose();
-    const double offDeg = Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI;
-    if (offM <= gateM && offDeg <= walk_.gateDeg) {
-      gateRefusals_ = 0;
-      lastGated_.reset();
-      return true;
+        T.topLeftCorner<3, 3>() * expected.topLeftCorner<3, 3>().transpose();
+    return {offM, Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI};
+  }
+
+  /// Whether the geometry's pose `a` is taken: when it agrees with the trend of the stretch;
+  /// otherwise (no trend yet: the walk's first view, the first after a break; or off the trend)
+  /// it is held, and taken with the next view when that one, on a window apart from it,
+  /// agrees with it: two views that agree outweigh the trend, and no view alone starts one.
+  bool taken(std::size_t f, WalkAttempt& a) {
+    if (!walk_.reregister) return true;  // the baseline: its one registration as it comes
+    if (!stretch_.empty()) {
+      const auto [offM, offDeg] = offFrom(a.T_bim_from_world, trendAt(f, f), f);
+      if (offM <= gateAt(f) && offDeg <= walk_.gateDeg) {
+        held_.reset();
+        return true;
+      }
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "the room's geometry puts the headset %.0f cm and %.1f degrees from where "
+                    "the walk's tracking has it; the walk keeps its pose until a second view "
+                    "agrees",
+                    100 * offM, offDeg);
+      a.reason = text;
+    } else {
+      a.reason = a.kidnapped ? "a first view; the walk waits for a second to agree"
+                             : "a first view after tracking broke; the walk waits for a second "
+                               "to agree";
     }
-    // A kidnapped search that disagrees, or the geometry disagreeing twice in a row on windows
-    // that share no frame (overlapping ones share their errors): the trend is what is wrong.
-    // It starts again from this registration.
-    const bool apart = !lastGated_ || a.firstFrame > *lastGated_;
-    if (apart) ++gateRefusals_;
-    lastGated_ = f;
-    if (a.kidnapped || gateRefusals_ >= 2) {
-      stretch_.clear();
-      gateRefusals_ = 0;
-      lastGated_.reset();
-      return true;
+    // Windows that share more than half their frames share their errors: not a second view.
+    const auto apart = [&](const WalkAttempt& h) {
+      return a.firstFrame > (h.firstFrame + h.frame) / 2;
+    };
+    // A view held further back than two windows is no check on this one: tracking drifted
+    // too much between them.
+    if (held_ && a.walkedM - out_.attempts[*held_].walkedM > 2 * walk_.windowM) held_.reset();
+    if (held_ && apart(out_.attempts[*held_])) {
+      const WalkAttempt& h = out_.attempts[*held_];
+      const double drift = walk_.driftShare * (a.walkedM - h.walkedM);
+      const auto [offM, offDeg] = offFrom(a.T_bim_from_world, h.T_bim_from_world, f);
+      if (offM <= walk_.gateM + drift && offDeg <= walk_.gateDeg) {
+        stretch_.clear();
+        out_.attempts[*held_].accepted = true;
+        stretch_.push_back({h.anchorWalkedM, h.T_bim_from_world});
+        held_.reset();
+        a.reason.clear();
+        return true;
+      }
     }
-    char text[160];
-    std::snprintf(text, sizeof text,
-                  "the room's geometry puts the headset %.0f cm and %.1f degrees from where the "
-                  "walk's tracking has it; the walk keeps its pose",
-                  100 * offM, offDeg);
-    a.reason = text;
+    held_ = out_.attempts.size();
     return false;
+  }
+  /// The trend's gate at frame `f`: gateM and gateShare of the walk since its last sample.
+  double gateAt(std::size_t f) const {
+    return walk_.gateM + walk_.gateShare * (odo().walkedM[f] - stretch_.back().walkedM);
+  }
+
+  /// A view held for a second to agree: the prior of the next (the walk has no live pose from
+  /// it yet).
+  void hold(std::size_t f, const WalkAttempt& a) {
+    pose_ = a.T_bim_from_world;
+    poseFrame_ = f;
   }
 
   void accept(std::size_t f, const WalkAttempt& a) {
@@ -350,10 +388,10 @@ class WalkRun {
   std::vector<DriftSample> stretch_;     ///< Accepted since the last break.
   std::size_t poseFrame_ = 0;
   int room_ = -1;
-  bool lost_ = false;     ///< Tracking broke since pose_.
-  int refusals_ = 0;      ///< In a row.
-  int gateRefusals_ = 0;  ///< In a row, by the trend's gate, on windows apart.
-  std::optional<std::size_t> lastGated_;  ///< The last frame refused by the gate.
+  bool lost_ = false;  ///< Tracking broke since pose_.
+  int refusals_ = 0;   ///< In a row.
+  /// The attempt held for a second view to agree (taken() refused it for now).
+  std::optional<std::size_t> held_;
   std::optional<std::size_t> lastAttempt_;
   std::optional<WalkSegment> open_;
 };

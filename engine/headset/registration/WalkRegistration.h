@@ -61,16 +61,14 @@ struct WalkTrackingOptions {
   float breakHeadingDeg = 12.0f;
   int refusalsBeforeKidnapped = 2;  ///< In a row: then search the whole pack again.
   DriftTrendOptions trend;
-  /// With gateAfter registrations in the stretch, one that puts the headset further than gateM
-  /// or gateDeg from the trend is refused: tracking does not drift that much in a few metres.
-  int gateAfter = 3;
-  double gateM = 0.06;
+  /// A registration near the walk's pose that puts the headset further than gateM (plus
+  /// gateShare x the walk since the trend's last registration) or gateDeg from the trend is
+  /// held until a second view agrees with it within gateM (plus driftShare x the walk between
+  /// them), as after a break, where there is no trend. The trend follows the drift, so what it
+  /// misses grows slower than the drift itself; a partial view can slide further.
+  double gateM = 0.04;
+  double gateShare = 0.005;
   double gateDeg = 1.0;
-  /// The decision's least score and firmness for a registration near the walk's pose, in place
-  /// of the registration options' (negative: theirs). A window sees part of a room, and its
-  /// prior rules out the rest of the building, so the bar differs from a sweep's.
-  double minScoreNearPrior = -1;
-  double minFirmnessNearPrior = -1;
   /// False: the baseline, one registration at the start and then tracking alone.
   bool reregister = true;
 };
