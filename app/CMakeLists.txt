@@ -11,6 +11,8 @@ add_library(plumb_app_core STATIC
   core/PrepareJob.cpp
   core/ProcessMemory.cpp
   core/RegisterJob.cpp
+  core/WalkJob.cpp
+  core/WalkBench.cpp
   core/PoseFile.cpp
   core/ReviewJob.cpp
   core/SessionInfo.cpp
@@ -102,6 +104,7 @@ add_executable(plumb
   cli/main.cpp
   cli/Arguments.cpp
   cli/BenchCommand.cpp
+  cli/BenchWalkCommand.cpp
   cli/CliSupport.cpp
   cli/Command.cpp
   cli/CommandList.cpp

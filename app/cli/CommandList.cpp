@@ -64,29 +64,14 @@ bool isGroup(const QString& name) {
 
 const std::vector<Command>& allCommands() {
   static const std::vector<Command> commands = {
-      synthCommand(),
-      prepareCommand(),
-      inspectCommand(),
-      exportCommand(),
-      simulateCommand(),
-      registerCommand(),
-      reviewCommand(),
-      sessionInfoCommand(),
-      sessionReplayCommand(),
-      sessionMarkersCommand(),
-      benchRegistrationCommand(),
-      deviceAddCommand(),
-      deviceListCommand(),
-      deviceRemoveCommand(),
-      pushCommand(),
-      sessionsCommand(),
-      pullCommand(),
-      recordCommand(),
-      markersAddCommand(),
-      markersListCommand(),
-      markersRemoveCommand(),
-      markersSheetCommand(),
-      demoCommand(),
+      synthCommand(),          prepareCommand(),           inspectCommand(),
+      exportCommand(),         simulateCommand(),          registerCommand(),
+      reviewCommand(),         sessionInfoCommand(),       sessionReplayCommand(),
+      sessionMarkersCommand(), benchRegistrationCommand(), benchWalkCommand(),
+      deviceAddCommand(),      deviceListCommand(),        deviceRemoveCommand(),
+      pushCommand(),           sessionsCommand(),          pullCommand(),
+      recordCommand(),         markersAddCommand(),        markersListCommand(),
+      markersRemoveCommand(),  markersSheetCommand(),      demoCommand(),
   };
   return commands;
 }

@@ -20,6 +20,7 @@ Command sessionInfoCommand();
 Command sessionReplayCommand();
 Command sessionMarkersCommand();
 Command benchRegistrationCommand();
+Command benchWalkCommand();
 Command deviceAddCommand();
 Command deviceListCommand();
 Command deviceRemoveCommand();

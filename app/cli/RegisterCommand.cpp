@@ -5,6 +5,8 @@
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "core/RegisterJob.h"
+#include "core/RegistrationBench.h"
+#include "core/WalkJob.h"
 
 namespace plumb::cli {
 namespace {
@@ -35,6 +37,51 @@ void printResult(const RegisterOutcome& outcome) {
                   .arg(outcome.errorToTruth->rotationDeg, 0, 'f', 3));
 }
 
+void printWalk(const RegisterWalkOutcome& outcome) {
+  const WalkRegistration& w = outcome.walk;
+  printLine(QStringLiteral("Walk: %1 frames, %2 m, %3 tracking breaks; %4 of %5 registrations "
+                           "accepted, in %6 s")
+                .arg(w.odometry.timestamps.size())
+                .arg(w.odometry.walkedM.empty() ? 0.0 : w.odometry.walkedM.back(), 0, 'f', 1)
+                .arg(w.odometry.breaks.size())
+                .arg(w.accepted())
+                .arg(w.attempts.size())
+                .arg(w.seconds, 0, 'f', 1));
+  for (const WalkAttempt& a : w.attempts)
+    printLine(
+        QStringLiteral("  frame %1 (%2 m, %3): %4 %5%6, %7 ms")
+            .arg(a.frame)
+            .arg(a.walkedM, 0, 'f', 1)
+            .arg(QString::fromStdString(a.why))
+            .arg(a.kidnapped ? QStringLiteral("kidnapped") : QStringLiteral("near the pose"))
+            .arg(a.accepted ? QString::fromStdString(a.workspaceName) : QStringLiteral("refused"))
+            .arg(a.accepted ? QStringLiteral(", moved %1 cm").arg(a.movedM * 100, 0, 'f', 1)
+                            : QStringLiteral(": ") + QString::fromStdString(a.reason))
+            .arg(a.seconds * 1000, 0, 'f', 0));
+  QStringList rooms;
+  for (const WalkRoomVisit& r : w.rooms) rooms << QString::fromStdString(r.name);
+  printLine(QStringLiteral("Rooms visited: %1").arg(rooms.join(QStringLiteral(", "))));
+  if (outcome.accuracy) {
+    const WalkAccuracy& a = *outcome.accuracy;
+    printLine(QStringLiteral("Against truth.json, at the %1 rooms entered: median %2 cm, p95 %3 "
+                             "cm, %4 without a pose; %5 of %6 registrations wrong")
+                  .arg(a.roomsEntered)
+                  .arg(100 * quantile(a.roomTErrM, 0.5), 0, 'f', 2)
+                  .arg(100 * quantile(a.roomTErrM, 0.95), 0, 'f', 2)
+                  .arg(a.roomsWithoutPose)
+                  .arg(a.wrongRegistrations)
+                  .arg(a.registrations));
+  }
+}
+
+int runRegisterWalkCommand(const Arguments& args, const RegisterRequest& request) {
+  WalkTrackingOptions walk;
+  walk.reregister = !args.isSet("single");
+  const RegisterWalkOutcome outcome =
+      runRegisterWalk(request, walk, consoleProgress(args.isSet("quiet")));
+  return printOutcome(args, outcome.summary, [&] { printWalk(outcome); });
+}
+
 int runRegisterCommand(const Arguments& args) {
   RegisterRequest request;
   request.packPath = args.text("pack");
@@ -45,6 +92,7 @@ int runRegisterCommand(const Arguments& args) {
   readEngineOptions(args, request.options, request.fusion);
   readExpectedPose(args, request.options);
   request.recordToLog = args.isSet("record");
+  if (args.isSet("walk")) return runRegisterWalkCommand(args, request);
   const RegisterOutcome outcome = runRegister(request, consoleProgress(args.isSet("quiet")));
   for (const std::string& w : outcome.recordingWarnings)
     std::fprintf(stderr, "plumb: warning: %s\n", w.c_str());
@@ -62,6 +110,13 @@ Command registerCommand() {
           packOption(), sessionOption(), workspaceOption(), nearOption(),
           jsonFlag("Print the result as JSON."), threadsOption(),
           flag({"record"}, "Append the attempt to the session's log, as the headset app does."),
+          flag({"walk"},
+               "The session is a walk through many rooms: register at its start, then again "
+               "every few metres, on entering a room and after tracking broke, near the pose "
+               "the walk has; print every registration and the rooms visited."),
+          flag({"single"},
+               "With --walk: the baseline, one registration at the start and then tracking "
+               "alone."),
           quietFlag()} +
           expectedPoseOptions() + engineOptions()};
   return {spec, runRegisterCommand};

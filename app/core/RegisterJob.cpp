@@ -64,6 +64,16 @@ PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& trut
   return e;
 }
 
+std::shared_ptr<void> limitThreads(int threads) {
+  if (threads <= 0) return nullptr;
+  return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                               std::size_t(threads));
+}
+
+bool rightPose(const PoseError& e) {
+  return e.translationM < 0.05 && e.rotationDeg < 1.0;
+}
+
 SessionRegistration registerFusedScan(const RegistrationModel& model, FusedScan fused,
                                       double fuseSeconds, const RegistrationOptions& options,
                                       const Progress& progress) {
@@ -184,10 +194,7 @@ void compareWithTruth(const QString& sessionFolder, RegisterOutcome& outcome) {
 }
 
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress) {
-  std::unique_ptr<tbb::global_control> threads;
-  if (request.threads > 0)
-    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    std::size_t(request.threads));
+  const std::shared_ptr<void> threads = limitThreads(request.threads);
   progress.update("reading pack", 0.0);
   const auto start = Clock::now();
   // As the headset does: the features in memory, each candidate room's dense level read when

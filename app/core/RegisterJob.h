@@ -65,6 +65,11 @@ std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder);
 /// the world origin, which may be 30 m away, a tenth of a degree alone would be 5 cm.
 PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
                     const Vec3d& headsetWorld);
+/// Limits the engine's threads while the returned object lives (0: all cores).
+std::shared_ptr<void> limitThreads(int threads);
+
+/// Right, as the benchmarks count it: within 5 cm and 1 degree at the headset.
+bool rightPose(const PoseError& e);
 
 struct SessionRegistration {
   FusedScan fused;

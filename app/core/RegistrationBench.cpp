@@ -198,11 +198,6 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
 
 namespace {
 
-/// Right, as the bench counts it: within 5 cm and 1 degree at the headset.
-bool rightPose(const PoseError& e) {
-  return e.translationM < 0.05 && e.rotationDeg < 1.0;
-}
-
 /// A trial's outcome: `r` judged against the sweep's truth (rightPose).
 TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
                         const RandomSweep& sweep, const RegistrationModel& engine, CaptureKind kind,

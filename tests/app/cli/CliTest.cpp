@@ -381,6 +381,53 @@ TEST_F(Cli, SimulateAWalkWritesEveryFramesPoseWithExactTimestamps) {
   EXPECT_EQ(both.status, 1) << both.err;
 }
 
+// A walk registered along the way, and the walk benchmark, as scripts read them: every
+// registration with why it was made, the rooms visited, the error where each room was entered
+// against the truth; the benchmark's two methods with the keys its contract names.
+TEST_F(Cli, RegisterAndBenchAWalk) {
+  const std::string walk = siteDir->file("walk-register");
+  const std::string site =
+      " --model " + siteDir->file("site/model.glb") + " --pack " + siteDir->file("site.plumbpack");
+  const std::string shape = " --walk-length 12 --walk-rooms 3 --walk-fps 2";
+  ASSERT_EQ(plumb("simulate --walk" + site + shape + " --seed 5 -q -o " + walk, *siteDir).status,
+            0);
+  const Result reg = plumb("register --walk --pack " + siteDir->file("site.plumbpack") +
+                               " --session " + walk + " --json -q",
+                           *siteDir);
+  ASSERT_EQ(reg.status, 0) << reg.err;
+  const QJsonObject r = json(reg.out);
+  EXPECT_TRUE(r.value("walk").toBool());
+  ASSERT_FALSE(r.value("attempts").toArray().isEmpty());
+  const QJsonObject first = r.value("attempts").toArray().first().toObject();
+  for (const char* key : {"frame", "timestamp", "why", "kidnapped", "accepted", "status", "reason",
+                          "workspaceName", "movedM", "ms"})
+    EXPECT_TRUE(first.contains(key)) << key;
+  EXPECT_EQ(first.value("why").toString(), "the walk's start");
+  EXPECT_TRUE(r.contains("rooms") && r.contains("segments") && r.contains("breaks"));
+  const QJsonObject truth = r.value("errorToTruth").toObject();
+  EXPECT_GE(truth.value("rooms_entered").toInt(), 1);
+  const Result text = plumb(
+      "register --walk --pack " + siteDir->file("site.plumbpack") + " --session " + walk + " -q",
+      *siteDir);
+  EXPECT_NE(text.out.find("Rooms visited:"), std::string::npos) << text.out;
+
+  const Result bench = plumb("bench walk" + site + shape + " --walks 1 --seed 5 --json -q --work " +
+                                 siteDir->file("bench-walk"),
+                             *siteDir);
+  ASSERT_EQ(bench.status, 0) << bench.err;
+  const QJsonObject methods = json(bench.out).value("methods").toObject();
+  for (const char* method : {"plumb", "single"}) {
+    const QJsonObject m = methods.value(method).toObject();
+    for (const char* key :
+         {"walks", "median_room_t_err_m", "p95_room_t_err_m", "median_room_r_err_deg",
+          "wrong_reregistrations", "median_reregister_ms", "peak_rss_mb"})
+      EXPECT_TRUE(m.contains(key)) << method << " " << key;
+    EXPECT_EQ(m.value("walks").toInt(), 1) << method;
+    EXPECT_GT(m.value("peak_rss_mb").toDouble(), 1.0) << method;
+  }
+  EXPECT_FALSE(std::filesystem::exists(siteDir->file("bench-walk/walk5")));
+}
+
 // A pose the wearer is expected at (a file as truth.json and --json write): the search is local,
 // the result says how far tracking was off, and a file that is not a pose is refused by name.
 TEST_F(Cli, RegisterNearAnExpectedPose) {
