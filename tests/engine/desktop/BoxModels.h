@@ -120,4 +120,38 @@ inline Model twinRoomsModel(bool longerSecond = false) {
   return b.build(longerSecond ? "two-rooms-unlike" : "twin-rooms", "synthetic");
 }
 
+/// Twin rooms joined by a door: room B is room A turned 180 degrees about the door's middle, so
+/// that a scan of one fits the other (and the building as a whole has the same two poses). A
+/// walk from one room into the other can only tell them apart by where it came from.
+inline Model twinRoomsThroughADoorModel() {
+  ModelBuilder b;
+  const double t = 0.2, h = 2.7, w = 6.0, d = 4.5;
+  const double cx = w + t / 2, cy = 1.95;  // the door's middle: the turn's centre
+  const auto room = [&](bool turned, const std::string& tag) {
+    const auto box = [&](const std::string& type, const std::string& name, Vec3d lo, Vec3d hi) {
+      if (turned) {
+        const Vec3d l(2 * cx - hi.x(), 2 * cy - hi.y(), lo.z()),
+            u(2 * cx - lo.x(), 2 * cy - lo.y(), hi.z());
+        lo = l;
+        hi = u;
+      }
+      addBoxElement(b, type, name + " " + tag, lo, hi);
+    };
+    box("IfcSlab", "Floor", {-t, -t, -t}, {w + t / 2, d + t, 0});
+    box("IfcSlab", "Roof", {-t, -t, h}, {w + t / 2, d + t, h + t});
+    box("IfcWall", "North", {-t, d, 0}, {w + t / 2, d + t, h});
+    box("IfcWall", "South", {-t, -t, 0}, {w + t / 2, 0, h});
+    box("IfcWall", "West", {-t, 0, 0}, {0, d, h});
+    box("IfcWall", "East south", {w, 0, 0}, {w + t / 2, 1.5, h});  // the door: y 1.5 to 2.4
+    box("IfcWall", "East north", {w, 2.4, 0}, {w + t / 2, d, h});
+    box("IfcWall", "Lintel", {w, 1.5, 2.1}, {w + t / 2, 2.4, h});
+    box("IfcColumn", "Column", {0.8, 2.9, 0}, {1.3, 3.4, h});
+    box("IfcFurnishingElement", "Cabinet", {w - 2.5, d - 0.6, 0}, {w - 1.3, d, 0.9});
+    box("IfcFurnishingElement", "Shelf", {1.0, 0, 0}, {2.2, 0.4, 1.8});
+  };
+  room(false, "A");
+  room(true, "B");
+  return b.build("twin-rooms-through-a-door", "synthetic");
+}
+
 }  // namespace plumb::test

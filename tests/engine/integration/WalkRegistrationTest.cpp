@@ -1,0 +1,139 @@
+// Registration along a walk (WalkRegistration.h) on simulated walks: in the generated lab it
+// must keep the pose within a few centimetres where each room is entered while tracking alone
+// drifts away, never accept a wrong pose, and find every tracking break; between twin rooms it
+// must name the one the wearer walked into.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "LabSite.h"
+#include "TestSupport.h"
+#include "desktop/prep/SitePreparation.h"
+#include "desktop/sim/LongThrowLut.h"
+#include "desktop/sim/SensorSimulator.h"
+#include "desktop/sim/SimulatedCapture.h"
+#include "desktop/sim/WalkSimulator.h"
+#include "engine/desktop/BoxModels.h"
+#include "headset/capture/RecordingReader.h"
+#include "headset/registration/WalkRegistration.h"
+
+namespace plumb {
+namespace {
+
+using test::lab;
+
+struct SimulatedWalk {
+  test::TempDir dir;
+  WalkTruth truth;
+  std::string folder() const { return dir.file("walk"); }
+};
+
+void simulate(const Model& model, const Pack& pack, const WalkOptions& o, SimulatedWalk& out) {
+  RecordingWriter writer(out.folder(), syntheticLongThrowLut(), simulatedRigToCamera());
+  out.truth = simulateWalk(model, pack, o, writer);
+  writer.finish();
+}
+
+/// How far `T` puts the head of frame `f` from where the truth has it.
+double headError(const Eigen::Matrix4d& T, const WalkTruth& truth, const WalkOdometry& odo,
+                 std::size_t f) {
+  return ((T - truth.framePoses[f].T_bim_from_world) * odo.heads[f].homogeneous()).head<3>().norm();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+TEST(WalkRegistration, HoldsTheLabWalkWhereTrackingAloneDriftsAway) {
+  const Model& model = lab().building.model;
+  const Pack& pack = lab().prep.pack;
+  WalkOptions o;
+  o.route.minLengthM = 40;
+  o.route.minRooms = 5;
+  o.route.seed = 3;
+  o.drift.driftPercent = 1.0;
+  o.drift.jumpsPer100M = 3;
+  o.seed = 3;
+  SimulatedWalk walk;
+  simulate(model, pack, o, walk);
+  const RecordingReader reader(walk.folder());
+  const RegistrationOptions options;
+  const RegistrationModel engine(pack, options);
+  const WalkRegistration result = registerWalk(reader, engine, options);
+  const WalkOdometry& odo = result.odometry;
+  ASSERT_EQ(odo.timestamps.size(), walk.truth.framePoses.size());
+
+  // Every break where tracking was lost, found at the first frame after it.
+  for (const TrackingJump& jump : walk.truth.jumps) {
+    const auto found =
+        std::find_if(odo.breaks.begin(), odo.breaks.end(), [&](const TrackingBreak& b) {
+          return std::fabs(double(b.timestamp) * 1e-7 -
+                           (double(kSimulatedFirstTimestamp) * 1e-7 + jump.foundAtS)) < 0.21;
+        });
+    EXPECT_NE(found, odo.breaks.end()) << "the jump at " << jump.walkedM << " m";
+  }
+  EXPECT_EQ(odo.breaks.size(), walk.truth.jumps.size());
+
+  // No registration accepted off the truth by 5 cm or more.
+  ASSERT_GE(result.accepted(), 5u);
+  for (const WalkAttempt& a : result.attempts) {
+    if (!a.accepted) continue;
+    EXPECT_LT(headError(a.T_bim_from_world, walk.truth, odo, a.frame), 0.05) << a.why;
+  }
+
+  // Where each room is entered: the live pose within a few cm, tracking alone far off.
+  const auto first = std::find_if(result.attempts.begin(), result.attempts.end(),
+                                  [](const WalkAttempt& a) { return a.accepted; });
+  std::vector<double> live, single;
+  for (std::size_t f = 1; f < odo.timestamps.size(); ++f) {
+    if (walk.truth.framePoses[f].workspace == walk.truth.framePoses[f - 1].workspace) continue;
+    if (const std::optional<Eigen::Matrix4d> T = result.live(f))
+      live.push_back(headError(*T, walk.truth, odo, f));
+    if (f >= first->frame) single.push_back(headError(first->T_bim_from_world, walk.truth, odo, f));
+  }
+  ASSERT_GE(live.size(), 4u);
+  EXPECT_LT(median(live), 0.04);
+  EXPECT_GT(median(single), 2 * median(live));
+}
+
+TEST(WalkRegistration, NamesTheTwinRoomTheWearerWalkedInto) {
+  const Model model = test::twinRoomsThroughADoorModel();
+  const SitePreparation prep = prepareSite(model, PackParameters{});
+  const Pack& pack = prep.pack;
+  const RegistrationOptions base;
+  const RegistrationModel engine(pack, base);
+  ASSERT_EQ(engine.twins().size(), 1u) << "the two rooms are not twins of the pack";
+  WalkOptions o;
+  o.route.minLengthM = 15;
+  o.route.minRooms = int(pack.workspaces.size());
+  o.route.seed = 2;
+  o.drift.driftPercent = 1.0;
+  o.drift.jumpsPer100M = 0;
+  o.asBuilt = false;
+  o.seed = 2;
+  SimulatedWalk walk;
+  simulate(model, pack, o, walk);
+  const RecordingReader reader(walk.folder());
+  // The wearer names the room the walk starts in (as in Studio): the kidnapped search alone
+  // cannot tell twins apart.
+  RegistrationOptions options = base;
+  options.prior.near = walk.truth.framePoses.front().workspace;
+  const WalkRegistration result = registerWalk(reader, engine, options);
+  std::set<int> registeredIn;
+  for (const WalkAttempt& a : result.attempts) {
+    if (!a.accepted) continue;
+    EXPECT_LT(headError(a.T_bim_from_world, walk.truth, result.odometry, a.frame), 0.05)
+        << a.why << " in " << a.workspaceName;
+    registeredIn.insert(a.workspace);
+  }
+  const TwinPair& twins = engine.twins().front();
+  EXPECT_TRUE(registeredIn.count(twins.a) && registeredIn.count(twins.b))
+      << "both twins are entered and registered by continuity";
+}
+
+}  // namespace
+}  // namespace plumb
