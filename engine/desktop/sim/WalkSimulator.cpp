@@ -17,6 +17,16 @@
 namespace plumb {
 namespace {
 
+/// A seed for room `room` of the walk `seed`, unrelated to its neighbours' (splitmix64):
+/// generators seeded with nearby numbers start alike, and so would the rooms' deviations (three
+/// walls built 5 cm off the same way).
+std::uint64_t roomSeed(std::uint64_t seed, int room) {
+  std::uint64_t z = seed * 0x9e3779b97f4a7c15ull + std::uint64_t(room) + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
 /// The deviations of every room `rooms` names, drawn as for a sweep there, each element once.
 DeviationSpec drawWalkAsBuilt(const Model& model, const Pack& pack, const std::vector<int>& rooms,
                               std::uint64_t seed) {
@@ -24,7 +34,7 @@ DeviationSpec drawWalkAsBuilt(const Model& model, const Pack& pack, const std::v
   spec.seed = seed;
   std::set<std::string> changed;
   for (const int room : rooms) {
-    const DeviationSpec one = drawAsBuilt(model, pack, std::size_t(room), seed * 7919 + room);
+    const DeviationSpec one = drawAsBuilt(model, pack, std::size_t(room), roomSeed(seed, room));
     for (const ElementMove& m : one.move)
       if (changed.insert(m.globalId).second) spec.move.push_back(m);
     for (const std::string& id : one.remove)
