@@ -54,8 +54,7 @@ QJsonObject attemptJson(const WalkAttempt& a) {
           {"walkedM", a.walkedM},
           {"ms", a.seconds * 1000},
           {"fuseMs", a.fuseSeconds * 1000},
-          {"prepareMs", a.prepareSeconds * 1000},
-          {"corrected", a.corrected}};
+          {"prepareMs", a.prepareSeconds * 1000}};
 }
 
 QJsonObject accuracyJson(const WalkAccuracy& a) {

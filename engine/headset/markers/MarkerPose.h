@@ -1,5 +1,5 @@
 #pragma once
-// The headset's pose from QR markers it sees (METHOD.md section 6, fallback 1): each
+// The headset's pose from QR markers it sees (METHOD.md section 7, fallback 1): each
 // detection is the code's frame in the headset's world frame, as the HoloLens QR API gives it
 // (or as replay computes it by PnP from a PV frame). One marker gives T_bim_from_world
 // directly; several are combined by least squares over their corners, with a residual per

@@ -3,11 +3,11 @@
 // far: each gives T_bim_from_world at a distance walked, and tracking's drift grows smoothly
 // with the distance (a scale error, a heading bias), so nearby registrations lie on a line.
 // Fitting that line, weighted to the nearer ones, gives the pose between and beyond them with
-// less noise than any one registration, and how the world slid across a capture window.
+// less noise than any one registration.
 //
 // A pose is taken as a turn about the vertical (heading) and the place in the building of a
-// pivot (the head at the first registration), so that a small turn does not move the fit's
-// translation by its lever arm to the world origin. Roll and pitch are the latest
+// pivot (the head where the pose is wanted), so that a small turn does not move the fit's
+// translation by its lever arm to the world origin. Roll and pitch are the nearest
 // registration's: tracking keeps gravity.
 
 #include <cstddef>

@@ -126,7 +126,6 @@ class WalkRun {
     return std::any_of(odo().breaks.begin(), odo().breaks.end(),
                        [&](const TrackingBreak& b) { return b.frame == f; });
   }
-  /// The first frame of the window of `seconds` ending at `f`, within its tracking stretch.
   /// The first frame of the window ending at `f`: at most `seconds` long and `metres` walked
   /// (across more, tracking's drift would smear the scan), within its tracking stretch.
   std::size_t windowStart(std::size_t f, double seconds, double metres) const {
@@ -177,14 +176,14 @@ class WalkRun {
       return Trigger{"after a tracking break (" + lastBreakWhy(f) + ")",
                      refusals_ >= walk_.refusalsBeforeKidnapped};
     }
-    const double walked = odo().walkedM[f] - odo().walkedM[*lastAttempt_];
     // Within a stretch the search stays near the trend, its radius growing with the walk
-    // since the last pose: a refusal here is a poor view, not a lost pose.
-    const bool kidnapped = false;
-    if (walked >= walk_.everyM) return Trigger{"walked " + metres(walked), kidnapped};
+    // since the last pose: a refusal here is a poor view, not a lost pose, so it is never
+    // kidnapped.
+    const double walked = odo().walkedM[f] - odo().walkedM[*lastAttempt_];
+    if (walked >= walk_.everyM) return Trigger{"walked " + metres(walked), false};
     const int room = roomAt(f, stretch_.empty() ? *pose_ : trendAt(f, f));
     if (room >= 0 && room != room_ && walked >= 1.0 && sinceStretch >= walk_.minWindowS)
-      return Trigger{"entered " + model_.pack().workspaces[std::size_t(room)].name, kidnapped};
+      return Trigger{"entered " + model_.pack().workspaces[std::size_t(room)].name, false};
     return std::nullopt;
   }
   std::string lastBreakWhy(std::size_t f) const {
@@ -195,19 +194,15 @@ class WalkRun {
   }
   std::size_t attempts() const { return out_.attempts.size(); }
 
-  /// The frames `first` to `last` fused; with `corrected`, each frame's pose first moved by
-  /// the trend's drift from it to `last`, so that the scan is in the world as it is at `last`.
-  FusedScan fuse(std::size_t first, std::size_t last, bool corrected) const {
+  /// The frames `first` to `last` fused, at most kMaxWindowFrames of them.
+  FusedScan fuse(std::size_t first, std::size_t last) const {
     ScanFusion fusion(fusion_);
-    const Eigen::Matrix4d atLastInverse = trendAt(last, last).inverse();
     // At most kMaxWindowFrames, evenly spread: neighbouring frames see nearly the same.
     const std::size_t stride =
         std::max<std::size_t>(1, (last - first + kMaxWindowFrames) / kMaxWindowFrames);
     for (std::size_t f = first; f <= last; ++f) {
       if ((last - f) % stride != 0) continue;  // the last frame always
-      DepthFrame frame = reader_.frame(f);
-      if (corrected) frame.rig2world = atLastInverse * trendAt(f, last) * frame.rig2world;
-      fusion.addFrame(frame, reader_.lut(), reader_.rig2cam());
+      fusion.addFrame(reader_.frame(f), reader_.lut(), reader_.rig2cam());
     }
     return fusion.result();
   }
@@ -237,12 +232,11 @@ class WalkRun {
     a.firstFrame = a.kidnapped ? windowStart(f, walk_.startWindowS, walk_.windowM)
                                : windowStart(f, walk_.windowS, walk_.windowM);
     a.walkedM = odo().walkedM[f];
-    a.corrected = false;
     a.anchorWalkedM = 0.5 * (odo().walkedM[a.firstFrame] + a.walkedM);
     RegistrationOptions o = options_;
     o.prior.pose.reset();
     if (!a.kidnapped) o.prior.pose = priorAt(f);
-    const FusedScan fused = fuse(a.firstFrame, f, a.corrected);
+    const FusedScan fused = fuse(a.firstFrame, f);
     a.fuseSeconds = secondsSince(start);
     const PreparedScan scan = prepareScan(fused, model_.pack().parameters, o);
     a.prepareSeconds = secondsSince(start) - a.fuseSeconds;

@@ -8,10 +8,9 @@
 // apart by where the wearer came from.
 //
 // Tracking's drift grows smoothly with the distance walked, so the registrations of a stretch
-// (between breaks) lie on a trend (DriftTrend.h): it gives the pose between registrations, the
-// prior of the next, and how the world slid across a window, which each window's frames are
-// corrected by before they are fused. A registration far off the trend is refused as one that
-// disagrees with the tracking.
+// (between breaks) lie on a trend (DriftTrend.h): it gives the pose between registrations and
+// the prior of the next. A view off the trend, and every first view, is held until a second
+// view agrees with it.
 //
 // The answer is a piecewise pose over the stretches: `live`, what the headset shows as the
 // wearer walks (the trend of the registrations so far, from the first on), and `review`, the
@@ -90,11 +89,10 @@ struct WalkAttempt {
   double score = 0, coverage = 0, firmness = 0;  ///< RegistrationResult's.
   double movedM = 0, turnedDeg = 0;              ///< From the prior (what tracking drifted).
   double walkedM = 0;                            ///< Along the walk, at `frame`.
-  /// Where along the walk the pose holds: the window's end when its frames were corrected by
-  /// the trend, its middle otherwise.
+  /// Where along the walk the pose holds best: the window's middle (tracking drifts across
+  /// the window; the fit is to all of it).
   double anchorWalkedM = 0;
-  bool corrected = false;  ///< The window's frames were corrected for the drift across it.
-  double seconds = 0;      ///< Fusion, preparation and search.
+  double seconds = 0;  ///< Fusion, preparation and search.
   double fuseSeconds = 0, prepareSeconds = 0;
 };
 
