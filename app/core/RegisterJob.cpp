@@ -64,6 +64,16 @@ PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& trut
   return e;
 }
 
+RegistrationOptions requestOptions(const RegisterRequest& request, const Pack& pack) {
+  RegistrationOptions options = request.options;
+  if (!request.workspace.isEmpty())
+    options.prior.workspaces.push_back(
+        workspaceNamed(pack, request.workspace, request.packPath.toStdString()));
+  if (!request.near.isEmpty())
+    options.prior.near = workspaceNamed(pack, request.near, request.packPath.toStdString());
+  return options;
+}
+
 std::shared_ptr<void> limitThreads(int threads) {
   if (threads <= 0) return nullptr;
   return std::make_shared<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
@@ -202,12 +212,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const PackFile file(request.packPath.toStdString(), registrationPackLoad(request.options));
   const Pack& pack = file.pack();
   const double packSeconds = secondsSince(start);
-  RegistrationOptions options = request.options;
-  if (!request.workspace.isEmpty())
-    options.prior.workspaces.push_back(
-        workspaceNamed(pack, request.workspace, request.packPath.toStdString()));
-  if (!request.near.isEmpty())
-    options.prior.near = workspaceNamed(pack, request.near, request.packPath.toStdString());
+  const RegistrationOptions options = requestOptions(request, pack);
   const RegistrationModel model(pack, options, &file);
   progress.update("reading recording", 0.0);
   const auto readStart = Clock::now();

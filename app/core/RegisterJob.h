@@ -65,6 +65,10 @@ std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder);
 /// the world origin, which may be 30 m away, a tenth of a degree alone would be 5 cm.
 PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
                     const Vec3d& headsetWorld);
+/// The request's registration options with its workspace and near room (names or indices of
+/// `pack`) joined to the prior; Error(InvalidArgument) naming the pack for a name it lacks.
+RegistrationOptions requestOptions(const RegisterRequest& request, const Pack& pack);
+
 /// Limits the engine's threads while the returned object lives (0: all cores).
 std::shared_ptr<void> limitThreads(int threads);
 

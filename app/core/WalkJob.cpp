@@ -192,10 +192,12 @@ RegisterWalkOutcome runRegisterWalk(const RegisterRequest& request, const WalkTr
   progress.update("reading pack", 0.0);
   const PackFile file(request.packPath.toStdString(), registrationPackLoad(request.options));
   const Pack& pack = file.pack();
-  const RegistrationModel model(pack, request.options, &file);
+  // The room named is where the walk starts (WalkRegistration searches it for the start only).
+  const RegistrationOptions options = requestOptions(request, pack);
+  const RegistrationModel model(pack, options, &file);
   const RecordingReader recording(request.sessionFolder.toStdString());
   RegisterWalkOutcome out;
-  out.walk = registerWalk(recording, model, request.options, walk, request.fusion, progress);
+  out.walk = registerWalk(recording, model, options, walk, request.fusion, progress);
   out.summary = walkJson(out.walk);
   if (const std::optional<WalkTruthPoses> truth = readWalkTruth(request.sessionFolder)) {
     out.accuracy = walkAccuracy(out.walk, *truth, !walk.reregister);

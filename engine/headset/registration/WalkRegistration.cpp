@@ -235,7 +235,10 @@ class WalkRun {
     a.anchorWalkedM = 0.5 * (odo().walkedM[a.firstFrame] + a.walkedM);
     RegistrationOptions o = options_;
     o.prior.pose.reset();
-    if (!a.kidnapped) o.prior.pose = priorAt(f);
+    if (!a.kidnapped) {
+      o.prior.pose = priorAt(f);
+      o.prior.workspaces.clear();  // the room the wearer named is where the walk started
+    }
     const FusedScan fused = fuse(a.firstFrame, f);
     a.fuseSeconds = secondsSince(start);
     const PreparedScan scan = prepareScan(fused, model_.pack().parameters, o);

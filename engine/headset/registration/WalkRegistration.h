@@ -132,8 +132,10 @@ struct WalkRegistration {
   std::size_t accepted() const;
 };
 
-/// Registers the walk `reader` holds against `model`. `options` are the registration's (its
-/// prior is replaced along the walk); `fusion` fuses each window. Reports "registering the
+/// Registers the walk `reader` holds against `model`. `options` are the registration's: its
+/// prior's workspaces and near room are where the walk starts (the kidnapped searches take
+/// them; the searches near the walk's pose search where the walk is). `fusion` fuses each
+/// window. Reports "registering the
 /// walk" per frame and throws Error(Cancelled) when `progress` is cancelled.
 WalkRegistration registerWalk(const RecordingReader& reader, const RegistrationModel& model,
                               const RegistrationOptions& options,
