@@ -42,7 +42,7 @@ void addBox(TriangleMesh& mesh, std::vector<std::int32_t>& owner, const PlacedCl
     const float x = ((k & 1) ? 0.5f : -0.5f) * c.sizeM.x();
     const float y = ((k & 2) ? 0.5f : -0.5f) * c.sizeM.y();
     const float z = (k & 4) ? c.sizeM.z() : 0.0f;
-    mesh.vertices.push_back(c.centreM + Vec3f(cs * x - sn * y, sn * x + cs * y, z));
+    mesh.vertices.emplace_back(c.centreM + Vec3f(cs * x - sn * y, sn * x + cs * y, z));
   }
   static const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
                                    {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
@@ -125,7 +125,7 @@ AsBuiltScene buildAsBuiltScene(const Model& model, const DeviationSpec& spec,
     if (removed[e]) continue;
     const auto base = std::uint32_t(out.mesh.vertices.size());
     for (int k = 0; k < 3; ++k)
-      out.mesh.vertices.push_back(model.mesh.vertices[model.mesh.triangles[t][k]] + offset[e]);
+      out.mesh.vertices.emplace_back(model.mesh.vertices[model.mesh.triangles[t][k]] + offset[e]);
     out.mesh.triangles.push_back({base, base + 1, base + 2});
     out.triangleElement.push_back(std::int32_t(e));
   }

@@ -85,9 +85,9 @@ std::uint32_t nextStop(const WalkGraph& graph, const WalkGraph::Distances& dista
   }
   std::vector<std::pair<float, int>> candidates;
   for (const auto& [room, metres] : nearest)
-    if (!entered.count(room)) candidates.push_back({metres, room});
+    if (!entered.count(room)) candidates.emplace_back(metres, room);
   if (candidates.empty())
-    for (const auto& [room, metres] : nearest) candidates.push_back({metres, room});
+    for (const auto& [room, metres] : nearest) candidates.emplace_back(metres, room);
   std::sort(candidates.begin(), candidates.end());
   candidates.resize(std::min<std::size_t>(candidates.size(), 3));
   const int room =

@@ -80,7 +80,7 @@ WalkTruth simulateWalk(const Model& model, const Pack& pack, const WalkOptions& 
   const Eigen::Matrix4d cam2rig = simulatedRigToCamera().inverse();
   Eigen::Matrix4d bimFromMesh = Eigen::Matrix4d::Identity();
   bimFromMesh.topRightCorner<3, 1>() = model.origin;
-  const Eigen::Matrix4d T_bim_from_trueWorld = bimFromMesh * walk.T_mesh_from_world;
+  const Eigen::Matrix4d T_bim_from_truth = bimFromMesh * walk.T_mesh_from_world;
   for (std::size_t f = 0; f < walk.poses.size(); ++f) {
     progress.update("simulating the walk", double(f) / double(walk.poses.size()));
     const WalkHeadPose& pose = walk.poses[f];
@@ -93,7 +93,7 @@ WalkTruth simulateWalk(const Model& model, const Pack& pack, const WalkOptions& 
     frame.rig2world = pose.reported;
     writer.add(frame);
     truth.framePoses.push_back({frame.timestamp,
-                                T_bim_from_trueWorld * pose.truth * pose.reported.inverse(),
+                                T_bim_from_truth * pose.truth * pose.reported.inverse(),
                                 truth.route.workspaceAt(pose.floorMesh), pose.walkedM});
   }
   const WalkHeadPose& last = walk.poses.back();

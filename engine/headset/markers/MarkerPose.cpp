@@ -88,20 +88,24 @@ MarkerPose poseFromMarkers(const std::vector<PackMarker>& markers,
     return out;
   }
   std::vector<const Seen*> kept;
+  kept.reserve(seen.size());
   for (const Seen& s : seen) kept.push_back(&s);
   std::vector<bool> rejected(seen.size(), false);
   Eigen::Matrix4d pose = fitAll(kept);
   // Reject the worst marker while it stands out, as long as three or more remain to vote.
   while (kept.size() >= 3) {
     std::vector<double> r;
+    r.reserve(kept.size());
     for (const Seen* s : kept) r.push_back(residualOf(*s, pose));
     const auto worst = std::size_t(std::max_element(r.begin(), r.end()) - r.begin());
     // The worst one's residual against a fit of the others alone.
     std::vector<const Seen*> others;
+    others.reserve(kept.size());
     for (std::size_t k = 0; k < kept.size(); ++k)
       if (k != worst) others.push_back(kept[k]);
     const Eigen::Matrix4d without = fitAll(others);
     std::vector<double> rest;
+    rest.reserve(others.size());
     for (const Seen* s : others) rest.push_back(residualOf(*s, without));
     std::nth_element(rest.begin(), rest.begin() + long(rest.size() / 2), rest.end());
     const double median = rest[rest.size() / 2];

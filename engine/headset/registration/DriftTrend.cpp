@@ -8,9 +8,9 @@
 namespace plumb {
 namespace {
 
-/// The heading of `R` against `reference`, about BIM +Z.
-double headingOf(const Eigen::Matrix3d& R, const Eigen::Matrix3d& reference) {
-  const Eigen::Matrix3d d = R * reference.transpose();
+/// The heading of `rotation` against `reference`, about BIM +Z.
+double headingOf(const Eigen::Matrix3d& rotation, const Eigen::Matrix3d& reference) {
+  const Eigen::Matrix3d d = rotation * reference.transpose();
   return std::atan2(d(1, 0), d(0, 0));
 }
 
@@ -51,10 +51,10 @@ Eigen::Matrix4d driftTrendAt(const std::vector<DriftSample>& samples, double wal
   if (used == 0) return ref;
   const Eigen::Matrix<double, 2, 4> fit = normal.ldlt().solve(rhs);
   const Eigen::Vector4d at = fit.row(0).transpose();
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(at(0), Eigen::Vector3d::UnitZ()) * refR;
-  T.topRightCorner<3, 1>() = at.tail<3>() - T.topLeftCorner<3, 3>() * pivotWorld;
-  return T;
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  pose.topLeftCorner<3, 3>() = Eigen::AngleAxisd(at(0), Eigen::Vector3d::UnitZ()) * refR;
+  pose.topRightCorner<3, 1>() = at.tail<3>() - pose.topLeftCorner<3, 3>() * pivotWorld;
+  return pose;
 }
 
 }  // namespace plumb

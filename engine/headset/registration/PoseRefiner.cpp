@@ -62,7 +62,7 @@ PoseRefiner::PoseRefiner(const Pack& pack, const PackFile* file,
 PoseRefiner::~PoseRefiner() = default;
 
 void PoseRefiner::loadBase(int w) {
-  const std::size_t at = std::size_t(w);
+  const auto at = std::size_t(w);
   bases_[at] = cache_ ? cache_->get(pack_, file_, at, distances_.fit)
                       : std::shared_ptr<const WorkspaceBase>(
                             loadWorkspaceBase(pack_, file_, at, distances_.fit));

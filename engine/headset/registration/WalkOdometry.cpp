@@ -56,7 +56,7 @@ WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& 
   out.frameIntervalS = medianInterval(out.timestamps);
   for (std::size_t f = 0; f < n; ++f) {
     const Eigen::Matrix4d& pose = reader.rig2world(f);
-    out.heads.push_back(pose.topRightCorner<3, 1>());
+    out.heads.emplace_back(pose.topRightCorner<3, 1>());
     if (f == 0) {
       out.walkedM.push_back(0.0);
       continue;

@@ -141,8 +141,8 @@ class WalkRun {
   Eigen::Matrix4d trendAt(std::size_t f, std::size_t pivot) const {
     return driftTrendAt(stretch_, odo().walkedM[f], odo().heads[pivot], true, walk_.trend);
   }
-  int roomAt(std::size_t f, const Eigen::Matrix4d& T) const {
-    const Vec3d head = (T * odo().heads[f].homogeneous()).head<3>() - model_.pack().origin;
+  int roomAt(std::size_t f, const Eigen::Matrix4d& pose) const {
+    const Vec3d head = (pose * odo().heads[f].homogeneous()).head<3>() - model_.pack().origin;
     return rooms_.at(head.cast<float>());
   }
 
@@ -268,14 +268,14 @@ class WalkRun {
     out_.attempts.push_back(std::move(a));
   }
 
-  /// How far pose `T` puts the head of frame `f` from where `expected` does, and how far it
+  /// How far `pose` puts the head of frame `f` from where `expected` does, and how far it
   /// turns it.
-  std::pair<double, double> offFrom(const Eigen::Matrix4d& T, const Eigen::Matrix4d& expected,
+  std::pair<double, double> offFrom(const Eigen::Matrix4d& pose, const Eigen::Matrix4d& expected,
                                     std::size_t f) const {
     const Vec3d head = odo().heads[f];
-    const double offM = ((T - expected) * head.homogeneous()).head<3>().norm();
+    const double offM = ((pose - expected) * head.homogeneous()).head<3>().norm();
     const Eigen::Matrix3d turn =
-        T.topLeftCorner<3, 3>() * expected.topLeftCorner<3, 3>().transpose();
+        pose.topLeftCorner<3, 3>() * expected.topLeftCorner<3, 3>().transpose();
     return {offM, Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI};
   }
 
@@ -362,9 +362,9 @@ class WalkRun {
 
   void listRooms() {
     for (std::size_t f = 0; f < reader_.frameCount(); ++f) {
-      const std::optional<Eigen::Matrix4d> T = out_.review(f);
-      if (!T) continue;
-      const int room = roomAt(f, *T);
+      const std::optional<Eigen::Matrix4d> review = out_.review(f);
+      if (!review) continue;
+      const int room = roomAt(f, *review);
       const bool known = std::any_of(out_.rooms.begin(), out_.rooms.end(),
                                      [&](const WalkRoomVisit& v) { return v.workspace == room; });
       if (room < 0 || known) continue;

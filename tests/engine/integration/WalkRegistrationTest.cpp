@@ -37,10 +37,12 @@ void simulate(const Model& model, const Pack& pack, const WalkOptions& o, Simula
   writer.finish();
 }
 
-/// How far `T` puts the head of frame `f` from where the truth has it.
-double headError(const Eigen::Matrix4d& T, const WalkTruth& truth, const WalkOdometry& odo,
+/// How far `pose` puts the head of frame `f` from where the truth has it.
+double headError(const Eigen::Matrix4d& pose, const WalkTruth& truth, const WalkOdometry& odo,
                  std::size_t f) {
-  return ((T - truth.framePoses[f].T_bim_from_world) * odo.heads[f].homogeneous()).head<3>().norm();
+  return ((pose - truth.framePoses[f].T_bim_from_world) * odo.heads[f].homogeneous())
+      .head<3>()
+      .norm();
 }
 
 double median(std::vector<double> v) {
@@ -91,8 +93,8 @@ TEST(WalkRegistration, HoldsTheLabWalkWhereTrackingAloneDriftsAway) {
   std::vector<double> live, single;
   for (std::size_t f = 1; f < odo.timestamps.size(); ++f) {
     if (walk.truth.framePoses[f].workspace == walk.truth.framePoses[f - 1].workspace) continue;
-    if (const std::optional<Eigen::Matrix4d> T = result.live(f))
-      live.push_back(headError(*T, walk.truth, odo, f));
+    if (const std::optional<Eigen::Matrix4d> pose = result.live(f))
+      live.push_back(headError(*pose, walk.truth, odo, f));
     if (f >= first->frame) single.push_back(headError(first->T_bim_from_world, walk.truth, odo, f));
   }
   ASSERT_GE(live.size(), 4u);

@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -25,13 +24,6 @@ void expectSameFrame(const DepthFrame& read, const DepthFrame& original) {
   EXPECT_EQ(read.depthMm, original.depthMm);
   EXPECT_EQ(read.activeBrightness, original.activeBrightness);
   EXPECT_EQ(read.rig2world, original.rig2world);
-}
-
-/// Peak resident memory of this process so far, in bytes.
-std::uint64_t peakRssBytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return std::uint64_t(usage.ru_maxrss) * 1024;  // kilobytes on Linux
 }
 
 class RecordingReaderTest : public RecordingFolder {};

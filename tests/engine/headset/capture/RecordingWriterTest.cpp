@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -31,12 +29,6 @@ std::map<std::string, std::string> folderContents(const std::string& folder) {
   for (const auto& entry : std::filesystem::directory_iterator(folder))
     contents[entry.path().filename().string()] = fileBytes(entry.path().string());
   return contents;
-}
-
-std::uint64_t peakRssBytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return std::uint64_t(usage.ru_maxrss) * 1024;  // kilobytes on Linux
 }
 
 class RecordingWriterTest : public RecordingFolder {};

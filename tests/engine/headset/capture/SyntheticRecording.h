@@ -3,6 +3,7 @@
 // checksums and PGMs made by hand.
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <cstring>
 #include <filesystem>
@@ -62,6 +63,13 @@ inline Recording syntheticRecording() {
     r.frames.push_back(std::move(frame));
   }
   return r;
+}
+
+/// Peak resident memory of this process so far, in bytes.
+inline std::uint64_t peakRssBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return std::uint64_t(usage.ru_maxrss) * 1024;  // kilobytes on Linux
 }
 
 inline void writeBytes(const std::string& path, const std::string& bytes) {

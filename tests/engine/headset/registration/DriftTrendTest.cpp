@@ -16,12 +16,12 @@ namespace {
 /// T_bim_from_world of a world that slid 1 cm a metre along BIM +X and turned 0.02 degrees a
 /// metre about the head at `head`, `walkedM` into the walk.
 Eigen::Matrix4d drifted(double walkedM, const Eigen::Vector3d& head) {
-  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-  T.topLeftCorner<3, 3>() =
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  pose.topLeftCorner<3, 3>() =
       Eigen::AngleAxisd(0.02 * walkedM * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.topRightCorner<3, 1>() =
-      head - T.topLeftCorner<3, 3>() * head + Eigen::Vector3d(0.01 * walkedM, 0, 0);
-  return T;
+  pose.topRightCorner<3, 1>() =
+      head - pose.topLeftCorner<3, 3>() * head + Eigen::Vector3d(0.01 * walkedM, 0, 0);
+  return pose;
 }
 
 double headError(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b, const Eigen::Vector3d& p) {
@@ -43,9 +43,9 @@ TEST(DriftTrend, FollowsTheDriftAheadOfNoisyRegistrations) {
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<DriftSample> samples;
     for (double s = 0; s <= 20; s += 2) {
-      Eigen::Matrix4d T = drifted(s, head);
-      T.topRightCorner<3, 1>() += Eigen::Vector3d(noise(rng), noise(rng), 0);
-      samples.push_back({s, T});
+      Eigen::Matrix4d pose = drifted(s, head);
+      pose.topRightCorner<3, 1>() += Eigen::Vector3d(noise(rng), noise(rng), 0);
+      samples.push_back({s, pose});
     }
     // Two metres past the last registration, as the live pose is before the next.
     const Eigen::Matrix4d truth = drifted(22, head);
