@@ -86,19 +86,6 @@ TrialOutcome runPeer(const QString& script, const QString& pclPeer, const QStrin
   return o;
 }
 
-/// Registers a recording with `plumb register` in its own process; returns its peak memory.
-double engineProcessPeakMb(const QString& plumb, const QString& pack, const QString& session) {
-  QProcess process;
-  process.start(plumb, {QStringLiteral("register"), QStringLiteral("--pack"), pack,
-                        QStringLiteral("--session"), session, QStringLiteral("--json"),
-                        QStringLiteral("--quiet")});
-  if (!process.waitForFinished(-1) || process.exitCode() != 0)
-    throw Error(ErrorCode::ExternalTool, plumb.toStdString(),
-                "plumb register failed: " + process.readAllStandardError().toStdString());
-  const QJsonObject r = QJsonDocument::fromJson(process.readAllStandardOutput()).object();
-  return r.value(QStringLiteral("peakRssMb")).toDouble();
-}
-
 Eigen::Matrix4d peerPose(const TrialOutcome& o, const Pack& pack, const PreparedScan& scan) {
   Eigen::Matrix4f t;
   for (int k = 0; k < 16; ++k) t(k / 4, k % 4) = float(o.peerTransform[k]);
@@ -150,6 +137,17 @@ std::string trialsCsv(const std::vector<MethodSummary>& methods) {
     }
   }
   return out;
+}
+
+double registerProcessPeakMb(const QString& plumb, const QStringList& arguments) {
+  QProcess process;
+  process.start(plumb, QStringList{QStringLiteral("register")} + arguments +
+                           QStringList{QStringLiteral("--json"), QStringLiteral("--quiet")});
+  if (!process.waitForFinished(-1) || process.exitCode() != 0)
+    throw Error(ErrorCode::ExternalTool, plumb.toStdString(),
+                "plumb register failed: " + process.readAllStandardError().toStdString());
+  const QJsonObject r = QJsonDocument::fromJson(process.readAllStandardOutput()).object();
+  return r.value(QStringLiteral("peakRssMb")).toDouble();
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -444,8 +442,10 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
       // With the truth beside it, a trial can be looked into: plumb review --pose-file.
       writeFileAtomically(QDir(session).filePath(QStringLiteral("truth.json")).toStdString(),
                           simulated.truthJson());
-      out.peakRssMb = std::max(
-          out.peakRssMb, engineProcessPeakMb(request.plumbExecutable, request.packPath, session));
+      out.peakRssMb =
+          std::max(out.peakRssMb, registerProcessPeakMb(request.plumbExecutable,
+                                                        {QStringLiteral("--pack"), request.packPath,
+                                                         QStringLiteral("--session"), session}));
     }
     if (k < request.peerTrials && !request.peers.isEmpty()) {
       const QString scanFolder =

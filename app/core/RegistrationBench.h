@@ -106,6 +106,11 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
 std::string summaryCsv(const std::vector<MethodSummary>& methods);
 std::string trialsCsv(const std::vector<MethodSummary>& methods);
 
+/// Runs `plumb register ARGUMENTS --json --quiet` (`plumb`: the executable) in its own process,
+/// as a headset runs the engine alone; its peak memory (MB). Error(ExternalTool) with its
+/// stderr when it fails.
+double registerProcessPeakMb(const QString& plumb, const QStringList& arguments);
+
 /// The `q` quantile of `values` (linear between neighbours), 0 when empty.
 double quantile(std::vector<double> values, double q);
 

@@ -50,23 +50,10 @@ SimulateOutcome runWalk(const SimulateRequest& request, const Model& model, cons
   options.noise = request.options.noise;
   if (!request.lutPath.isEmpty()) options.lut = readRayTable(request.lutPath);
   SimulateOutcome out;
-  const std::string folder = request.outputFolder.toStdString();
-  const bool folderWasThere = std::filesystem::exists(folder);
-  try {
-    RecordingWriter writer(folder, options.lut.empty() ? syntheticLongThrowLut() : options.lut,
-                           simulatedRigToCamera());
-    out.walk = simulateWalk(model, pack, options, writer, progress);
-    progress.update("writing recording", 1.0);
-    writer.finish();
-    out.frames = writer.frameCount();
-  } catch (...) {
-    std::error_code ec;
-    if (!folderWasThere) std::filesystem::remove(folder, ec);  // only when left empty
-    throw;
-  }
+  out.walk = writeSimulatedWalk(model, pack, options, request.outputFolder, progress);
+  out.frames = out.walk->framePoses.size();
   startSessionLog(request.outputFolder);
   out.truthPath = QDir(request.outputFolder).filePath(QStringLiteral("truth.json"));
-  writeFileAtomically(out.truthPath.toStdString(), out.walk->json(pack));
   const WalkTruth& t = *out.walk;
   out.summary = {{"recording", request.outputFolder},
                  {"truth", out.truthPath},
@@ -85,6 +72,26 @@ SimulateOutcome runWalk(const SimulateRequest& request, const Model& model, cons
 }
 
 }  // namespace
+
+WalkTruth writeSimulatedWalk(const Model& model, const Pack& pack, const WalkOptions& options,
+                             const QString& folder, const Progress& progress) {
+  const std::string path = folder.toStdString();
+  const bool folderWasThere = std::filesystem::exists(path);
+  try {
+    RecordingWriter writer(path, options.lut.empty() ? syntheticLongThrowLut() : options.lut,
+                           simulatedRigToCamera());
+    WalkTruth truth = simulateWalk(model, pack, options, writer, progress);
+    progress.update("writing recording", 1.0);
+    writer.finish();
+    writeFileAtomically(QDir(folder).filePath(QStringLiteral("truth.json")).toStdString(),
+                        truth.json(pack));
+    return truth;
+  } catch (...) {
+    std::error_code ec;
+    if (!folderWasThere) std::filesystem::remove(path, ec);  // only when left empty
+    throw;
+  }
+}
 
 SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& progress) {
   progress.update("reading model", 0.0);

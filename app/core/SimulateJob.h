@@ -41,6 +41,12 @@ struct SimulateOutcome {
 
 SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& progress);
 
+/// The walk `options` describes simulated into `folder` frame by frame (RecordingWriter), and
+/// its truth.json. On an error the recording is left unwritten, and a folder this made is
+/// removed again when empty.
+WalkTruth writeSimulatedWalk(const Model& model, const Pack& pack, const WalkOptions& options,
+                             const QString& folder, const Progress& progress);
+
 /// Reads a "Depth Long Throw_lut.bin" for the simulator (the engine's reader, plus the check
 /// that every ray is a unit vector); throws Error naming the file.
 std::vector<Vec3f> readRayTable(const QString& path);

@@ -2,18 +2,13 @@
 
 #include <QDir>
 #include <QJsonArray>
-#include <QJsonDocument>
-#include <QProcess>
 #include <filesystem>
 #include <sstream>
 
 #include "core/RegistrationBench.h"
+#include "core/SimulateJob.h"
 #include "desktop/import/ModelImporter.h"
-#include "desktop/sim/LongThrowLut.h"
-#include "desktop/sim/SensorSimulator.h"
 #include "desktop/sim/WalkSimulator.h"
-#include "headset/capture/RecordingWriter.h"
-#include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
 
@@ -22,7 +17,7 @@ namespace {
 
 /// The walk `seed` simulated into `folder` with its truth.json.
 WalkBenchWalk simulateInto(const Model& model, const Pack& pack, const WalkBenchRequest& request,
-                           std::uint64_t seed, const QString& folder, const Progress& progress) {
+                           std::uint64_t seed, const QString& folder) {
   WalkOptions o;
   o.route.minLengthM = request.lengthM;
   o.route.minRooms = request.rooms;
@@ -30,11 +25,7 @@ WalkBenchWalk simulateInto(const Model& model, const Pack& pack, const WalkBench
   o.motion.frameRateHz = request.frameRateHz;
   o.asBuilt = request.asBuilt;
   o.seed = seed;
-  RecordingWriter writer(folder.toStdString(), syntheticLongThrowLut(), simulatedRigToCamera());
-  const WalkTruth truth = simulateWalk(model, pack, o, writer, progress);
-  writer.finish();
-  writeFileAtomically(QDir(folder).filePath(QStringLiteral("truth.json")).toStdString(),
-                      truth.json(pack));
+  const WalkTruth truth = writeSimulatedWalk(model, pack, o, folder, {});
   return {seed,
           truth.route.lengthM,
           int(truth.route.rooms.size()),
@@ -43,23 +34,13 @@ WalkBenchWalk simulateInto(const Model& model, const Pack& pack, const WalkBench
           truth.endDriftM};
 }
 
-/// `plumb register --walk` on `session` in its own process; its peak memory.
-double walkProcessPeakMb(const QString& plumb, const QString& pack, const QString& session,
-                         bool single) {
-  QStringList args{QStringLiteral("register"),  QStringLiteral("--walk"),
-                   QStringLiteral("--pack"),    pack,
-                   QStringLiteral("--session"), session,
-                   QStringLiteral("--json"),    QStringLiteral("--quiet")};
-  if (single) args << QStringLiteral("--single");
-  QProcess process;
-  process.start(plumb, args);
-  if (!process.waitForFinished(-1) || process.exitCode() != 0)
-    throw Error(ErrorCode::ExternalTool, plumb.toStdString(),
-                "plumb register --walk failed: " + process.readAllStandardError().toStdString());
-  return QJsonDocument::fromJson(process.readAllStandardOutput())
-      .object()
-      .value(QStringLiteral("peakRssMb"))
-      .toDouble();
+/// `plumb register`'s arguments for the walk in `folder` by the method `tracking` runs.
+QStringList walkArguments(const WalkBenchRequest& request, const QString& folder,
+                          const WalkTrackingOptions& tracking) {
+  QStringList args{QStringLiteral("--walk"), QStringLiteral("--pack"), request.packPath,
+                   QStringLiteral("--session"), folder};
+  if (!tracking.reregister) args << QStringLiteral("--single");
+  return args;
 }
 
 template <typename Get>
@@ -157,7 +138,7 @@ WalkBenchOutcome runWalkBench(const WalkBenchRequest& request, const Progress& p
     std::error_code ec;
     std::filesystem::remove_all(folder.toStdString(), ec);
     progress.update("simulating walk " + std::to_string(k + 1), double(k) / request.walks);
-    out.walks.push_back(simulateInto(model, full, request, seed, folder, {}));
+    out.walks.push_back(simulateInto(model, full, request, seed, folder));
     const std::optional<WalkTruthPoses> truth = readWalkTruth(folder);
     const RecordingReader reader(folder.toStdString());
     for (WalkBenchMethod& m : out.methods) {
@@ -169,8 +150,8 @@ WalkBenchOutcome runWalkBench(const WalkBenchRequest& request, const Progress& p
       m.walks.push_back(walkAccuracy(walk, *truth, !tracking.reregister));
       if (k < request.memoryWalks && !request.plumbExecutable.isEmpty())
         m.peakRssMb =
-            std::max(m.peakRssMb, walkProcessPeakMb(request.plumbExecutable, request.packPath,
-                                                    folder, !tracking.reregister));
+            std::max(m.peakRssMb, registerProcessPeakMb(request.plumbExecutable,
+                                                        walkArguments(request, folder, tracking)));
     }
     if (!request.keepWalks) std::filesystem::remove_all(folder.toStdString(), ec);
   }
