@@ -16,16 +16,10 @@
 namespace plumb {
 namespace {
 
-Eigen::Matrix4d rowMajor(const nlohmann::json& values) {
+Eigen::Matrix4d matrixFromRowMajor(const nlohmann::json& values) {
   Eigen::Matrix4d m;
   for (int k = 0; k < 16; ++k) m(k / 4, k % 4) = values.at(std::size_t(k)).get<double>();
   return m;
-}
-
-QJsonArray matrixJson(const Eigen::Matrix4d& m) {
-  QJsonArray a;
-  for (int k = 0; k < 16; ++k) a.append(m(k / 4, k % 4));
-  return a;
 }
 
 /// A FILETIME for JSON: as a decimal string, since a JSON number (a double) loses it.
@@ -83,7 +77,7 @@ QJsonObject walkJson(const WalkRegistration& w) {
                                 {"to", stamp(w.odometry.timestamps[s.lastFrame])},
                                 {"attempt", double(s.attempt)},
                                 {"driftBoundM", s.driftBoundM},
-                                {"T_bim_from_world", matrixJson(s.T_bim_from_world)}});
+                                {"T_bim_from_world", rowMajor(s.T_bim_from_world)}});
   for (const WalkRoomVisit& r : w.rooms)
     rooms.append(QJsonObject{{"workspace", r.workspace},
                              {"name", QString::fromStdString(r.name)},
@@ -103,7 +97,7 @@ QJsonObject walkJson(const WalkRegistration& w) {
                 {"breaks", breaks},
                 {"seconds", w.seconds}};
   if (!w.segments.empty())
-    j.insert(QStringLiteral("T_bim_from_world"), matrixJson(w.segments.back().T_bim_from_world));
+    j.insert(QStringLiteral("T_bim_from_world"), rowMajor(w.segments.back().T_bim_from_world));
   return j;
 }
 
@@ -127,7 +121,7 @@ std::optional<WalkTruthPoses> readWalkTruth(const QString& folder) {
       if (!p.at("timestamp").is_number_unsigned())
         throw Error(ErrorCode::Corrupt, path, "a framePoses timestamp is not an integer");
       truth.timestamps.push_back(p.at("timestamp").get<std::uint64_t>());
-      truth.poses.push_back(rowMajor(p.at("T_bim_from_world")));
+      truth.poses.push_back(matrixFromRowMajor(p.at("T_bim_from_world")));
       truth.workspaces.push_back(p.value("workspace", -1));
     }
   } catch (const nlohmann::json::exception& e) {
