@@ -1,5 +1,5 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
-plumb_test(app_cli_test integration SOURCES cli/CliTest.cpp LIBS Qt5::Core plumb_report)
+plumb_test(app_cli_test integration SOURCES cli/CliTest.cpp cli/CliWalkTest.cpp LIBS Qt5::Core plumb_report)
 add_dependencies(app_cli_test plumb)
 plumb_test(app_bcf_test unit
   SOURCES report/BcfTest.cpp report/BcfConvertTest.cpp report/CoordinatorBcfTest.cpp

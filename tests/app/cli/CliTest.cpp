@@ -14,56 +14,13 @@
 #include <sstream>
 
 #include "TestSupport.h"
+#include "app/cli/CliFixture.h"
 #include "headset/session/SessionLog.h"
 #include "report/Bcf.h"
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Result plumb(const std::string& args, const plumb::test::TempDir& dir) {
-  const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-  const std::string command = std::string(PLUMB_CLI) + " " + args + " >" + out + " 2>" + err;
-  const int raw = std::system(command.c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
-QJsonObject json(const std::string& text) {
-  return QJsonDocument::fromJson(QByteArray::fromStdString(text)).object();
-}
-
-class Cli : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    siteDir = new plumb::test::TempDir;
-    const Result synth =
-        plumb("synth lab --rooms 4 --seed 3 -o " + siteDir->file("site"), *siteDir);
-    ASSERT_EQ(synth.status, 0) << synth.err;
-    const Result prep = plumb("prepare " + siteDir->file("site/model.glb") + " -o " +
-                                  siteDir->file("site.plumbpack") + " --json -q --export-probes " +
-                                  siteDir->file("probes.csv"),
-                              *siteDir);
-    ASSERT_EQ(prep.status, 0) << prep.err;
-    prepareSummary = new QJsonObject(json(prep.out));
-  }
-  static void TearDownTestSuite() {
-    delete prepareSummary;
-    delete siteDir;
-  }
-  static inline plumb::test::TempDir* siteDir = nullptr;
-  static inline QJsonObject* prepareSummary = nullptr;
-};
+using namespace plumb::test;
 
 TEST_F(Cli, SynthWritesModelAndTruth) {
   EXPECT_TRUE(std::filesystem::exists(siteDir->file("site/model.glb")));
@@ -110,7 +67,7 @@ TEST_F(Cli, ProbesCsvListsEveryProbe) {
 }
 
 TEST_F(Cli, InspectVerifiesTheHash) {
-  const Result r = plumb("inspect " + siteDir->file("site.plumbpack") + " --json", *siteDir);
+  const Result r = runPlumb("inspect " + siteDir->file("site.plumbpack") + " --json", *siteDir);
   ASSERT_EQ(r.status, 0) << r.err;
   const QJsonObject o = json(r.out);
   EXPECT_TRUE(o.value("verified").toBool());
@@ -122,14 +79,14 @@ TEST_F(Cli, InspectVerifiesTheHash) {
   // The lab's rooms are all different: it lists its twin rooms, none.
   ASSERT_TRUE(o.value("twins").isArray());
   EXPECT_EQ(o.value("twins").toArray().size(), 0);
-  const Result text = plumb("inspect " + siteDir->file("site.plumbpack"), *siteDir);
+  const Result text = runPlumb("inspect " + siteDir->file("site.plumbpack"), *siteDir);
   EXPECT_EQ(text.status, 0);
   EXPECT_NE(text.out.find("verified"), std::string::npos);
   EXPECT_NE(text.out.find("Twin rooms (a scan of one fits the other): 0"), std::string::npos);
 }
 
 TEST_F(Cli, ExportWritesReadablePly) {
-  const Result r = plumb(
+  const Result r = runPlumb(
       "export " + siteDir->file("site.plumbpack") + " --ply " + siteDir->file("ply"), *siteDir);
   ASSERT_EQ(r.status, 0) << r.err;
   int files = 0;
@@ -147,7 +104,7 @@ TEST_F(Cli, DamagedPackIsRefusedWithTheFileName) {
   const std::string bytes = slurp(siteDir->file("site.plumbpack"));
   const std::string cut = siteDir->file("cut.plumbpack");
   std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-  const Result r = plumb("inspect " + cut, *siteDir);
+  const Result r = runPlumb("inspect " + cut, *siteDir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("cut.plumbpack"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("incomplete"), std::string::npos) << r.err;
@@ -156,12 +113,13 @@ TEST_F(Cli, DamagedPackIsRefusedWithTheFileName) {
 TEST_F(Cli, BadModelIsRefusedWithTheFileNameAndNothingIsWritten) {
   const std::string model = siteDir->file("broken.ifc");
   std::ofstream(model) << "ISO-10303-21;\nHEADER;\nnot really\n";
-  const Result r = plumb("prepare " + model + " -o " + siteDir->file("broken.plumbpack"), *siteDir);
+  const Result r =
+      runPlumb("prepare " + model + " -o " + siteDir->file("broken.plumbpack"), *siteDir);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("broken.ifc"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(siteDir->file("broken.plumbpack")));
-  const Result bad =
-      plumb("prepare " + siteDir->file("site/model.glb") + " -o x.plumbpack --rays abc", *siteDir);
+  const Result bad = runPlumb(
+      "prepare " + siteDir->file("site/model.glb") + " -o x.plumbpack --rays abc", *siteDir);
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("--rays"), std::string::npos) << bad.err;
 }
@@ -206,10 +164,10 @@ TEST_F(Cli, CtrlCCancelsAndLeavesNothingHalfWritten) {
 }
 
 TEST_F(Cli, UsageErrorsExitWithOne) {
-  EXPECT_EQ(plumb("", *siteDir).status, 1);
-  EXPECT_EQ(plumb("frobnicate", *siteDir).status, 1);
-  EXPECT_EQ(plumb("prepare --no-such-option", *siteDir).status, 1);
-  EXPECT_EQ(plumb("prepare --help", *siteDir).status, 0);
+  EXPECT_EQ(runPlumb("", *siteDir).status, 1);
+  EXPECT_EQ(runPlumb("frobnicate", *siteDir).status, 1);
+  EXPECT_EQ(runPlumb("prepare --no-such-option", *siteDir).status, 1);
+  EXPECT_EQ(runPlumb("prepare --help", *siteDir).status, 0);
 }
 
 // One rule for every command: what is wrong with the command line exits 1, naming the option
@@ -248,7 +206,7 @@ TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
       {"record", "--device"},
   };
   for (const auto& [args, option] : cases) {
-    const Result r = plumb(args, *siteDir);
+    const Result r = runPlumb(args, *siteDir);
     EXPECT_EQ(r.status, 1) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(option), std::string::npos) << args << "\n" << r.err;
     const std::string command = args.substr(0, args.find(' '));
@@ -256,23 +214,23 @@ TEST_F(Cli, EveryUsageErrorExitsWithOneNamingTheOption) {
   }
   EXPECT_FALSE(std::filesystem::exists(never));
   // Failures while running: a missing input file.
-  const Result missing = plumb("inspect " + siteDir->file("no-such.plumbpack"), *siteDir);
+  const Result missing = runPlumb("inspect " + siteDir->file("no-such.plumbpack"), *siteDir);
   EXPECT_EQ(missing.status, 2) << missing.err;
   EXPECT_NE(missing.err.find("no-such.plumbpack"), std::string::npos) << missing.err;
   const Result noModel =
-      plumb("prepare " + siteDir->file("no-such.glb") + " -o " + never, *siteDir);
+      runPlumb("prepare " + siteDir->file("no-such.glb") + " -o " + never, *siteDir);
   EXPECT_EQ(noModel.status, 2) << noModel.err;
   // A random as-built site is drawn for a room: a standing point alone is refused, saying so.
-  const Result noRoom = plumb("simulate --model " + model + " --pack " + pack +
-                                  " --pose 1,2,0,0 --random-as-built -o " + never + " -q",
-                              *siteDir);
+  const Result noRoom = runPlumb("simulate --model " + model + " --pack " + pack +
+                                     " --pose 1,2,0,0 --random-as-built -o " + never + " -q",
+                                 *siteDir);
   EXPECT_EQ(noRoom.status, 2) << noRoom.err;
   EXPECT_NE(noRoom.err.find("--room"), std::string::npos) << noRoom.err;
 }
 
 // Every command's help, and the list of commands, come from the option tables.
 TEST_F(Cli, HelpListsEveryCommandAndItsOptions) {
-  const Result list = plumb("--help", *siteDir);
+  const Result list = runPlumb("--help", *siteDir);
   ASSERT_EQ(list.status, 0);
   for (const char* command : {"synth",
                               "prepare",
@@ -296,34 +254,34 @@ TEST_F(Cli, HelpListsEveryCommandAndItsOptions) {
                               "markers sheet",
                               "demo"}) {
     EXPECT_NE(list.out.find(std::string("  ") + command), std::string::npos) << command;
-    const Result help = plumb(std::string(command) + " --help", *siteDir);
+    const Result help = runPlumb(std::string(command) + " --help", *siteDir);
     EXPECT_EQ(help.status, 0) << command;
     EXPECT_NE(help.out.find(std::string("Usage: plumb ") + command), std::string::npos) << help.out;
   }
-  const Result prepare = plumb("prepare --help", *siteDir);
+  const Result prepare = runPlumb("prepare --help", *siteDir);
   EXPECT_NE(prepare.out.find("Usage: plumb prepare MODEL -o PACK"), std::string::npos)
       << prepare.out;
   for (const char* option : {"--rays", "--up-axis", "--json", "--quiet", "--export-probes"})
     EXPECT_NE(prepare.out.find(option), std::string::npos) << option;
-  const Result replay = plumb("session replay --help", *siteDir);
+  const Result replay = runPlumb("session replay --help", *siteDir);
   for (const char* option : {"--pack", "--step", "--coarse-iterations", "--edge-tau"})
     EXPECT_NE(replay.out.find(option), std::string::npos) << option;
-  const Result session = plumb("session", *siteDir);
+  const Result session = runPlumb("session", *siteDir);
   EXPECT_EQ(session.status, 1);
   EXPECT_NE(session.err.find("session replay DIR --pack PACK"), std::string::npos) << session.err;
 }
 
 TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   const std::string session = siteDir->file("session");
-  const Result sim =
-      plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
-                siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q --json",
-            *siteDir);
+  const Result sim = runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                                  siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " +
+                                  session + " -q --json",
+                              *siteDir);
   ASSERT_EQ(sim.status, 0) << sim.err;
   EXPECT_EQ(json(sim.out).value("frames").toInt(), 60);
-  const Result reg = plumb("register --pack " + siteDir->file("site.plumbpack") + " --session " +
-                               session + " --json -q --threads 1",
-                           *siteDir);
+  const Result reg = runPlumb("register --pack " + siteDir->file("site.plumbpack") + " --session " +
+                                  session + " --json -q --threads 1",
+                              *siteDir);
   ASSERT_EQ(reg.status, 0) << reg.err;
   const QJsonObject r = json(reg.out);
   for (const char* key : {"status", "workspace", "T_bim_from_world", "fitness", "inlierRmse",
@@ -339,108 +297,20 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   }
 }
 
-// The walk's contract, as scripts read it: truth.json keeps the first frame's T_bim_from_world
-// at the top and gives every frame's in framePoses, with the recording's FILETIME timestamps
-// written as exact integers; a building without the rooms asked for is refused saying so.
-TEST_F(Cli, SimulateAWalkWritesEveryFramesPoseWithExactTimestamps) {
-  const std::string walk = siteDir->file("walk");
-  const std::string common = "simulate --walk --model " + siteDir->file("site/model.glb") +
-                             " --pack " + siteDir->file("site.plumbpack") + " --seed 2 -q";
-  const Result sim = plumb(
-      common + " --walk-length 12 --walk-rooms 3 --walk-fps 1 -o " + walk + " --json", *siteDir);
-  ASSERT_EQ(sim.status, 0) << sim.err;
-  const QJsonObject summary = json(sim.out);
-  EXPECT_TRUE(summary.value("walk").toBool());
-  EXPECT_GE(summary.value("lengthM").toDouble(), 12.0);
-  EXPECT_GE(summary.value("rooms").toInt(), 3);
-  const std::string text = slurp(walk + "/truth.json");
-  const QJsonObject truth = json(text);
-  const QJsonArray poses = truth.value("framePoses").toArray();
-  ASSERT_EQ(poses.size(), summary.value("frames").toInt());
-  EXPECT_EQ(truth.value("T_bim_from_world").toArray(),
-            poses[0].toObject().value("T_bim_from_world").toArray());
-  EXPECT_GE(truth.value("rooms").toArray().size(), 3);
-  // Each frame of the pose file, by its exact timestamp, has its pose in the truth.
-  std::istringstream rig2world(slurp(walk + "/Depth Long Throw_rig2world.txt"));
-  std::string line;
-  int frames = 0;
-  while (std::getline(rig2world, line)) {
-    const std::string stamp = line.substr(0, line.find(','));
-    ASSERT_EQ(stamp.size(), 18u) << line;
-    EXPECT_NE(text.find("\"timestamp\": " + stamp + ","), std::string::npos) << stamp;
-    ++frames;
-  }
-  EXPECT_EQ(frames, poses.size());
-
-  const Result tooMany =
-      plumb(common + " --walk-rooms 40 -o " + siteDir->file("walk-40"), *siteDir);
-  EXPECT_EQ(tooMany.status, 2);
-  EXPECT_NE(tooMany.err.find("40 rooms is not possible"), std::string::npos) << tooMany.err;
-  EXPECT_FALSE(std::filesystem::exists(siteDir->file("walk-40")));
-  const Result both = plumb(common + " --room 1 -o " + siteDir->file("walk-room"), *siteDir);
-  EXPECT_EQ(both.status, 1) << both.err;
-}
-
-// A walk registered along the way, and the walk benchmark, as scripts read them: every
-// registration with why it was made, the rooms visited, the error where each room was entered
-// against the truth; the benchmark's two methods with the keys its contract names.
-TEST_F(Cli, RegisterAndBenchAWalk) {
-  const std::string walk = siteDir->file("walk-register");
-  const std::string site =
-      " --model " + siteDir->file("site/model.glb") + " --pack " + siteDir->file("site.plumbpack");
-  const std::string shape = " --walk-length 12 --walk-rooms 3 --walk-fps 2";
-  ASSERT_EQ(plumb("simulate --walk" + site + shape + " --seed 5 -q -o " + walk, *siteDir).status,
-            0);
-  const Result reg = plumb("register --walk --pack " + siteDir->file("site.plumbpack") +
-                               " --session " + walk + " --json -q",
-                           *siteDir);
-  ASSERT_EQ(reg.status, 0) << reg.err;
-  const QJsonObject r = json(reg.out);
-  EXPECT_TRUE(r.value("walk").toBool());
-  ASSERT_FALSE(r.value("attempts").toArray().isEmpty());
-  const QJsonObject first = r.value("attempts").toArray().first().toObject();
-  for (const char* key : {"frame", "timestamp", "why", "kidnapped", "accepted", "status", "reason",
-                          "workspaceName", "movedM", "ms"})
-    EXPECT_TRUE(first.contains(key)) << key;
-  EXPECT_EQ(first.value("why").toString(), "the walk's start");
-  EXPECT_TRUE(r.contains("rooms") && r.contains("segments") && r.contains("breaks"));
-  const QJsonObject truth = r.value("errorToTruth").toObject();
-  EXPECT_GE(truth.value("rooms_entered").toInt(), 1);
-  const Result text = plumb(
-      "register --walk --pack " + siteDir->file("site.plumbpack") + " --session " + walk + " -q",
-      *siteDir);
-  EXPECT_NE(text.out.find("Rooms visited:"), std::string::npos) << text.out;
-
-  const Result bench = plumb("bench walk" + site + shape + " --walks 1 --seed 5 --json -q --work " +
-                                 siteDir->file("bench-walk"),
-                             *siteDir);
-  ASSERT_EQ(bench.status, 0) << bench.err;
-  const QJsonObject methods = json(bench.out).value("methods").toObject();
-  for (const char* method : {"plumb", "single"}) {
-    const QJsonObject m = methods.value(method).toObject();
-    for (const char* key :
-         {"walks", "median_room_t_err_m", "p95_room_t_err_m", "median_room_r_err_deg",
-          "wrong_reregistrations", "median_reregister_ms", "peak_rss_mb"})
-      EXPECT_TRUE(m.contains(key)) << method << " " << key;
-    EXPECT_EQ(m.value("walks").toInt(), 1) << method;
-    EXPECT_GT(m.value("peak_rss_mb").toDouble(), 1.0) << method;
-  }
-  EXPECT_FALSE(std::filesystem::exists(siteDir->file("bench-walk/walk5")));
-}
-
 // A pose the wearer is expected at (a file as truth.json and --json write): the search is local,
 // the result says how far tracking was off, and a file that is not a pose is refused by name.
 TEST_F(Cli, RegisterNearAnExpectedPose) {
   const std::string session = siteDir->file("session-expected");
-  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
-                      siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
-                  *siteDir)
-                .status,
-            0);
+  ASSERT_EQ(
+      runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                   siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
+               *siteDir)
+          .status,
+      0);
   const std::string reg =
       "register --pack " + siteDir->file("site.plumbpack") + " --session " + session;
   const Result near =
-      plumb(reg + " --expected-pose " + session + "/truth.json --json -q", *siteDir);
+      runPlumb(reg + " --expected-pose " + session + "/truth.json --json -q", *siteDir);
   ASSERT_EQ(near.status, 0) << near.err;
   const QJsonObject r = json(near.out);
   EXPECT_EQ(r.value("status").toString(), "registered")
@@ -448,12 +318,12 @@ TEST_F(Cli, RegisterNearAnExpectedPose) {
   EXPECT_LT(r.value("errorToTruth").toObject().value("translationM").toDouble(), 0.02);
   EXPECT_LT(r.value("fromExpectedPose").toObject().value("movedM").toDouble(), 0.05);
   EXPECT_TRUE(r.value("secondsPerStage").toObject().contains("near prior"));
-  const Result text = plumb(reg + " --expected-pose " + session + "/truth.json -q", *siteDir);
+  const Result text = runPlumb(reg + " --expected-pose " + session + "/truth.json -q", *siteDir);
   EXPECT_NE(text.out.find("From the expected pose:"), std::string::npos) << text.out;
 
   const std::string notPose = siteDir->file("not-a-pose.json");
   std::ofstream(notPose) << "{\"T_bim_from_world\": [1, 2, 3]}";
-  const Result bad = plumb(reg + " --expected-pose " + notPose + " -q", *siteDir);
+  const Result bad = runPlumb(reg + " --expected-pose " + notPose + " -q", *siteDir);
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("not-a-pose.json"), std::string::npos) << bad.err;
 }
@@ -463,29 +333,29 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   const std::string pack = siteDir->file("marked.plumbpack");
   std::filesystem::copy_file(siteDir->file("site.plumbpack"), pack,
                              std::filesystem::copy_options::overwrite_existing);
-  const Result add = plumb("markers add " + pack + " --auto 4 --json", *siteDir);
+  const Result add = runPlumb("markers add " + pack + " --auto 4 --json", *siteDir);
   ASSERT_EQ(add.status, 0) << add.err;
   const QJsonArray markers = json(add.out).value("markers").toArray();
   ASSERT_GE(markers.size(), 2);
   const Result sheet =
-      plumb("markers sheet " + pack + " -o " + siteDir->file("markers.pdf"), *siteDir);
+      runPlumb("markers sheet " + pack + " -o " + siteDir->file("markers.pdf"), *siteDir);
   ASSERT_EQ(sheet.status, 0) << sheet.err;
   EXPECT_GT(std::filesystem::file_size(siteDir->file("markers.pdf")), 1000u);
   // Refused clearly: a code too small, an unknown element, a pack that is not one.
-  const Result small = plumb("markers add " + pack + " --element " +
-                                 markers[0]
-                                     .toObject()
-                                     .value("element")
-                                     .toObject()
-                                     .value("globalId")
-                                     .toString()
-                                     .toStdString() +
-                                 " --at 0,0,0 --id X --size 0.03",
-                             *siteDir);
+  const Result small = runPlumb("markers add " + pack + " --element " +
+                                    markers[0]
+                                        .toObject()
+                                        .value("element")
+                                        .toObject()
+                                        .value("globalId")
+                                        .toString()
+                                        .toStdString() +
+                                    " --at 0,0,0 --id X --size 0.03",
+                                *siteDir);
   EXPECT_EQ(small.status, 2);
   EXPECT_NE(small.err.find("5 cm"), std::string::npos) << small.err;
   const Result unknown =
-      plumb("markers add " + pack + " --element NOPE --at 0,0,0 --id X", *siteDir);
+      runPlumb("markers add " + pack + " --element NOPE --at 0,0,0 --id X", *siteDir);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("NOPE"), std::string::npos) << unknown.err;
 
@@ -499,17 +369,17 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   const double floor = centre[2].toDouble() - 1.5;  // placed 1.5 m above the floor
   const double heading = std::atan2(-facing[1].toDouble(), -facing[0].toDouble()) * 180 / M_PI;
   const std::string session = siteDir->file("marked-session");
-  const Result sim =
-      plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " + pack + " --pose " +
-                std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(floor) + "," +
-                std::to_string(heading) + " --seed 6 -o " + session + " -q --json",
-            *siteDir);
+  const Result sim = runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                                  pack + " --pose " + std::to_string(x) + "," + std::to_string(y) +
+                                  "," + std::to_string(floor) + "," + std::to_string(heading) +
+                                  " --seed 6 -o " + session + " -q --json",
+                              *siteDir);
   ASSERT_EQ(sim.status, 0) << sim.err;
   const int pvFrames = json(sim.out).value("pvFrames").toInt();
   std::printf("%d PV frames with a marker in view\n", pvFrames);
   ASSERT_GT(pvFrames, 0);
   const Result seen =
-      plumb("session markers " + session + " --pack " + pack + " --json -q", *siteDir);
+      runPlumb("session markers " + session + " --pack " + pack + " --json -q", *siteDir);
   ASSERT_EQ(seen.status, 0) << seen.err;
   const QJsonObject replay = json(seen.out);
   EXPECT_GT(replay.value("detections").toArray().size(), 0);
@@ -518,7 +388,7 @@ TEST_F(Cli, MarkersArePlacedPrintedSeenOnReplayAndUsedByRegistration) {
   EXPECT_LT(replay.value("toDevice").toObject().value("translationM").toDouble(), 0.05);
 
   const Result reg =
-      plumb("register --pack " + pack + " --session " + session + " --json -q", *siteDir);
+      runPlumb("register --pack " + pack + " --session " + session + " --json -q", *siteDir);
   ASSERT_EQ(reg.status, 0) << reg.err;
   const QJsonObject r = json(reg.out);
   EXPECT_EQ(r.value("method").toString(), QStringLiteral("hybrid")) << reg.out;
@@ -531,9 +401,9 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
   const std::string site = " --pack " + siteDir->file("site.plumbpack") + " --model " +
                            siteDir->file("site/model.glb") + " --trials 2 --seed 3 -q";
   const std::string csv = siteDir->file("bench.csv");
-  const Result run = plumb("bench registration" + site + " --memory-trials 1 --json --work " +
-                               siteDir->file("bench-work") + " --csv " + csv,
-                           *siteDir);
+  const Result run = runPlumb("bench registration" + site + " --memory-trials 1 --json --work " +
+                                  siteDir->file("bench-work") + " --csv " + csv,
+                              *siteDir);
   ASSERT_EQ(run.status, 0) << run.err;
   const QJsonObject plumbMethod =
       json(run.out).value("methods").toObject().value("plumb").toObject();
@@ -555,7 +425,7 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
 
   // Near an expected pose: within its reach, and 2 to 4 radii off (to be refused).
   const Result expected =
-      plumb("bench registration" + site + " --expected-pose-trials --json", *siteDir);
+      runPlumb("bench registration" + site + " --expected-pose-trials --json", *siteDir);
   ASSERT_EQ(expected.status, 0) << expected.err;
   const QJsonObject methods = json(expected.out).value("methods").toObject();
   for (const char* name : {"plumb", "expected", "expected-off"})
@@ -563,7 +433,7 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
   EXPECT_EQ(methods.value("expected-off").toObject().value("false_confident_rate").toDouble(), 0.0);
 
   // The whole-building ablation stands in for Plumb's stages.
-  const Result whole = plumb("bench registration" + site + " --whole-building --json", *siteDir);
+  const Result whole = runPlumb("bench registration" + site + " --whole-building --json", *siteDir);
   ASSERT_EQ(whole.status, 0) << whole.err;
   EXPECT_EQ(json(whole.out)
                 .value("methods")
@@ -577,22 +447,23 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
 
 TEST_F(Cli, ReviewWritesTheElementTable) {
   const std::string session = siteDir->file("review-session");
-  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
-                      siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
-                  *siteDir)
-                .status,
-            0);
+  ASSERT_EQ(
+      runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                   siteDir->file("site.plumbpack") + " --room 1 --seed 4 -o " + session + " -q",
+               *siteDir)
+          .status,
+      0);
   // As the headset app would, the attempt is recorded in the session's log first.
-  const Result recorded = plumb("register --pack " + siteDir->file("site.plumbpack") +
-                                    " --session " + session + " --record -q",
-                                *siteDir);
+  const Result recorded = runPlumb("register --pack " + siteDir->file("site.plumbpack") +
+                                       " --session " + session + " --record -q",
+                                   *siteDir);
   ASSERT_EQ(recorded.status, 0) << recorded.err;
   const std::string csv = siteDir->file("elements.csv");
   const Result run =
-      plumb("review --model " + siteDir->file("site/model.glb") + " --pack " +
-                siteDir->file("site.plumbpack") + " --session " + session + " --csv " + csv +
-                " --ply " + siteDir->file("deviation.ply") + " --json -q",
-            *siteDir);
+      runPlumb("review --model " + siteDir->file("site/model.glb") + " --pack " +
+                   siteDir->file("site.plumbpack") + " --session " + session + " --csv " + csv +
+                   " --ply " + siteDir->file("deviation.ply") + " --json -q",
+               *siteDir);
   if (run.status == 2) {  // the sweep did not register: the review says so and writes nothing
     EXPECT_NE(run.err.find("did not register"), std::string::npos) << run.err;
     EXPECT_FALSE(std::filesystem::exists(csv));
@@ -648,14 +519,14 @@ TEST_F(Cli, ReviewWritesTheElementTable) {
 TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   const std::string model = siteDir->file("site/model.glb"), pack = siteDir->file("site.plumbpack");
   const std::string clean = siteDir->file("findings-clean");
-  ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack + " --room 1 --seed 1 -o " +
-                      clean + " -q",
-                  *siteDir)
+  ASSERT_EQ(runPlumb("simulate --model " + model + " --pack " + pack + " --room 1 --seed 1 -o " +
+                         clean + " -q",
+                     *siteDir)
                 .status,
             0);
   const Result asDesigned =
-      plumb("review --pack " + pack + " --model " + model + " --session " + clean + " --json -q",
-            *siteDir);
+      runPlumb("review --pack " + pack + " --model " + model + " --session " + clean + " --json -q",
+               *siteDir);
   if (asDesigned.status == 2) GTEST_SKIP() << "the sweep did not register: " << asDesigned.err;
   ASSERT_EQ(asDesigned.status, 0) << asDesigned.err;
   // The best-seen element that is neither wall nor slab (registration leans on those) is moved
@@ -678,26 +549,26 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
                       << R"(", "offsetM": [0.1, 0.05, 0]}], "clutter": [{"kind": )"
                          R"("pallet", "count": 1}], "seed": 5})";
   const std::string session = siteDir->file("findings-session");
-  ASSERT_EQ(plumb("simulate --model " + model + " --pack " + pack +
-                      " --room 1 --seed 1 --deviations " + spec + " -o " + session + " -q",
-                  *siteDir)
+  ASSERT_EQ(runPlumb("simulate --model " + model + " --pack " + pack +
+                         " --room 1 --seed 1 --deviations " + spec + " -o " + session + " -q",
+                     *siteDir)
                 .status,
             0);
   const std::string pdf = siteDir->file("review.pdf"), bcf = siteDir->file("review.bcf"),
                     bcf3 = siteDir->file("review3.bcf"), csv = siteDir->file("review.csv");
   // The coordinator knows the room: the review searches it only. A name the pack does not list
   // is refused with the names it does.
-  const Result unknown = plumb("review --pack " + pack + " --model " + model + " --session " +
-                                   session + " --workspace no-such-room -q",
-                               *siteDir);
+  const Result unknown = runPlumb("review --pack " + pack + " --model " + model + " --session " +
+                                      session + " --workspace no-such-room -q",
+                                  *siteDir);
   EXPECT_EQ(unknown.status, 2);
   EXPECT_NE(unknown.err.find("has no workspace 'no-such-room'"), std::string::npos) << unknown.err;
   EXPECT_NE(unknown.err.find(pack), std::string::npos) << unknown.err;
-  const Result run =
-      plumb("review --pack " + pack + " --model " + model + " --session " + session +
-                " --workspace 1 --tolerance din18202-finished --pdf " + pdf + " --bcf " + bcf +
-                " --bcf3 " + bcf3 + " --csv " + csv + " --author coordinator@example.com --json -q",
-            *siteDir);
+  const Result run = runPlumb("review --pack " + pack + " --model " + model + " --session " +
+                                  session + " --workspace 1 --tolerance din18202-finished --pdf " +
+                                  pdf + " --bcf " + bcf + " --bcf3 " + bcf3 + " --csv " + csv +
+                                  " --author coordinator@example.com --json -q",
+                              *siteDir);
   ASSERT_EQ(run.status, 0) << run.err;
   const QJsonObject summary = json(run.out);
   const QJsonArray searched =
@@ -791,9 +662,10 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
 
   // A tolerance preset that does not exist is refused before anything is written.
-  const Result bad = plumb("review --pack " + pack + " --model " + model + " --session " + session +
-                               " --tolerance din0000 --pdf " + siteDir->file("never.pdf") + " -q",
-                           *siteDir);
+  const Result bad =
+      runPlumb("review --pack " + pack + " --model " + model + " --session " + session +
+                   " --tolerance din0000 --pdf " + siteDir->file("never.pdf") + " -q",
+               *siteDir);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("din0000"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(siteDir->file("never.pdf")));
@@ -801,9 +673,9 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   // A pose given by hand: the simulator's own truth.json is such a file. The review uses it
   // (method "manual") and finds the moved element again; a file that is no rigid pose is
   // refused, naming it.
-  const Result byHand = plumb("review --pack " + pack + " --model " + model + " --session " +
-                                  session + " --pose-file " + session + "/truth.json --json -q",
-                              *siteDir);
+  const Result byHand = runPlumb("review --pack " + pack + " --model " + model + " --session " +
+                                     session + " --pose-file " + session + "/truth.json --json -q",
+                                 *siteDir);
   ASSERT_EQ(byHand.status, 0) << byHand.err;
   const QJsonObject handSummary = json(byHand.out);
   const QJsonObject handRegistration = handSummary.value("registration").toObject();
@@ -816,9 +688,9 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
   EXPECT_TRUE(movedFound);
   const std::string scaled = siteDir->file("scaled-pose.json");
   std::ofstream(scaled) << R"({"T_bim_from_world": [2,0,0,0, 0,2,0,0, 0,0,2,0, 0,0,0,1]})";
-  const Result notRigid = plumb("review --pack " + pack + " --model " + model + " --session " +
-                                    session + " --pose-file " + scaled + " -q",
-                                *siteDir);
+  const Result notRigid = runPlumb("review --pack " + pack + " --model " + model + " --session " +
+                                       session + " --pose-file " + scaled + " -q",
+                                   *siteDir);
   EXPECT_EQ(notRigid.status, 2);
   EXPECT_NE(notRigid.err.find(scaled), std::string::npos) << notRigid.err;
   EXPECT_NE(notRigid.err.find("not a rotation"), std::string::npos) << notRigid.err;
@@ -827,19 +699,19 @@ TEST_F(Cli, ReviewReportsFindingsAsPdfBcfAndCsv) {
 TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
   const std::string session = siteDir->file("replay-session"),
                     pack = siteDir->file("site.plumbpack");
-  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " + pack +
-                      " --room 1 --seed 1 -o " + session + " -q",
-                  *siteDir)
+  ASSERT_EQ(runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " + pack +
+                         " --room 1 --seed 1 -o " + session + " -q",
+                     *siteDir)
                 .status,
             0);
-  const Result recorded =
-      plumb("register --pack " + pack + " --session " + session + " --record --json -q", *siteDir);
+  const Result recorded = runPlumb(
+      "register --pack " + pack + " --session " + session + " --record --json -q", *siteDir);
   ASSERT_EQ(recorded.status, 0) << recorded.err;
   if (json(recorded.out).value("status").toString() != "registered")
     GTEST_SKIP() << "the sweep did not register";
   // Frame by frame, from the start: the last step is the recorded pose, found again.
   const Result replay =
-      plumb("session replay " + session + " --pack " + pack + " --step 20 --json -q", *siteDir);
+      runPlumb("session replay " + session + " --pack " + pack + " --step 20 --json -q", *siteDir);
   ASSERT_EQ(replay.status, 0) << replay.err;
   QJsonObject r = json(replay.out);
   const QJsonArray steps = r.value("steps").toArray();
@@ -853,9 +725,9 @@ TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
       r.value("final").toObject().value("toTruth").toObject().value("translationM").toDouble(),
       0.03);
   // From a later start and another seed: still the same pose.
-  const Result later = plumb("session replay " + session + " --pack " + pack +
-                                 " --first-frame 30 --step 30 --seed 9 --json -q",
-                             *siteDir);
+  const Result later = runPlumb("session replay " + session + " --pack " + pack +
+                                    " --first-frame 30 --step 30 --seed 9 --json -q",
+                                *siteDir);
   ASSERT_EQ(later.status, 0) << later.err;
   r = json(later.out);
   EXPECT_EQ(r.value("firstFrame").toInt(), 30);
@@ -873,30 +745,31 @@ TEST_F(Cli, ReplayConfirmsTheRecordedRegistrationOrReportsTheDisagreement) {
     log.append(record);
   }
   const Result disagree =
-      plumb("session replay " + session + " --pack " + pack + " --step 60 -q", *siteDir);
+      runPlumb("session replay " + session + " --pack " + pack + " --step 60 -q", *siteDir);
   ASSERT_EQ(disagree.status, 0) << disagree.err;
   EXPECT_NE(disagree.out.find("DISAGREEMENT"), std::string::npos) << disagree.out;
   EXPECT_NE(disagree.out.find("10.0"), std::string::npos) << disagree.out;  // cm off
   // A frame range outside the recording is refused.
   const Result outside =
-      plumb("session replay " + session + " --pack " + pack + " --first-frame 70 -q", *siteDir);
+      runPlumb("session replay " + session + " --pack " + pack + " --first-frame 70 -q", *siteDir);
   EXPECT_EQ(outside.status, 2);
   EXPECT_NE(outside.err.find("60 frames"), std::string::npos) << outside.err;
 }
 
 TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   const std::string session = siteDir->file("session-info");
-  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
-                      siteDir->file("site.plumbpack") + " --room 1 --seed 2 -o " + session + " -q",
-                  *siteDir)
+  ASSERT_EQ(
+      runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                   siteDir->file("site.plumbpack") + " --room 1 --seed 2 -o " + session + " -q",
+               *siteDir)
+          .status,
+      0);
+  ASSERT_EQ(runPlumb("register --pack " + siteDir->file("site.plumbpack") + " --session " +
+                         session + " --record -q",
+                     *siteDir)
                 .status,
             0);
-  ASSERT_EQ(plumb("register --pack " + siteDir->file("site.plumbpack") + " --session " + session +
-                      " --record -q",
-                  *siteDir)
-                .status,
-            0);
-  const Result whole = plumb("session info " + session + " --json -q", *siteDir);
+  const Result whole = runPlumb("session info " + session + " --json -q", *siteDir);
   ASSERT_EQ(whole.status, 0) << whole.err;
   QJsonObject info = json(whole.out);
   EXPECT_EQ(info.value("frames").toInt(), 60);
@@ -906,7 +779,7 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   EXPECT_EQ(info.value("log").toObject().value("byType").toObject().value("session").toInt(), 1);
   EXPECT_TRUE(info.value("complete").toBool());
   // Options may come before the action.
-  const Result optionsFirst = plumb("session --json -q info " + session, *siteDir);
+  const Result optionsFirst = runPlumb("session --json -q info " + session, *siteDir);
   ASSERT_EQ(optionsFirst.status, 0) << optionsFirst.err;
   EXPECT_EQ(json(optionsFirst.out).value("frames").toInt(), 60);
   // The headset died: the archive cut at 70 %, the log inside its record.
@@ -915,7 +788,7 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
   std::ofstream(tar, std::ios::binary | std::ios::trunc)
       << tarBytes.substr(0, tarBytes.size() * 7 / 10);
   std::ofstream(log, std::ios::binary | std::ios::trunc) << logBytes.substr(0, logBytes.size() - 5);
-  const Result cut = plumb("session info " + session + " --json -q", *siteDir);
+  const Result cut = runPlumb("session info " + session + " --json -q", *siteDir);
   ASSERT_EQ(cut.status, 0) << cut.err;
   info = json(cut.out);
   EXPECT_FALSE(info.value("complete").toBool());
@@ -927,9 +800,9 @@ TEST_F(Cli, SessionInfoTellsWhatWasRecovered) {
 
 TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   const std::string session = siteDir->file("session-cut");
-  ASSERT_EQ(plumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
-                      siteDir->file("site.plumbpack") + " --room 0 -o " + session + " -q",
-                  *siteDir)
+  ASSERT_EQ(runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                         siteDir->file("site.plumbpack") + " --room 0 -o " + session + " -q",
+                     *siteDir)
                 .status,
             0);
   const std::string tar = session + "/Depth Long Throw.tar";
@@ -937,7 +810,7 @@ TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   // A headset that died a third of the way through: the frames before the cut are used, and
   // the loss is reported with the file's name.
   std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
-  const Result r = plumb(
+  const Result r = runPlumb(
       "register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " -q --json",
       *siteDir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -948,9 +821,9 @@ TEST_F(Cli, CutRecordingKeepsItsCompleteFramesAndSaysSo) {
   EXPECT_GT(summary.value("scan").toObject().value("frames").toInt(), 10);
   // Cut before its first complete frame there is nothing to use: a clear error naming the file.
   std::ofstream(tar, std::ios::binary | std::ios::trunc) << bytes.substr(0, 1000);
-  const Result none =
-      plumb("register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " -q",
-            *siteDir);
+  const Result none = runPlumb(
+      "register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " -q",
+      *siteDir);
   EXPECT_EQ(none.status, 2);
   EXPECT_NE(none.err.find("Depth Long Throw.tar"), std::string::npos) << none.err;
 }

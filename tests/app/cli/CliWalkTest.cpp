@@ -1,0 +1,109 @@
+// The walkthrough commands as users and scripts call them: `plumb simulate --walk`,
+// `plumb register --walk` and `plumb bench walk`.
+
+#include <gtest/gtest.h>
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "TestSupport.h"
+#include "app/cli/CliFixture.h"
+
+namespace {
+
+using namespace plumb::test;
+
+// The walk's contract, as scripts read it: truth.json keeps the first frame's T_bim_from_world
+// at the top and gives every frame's in framePoses, with the recording's FILETIME timestamps
+// written as exact integers; a building without the rooms asked for is refused saying so.
+TEST_F(Cli, SimulateAWalkWritesEveryFramesPoseWithExactTimestamps) {
+  const std::string walk = siteDir->file("walk");
+  const std::string common = "simulate --walk --model " + siteDir->file("site/model.glb") +
+                             " --pack " + siteDir->file("site.plumbpack") + " --seed 2 -q";
+  const Result sim = runPlumb(
+      common + " --walk-length 12 --walk-rooms 3 --walk-fps 1 -o " + walk + " --json", *siteDir);
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const QJsonObject summary = json(sim.out);
+  EXPECT_TRUE(summary.value("walk").toBool());
+  EXPECT_GE(summary.value("lengthM").toDouble(), 12.0);
+  EXPECT_GE(summary.value("rooms").toInt(), 3);
+  const std::string text = slurp(walk + "/truth.json");
+  const QJsonObject truth = json(text);
+  const QJsonArray poses = truth.value("framePoses").toArray();
+  ASSERT_EQ(poses.size(), summary.value("frames").toInt());
+  EXPECT_EQ(truth.value("T_bim_from_world").toArray(),
+            poses[0].toObject().value("T_bim_from_world").toArray());
+  EXPECT_GE(truth.value("rooms").toArray().size(), 3);
+  // Each frame of the pose file, by its exact timestamp, has its pose in the truth.
+  std::istringstream rig2world(slurp(walk + "/Depth Long Throw_rig2world.txt"));
+  std::string line;
+  int frames = 0;
+  while (std::getline(rig2world, line)) {
+    const std::string stamp = line.substr(0, line.find(','));
+    ASSERT_EQ(stamp.size(), 18u) << line;
+    EXPECT_NE(text.find("\"timestamp\": " + stamp + ","), std::string::npos) << stamp;
+    ++frames;
+  }
+  EXPECT_EQ(frames, poses.size());
+
+  const Result tooMany =
+      runPlumb(common + " --walk-rooms 40 -o " + siteDir->file("walk-40"), *siteDir);
+  EXPECT_EQ(tooMany.status, 2);
+  EXPECT_NE(tooMany.err.find("40 rooms is not possible"), std::string::npos) << tooMany.err;
+  EXPECT_FALSE(std::filesystem::exists(siteDir->file("walk-40")));
+  const Result both = runPlumb(common + " --room 1 -o " + siteDir->file("walk-room"), *siteDir);
+  EXPECT_EQ(both.status, 1) << both.err;
+}
+
+// A walk registered along the way, and the walk benchmark, as scripts read them: every
+// registration with why it was made, the rooms visited, the error where each room was entered
+// against the truth; the benchmark's two methods with the keys its contract names.
+TEST_F(Cli, RegisterAndBenchAWalk) {
+  const std::string walk = siteDir->file("walk-register");
+  const std::string site =
+      " --model " + siteDir->file("site/model.glb") + " --pack " + siteDir->file("site.plumbpack");
+  const std::string shape = " --walk-length 12 --walk-rooms 3 --walk-fps 2";
+  ASSERT_EQ(runPlumb("simulate --walk" + site + shape + " --seed 5 -q -o " + walk, *siteDir).status,
+            0);
+  const Result reg = runPlumb("register --walk --pack " + siteDir->file("site.plumbpack") +
+                                  " --session " + walk + " --json -q",
+                              *siteDir);
+  ASSERT_EQ(reg.status, 0) << reg.err;
+  const QJsonObject r = json(reg.out);
+  EXPECT_TRUE(r.value("walk").toBool());
+  ASSERT_FALSE(r.value("attempts").toArray().isEmpty());
+  const QJsonObject first = r.value("attempts").toArray().first().toObject();
+  for (const char* key : {"frame", "timestamp", "why", "kidnapped", "accepted", "status", "reason",
+                          "workspaceName", "movedM", "ms"})
+    EXPECT_TRUE(first.contains(key)) << key;
+  EXPECT_EQ(first.value("why").toString(), "the walk's start");
+  EXPECT_TRUE(r.contains("rooms") && r.contains("segments") && r.contains("breaks"));
+  const QJsonObject truth = r.value("errorToTruth").toObject();
+  EXPECT_GE(truth.value("rooms_entered").toInt(), 1);
+  const Result text = runPlumb(
+      "register --walk --pack " + siteDir->file("site.plumbpack") + " --session " + walk + " -q",
+      *siteDir);
+  EXPECT_NE(text.out.find("Rooms visited:"), std::string::npos) << text.out;
+
+  const Result bench =
+      runPlumb("bench walk" + site + shape + " --walks 1 --seed 5 --json -q --work " +
+                   siteDir->file("bench-walk"),
+               *siteDir);
+  ASSERT_EQ(bench.status, 0) << bench.err;
+  const QJsonObject methods = json(bench.out).value("methods").toObject();
+  for (const char* method : {"plumb", "single"}) {
+    const QJsonObject m = methods.value(method).toObject();
+    for (const char* key :
+         {"walks", "median_room_t_err_m", "p95_room_t_err_m", "median_room_r_err_deg",
+          "wrong_reregistrations", "median_reregister_ms", "peak_rss_mb"})
+      EXPECT_TRUE(m.contains(key)) << method << " " << key;
+    EXPECT_EQ(m.value("walks").toInt(), 1) << method;
+    EXPECT_GT(m.value("peak_rss_mb").toDouble(), 1.0) << method;
+  }
+  EXPECT_FALSE(std::filesystem::exists(siteDir->file("bench-walk/walk5")));
+}
+
+}  // namespace
