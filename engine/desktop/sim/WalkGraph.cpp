@@ -15,11 +15,14 @@
 namespace plumb {
 namespace {
 
-/// A key for the horizontal cell of `p` on a grid of `cellM`.
-std::int64_t cellKey(const Vec3f& p, float cellM) {
-  const auto x = std::int64_t(std::floor(p.x() / cellM));
-  const auto y = std::int64_t(std::floor(p.y() / cellM));
+/// A key for the horizontal cell (x, y) of a grid.
+std::int64_t cellKey(std::int64_t x, std::int64_t y) {
   return (x << 32) ^ (y & 0xffffffff);
+}
+
+/// The key of the horizontal cell of `p` on a grid of `cellM`.
+std::int64_t cellKey(const Vec3f& p, float cellM) {
+  return cellKey(std::int64_t(std::floor(p.x() / cellM)), std::int64_t(std::floor(p.y() / cellM)));
 }
 
 /// Whether the surface of `under` at `floor` is one to walk on: a stair, a slab or a floor
@@ -107,7 +110,7 @@ void WalkGraph::addEdges() {
     const auto cy = std::int64_t(std::floor(a.y() / cellM));
     for (std::int64_t dx = -1; dx <= 1; ++dx) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells.find(((cx + dx) << 32) ^ ((cy + dy) & 0xffffffff));
+        const auto it = cells.find(cellKey(cx + dx, cy + dy));
         if (it == cells.end()) continue;
         for (const std::uint32_t other : it->second) {
           if (other == node) continue;
