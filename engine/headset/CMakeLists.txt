@@ -38,6 +38,7 @@ add_library(plumb_headset STATIC
   registration/PriorSearch.cpp
   registration/Ransac.cpp
   registration/RefinementStages.cpp
+  registration/RoomLocator.cpp
   registration/RoomSlides.cpp
   registration/Registration.cpp
   registration/RegistrationFrames.cpp

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <unordered_map>
 
 #include <Eigen/Geometry>
 
+#include "headset/registration/RoomLocator.h"
 #include "headset/registration/ScanPreparation.h"
 
 namespace plumb {
@@ -24,53 +24,6 @@ std::string metres(double value) {
   std::snprintf(text, sizeof text, "%.1f m", value);
   return text;
 }
-
-/// The workspace whose probes are nearest a place (relative to the pack's origin), within 2 m.
-class RoomLocator {
- public:
-  explicit RoomLocator(const Pack& pack) {
-    for (std::size_t w = 0; w < pack.workspaces.size(); ++w)
-      for (const Vec3f& p : pack.workspaces[w].probes) cells_[key(p)].push_back({p, int(w)});
-  }
-  int at(const Vec3f& place) const {
-    int room = -1;
-    float nearest = kReachM * kReachM;
-    const auto [cx, cy, cz] = cell(place);
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(pack(cx + dx, cy + dy, cz + dz));
-          if (it == cells_.end()) continue;
-          for (const Probe& probe : it->second) {
-            const float d = (probe.place - place).squaredNorm();
-            if (d < nearest) {
-              nearest = d;
-              room = probe.workspace;
-            }
-          }
-        }
-    return room;
-  }
-
- private:
-  static constexpr float kReachM = 2.0f;
-  struct Probe {
-    Vec3f place;
-    int workspace;
-  };
-  static std::tuple<std::int64_t, std::int64_t, std::int64_t> cell(const Vec3f& p) {
-    return {std::int64_t(std::floor(p.x() / kReachM)), std::int64_t(std::floor(p.y() / kReachM)),
-            std::int64_t(std::floor(p.z() / kReachM))};
-  }
-  static std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
-    return (x & 0x1fffff) | ((y & 0x1fffff) << 21) | ((z & 0x1fffff) << 42);
-  }
-  static std::int64_t key(const Vec3f& p) {
-    const auto [x, y, z] = cell(p);
-    return pack(x, y, z);
-  }
-  std::unordered_map<std::int64_t, std::vector<Probe>> cells_;
-};
 
 /// One pass along the walk, frame by frame, deciding when to register and with what prior.
 class WalkRun {
