@@ -82,10 +82,13 @@ IcpResult icpPointToPlane(const std::vector<Vec3f>& source, const std::vector<Ve
           Normal6& acc = partial[c];
           for (std::size_t i = c * kChunk; i < std::min(source.size(), (c + 1) * kChunk); ++i) {
             const Vec3f p = R * source[i] + t;
+            const bool facing = !options.sourceToSensor.empty();
+            const Vec3f view = facing ? Vec3f(R * options.sourceToSensor[i]) : Vec3f::Zero();
             std::uint32_t best = 0;
             float bestD2 = r2;
             bool found = false;
             grid.forEachWithin(p, phase.radiusM, [&](std::uint32_t j, float d2) {
+              if (facing && targetNormals[j].dot(view) <= 0) return;
               if (d2 < bestD2 || (d2 == bestD2 && found && j < best)) {
                 bestD2 = d2;
                 best = j;
@@ -114,6 +117,7 @@ IcpResult icpPointToPlane(const std::vector<Vec3f>& source, const std::vector<Ve
       result.inlierRmse = sum.pairs ? std::sqrt(sum.squaredError / double(sum.pairs)) : 0.0;
       if (sum.pairs < 6) break;
       const Eigen::Matrix<double, 6, 6> ata = sum.ata.selfadjointView<Eigen::Upper>();
+      result.information = ata;
       const Eigen::Matrix<double, 6, 1> x = ata.ldlt().solve(sum.atb);
       if (!x.allFinite()) break;
       result.transform = smallMotion(x) * result.transform;

@@ -25,6 +25,11 @@ struct IcpOptions {
   /// of its point-to-plane residual r, so that a surface built off its design position (a
   /// moved wall) is an outlier to the pose, not a force on it. 0: least squares.
   float robustScaleM = 0;
+  /// Empty, or per source point the unit direction from it to the sensor that saw it (source
+  /// frame): then a point pairs only with target points whose normal faces that sensor. Where
+  /// the target holds both faces of a wall (two rooms' shells), a scan point displaced by half
+  /// the wall's thickness would otherwise pair with the far face, which it cannot have seen.
+  std::vector<Vec3f> sourceToSensor;
 };
 
 /// The METHOD.md schedule for a base voxel: 3.0, 3.0, 1.2, 0.5 x base.
@@ -35,6 +40,11 @@ struct IcpResult {
   double fitness = 0;     ///< Share of source points paired in the last phase.
   double inlierRmse = 0;  ///< RMS point-to-point distance of those pairs, metres.
   int iterations = 0;
+  /// The last iteration's (robustly weighted) normal matrix of the point-to-plane residuals,
+  /// sum of J^T J over the pairs, J = (p x n, n) in the target frame: what the pairs fix of a
+  /// small motion (rotation vector, then translation, about the target frame's origin). Divided
+  /// by a residual's variance, it is the information of the pose.
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
 };
 
 class RadiusGrid;
