@@ -15,6 +15,7 @@ add_library(plumb_headset STATIC
   capture/PvStream.cpp
   capture/StreamRecorderTar.cpp
   capture/ScanFusion.cpp
+  capture/PosedFusion.cpp
   capture/CaptureGuidance.cpp
   common/AtomicFile.cpp
   common/Crc32.cpp
@@ -51,6 +52,7 @@ add_library(plumb_headset STATIC
   registration/Twins.cpp
   registration/DriftTrend.cpp
   registration/WalkOdometry.cpp
+  registration/WalkRefinement.cpp
   registration/WalkRegistration.cpp
   registration/SearchStages.cpp
   registration/WorkspaceIndex.cpp

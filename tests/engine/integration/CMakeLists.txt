@@ -5,3 +5,4 @@ plumb_test(engine_moved_wall_test integration SOURCES MovedWallTest.cpp LIBS plu
 plumb_test(engine_expected_pose_test integration SOURCES ExpectedPoseTest.cpp LIBS plumb_desktop)
 plumb_test(engine_walk_simulation_test integration SOURCES WalkSimulationTest.cpp LIBS plumb_desktop)
 plumb_test(engine_walk_registration_test integration SOURCES WalkRegistrationTest.cpp LIBS plumb_desktop)
+plumb_test(engine_walk_review_test integration SOURCES WalkReviewTest.cpp LIBS plumb_desktop)

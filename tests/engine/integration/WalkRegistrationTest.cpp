@@ -10,12 +10,8 @@
 #include <set>
 
 #include "LabSite.h"
-#include "TestSupport.h"
+#include "SimulatedWalk.h"
 #include "desktop/prep/SitePreparation.h"
-#include "desktop/sim/LongThrowLut.h"
-#include "desktop/sim/SensorSimulator.h"
-#include "desktop/sim/SimulatedCapture.h"
-#include "desktop/sim/WalkSimulator.h"
 #include "engine/desktop/BoxModels.h"
 #include "headset/capture/RecordingReader.h"
 #include "headset/registration/WalkRegistration.h"
@@ -25,29 +21,12 @@ namespace {
 
 using test::lab;
 
-struct SimulatedWalk {
-  test::TempDir dir;
-  WalkTruth truth;
-  std::string folder() const { return dir.file("walk"); }
-};
+using test::headError;
+using test::simulate;
+using test::SimulatedWalk;
 
-void simulate(const Model& model, const Pack& pack, const WalkOptions& o, SimulatedWalk& out) {
-  RecordingWriter writer(out.folder(), syntheticLongThrowLut(), simulatedRigToCamera());
-  out.truth = simulateWalk(model, pack, o, writer);
-  writer.finish();
-}
-
-/// How far `pose` puts the head of frame `f` from where the truth has it.
-double headError(const Eigen::Matrix4d& pose, const WalkTruth& truth, const WalkOdometry& odo,
-                 std::size_t f) {
-  return ((pose - truth.framePoses[f].T_bim_from_world) * odo.heads[f].homogeneous())
-      .head<3>()
-      .norm();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
+double median(const std::vector<double>& v) {
+  return test::quantileOf(v, 0.5);
 }
 
 TEST(WalkRegistration, HoldsTheLabWalkWhereTrackingAloneDriftsAway) {

@@ -1,0 +1,46 @@
+#pragma once
+// A walk simulated into a temporary folder, and how far a pose puts a frame's head from the
+// truth: shared by the walk registration and walk review tests.
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "TestSupport.h"
+#include "desktop/sim/LongThrowLut.h"
+#include "desktop/sim/SensorSimulator.h"
+#include "desktop/sim/SimulatedCapture.h"
+#include "desktop/sim/WalkSimulator.h"
+#include "headset/capture/RecordingWriter.h"
+#include "headset/registration/WalkOdometry.h"
+
+namespace plumb::test {
+
+struct SimulatedWalk {
+  TempDir dir;
+  WalkTruth truth;
+  std::string folder() const { return dir.file("walk"); }
+};
+
+inline void simulate(const Model& model, const Pack& pack, const WalkOptions& o,
+                     SimulatedWalk& out) {
+  RecordingWriter writer(out.folder(), syntheticLongThrowLut(), simulatedRigToCamera());
+  out.truth = simulateWalk(model, pack, o, writer);
+  writer.finish();
+}
+
+/// How far `pose` puts the head of frame `f` from where the truth has it.
+inline double headError(const Eigen::Matrix4d& pose, const WalkTruth& truth,
+                        const WalkOdometry& odo, std::size_t f) {
+  return ((pose - truth.framePoses[f].T_bim_from_world) * odo.heads[f].homogeneous())
+      .head<3>()
+      .norm();
+}
+
+/// The `q` quantile of `v` (the value at rank q x size), 0 when empty.
+inline double quantileOf(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
+}
+
+}  // namespace plumb::test
