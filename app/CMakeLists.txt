@@ -13,6 +13,7 @@ add_library(plumb_app_core STATIC
   core/RegisterJob.cpp
   core/WalkJob.cpp
   core/WalkBench.cpp
+  core/WalkReviewJob.cpp
   core/PoseFile.cpp
   core/ReviewJob.cpp
   core/SessionInfo.cpp

@@ -1,12 +1,14 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QStringList>
 
 #include "cli/CliSupport.h"
 #include "cli/Commands.h"
 #include "cli/CommonOptions.h"
 #include "core/PoseFile.h"
 #include "core/ReviewJob.h"
+#include "core/WalkReviewJob.h"
 #include "report/CoordinatorBcf.h"
 #include "report/ReviewExport.h"
 
@@ -98,6 +100,35 @@ QJsonObject updateCoordinatorArchives(const Arguments& args, const ReviewRequest
           {"written", written},     {"notes", said}};
 }
 
+// A walk's review: the rooms it entered, how much of it had a pose, and, against a
+// simulator's truth, how many verdicts agree with the review from the true poses.
+void printWalkReview(const WalkReviewOutcome& outcome) {
+  QStringList rooms;
+  for (const WalkRoomVisit& r : outcome.walk.walk.rooms) rooms << QString::fromStdString(r.name);
+  printLine(QStringLiteral("walk: %1 of %2 frames reviewed with the walk's pose; rooms visited: %3")
+                .arg(outcome.framesPlaced)
+                .arg(outcome.framesPlaced + outcome.framesWithoutPose)
+                .arg(rooms.isEmpty() ? QStringLiteral("none") : rooms.join(QStringLiteral(", "))));
+  if (outcome.verdicts)
+    printLine(QStringLiteral("against the true poses: %1 of %2 elements seen have the same verdict")
+                  .arg(outcome.verdicts->same)
+                  .arg(outcome.verdicts->elements));
+  printFindings(outcome.review);
+}
+
+int runReviewWalkCommand(const Arguments& args, const ReviewRequest& request) {
+  if (request.manualPose)
+    throw UsageError("--pose-file places one sweep; a walk's frames each have their own pose");
+  if (args.isSet("bcf-in"))
+    throw UsageError("--bcf-in updates archives from a sweep's review, not yet from a walk's");
+  const Progress progress = consoleProgress(args.isSet("quiet"));
+  WalkReviewOptions options;
+  options.refine = !args.isSet("no-refine");
+  const WalkReviewOutcome outcome = runReviewWalk(request, options, progress);
+  writeReports(args, request, outcome.review, progress);
+  return printOutcome(args, outcome.review.summary, [&] { printWalkReview(outcome); });
+}
+
 int runReviewCommand(const Arguments& args) {
   ReviewRequest request;
   request.modelPath = args.text("model");
@@ -115,6 +146,7 @@ int runReviewCommand(const Arguments& args) {
     throw UsageError(
         "--bcf-in needs somewhere to write the update: --bcf-out F (its own version), --bcf F "
         "(2.1) or --bcf3 F (3.0); the coordinator's file is never written over");
+  if (args.isSet("walk")) return runReviewWalkCommand(args, request);
   const Progress progress = consoleProgress(args.isSet("quiet"));
   const ReviewOutcome outcome = runReview(request, progress);
   writeReports(args, request, outcome, progress);
@@ -176,6 +208,14 @@ Command reviewCommand() {
                    "E-mail address the BCF topics are created by (default: $PLUMB_AUTHOR, else "
                    "user@host)."),
               text({"site"}, "NAME", "Site name on the reports (default: the model's file name)."),
+              flag({"walk"},
+                   "The session is a walk through many rooms: register it along the way (as "
+                   "register --walk), review each frame in its own pose, and name the rooms each "
+                   "element was seen from; with a simulator's truth, compare the verdicts with a "
+                   "review from the true poses."),
+              flag({"no-refine"},
+                   "With --walk: review each frame in the walk registration's pose, without "
+                   "refining the poses along the walk first."),
               jsonFlag(), quietFlag()}};
   return {spec, runReviewCommand};
 }

@@ -139,51 +139,8 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
                 std::string("the session did not register (") + registrationStatusName(r.status) +
                     ": " + r.reason + "); deviations need a confident pose");
   }
-  const FusedScan& fused = out.registration.registration.fused;
-  const auto toMesh = [&](const Vec3f& world) {
-    const Eigen::Vector4d bim = r.T_bim_from_world * world.cast<double>().homogeneous();
-    return Vec3f((bim.head<3>() - out.model.origin).cast<float>());
-  };
-  std::vector<Vec3f> points(fused.points.size()), viewpoints(fused.points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    points[i] = toMesh(fused.points[i]);
-    viewpoints[i] = toMesh(fused.viewpoints[i]);
-  }
-  const RayScene scene(out.model.mesh);
-  CaptureReview review =
-      reviewCapture(out.model, scene, points, viewpoints, request.review, {}, progress);
-  out.options = request.review;
-  out.elements = std::move(review.elements);
-  out.unexpected = std::move(review.unexpected);
-  out.registrationUncertainty = review.registration;
-  for (const Vec3f& v : viewpoints) out.sensorCentre += v;
-  if (!viewpoints.empty()) out.sensorCentre /= float(viewpoints.size());
-  out.points = std::move(points);
-  out.deviations = std::move(review.points);
-
-  QJsonObject byStatus;
-  QJsonArray flagged, elements;
-  for (std::size_t e = 0; e < out.elements.size(); ++e) {
-    const ElementReview& er = out.elements[e];
-    if (!inView(er)) continue;
-    const QString status = QString::fromLatin1(elementStatusName(er.status));
-    byStatus.insert(status, byStatus.value(status).toInt() + 1);
-    const QJsonObject entry =
-        elementJson(out.model.elements[e], er, request.review.flatnessSpacingM);
-    elements.append(entry);
-    if (er.status == ElementStatus::OutOfTolerance || er.status == ElementStatus::Missing ||
-        er.status == ElementStatus::Uncertain)
-      flagged.append(entry);
-  }
-  QJsonArray unexpected;
-  for (const UnexpectedCluster& c : out.unexpected) {
-    const Vec3d centre = c.centroid.cast<double>() + out.model.origin;
-    unexpected.append(QJsonObject{
-        {"points", double(c.points)},
-        {"centroidBim", QJsonArray{centre.x(), centre.y(), centre.z()}},
-        {"sizeM", QJsonArray{c.boundsMax.x() - c.boundsMin.x(), c.boundsMax.y() - c.boundsMin.y(),
-                             c.boundsMax.z() - c.boundsMin.z()}}});
-  }
+  reviewPlacedCapture(out, out.registration.registration.fused, r.T_bim_from_world, request.review,
+                      progress);
   // The registration the headset recorded, against the desktop's.
   QJsonObject recorded;
   const QString logPath =
@@ -209,25 +166,94 @@ ReviewOutcome runReview(const ReviewRequest& request, const Progress& progress) 
                                                     e.rotationDeg <= request.agreeRotationDeg);
     }
   }
+  out.summary = reviewSummaryJson(out);
+  out.summary.insert(QStringLiteral("registration"), out.registration.summary);
+  out.summary.insert(QStringLiteral("recorded"), recorded);
+  out.summary.insert(QStringLiteral("session"),
+                     QJsonObject{{"started", QString::fromStdString(out.sessionStarted)},
+                                 {"device", QString::fromStdString(out.device)}});
+  return out;
+}
+
+void reviewPlacedCapture(ReviewOutcome& out, const FusedScan& fused,
+                         const Eigen::Matrix4d& T_bim_from_world, const ReviewOptions& options,
+                         const Progress& progress) {
+  const auto toMesh = [&](const Vec3f& world) {
+    const Eigen::Vector4d bim = T_bim_from_world * world.cast<double>().homogeneous();
+    return Vec3f((bim.head<3>() - out.model.origin).cast<float>());
+  };
+  std::vector<Vec3f> points(fused.points.size()), viewpoints(fused.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    points[i] = toMesh(fused.points[i]);
+    viewpoints[i] = toMesh(fused.viewpoints[i]);
+  }
+  const RayScene scene(out.model.mesh);
+  CaptureReview review = reviewCapture(out.model, scene, points, viewpoints, options, {}, progress);
+  out.options = options;
+  out.elements = std::move(review.elements);
+  out.unexpected = std::move(review.unexpected);
+  out.registrationUncertainty = review.registration;
+  out.sensorCentre = Vec3f::Zero();
+  for (const Vec3f& v : viewpoints) out.sensorCentre += v;
+  if (!viewpoints.empty()) out.sensorCentre /= float(viewpoints.size());
+  out.points = std::move(points);
+  out.viewpoints = std::move(viewpoints);
+  out.deviations = std::move(review.points);
+}
+
+QJsonObject reviewSummaryJson(const ReviewOutcome& out) {
+  QJsonObject byStatus;
+  QJsonArray flagged, elements;
+  for (std::size_t e = 0; e < out.elements.size(); ++e) {
+    const ElementReview& er = out.elements[e];
+    if (!inView(er)) continue;
+    const QString status = QString::fromLatin1(elementStatusName(er.status));
+    byStatus.insert(status, byStatus.value(status).toInt() + 1);
+    QJsonObject entry = elementJson(out.model.elements[e], er, out.options.flatnessSpacingM);
+    if (e < out.elementRooms.size()) {
+      QJsonArray rooms;
+      for (int w : out.elementRooms[e])
+        rooms.append(QString::fromStdString(out.roomNames.at(std::size_t(w))));
+      entry.insert(QStringLiteral("seenFrom"), rooms);
+    }
+    elements.append(entry);
+    if (er.status == ElementStatus::OutOfTolerance || er.status == ElementStatus::Missing ||
+        er.status == ElementStatus::Uncertain)
+      flagged.append(entry);
+  }
+  QJsonArray unexpected;
+  for (const UnexpectedCluster& c : out.unexpected) {
+    const Vec3d centre = c.centroid.cast<double>() + out.model.origin;
+    unexpected.append(QJsonObject{
+        {"points", double(c.points)},
+        {"centroidBim", QJsonArray{centre.x(), centre.y(), centre.z()}},
+        {"sizeM", QJsonArray{c.boundsMax.x() - c.boundsMin.x(), c.boundsMax.y() - c.boundsMin.y(),
+                             c.boundsMax.z() - c.boundsMin.z()}}});
+  }
   const PoseUncertainty& u = out.registrationUncertainty;
   const Eigen::Matrix3d translation = u.covariance.bottomRightCorner<3, 3>();
-  out.summary =
-      QJsonObject{{"registration", out.registration.summary},
-                  {"recorded", recorded},
-                  {"session", QJsonObject{{"started", QString::fromStdString(out.sessionStarted)},
-                                          {"device", QString::fromStdString(out.device)}}},
-                  {"tolerancePreset", QString::fromStdString(request.review.tolerances.name)},
-                  {"registrationUncertainty",
-                   QJsonObject{{"residualSigmaM", u.residualSigmaM},
-                               {"correspondences", double(u.correspondences)},
-                               {"translationSigmaM", std::sqrt(std::max(0.0, translation.trace()))},
-                               {"minimumM", request.review.minUncertaintyM}}},
-                  {"modelElements", double(out.elements.size())},
-                  {"elements", elements},
-                  {"byStatus", byStatus},
-                  {"flagged", flagged},
-                  {"unexpected", unexpected}};
-  return out;
+  return QJsonObject{
+      {"tolerancePreset", QString::fromStdString(out.options.tolerances.name)},
+      {"registrationUncertainty",
+       QJsonObject{{"residualSigmaM", u.residualSigmaM},
+                   {"correspondences", double(u.correspondences)},
+                   {"translationSigmaM", std::sqrt(std::max(0.0, translation.trace()))},
+                   {"minimumM", out.options.minUncertaintyM}}},
+      {"modelElements", double(out.elements.size())},
+      {"elements", elements},
+      {"byStatus", byStatus},
+      {"flagged", flagged},
+      {"unexpected", unexpected}};
+}
+
+std::string seenFrom(const ReviewOutcome& review, std::size_t e) {
+  std::string rooms;
+  if (e >= review.elementRooms.size()) return rooms;
+  for (int w : review.elementRooms[e]) {
+    if (!rooms.empty()) rooms += "; ";
+    rooms += review.roomNames.at(std::size_t(w));
+  }
+  return rooms;
 }
 
 bool inView(const ElementReview& r) {
@@ -248,14 +274,18 @@ void writeReviewPly(const std::string& path, const ReviewOutcome& review,
   exportDeviationPly(path, kept, deviation, element, review.model.origin, comment);
 }
 
-std::string elementReviewCsv(const Model& model, const std::vector<ElementReview>& elements,
-                             const ReviewOptions& options) {
+std::string elementReviewCsv(const ReviewOutcome& review) {
+  const Model& model = review.model;
+  const std::vector<ElementReview>& elements = review.elements;
+  const ReviewOptions& options = review.options;
+  const bool walk = !review.elementRooms.empty();
   std::string out =
       "GlobalId,type,name,storey,points,visible_area_m2,observed_area_m2,observed_share,"
       "position_deviation_m,displacement_x_m,displacement_y_m,displacement_z_m,median_signed_m,"
       "mean_abs_m,median_abs_m,p95_abs_m,max_abs_m,bias_m,flatness_spacing_m,flatness_gap_m,"
       "flatness_noise_m,flatness_limit_m,nominal_size_m,tolerance_m,tolerance_basis,"
-      "uncertainty_m,absorbed_share,status\n";
+      "uncertainty_m,absorbed_share,status" +
+      std::string(walk ? ",seen_from\n" : "\n");
   for (std::size_t e = 0; e < elements.size() && e < model.elements.size(); ++e) {
     const ElementReview& r = elements[e];
     if (!inView(r)) continue;
@@ -275,7 +305,9 @@ std::string elementReviewCsv(const Model& model, const std::vector<ElementReview
            (r.flatnessLimitM > 0 ? number(r.flatnessLimitM) : std::string()) + "," +
            number(r.nominalSizeM, 3) + "," + number(r.toleranceM) + "," +
            csvField(r.toleranceBasis) + "," + number(r.uncertaintyM) + "," +
-           number(r.absorbedShare, 3) + "," + csvField(elementStatusName(r.status)) + "\n";
+           number(r.absorbedShare, 3) + "," + csvField(elementStatusName(r.status));
+    if (walk) out += "," + csvField(seenFrom(review, e));
+    out += "\n";
   }
   return out;
 }

@@ -193,6 +193,9 @@ RegisterWalkOutcome runRegisterWalk(const RegisterRequest& request, const WalkTr
   RegisterWalkOutcome out;
   out.walk = registerWalk(recording, model, options, walk, request.fusion, progress);
   out.summary = walkJson(out.walk);
+  out.rooms = std::make_shared<const RoomLocator>(pack);
+  out.packOrigin = pack.origin;
+  for (const PackWorkspace& w : pack.workspaces) out.workspaceNames.push_back(w.name);
   if (const std::optional<WalkTruthPoses> truth = readWalkTruth(request.sessionFolder)) {
     out.accuracy = walkAccuracy(out.walk, *truth, !walk.reregister);
     out.summary.insert(QStringLiteral("errorToTruth"), accuracyJson(*out.accuracy));

@@ -7,10 +7,12 @@
 #include <QJsonObject>
 #include <QString>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/RegisterJob.h"
+#include "headset/registration/RoomLocator.h"
 #include "headset/registration/WalkRegistration.h"
 
 namespace plumb {
@@ -49,6 +51,10 @@ struct RegisterWalkOutcome {
   WalkRegistration walk;
   std::optional<WalkAccuracy> accuracy;
   QJsonObject summary;
+  /// The pack's rooms, for naming where the walk's points were seen from.
+  std::shared_ptr<const RoomLocator> rooms;
+  std::vector<std::string> workspaceNames;
+  Vec3d packOrigin = Vec3d::Zero();
 };
 
 RegisterWalkOutcome runRegisterWalk(const RegisterRequest& request, const WalkTrackingOptions& walk,

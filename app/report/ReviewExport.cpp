@@ -56,8 +56,7 @@ void writeOne(const ReviewOutcome& review, const ReviewExport& out,
       writeReviewPdf(out.path, review, report);
       return;
     case ReviewFormat::Csv:
-      writeFileAtomically(out.path,
-                          elementReviewCsv(review.model, review.elements, review.options));
+      writeFileAtomically(out.path, elementReviewCsv(review));
       return;
     case ReviewFormat::Bcf21:
       writeReviewBcf(out.path, review, report, BcfVersion::V2_1);

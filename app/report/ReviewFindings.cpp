@@ -65,6 +65,8 @@ std::string elementDescription(const ReviewOutcome& review, std::uint32_t e) {
   }
   d += "Observed " + QString::number(r.observedShare * 100, 'f', 0).toStdString() + " % of its " +
        QString::number(r.visibleAreaM2, 'f', 1).toStdString() + " m2 visible area.\n";
+  const std::string rooms = seenFrom(review, e);
+  if (!rooms.empty()) d += "Seen from " + rooms + " along the walk.\n";
   d += "Positive deviations stand out into the room (in front of the designed surface).";
   return d;
 }

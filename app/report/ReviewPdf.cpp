@@ -2,11 +2,15 @@
 
 #include <QDateTime>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QStringList>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "headset/common/Error.h"
@@ -156,7 +160,9 @@ QImage planHeatmap(const ReviewOutcome& review, const ReviewReportOptions& optio
   return renderSnapshot(layers, view);
 }
 
-void drawElementTable(Pages& pages, const ReviewOutcome& review) {
+/// The table of the elements in view that `include` takes (all when it is empty).
+void drawElementTable(Pages& pages, const ReviewOutcome& review,
+                      const std::function<bool(std::size_t)>& include = {}) {
   QPainter& p = pages.painter();
   const std::vector<std::pair<QString, double>> columns = {
       {"GlobalId", 100}, {"Type", 60}, {"Name", 95}, {"Obs %", 26},    {"Dev", 30},
@@ -180,7 +186,7 @@ void drawElementTable(Pages& pages, const ReviewOutcome& review) {
   header();
   for (std::size_t e = 0; e < review.elements.size(); ++e) {
     const ElementReview& r = review.elements[e];
-    if (!inView(r)) continue;
+    if (!inView(r) || (include && !include(e))) continue;
     if (pages.y + 11 > kPageH - kMargin) {
       pages.newPage();
       header();
@@ -216,6 +222,40 @@ void drawElementTable(Pages& pages, const ReviewOutcome& review) {
   p.setPen(Qt::black);
 }
 
+/// How a sweep was registered: by the engine, in one room.
+void drawSweepRegistration(Pages& pages, const RegistrationResult& r) {
+  pages.field(
+      QStringLiteral("Registration method"),
+      QStringLiteral("geometry: FPFH + multi-resolution RANSAC, multi-scale ICP, re-run on the "
+                     "desktop with the headset's engine"));
+  pages.field(QStringLiteral("Room"), qs(r.workspaceName));
+  pages.field(QStringLiteral("Registration quality"),
+              QStringLiteral("fitness %1, inlier RMSE %2 mm, margin over the runner-up %3")
+                  .arg(r.fitness, 0, 'f', 3)
+                  .arg(r.inlierRmse * 1000, 0, 'f', 1)
+                  .arg(r.margin, 0, 'f', 3));
+}
+
+/// How a walk was registered: along the way, room after room; its frames each in their pose.
+void drawWalkRegistration(Pages& pages, const QJsonObject& summary) {
+  const QJsonObject walk = summary.value(QStringLiteral("walk")).toObject();
+  QStringList rooms;
+  for (const QJsonValue& room : summary.value(QStringLiteral("roomsVisited")).toArray())
+    rooms << room.toString();
+  pages.field(QStringLiteral("Registration method"),
+              QStringLiteral("along the walk: registered at its start, then again every few "
+                             "metres and in every room entered, near the pose tracking gave; "
+                             "each frame reviewed in its own pose"));
+  pages.field(QStringLiteral("Rooms visited"), rooms.join(QStringLiteral(", ")));
+  pages.field(QStringLiteral("Walk"),
+              QStringLiteral("%1 m, %2 registrations; %3 of %4 frames had a pose")
+                  .arg(walk.value(QStringLiteral("lengthM")).toDouble(), 0, 'f', 1)
+                  .arg(walk.value(QStringLiteral("registrations")).toInt())
+                  .arg(summary.value(QStringLiteral("framesReviewed")).toInt())
+                  .arg(summary.value(QStringLiteral("framesReviewed")).toInt() +
+                       summary.value(QStringLiteral("framesWithoutPose")).toInt()));
+}
+
 /// The first page's header: the site, the session, the registration and the conventions.
 void drawSessionFields(Pages& pages, const ReviewOutcome& review,
                        const ReviewReportOptions& options) {
@@ -231,16 +271,10 @@ void drawSessionFields(Pages& pages, const ReviewOutcome& review,
                                                      : qs(review.sessionStarted));
   pages.field(QStringLiteral("Device"),
               review.device.empty() ? QStringLiteral("HoloLens 2") : qs(review.device));
-  pages.field(
-      QStringLiteral("Registration method"),
-      QStringLiteral("geometry: FPFH + multi-resolution RANSAC, multi-scale ICP, re-run on the "
-                     "desktop with the headset's engine"));
-  pages.field(QStringLiteral("Room"), qs(r.workspaceName));
-  pages.field(QStringLiteral("Registration quality"),
-              QStringLiteral("fitness %1, inlier RMSE %2 mm, margin over the runner-up %3")
-                  .arg(r.fitness, 0, 'f', 3)
-                  .arg(r.inlierRmse * 1000, 0, 'f', 1)
-                  .arg(r.margin, 0, 'f', 3));
+  if (review.elementRooms.empty())
+    drawSweepRegistration(pages, r);
+  else
+    drawWalkRegistration(pages, review.summary);
   const QJsonObject recorded = review.summary.value(QStringLiteral("recorded")).toObject();
   if (recorded.contains(QStringLiteral("agrees")))
     pages.field(
@@ -316,6 +350,42 @@ void drawDeviationPage(Pages& pages, const ReviewOutcome& review,
   pages.y += 240;
 }
 
+/// A walk's elements room by room, in the order the walk visited them: each room's section lists
+/// the elements seen from it (an element seen from two rooms is in both); then those seen from
+/// no room the pack names.
+void drawRoomSections(Pages& pages, const ReviewOutcome& review) {
+  std::vector<int> order;
+  for (const QJsonValue& name : review.summary.value(QStringLiteral("roomsVisited")).toArray()) {
+    const auto it =
+        std::find(review.roomNames.begin(), review.roomNames.end(), name.toString().toStdString());
+    const int w = int(it - review.roomNames.begin());
+    if (it != review.roomNames.end() && std::find(order.begin(), order.end(), w) == order.end())
+      order.push_back(w);
+  }
+  for (const std::vector<int>& rooms : review.elementRooms)
+    for (int w : rooms)
+      if (std::find(order.begin(), order.end(), w) == order.end()) order.push_back(w);
+  const auto seenFrom = [&](std::size_t e, int w) {
+    const std::vector<int>& rooms = review.elementRooms[e];
+    return std::find(rooms.begin(), rooms.end(), w) != rooms.end();
+  };
+  for (int w : order) {
+    pages.ensure(60);
+    pages.y += 6;
+    pages.heading(QStringLiteral("Seen from %1").arg(qs(review.roomNames[std::size_t(w)])), 10);
+    drawElementTable(pages, review, [&](std::size_t e) { return seenFrom(e, w); });
+  }
+  const auto fromNoRoom = [&](std::size_t e) { return review.elementRooms[e].empty(); };
+  bool any = false;
+  for (std::size_t e = 0; e < review.elements.size() && !any; ++e)
+    any = inView(review.elements[e]) && fromNoRoom(e);
+  if (!any) return;
+  pages.ensure(60);
+  pages.y += 6;
+  pages.heading(QStringLiteral("Seen from no room of the pack"), 10);
+  drawElementTable(pages, review, fromNoRoom);
+}
+
 /// The pages of the elements in view, with what each column means.
 void drawElementsPages(Pages& pages, const ReviewOutcome& review) {
   pages.newPage();
@@ -326,7 +396,11 @@ void drawElementsPages(Pages& pages, const ReviewOutcome& review) {
       "tolerance; Unc, the registration uncertainty; p95, the 95th percentile of |deviation| "
       "of its points; Flat/lim, the gap under a straightedge with 1 m supports and its limit. "
       "Obs %: the observed share of its visible area."));
-  drawElementTable(pages, review);
+  if (review.elementRooms.empty()) {
+    drawElementTable(pages, review);
+    return;
+  }
+  drawRoomSections(pages, review);
 }
 
 /// Each finding: its title, its snapshot with the legend, and its description.

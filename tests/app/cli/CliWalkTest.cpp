@@ -1,5 +1,5 @@
 // The walkthrough commands as users and scripts call them: `plumb simulate --walk`,
-// `plumb register --walk` and `plumb bench walk`.
+// `plumb register --walk`, `plumb review --walk` and `plumb bench walk`.
 
 #include <gtest/gtest.h>
 
@@ -104,6 +104,56 @@ TEST_F(Cli, RegisterAndBenchAWalk) {
     EXPECT_GT(m.value("peak_rss_mb").toDouble(), 1.0) << method;
   }
   EXPECT_FALSE(std::filesystem::exists(siteDir->file("bench-walk/walk5")));
+}
+
+// A walk reviewed with each frame in its own pose, as scripts and coordinators read it: the rooms
+// visited, the rooms each element was seen from (JSON and CSV), and against the simulator's
+// truth how many verdicts a review from the true poses shares; a pose set by hand is a sweep's.
+TEST_F(Cli, ReviewAWalkNamesTheRoomsEachElementWasSeenFrom) {
+  const std::string walk = siteDir->file("walk-review");
+  const std::string site =
+      " --model " + siteDir->file("site/model.glb") + " --pack " + siteDir->file("site.plumbpack");
+  ASSERT_EQ(runPlumb("simulate --walk" + site +
+                         " --walk-length 12 --walk-rooms 3 --walk-fps 2 --seed 5 -q -o " + walk,
+                     *siteDir)
+                .status,
+            0);
+  const std::string csv = siteDir->file("walk-review.csv");
+  const Result review = runPlumb(
+      "review --walk" + site + " --session " + walk + " --csv " + csv + " --json -q", *siteDir);
+  ASSERT_EQ(review.status, 0) << review.err;
+  const QJsonObject r = json(review.out);
+  const QJsonArray visited = r.value("roomsVisited").toArray();
+  ASSERT_FALSE(visited.isEmpty());
+  EXPECT_EQ(visited.size(), r.value("walk").toObject().value("rooms").toArray().size());
+  int seen = 0;
+  for (const QJsonValue& e : r.value("elements").toArray()) {
+    ASSERT_TRUE(e.toObject().contains("seenFrom"));
+    for (const QJsonValue& room : e.toObject().value("seenFrom").toArray()) {
+      ++seen;
+      EXPECT_FALSE(room.toString().isEmpty());
+    }
+  }
+  EXPECT_GT(seen, 0) << "no element names a room it was seen from";
+  EXPECT_GT(r.value("framesReviewed").toInt(), 0);
+  EXPECT_GE(r.value("refinement").toObject().value("windows").toInt(), 1);
+  const QJsonObject truth = r.value("againstTruth").toObject();
+  EXPECT_GT(truth.value("elements").toInt(), 0);
+  EXPECT_LE(truth.value("same").toInt(), truth.value("elements").toInt());
+  EXPECT_EQ(truth.value("differing").toArray().size(),
+            truth.value("elements").toInt() - truth.value("same").toInt());
+  EXPECT_LT(truth.value("median_pose_t_err_m").toDouble(), 0.05);
+  const std::string table = slurp(csv);
+  EXPECT_NE(table.substr(0, table.find('\n')).find(",status,seen_from"), std::string::npos)
+      << table.substr(0, 400);
+
+  std::ofstream(siteDir->file("pose.json")) << "{\"T_bim_from_world\": [1,0,0,0, 0,1,0,0, "
+                                               "0,0,1,0, 0,0,0,1]}";
+  const Result byHand = runPlumb("review --walk" + site + " --session " + walk + " --pose-file " +
+                                     siteDir->file("pose.json") + " -q",
+                                 *siteDir);
+  EXPECT_NE(byHand.status, 0);
+  EXPECT_NE(byHand.err.find("--pose-file"), std::string::npos) << byHand.err;
 }
 
 }  // namespace
