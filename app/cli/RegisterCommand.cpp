@@ -109,7 +109,9 @@ Command registerCommand() {
       std::vector<OptionSpec>{
           packOption(), sessionOption(), workspaceOption(), nearOption(),
           jsonFlag("Print the result as JSON."), threadsOption(),
-          flag({"record"}, "Append the attempt to the session's log, as the headset app does."),
+          flag({"record"},
+               "Append the attempt to the session's log, as the headset app does (with --walk: "
+               "every registration along the walk, accepted or not)."),
           flag({"walk"},
                "The session is a walk through many rooms: register at its start, then again "
                "every few metres, on entering a room and after tracking broke, near the pose "

@@ -12,6 +12,7 @@
 #include "core/RegistrationBench.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
+#include "headset/session/SessionLog.h"
 
 namespace plumb {
 namespace {
@@ -99,6 +100,33 @@ QJsonObject walkJson(const WalkRegistration& w) {
   if (!w.segments.empty())
     j.insert(QStringLiteral("T_bim_from_world"), rowMajor(w.segments.back().T_bim_from_world));
   return j;
+}
+
+/// Every registration of the walk, as the session log keeps them: one "walk registration"
+/// record each, accepted or not, with why it was made and where along the walk.
+void recordWalkRegistrations(const QString& sessionFolder, const WalkRegistration& w) {
+  SessionLogWriter log(
+      QDir(sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString());
+  for (const WalkAttempt& a : w.attempts) {
+    nlohmann::json record = {{"type", "walk registration"},
+                             {"method", "geometry"},
+                             {"frame", a.frame},
+                             {"timestamp", std::to_string(a.timestamp)},
+                             {"why", a.why},
+                             {"kidnapped", a.kidnapped},
+                             {"accepted", a.accepted},
+                             {"status", registrationStatusName(a.status)},
+                             {"reason", a.reason},
+                             {"workspace", a.workspace},
+                             {"workspaceName", a.workspaceName},
+                             {"fitness", a.fitness},
+                             {"score", a.score},
+                             {"walkedM", a.walkedM},
+                             {"movedM", a.movedM}};
+    for (int k = 0; k < 16; ++k)
+      record["T_bim_from_world"].push_back(a.T_bim_from_world(k / 4, k % 4));
+    log.append(std::move(record));
+  }
 }
 
 }  // namespace
@@ -193,6 +221,7 @@ RegisterWalkOutcome runRegisterWalk(const RegisterRequest& request, const WalkTr
   RegisterWalkOutcome out;
   out.walk = registerWalk(recording, model, options, walk, request.fusion, progress);
   out.summary = walkJson(out.walk);
+  if (request.recordToLog) recordWalkRegistrations(request.sessionFolder, out.walk);
   out.rooms = std::make_shared<const RoomLocator>(pack);
   out.packOrigin = pack.origin;
   for (const PackWorkspace& w : pack.workspaces) out.workspaceNames.push_back(w.name);

@@ -83,10 +83,17 @@ TEST_F(Cli, RegisterAndBenchAWalk) {
   EXPECT_TRUE(r.contains("rooms") && r.contains("segments") && r.contains("breaks"));
   const QJsonObject truth = r.value("errorToTruth").toObject();
   EXPECT_GE(truth.value("rooms_entered").toInt(), 1);
-  const Result text = runPlumb(
-      "register --walk --pack " + siteDir->file("site.plumbpack") + " --session " + walk + " -q",
-      *siteDir);
+  const Result text = runPlumb("register --walk --record --pack " +
+                                   siteDir->file("site.plumbpack") + " --session " + walk + " -q",
+                               *siteDir);
   EXPECT_NE(text.out.find("Rooms visited:"), std::string::npos) << text.out;
+  // --record: the session log keeps every registration of the walk.
+  const std::string log = slurp(walk + "/plumb-session.log");
+  std::size_t records = 0;
+  for (std::size_t at = log.find("\"walk registration\""); at != std::string::npos;
+       at = log.find("\"walk registration\"", at + 1))
+    ++records;
+  EXPECT_EQ(records, std::size_t(r.value("attempts").toArray().size()));
 
   const Result bench =
       runPlumb("bench walk" + site + shape + " --walks 1 --seed 5 --json -q --work " +
