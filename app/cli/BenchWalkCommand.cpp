@@ -30,6 +30,16 @@ void printWalkTable(const QJsonObject& methods) {
         100 * v("p95_review_t_err_m"), v("wrong_reregistrations"), v("median_reregister_ms"),
         v("peak_rss_mb"), plumbMs > 0 ? v("median_reregister_ms") / plumbMs : 0.0);
   }
+  const QJsonObject plumb = methods.value(QStringLiteral("plumb")).toObject();
+  if (plumb.contains(QStringLiteral("review_elements")))
+    std::printf(
+        "review: %d of %d elements with the verdict of a review from the true poses "
+        "(%.1f %%); refined poses %.2f cm median, %.2f cm p95\n",
+        plumb.value(QStringLiteral("review_same_verdicts")).toInt(),
+        plumb.value(QStringLiteral("review_elements")).toInt(),
+        100 * plumb.value(QStringLiteral("review_same_share")).toDouble(),
+        100 * plumb.value(QStringLiteral("median_refined_t_err_m")).toDouble(),
+        100 * plumb.value(QStringLiteral("p95_refined_t_err_m")).toDouble());
 }
 
 int runBenchWalkCommand(const Arguments& args) {
@@ -45,6 +55,7 @@ int runBenchWalkCommand(const Arguments& args) {
   request.workFolder = args.text("work");
   request.memoryWalks = args.integer("memory-walks");
   request.keepWalks = args.isSet("keep-walks");
+  request.review = args.isSet("review");
   request.plumbExecutable = QCoreApplication::applicationFilePath();
   const WalkBenchOutcome outcome = runWalkBench(request, consoleProgress(args.isSet("quiet")));
   if (args.isSet("csv")) writeFileAtomically(args.text("csv").toStdString(), outcome.csv());
@@ -79,6 +90,9 @@ Command benchWalkCommand() {
        path({"work"}, "DIR", "Folder for the walks' recordings (each removed after its walk).",
             QDir::temp().filePath(QStringLiteral("plumb-bench-walk"))),
        flag({"keep-walks"}, "Keep the walks' recordings in the work folder."),
+       flag({"review"},
+            "Also review each walk, each frame in its own pose (refined, and as the walk "
+            "registered it), and compare its verdicts with a review from the true poses."),
        path({"csv"}, "FILE", "Also write one row per walk and method to FILE."), jsonFlag(),
        quietFlag()}};
   return {spec, runBenchWalkCommand};

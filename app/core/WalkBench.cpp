@@ -1,5 +1,7 @@
 #include "core/WalkBench.h"
 
+#include "core/WalkReviewJob.h"
+
 #include <QDir>
 #include <QJsonArray>
 #include <filesystem>
@@ -53,6 +55,25 @@ std::vector<double> pooled(const std::vector<WalkAccuracy>& walks, Get get) {
   return all;
 }
 
+/// The walk's review against a review from the truth's poses, into `accuracy`: in the refined
+/// poses, and in the walk registration's own. A walk that never registered has an empty
+/// review: the elements in view in the truth's count as differing.
+void reviewInto(WalkAccuracy& accuracy, Model& model, const RecordingReader& reader,
+                const PackFile& file, const WalkRegistration& walk, const WalkTruthPoses& truth) {
+  WalkReviewOptions options;
+  const WalkPoseReview refined =
+      reviewWalkPoses(model, reader, file, walk, truth, ReviewRequest{}, options, {});
+  options.refine = false;
+  const WalkPoseReview unrefined =
+      reviewWalkPoses(model, reader, file, walk, truth, ReviewRequest{}, options, {});
+  accuracy.refinedTErrM = refined.poseTErrM;
+  if (refined.verdicts) {
+    accuracy.reviewElements = refined.verdicts->elements;
+    accuracy.reviewSame = refined.verdicts->same;
+  }
+  if (unrefined.verdicts) accuracy.unrefinedReviewSame = unrefined.verdicts->same;
+}
+
 }  // namespace
 
 QJsonObject WalkBenchMethod::json() const {
@@ -64,27 +85,42 @@ QJsonObject WalkBenchMethod::json() const {
       walks, [](const WalkAccuracy& w) -> const auto& { return w.reviewTErrM; });
   const std::vector<double> ms = pooled(
       walks, [](const WalkAccuracy& w) -> const auto& { return w.registerMs; });
-  int wrong = 0, registrations = 0, entered = 0, withoutPose = 0;
+  int wrong = 0, registrations = 0, entered = 0, withoutPose = 0, elements = 0, same = 0,
+      unrefinedSame = 0;
   for (const WalkAccuracy& w : walks) {
     wrong += w.wrongRegistrations;
     registrations += w.registrations;
     entered += w.roomsEntered;
     withoutPose += w.roomsWithoutPose;
+    elements += w.reviewElements;
+    same += w.reviewSame;
+    unrefinedSame += w.unrefinedReviewSame;
   }
-  return {{"walks", double(walks.size())},
-          {"rooms_entered", entered},
-          {"rooms_without_pose", withoutPose},
-          {"median_room_t_err_m", quantile(t, 0.5)},
-          {"p95_room_t_err_m", quantile(t, 0.95)},
-          {"median_room_r_err_deg", quantile(r, 0.5)},
-          {"p95_room_r_err_deg", quantile(r, 0.95)},
-          {"median_review_t_err_m", quantile(review, 0.5)},
-          {"p95_review_t_err_m", quantile(review, 0.95)},
-          {"registrations", registrations},
-          {"wrong_reregistrations", wrong},
-          {"median_reregister_ms", quantile(ms, 0.5)},
-          {"p95_reregister_ms", quantile(ms, 0.95)},
-          {"peak_rss_mb", peakRssMb}};
+  QJsonObject out{{"walks", double(walks.size())},
+                  {"rooms_entered", entered},
+                  {"rooms_without_pose", withoutPose},
+                  {"median_room_t_err_m", quantile(t, 0.5)},
+                  {"p95_room_t_err_m", quantile(t, 0.95)},
+                  {"median_room_r_err_deg", quantile(r, 0.5)},
+                  {"p95_room_r_err_deg", quantile(r, 0.95)},
+                  {"median_review_t_err_m", quantile(review, 0.5)},
+                  {"p95_review_t_err_m", quantile(review, 0.95)},
+                  {"registrations", registrations},
+                  {"wrong_reregistrations", wrong},
+                  {"median_reregister_ms", quantile(ms, 0.5)},
+                  {"p95_reregister_ms", quantile(ms, 0.95)},
+                  {"peak_rss_mb", peakRssMb}};
+  if (elements > 0) {
+    const std::vector<double> refined = pooled(
+        walks, [](const WalkAccuracy& w) -> const auto& { return w.refinedTErrM; });
+    out.insert(QStringLiteral("review_elements"), elements);
+    out.insert(QStringLiteral("review_same_verdicts"), same);
+    out.insert(QStringLiteral("review_same_share"), double(same) / elements);
+    out.insert(QStringLiteral("unrefined_review_same_share"), double(unrefinedSame) / elements);
+    out.insert(QStringLiteral("median_refined_t_err_m"), quantile(refined, 0.5));
+    out.insert(QStringLiteral("p95_refined_t_err_m"), quantile(refined, 0.95));
+  }
+  return out;
 }
 
 QJsonObject WalkBenchOutcome::json() const {
@@ -123,7 +159,7 @@ std::string WalkBenchOutcome::csv() const {
 
 WalkBenchOutcome runWalkBench(const WalkBenchRequest& request, const Progress& progress) {
   progress.update("reading model", 0.0);
-  const Model model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
+  Model model = importModel(request.modelPath.toStdString(), ImportOptions{}, progress);
   const PackFile file(request.packPath.toStdString(), registrationPackLoad(RegistrationOptions{}));
   const Pack& pack = file.pack();
   const Pack full = readPackFile(request.packPath.toStdString());
@@ -148,6 +184,8 @@ WalkBenchOutcome runWalkBench(const WalkBenchRequest& request, const Progress& p
       tracking.reregister = m.name == "plumb";
       const WalkRegistration walk = registerWalk(reader, engine, options, tracking);
       m.walks.push_back(walkAccuracy(walk, *truth, !tracking.reregister));
+      if (request.review && tracking.reregister)
+        reviewInto(m.walks.back(), model, reader, file, walk, *truth);
       if (k < request.memoryWalks && !request.plumbExecutable.isEmpty())
         m.peakRssMb =
             std::max(m.peakRssMb, registerProcessPeakMb(request.plumbExecutable,

@@ -30,6 +30,9 @@ struct WalkBenchRequest {
   int memoryWalks = 1;      ///< Walks also registered in their own process, for memory.
   QString plumbExecutable;  ///< For the memory runs; empty: none.
   bool keepWalks = false;
+  /// Also review each walk (plumb: refined poses) and compare its verdicts with a review from
+  /// the true poses (WalkReviewJob.h).
+  bool review = false;
 };
 
 struct WalkBenchWalk {

@@ -42,6 +42,12 @@ struct WalkAccuracy {
   std::vector<double> registerMs;  ///< Near a prior (plumb) or kidnapped (single).
   /// Each attempt's pose against the truth at its frame, accepted or not (-1: no truth there).
   std::vector<PoseError> attemptErrors;
+  /// The walk's review (plumb, with the walk benchmark's --review): elements in view in the
+  /// review from the truth, those with the walk's verdict the same (reviewed in the refined
+  /// poses, and in the unrefined), and every frame's refined pose against the truth.
+  int reviewElements = 0, reviewSame = 0;
+  std::vector<double> refinedTErrM;
+  int unrefinedReviewSame = 0;  ///< The same from the walk registration's own review poses.
 };
 
 /// `single`: judge the walk's first registration as a baseline held by tracking alone.

@@ -81,6 +81,43 @@ WalkVerdicts compareVerdicts(const std::vector<ElementReview>& walk,
   return out;
 }
 
+WalkPoseReview reviewWalkPoses(Model& model, const RecordingReader& reader, const PackFile& pack,
+                               const WalkRegistration& walk,
+                               const std::optional<WalkTruthPoses>& truth,
+                               const ReviewRequest& request, const WalkReviewOptions& options,
+                               const Progress& progress) {
+  WalkPoseReview out;
+  if (options.refine)
+    out.refined =
+        refineWalk(reader, pack, walk, request.registration.fusion, options.refinement, progress);
+  const FramePose framePose = [&](std::size_t f) {
+    return out.refined ? out.refined->at(f) : walk.review(f);
+  };
+  PosedScan placed;
+  out.review = reviewWalkFrames(model, reader, framePose, request, placed, progress);
+  out.framesPlaced = placed.framesPlaced;
+  out.framesWithoutPose = placed.framesWithoutPose;
+  if (!truth) return out;
+  const FramePose truePose = [&](std::size_t f) -> std::optional<Eigen::Matrix4d> {
+    const Eigen::Matrix4d* p = truth->at(reader.timestamp(f));
+    if (!p) return std::nullopt;
+    return *p;
+  };
+  PosedScan truthPlaced;
+  const ReviewOutcome truthReview =
+      reviewWalkFrames(model, reader, truePose, request, truthPlaced, progress);
+  out.verdicts = compareVerdicts(out.review.elements, truthReview.elements);
+  for (std::size_t f = 0; f < walk.odometry.timestamps.size(); ++f) {
+    const std::optional<Eigen::Matrix4d> mine = framePose(f), right = truePose(f);
+    if (!mine || !right) continue;
+    out.poseTErrM.push_back(poseError(*mine, *right, walk.odometry.heads[f]).translationM);
+    if (const std::optional<Eigen::Matrix4d> unrefined = walk.review(f))
+      out.unrefinedTErrM.push_back(
+          poseError(*unrefined, *right, walk.odometry.heads[f]).translationM);
+  }
+  return out;
+}
+
 WalkReviewOutcome runReviewWalk(const ReviewRequest& request, const WalkReviewOptions& options,
                                 const Progress& progress) {
   WalkReviewOutcome out;
@@ -89,46 +126,20 @@ WalkReviewOutcome runReviewWalk(const ReviewRequest& request, const WalkReviewOp
   out.walk = runRegisterWalk(request.registration, options.tracking, progress);
   const RecordingReader reader(request.registration.sessionFolder.toStdString());
   const WalkRegistration& walk = out.walk.walk;
-  if (options.refine) {
-    PackLoad load;
-    load.baseLevel = false;
-    load.elements = false;
-    load.coarseFeatures = false;
-    const PackFile pack(request.registration.packPath.toStdString(), load);
-    out.refined =
-        refineWalk(reader, pack, walk, request.registration.fusion, options.refinement, progress);
-  }
-  const FramePose framePose = [&](std::size_t f) {
-    return out.refined ? out.refined->at(f) : walk.review(f);
-  };
-  PosedScan placed;
-  out.review = reviewWalkFrames(model, reader, framePose, request, placed, progress);
-  out.framesPlaced = placed.framesPlaced;
-  out.framesWithoutPose = placed.framesWithoutPose;
-  if (placed.framesPlaced == 0)
+  PackLoad load;
+  load.baseLevel = false;
+  load.elements = false;
+  load.coarseFeatures = false;
+  const PackFile pack(request.registration.packPath.toStdString(), load);
+  static_cast<WalkPoseReview&>(out) =
+      reviewWalkPoses(model, reader, pack, walk, readWalkTruth(request.registration.sessionFolder),
+                      request, options, progress);
+  if (out.framesPlaced == 0)
     throw Error(ErrorCode::InvalidArgument, request.registration.sessionFolder.toStdString(),
                 "no frame of the walk registered; deviations need a confident pose (register "
                 "the walk's start in one room: plumb register --walk --workspace ROOM)");
   QJsonObject againstTruth;
-  if (const std::optional<WalkTruthPoses> truth =
-          readWalkTruth(request.registration.sessionFolder)) {
-    const FramePose truePose = [&](std::size_t f) -> std::optional<Eigen::Matrix4d> {
-      const Eigen::Matrix4d* p = truth->at(reader.timestamp(f));
-      if (!p) return std::nullopt;
-      return *p;
-    };
-    PosedScan truthPlaced;
-    const ReviewOutcome truthReview =
-        reviewWalkFrames(model, reader, truePose, request, truthPlaced, progress);
-    out.verdicts = compareVerdicts(out.review.elements, truthReview.elements);
-    for (std::size_t f = 0; f < walk.odometry.timestamps.size(); ++f) {
-      const std::optional<Eigen::Matrix4d> mine = framePose(f), right = truePose(f);
-      if (!mine || !right) continue;
-      out.poseTErrM.push_back(poseError(*mine, *right, walk.odometry.heads[f]).translationM);
-      if (const std::optional<Eigen::Matrix4d> unrefined = walk.review(f))
-        out.unrefinedTErrM.push_back(
-            poseError(*unrefined, *right, walk.odometry.heads[f]).translationM);
-    }
+  if (out.verdicts) {
     againstTruth = verdictsJson(*out.verdicts, model);
     againstTruth.insert(QStringLiteral("median_pose_t_err_m"), quantile(out.poseTErrM, 0.5));
     againstTruth.insert(QStringLiteral("p95_pose_t_err_m"), quantile(out.poseTErrM, 0.95));

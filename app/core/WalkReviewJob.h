@@ -40,15 +40,30 @@ struct WalkReviewOptions {
   WalkRefinementOptions refinement;
 };
 
-struct WalkReviewOutcome {
-  ReviewOutcome review;  ///< Its elementRooms and roomNames filled.
-  RegisterWalkOutcome walk;
+/// A registered walk's review, from its poses refined (or its own review poses), and with a truth
+/// against a review from the true poses.
+struct WalkPoseReview {
+  ReviewOutcome review;
   std::optional<RefinedWalk> refined;
   std::size_t framesPlaced = 0, framesWithoutPose = 0;
   std::optional<WalkVerdicts> verdicts;  ///< With a truth.
   /// With a truth: per frame reviewed, how far its pose (and the walk registration's review
   /// pose) puts the headset from the truth.
   std::vector<double> poseTErrM, unrefinedTErrM;
+};
+
+/// Reviews `walk` (registered from `reader`) against `model` (moved in and back out), refining
+/// its poses with `pack`'s shells first unless `options.refine` is false. A walk with no pose
+/// anywhere has an empty review: against a truth, every element the truth's review has in view
+/// differs.
+WalkPoseReview reviewWalkPoses(Model& model, const RecordingReader& reader, const PackFile& pack,
+                               const WalkRegistration& walk,
+                               const std::optional<WalkTruthPoses>& truth,
+                               const ReviewRequest& request, const WalkReviewOptions& options,
+                               const Progress& progress);
+
+struct WalkReviewOutcome : WalkPoseReview {
+  RegisterWalkOutcome walk;  ///< review's elementRooms and roomNames filled from it.
 };
 
 /// `request.registration` names the pack and the walk's folder; its manual pose and room are not
