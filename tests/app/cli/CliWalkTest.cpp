@@ -96,7 +96,7 @@ TEST_F(Cli, RegisterAndBenchAWalk) {
   EXPECT_EQ(records, std::size_t(r.value("attempts").toArray().size()));
 
   const Result bench =
-      runPlumb("bench walk" + site + shape + " --walks 1 --seed 5 --json -q --work " +
+      runPlumb("bench walk" + site + shape + " --walks 1 --seed 5 --review --json -q --work " +
                    siteDir->file("bench-walk"),
                *siteDir);
   ASSERT_EQ(bench.status, 0) << bench.err;
@@ -110,6 +110,14 @@ TEST_F(Cli, RegisterAndBenchAWalk) {
     EXPECT_EQ(m.value("walks").toInt(), 1) << method;
     EXPECT_GT(m.value("peak_rss_mb").toDouble(), 1.0) << method;
   }
+  // --review: the walk's verdicts against a review from the true poses (plumb only).
+  const QJsonObject plumbMethod = methods.value("plumb").toObject();
+  EXPECT_GT(plumbMethod.value("review_elements").toInt(), 0);
+  for (const char* key : {"review_same_share", "unrefined_review_same_share"}) {
+    EXPECT_GE(plumbMethod.value(key).toDouble(-1), 0.0) << key;
+    EXPECT_LE(plumbMethod.value(key).toDouble(2), 1.0) << key;
+  }
+  EXPECT_FALSE(methods.value("single").toObject().contains("review_elements"));
   EXPECT_FALSE(std::filesystem::exists(siteDir->file("bench-walk/walk5")));
 }
 
