@@ -34,15 +34,15 @@ QString mmText(double metres, int digits = 1) {
 QColor statusColour(ElementStatus s) {
   switch (s) {
     case ElementStatus::Within:
-      return QColor(40, 150, 60);
+      return {40, 150, 60};
     case ElementStatus::OutOfTolerance:
-      return QColor(200, 40, 30);
+      return {200, 40, 30};
     case ElementStatus::Missing:
-      return QColor(150, 30, 160);
+      return {150, 30, 160};
     case ElementStatus::Uncertain:
-      return QColor(210, 140, 20);
+      return {210, 140, 20};
     case ElementStatus::NotObserved:
-      return QColor(120, 120, 120);
+      return {120, 120, 120};
   }
   return Qt::black;
 }
@@ -137,7 +137,7 @@ QImage planHeatmap(const ReviewOutcome& review, const ReviewReportOptions& optio
   SnapshotView view;
   view.width = 900;
   view.height = 700;
-  if (points.empty()) return QImage(view.width, view.height, QImage::Format_RGB32);
+  if (points.empty()) return {view.width, view.height, QImage::Format_RGB32};
   // Points sorted low to high so the walls draw over the floor.
   std::vector<std::size_t> order(points.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -240,7 +240,7 @@ void drawSweepRegistration(Pages& pages, const RegistrationResult& r) {
 void drawWalkRegistration(Pages& pages, const QJsonObject& summary) {
   const QJsonObject walk = summary.value(QStringLiteral("walk")).toObject();
   QStringList rooms;
-  for (const QJsonValue& room : summary.value(QStringLiteral("roomsVisited")).toArray())
+  for (const auto& room : summary.value(QStringLiteral("roomsVisited")).toArray())
     rooms << room.toString();
   pages.field(QStringLiteral("Registration method"),
               QStringLiteral("along the walk: registered at its start, then again every few "
@@ -355,7 +355,7 @@ void drawDeviationPage(Pages& pages, const ReviewOutcome& review,
 /// no room the pack names.
 void drawRoomSections(Pages& pages, const ReviewOutcome& review) {
   std::vector<int> order;
-  for (const QJsonValue& name : review.summary.value(QStringLiteral("roomsVisited")).toArray()) {
+  for (const auto& name : review.summary.value(QStringLiteral("roomsVisited")).toArray()) {
     const auto it =
         std::find(review.roomNames.begin(), review.roomNames.end(), name.toString().toStdString());
     const int w = int(it - review.roomNames.begin());

@@ -72,7 +72,7 @@ IcpResult icpPointToPlane(const std::vector<Vec3f>& source, const std::vector<Ve
     const float r2 = phase.radiusM * phase.radiusM;
     const double s2 = double(options.robustScaleM) * double(options.robustScaleM);
     for (int it = 0; it < phase.maxIterations; ++it) {
-      const Eigen::Matrix3f R = result.transform.topLeftCorner<3, 3>();
+      const Eigen::Matrix3f rotation = result.transform.topLeftCorner<3, 3>();
       const Vec3f t = result.transform.topRightCorner<3, 1>();
       // Fixed chunks summed in order: the same result at any thread count.
       const std::size_t chunks = (source.size() + kChunk - 1) / kChunk;
@@ -81,9 +81,9 @@ IcpResult icpPointToPlane(const std::vector<Vec3f>& source, const std::vector<Ve
         for (std::size_t c = range.begin(); c != range.end(); ++c) {
           Normal6& acc = partial[c];
           for (std::size_t i = c * kChunk; i < std::min(source.size(), (c + 1) * kChunk); ++i) {
-            const Vec3f p = R * source[i] + t;
+            const Vec3f p = rotation * source[i] + t;
             const bool facing = !options.sourceToSensor.empty();
-            const Vec3f view = facing ? Vec3f(R * options.sourceToSensor[i]) : Vec3f::Zero();
+            const Vec3f view = facing ? Vec3f(rotation * options.sourceToSensor[i]) : Vec3f::Zero();
             std::uint32_t best = 0;
             float bestD2 = r2;
             bool found = false;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/Sparse>
@@ -68,13 +69,13 @@ Matrix4 knotToOrigin(const Eigen::Vector3d& head) {
 class Refiner {
  public:
   Refiner(const RecordingReader& reader, const PackFile& packFile, const WalkRegistration& walk,
-          const FusionOptions& fusion, const WalkRefinementOptions& options)
+          const FusionOptions& fusion, WalkRefinementOptions options)
       : reader_(reader),
         pack_(packFile.pack()),
         file_(packFile),
         walk_(walk),
         fusion_(fusion),
-        o_(options) {
+        o_(std::move(options)) {
     const std::size_t frames = walk.odometry.timestamps.size();
     review_.resize(frames);
     stretchOf_.assign(frames, 0);
@@ -263,7 +264,7 @@ class Refiner {
         nearest = std::min(nearest, std::fabs(a.anchorWalkedM - walkedM));
     const double m = std::min(o_.priorMaxM, o_.priorM + o_.priorShare * nearest);
     const double deg = std::min(o_.priorMaxDeg, o_.priorDeg + o_.priorDegPerM * nearest);
-    return Vector4(1 / std::pow(deg * kRadPerDeg, 2), 1 / (m * m), 1 / (m * m), 1 / (m * m));
+    return {1 / std::pow(deg * kRadPerDeg, 2), 1 / (m * m), 1 / (m * m), 1 / (m * m)};
   }
 
   std::size_t frameNear(std::size_t stretch, double walkedM) const {

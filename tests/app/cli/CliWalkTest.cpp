@@ -142,9 +142,9 @@ TEST_F(Cli, ReviewAWalkNamesTheRoomsEachElementWasSeenFrom) {
   ASSERT_FALSE(visited.isEmpty());
   EXPECT_EQ(visited.size(), r.value("walk").toObject().value("rooms").toArray().size());
   int seen = 0;
-  for (const QJsonValue& e : r.value("elements").toArray()) {
+  for (const auto& e : r.value("elements").toArray()) {
     ASSERT_TRUE(e.toObject().contains("seenFrom"));
-    for (const QJsonValue& room : e.toObject().value("seenFrom").toArray()) {
+    for (const auto& room : e.toObject().value("seenFrom").toArray()) {
       ++seen;
       EXPECT_FALSE(room.toString().isEmpty());
     }
