@@ -29,6 +29,19 @@ inline void simulate(const Model& model, const Pack& pack, const WalkOptions& o,
   writer.finish();
 }
 
+/// The lab walk of the walk registration and review tests: 40 m through 5 rooms, 1 % drift, 3
+/// jumps per 100 m, a site that differs from its model in every room.
+inline WalkOptions labWalkOptions() {
+  WalkOptions o;
+  o.route.minLengthM = 40;
+  o.route.minRooms = 5;
+  o.route.seed = 3;
+  o.drift.driftPercent = 1.0;
+  o.drift.jumpsPer100M = 3;
+  o.seed = 3;
+  return o;
+}
+
 /// How far `pose` puts the head of frame `f` from where the truth has it.
 inline double headError(const Eigen::Matrix4d& pose, const WalkTruth& truth,
                         const WalkOdometry& odo, std::size_t f) {

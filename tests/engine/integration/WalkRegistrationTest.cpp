@@ -32,15 +32,8 @@ double median(const std::vector<double>& v) {
 TEST(WalkRegistration, HoldsTheLabWalkWhereTrackingAloneDriftsAway) {
   const Model& model = lab().building.model;
   const Pack& pack = lab().prep.pack;
-  WalkOptions o;
-  o.route.minLengthM = 40;
-  o.route.minRooms = 5;
-  o.route.seed = 3;
-  o.drift.driftPercent = 1.0;
-  o.drift.jumpsPer100M = 3;
-  o.seed = 3;
   SimulatedWalk walk;
-  simulate(model, pack, o, walk);
+  simulate(model, pack, test::labWalkOptions(), walk);
   const RecordingReader reader(walk.folder());
   const RegistrationOptions options;
   const RegistrationModel engine(pack, options);

@@ -25,19 +25,11 @@ using test::headError;
 using test::lab;
 using test::quantileOf;
 
-/// The lab walk of the registration test: 40 m through 5 rooms, 1 % drift, 3 jumps per 100 m,
-/// a site that differs from its model in every room.
+/// The lab walk of the registration test, simulated once.
 const test::SimulatedWalk& labWalk() {
   static const std::unique_ptr<test::SimulatedWalk> walk = [] {
     auto w = std::make_unique<test::SimulatedWalk>();
-    WalkOptions o;
-    o.route.minLengthM = 40;
-    o.route.minRooms = 5;
-    o.route.seed = 3;
-    o.drift.driftPercent = 1.0;
-    o.drift.jumpsPer100M = 3;
-    o.seed = 3;
-    test::simulate(lab().building.model, lab().prep.pack, o, *w);
+    test::simulate(lab().building.model, lab().prep.pack, test::labWalkOptions(), *w);
     return w;
   }();
   return *walk;
