@@ -136,8 +136,9 @@ WalkReviewOutcome runReviewWalk(const ReviewRequest& request, const WalkReviewOp
                       request, options, progress);
   if (out.framesPlaced == 0)
     throw Error(ErrorCode::InvalidArgument, request.registration.sessionFolder.toStdString(),
-                "no frame of the walk registered; deviations need a confident pose (register "
-                "the walk's start in one room: plumb register --walk --workspace ROOM)");
+                "no frame of the walk in " + request.registration.sessionFolder.toStdString() +
+                    " registered; deviations need a confident pose (name the room the walk "
+                    "starts in: --workspace ROOM, or --near ROOM among twin rooms)");
   QJsonObject againstTruth;
   if (out.verdicts) {
     againstTruth = verdictsJson(*out.verdicts, model);
