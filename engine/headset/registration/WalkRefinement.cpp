@@ -137,7 +137,7 @@ class Refiner {
   std::vector<Window> cutWindows() const {
     std::vector<Window> out;
     const auto& odo = walk_.odometry;
-    const double intervalS = 1e-7;  // FILETIME units
+    const double secondsPerTick = 1e-7;  // FILETIME counts 100 ns
     std::optional<Window> open;
     const auto close = [&] {
       if (!open) return;
@@ -152,7 +152,7 @@ class Refiner {
       }
       if (open &&
           (stretchOf_[f] != open->stretch || f - open->first >= o_.windowFrames ||
-           double(odo.timestamps[f] - odo.timestamps[open->first]) * intervalS >= o_.windowS))
+           double(odo.timestamps[f] - odo.timestamps[open->first]) * secondsPerTick >= o_.windowS))
         close();
       if (!open) open = Window{f, f, stretchOf_[f], 0};
       open->end = f + 1;
