@@ -55,17 +55,18 @@ std::vector<double> pooled(const std::vector<WalkAccuracy>& walks, Get get) {
   return all;
 }
 
-/// The walk's review against a review from the truth's poses, into `accuracy`: in the refined
-/// poses, and in the walk registration's own. A walk that never registered has an empty
-/// review: the elements in view in the truth's count as differing.
+/// The walk's review against a review from the truth's poses (made once), into `accuracy`: in
+/// the refined poses, and in the walk registration's own. A walk that never registered has an
+/// empty review: the elements in view in the truth's count as differing.
 void reviewInto(WalkAccuracy& accuracy, Model& model, const RecordingReader& reader,
                 const PackFile& file, const WalkRegistration& walk, const WalkTruthPoses& truth) {
+  const WalkTruthReview truthReview = reviewFromTruth(model, reader, truth, ReviewRequest{}, {});
   WalkReviewOptions options;
   const WalkPoseReview refined =
-      reviewWalkPoses(model, reader, file, walk, truth, ReviewRequest{}, options, {});
+      reviewWalkPoses(model, reader, file, walk, &truthReview, ReviewRequest{}, options, {});
   options.refine = false;
   const WalkPoseReview unrefined =
-      reviewWalkPoses(model, reader, file, walk, truth, ReviewRequest{}, options, {});
+      reviewWalkPoses(model, reader, file, walk, &truthReview, ReviewRequest{}, options, {});
   accuracy.refinedTErrM = refined.poseTErrM;
   if (refined.verdicts) {
     accuracy.reviewElements = refined.verdicts->elements;

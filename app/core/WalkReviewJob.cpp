@@ -81,39 +81,48 @@ WalkVerdicts compareVerdicts(const std::vector<ElementReview>& walk,
   return out;
 }
 
+WalkTruthReview reviewFromTruth(Model& model, const RecordingReader& reader, WalkTruthPoses truth,
+                                const ReviewRequest& request, const Progress& progress) {
+  WalkTruthReview out{std::move(truth), {}};
+  const FramePose truePose = [&](std::size_t f) -> std::optional<Eigen::Matrix4d> {
+    const Eigen::Matrix4d* p = out.poses.at(reader.timestamp(f));
+    if (!p) return std::nullopt;
+    return *p;
+  };
+  PosedScan placed;
+  out.review = reviewWalkFrames(model, reader, truePose, request, placed, progress);
+  return out;
+}
+
 WalkPoseReview reviewWalkPoses(Model& model, const RecordingReader& reader, const PackFile& pack,
-                               const WalkRegistration& walk,
-                               const std::optional<WalkTruthPoses>& truth,
+                               const WalkRegistration& walk, const WalkTruthReview* truth,
                                const ReviewRequest& request, const WalkReviewOptions& options,
                                const Progress& progress) {
   WalkPoseReview out;
   if (options.refine)
     out.refined =
         refineWalk(reader, pack, walk, request.registration.fusion, options.refinement, progress);
-  const FramePose framePose = [&](std::size_t f) {
-    return out.refined ? out.refined->at(f) : walk.review(f);
+  // The walk registration's review poses, once (each is a trend fitted at its frame).
+  std::vector<std::optional<Eigen::Matrix4d>> own(walk.odometry.timestamps.size());
+  for (std::size_t f = 0; f < own.size(); ++f) own[f] = walk.review(f);
+  const FramePose framePose = [&](std::size_t f) -> std::optional<Eigen::Matrix4d> {
+    if (out.refined) return out.refined->at(f);
+    if (f < own.size()) return own[f];
+    return std::nullopt;
   };
   PosedScan placed;
   out.review = reviewWalkFrames(model, reader, framePose, request, placed, progress);
   out.framesPlaced = placed.framesPlaced;
   out.framesWithoutPose = placed.framesWithoutPose;
   if (!truth) return out;
-  const FramePose truePose = [&](std::size_t f) -> std::optional<Eigen::Matrix4d> {
-    const Eigen::Matrix4d* p = truth->at(reader.timestamp(f));
-    if (!p) return std::nullopt;
-    return *p;
-  };
-  PosedScan truthPlaced;
-  const ReviewOutcome truthReview =
-      reviewWalkFrames(model, reader, truePose, request, truthPlaced, progress);
-  out.verdicts = compareVerdicts(out.review.elements, truthReview.elements);
-  for (std::size_t f = 0; f < walk.odometry.timestamps.size(); ++f) {
-    const std::optional<Eigen::Matrix4d> mine = framePose(f), right = truePose(f);
+  out.verdicts = compareVerdicts(out.review.elements, truth->review.elements);
+  for (std::size_t f = 0; f < own.size(); ++f) {
+    const std::optional<Eigen::Matrix4d> mine = framePose(f);
+    const Eigen::Matrix4d* right = truth->poses.at(walk.odometry.timestamps[f]);
     if (!mine || !right) continue;
     out.poseTErrM.push_back(poseError(*mine, *right, walk.odometry.heads[f]).translationM);
-    if (const std::optional<Eigen::Matrix4d> unrefined = walk.review(f))
-      out.unrefinedTErrM.push_back(
-          poseError(*unrefined, *right, walk.odometry.heads[f]).translationM);
+    if (own[f])
+      out.unrefinedTErrM.push_back(poseError(*own[f], *right, walk.odometry.heads[f]).translationM);
   }
   return out;
 }
@@ -131,9 +140,11 @@ WalkReviewOutcome runReviewWalk(const ReviewRequest& request, const WalkReviewOp
   load.elements = false;
   load.coarseFeatures = false;
   const PackFile pack(request.registration.packPath.toStdString(), load);
-  static_cast<WalkPoseReview&>(out) =
-      reviewWalkPoses(model, reader, pack, walk, readWalkTruth(request.registration.sessionFolder),
-                      request, options, progress);
+  std::optional<WalkTruthReview> truth;
+  if (std::optional<WalkTruthPoses> poses = readWalkTruth(request.registration.sessionFolder))
+    truth = reviewFromTruth(model, reader, std::move(*poses), request, progress);
+  static_cast<WalkPoseReview&>(out) = reviewWalkPoses(
+      model, reader, pack, walk, truth ? &*truth : nullptr, request, options, progress);
   if (out.framesPlaced == 0)
     throw Error(ErrorCode::InvalidArgument, request.registration.sessionFolder.toStdString(),
                 "no frame of the walk in " + request.registration.sessionFolder.toStdString() +

@@ -52,13 +52,23 @@ struct WalkPoseReview {
   std::vector<double> poseTErrM, unrefinedTErrM;
 };
 
+/// A walk reviewed from the simulator's true poses: what the walk's own review is judged by.
+struct WalkTruthReview {
+  WalkTruthPoses poses;
+  ReviewOutcome review;
+};
+
+/// The review of every frame of `reader` in its true pose, against `model` (moved in and back
+/// out).
+WalkTruthReview reviewFromTruth(Model& model, const RecordingReader& reader, WalkTruthPoses truth,
+                                const ReviewRequest& request, const Progress& progress);
+
 /// Reviews `walk` (registered from `reader`) against `model` (moved in and back out), refining
-/// its poses with `pack`'s shells first unless `options.refine` is false. A walk with no pose
-/// anywhere has an empty review: against a truth, every element the truth's review has in view
-/// differs.
+/// its poses with `pack`'s shells first unless `options.refine` is false; with `truth`, judges
+/// it against the truth's review. A walk with no pose anywhere has an empty review: against a
+/// truth, every element the truth's review has in view differs.
 WalkPoseReview reviewWalkPoses(Model& model, const RecordingReader& reader, const PackFile& pack,
-                               const WalkRegistration& walk,
-                               const std::optional<WalkTruthPoses>& truth,
+                               const WalkRegistration& walk, const WalkTruthReview* truth,
                                const ReviewRequest& request, const WalkReviewOptions& options,
                                const Progress& progress);
 
