@@ -34,10 +34,11 @@ void printWalkTable(const QJsonObject& methods) {
   if (plumb.contains(QStringLiteral("review_elements")))
     std::printf(
         "review: %d of %d elements with the verdict of a review from the true poses "
-        "(%.1f %%); refined poses %.2f cm median, %.2f cm p95\n",
+        "(%.1f %%; %.1f %% unrefined); refined poses %.2f cm median, %.2f cm p95\n",
         plumb.value(QStringLiteral("review_same_verdicts")).toInt(),
         plumb.value(QStringLiteral("review_elements")).toInt(),
         100 * plumb.value(QStringLiteral("review_same_share")).toDouble(),
+        100 * plumb.value(QStringLiteral("unrefined_review_same_share")).toDouble(),
         100 * plumb.value(QStringLiteral("median_refined_t_err_m")).toDouble(),
         100 * plumb.value(QStringLiteral("p95_refined_t_err_m")).toDouble());
 }
