@@ -51,6 +51,7 @@ struct ReviewOutcome {
   /// in the order the walk first saw it from each, indices into roomNames. Empty for a sweep.
   std::vector<std::vector<int>> elementRooms;
   std::vector<std::string> roomNames;  ///< The pack's workspace names, by index.
+  std::vector<int> roomsVisited;       ///< A walk's workspaces, in the order it entered them.
 };
 
 /// Throws Error when the session does not register (deviations need a confident pose). When

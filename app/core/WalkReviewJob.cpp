@@ -162,6 +162,7 @@ WalkReviewOutcome runReviewWalk(const ReviewRequest& request, const WalkReviewOp
   }
   out.review.model = std::move(model);
   out.review.roomNames = out.walk.workspaceNames;
+  for (const WalkRoomVisit& r : walk.rooms) out.review.roomsVisited.push_back(r.workspace);
   out.review.elementRooms = roomsSeenFrom(out.review, out.walk);
   out.review.summary = reviewSummaryJson(out.review);
   out.review.summary.insert(QStringLiteral("walk"), out.walk.summary);

@@ -355,13 +355,8 @@ void drawDeviationPage(Pages& pages, const ReviewOutcome& review,
 /// no room the pack names.
 void drawRoomSections(Pages& pages, const ReviewOutcome& review) {
   std::vector<int> order;
-  for (const auto& name : review.summary.value(QStringLiteral("roomsVisited")).toArray()) {
-    const auto it =
-        std::find(review.roomNames.begin(), review.roomNames.end(), name.toString().toStdString());
-    const int w = int(it - review.roomNames.begin());
-    if (it != review.roomNames.end() && std::find(order.begin(), order.end(), w) == order.end())
-      order.push_back(w);
-  }
+  for (int w : review.roomsVisited)
+    if (w >= 0 && std::find(order.begin(), order.end(), w) == order.end()) order.push_back(w);
   for (const std::vector<int>& rooms : review.elementRooms)
     for (int w : rooms)
       if (std::find(order.begin(), order.end(), w) == order.end()) order.push_back(w);
