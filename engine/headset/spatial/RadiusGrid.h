@@ -1,11 +1,15 @@
 #pragma once
-// Fixed-radius neighbour search over a static point set, on a hashed uniform grid.
+// Fixed-radius neighbour search over a static point set, on a uniform grid.
 //
 // Points are bucketed into cubic cells of `cellSizeM`; a query visits the cells that the query
-// ball touches. A bitmap of the occupied cells over the points' bounding box (when it is small
-// enough) answers for empty cells without a hash probe: most cells a miss visits are empty. For the
+// ball touches. When the points' bounding box has few enough cells, a bitmap of the occupied
+// ones over it finds a cell's points by rank (the occupied cells before it, from a count per
+// 64 cells and a popcount): 4 bytes per occupied cell and 1.5 bits per cell of the box, and
+// empty cells, most of what a miss visits, are answered by one bit. Otherwise an open-addressing
+// hash table of the occupied cells does (16 bytes per slot, at most half full). For the
 // fixed-radius queries of normals and FPFH on surface clouds (radius close to the cell size), this
-// is faster than a k-d tree and keeps every bucket contiguous in memory.
+// is faster than a k-d tree and keeps every bucket contiguous in memory. A registration model
+// holds two grids per workspace, so their bytes count on a headset.
 
 #include <cmath>
 #include <cstdint>
@@ -14,6 +18,18 @@
 #include "headset/geometry/PointCloud.h"
 
 namespace plumb {
+
+/// The set bits of `word`.
+inline int popCount64(std::uint64_t word) {
+#if defined(__GNUC__) || defined(__clang__)
+  return __builtin_popcountll(word);
+#else
+  word = word - ((word >> 1) & 0x5555555555555555ull);
+  word = (word & 0x3333333333333333ull) + ((word >> 2) & 0x3333333333333333ull);
+  word = (word + (word >> 4)) & 0x0F0F0F0F0F0F0F0Full;
+  return int((word * 0x0101010101010101ull) >> 56);
+#endif
+}
 
 struct Neighbor {
   std::uint32_t index;
@@ -39,6 +55,10 @@ class RadiusGrid {
               std::vector<Neighbor>& out) const;
 
   float cellSize() const { return cellSize_; }
+  /// Heap bytes the grid holds (not the points it was built on).
+  std::size_t memoryBytes() const;
+  /// True when cells are found by rank in the bitmap, false when by hash.
+  bool ranked() const { return !occupied_.empty(); }
   const std::vector<Vec3f>& points() const { return points_; }
 
  private:
@@ -47,12 +67,21 @@ class RadiusGrid {
     std::uint32_t begin = 0;
     std::uint32_t end = 0;
   };
+  /// A cell's points: sorted_[begin, end).
+  struct Range {
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+  };
   static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
 
   std::uint64_t keyOf(int ix, int iy, int iz) const;
+  /// The cells' keys (bits of the box when ranked, hash keys otherwise), with the box set.
+  std::vector<std::uint64_t> cellKeys(const std::vector<Vec3f>& points);
+  void buildRanks(const std::vector<std::uint64_t>& keys);
+  void buildSlots(const std::vector<std::uint64_t>& keys);
   const Slot* find(std::uint64_t key) const;
-  /// The cell's points, or nullptr when it has none.
-  const Slot* cell(int ix, int iy, int iz) const;
+  /// The cell's points (an empty range when it has none).
+  Range cell(int ix, int iy, int iz) const;
   /// The cell's bit in the bitmap, or kOutside when the cell lies outside its box.
   std::size_t bitOf(int ix, int iy, int iz) const;
   static constexpr std::size_t kOutside = ~std::size_t(0);
@@ -62,11 +91,13 @@ class RadiusGrid {
   float inverseCell_;
   std::vector<std::uint32_t> order_;  ///< Point indices grouped by cell.
   std::vector<Vec3f> sorted_;         ///< points_[order_[i]], for locality.
-  std::vector<Slot> slots_;           ///< Open-addressing table, size a power of two.
+  std::vector<Slot> slots_;           ///< Not ranked: open addressing, a power of two.
   std::uint64_t mask_ = 0;
   int low_[3] = {0, 0, 0};               ///< First cell of the bitmap's box.
   std::uint32_t extent_[3] = {0, 0, 0};  ///< Cells along each axis of the box.
-  std::vector<std::uint64_t> occupied_;  ///< One bit per cell of the box; empty: not kept.
+  std::vector<std::uint64_t> occupied_;  ///< Ranked: one bit per cell of the box.
+  std::vector<std::uint32_t> rankBefore_;  ///< Ranked: occupied cells before each word.
+  std::vector<std::uint32_t> cellStart_;   ///< Ranked: the k-th occupied cell's first point.
 };
 
 inline std::size_t RadiusGrid::bitOf(int ix, int iy, int iz) const {
@@ -77,12 +108,18 @@ inline std::size_t RadiusGrid::bitOf(int ix, int iy, int iz) const {
   return (std::size_t(z) * extent_[1] + y) * extent_[0] + x;
 }
 
-inline const RadiusGrid::Slot* RadiusGrid::cell(int ix, int iy, int iz) const {
+inline RadiusGrid::Range RadiusGrid::cell(int ix, int iy, int iz) const {
   if (!occupied_.empty()) {
     const std::size_t bit = bitOf(ix, iy, iz);
-    if (bit == kOutside || !(occupied_[bit >> 6] >> (bit & 63) & 1)) return nullptr;
+    if (bit == kOutside) return {};
+    const std::uint64_t word = occupied_[bit >> 6];
+    const std::uint64_t below = (std::uint64_t(1) << (bit & 63)) - 1;
+    if (!(word >> (bit & 63) & 1)) return {};
+    const std::size_t k = rankBefore_[bit >> 6] + std::size_t(popCount64(word & below));
+    return {cellStart_[k], cellStart_[k + 1]};
   }
-  return find(keyOf(ix, iy, iz));
+  const Slot* slot = find(keyOf(ix, iy, iz));
+  return slot == nullptr ? Range{} : Range{slot->begin, slot->end};
 }
 
 inline std::uint64_t RadiusGrid::keyOf(int ix, int iy, int iz) const {
@@ -112,9 +149,8 @@ void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit)
   for (int ix = x0; ix <= x1; ++ix) {
     for (int iy = y0; iy <= y1; ++iy) {
       for (int iz = z0; iz <= z1; ++iz) {
-        const Slot* slot = cell(ix, iy, iz);
-        if (slot == nullptr) continue;
-        for (std::uint32_t i = slot->begin; i < slot->end; ++i) {
+        const Range range = cell(ix, iy, iz);
+        for (std::uint32_t i = range.begin; i < range.end; ++i) {
           const float d2 = (sorted_[i] - query).squaredNorm();
           if (d2 <= r2) visit(order_[i], d2);
         }
@@ -126,9 +162,8 @@ void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit)
 inline bool RadiusGrid::anyWithin(const Vec3f& query, float radiusM) const {
   const float r2 = radiusM * radiusM;
   const auto cellHas = [&](int ix, int iy, int iz) {
-    const Slot* slot = cell(ix, iy, iz);
-    if (slot == nullptr) return false;
-    for (std::uint32_t i = slot->begin; i < slot->end; ++i)
+    const Range range = cell(ix, iy, iz);
+    for (std::uint32_t i = range.begin; i < range.end; ++i)
       if ((sorted_[i] - query).squaredNorm() <= r2) return true;
     return false;
   };
