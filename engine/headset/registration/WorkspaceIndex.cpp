@@ -71,6 +71,17 @@ std::unique_ptr<WorkspaceBase> loadWorkspaceBase(const Pack& pack, const PackFil
   return out;
 }
 
+std::size_t WorkspaceBase::memoryBytes() const {
+  return read.points.capacity() * sizeof(Vec3f) + read.normals.capacity() * sizeof(Vec3f) +
+         read.elements.capacity() * sizeof(std::uint32_t) + read.fpfh.capacity() +
+         (grid ? grid->memoryBytes() : 0);
+}
+
+std::size_t WorkspaceBaseCache::heldBytes() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return heldBytes_;
+}
+
 std::shared_ptr<const WorkspaceBase> WorkspaceBaseCache::get(const Pack& pack, const PackFile* file,
                                                              std::size_t workspace,
                                                              float gridCellM) {
@@ -90,8 +101,12 @@ std::shared_ptr<const WorkspaceBase> WorkspaceBaseCache::get(const Pack& pack, c
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto it = std::find_if(entries_.begin(), entries_.end(), same);
   if (it != entries_.end()) return it->base;  // another thread read it meanwhile
-  entries_.push_front({workspace, gridCellM, base});
-  if (entries_.size() > capacity_) entries_.pop_back();
+  entries_.push_front({workspace, gridCellM, base, base->memoryBytes()});
+  heldBytes_ += entries_.front().bytes;
+  while (entries_.size() > 1 && heldBytes_ > budgetBytes_) {
+    heldBytes_ -= entries_.back().bytes;
+    entries_.pop_back();
+  }
   return base;
 }
 

@@ -38,6 +38,8 @@ struct WorkspaceBase {
   PackLevel read;  ///< Filled when the level came from the file.
   const PackLevel* level = nullptr;
   std::unique_ptr<RadiusGrid> grid;
+  /// Heap bytes it holds of its own: the level read from the file and the grid.
+  std::size_t memoryBytes() const;
 };
 
 /// The base level of `workspace`: the pack's copy when it is in memory, otherwise read from
@@ -45,24 +47,33 @@ struct WorkspaceBase {
 std::unique_ptr<WorkspaceBase> loadWorkspaceBase(const Pack& pack, const PackFile* file,
                                                  std::size_t workspace, float gridCellM);
 
-/// The last few workspaces' base levels, kept from one registration to the next: a walk
-/// registers in the same few rooms again and again, and reading and gridding a room's dense
-/// level is a tenth of a registration. Safe to use from several threads.
+/// The last workspaces' base levels, kept from one registration to the next: a walk registers
+/// in the same few rooms again and again, and reading and gridding a room's dense level is a
+/// tenth of a registration. What it keeps is bounded in bytes, not in rooms (a corridor's level
+/// is ten times a bathroom's): the least recently used go first, and the last one read is
+/// always kept. Safe to use from several threads.
 class WorkspaceBaseCache {
  public:
-  explicit WorkspaceBaseCache(std::size_t capacity = 6) : capacity_(capacity) {}
+  static constexpr std::size_t kDefaultBudgetBytes = std::size_t(16) << 20;
+  explicit WorkspaceBaseCache(std::size_t budgetBytes = kDefaultBudgetBytes)
+      : budgetBytes_(budgetBytes) {}
   /// loadWorkspaceBase's, from the cache when it holds it.
   std::shared_ptr<const WorkspaceBase> get(const Pack& pack, const PackFile* file,
                                            std::size_t workspace, float gridCellM);
+
+  /// Heap bytes the cached bases hold together.
+  std::size_t heldBytes() const;
 
  private:
   struct Entry {
     std::size_t workspace;
     float gridCellM;
     std::shared_ptr<const WorkspaceBase> base;
+    std::size_t bytes;
   };
-  std::size_t capacity_;
-  std::mutex mutex_;
+  std::size_t budgetBytes_;
+  std::size_t heldBytes_ = 0;
+  mutable std::mutex mutex_;
   std::list<Entry> entries_;  ///< Most recently used first.
 };
 

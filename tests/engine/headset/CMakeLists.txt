@@ -31,4 +31,5 @@ plumb_test(headset_registration_rules_test unit
   SOURCES registration/DecisionTest.cpp registration/PoseSeparationTest.cpp
           registration/WalkOdometryTest.cpp registration/DriftTrendTest.cpp
           registration/RegistrationFramesTest.cpp registration/ScanStructureTest.cpp
+          registration/WorkspaceBaseCacheTest.cpp
   LIBS plumb_headset)
