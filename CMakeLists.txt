@@ -12,6 +12,9 @@ endif()
 
 option(PLUMB_BUILD_TESTS "Build the tests" ON)
 option(PLUMB_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+# The headset engine and its tests alone, as `cmake --preset arm64` cross-builds them for a
+# headset's CPU: no desktop engine, no app, no desktop library needed.
+option(PLUMB_HEADSET_ONLY "Build the headset engine and its tests only" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -24,8 +27,12 @@ include(PlumbHeadsetGuard)
 # Where the shared test data lives (beside the clone); tests skip when it is absent.
 set(PLUMB_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared test data")
 
-add_subdirectory(engine)
-add_subdirectory(app)
+if(PLUMB_HEADSET_ONLY)
+  add_subdirectory(engine/headset)
+else()
+  add_subdirectory(engine)
+  add_subdirectory(app)
+endif()
 
 if(PLUMB_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,12 @@
 find_package(GTest REQUIRED)
 
+# Tests cross-built for a headset's CPU (the arm64 preset) also carry its label: ctest runs
+# them through the toolchain's emulator.
+set(PLUMB_TARGET_LABELS "")
+if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+  set(PLUMB_TARGET_LABELS arm64)
+endif()
+
 # plumb_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, one ctest entry.
 function(plumb_test name label)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
@@ -8,15 +15,23 @@ function(plumb_test name label)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     PLUMB_SHARED_DATA="${PLUMB_SHARED_DATA_DIR}"
-    PLUMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PLUMB_CLI="$<TARGET_FILE:plumb>")
+    PLUMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET plumb)
+    target_compile_definitions(${name} PRIVATE PLUMB_CLI="$<TARGET_FILE:plumb>")
+  endif()
   plumb_set_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT})
+  set(labels ${label} ${PLUMB_TARGET_LABELS})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
 endfunction()
+
+if(PLUMB_HEADSET_ONLY)
+  add_subdirectory(engine/headset)
+  return()
+endif()
 
 # Every tracked source is formatted as .clang-format says.
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-format.sh)

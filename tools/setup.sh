@@ -20,7 +20,15 @@ packages=(
   # tests, references and peers
   libgtest-dev libgmock-dev libbenchmark-dev libpcl-dev python3-open3d cloudcompare
   xvfb xauth poppler-utils libxml2-utils unzip time curl
+  # the headset engine cross-built for ARM64, its tests run under emulation (preset arm64)
+  g++-aarch64-linux-gnu qemu-user libtbb-dev:arm64 libgtest-dev:arm64
 )
+
+# The arm64 libraries come from Debian's multiarch packages.
+if ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  echo "setup: adding the arm64 architecture"
+  dpkg --add-architecture arm64
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -13,8 +13,13 @@ plumb_test(headset_capture_guidance_test unit SOURCES capture/CaptureGuidanceTes
 plumb_test(headset_includes_test unit SOURCES HeadsetIncludesTest.cpp)
 
 # The headset FPFH is checked number for number against PCL's FPFHEstimation (the reference).
-find_package(PCL 1.13 QUIET COMPONENTS common features search kdtree io)
-if(PCL_FOUND)
+# PCL is a desktop library: not in a headset-only build.
+if(NOT PLUMB_HEADSET_ONLY)
+  find_package(PCL 1.13 QUIET COMPONENTS common features search kdtree io)
+endif()
+if(PLUMB_HEADSET_ONLY)
+  message(STATUS "Headset only: the FPFH reference test against PCL is built on the desktop")
+elseif(PCL_FOUND)
   plumb_test(headset_fpfh_pcl_test unit SOURCES features/FpfhPclTest.cpp LIBS plumb_headset ${PCL_LIBRARIES})
   target_include_directories(headset_fpfh_pcl_test PRIVATE ${PCL_INCLUDE_DIRS})
 else()
