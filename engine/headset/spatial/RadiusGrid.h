@@ -93,9 +93,9 @@ class RadiusGrid {
   std::vector<Vec3f> sorted_;         ///< points_[order_[i]], for locality.
   std::vector<Slot> slots_;           ///< Not ranked: open addressing, a power of two.
   std::uint64_t mask_ = 0;
-  int low_[3] = {0, 0, 0};               ///< First cell of the bitmap's box.
-  std::uint32_t extent_[3] = {0, 0, 0};  ///< Cells along each axis of the box.
-  std::vector<std::uint64_t> occupied_;  ///< Ranked: one bit per cell of the box.
+  int low_[3] = {0, 0, 0};                 ///< First cell of the bitmap's box.
+  std::uint32_t extent_[3] = {0, 0, 0};    ///< Cells along each axis of the box.
+  std::vector<std::uint64_t> occupied_;    ///< Ranked: one bit per cell of the box.
   std::vector<std::uint32_t> rankBefore_;  ///< Ranked: occupied cells before each word.
   std::vector<std::uint32_t> cellStart_;   ///< Ranked: the k-th occupied cell's first point.
 };

@@ -142,9 +142,15 @@ TEST(RadiusGrid, RankedGridIsCompact) {
   std::vector<Vec3f> walls;
   for (int i = 0; i < 20000; ++i) {
     switch (i % 3) {
-      case 0: walls.emplace_back(x(rng), 0.0f, z(rng)); break;
-      case 1: walls.emplace_back(0.0f, y(rng), z(rng)); break;
-      default: walls.emplace_back(x(rng), y(rng), 0.0f); break;
+      case 0:
+        walls.emplace_back(x(rng), 0.0f, z(rng));
+        break;
+      case 1:
+        walls.emplace_back(0.0f, y(rng), z(rng));
+        break;
+      default:
+        walls.emplace_back(x(rng), y(rng), 0.0f);
+        break;
     }
   }
   const RadiusGrid grid(walls, 0.05f);
