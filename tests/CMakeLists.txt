@@ -7,6 +7,11 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
   set(PLUMB_TARGET_LABELS arm64)
 endif()
 
+# Tests cross-built for a headset run the host's CLI to write the sites and recordings they
+# read: the host build's, beside this one.
+set(PLUMB_HOST_CLI "${PROJECT_SOURCE_DIR}/build/ci/bin/plumb" CACHE FILEPATH
+    "The host's plumb CLI, for the tests of a headset-only build")
+
 # plumb_test(NAME LABEL SOURCES... [LIBS ...]): one GoogleTest executable, one ctest entry.
 function(plumb_test name label)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
@@ -17,7 +22,10 @@ function(plumb_test name label)
     PLUMB_SHARED_DATA="${PLUMB_SHARED_DATA_DIR}"
     PLUMB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(TARGET plumb)
-    target_compile_definitions(${name} PRIVATE PLUMB_CLI="$<TARGET_FILE:plumb>")
+    target_compile_definitions(${name} PRIVATE PLUMB_CLI="$<TARGET_FILE:plumb>"
+                                               PLUMB_HOST_CLI="$<TARGET_FILE:plumb>")
+  else()
+    target_compile_definitions(${name} PRIVATE PLUMB_HOST_CLI="${PLUMB_HOST_CLI}")
   endif()
   plumb_set_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})

@@ -38,3 +38,7 @@ plumb_test(headset_registration_rules_test unit
           registration/RegistrationFramesTest.cpp registration/ScanStructureTest.cpp
           registration/WorkspaceBaseCacheTest.cpp
   LIBS plumb_headset)
+# The engine as a device app calls it gives the host CLI's answers (under qemu-user in the
+# arm64 build: the host's CLI writes the site and registers it first).
+plumb_test(headset_cross_target_registration_test integration
+  SOURCES registration/CrossTargetRegistrationTest.cpp LIBS plumb_headset)
