@@ -69,14 +69,16 @@ std::pair<double, double> apart(const Eigen::Matrix4d& a, const Eigen::Matrix4d&
   return {metres, Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI};
 }
 
+std::unique_ptr<test::TempDir> generatedSite;  ///< Made once for the suite.
+
 /// A small generated site (12 rooms) with two sweeps, each registered by the host's CLI; made
 /// once for the suite.
 class CrossTargetRegistration : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!std::filesystem::exists(kHostCli)) return;
-    site_ = std::make_unique<test::TempDir>();
-    const std::string dir = site_->path().string();
+    generatedSite = std::make_unique<test::TempDir>();
+    const std::string dir = generatedSite->path().string();
     const std::string cli = "'" + kHostCli + "'";
     bool made = run(cli + " synth apartment --rooms 12 --seed 3 -o '" + dir + "'") &&
                 run(cli + " prepare '" + dir + "/model.glb' -o '" + dir + "/site.plumbpack'");
@@ -90,14 +92,10 @@ class CrossTargetRegistration : public ::testing::Test {
                      "' --threads 1 --json -q",
                  sweep + ".json");
     }
-    if (!made) site_.reset();
+    if (!made) generatedSite.reset();
   }
-  static void TearDownTestSuite() { site_.reset(); }
-
-  static std::unique_ptr<test::TempDir> site_;
+  static void TearDownTestSuite() { generatedSite.reset(); }
 };
-
-std::unique_ptr<test::TempDir> CrossTargetRegistration::site_;
 
 /// Right: registered within 5 cm and 1 degree of the simulator's truth at the headset.
 enum class Outcome { Right, Wrong, Refused };
@@ -112,16 +110,17 @@ Outcome outcomeOf(const std::string& status, const Eigen::Matrix4d& pose,
 TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
   if (!std::filesystem::exists(kHostCli))
     GTEST_SKIP() << "no host CLI at " << kHostCli << ": build the host first (cmake --preset ci)";
-  ASSERT_TRUE(site_) << "the host CLI could not write the site and its sweeps: " << failedCommand;
+  ASSERT_TRUE(generatedSite) << "the host CLI could not write the site and its sweeps: "
+                             << failedCommand;
   // One thread, as the host's registration ran: the same RANSAC draws in the same order.
   const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
   const RegistrationOptions options;
-  const PackFile file(site_->file("site.plumbpack"), registrationPackLoad(options));
+  const PackFile file(generatedSite->file("site.plumbpack"), registrationPackLoad(options));
   const RegistrationModel model(file.pack(), options, &file);
   int hostRight = 0, right = 0, answeredOtherwise = 0;
   for (int room : kRooms) {
     SCOPED_TRACE("sweep in workspace " + std::to_string(room));
-    const std::string sweep = site_->file("sweep" + std::to_string(room));
+    const std::string sweep = generatedSite->file("sweep" + std::to_string(room));
     const nlohmann::json host = readJson(sweep + ".json");
     const RecordingReader reader(sweep);
     const FusedScan fused = fuseRecording(reader);

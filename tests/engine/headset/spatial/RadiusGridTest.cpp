@@ -32,6 +32,7 @@ std::vector<std::uint32_t> gridWithin(const RadiusGrid& grid, const Vec3f& query
   std::vector<Neighbor> found;
   grid.search(query, radius, 0, found);
   std::vector<std::uint32_t> out;
+  out.reserve(found.size());
   for (const Neighbor& nb : found) out.push_back(nb.index);
   std::sort(out.begin(), out.end());
   return out;
@@ -81,7 +82,7 @@ TEST(RadiusGrid, AnswersExactlyWhereTheBoxIsTooLargeForTheBitmap) {
   std::uniform_real_distribution<float> u(-0.5f, 0.5f);
   std::vector<Vec3f> points;
   for (const Vec3f& centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90)})
-    for (int i = 0; i < 1500; ++i) points.push_back(centre + Vec3f(u(rng), u(rng), u(rng)));
+    for (int i = 0; i < 1500; ++i) points.emplace_back(centre + Vec3f(u(rng), u(rng), u(rng)));
   const RadiusGrid grid(points, 0.05f);  // (300 m / 5 cm)^3 cells in the box
   EXPECT_FALSE(grid.ranked());
   for (const Vec3f& centre : {Vec3f(0, 0, 0), Vec3f(150, -120, 90), Vec3f(75, -60, 45)}) {
@@ -155,7 +156,7 @@ TEST(RadiusGrid, RankedGridIsCompact) {
   }
   const RadiusGrid grid(walls, 0.05f);
   ASSERT_TRUE(grid.ranked());
-  const std::size_t boxCells = 121 * 81 * 61;
+  const std::size_t boxCells = std::size_t(121) * 81 * 61;
   EXPECT_LE(grid.memoryBytes(), 20 * walls.size() + boxCells * 3 / 16 + 64);
   EXPECT_GE(grid.memoryBytes(), 16 * walls.size() + boxCells / 8);
 }
