@@ -71,7 +71,7 @@ std::pair<double, double> apart(const Eigen::Matrix4d& a, const Eigen::Matrix4d&
 
 std::unique_ptr<test::TempDir> generatedSite;  ///< Made once for the suite.
 
-/// A small generated site (12 rooms) with two sweeps, each registered by the host's CLI; made
+/// A small generated site (12 rooms) with six sweeps, each registered by the host's CLI; made
 /// once for the suite.
 class CrossTargetRegistration : public ::testing::Test {
  protected:
