@@ -1,5 +1,6 @@
 #include "headset/capture/ScanFusion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -13,6 +14,23 @@ std::uint64_t voxelKey(const Vec3f& p, float inverse) {
     return std::uint64_t(std::int64_t(std::floor(v * inverse)) + kBias) & 0x1FFFFF;
   };
   return (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
+}
+
+/// Where a brick's probe starts (before the table's mask): its key's bits mixed, so that bricks
+/// along any axis spread over the table.
+std::uint64_t slotOf(std::uint64_t key) {
+  key ^= key >> 33;
+  key *= 0xFF51AFD7ED558CCDull;
+  return key ^ (key >> 33);
+}
+
+/// The brick of 8 x 8 x 8 voxels that holds voxel `key`, and the voxel's place in it.
+std::uint64_t brickOf(std::uint64_t key) {
+  constexpr std::uint64_t kHigh = 0x1FFFF8;  // a coordinate's 21 bits but the lowest 3
+  return key & ((kHigh << 42) | (kHigh << 21) | kHigh);
+}
+std::size_t voxelInBrick(std::uint64_t key) {
+  return std::size_t(((key >> 42) & 7) << 6 | ((key >> 21) & 7) << 3 | (key & 7));
 }
 
 }  // namespace
@@ -66,15 +84,52 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
     const Vec3f inCamera = range * lut[i];
     const Vec3f p = rotation * inCamera + sensor;
     ++sector;
-    const std::uint64_t key = voxelKey(keyRotation * inCamera + keyOffset, inverse);
-    const auto [it, inserted] = samples_.try_emplace(key, Sample{p, sensor, range});
-    if (inserted) {
-      order_.push_back(key);
-    } else if (range < it->second.range) {
-      it->second = Sample{p, sensor, range};
-    }
+    keep(voxelKey(keyRotation * inCamera + keyOffset, inverse), Sample{p, sensor, range});
   }
   ++frames_;
+}
+
+void ScanFusion::keep(std::uint64_t key, const Sample& sample) {
+  // Neighbouring pixels mostly fall in the brick of the pixel before: no probe for them.
+  const std::uint64_t brick = brickOf(key);
+  if (brick != lastBrick_) {
+    lastBlock_ = blockOf(brick);
+    lastBrick_ = brick;
+  }
+  std::uint32_t& index = blocks_[lastBlock_ + voxelInBrick(key)];
+  if (index == kNoSample) {
+    index = std::uint32_t(samples_.size());
+    samples_.push_back(sample);
+  } else if (sample.range < samples_[index].range) {
+    samples_[index] = sample;
+  }
+}
+
+std::size_t ScanFusion::blockOf(std::uint64_t brick) {
+  if (2 * (brickCount_ + 1) > bricks_.size()) growBricks();
+  const std::size_t mask = bricks_.size() - 1;
+  for (std::uint64_t h = slotOf(brick);; ++h) {
+    Brick& b = bricks_[h & mask];
+    if (b.key == brick) return b.block;
+    if (b.key == kEmpty) {
+      b = Brick{brick, blocks_.size()};
+      ++brickCount_;
+      blocks_.resize(blocks_.size() + kBrickVoxels, kNoSample);
+      return b.block;
+    }
+  }
+}
+
+void ScanFusion::growBricks() {
+  std::vector<Brick> old(std::max<std::size_t>(1024, 2 * bricks_.size()));
+  old.swap(bricks_);
+  const std::size_t mask = bricks_.size() - 1;
+  for (const Brick& b : old) {
+    if (b.key == kEmpty) continue;
+    std::uint64_t h = slotOf(b.key);
+    while (bricks_[h & mask].key != kEmpty) ++h;
+    bricks_[h & mask] = b;
+  }
 }
 
 bool ScanFusion::agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm,
@@ -107,10 +162,9 @@ FusedScan ScanFusion::coverage() const {
 
 FusedScan ScanFusion::result() const {
   FusedScan out = coverage();
-  out.points.reserve(order_.size());
-  out.viewpoints.reserve(order_.size());
-  for (std::uint64_t key : order_) {
-    const Sample& s = samples_.at(key);
+  out.points.reserve(samples_.size());
+  out.viewpoints.reserve(samples_.size());
+  for (const Sample& s : samples_) {
     out.points.push_back(s.point);
     out.viewpoints.push_back(s.viewpoint);
   }

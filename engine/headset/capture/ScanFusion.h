@@ -11,7 +11,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "headset/capture/Recording.h"
@@ -67,10 +66,31 @@ class ScanFusion {
     Vec3f viewpoint;
     float range;
   };
+  /// A brick of 8 x 8 x 8 voxels in the table: its key and its block's first index.
+  struct Brick {
+    std::uint64_t key = kEmpty;
+    std::size_t block = 0;
+  };
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t(0);
+  static constexpr std::uint32_t kNoSample = ~std::uint32_t(0);
+  static constexpr std::size_t kBrickVoxels = 512;
+
   bool agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm, std::size_t i) const;
+  /// Keeps `sample` in voxel `key`: a new voxel's, or the voxel's when seen from closer.
+  void keep(std::uint64_t key, const Sample& sample);
+  /// The first index of `brick`'s block in blocks_, made when the brick is new.
+  std::size_t blockOf(std::uint64_t brick);
+  void growBricks();  ///< Doubles the brick table.
+
   FusionOptions options_;
-  std::unordered_map<std::uint64_t, Sample> samples_;
-  std::vector<std::uint64_t> order_;  ///< Voxel keys in first-seen order (determinism).
+  // The voxels seen, by brick: nearby pixels fall in nearby voxels, so the samples they update
+  // are found in a block already in cache, not by a probe each into a table of every voxel.
+  std::vector<Sample> samples_;  ///< One per voxel, in first-seen order (determinism).
+  std::vector<Brick> bricks_;    ///< Open addressing, at most half full, a power of two.
+  std::size_t brickCount_ = 0;
+  std::vector<std::uint32_t> blocks_;  ///< kBrickVoxels per brick: each voxel's sample.
+  std::uint64_t lastBrick_ = kEmpty;   ///< The brick kept in last, and its block.
+  std::size_t lastBlock_ = 0;
   std::vector<std::size_t> sectors_;
   std::size_t frames_ = 0;
   /// The merge voxels' frame: the first frame's sensor position and gaze heading, levelled.
