@@ -19,9 +19,10 @@
 
 namespace plumb {
 
-/// The set bits of `word`.
+/// The set bits of `word`: the CPU's instruction where the target has one (ARM64; x86-64 with
+/// POPCNT), otherwise by halves in registers (the compiler's generic one is a call to a table).
 inline int popCount64(std::uint64_t word) {
-#if defined(__GNUC__) || defined(__clang__)
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__aarch64__) || defined(__POPCNT__))
   return __builtin_popcountll(word);
 #else
   word = word - ((word >> 1) & 0x5555555555555555ull);
