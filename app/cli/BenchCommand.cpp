@@ -46,6 +46,14 @@ void printTable(const std::vector<MethodSummary>& methods, const QJsonObject& al
       std::printf(" %s %.0f", it.key().toUtf8().constData(), it.value().toDouble());
     std::printf("\n");
   }
+  const QJsonObject perOperation = first.value(QStringLiteral("stage_ns_per_operation")).toObject();
+  if (!perOperation.isEmpty()) {
+    std::printf("%s median ns per operation (fused pixel, described point, query, hypothesis):",
+                methods.front().name.c_str());
+    for (auto it = perOperation.begin(); it != perOperation.end(); ++it)
+      std::printf(" %s %.0f", it.key().toUtf8().constData(), it.value().toDouble());
+    std::printf("\n");
+  }
 }
 
 void printIcpTable(const QJsonObject& table) {

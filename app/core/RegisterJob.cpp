@@ -96,12 +96,24 @@ SessionRegistration registerFusedScan(const RegistrationModel& model, FusedScan 
   return out;
 }
 
+QJsonObject workJson(const WorkTally& work) {
+  QJsonObject out;
+  for (std::size_t k = 0; k < kWorkKinds; ++k)
+    if (work.counts[k] > 0)
+      out.insert(QString::fromLatin1(workName(Work(k))), double(work.counts[k]));
+  return out;
+}
+
 QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
   const RegistrationResult& r = s.result;
   QJsonObject stages{{"fuse", s.fuseSeconds}, {"features", s.scan.seconds}};
   for (const RegistrationStage& st : r.stages)
     stages.insert(QString::fromStdString(st.name), st.seconds);
   stages.insert(QStringLiteral("registration"), s.scan.seconds + r.totalSeconds);
+  // The work of each stage: what a device's time per unit of work turns into its cost.
+  QJsonObject work{{"fuse", workJson(s.fuseWork)}, {"features", workJson(s.scan.work)}};
+  for (const RegistrationStage& st : r.stages)
+    work.insert(QString::fromStdString(st.name), workJson(st.work));
   QJsonArray candidates;
   for (std::size_t k = 0; k < r.candidates.size() && k < 10; ++k) {
     const RegistrationCandidate& c = r.candidates[k];
@@ -138,6 +150,7 @@ QJsonObject registrationJson(const SessionRegistration& s, const Pack& pack) {
       {"guidance", QString::fromStdString(r.guidance)},
       {"twins", twins},
       {"secondsPerStage", stages},
+      {"workPerStage", work},
       {"candidates", candidates},
       {"scan", QJsonObject{{"frames", double(s.fused.framesUsed)},
                            {"fusedPoints", double(s.fused.points.size())},
@@ -226,11 +239,14 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const double readSeconds = secondsSince(readStart);
   progress.update("fusing depth frames", 0.0);
   const auto fuseStart = Clock::now();
+  const WorkTally workBeforeFuse = workSoFar();
   FusedScan fused = out.recording ? fuseRecording(*out.recording, request.fusion)
                                   : fuseRecording(recording, request.fusion, progress);
   const double fuseSeconds = secondsSince(fuseStart);
+  const WorkTally fuseWork = workSoFar() - workBeforeFuse;
   out.recordingWarnings = recording.warnings();
   out.registration = registerFusedScan(model, std::move(fused), fuseSeconds, options, progress);
+  out.registration.fuseWork = fuseWork;
   int markerRoom = -1;  // the markers' room, and its base level once read
   std::shared_ptr<const PackLevel> markerRoomBase;
   if (request.useMarkers && !pack.markers.empty()) {

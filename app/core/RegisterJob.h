@@ -80,6 +80,7 @@ struct SessionRegistration {
   PreparedScan scan;
   RegistrationResult result;
   double fuseSeconds = 0;
+  WorkTally fuseWork;  ///< What fusing the frames did (WorkCount.h).
 };
 
 /// Prepares the fused scan with the pack's parameters and registers it.
@@ -114,6 +115,9 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
 
 /// A pose (T_bim_from_world) as the JSON summaries write it: 16 numbers, row-major.
 QJsonArray rowMajor(const Eigen::Matrix4d& m);
+
+/// The work counted (WorkCount.h) as the JSON summaries write it: each kind done, by name.
+QJsonObject workJson(const WorkTally& work);
 
 /// Appends a registration record to the session's log (plumb-session.log): method, status,
 /// room and T_bim_from_world, and for the engine's own ("geometry") its fitness, RMSE, margin

@@ -196,6 +196,50 @@ RandomSweep simulateRandomSweep(const Model& model, const Pack& pack, std::mt199
 
 namespace {
 
+/// The stages of the first trial, by name, each with its values over the trials that ran it.
+template <class Value>
+QJsonObject perStage(const std::vector<TrialOutcome>& trials, const Value& value) {
+  QJsonObject out;
+  if (trials.empty()) return out;
+  for (const RegistrationStage& stage : trials.front().stages) {
+    std::vector<const RegistrationStage*> runs;
+    for (const TrialOutcome& o : trials)
+      for (const RegistrationStage& s : o.stages)
+        if (s.name == stage.name) runs.push_back(&s);
+    out.insert(QString::fromStdString(stage.name), value(runs));
+  }
+  return out;
+}
+
+/// Each stage's median work of each kind (WorkCount.h).
+QJsonObject medianStageWork(const std::vector<TrialOutcome>& trials) {
+  return perStage(trials, [](const std::vector<const RegistrationStage*>& runs) {
+    QJsonObject kinds;
+    for (std::size_t k = 0; k < kWorkKinds; ++k) {
+      std::vector<double> values;
+      values.reserve(runs.size());
+      for (const RegistrationStage* s : runs) values.push_back(double(s->work.counts[k]));
+      const double median = quantile(values, 0.5);
+      if (median > 0) kinds.insert(QString::fromLatin1(workName(Work(k))), median);
+    }
+    return kinds;
+  });
+}
+
+/// Each stage's median time per operation (its work of every kind together), in nanoseconds:
+/// with the stage's work, what a device's time per operation scales into its cost.
+QJsonObject stageNsPerOperation(const std::vector<TrialOutcome>& trials) {
+  return perStage(trials, [](const std::vector<const RegistrationStage*>& runs) {
+    std::vector<double> values;
+    for (const RegistrationStage* s : runs) {
+      std::uint64_t operations = 0;
+      for (std::uint64_t c : s->work.counts) operations += c;
+      if (operations > 0) values.push_back(1e9 * s->seconds / double(operations));
+    }
+    return QJsonValue(quantile(values, 0.5));
+  });
+}
+
 /// A trial's outcome: `r` judged against the sweep's truth (rightPose).
 TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
                         const RandomSweep& sweep, const RegistrationModel& engine, CaptureKind kind,
@@ -217,7 +261,7 @@ TrialOutcome judgeTrial(const RegistrationResult& r, const PreparedScan& scan,
   o.runnerUpOnly = r.runnerUpOnlyShare;
   o.planStructure = scan.structure.weakestShare;
   o.firmness = r.firmness;
-  o.stages.push_back({"features", scan.seconds});
+  o.stages.push_back({"features", scan.seconds, scan.work});
   o.stages.insert(o.stages.end(), r.stages.begin(), r.stages.end());
   for (std::size_t c = 0; c < r.candidates.size(); ++c) {
     if (r.candidates[c].workspace != sweep.workspace) continue;
@@ -343,6 +387,8 @@ QJsonObject MethodSummary::json() const {
   }
   const double nonTwins = double(trials.size()) - twins;
   return QJsonObject{{"median_stage_ms", stageMs},
+                     {"median_stage_work", medianStageWork(trials)},
+                     {"stage_ns_per_operation", stageNsPerOperation(trials)},
                      {"twin_trials", twins},
                      {"twin_ambiguous_or_right_rate", twins > 0 ? twinAnswered / twins : 0.0},
                      {"non_twin_success_rate", nonTwins > 0 ? nonTwinSuccess / nonTwins : 0.0},

@@ -22,6 +22,7 @@ add_library(plumb_headset STATIC
   common/Error.cpp
   common/Sha256.cpp
   common/UtcTime.cpp
+  common/WorkCount.cpp
   features/EdgeAwareDecimation.cpp
   features/Fpfh.cpp
   features/Normals.cpp

@@ -1,4 +1,5 @@
 #include "headset/capture/ScanFusion.h"
+#include "headset/common/WorkCount.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,6 +76,7 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
   const Eigen::Matrix3f keyRotation = voxelFromCam.topLeftCorner<3, 3>().cast<float>();
   const Vec3f keyOffset = voxelFromCam.topRightCorner<3, 1>().cast<float>();
   const float inverse = 1.0f / options_.mergeVoxelM;
+  std::uint64_t fused = 0;
   for (std::size_t i = 0; i < pixels; ++i) {
     const std::uint16_t mm = frame.depthMm[i];
     if (mm == 0) continue;
@@ -84,9 +86,11 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
     const Vec3f inCamera = range * lut[i];
     const Vec3f p = rotation * inCamera + sensor;
     ++sector;
+    ++fused;
     keep(voxelKey(keyRotation * inCamera + keyOffset, inverse), Sample{p, sensor, range});
   }
   ++frames_;
+  countWork(Work::FusedPixels, fused);
 }
 
 void ScanFusion::keep(std::uint64_t key, const Sample& sample) {

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "headset/common/Error.h"
+#include "headset/common/WorkCount.h"
 #include "headset/spatial/RadiusGrid.h"
 
 namespace plumb {
@@ -56,6 +57,7 @@ std::vector<float> computeFpfh(const std::vector<Vec3f>& points, const std::vect
   if (normals.size() != points.size()) {
     throw Error(ErrorCode::InvalidArgument, {}, "FPFH needs one normal per point");
   }
+  countWork(Work::DescribedPoints, points.size());
   const std::size_t n = points.size();
   std::vector<float> spfh(n * kFpfhBins, 0.0f);
   std::vector<float> fpfh(n * kFpfhBins, 0.0f);

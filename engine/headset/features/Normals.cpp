@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "headset/common/Error.h"
+#include "headset/common/WorkCount.h"
 #include "headset/spatial/RadiusGrid.h"
 
 namespace plumb {
@@ -14,6 +15,7 @@ NormalEstimate estimateNormals(const std::vector<Vec3f>& points,
   if (viewpoints.size() != points.size()) {
     throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per point is required");
   }
+  countWork(Work::DescribedPoints, points.size());
   const std::size_t n = points.size();
   NormalEstimate out;
   out.normals.resize(n);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "headset/common/WorkCount.h"
 #include "headset/features/Fpfh.h"
 
 namespace plumb {
@@ -187,6 +188,7 @@ void FeatureIndex::nearest(const Query& query, std::size_t k, float epsilon,
                            std::vector<Hit>& out) const {
   out.clear();
   if (impl_->empty() || k == 0) return;
+  countWork(Work::FeatureQueries, 1);
   const bool projecting = !impl_->dataset.projected.empty();
   const std::size_t searched =
       std::min(size(), projecting ? std::max(k, std::size_t(impl_->rerank)) : k);

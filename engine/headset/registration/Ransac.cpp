@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "headset/common/WorkCount.h"
 #include "headset/registration/Scoring.h"
 
 namespace plumb {
@@ -193,6 +194,7 @@ RansacResult ransacYaw(const std::vector<Vec3f>& sourcePoints,
   std::vector<RansacHypothesis> all;
   for (const Block& b : results) {
     result.hypothesesScored += b.scored;
+    countWork(Work::Hypotheses, b.scored);
     all.insert(all.end(), b.top.begin(), b.top.end());
     for (const RansacHypothesis& h : b.perYaw)
       if (h.inliers > 0) all.push_back(h);

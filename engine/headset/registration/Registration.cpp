@@ -19,6 +19,15 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// Ends stage `name` of `result`: the time since `start`, the work since `work` (which moves on
+/// to now).
+void addStage(RegistrationResult& result, const char* name, Clock::time_point start,
+              WorkTally& work) {
+  const WorkTally now = workSoFar();
+  result.stages.push_back({name, secondsSince(start), now - work});
+  work = now;
+}
+
 /// The result's pose, scores and runner-up from the settled poses.
 void describe(const SettledPoses& settled, const Pack& pack, const PreparedScan& scan,
               RegistrationResult& result) {
@@ -163,6 +172,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
                                                    const Progress& progress) const {
   RegistrationResult result;
   const auto start = Clock::now();
+  WorkTally work = workSoFar();
   if (workspaces_.empty() || scan.coarse.points.empty()) {
     refuse(result, RegistrationRefusal::EmptyInput);
     return result;
@@ -174,20 +184,20 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   progress.update("coarse search", 0.0);
   const SearchInput input = prepareSearch(scan, workspaces_, o);
   const CoarseStageResult coarse = coarseStage(scan, input, workspaces_, o);
-  result.stages.push_back({"coarse", secondsSince(start)});
+  addStage(result, "coarse", start, work);
 
   progress.update("precision search", 0.0);
   const auto fineStart = Clock::now();
   const PrecisionStageResult precision =
       precisionStage(scan, input, workspaces_, coarse, float(pack_.parameters.fineM), o);
-  result.stages.push_back({"fine", secondsSince(fineStart)});
+  addStage(result, "fine", fineStart, work);
   result.candidates = precision.candidates;
 
   progress.update("refining", 0.0);
   const auto icpStart = Clock::now();
   if (precision.candidates.front().fineFitness <= 0) {
     refuse(result, RegistrationRefusal::NoWorkspaceMatched);
-    result.stages.push_back({"icp", secondsSince(icpStart)});
+    addStage(result, "icp", icpStart, work);
     result.totalSeconds = secondsSince(start);
     return result;
   }
@@ -202,7 +212,7 @@ RegistrationResult RegistrationModel::registerScan(const PreparedScan& scan,
   const std::vector<Alternative> runnerUpAlternatives =
       leaders.size() > 1 ? alternativesOf(leaders[1], false) : std::vector<Alternative>{};
   const SettledPoses settled = settle(leaders, alternatives, runnerUpAlternatives, refiner, o);
-  result.stages.push_back({"icp", secondsSince(icpStart)});
+  addStage(result, "icp", icpStart, work);
 
   describe(settled, pack_, scan, result);
   decide(settled, scan, refiner, o, result);
@@ -219,6 +229,7 @@ RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan
   RegistrationResult result;
   result.searchedNearPrior = true;
   const auto start = Clock::now();
+  WorkTally work = workSoFar();
   progress.update("search near the expected pose", 0.0);
   const PosePrior& prior = *o.prior.pose;
   const Eigen::Matrix4f expected =
@@ -226,7 +237,7 @@ RegistrationResult RegistrationModel::registerNearPrior(const PreparedScan& scan
   // The scan frame's origin is where the headset was (RegistrationFrames.h).
   PoseRefiner refiner(pack_, file_, workspaces_, scan, Vec3f::Zero(), o, baseCache_.get());
   const PriorSearchResult found = searchNearPrior(expected, pack_, refiner, o);
-  result.stages.push_back({"near prior", secondsSince(start)});
+  addStage(result, "near prior", start, work);
   if (found.workspaces.empty()) {
     refuse(result, RegistrationRefusal::NoRoomNearPrior);
     result.reason += "; register without it (tracking may have jumped)";

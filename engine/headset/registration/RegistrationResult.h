@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "headset/common/WorkCount.h"
 #include "headset/geometry/PointCloud.h"
 #include "headset/registration/Decision.h"
 
@@ -22,6 +23,7 @@ struct RegistrationCandidate {
 struct RegistrationStage {
   std::string name;
   double seconds = 0;
+  WorkTally work;  ///< What it did (WorkCount.h): the cost on a device is this, not seconds.
 };
 
 /// One of the rooms a scan of twin rooms fits, with the pose it would have there.

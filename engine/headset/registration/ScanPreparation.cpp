@@ -36,6 +36,7 @@ PreparedScan prepareScan(const FusedScan& fused, const PackParameters& parameter
   const std::vector<Vec3f>& points = fused.points;
   const std::vector<Vec3f>& viewpoints = fused.viewpoints;
   const auto start = std::chrono::steady_clock::now();
+  const WorkTally workBefore = workSoFar();
   if (points.size() != viewpoints.size())
     throw Error(ErrorCode::InvalidArgument, {}, "one viewpoint per scan point is needed");
   PreparedScan scan;
@@ -63,6 +64,7 @@ PreparedScan prepareScan(const FusedScan& fused, const PackParameters& parameter
       p, v, float(parameters.coarseM), parameters,
       usesCoarseDescriptors(options) ? CloudContent::NormalsAndFpfh : CloudContent::Points);
   scan.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  scan.work = workSoFar() - workBefore;
   return scan;
 }
 

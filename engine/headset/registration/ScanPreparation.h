@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "headset/capture/ScanFusion.h"
+#include "headset/common/WorkCount.h"
 #include "headset/pack/Pack.h"
 #include "headset/registration/FeatureCloud.h"
 #include "headset/registration/RegistrationOptions.h"
@@ -25,6 +26,7 @@ struct PreparedScan {
   PlanStructure structure;  ///< Of the fine level's normals: can the scan fix a pose in plan?
   std::size_t inputPoints = 0;
   double seconds = 0;
+  WorkTally work;  ///< What preparing it did (WorkCount.h).
 };
 
 /// A fused capture, in the headset's world frame wherever its origin is. Its scan frame has its

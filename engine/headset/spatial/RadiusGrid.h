@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "headset/common/WorkCount.h"
 #include "headset/geometry/PointCloud.h"
 
 namespace plumb {
@@ -141,6 +142,7 @@ inline const RadiusGrid::Slot* RadiusGrid::find(std::uint64_t key) const {
 
 template <class Visit>
 void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit) const {
+  countWork(Work::NeighbourQueries, 1);
   const float r2 = radiusM * radiusM;
   const Vec3f lo = (query.array() - radiusM) * inverseCell_;
   const Vec3f hi = (query.array() + radiusM) * inverseCell_;
@@ -161,6 +163,7 @@ void RadiusGrid::forEachWithin(const Vec3f& query, float radiusM, Visit&& visit)
 }
 
 inline bool RadiusGrid::anyWithin(const Vec3f& query, float radiusM) const {
+  countWork(Work::NeighbourQueries, 1);
   const float r2 = radiusM * radiusM;
   const auto cellHas = [&](int ix, int iy, int iz) {
     const Range range = cell(ix, iy, iz);

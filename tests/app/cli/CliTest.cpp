@@ -289,6 +289,9 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
     EXPECT_TRUE(r.contains(key)) << key;
   EXPECT_EQ(r.value("T_bim_from_world").toArray().size(), 16);
   EXPECT_GT(r.value("peakRssMb").toDouble(), 1.0);  // this process's own peak, reported
+  const QJsonObject work = r.value("workPerStage").toObject();
+  EXPECT_GT(work.value("fuse").toObject().value("fusedPixels").toDouble(), 60 * 1000);
+  EXPECT_GT(work.value("icp").toObject().value("neighbourQueries").toDouble(), 1000);
   const QString status = r.value("status").toString();
   EXPECT_TRUE(status == "registered" || status == "ambiguous" || status == "failed");
   if (status == "registered") {
@@ -411,6 +414,12 @@ TEST_F(Cli, RegistrationBenchReportsEveryFigureAsJsonAndCsv) {
                           "median_t_err_m", "median_r_err_deg", "peak_rss_mb"})
     EXPECT_TRUE(plumbMethod.contains(key)) << key;
   EXPECT_EQ(plumbMethod.value("trials").toInt(), 2);
+  // The work each stage does, counted by the engine, and this machine's time per operation.
+  const QJsonObject work = plumbMethod.value("median_stage_work").toObject();
+  EXPECT_GT(work.value("features").toObject().value("describedPoints").toDouble(), 100);
+  EXPECT_GT(work.value("coarse").toObject().value("hypotheses").toDouble(), 100);
+  EXPECT_GT(work.value("icp").toObject().value("neighbourQueries").toDouble(), 1000);
+  EXPECT_GT(plumbMethod.value("stage_ns_per_operation").toObject().value("icp").toDouble(), 0);
   // The engine's memory comes from a `plumb register` process of its own.
   EXPECT_GT(plumbMethod.value("peak_rss_mb").toDouble(), 1.0);
   std::ifstream summary(csv), trials(csv + ".trials.csv");

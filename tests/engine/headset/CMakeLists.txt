@@ -1,4 +1,5 @@
 plumb_test(headset_sha256_test unit SOURCES common/Sha256Test.cpp common/UtcTimeTest.cpp
+  common/WorkCountTest.cpp
   LIBS plumb_headset)
 plumb_test(headset_radius_grid_test unit SOURCES spatial/RadiusGridTest.cpp LIBS plumb_headset)
 plumb_test(headset_voxel_test unit SOURCES spatial/VoxelDecimationTest.cpp LIBS plumb_headset)

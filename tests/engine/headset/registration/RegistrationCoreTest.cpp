@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "headset/common/WorkCount.h"
 #include "headset/registration/Icp.h"
 #include "headset/registration/Ransac.h"
 #include "headset/registration/Scoring.h"
@@ -159,6 +160,7 @@ TEST(Ransac, RecoversTheYawPoseAmongOutliersTheSameAtAnyThreadCount) {
   options.inlierDistanceM = 0.05f;
   options.seed = 11;
   std::vector<RansacResult> results;
+  const WorkTally before = workSoFar();
   for (int threads : {1, 2}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                                     std::size_t(threads));
@@ -175,6 +177,8 @@ TEST(Ransac, RecoversTheYawPoseAmongOutliersTheSameAtAnyThreadCount) {
   EXPECT_EQ(results[1].best.pose.yawRad, r.best.pose.yawRad);
   EXPECT_EQ(results[1].best.pose.translation, r.best.pose.translation);
   EXPECT_EQ(results[1].hypothesesScored, r.hypothesesScored);
+  // The engine counts the hypotheses it scored, on whichever threads scored them.
+  EXPECT_EQ((workSoFar() - before)[Work::Hypotheses], 2 * r.hypothesesScored);
 }
 
 TEST(Ransac, CloudFitnessPicksThePoseThatLaysTheScanOnTheModelOverOneWithMoreMatches) {
