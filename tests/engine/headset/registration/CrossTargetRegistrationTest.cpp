@@ -29,6 +29,7 @@
 #include "TestSupport.h"
 #include "headset/capture/RecordingReader.h"
 #include "headset/capture/ScanFusion.h"
+#include "headset/common/WorkCount.h"
 #include "headset/pack/PackReader.h"
 #include "headset/registration/Decision.h"
 #include "headset/registration/Registration.h"
@@ -123,12 +124,20 @@ TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
     const std::string sweep = generatedSite->file("sweep" + std::to_string(room));
     const nlohmann::json host = readJson(sweep + ".json");
     const RecordingReader reader(sweep);
+    const WorkTally beforeFuse = workSoFar();
     const FusedScan fused = fuseRecording(reader);
+    const WorkTally fuseWork = workSoFar() - beforeFuse;
     const PreparedScan scan = prepareScan(fused, file.pack().parameters, options);
     const nlohmann::json& counts = host.at("scan");
     EXPECT_EQ(fused.points.size(), counts.at("fusedPoints").get<std::size_t>());
     EXPECT_NEAR(double(scan.base.points.size()), counts.at("basePoints").get<double>(), 2);
     EXPECT_NEAR(double(scan.fine.points.size()), counts.at("finePoints").get<double>(), 2);
+    // The work counted is the CPU's to do, not the CPU's own: the same pixels fused, the same
+    // points described.
+    const nlohmann::json& work = host.at("workPerStage");
+    EXPECT_EQ(fuseWork[Work::FusedPixels], work.at("fuse").at("fusedPixels").get<std::uint64_t>());
+    EXPECT_NEAR(double(scan.work[Work::DescribedPoints]),
+                work.at("features").at("describedPoints").get<double>(), 4);
     const RegistrationResult r = model.registerScan(scan, options);
 
     const Eigen::Matrix4d truth =
