@@ -72,12 +72,16 @@ struct FeatureIndex::Impl {
       const std::uint32_t s = segmentOf(i);
       return segmentRows[s] + (i - segmentStart[s]) * kFpfhBins;
     }
+    // nanoflann's dataset and metric interfaces name the next four.
+    // NOLINTNEXTLINE(readability-identifier-naming)
     std::size_t kdtree_get_point_count() const { return segmentStart.back(); }
     /// In the units the tree searches: projection steps, or descriptor bytes.
+    // NOLINTNEXTLINE(readability-identifier-naming)
     float kdtree_get_pt(std::size_t i, std::size_t d) const {
       return projected.empty() ? float(row(i)[d]) : float(projected[i * std::size_t(dims) + d]);
     }
     template <class Box>
+    // NOLINTNEXTLINE(readability-identifier-naming)
     bool kdtree_get_bbox(Box&) const {
       return false;
     }
@@ -100,6 +104,7 @@ struct FeatureIndex::Impl {
       return sum;
     }
     template <typename U, typename V>
+    // NOLINTNEXTLINE(readability-identifier-naming)
     float accum_dist(const U a, const V b, std::size_t) const {
       return (a - b) * (a - b);
     }

@@ -16,6 +16,7 @@ namespace {
 TEST(WorkCount, SumsEveryThreadsCountsOfEachKind) {
   const WorkTally before = workSoFar();
   std::vector<std::thread> threads;
+  threads.reserve(4);
   for (int t = 0; t < 4; ++t)
     threads.emplace_back([] {
       for (int i = 0; i < 1000; ++i) countWork(Work::FeatureQueries, 3);

@@ -22,9 +22,10 @@ namespace {
 void roomCloud(std::vector<Vec3f>& points, std::vector<Vec3f>& normals) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0, 1);
-  const auto face = [&](Vec3f origin, Vec3f a, Vec3f b, Vec3f n, int count) {
+  const auto face = [&](const Vec3f& origin, const Vec3f& a, const Vec3f& b, const Vec3f& n,
+                        int count) {
     for (int k = 0; k < count; ++k) {
-      points.push_back(origin + u(rng) * a + u(rng) * b);
+      points.emplace_back(origin + u(rng) * a + u(rng) * b);
       normals.push_back(n);
     }
   };
@@ -40,7 +41,7 @@ void roomCloud(std::vector<Vec3f>& points, std::vector<Vec3f>& normals) {
   face({4, 2.5f, 0.75f}, {1.2f, 0, 0}, {0, 0.8f, 0}, {0, 0, 1}, 500);  // table top
 }
 
-Eigen::Matrix4f poseOf(float yawDeg, Vec3f t, float tiltDeg = 0) {
+Eigen::Matrix4f poseOf(float yawDeg, const Vec3f& t, float tiltDeg = 0) {
   Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
   m.topLeftCorner<3, 3>() = (Eigen::AngleAxisf(yawDeg * 3.14159265f / 180, Vec3f::UnitZ()) *
                              Eigen::AngleAxisf(tiltDeg * 3.14159265f / 180, Vec3f::UnitX()))
@@ -73,7 +74,7 @@ void makeSource(const std::vector<Vec3f>& target, const Eigen::Matrix4f& truth,
   const Eigen::Matrix4f inverse = truth.inverse();
   source.clear();
   for (const Vec3f& p : target)
-    source.push_back(apply(inverse, p) + Vec3f(noise(rng), noise(rng), noise(rng)));
+    source.emplace_back(apply(inverse, p) + Vec3f(noise(rng), noise(rng), noise(rng)));
 }
 
 /// The room cloud (target) and the scan of it (source) for RANSAC: target <- source is `truth`.
@@ -85,7 +86,7 @@ Scene sceneAt(const Eigen::Matrix4f& truth) {
   roomCloud(s.target, s.normals);
   makeSource(s.target, truth, s.source);
   const Eigen::Matrix3f back = truth.topLeftCorner<3, 3>().transpose();
-  for (const Vec3f& n : s.normals) s.sourceNormals.push_back(back * n);
+  for (const Vec3f& n : s.normals) s.sourceNormals.emplace_back(back * n);
   return s;
 }
 
