@@ -1,10 +1,11 @@
 #include "headset/capture/ScanFusion.h"
-#include "headset/common/WorkCount.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
+
+#include "headset/common/WorkCount.h"
 
 namespace plumb {
 namespace {
