@@ -53,17 +53,6 @@ int workspaceNamed(const Pack& pack, const QString& text, const std::string& pac
                   " or one of its names (" + names + ")");
 }
 
-PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
-                    const Vec3d& headsetWorld) {
-  PoseError e;
-  const Eigen::Vector4d at = headsetWorld.homogeneous();
-  e.translationM = (estimate * at - truth * at).head<3>().norm();
-  const Eigen::Matrix3d delta =
-      estimate.topLeftCorner<3, 3>() * truth.topLeftCorner<3, 3>().transpose();
-  e.rotationDeg = Eigen::AngleAxisd(delta).angle() * 180.0 / M_PI;
-  return e;
-}
-
 RegistrationOptions requestOptions(const RegisterRequest& request, const Pack& pack) {
   RegistrationOptions options = request.options;
   if (!request.workspace.isEmpty())

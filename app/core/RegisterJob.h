@@ -11,6 +11,7 @@
 #include "headset/capture/Recording.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/registration/Registration.h"
+#include "headset/registration/RegistrationFrames.h"
 
 namespace plumb {
 
@@ -47,11 +48,6 @@ enum class AlignmentMethod { Geometry, Markers, Hybrid, ByHand };
 /// "geometry", "markers", "hybrid", "manual": the words of the summaries and the session log.
 const char* alignmentMethodName(AlignmentMethod method);
 
-struct PoseError {
-  double translationM = 0;  ///< Where the headset was (not at the world origin).
-  double rotationDeg = 0;
-};
-
 /// The workspace of `pack` that `text` names: an index (0-based, as `plumb simulate --room`
 /// takes) or a workspace name. Error(InvalidArgument) naming `packPath` and listing the names
 /// otherwise.
@@ -60,11 +56,6 @@ int workspaceNamed(const Pack& pack, const QString& text, const std::string& pac
 /// The simulator's true pose of a session (its truth.json), when the folder has one.
 std::optional<Eigen::Matrix4d> sessionTruthPose(const QString& folder);
 
-/// The error of `estimate` against `truth` (both T_bim_from_world), its translation measured at
-/// `headsetWorld`: where the headset was, in the world frame (PreparedScan::headsetWorld). At
-/// the world origin, which may be 30 m away, a tenth of a degree alone would be 5 cm.
-PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
-                    const Vec3d& headsetWorld);
 /// The request's registration options with its workspace and near room (names or indices of
 /// `pack`) joined to the prior; Error(InvalidArgument) naming the pack for a name it lacks.
 RegistrationOptions requestOptions(const RegisterRequest& request, const Pack& pack);

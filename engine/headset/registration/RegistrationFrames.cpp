@@ -49,4 +49,15 @@ Eigen::Matrix4d turnedAndMoved(const Eigen::Matrix4d& T_bim_from_world, const Ve
   return change * T_bim_from_world;
 }
 
+PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
+                    const Vec3d& headsetWorld) {
+  PoseError e;
+  const Eigen::Vector4d at = headsetWorld.homogeneous();
+  e.translationM = (estimate * at - truth * at).head<3>().norm();
+  const Eigen::Matrix3d delta =
+      estimate.topLeftCorner<3, 3>() * truth.topLeftCorner<3, 3>().transpose();
+  e.rotationDeg = Eigen::AngleAxisd(delta).angle() * 180.0 / M_PI;
+  return e;
+}
+
 }  // namespace plumb

@@ -36,4 +36,16 @@ Eigen::Matrix4f turnAbout(const Vec3f& centre, float yawRad);
 Eigen::Matrix4d turnedAndMoved(const Eigen::Matrix4d& T_bim_from_world, const Vec3d& placeBim,
                                double yawRad, const Vec3d& shiftBim);
 
+/// How far one pose (T_bim_from_world) is from another.
+struct PoseError {
+  double translationM = 0;  ///< Where the headset was (not at the world origin).
+  double rotationDeg = 0;
+};
+
+/// The error of `estimate` against `truth` (both T_bim_from_world), its translation measured at
+/// `headsetWorld`: where the headset was, in the world frame (PreparedScan::headsetWorld). At
+/// the world origin, which may be 30 m away, a tenth of a degree alone would be 5 cm.
+PoseError poseError(const Eigen::Matrix4d& estimate, const Eigen::Matrix4d& truth,
+                    const Vec3d& headsetWorld);
+
 }  // namespace plumb

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "headset/registration/RegistrationFrames.h"
 #include "headset/registration/RoomLocator.h"
 #include "headset/registration/ScanPreparation.h"
 
@@ -225,11 +226,8 @@ class WalkRun {
   /// turns it.
   std::pair<double, double> offFrom(const Eigen::Matrix4d& pose, const Eigen::Matrix4d& expected,
                                     std::size_t f) const {
-    const Vec3d head = odo().heads[f];
-    const double offM = ((pose - expected) * head.homogeneous()).head<3>().norm();
-    const Eigen::Matrix3d turn =
-        pose.topLeftCorner<3, 3>() * expected.topLeftCorner<3, 3>().transpose();
-    return {offM, Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI};
+    const PoseError e = poseError(pose, expected, odo().heads[f]);
+    return {e.translationM, e.rotationDeg};
   }
 
   /// Whether the geometry's pose `a` is taken: when it agrees with the trend of the stretch;

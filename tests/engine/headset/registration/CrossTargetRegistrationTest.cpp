@@ -23,7 +23,6 @@
 #include <memory>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "TestSupport.h"
@@ -33,6 +32,7 @@
 #include "headset/pack/PackReader.h"
 #include "headset/registration/Decision.h"
 #include "headset/registration/Registration.h"
+#include "headset/registration/RegistrationFrames.h"
 #include "headset/registration/ScanPreparation.h"
 
 namespace plumb {
@@ -59,15 +59,6 @@ Eigen::Matrix4d rowMajorPose(const nlohmann::json& values) {
   Eigen::Matrix4d pose;
   for (int k = 0; k < 16; ++k) pose(k / 4, k % 4) = values.at(std::size_t(k)).get<double>();
   return pose;
-}
-
-/// How far `a` and `b` put the headset apart (at `headset`, world frame), and how far they
-/// turn from each other (degrees).
-std::pair<double, double> apart(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b,
-                                const Vec3d& headset) {
-  const double metres = ((a - b) * headset.homogeneous()).head<3>().norm();
-  const Eigen::Matrix3d turn = a.topLeftCorner<3, 3>() * b.topLeftCorner<3, 3>().transpose();
-  return {metres, Eigen::AngleAxisd(turn).angle() * 180.0 / M_PI};
 }
 
 std::unique_ptr<test::TempDir> generatedSite;  ///< Made once for the suite.
@@ -104,8 +95,8 @@ enum class Outcome { Right, Wrong, Refused };
 Outcome outcomeOf(const std::string& status, const Eigen::Matrix4d& pose,
                   const Eigen::Matrix4d& truth, const Vec3d& headset) {
   if (status != "registered") return Outcome::Refused;
-  const auto [metres, degrees] = apart(pose, truth, headset);
-  return metres < 0.05 && degrees < 1.0 ? Outcome::Right : Outcome::Wrong;
+  const PoseError e = poseError(pose, truth, headset);
+  return e.translationM < 0.05 && e.rotationDeg < 1.0 ? Outcome::Right : Outcome::Wrong;
 }
 
 TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
@@ -155,9 +146,9 @@ TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
       continue;
     }
     if (r.status != RegistrationStatus::Registered) continue;
-    const auto [metres, degrees] = apart(r.T_bim_from_world, hostPose, scan.headsetWorld);
-    EXPECT_LT(metres, 0.001) << "from the host's pose at the headset";
-    EXPECT_LT(degrees, 0.01);
+    const PoseError fromHost = poseError(r.T_bim_from_world, hostPose, scan.headsetWorld);
+    EXPECT_LT(fromHost.translationM, 0.001) << "from the host's pose at the headset";
+    EXPECT_LT(fromHost.rotationDeg, 0.01);
   }
   RecordProperty("host_right", hostRight);
   RecordProperty("right", right);
