@@ -368,16 +368,13 @@ QJsonObject MethodSummary::json() const {
                     {"runnerUpKind", QString::fromLatin1(runnerUpKindName(o.runnerUpKind))}});
   }
   // The median of each stage the first trial ran (QJsonObject keeps them by name).
-  QJsonObject stageMs;
-  if (!trials.empty()) {
-    for (const RegistrationStage& stage : trials.front().stages) {
-      std::vector<double> values;
-      for (const TrialOutcome& o : trials)
-        for (const RegistrationStage& s : o.stages)
-          if (s.name == stage.name) values.push_back(1000 * s.seconds);
-      stageMs.insert(QString::fromStdString(stage.name), quantile(values, 0.5));
-    }
-  }
+  const QJsonObject stageMs =
+      perStage(trials, [](const std::vector<const RegistrationStage*>& runs) {
+        std::vector<double> values;
+        values.reserve(runs.size());
+        for (const RegistrationStage* s : runs) values.push_back(1000 * s->seconds);
+        return QJsonValue(quantile(values, 0.5));
+      });
   const double n = std::max<double>(1, double(trials.size()));
   double twins = 0, twinAnswered = 0, nonTwinSuccess = 0;
   for (const TrialOutcome& o : trials) {
