@@ -79,7 +79,13 @@ std::size_t WorkspaceBase::memoryBytes() const {
 
 std::size_t WorkspaceBaseCache::heldBytes() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return heldBytes_;
+  return heldBytesLocked();
+}
+
+std::size_t WorkspaceBaseCache::heldBytesLocked() const {
+  std::size_t bytes = 0;
+  for (const Entry& e : entries_) bytes += e.base->memoryBytes();
+  return bytes;
 }
 
 std::shared_ptr<const WorkspaceBase> WorkspaceBaseCache::get(const Pack& pack, const PackFile* file,
@@ -101,12 +107,8 @@ std::shared_ptr<const WorkspaceBase> WorkspaceBaseCache::get(const Pack& pack, c
   const std::lock_guard<std::mutex> lock(mutex_);
   const auto it = std::find_if(entries_.begin(), entries_.end(), same);
   if (it != entries_.end()) return it->base;  // another thread read it meanwhile
-  entries_.push_front({workspace, gridCellM, base, base->memoryBytes()});
-  heldBytes_ += entries_.front().bytes;
-  while (entries_.size() > 1 && heldBytes_ > budgetBytes_) {
-    heldBytes_ -= entries_.back().bytes;
-    entries_.pop_back();
-  }
+  entries_.push_front({workspace, gridCellM, base});
+  while (entries_.size() > 1 && heldBytesLocked() > budgetBytes_) entries_.pop_back();
   return base;
 }
 

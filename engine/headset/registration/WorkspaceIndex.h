@@ -69,10 +69,10 @@ class WorkspaceBaseCache {
     std::size_t workspace;
     float gridCellM;
     std::shared_ptr<const WorkspaceBase> base;
-    std::size_t bytes;
   };
+  std::size_t heldBytesLocked() const;  ///< heldBytes with mutex_ held.
+
   std::size_t budgetBytes_;
-  std::size_t heldBytes_ = 0;
   mutable std::mutex mutex_;
   std::list<Entry> entries_;  ///< Most recently used first.
 };
