@@ -55,6 +55,7 @@ add_library(plumb_headset STATIC
   registration/WalkOdometry.cpp
   registration/WalkRefinement.cpp
   registration/WalkRegistration.cpp
+  registration/WalkTracker.cpp
   registration/SearchStages.cpp
   registration/WorkspaceIndex.cpp
   session/SessionLog.cpp

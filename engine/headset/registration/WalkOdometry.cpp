@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+#include "headset/common/Error.h"
+
 namespace plumb {
 namespace {
 
@@ -13,15 +15,6 @@ std::string oneDecimal(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", value);
   return text;
-}
-
-double medianInterval(const std::vector<std::uint64_t>& timestamps) {
-  std::vector<double> intervals;
-  for (std::size_t k = 1; k < timestamps.size(); ++k)
-    intervals.push_back(double(timestamps[k] - timestamps[k - 1]) * 1e-7);
-  if (intervals.empty()) return 0.2;
-  std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
-  return intervals[intervals.size() / 2];
 }
 
 /// Why tracking broke between two frames `dt` apart, or empty when it did not.
@@ -49,29 +42,70 @@ std::size_t WalkOdometry::sinceBreak(std::size_t frame) const {
   return first;
 }
 
-WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options) {
-  WalkOdometry out;
-  const std::size_t n = reader.frameCount();
-  for (std::size_t f = 0; f < n; ++f) out.timestamps.push_back(reader.timestamp(f));
-  out.frameIntervalS = medianInterval(out.timestamps);
-  for (std::size_t f = 0; f < n; ++f) {
-    const Eigen::Matrix4d& pose = reader.rig2world(f);
-    out.heads.emplace_back(pose.topRightCorner<3, 1>());
-    if (f == 0) {
-      out.walkedM.push_back(0.0);
-      continue;
-    }
-    const double dt = double(out.timestamps[f] - out.timestamps[f - 1]) * 1e-7;
-    const std::string why =
-        breakBetween(reader.rig2world(f - 1), pose, dt, out.frameIntervalS, options);
-    if (!why.empty()) {
-      out.breaks.push_back({f, out.timestamps[f], why});
-      out.walkedM.push_back(out.walkedM.back());
-      continue;
-    }
-    out.walkedM.push_back(out.walkedM.back() + (out.heads[f] - out.heads[f - 1]).norm());
+double medianFrameInterval(const std::vector<std::uint64_t>& timestamps) {
+  std::vector<double> intervals;
+  for (std::size_t k = 1; k < timestamps.size(); ++k)
+    intervals.push_back(double(timestamps[k] - timestamps[k - 1]) * 1e-7);
+  if (intervals.empty()) return 0.2;
+  std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+  return intervals[intervals.size() / 2];
+}
+
+OdometryBuilder::OdometryBuilder(const OdometryOptions& options, std::optional<double> intervalS)
+    : options_(options), intervalS_(intervalS) {
+  if (intervalS_) out_.frameIntervalS = *intervalS_;
+}
+
+double OdometryBuilder::usualInterval() const {
+  if (intervalS_) return *intervalS_;
+  std::vector<double> sorted = recentIntervals_;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  return sorted[sorted.size() / 2];
+}
+
+void OdometryBuilder::add(std::uint64_t timestamp, const Eigen::Matrix4d& rig2world) {
+  const std::size_t f = out_.timestamps.size();
+  if (f > 0 && timestamp <= out_.timestamps.back())
+    throw Error(ErrorCode::InvalidArgument, "",
+                "frame " + std::to_string(f) + " is not after the frame before it (timestamp " +
+                    std::to_string(timestamp) + " after " +
+                    std::to_string(out_.timestamps.back()) + ")");
+  out_.timestamps.push_back(timestamp);
+  out_.heads.emplace_back(rig2world.topRightCorner<3, 1>());
+  if (f == 0) {
+    out_.walkedM.push_back(0.0);
+    last_ = rig2world;
+    return;
   }
-  return out;
+  const double dt = double(timestamp - out_.timestamps[f - 1]) * 1e-7;
+  // The frame rate learnt from the frames so far, this interval not yet among them; the first
+  // interval is the frame rate itself (no gap can be told from it).
+  if (!intervalS_) out_.frameIntervalS = recentIntervals_.empty() ? dt : usualInterval();
+  const std::string why = breakBetween(last_, rig2world, dt, out_.frameIntervalS, options_);
+  if (!intervalS_) {
+    if (recentIntervals_.size() < kIntervalsKept)
+      recentIntervals_.push_back(dt);
+    else
+      recentIntervals_[intervalsSeen_ % kIntervalsKept] = dt;
+    ++intervalsSeen_;
+  }
+  last_ = rig2world;
+  if (!why.empty()) {
+    out_.breaks.push_back({f, timestamp, why});
+    out_.walkedM.push_back(out_.walkedM.back());
+    return;
+  }
+  out_.walkedM.push_back(out_.walkedM.back() + (out_.heads[f] - out_.heads[f - 1]).norm());
+}
+
+WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options) {
+  const std::size_t n = reader.frameCount();
+  std::vector<std::uint64_t> timestamps;
+  timestamps.reserve(n);
+  for (std::size_t f = 0; f < n; ++f) timestamps.push_back(reader.timestamp(f));
+  OdometryBuilder builder(options, medianFrameInterval(timestamps));
+  for (std::size_t f = 0; f < n; ++f) builder.add(reader.timestamp(f), reader.rig2world(f));
+  return builder.take();
 }
 
 }  // namespace plumb

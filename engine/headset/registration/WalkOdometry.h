@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,34 @@ struct WalkOdometry {
   /// The last break at or before `frame` (its first frame), or 0 when none.
   std::size_t sinceBreak(std::size_t frame) const;
 };
+
+/// Builds a walk's odometry frame by frame, as the frames arrive (a headset walking).
+class OdometryBuilder {
+ public:
+  /// `intervalS`: the usual frame interval when it is known (a whole recording's median);
+  /// otherwise the median of the last intervals seen, so that a device's frame rate is
+  /// learnt as it goes.
+  explicit OdometryBuilder(const OdometryOptions& options = {},
+                           std::optional<double> intervalS = std::nullopt);
+  /// The next frame. Throws Error(InvalidArgument) when its timestamp is not after the last.
+  void add(std::uint64_t timestamp, const Eigen::Matrix4d& rig2world);
+  const WalkOdometry& odometry() const { return out_; }
+  WalkOdometry take() { return std::move(out_); }
+
+ private:
+  static constexpr std::size_t kIntervalsKept = 31;
+  double usualInterval() const;
+
+  OdometryOptions options_;
+  std::optional<double> intervalS_;
+  std::vector<double> recentIntervals_;  ///< A ring of the last kIntervalsKept.
+  std::size_t intervalsSeen_ = 0;
+  Eigen::Matrix4d last_ = Eigen::Matrix4d::Identity();
+  WalkOdometry out_;
+};
+
+/// The median interval between `timestamps` (FILETIME), seconds; 0.2 with fewer than two.
+double medianFrameInterval(const std::vector<std::uint64_t>& timestamps);
 
 WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options = {});
 

@@ -14,7 +14,9 @@
 #include "desktop/prep/SitePreparation.h"
 #include "engine/desktop/BoxModels.h"
 #include "headset/capture/RecordingReader.h"
+#include "headset/common/Error.h"
 #include "headset/registration/WalkRegistration.h"
+#include "headset/registration/WalkTracker.h"
 
 namespace plumb {
 namespace {
@@ -107,6 +109,67 @@ TEST(WalkRegistration, NamesTheTwinRoomTheWearerWalkedInto) {
   const TwinPair& twins = engine.twins().front();
   EXPECT_TRUE(registeredIn.count(twins.a) && registeredIn.count(twins.b))
       << "both twins are entered and registered by continuity";
+}
+
+TEST(WalkRegistration, FedFrameByFrameAsTheHeadsetWalksItRegistersAsTheRecordingDoes) {
+  // The headset has no recording to read again and does not know its frame rate ahead: the
+  // tracker keeps the recent frames itself and learns the rate as the frames come.
+  const Model model = test::twinRoomsThroughADoorModel();
+  const SitePreparation prep = prepareSite(model, PackParameters{});
+  WalkOptions o;
+  o.route.minLengthM = 15;
+  o.route.minRooms = int(prep.pack.workspaces.size());
+  o.route.seed = 3;
+  o.drift.jumpsPer100M = 0;
+  o.asBuilt = false;
+  o.seed = 3;
+  SimulatedWalk walk;
+  simulate(model, prep.pack, o, walk);
+  const RecordingReader reader(walk.folder());
+  RegistrationOptions options;
+  options.prior.near = walk.truth.framePoses.front().workspace;
+  const RegistrationModel engine(prep.pack, options);
+  const WalkRegistration recorded = registerWalk(reader, engine, options);
+
+  WalkTracker tracker(engine, options, WalkTrackingOptions{}, FusionOptions{}, reader.lut(),
+                      reader.rig2cam());
+  std::size_t mostKept = 0;
+  for (std::size_t f = 0; f < reader.frameCount(); ++f) {
+    const bool registered = tracker.addFrame(reader.frame(f));
+    EXPECT_EQ(registered, !tracker.attempts().empty() && tracker.attempts().back().frame == f);
+    mostKept = std::max(mostKept, tracker.keptFrames());
+    const std::optional<Eigen::Matrix4d> live = tracker.livePose();
+    ASSERT_EQ(live.has_value(), recorded.live(f).has_value()) << "frame " << f;
+    if (live) {
+      EXPECT_EQ(*live, *recorded.live(f)) << "frame " << f;
+    }
+  }
+  // Kept: the longest window's frames (12 s) and one, not the walk.
+  const double fps = double(reader.frameCount() - 1) /
+                     (double(reader.timestamp(reader.frameCount() - 1) - reader.timestamp(0)) * 1e-7);
+  EXPECT_LE(double(mostKept), WalkTrackingOptions{}.startWindowS * fps + 2);
+  EXPECT_LT(mostKept, reader.frameCount());
+  // A frame from before the last is refused, and names itself.
+  DepthFrame late = reader.frame(0);
+  try {
+    tracker.addFrame(late);
+    ADD_FAILURE() << "a frame from before the last was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not after the frame before it"), std::string::npos)
+        << e.what();
+  }
+  const WalkRegistration live = tracker.finish();
+  ASSERT_EQ(live.attempts.size(), recorded.attempts.size());
+  ASSERT_GE(live.accepted(), 2u);
+  for (std::size_t k = 0; k < live.attempts.size(); ++k) {
+    EXPECT_EQ(live.attempts[k].frame, recorded.attempts[k].frame);
+    EXPECT_EQ(live.attempts[k].accepted, recorded.attempts[k].accepted);
+    EXPECT_EQ(live.attempts[k].T_bim_from_world, recorded.attempts[k].T_bim_from_world);
+  }
+  EXPECT_EQ(live.segments.size(), recorded.segments.size());
+  ASSERT_EQ(live.rooms.size(), recorded.rooms.size());
+  for (std::size_t k = 0; k < live.rooms.size(); ++k)
+    EXPECT_EQ(live.rooms[k].workspace, recorded.rooms[k].workspace);
 }
 
 }  // namespace
