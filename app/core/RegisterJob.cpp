@@ -17,6 +17,7 @@
 
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
+#include "headset/session/RegistrationRecords.h"
 #include "headset/session/SessionLog.h"
 
 namespace plumb {
@@ -178,21 +179,8 @@ const char* alignmentMethodName(AlignmentMethod method) {
 
 void recordRegistration(const QString& sessionFolder, const RegistrationResult& r,
                         AlignmentMethod method) {
-  nlohmann::json record = {{"type", "registration"},
-                           {"method", alignmentMethodName(method)},
-                           {"status", registrationStatusName(r.status)},
-                           {"workspace", r.workspace},
-                           {"workspaceName", r.workspaceName}};
-  if (method == AlignmentMethod::Geometry) {
-    record["fitness"] = r.fitness;
-    record["inlierRmse"] = r.inlierRmse;
-    record["margin"] = r.margin;
-    record["reason"] = r.reason;
-  }
-  for (int k = 0; k < 16; ++k)
-    record["T_bim_from_world"].push_back(r.T_bim_from_world(k / 4, k % 4));
   SessionLogWriter(QDir(sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString())
-      .append(std::move(record));
+      .append(registrationRecord(r, alignmentMethodName(method)));
 }
 
 void compareWithTruth(const QString& sessionFolder, RegisterOutcome& outcome) {

@@ -12,6 +12,7 @@
 #include "core/RegistrationBench.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
+#include "headset/session/RegistrationRecords.h"
 #include "headset/session/SessionLog.h"
 
 namespace plumb {
@@ -107,26 +108,7 @@ QJsonObject walkJson(const WalkRegistration& w) {
 void recordWalkRegistrations(const QString& sessionFolder, const WalkRegistration& w) {
   SessionLogWriter log(
       QDir(sessionFolder).filePath(QString::fromLatin1(kSessionLogName)).toStdString());
-  for (const WalkAttempt& a : w.attempts) {
-    nlohmann::json record = {{"type", "walk registration"},
-                             {"method", "geometry"},
-                             {"frame", a.frame},
-                             {"timestamp", std::to_string(a.timestamp)},
-                             {"why", a.why},
-                             {"kidnapped", a.kidnapped},
-                             {"accepted", a.accepted},
-                             {"status", registrationStatusName(a.status)},
-                             {"reason", a.reason},
-                             {"workspace", a.workspace},
-                             {"workspaceName", a.workspaceName},
-                             {"fitness", a.fitness},
-                             {"score", a.score},
-                             {"walkedM", a.walkedM},
-                             {"movedM", a.movedM}};
-    for (int k = 0; k < 16; ++k)
-      record["T_bim_from_world"].push_back(a.T_bim_from_world(k / 4, k % 4));
-    log.append(std::move(record));
-  }
+  for (const WalkAttempt& a : w.attempts) log.append(walkAttemptRecord(a));
 }
 
 }  // namespace

@@ -7,6 +7,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(plumb_headset STATIC
+  api/ApiCapture.cpp
+  api/ApiLibrary.cpp
+  api/ApiPack.cpp
+  api/ApiRegistration.cpp
+  api/ApiSessionLog.cpp
+  api/ApiWalk.cpp
   capture/Recording.cpp
   capture/RecordingWriter.cpp
   capture/RecordingText.cpp
@@ -60,6 +66,7 @@ add_library(plumb_headset STATIC
   registration/WorkspaceIndex.cpp
   session/SessionLog.cpp
   session/SessionManifest.cpp
+  session/RegistrationRecords.cpp
   spatial/RadiusGrid.cpp
   spatial/VoxelDecimation.cpp
 )
@@ -70,7 +77,10 @@ file(MAKE_DIRECTORY ${PLUMB_HEADSET_INCLUDE_ROOT})
 if(NOT EXISTS ${PLUMB_HEADSET_INCLUDE_ROOT}/headset)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PLUMB_HEADSET_INCLUDE_ROOT}/headset SYMBOLIC)
 endif()
-target_include_directories(plumb_headset PUBLIC ${PLUMB_HEADSET_INCLUDE_ROOT})
+# The C API's header is included as <plumb/plumb.h> (include/plumb/plumb.h): a device app needs
+# that folder alone.
+target_include_directories(plumb_headset PUBLIC ${PLUMB_HEADSET_INCLUDE_ROOT}
+                                                ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(plumb_headset PUBLIC Eigen3::Eigen TBB::tbb nlohmann_json::nlohmann_json
                                            Threads::Threads)
 plumb_set_warnings(plumb_headset)

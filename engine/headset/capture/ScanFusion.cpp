@@ -56,21 +56,10 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
   const Eigen::Matrix3f rotation = cam2world.topLeftCorner<3, 3>().cast<float>();
   const Vec3f sensor = cam2world.topRightCorner<3, 1>().cast<float>();
   // Gaze heading: the camera's forward axis about world +Y, 0 along -Z.
-  const Vec3f forward = rotation.col(2);
-  const double heading = std::atan2(-forward.x(), -forward.z()) * 180.0 / M_PI;
-  const double wrapped = heading < 0 ? heading + 360.0 : heading;
-  const double step = 360.0 / double(sectors_.size());
-  std::size_t& sector =
-      sectors_[std::size_t(std::fmod(wrapped + step / 2, 360.0) / step) % sectors_.size()];
+  const double wrapped = headingOf(rotation.col(2));
+  std::size_t& sector = sectors_[sectorOf(wrapped)];
   lastGazeHeadingDeg_ = wrapped;
-  if (!voxelFromWorld_) {
-    firstGazeHeadingDeg_ = wrapped;
-    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-    m.topLeftCorner<3, 3>() =
-        Eigen::AngleAxisd(-wrapped * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    m.topRightCorner<3, 1>() = -(m.topLeftCorner<3, 3>() * cam2world.topRightCorner<3, 1>());
-    voxelFromWorld_ = m;
-  }
+  if (!voxelFromWorld_) anchorVoxels(wrapped, cam2world.topRightCorner<3, 1>());
   // Voxel coordinates from the sensor's, in double where the world's magnitudes are: the
   // voxels do not move with the world origin, to float rounding near the headset.
   const Eigen::Matrix4d voxelFromCam = *voxelFromWorld_ * cam2world;
@@ -89,6 +78,56 @@ void ScanFusion::addFrame(const DepthFrame& frame, const std::vector<Eigen::Vect
     ++sector;
     ++fused;
     keep(voxelKey(keyRotation * inCamera + keyOffset, inverse), Sample{p, sensor, range});
+  }
+  ++frames_;
+  countWork(Work::FusedPixels, fused);
+}
+
+double ScanFusion::headingOf(const Vec3f& direction) {
+  // About world +Y, 0 along -Z, in [0, 360).
+  const double heading = std::atan2(-direction.x(), -direction.z()) * 180.0 / M_PI;
+  return heading < 0 ? heading + 360.0 : heading;
+}
+
+std::size_t ScanFusion::sectorOf(double headingDeg) const {
+  const double step = 360.0 / double(sectors_.size());
+  return std::size_t(std::fmod(headingDeg + step / 2, 360.0) / step) % sectors_.size();
+}
+
+void ScanFusion::anchorVoxels(double headingDeg, const Vec3d& position) {
+  firstGazeHeadingDeg_ = headingDeg;
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(-headingDeg * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  m.topRightCorner<3, 1>() = -(m.topLeftCorner<3, 3>() * position);
+  voxelFromWorld_ = m;
+}
+
+void ScanFusion::addPoints(const Vec3f* points, const Vec3f* viewpoints, std::size_t count) {
+  // The view's gaze: the mean of its sight lines, levelled.
+  Vec3f gaze = Vec3f::Zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vec3f sight = points[i] - viewpoints[i];
+    const float range = sight.norm();
+    if (range >= options_.minRangeM && range <= options_.maxRangeM) gaze += sight / range;
+  }
+  gaze.y() = 0;
+  if (gaze.squaredNorm() == 0) return;  // nothing in range, or looking straight down
+  const double gazeDeg = headingOf(gaze);
+  lastGazeHeadingDeg_ = gazeDeg;
+  if (!voxelFromWorld_) anchorVoxels(gazeDeg, viewpoints[0].cast<double>());
+  const Eigen::Matrix3f keyRotation = voxelFromWorld_->topLeftCorner<3, 3>().cast<float>();
+  const Vec3f keyOffset = voxelFromWorld_->topRightCorner<3, 1>().cast<float>();
+  const float inverse = 1.0f / options_.mergeVoxelM;
+  std::uint64_t fused = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vec3f sight = points[i] - viewpoints[i];
+    const float range = sight.norm();
+    if (range < options_.minRangeM || range > options_.maxRangeM) continue;
+    ++sectors_[sectorOf(headingOf(sight))];
+    ++fused;
+    keep(voxelKey(keyRotation * points[i] + keyOffset, inverse),
+         Sample{points[i], viewpoints[i], range});
   }
   ++frames_;
   countWork(Work::FusedPixels, fused);

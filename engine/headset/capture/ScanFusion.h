@@ -54,6 +54,10 @@ class ScanFusion {
   /// `lut` and `rig2cam` as in Recording.
   void addFrame(const DepthFrame& frame, const std::vector<Eigen::Vector3f>& lut,
                 const Eigen::Matrix4d& rig2cam);
+  /// One view of points already in the world frame, each with the sensor position that saw it
+  /// (a device's own depth points, a scene mesh sampled along its sensor path): merged on the
+  /// same voxels, kept within the range gate, the view's heading counted as a frame's.
+  void addPoints(const Vec3f* points, const Vec3f* viewpoints, std::size_t count);
   FusedScan result() const;
   /// The result without its points: the frames, the points per heading sector and the gazes.
   /// Cheap, for telling the wearer while sweeping what is still missing.
@@ -75,6 +79,10 @@ class ScanFusion {
   static constexpr std::uint32_t kNoSample = ~std::uint32_t(0);
   static constexpr std::size_t kBrickVoxels = 512;
 
+  static double headingOf(const Vec3f& direction);
+  std::size_t sectorOf(double headingDeg) const;
+  /// Fixes the merge voxels' frame at the first view: its heading and sensor position.
+  void anchorVoxels(double headingDeg, const Vec3d& position);
   bool agreesWithNeighbours(const std::vector<std::uint16_t>& depthMm, std::size_t i) const;
   /// Keeps `sample` in voxel `key`: a new voxel's, or the voxel's when seen from closer.
   void keep(std::uint64_t key, const Sample& sample);

@@ -43,3 +43,14 @@ plumb_test(headset_registration_rules_test unit
 # arm64 build: the host's CLI writes the site and registers it first).
 plumb_test(headset_cross_target_registration_test integration
   SOURCES registration/CrossTargetRegistrationTest.cpp LIBS plumb_headset)
+
+# The C API's ABI check: a C99 program against plumb/plumb.h alone, linked with the engine.
+add_executable(headset_c_api_test api/PlumbApiCTest.c)
+set_target_properties(headset_c_api_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                                                    C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+target_compile_options(headset_c_api_test PRIVATE -Wall -Wextra -pedantic-errors -Werror)
+target_include_directories(headset_c_api_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/headset/include)
+target_link_libraries(headset_c_api_test PRIVATE plumb_headset m)
+add_test(NAME headset_c_api_test
+         COMMAND headset_c_api_test ${CMAKE_CURRENT_BINARY_DIR}/c-api-test-session.log)
+set_tests_properties(headset_c_api_test PROPERTIES LABELS "unit;${PLUMB_TARGET_LABELS}" TIMEOUT 60)
