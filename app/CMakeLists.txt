@@ -80,6 +80,7 @@ target_link_libraries(plumb_portal PUBLIC plumb_headset PRIVATE PkgConfig::MICRO
 plumb_set_warnings(plumb_portal)
 add_library(plumb_service STATIC
   service/DeviceCertificate.cpp
+  service/EngineCalls.cpp
   service/HeadsetApp.cpp
   service/HeadsetStatus.cpp
 )

@@ -6,17 +6,16 @@
 #include <fstream>
 
 #include "core/ErrorText.h"
-#include "core/RegisterJob.h"
 #include "core/SimulateJob.h"
-#include "headset/capture/CaptureGuidance.h"
-#include "headset/capture/ScanFusion.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/common/Sha256.h"
+#include "headset/capture/Recording.h"
 #include "headset/common/UtcTime.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
 #include "headset/session/SessionManifest.h"
+#include "service/EngineCalls.h"
 #include "service/HeadsetStatus.h"
 
 namespace plumb::service {
@@ -243,6 +242,9 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     const QString packPath =
         QString::fromStdString((config_.localState / "active" / active.value("file", "")).string());
 
+    // The engine, as a device app calls it (plumb/plumb.h): the pack opened and verified
+    // again, each frame fused as it arrives, the capture registered and logged.
+    const OwnedPack pack = openPack(packPath.toStdString());
     setEngineState("capturing");
     SimulateRequest simulate;
     simulate.modelPath = config_.sceneModel;
@@ -253,21 +255,20 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     simulate.options.seed = request.value("seed", std::uint64_t(1));
     fs::create_directories(work);
     const SimulateOutcome captured = runSimulate(simulate, Progress{});
-    outcome["captureGuidance"] = followCapture(captured.simulation.recording);
+    const OwnedCapture capture = captureFor(captured.simulation.recording);
+    outcome["captureGuidance"] = followCapture(captured.simulation.recording, capture.get());
 
     setEngineState("registering");
-    RegisterRequest registration;
-    registration.packPath = packPath;
-    registration.sessionFolder = simulate.outputFolder;
-    registration.recordToLog = true;
-    const RegisterOutcome registered = runRegister(registration, Progress{});
+    const OwnedResult registered = registerCapture(pack.get(), capture.get());
+    logRegistration((work / kSessionLogName).string(), registered.get());
+    PlumbResultInfo info{};
+    check(plumbResultGetInfo(registered.get(), &info));
 
     writeSessionManifest(work.string(), name, std::string("Plumb ") + PLUMB_VERSION_STRING);
     fs::rename(work, config_.localState / "sessions" / name);
-    const RegistrationResult& r = registered.registration.result;
     outcome["recorded"] = true;
-    outcome["registration"] = registrationStatusName(r.status);
-    outcome["workspace"] = r.workspace;
+    outcome["registration"] = statusName(info.status);
+    outcome["workspace"] = info.workspace;
     outcome["pack"] = active.value("sha256", "");
   } catch (const std::exception& e) {
     fs::remove_all(work, ec);
@@ -281,16 +282,24 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
   writeStatus();
 }
 
-std::string HeadsetApp::followCapture(const Recording& recording) {
+std::string HeadsetApp::followCapture(const Recording& recording, PlumbCapture capture) {
   // As on the device, frames are fused as they arrive, and status.json tells the wearer what
   // is still missing every few frames.
   constexpr std::size_t kEveryFrames = 5;
-  ScanFusion fusion;
   std::string guidance;
   for (std::size_t k = 0; k < recording.frames.size(); ++k) {
-    fusion.addFrame(recording.frames[k], recording.lut, recording.rig2cam);
+    const DepthFrame& frame = recording.frames[k];
+    PlumbDepthFrame f{};
+    f.timestamp = frame.timestamp;
+    f.depth_mm = frame.depthMm.data();
+    if (frame.depthMm.size() != std::size_t(PLUMB_DEPTH_WIDTH) * PLUMB_DEPTH_HEIGHT)
+      throw Error(ErrorCode::FileUnreadable, "", "frame " + std::to_string(k) + " is not 320 x 288");
+    for (int i = 0; i < 16; ++i) f.rig_to_world[i] = frame.rig2world(i / 4, i % 4);
+    check(plumbCaptureAddDepthFrame(capture, &f));
     if ((k + 1) % kEveryFrames != 0 && k + 1 != recording.frames.size()) continue;
-    guidance = liveGuidance(fusion);
+    const char* text = nullptr;
+    check(plumbCaptureGetGuidance(capture, &text));
+    guidance = text;
     setEngine({{"state", "capturing"}, {"frames", k + 1}, {"guidance", guidance}});
   }
   return guidance;

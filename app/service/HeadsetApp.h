@@ -23,6 +23,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <plumb/plumb.h>
+
 namespace plumb {
 struct Recording;
 }
@@ -61,7 +63,7 @@ class HeadsetApp {
   void recordSession(const std::filesystem::path& request);
   /// Fuses the capture frame by frame as the device does, telling status.json every few frames
   /// what is still missing (engine.guidance); returns what is missing at the end.
-  std::string followCapture(const Recording& recording);
+  std::string followCapture(const Recording& recording, PlumbCapture capture);
   void setEngineState(const std::string& state);
   /// status.json's engine record, written at once.
   void setEngine(nlohmann::json engine);
