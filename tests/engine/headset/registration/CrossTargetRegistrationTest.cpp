@@ -10,7 +10,8 @@
 // edge of the search (its room's coarse fitness the lowest among the candidates) can end
 // otherwise, as it would with a millimetre more sensor noise. So: the same clouds at every
 // stage, the same answer and pose wherever both register, never a confident wrong answer, and
-// at most one sweep in six answered otherwise.
+// at most one sweep in six answered otherwise. On each target the C API, as a device app calls
+// it, gives the engine's answer to the bit.
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -34,6 +35,7 @@
 #include "headset/registration/Registration.h"
 #include "headset/registration/RegistrationFrames.h"
 #include "headset/registration/ScanPreparation.h"
+#include "plumb/plumb.h"
 
 namespace plumb {
 namespace {
@@ -99,6 +101,44 @@ Outcome outcomeOf(const std::string& status, const Eigen::Matrix4d& pose,
   return e.translationM < 0.05 && e.rotationDeg < 1.0 ? Outcome::Right : Outcome::Wrong;
 }
 
+using ApiPack = std::unique_ptr<PlumbPackObject, void (*)(PlumbPack)>;
+
+ApiPack openedThroughTheCApi(const std::string& path) {
+  PlumbPack pack = nullptr;
+  EXPECT_EQ(plumbPackOpen(path.c_str(), &pack), PLUMB_OK) << plumbLastErrorMessage();
+  return {pack, plumbPackRelease};
+}
+
+/// The sweep `reader` holds, fed frame by frame through the C API and registered against
+/// `pack`: its pose (identity when a call fails).
+Eigen::Matrix4d registeredThroughTheCApi(PlumbPack pack, const RecordingReader& reader) {
+  std::vector<float> rays;
+  for (const Eigen::Vector3f& ray : reader.lut()) rays.insert(rays.end(), {ray.x(), ray.y(), ray.z()});
+  PlumbDepthCamera camera{};
+  camera.rays = rays.data();
+  for (int k = 0; k < 16; ++k) camera.rig_to_camera[k] = reader.rig2cam()(k / 4, k % 4);
+  PlumbCapture capture = nullptr;
+  EXPECT_EQ(plumbCaptureNew(&camera, &capture), PLUMB_OK) << plumbLastErrorMessage();
+  for (std::size_t f = 0; f < reader.frameCount(); ++f) {
+    const DepthFrame frame = reader.frame(f);
+    PlumbDepthFrame c{};
+    c.timestamp = frame.timestamp;
+    c.depth_mm = frame.depthMm.data();
+    for (int k = 0; k < 16; ++k) c.rig_to_world[k] = frame.rig2world(k / 4, k % 4);
+    EXPECT_EQ(plumbCaptureAddDepthFrame(capture, &c), PLUMB_OK) << plumbLastErrorMessage();
+  }
+  PlumbResult result = nullptr;
+  EXPECT_EQ(plumbRegister(pack, capture, nullptr, nullptr, nullptr, &result), PLUMB_OK)
+      << plumbLastErrorMessage();
+  PlumbResultInfo info{};
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  if (plumbResultGetInfo(result, &info) == PLUMB_OK)
+    for (int k = 0; k < 16; ++k) pose(k / 4, k % 4) = info.bim_from_world[k];
+  plumbResultRelease(result);
+  plumbCaptureRelease(capture);
+  return pose;
+}
+
 TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
   if (!std::filesystem::exists(kHostCli))
     GTEST_SKIP() << "no host CLI at " << kHostCli << ": build the host first (cmake --preset ci)";
@@ -109,6 +149,7 @@ TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
   const RegistrationOptions options;
   const PackFile file(generatedSite->file("site.plumbpack"), registrationPackLoad(options));
   const RegistrationModel model(file.pack(), options, &file);
+  const ApiPack api = openedThroughTheCApi(generatedSite->file("site.plumbpack"));
   int hostRight = 0, right = 0, answeredOtherwise = 0;
   for (int room : kRooms) {
     SCOPED_TRACE("sweep in workspace " + std::to_string(room));
@@ -130,6 +171,8 @@ TEST_F(CrossTargetRegistration, RegistersTheSweepsAsTheHostCliDoes) {
     EXPECT_NEAR(double(scan.work[Work::DescribedPoints]),
                 work.at("features").at("describedPoints").get<double>(), 4);
     const RegistrationResult r = model.registerScan(scan, options);
+    // A device app's path on this CPU, through the C API: the same answer to the bit.
+    EXPECT_EQ(registeredThroughTheCApi(api.get(), reader), r.T_bim_from_world);
 
     const Eigen::Matrix4d truth =
         rowMajorPose(readJson(sweep + "/truth.json").at("T_bim_from_world"));
