@@ -23,6 +23,9 @@ add_library(plumb_headset STATIC
   capture/ScanFusion.cpp
   capture/PosedFusion.cpp
   capture/CaptureGuidance.cpp
+  capture/MeshCapture.cpp
+  capture/ObjMesh.cpp
+  capture/PlyMesh.cpp
   common/AtomicFile.cpp
   common/Crc32.cpp
   common/Error.cpp

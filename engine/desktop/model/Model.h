@@ -14,10 +14,10 @@
 #include <Eigen/Geometry>
 
 #include "headset/geometry/PointCloud.h"
+#include "headset/geometry/TriangleMesh.h"
 
 namespace plumb {
 
-using Triangle = std::array<std::uint32_t, 3>;  ///< Counter-clockwise seen from the front.
 
 struct ModelElement {
   std::string globalId;  ///< IFC GlobalId, or a stable synthetic id for non-IFC formats.
@@ -26,18 +26,13 @@ struct ModelElement {
   std::string storey;  ///< Name of the containing storey; empty when unknown.
 };
 
-struct TriangleMesh {
-  std::vector<Vec3f> vertices;  ///< Relative to Model::origin.
-  std::vector<Triangle> triangles;
-};
-
 struct ModelSpace {
   std::string globalId;
   std::string name;      ///< IfcSpace Name ("A102").
   std::string longName;  ///< IfcSpace LongName ("Kitchen").
   std::string storey;
   double volumeM3 = -1;  ///< From the model's quantities, or -1 when it has none.
-  TriangleMesh mesh;     ///< Closed boundary of the space, used for containment tests.
+  TriangleMesh mesh;  ///< Closed boundary of the space, for containment tests (from origin).
 };
 
 struct Model {

@@ -112,8 +112,10 @@ void ScanFusion::addPoints(const Vec3f* points, const Vec3f* viewpoints, std::si
     if (range >= options_.minRangeM && range <= options_.maxRangeM) gaze += sight / range;
   }
   gaze.y() = 0;
-  if (gaze.squaredNorm() == 0) return;  // nothing in range, or looking straight down
-  const double gazeDeg = headingOf(gaze);
+  if (count == 0) return;
+  // Seen all round (a whole room's mesh) or straight down, the view has no heading of its own:
+  // any anchors the voxels.
+  const double gazeDeg = gaze.squaredNorm() > 1e-12f ? headingOf(gaze) : 0.0;
   lastGazeHeadingDeg_ = gazeDeg;
   if (!voxelFromWorld_) anchorVoxels(gazeDeg, viewpoints[0].cast<double>());
   const Eigen::Matrix3f keyRotation = voxelFromWorld_->topLeftCorner<3, 3>().cast<float>();

@@ -11,6 +11,9 @@ plumb_test(headset_recording_reader_test unit SOURCES capture/RecordingReaderTes
   LIBS plumb_headset)
 set_property(TEST headset_recording_reader_test APPEND PROPERTY LABELS fault)
 plumb_test(headset_capture_guidance_test unit SOURCES capture/CaptureGuidanceTest.cpp LIBS plumb_headset)
+# Mesh captures: OBJ and PLY as devices export them; their lying and cut files are fault cases.
+plumb_test(headset_mesh_capture_test unit SOURCES capture/MeshCaptureTest.cpp LIBS plumb_headset)
+set_property(TEST headset_mesh_capture_test APPEND PROPERTY LABELS fault)
 plumb_test(headset_includes_test unit SOURCES HeadsetIncludesTest.cpp)
 
 # The headset FPFH is checked number for number against PCL's FPFHEstimation (the reference).
