@@ -15,6 +15,7 @@ int runSimulateCommand(const Arguments& args) {
   request.lutPath = args.text("lut");
   request.outputFolder = args.text("output");
   request.renderMarkers = !args.isSet("no-pv");
+  request.asMesh = args.isSet("as-mesh");
   request.options.seed = args.count("seed");
   if (args.isSet("walk")) {
     request.walk = true;
@@ -37,8 +38,10 @@ int runSimulateCommand(const Arguments& args) {
   if (args.isSet("heading")) request.options.headingDeg = args.number("heading");
   const SimulateOutcome outcome = runSimulate(request, consoleProgress(args.isSet("quiet")));
   return printOutcome(args, outcome.summary, [&] {
-    printLine(
-        QStringLiteral("Recording: %1 (%2 frames)").arg(request.outputFolder).arg(outcome.frames));
+    printLine(QStringLiteral("%1: %2 (%3 frames)")
+                  .arg(request.asMesh ? QStringLiteral("Mesh capture") : QStringLiteral("Recording"))
+                  .arg(request.outputFolder)
+                  .arg(outcome.frames));
     if (outcome.walk)
       printLine(QStringLiteral("Walk: %1 m through %2 rooms, %3 tracking jumps, drift %4 %")
                     .arg(outcome.walk->route.lengthM, 0, 'f', 1)
@@ -77,6 +80,10 @@ Command simulateCommand() {
        jsonFlag("Print a JSON summary."),
        quietFlag(),
        flag({"no-pv"}, "Write no PV stream, even when the pack's markers are in view."),
+       flag({"as-mesh"},
+            "Write the sweep as the headset's own mesh of the room (mesh.ply and mesh_path.txt, "
+            "as a device's spatial mapping: 5 cm cells, smoothed, 5 % in holes, a second behind "
+            "the depth) instead of its depth frames."),
        flag({"walk"},
             "A walkthrough instead of a sweep: from a room through the doors into room after "
             "room, with tracking that drifts and jumps. truth.json gives every frame's pose "

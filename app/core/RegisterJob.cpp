@@ -15,6 +15,8 @@
 
 #include <tbb/global_control.h>
 
+#include "headset/capture/MeshCapture.h"
+#include "headset/capture/RecordingText.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/RegistrationRecords.h"
@@ -193,6 +195,41 @@ void compareWithTruth(const QString& sessionFolder, RegisterOutcome& outcome) {
                                      {"rotationDeg", outcome.errorToTruth->rotationDeg}});
 }
 
+namespace {
+
+bool holdsMeshCapture(const QString& sessionFolder) {
+  const std::string folder = sessionFolder.toStdString();
+  return !QFile::exists(QDir(sessionFolder).filePath(QString::fromLatin1(recording::kTarName))) &&
+         !meshCaptureFile(folder).empty();
+}
+
+FusedScan fuseSessionCapture(const RegisterRequest& request, RegisterOutcome& out,
+                             double& readSeconds, const Progress& progress) {
+  progress.update("reading recording", 0.0);
+  const auto readStart = Clock::now();
+  if (holdsMeshCapture(request.sessionFolder)) {
+    // The headset's own mesh of the room, sampled and fused as depth is.
+    const MeshCapture mesh = readMeshCapture(request.sessionFolder.toStdString());
+    readSeconds = secondsSince(readStart);
+    progress.update("sampling the mesh", 0.0);
+    out.captureKind = QStringLiteral("mesh");
+    return fuseMeshCapture(mesh, request.fusion);
+  }
+  // Opening lists the frames; each is read when it is fused and dropped after, as the headset
+  // fuses frames while they arrive, so a long recording is never held whole.
+  // A recording kept for the caller (Studio's timeline) is read whole once and fused from memory.
+  const RecordingReader recording(request.sessionFolder.toStdString());
+  if (request.keepRecording)
+    out.recording = std::make_shared<Recording>(recording.readAll(progress));
+  readSeconds = secondsSince(readStart);
+  progress.update("fusing depth frames", 0.0);
+  out.recordingWarnings = recording.warnings();
+  return out.recording ? fuseRecording(*out.recording, request.fusion)
+                       : fuseRecording(recording, request.fusion, progress);
+}
+
+}  // namespace
+
 RegisterOutcome runRegister(const RegisterRequest& request, const Progress& progress) {
   const std::shared_ptr<void> threads = limitThreads(request.threads);
   progress.update("reading pack", 0.0);
@@ -204,24 +241,13 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   const double packSeconds = secondsSince(start);
   const RegistrationOptions options = requestOptions(request, pack);
   const RegistrationModel model(pack, options, &file);
-  progress.update("reading recording", 0.0);
-  const auto readStart = Clock::now();
-  // Opening lists the frames; each is read when it is fused and dropped after, as the headset
-  // fuses frames while they arrive, so a long recording is never held whole.
-  // A recording kept for the caller (Studio's timeline) is read whole once and fused from memory.
-  const RecordingReader recording(request.sessionFolder.toStdString());
   RegisterOutcome out;
-  if (request.keepRecording)
-    out.recording = std::make_shared<Recording>(recording.readAll(progress));
-  const double readSeconds = secondsSince(readStart);
-  progress.update("fusing depth frames", 0.0);
+  double readSeconds = 0;
   const auto fuseStart = Clock::now();
   const WorkTally workBeforeFuse = workSoFar();
-  FusedScan fused = out.recording ? fuseRecording(*out.recording, request.fusion)
-                                  : fuseRecording(recording, request.fusion, progress);
-  const double fuseSeconds = secondsSince(fuseStart);
+  FusedScan fused = fuseSessionCapture(request, out, readSeconds, progress);
+  const double fuseSeconds = secondsSince(fuseStart) - readSeconds;
   const WorkTally fuseWork = workSoFar() - workBeforeFuse;
-  out.recordingWarnings = recording.warnings();
   out.registration = registerFusedScan(model, std::move(fused), fuseSeconds, options, progress);
   out.registration.fuseWork = fuseWork;
   int markerRoom = -1;  // the markers' room, and its base level once read
@@ -260,6 +286,7 @@ RegisterOutcome runRegister(const RegisterRequest& request, const Progress& prog
   }
   out.summary = registrationJson(out.registration, pack);
   out.summary.insert(QStringLiteral("method"), QLatin1String(alignmentMethodName(out.method)));
+  out.summary.insert(QStringLiteral("capture"), out.captureKind);
   if (!options.prior.workspaces.empty()) {
     QJsonArray searched;
     for (int w : options.prior.workspaces)

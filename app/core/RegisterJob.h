@@ -85,6 +85,8 @@ struct RegisterOutcome {
   QJsonObject summary;                    ///< What `plumb register --json` prints.
   /// What the recording reader tolerated (a cut archive, frames without a pose, ...).
   std::vector<std::string> recordingWarnings;
+  /// "depth" (a Long Throw recording) or "mesh" (the headset's mesh of the room, MeshCapture.h).
+  QString captureKind = QStringLiteral("depth");
   /// The recording itself, when RegisterRequest::keepRecording.
   std::shared_ptr<const Recording> recording;
   /// The workspace kept (RegisterRequest::keepWorkspace, else the registered one with

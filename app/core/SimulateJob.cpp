@@ -8,6 +8,7 @@
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/AsBuiltVariety.h"
 #include "desktop/sim/LongThrowLut.h"
+#include "desktop/sim/DeviceMesh.h"
 #include "headset/capture/RecordingWriter.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
@@ -56,6 +57,7 @@ SimulateOutcome runWalk(const SimulateRequest& request, const Model& model, cons
   out.truthPath = QDir(request.outputFolder).filePath(QStringLiteral("truth.json"));
   const WalkTruth& t = *out.walk;
   out.summary = {{"recording", request.outputFolder},
+                 {"capture", request.asMesh ? "mesh" : "depth"},
                  {"truth", out.truthPath},
                  {"frames", double(out.frames)},
                  {"walk", true},
@@ -116,8 +118,14 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   SimulateOutcome out;
   out.simulation = simulateSweep(model, pack, options, progress);
   progress.update("writing recording", 1.0);
-  writeRecording(out.simulation.recording, request.outputFolder.toStdString());
-  if (out.simulation.pv)
+  if (request.asMesh) {
+    QDir().mkpath(request.outputFolder);
+    writeMeshCapture(request.outputFolder.toStdString(), deviceMeshOf(out.simulation.recording),
+                     sensorPathOf(out.simulation.recording));
+  } else {
+    writeRecording(out.simulation.recording, request.outputFolder.toStdString());
+  }
+  if (out.simulation.pv && !request.asMesh)
     writePvStream(request.outputFolder.toStdString(), "plumb-simulated", *out.simulation.pv,
                   out.simulation.pvGrey);
   startSessionLog(request.outputFolder);
@@ -126,6 +134,7 @@ SimulateOutcome runSimulate(const SimulateRequest& request, const Progress& prog
   writeFileAtomically(out.truthPath.toStdString(), out.simulation.truthJson());
   const SimulationTruth& t = out.simulation.truth;
   out.summary = {{"recording", request.outputFolder},
+                 {"capture", request.asMesh ? "mesh" : "depth"},
                  {"truth", out.truthPath},
                  {"frames", double(out.simulation.recording.frames.size())},
                  {"pvFrames", out.simulation.pv ? double(out.simulation.pv->frames.size()) : 0.0},

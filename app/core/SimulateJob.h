@@ -25,6 +25,9 @@ struct SimulateRequest {
   /// The pack's markers are printed on the as-built walls: the PV camera sees them (a PV
   /// stream is written when one is in view). False: no PV stream.
   bool renderMarkers = true;
+  /// The sweep written as the headset's own mesh of the room (DeviceMesh.h: mesh.ply and
+  /// mesh_path.txt) instead of its depth frames and PV stream.
+  bool asMesh = false;
   /// A walk through the building's rooms instead of a sweep in one (`options` then gives only
   /// the noise and the ray table; the walk's own seed is walkOptions.seed).
   bool walk = false;

@@ -38,6 +38,7 @@ add_library(plumb_desktop STATIC
   sim/LongThrowLut.cpp
   sim/LongThrowNoise.cpp
   sim/PvRenderer.cpp
+  sim/DeviceMesh.cpp
   sim/SensorSimulator.cpp
   sim/SimulatedCapture.cpp
   sim/WalkGraph.cpp

@@ -300,6 +300,37 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
   }
 }
 
+// A session folder holding the headset's own mesh of the room instead of depth frames (as a
+// device exports its spatial mapping): simulated as one, registered from it.
+TEST_F(Cli, RegistersASessionThatHoldsTheHeadsetsMeshOfTheRoom) {
+  const std::string session = siteDir->file("session-mesh");
+  const Result sim = runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
+                                  siteDir->file("site.plumbpack") + " --room 1 --seed 4 --as-mesh -o " +
+                                  session + " -q --json",
+                              *siteDir);
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  EXPECT_EQ(json(sim.out).value("capture").toString(), "mesh");
+  EXPECT_TRUE(std::filesystem::exists(session + "/mesh.ply"));
+  EXPECT_TRUE(std::filesystem::exists(session + "/mesh_path.txt"));
+  EXPECT_FALSE(std::filesystem::exists(session + "/Depth Long Throw.tar"));
+  const Result reg = runPlumb(
+      "register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " --json -q",
+      *siteDir);
+  ASSERT_EQ(reg.status, 0) << reg.err;
+  const QJsonObject r = json(reg.out);
+  EXPECT_EQ(r.value("capture").toString(), "mesh");
+  EXPECT_EQ(r.value("status").toString(), "registered") << r.value("reason").toString().toStdString();
+  EXPECT_EQ(r.value("workspace").toInt(), 1);
+  EXPECT_LT(r.value("errorToTruth").toObject().value("translationM").toDouble(), 0.03);
+  // A mesh that cannot be read is refused by its name.
+  std::ofstream(session + "/mesh.ply", std::ios::trunc) << "ply\nformat ascii 1.0\n";
+  const Result bad = runPlumb(
+      "register --pack " + siteDir->file("site.plumbpack") + " --session " + session + " -q",
+      *siteDir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("mesh.ply"), std::string::npos) << bad.err;
+}
+
 // A pose the wearer is expected at (a file as truth.json and --json write): the search is local,
 // the result says how far tracking was off, and a file that is not a pose is refused by name.
 TEST_F(Cli, RegisterNearAnExpectedPose) {

@@ -7,3 +7,4 @@ plumb_test(engine_walk_simulation_test integration SOURCES WalkSimulationTest.cp
 plumb_test(engine_walk_registration_test integration SOURCES WalkRegistrationTest.cpp LIBS plumb_desktop)
 plumb_test(engine_walk_review_test integration SOURCES WalkReviewTest.cpp LIBS plumb_desktop)
 plumb_test(engine_c_api_registration_test integration SOURCES PlumbApiRegistrationTest.cpp LIBS plumb_desktop)
+plumb_test(engine_device_mesh_test integration SOURCES DeviceMeshTest.cpp LIBS plumb_desktop)
