@@ -116,6 +116,7 @@ RegistrationBenchRequest benchRequest(const Arguments& args) {
   request.options.coarseStage = !args.isSet("no-coarse-stage");
   request.wholeBuilding = args.isSet("whole-building");
   request.expectedPoseTrials = args.isSet("expected-pose-trials");
+  request.meshCaptures = args.isSet("mesh-captures");
   request.expectedPose.radiusM = float(args.number("expected-radius"));
   request.expectedPose.headingDeg = float(args.number("expected-heading"));
   request.peers = peers(args);
@@ -193,6 +194,9 @@ Command benchRegistrationCommand() {
                    "Also register each trial near an expected pose: the truth moved within "
                    "--expected-radius and turned within --expected-heading (method 'expected'), "
                    "and moved 2 to 4 times the radius (method 'expected-off', to be refused)."),
+              flag({"mesh-captures"},
+                   "Also register each trial's sweep as the headset's own mesh of the room "
+                   "(method 'mesh': a device's spatial mapping of the same sweep)."),
               number({"expected-radius"}, "M", "The expected pose's radius (m).",
                      QString::number(double(PosePrior{}.radiusM))),
               number({"expected-heading"}, "DEG", "The expected pose's heading span (degrees).",

@@ -17,6 +17,7 @@
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/AsBuiltVariety.h"
 #include "desktop/sim/SensorSimulator.h"
+#include "desktop/sim/DeviceMesh.h"
 #include "headset/capture/ScanFusion.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/features/Fpfh.h"
@@ -316,6 +317,29 @@ TrialOutcome expectedPoseTrial(const RegistrationModel& engine, const RandomSwee
   return judgeTrial(r, scan, sweep, engine, kind, request.asBuilt, ms);
 }
 
+/// The same sweep as the headset's own mesh of the room (DeviceMesh.h: the depth integrated
+/// on 5 cm cells, smoothed, holed, a second behind), sampled and registered from it; timed from
+/// the fused samples, as the depth trial is from its fused scan.
+TrialOutcome meshCaptureTrial(const RegistrationModel& engine, const RandomSweep& sweep,
+                              const RegistrationBenchRequest& request, CaptureKind kind,
+                              std::uint64_t seed) {
+  DeviceMeshOptions device;
+  device.seed = seed;
+  MeshCapture capture;
+  capture.mesh = deviceMeshOf(sweep.simulation.recording, device);
+  capture.path = sensorPathOf(sweep.simulation.recording);
+  RandomSweep asMesh;
+  asMesh.workspace = sweep.workspace;
+  asMesh.simulation.truth = sweep.simulation.truth;
+  asMesh.fused = fuseMeshCapture(capture);
+  const auto start = std::chrono::steady_clock::now();
+  const PreparedScan scan = prepareScan(asMesh.fused, engine.pack().parameters, request.options);
+  const RegistrationResult r = engine.registerScan(scan, request.options);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return judgeTrial(r, scan, asMesh, engine, kind, request.asBuilt, ms);
+}
+
 /// Per capture kind tried: its trials and the rate of each outcome.
 QJsonObject byCapture(const std::vector<TrialOutcome>& trials) {
   QJsonObject out;
@@ -444,6 +468,8 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
     methods.push_back({"expected", {}, 0});
     methods.push_back({"expected-off", {}, 0});
   }
+  const std::size_t meshMethod = methods.size();
+  if (request.meshCaptures) methods.push_back({"mesh", {}, 0});
   std::mt19937_64 priorRng(request.seed + 1);  // the trials stay those of a run without priors
   MethodSummary& out = methods[0];             // taken once the vector no longer grows
   const QString packFolder = QDir(request.workFolder).filePath(QStringLiteral("pack"));
@@ -477,6 +503,11 @@ std::vector<MethodSummary> runRegistrationTrials(const RegistrationBenchRequest&
           engine, sweep, request, kind, radius * std::sqrt(unit(priorRng)), priorRng));
       methods[expected + 1].trials.push_back(expectedPoseTrial(
           engine, sweep, request, kind, radius * (2.0 + 2.0 * unit(priorRng)), priorRng));
+    }
+    if (request.meshCaptures) {
+      progress.update("as the headset's mesh", double(k) / request.trials);
+      methods[meshMethod].trials.push_back(
+          meshCaptureTrial(engine, sweep, request, kind, request.seed + std::uint64_t(k)));
     }
     if (k < request.memoryTrials && !request.plumbExecutable.isEmpty() && !wholeBuilding) {
       progress.update("engine memory", double(k) / request.trials);

@@ -42,6 +42,9 @@ struct RegistrationBenchRequest {
   /// method "expected" with the truth moved within the radius (uniform over its disc),
   /// "expected-off" with it moved 2 to 4 radii, where the prior is wrong and must be refused.
   bool expectedPoseTrials = false;
+  /// Each trial's sweep also registered as the headset's own mesh of the room (method "mesh",
+  /// DeviceMesh.h): the same trials captured as a device's spatial mapping.
+  bool meshCaptures = false;
   PosePrior expectedPose;
 };
 
