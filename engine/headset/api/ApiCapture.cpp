@@ -4,6 +4,7 @@
 
 #include "headset/api/ApiObjects.h"
 #include "headset/capture/CaptureGuidance.h"
+#include "headset/capture/MeshCapture.h"
 #include "headset/common/Error.h"
 
 namespace {
@@ -78,6 +79,29 @@ PlumbError plumbCaptureAddPoints(PlumbCapture capture, const float* points_xyz,
       c.fusion.addPoints(reinterpret_cast<const plumb::Vec3f*>(points_xyz),
                          reinterpret_cast<const plumb::Vec3f*>(viewpoints_xyz), count);
     });
+  });
+}
+
+PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz,
+                               size_t vertex_count, const uint32_t* triangles,
+                               size_t triangle_count, const float* path_xyz, size_t path_count) {
+  return guarded([&] {
+    PlumbCaptureObject& c = captureOf(capture);
+    if (triangle_count == 0) return;
+    require(vertices_xyz, "the mesh's vertices");
+    require(triangles, "the mesh's triangles");
+    if (path_count > 0) require(path_xyz, "the sensor's path");
+    plumb::MeshCapture mesh;
+    mesh.mesh.vertices.reserve(vertex_count);
+    for (std::size_t v = 0; v < vertex_count; ++v)
+      mesh.mesh.vertices.emplace_back(vertices_xyz[3 * v], vertices_xyz[3 * v + 1],
+                                      vertices_xyz[3 * v + 2]);
+    mesh.mesh.triangles.reserve(triangle_count);
+    for (std::size_t t = 0; t < triangle_count; ++t)
+      mesh.mesh.triangles.push_back({triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]});
+    for (std::size_t p = 0; p < path_count; ++p)
+      mesh.path.push_back({0, plumb::Vec3d(path_xyz[3 * p], path_xyz[3 * p + 1], path_xyz[3 * p + 2])});
+    timed(c, [&] { plumb::addMeshCapture(mesh, c.fusion); });
   });
 }
 

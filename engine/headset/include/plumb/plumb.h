@@ -143,6 +143,14 @@ PlumbError plumbCaptureAddDepthFrame(PlumbCapture capture, const PlumbDepthFrame
  * position that saw it: a device's own depth points, a scene mesh sampled along its path. */
 PlumbError plumbCaptureAddPoints(PlumbCapture capture, const float* points_xyz,
                                  const float* viewpoints_xyz, size_t count);
+/* The headset's own mesh of the room (spatial mapping, a scene mesh) in the world frame:
+ * `vertex_count` vertices (x, y, z each), `triangle_count` triangles (3 vertex indices each,
+ * counter-clockwise seen from the front), and where known the sensor's path (`path_count`
+ * positions, x, y, z each; NULL and 0 when unknown). Sampled every 2 cm; each sample is seen
+ * from the nearest path position, or with no path from 1.5 m in front of its triangle. */
+PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz,
+                               size_t vertex_count, const uint32_t* triangles,
+                               size_t triangle_count, const float* path_xyz, size_t path_count);
 PlumbError plumbCaptureGetCoverage(PlumbCapture capture, PlumbCoverage* coverage);
 /* The same as a sentence to show ("turn left about 120 degrees and ..."); "" when complete. */
 PlumbError plumbCaptureGetGuidance(PlumbCapture capture, const char** text);

@@ -31,7 +31,8 @@ static const AnyFunction everyFunction[] = {
     (AnyFunction)plumbPackRelease,          (AnyFunction)plumbPackGetWorkspaceCount,
     (AnyFunction)plumbPackGetWorkspaceName, (AnyFunction)plumbCaptureNew,
     (AnyFunction)plumbCaptureRelease,       (AnyFunction)plumbCaptureAddDepthFrame,
-    (AnyFunction)plumbCaptureAddPoints,     (AnyFunction)plumbCaptureGetCoverage,
+    (AnyFunction)plumbCaptureAddPoints,     (AnyFunction)plumbCaptureAddMesh,
+    (AnyFunction)plumbCaptureGetCoverage,
     (AnyFunction)plumbCaptureGetGuidance,   (AnyFunction)plumbPriorInit,
     (AnyFunction)plumbRegister,             (AnyFunction)plumbResultRelease,
     (AnyFunction)plumbResultGetInfo,        (AnyFunction)plumbResultGetWorkspaceName,
@@ -138,6 +139,29 @@ static void checkPointCapture(void) {
   free(viewpoints);
 }
 
+/* A 4 x 3 m room of 2.5 m, its six faces wound towards its middle, given as a device's mesh:
+ * fused whole, and a triangle naming a vertex the mesh has not is refused. */
+static void checkMeshCapture(void) {
+  static const float x = 2.0f, y = 1.25f, z = 1.5f;
+  const float vertices[8 * 3] = {-x, -y, -z, x, -y, -z, x, y, -z, -x, y, -z,
+                                 -x, -y, z,  x, -y, z,  x, y, z,  -x, y, z};
+  const uint32_t triangles[12 * 3] = {0, 1, 2, 0, 2, 3, 5, 4, 7, 5, 7, 6, 4, 0, 3, 4, 3, 7,
+                                      1, 5, 6, 1, 6, 2, 3, 2, 6, 3, 6, 7, 4, 5, 1, 4, 1, 0};
+  const float path[3] = {0.2f, 0.3f, 0.1f};
+  const uint32_t wrong[3] = {0, 1, 8};
+  PlumbCapture capture = NULL;
+  PlumbCoverage coverage;
+  CHECK(plumbCaptureNew(NULL, &capture) == PLUMB_OK);
+  CHECK(plumbCaptureAddMesh(capture, vertices, 8, triangles, 12, path, 1) == PLUMB_OK);
+  CHECK(plumbCaptureGetCoverage(capture, &coverage) == PLUMB_OK);
+  CHECK(coverage.frames == 1);
+  CHECK(coverage.points > 30000);
+  CHECK(plumbCaptureAddMesh(capture, vertices, 8, wrong, 1, NULL, 0) ==
+        PLUMB_ERROR_INVALID_ARGUMENT);
+  CHECK(contains(plumbLastErrorMessage(), "beyond the mesh's 8"));
+  plumbCaptureRelease(capture);
+}
+
 static void checkPrior(void) {
   PlumbPrior prior;
   plumbPriorInit(&prior);
@@ -182,6 +206,7 @@ int main(int argc, char** argv) {
   CHECK(plumbApiVersion() == PLUMB_API_VERSION);
   checkErrors();
   checkPointCapture();
+  checkMeshCapture();
   checkPrior();
   checkSessionLog(argv[1]);
   if (failures == 0) printf("the C API as C99 sees it: all checks passed\n");
