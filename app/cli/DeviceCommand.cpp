@@ -234,10 +234,21 @@ int runPull(const Arguments& args) {
 
 int runRecord(const Arguments& args) {
   Connection c = connect(args.text("device"));
+  const bool walk = args.isSet("walk");
   const QJsonObject session =
-      device::recordScriptedSession(*c.client, args.integer("workspace"), args.count("seed"));
+      walk ? device::recordScriptedWalk(*c.client, args.number("walk-length"), args.count("seed"))
+           : device::recordScriptedSession(*c.client, args.integer("workspace"), args.count("seed"));
   c.save();
   return printOutcome(args, session, [&] {
+    if (walk) {
+      const QJsonObject w = session.value(QStringLiteral("walk")).toObject();
+      printLine(QStringLiteral("Recorded walk %1 (%2 registrations, %3 accepted, %4 rooms)")
+                    .arg(session.value(QStringLiteral("name")).toString())
+                    .arg(w.value(QStringLiteral("registrations")).toInt())
+                    .arg(w.value(QStringLiteral("accepted")).toInt())
+                    .arg(w.value(QStringLiteral("rooms")).toInt()));
+      return;
+    }
     printLine(QStringLiteral("Recorded session %1 (registration %2, workspace %3)")
                   .arg(session.value(QStringLiteral("name")).toString(),
                        session.value(QStringLiteral("registration")).toString())
@@ -304,7 +315,11 @@ Command recordCommand() {
       "its as-built scene, capture, register, record).",
       {},
       {deviceOption(), integer({"workspace"}, "N", "Room of the pack to stand in.", "0"),
-       integer({"seed"}, "S", "Simulation seed.", "1"), jsonFlag()}};
+       integer({"seed"}, "S", "Simulation seed.", "1"),
+       flag({"walk"},
+            "A walk through the scene's rooms instead, registered frame by frame as it is "
+            "walked (the live pose in the headset's status)."),
+       number({"walk-length"}, "METRES", "The walk's least length.", "20"), jsonFlag()}};
   return {spec, runRecord};
 }
 

@@ -349,12 +349,13 @@ void deleteSession(PortalClient& client, const QString& session, const LinkOptio
               [&] { client.remove(QString::fromLatin1(kSessionsFolder), session); });
 }
 
-QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 seed,
-                                  double timeoutSeconds) {
+namespace {
+
+/// Uploads the scripted session `body` asks for and waits for it to be recorded.
+QJsonObject recordScripted(PortalClient& client, const QJsonObject& body, double timeoutSeconds) {
   const QString request =
       QStringLiteral("session-%1.json")
           .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMddHHmmsszzz")));
-  const QJsonObject body{{"workspace", workspace}, {"seed", double(seed)}};
   client.uploadBytes(QString::fromLatin1(kRequestsFolder), request, QJsonDocument(body).toJson());
   QElapsedTimer waited;
   waited.start();
@@ -371,6 +372,20 @@ QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 s
   throw DeviceError(Kind::Unreachable, QStringLiteral("%1 did not record the session within %2 s")
                                            .arg(client.profile().name)
                                            .arg(timeoutSeconds));
+}
+
+}  // namespace
+
+QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 seed,
+                                  double timeoutSeconds) {
+  return recordScripted(client, {{"workspace", workspace}, {"seed", double(seed)}},
+                        timeoutSeconds);
+}
+
+QJsonObject recordScriptedWalk(PortalClient& client, double lengthM, quint64 seed,
+                               double timeoutSeconds) {
+  return recordScripted(client, {{"walk", true}, {"walkLength", lengthM}, {"seed", double(seed)}},
+                        timeoutSeconds);
 }
 
 }  // namespace plumb::device

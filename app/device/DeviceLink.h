@@ -73,5 +73,9 @@ void deleteSession(PortalClient& client, const QString& session, const LinkOptio
 /// Returns the status's lastSession record; throws DeviceError when it failed.
 QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 seed,
                                   double timeoutSeconds = 600);
+/// The same for a walk of at least `lengthM` through the scene's rooms, registered as it is
+/// walked: lastSession's "walk" gives its registrations, those accepted and the rooms.
+QJsonObject recordScriptedWalk(PortalClient& client, double lengthM, quint64 seed,
+                               double timeoutSeconds = 900);
 
 }  // namespace plumb::device

@@ -33,6 +33,22 @@ void toRowMajor(const Eigen::Matrix4d& m, double out[16]) {
   for (int k = 0; k < 16; ++k) out[k] = m(k / 4, k % 4);
 }
 
+/// The depth camera of `lut` and `rig2cam`, its rays kept in `rays`.
+PlumbDepthCamera cameraOf(const std::vector<Eigen::Vector3f>& lut, const Eigen::Matrix4d& rig2cam,
+                          std::vector<float>& rays) {
+  rays.clear();
+  rays.reserve(3 * lut.size());
+  for (const Eigen::Vector3f& r : lut) rays.insert(rays.end(), {r.x(), r.y(), r.z()});
+  if (rays.size() != std::size_t(3) * PLUMB_DEPTH_WIDTH * PLUMB_DEPTH_HEIGHT)
+    throw Error(ErrorCode::FileUnreadable, "",
+                "the recording's ray table has " + std::to_string(lut.size()) +
+                    " rays, not 320 x 288");
+  PlumbDepthCamera camera{};
+  camera.rays = rays.data();
+  toRowMajor(rig2cam, camera.rig_to_camera);
+  return camera;
+}
+
 }  // namespace
 
 void check(PlumbError error) {
@@ -49,18 +65,30 @@ OwnedPack openPack(const std::string& path) {
 
 OwnedCapture captureFor(const Recording& recording) {
   std::vector<float> rays;
-  rays.reserve(3 * recording.lut.size());
-  for (const Eigen::Vector3f& r : recording.lut) rays.insert(rays.end(), {r.x(), r.y(), r.z()});
-  if (rays.size() != std::size_t(3) * PLUMB_DEPTH_WIDTH * PLUMB_DEPTH_HEIGHT)
-    throw Error(ErrorCode::FileUnreadable, "",
-                "the recording's ray table has " + std::to_string(recording.lut.size()) +
-                    " rays, not 320 x 288");
-  PlumbDepthCamera camera{};
-  camera.rays = rays.data();
-  toRowMajor(recording.rig2cam, camera.rig_to_camera);
+  const PlumbDepthCamera camera = cameraOf(recording.lut, recording.rig2cam, rays);
   OwnedCapture capture;
   check(plumbCaptureNew(&camera, capture.out()));
   return capture;
+}
+
+OwnedWalk walkFor(PlumbPack pack, const std::vector<Eigen::Vector3f>& lut,
+                  const Eigen::Matrix4d& rig2cam) {
+  std::vector<float> rays;
+  const PlumbDepthCamera camera = cameraOf(lut, rig2cam, rays);
+  OwnedWalk walk;
+  check(plumbWalkNew(pack, &camera, nullptr, walk.out()));
+  return walk;
+}
+
+PlumbDepthFrame cFrameOf(const DepthFrame& frame, std::size_t index) {
+  if (frame.depthMm.size() != std::size_t(PLUMB_DEPTH_WIDTH) * PLUMB_DEPTH_HEIGHT)
+    throw Error(ErrorCode::FileUnreadable, "",
+                "frame " + std::to_string(index) + " is not 320 x 288");
+  PlumbDepthFrame f{};
+  f.timestamp = frame.timestamp;
+  f.depth_mm = frame.depthMm.data();
+  toRowMajor(frame.rig2world, f.rig_to_world);
+  return f;
 }
 
 OwnedResult registerCapture(PlumbPack pack, PlumbCapture capture) {

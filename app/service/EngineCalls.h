@@ -8,7 +8,11 @@
 
 #include <plumb/plumb.h>
 
+#include <Eigen/Core>
+#include <vector>
+
 namespace plumb {
+struct DepthFrame;
 struct Recording;
 }
 
@@ -39,6 +43,7 @@ using OwnedPack = Owned<PlumbPack, plumbPackRelease>;
 using OwnedCapture = Owned<PlumbCapture, plumbCaptureRelease>;
 using OwnedResult = Owned<PlumbResult, plumbResultRelease>;
 using OwnedSessionLog = Owned<PlumbSessionLog, plumbSessionLogRelease>;
+using OwnedWalk = Owned<PlumbWalk, plumbWalkRelease>;
 
 /// Throws plumb::Error with the engine's message (and the code it maps to) unless `error` is
 /// PLUMB_OK.
@@ -47,6 +52,12 @@ void check(PlumbError error);
 OwnedPack openPack(const std::string& path);
 /// A capture with `recording`'s depth camera (its ray table and extrinsics).
 OwnedCapture captureFor(const Recording& recording);
+/// A walk against `pack` with the depth camera of `lut` and `rig2cam`.
+OwnedWalk walkFor(PlumbPack pack, const std::vector<Eigen::Vector3f>& lut,
+                  const Eigen::Matrix4d& rig2cam);
+/// `frame` as the C API takes it (its depth image borrowed, not copied); throws Error naming
+/// `index` when it is not 320 x 288.
+PlumbDepthFrame cFrameOf(const DepthFrame& frame, std::size_t index);
 /// Registers what `capture` has fused against `pack`, kidnapped.
 OwnedResult registerCapture(PlumbPack pack, PlumbCapture capture);
 /// Appends `result`'s registration record to the session log at `path`.

@@ -11,6 +11,7 @@
 #include "headset/common/Error.h"
 #include "headset/common/Sha256.h"
 #include "headset/capture/Recording.h"
+#include "headset/capture/RecordingReader.h"
 #include "headset/common/UtcTime.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
@@ -229,9 +230,11 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     if (config_.sceneModel.isEmpty())
       throw Error(ErrorCode::InvalidArgument, requestPath.string(),
                   "scripted sessions need plumb-headset --scene MODEL");
-    if (!request.is_object() || !request.contains("workspace"))
+    const bool walk = request.is_object() && request.contains("walk") &&
+                      request["walk"].is_boolean() && request["walk"].get<bool>();
+    if (!request.is_object() || (!request.contains("workspace") && !walk))
       throw Error(ErrorCode::FileUnreadable, requestPath.string(),
-                  "a session request is JSON with a \"workspace\" number");
+                  "a session request is JSON with a \"workspace\" number, or \"walk\": true");
     json active;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -254,21 +257,14 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     simulate.options.workspace = request.value("workspace", 0);
     simulate.options.seed = request.value("seed", std::uint64_t(1));
     fs::create_directories(work);
-    const SimulateOutcome captured = runSimulate(simulate, Progress{});
-    const OwnedCapture capture = captureFor(captured.simulation.recording);
-    outcome["captureGuidance"] = followCapture(captured.simulation.recording, capture.get());
-
-    setEngineState("registering");
-    const OwnedResult registered = registerCapture(pack.get(), capture.get());
-    logRegistration((work / kSessionLogName).string(), registered.get());
-    PlumbResultInfo info{};
-    check(plumbResultGetInfo(registered.get(), &info));
+    if (walk)
+      recordWalk(request, pack.get(), simulate, outcome);
+    else
+      recordSweep(pack.get(), simulate, outcome);
 
     writeSessionManifest(work.string(), name, std::string("Plumb ") + PLUMB_VERSION_STRING);
     fs::rename(work, config_.localState / "sessions" / name);
     outcome["recorded"] = true;
-    outcome["registration"] = statusName(info.status);
-    outcome["workspace"] = info.workspace;
     outcome["pack"] = active.value("sha256", "");
   } catch (const std::exception& e) {
     fs::remove_all(work, ec);
@@ -282,19 +278,70 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
   writeStatus();
 }
 
+void HeadsetApp::recordSweep(PlumbPack pack, const SimulateRequest& simulate, json& outcome) {
+  const SimulateOutcome captured = runSimulate(simulate, Progress{});
+  const OwnedCapture capture = captureFor(captured.simulation.recording);
+  outcome["captureGuidance"] = followCapture(captured.simulation.recording, capture.get());
+  setEngineState("registering");
+  const OwnedResult registered = registerCapture(pack, capture.get());
+  logRegistration((fs::path(simulate.outputFolder.toStdString()) / kSessionLogName).string(),
+                  registered.get());
+  PlumbResultInfo info{};
+  check(plumbResultGetInfo(registered.get(), &info));
+  outcome["registration"] = statusName(info.status);
+  outcome["workspace"] = info.workspace;
+}
+
+void HeadsetApp::recordWalk(const json& request, PlumbPack pack, SimulateRequest simulate,
+                            json& outcome) {
+  simulate.walk = true;
+  WalkOptions& w = simulate.walkOptions;
+  w.seed = simulate.options.seed;
+  w.route.seed = simulate.options.seed;
+  w.route.minLengthM = request.value("walkLength", 20.0);
+  w.route.minRooms = request.value("walkRooms", 2);
+  setEngineState("walking");
+  runSimulate(simulate, Progress{});  // the walk's frames written to the recording folder
+  // As on the device: each frame to the engine as it comes, the pose it gives shown at once
+  // (status.json's engine.pose: where the holograms are drawn), every registration logged.
+  const RecordingReader recording(simulate.outputFolder.toStdString());
+  const OwnedWalk tracker = walkFor(pack, recording.lut(), recording.rig2cam());
+  constexpr std::size_t kEveryFrames = 10;
+  for (std::size_t k = 0; k < recording.frameCount(); ++k) {
+    const DepthFrame frame = recording.frame(k);
+    const PlumbDepthFrame f = cFrameOf(frame, k);
+    PlumbWalkUpdate update{};
+    check(plumbWalkAddDepthFrame(tracker.get(), &f, &update));
+    if ((k + 1) % kEveryFrames != 0 && !update.registered) continue;
+    json pose = nullptr;
+    if (update.has_pose != 0)
+      pose = std::vector<double>(update.bim_from_world, update.bim_from_world + 16);
+    setEngine({{"state", "walking"},
+               {"frames", k + 1},
+               {"registrations", update.attempt_count},
+               {"pose", pose}});
+  }
+  PlumbWalkSummary summary{};
+  check(plumbWalkFinish(tracker.get(), &summary));
+  OwnedSessionLog log;
+  const std::string logPath =
+      (fs::path(simulate.outputFolder.toStdString()) / kSessionLogName).string();
+  check(plumbSessionLogOpen(logPath.c_str(), log.out()));
+  for (std::size_t k = 0; k < summary.attempts; ++k)
+    check(plumbSessionLogAppendWalkAttempt(log.get(), tracker.get(), k));
+  outcome["registration"] = summary.accepted > 0 ? "walk registered" : "walk not registered";
+  outcome["walk"] = {{"frames", summary.frames},     {"registrations", summary.attempts},
+                     {"accepted", summary.accepted}, {"rooms", summary.rooms},
+                     {"breaks", summary.breaks}};
+}
+
 std::string HeadsetApp::followCapture(const Recording& recording, PlumbCapture capture) {
   // As on the device, frames are fused as they arrive, and status.json tells the wearer what
   // is still missing every few frames.
   constexpr std::size_t kEveryFrames = 5;
   std::string guidance;
   for (std::size_t k = 0; k < recording.frames.size(); ++k) {
-    const DepthFrame& frame = recording.frames[k];
-    PlumbDepthFrame f{};
-    f.timestamp = frame.timestamp;
-    f.depth_mm = frame.depthMm.data();
-    if (frame.depthMm.size() != std::size_t(PLUMB_DEPTH_WIDTH) * PLUMB_DEPTH_HEIGHT)
-      throw Error(ErrorCode::FileUnreadable, "", "frame " + std::to_string(k) + " is not 320 x 288");
-    for (int i = 0; i < 16; ++i) f.rig_to_world[i] = frame.rig2world(i / 4, i % 4);
+    const PlumbDepthFrame f = cFrameOf(recording.frames[k], k);
     check(plumbCaptureAddDepthFrame(capture, &f));
     if ((k + 1) % kEveryFrames != 0 && k + 1 != recording.frames.size()) continue;
     const char* text = nullptr;

@@ -12,6 +12,9 @@
 //     layout with Plumb's log and a manifest of every file's size and SHA-256. The session is
 //     recorded elsewhere and moved in whole. While it captures, the frames are fused as they
 //     arrive and status.json says what is still missing (engine.guidance: live guidance).
+//     A walk request ("walk": true) records a walk through the scene's rooms instead, each
+//     frame given to the engine as it comes and the pose it shows in status.json
+//     (engine.pose), as holograms follow the corrections while the wearer walks.
 // The work runs on one worker thread; the Device Portal only tells it which folder changed.
 
 #include <QString>
@@ -27,6 +30,7 @@
 
 namespace plumb {
 struct Recording;
+struct SimulateRequest;
 }
 
 namespace plumb::service {
@@ -64,6 +68,12 @@ class HeadsetApp {
   /// Fuses the capture frame by frame as the device does, telling status.json every few frames
   /// what is still missing (engine.guidance); returns what is missing at the end.
   std::string followCapture(const Recording& recording, PlumbCapture capture);
+  /// A sweep in the request's room, fused as it comes, registered and logged.
+  void recordSweep(PlumbPack pack, const SimulateRequest& simulate, nlohmann::json& outcome);
+  /// A walk ("walk": true, "walkLength" metres, "walkRooms"), registered frame by frame as it
+  /// is walked, the live pose in status.json, every registration logged.
+  void recordWalk(const nlohmann::json& request, PlumbPack pack, SimulateRequest simulate,
+                  nlohmann::json& outcome);
   void setEngineState(const std::string& state);
   /// status.json's engine record, written at once.
   void setEngine(nlohmann::json engine);

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "TestSupport.h"
+#include "headset/session/SessionLog.h"
 #include "app/HeadsetProcess.h"
 #include "device/DeviceError.h"
 #include "device/DeviceLink.h"
@@ -301,6 +302,30 @@ TEST_F(DeviceLink, RoundTripFromPackToReviewThroughTheCommandLine) {
   r = run(cli + " sessions --device hl2 --delete " + session, work);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::is_empty(headset.localState / "sessions"));
+}
+
+// A scripted walk on the emulated headset: its frames go to the engine (through the C API) as
+// they come, every registration is in the session's log, and the walk's figures come back.
+TEST_F(DeviceLink, AScriptedWalkIsRegisteredAsItIsWalked) {
+  const plumb::test::TempDir work;
+  Headset headset(work.path() / "device", {"--scene", siteDir->file("site/model.glb")});
+  ASSERT_GT(headset.port, 0);
+  PortalClient direct = client(headset.profile());
+  ASSERT_NO_THROW(plumb::device::pushPack(direct, qpack(1), {}, {}));
+  const QJsonObject walked = plumb::device::recordScriptedWalk(direct, 15, 2);
+  EXPECT_TRUE(walked.value("recorded").toBool());
+  const QJsonObject w = walked.value("walk").toObject();
+  EXPECT_GT(w.value("frames").toInt(), 30);
+  EXPECT_GE(w.value("registrations").toInt(), 2);
+  EXPECT_GE(w.value("accepted").toInt(), 1) << QJsonDocument(walked).toJson().toStdString();
+  const fs::path session =
+      headset.localState / "sessions" / walked.value("name").toString().toStdString();
+  const plumb::SessionLog log = plumb::readSessionLog((session / "plumb-session.log").string());
+  int walkRecords = 0;
+  for (const nlohmann::json& record : log.records)
+    walkRecords += record.value("type", "") == "walk registration" ? 1 : 0;
+  EXPECT_EQ(walkRecords, w.value("registrations").toInt());
+  EXPECT_TRUE(fs::exists(session / "truth.json"));
 }
 
 TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
