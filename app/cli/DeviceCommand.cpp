@@ -236,8 +236,9 @@ int runRecord(const Arguments& args) {
   Connection c = connect(args.text("device"));
   const bool walk = args.isSet("walk");
   const QJsonObject session =
-      walk ? device::recordScriptedWalk(*c.client, args.number("walk-length"), args.count("seed"))
-           : device::recordScriptedSession(*c.client, args.integer("workspace"), args.count("seed"));
+      walk
+          ? device::recordScriptedWalk(*c.client, args.number("walk-length"), args.count("seed"))
+          : device::recordScriptedSession(*c.client, args.integer("workspace"), args.count("seed"));
   c.save();
   return printOutcome(args, session, [&] {
     if (walk) {

@@ -38,10 +38,11 @@ int runSimulateCommand(const Arguments& args) {
   if (args.isSet("heading")) request.options.headingDeg = args.number("heading");
   const SimulateOutcome outcome = runSimulate(request, consoleProgress(args.isSet("quiet")));
   return printOutcome(args, outcome.summary, [&] {
-    printLine(QStringLiteral("%1: %2 (%3 frames)")
-                  .arg(request.asMesh ? QStringLiteral("Mesh capture") : QStringLiteral("Recording"))
-                  .arg(request.outputFolder)
-                  .arg(outcome.frames));
+    printLine(
+        QStringLiteral("%1: %2 (%3 frames)")
+            .arg(request.asMesh ? QStringLiteral("Mesh capture") : QStringLiteral("Recording"))
+            .arg(request.outputFolder)
+            .arg(outcome.frames));
     if (outcome.walk)
       printLine(QStringLiteral("Walk: %1 m through %2 rooms, %3 tracking jumps, drift %4 %")
                     .arg(outcome.walk->route.lengthM, 0, 'f', 1)

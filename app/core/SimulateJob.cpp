@@ -7,8 +7,8 @@
 
 #include "desktop/import/ModelImporter.h"
 #include "desktop/sim/AsBuiltVariety.h"
-#include "desktop/sim/LongThrowLut.h"
 #include "desktop/sim/DeviceMesh.h"
+#include "desktop/sim/LongThrowLut.h"
 #include "headset/capture/RecordingWriter.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"

@@ -378,8 +378,7 @@ QJsonObject recordScripted(PortalClient& client, const QJsonObject& body, double
 
 QJsonObject recordScriptedSession(PortalClient& client, int workspace, quint64 seed,
                                   double timeoutSeconds) {
-  return recordScripted(client, {{"workspace", workspace}, {"seed", double(seed)}},
-                        timeoutSeconds);
+  return recordScripted(client, {{"workspace", workspace}, {"seed", double(seed)}}, timeoutSeconds);
 }
 
 QJsonObject recordScriptedWalk(PortalClient& client, double lengthM, quint64 seed,

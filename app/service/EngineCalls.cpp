@@ -40,9 +40,9 @@ PlumbDepthCamera cameraOf(const std::vector<Eigen::Vector3f>& lut, const Eigen::
   rays.reserve(3 * lut.size());
   for (const Eigen::Vector3f& r : lut) rays.insert(rays.end(), {r.x(), r.y(), r.z()});
   if (rays.size() != std::size_t(3) * PLUMB_DEPTH_WIDTH * PLUMB_DEPTH_HEIGHT)
-    throw Error(ErrorCode::FileUnreadable, "",
-                "the recording's ray table has " + std::to_string(lut.size()) +
-                    " rays, not 320 x 288");
+    throw Error(
+        ErrorCode::FileUnreadable, "",
+        "the recording's ray table has " + std::to_string(lut.size()) + " rays, not 320 x 288");
   PlumbDepthCamera camera{};
   camera.rays = rays.data();
   toRowMajor(rig2cam, camera.rig_to_camera);

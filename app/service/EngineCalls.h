@@ -14,7 +14,7 @@
 namespace plumb {
 struct DepthFrame;
 struct Recording;
-}
+}  // namespace plumb
 
 namespace plumb::service {
 

@@ -7,11 +7,11 @@
 
 #include "core/ErrorText.h"
 #include "core/SimulateJob.h"
+#include "headset/capture/Recording.h"
+#include "headset/capture/RecordingReader.h"
 #include "headset/common/AtomicFile.h"
 #include "headset/common/Error.h"
 #include "headset/common/Sha256.h"
-#include "headset/capture/Recording.h"
-#include "headset/capture/RecordingReader.h"
 #include "headset/common/UtcTime.h"
 #include "headset/pack/PackReader.h"
 #include "headset/session/SessionLog.h"
@@ -330,8 +330,10 @@ void HeadsetApp::recordWalk(const json& request, PlumbPack pack, SimulateRequest
   for (std::size_t k = 0; k < summary.attempts; ++k)
     check(plumbSessionLogAppendWalkAttempt(log.get(), tracker.get(), k));
   outcome["registration"] = summary.accepted > 0 ? "walk registered" : "walk not registered";
-  outcome["walk"] = {{"frames", summary.frames},     {"registrations", summary.attempts},
-                     {"accepted", summary.accepted}, {"rooms", summary.rooms},
+  outcome["walk"] = {{"frames", summary.frames},
+                     {"registrations", summary.attempts},
+                     {"accepted", summary.accepted},
+                     {"rooms", summary.rooms},
                      {"breaks", summary.breaks}};
 }
 

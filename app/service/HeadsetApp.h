@@ -31,7 +31,7 @@
 namespace plumb {
 struct Recording;
 struct SimulateRequest;
-}
+}  // namespace plumb
 
 namespace plumb::service {
 

@@ -18,7 +18,6 @@
 
 namespace plumb {
 
-
 struct ModelElement {
   std::string globalId;  ///< IFC GlobalId, or a stable synthetic id for non-IFC formats.
   std::string type;      ///< IFC entity type ("IfcWall"); empty when the format has none.
@@ -32,7 +31,7 @@ struct ModelSpace {
   std::string longName;  ///< IfcSpace LongName ("Kitchen").
   std::string storey;
   double volumeM3 = -1;  ///< From the model's quantities, or -1 when it has none.
-  TriangleMesh mesh;  ///< Closed boundary of the space, for containment tests (from origin).
+  TriangleMesh mesh;     ///< Closed boundary of the space, for containment tests (from origin).
 };
 
 struct Model {

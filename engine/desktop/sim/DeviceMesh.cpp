@@ -58,7 +58,9 @@ class DistanceField {
     out.reserve(voxels_.size());
     for (const auto& [key, v] : voxels_) {
       if (v.weight <= 0) continue;
-      const auto part = [&](int shift) { return int(std::int64_t((key >> shift) & 0x1FFFFF) - kBias); };
+      const auto part = [&](int shift) {
+        return int(std::int64_t((key >> shift) & 0x1FFFFF) - kBias);
+      };
       out.push_back({part(42), part(21), part(0)});
     }
     std::sort(out.begin(), out.end());  // the same mesh on every run

@@ -82,9 +82,9 @@ PlumbError plumbCaptureAddPoints(PlumbCapture capture, const float* points_xyz,
   });
 }
 
-PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz,
-                               size_t vertex_count, const uint32_t* triangles,
-                               size_t triangle_count, const float* path_xyz, size_t path_count) {
+PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz, size_t vertex_count,
+                               const uint32_t* triangles, size_t triangle_count,
+                               const float* path_xyz, size_t path_count) {
   return guarded([&] {
     PlumbCaptureObject& c = captureOf(capture);
     if (triangle_count == 0) return;
@@ -100,7 +100,8 @@ PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz,
     for (std::size_t t = 0; t < triangle_count; ++t)
       mesh.mesh.triangles.push_back({triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]});
     for (std::size_t p = 0; p < path_count; ++p)
-      mesh.path.push_back({0, plumb::Vec3d(path_xyz[3 * p], path_xyz[3 * p + 1], path_xyz[3 * p + 2])});
+      mesh.path.push_back(
+          {0, plumb::Vec3d(path_xyz[3 * p], path_xyz[3 * p + 1], path_xyz[3 * p + 2])});
     timed(c, [&] { plumb::addMeshCapture(mesh, c.fusion); });
   });
 }

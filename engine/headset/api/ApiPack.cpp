@@ -10,8 +10,8 @@ using plumb::api::require;
 
 /// The model of `object`'s pack, built as the CLI builds it (RegisterJob).
 void buildModel(PlumbPackObject& object) {
-  object.model = std::make_unique<plumb::RegistrationModel>(object.pack(), object.options,
-                                                            object.file.get());
+  object.model =
+      std::make_unique<plumb::RegistrationModel>(object.pack(), object.options, object.file.get());
 }
 
 const PlumbPackObject& packOf(PlumbPack pack) {
@@ -29,15 +29,14 @@ PlumbError plumbPackOpen(const char* path, PlumbPack* pack) {
     require(pack, "the pack to open");
     *pack = nullptr;
     auto object = std::make_unique<PlumbPackObject>();
-    object->file = std::make_unique<plumb::PackFile>(path,
-                                                     plumb::registrationPackLoad(object->options));
+    object->file =
+        std::make_unique<plumb::PackFile>(path, plumb::registrationPackLoad(object->options));
     buildModel(*object);
     *pack = object.release();
   });
 }
 
-PlumbError plumbPackOpenMemory(const void* bytes, size_t size, const char* label,
-                               PlumbPack* pack) {
+PlumbError plumbPackOpenMemory(const void* bytes, size_t size, const char* label, PlumbPack* pack) {
   return guarded([&] {
     require(bytes, "the pack's bytes");
     require(pack, "the pack to open");

@@ -153,8 +153,8 @@ PlumbError plumbResultGetCandidate(PlumbResult result, size_t index, PlumbCandid
     require(candidate, "the candidate");
     requireIndex(index, candidates.size(), "candidate");
     const plumb::RegistrationCandidate& c = candidates[index];
-    *candidate = PlumbCandidate{c.workspace, c.coarseFitness, c.fineFitness, c.fineCoverage,
-                                c.fineScore};
+    *candidate =
+        PlumbCandidate{c.workspace, c.coarseFitness, c.fineFitness, c.fineCoverage, c.fineScore};
   });
 }
 

@@ -45,9 +45,9 @@ PlumbError plumbWalkNew(PlumbPack pack, const PlumbDepthCamera* camera, const Pl
     plumb::api::takeCamera(*camera, lut, rig2cam);
     auto object = std::make_unique<PlumbWalkObject>();
     object->pack = pack;
-    object->tracker = std::make_unique<plumb::WalkTracker>(
-        *pack->model, options, plumb::WalkTrackingOptions{}, plumb::FusionOptions{},
-        std::move(lut), rig2cam);
+    object->tracker =
+        std::make_unique<plumb::WalkTracker>(*pack->model, options, plumb::WalkTrackingOptions{},
+                                             plumb::FusionOptions{}, std::move(lut), rig2cam);
     *walk = object.release();
   });
 }

@@ -116,7 +116,8 @@ MeshCapture readMeshCapture(const std::string& folder) {
   const bool ply = meshFile.size() >= 4 && meshFile.compare(meshFile.size() - 4, 4, ".ply") == 0;
   out.mesh = ply ? readPlyMesh(meshFile) : readObjMesh(meshFile);
   const std::string pathFile = recording::joinPath(folder, kMeshPathName);
-  if (fileExists(pathFile)) out.path = parseSensorPath(recording::readWholeFile(pathFile), pathFile);
+  if (fileExists(pathFile))
+    out.path = parseSensorPath(recording::readWholeFile(pathFile), pathFile);
   return out;
 }
 

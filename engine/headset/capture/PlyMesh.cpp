@@ -82,14 +82,17 @@ Property propertyOf(const std::vector<std::string_view>& w, const std::string& l
   if (w.size() == 5 && w[1] == "list") {
     const auto count = scalarNamed(w[2]);
     const auto type = scalarNamed(w[3]);
-    if (!count || !type) refuse(label, "a list property of unknown types " + std::string(w[2]) + " " + std::string(w[3]));
+    if (!count || !type)
+      refuse(label,
+             "a list property of unknown types " + std::string(w[2]) + " " + std::string(w[3]));
     p.countType = count;
     p.type = *type;
     p.name = std::string(w[4]);
     return p;
   }
   const auto type = w.size() == 3 ? scalarNamed(w[1]) : std::nullopt;
-  if (!type) refuse(label, "a property is \"property TYPE NAME\" or \"property list COUNT TYPE NAME\"");
+  if (!type)
+    refuse(label, "a property is \"property TYPE NAME\" or \"property list COUNT TYPE NAME\"");
   p.type = *type;
   p.name = std::string(w[2]);
   return p;
@@ -113,14 +116,19 @@ Header readHeader(const std::string& bytes, const std::string& label) {
     }
     if (w[0] == "format" && w.size() >= 2) {
       format = true;
-      if (w[1] == "ascii") h.encoding = Encoding::Ascii;
-      else if (w[1] == "binary_little_endian") h.encoding = Encoding::Little;
-      else if (w[1] == "binary_big_endian") h.encoding = Encoding::Big;
-      else refuse(label, "unknown format " + recording::shown(w[1]));
+      if (w[1] == "ascii")
+        h.encoding = Encoding::Ascii;
+      else if (w[1] == "binary_little_endian")
+        h.encoding = Encoding::Little;
+      else if (w[1] == "binary_big_endian")
+        h.encoding = Encoding::Big;
+      else
+        refuse(label, "unknown format " + recording::shown(w[1]));
     } else if (w[0] == "element" && w.size() == 3) {
       Element e;
       e.name = std::string(w[1]);
-      if (!recording::parseUint64(w[2], e.count)) refuse(label, "element " + e.name + " has no count");
+      if (!recording::parseUint64(w[2], e.count))
+        refuse(label, "element " + e.name + " has no count");
       h.elements.push_back(std::move(e));
     } else if (w[0] == "property" && !h.elements.empty()) {
       h.elements.back().properties.push_back(propertyOf(w, label));
@@ -147,7 +155,8 @@ class BodyReader {
     if (end == at_) throw Error(ErrorCode::Truncated, label_, "the body ends early");
     double value = 0;
     if (!recording::parseDouble(std::string_view(bytes_).substr(at_, end - at_), value))
-      refuse(label_, "not a number: " + recording::shown(std::string_view(bytes_).substr(at_, end - at_)));
+      refuse(label_,
+             "not a number: " + recording::shown(std::string_view(bytes_).substr(at_, end - at_)));
     at_ = end;
     return value;
   }
@@ -176,14 +185,22 @@ class BodyReader {
   }
   static double decoded(Scalar type, const unsigned char* raw) {
     switch (type) {
-      case Scalar::Int8: return as<std::int8_t>(raw);
-      case Scalar::Uint8: return as<std::uint8_t>(raw);
-      case Scalar::Int16: return as<std::int16_t>(raw);
-      case Scalar::Uint16: return as<std::uint16_t>(raw);
-      case Scalar::Int32: return as<std::int32_t>(raw);
-      case Scalar::Uint32: return as<std::uint32_t>(raw);
-      case Scalar::Float32: return as<float>(raw);
-      case Scalar::Float64: break;
+      case Scalar::Int8:
+        return as<std::int8_t>(raw);
+      case Scalar::Uint8:
+        return as<std::uint8_t>(raw);
+      case Scalar::Int16:
+        return as<std::int16_t>(raw);
+      case Scalar::Uint16:
+        return as<std::uint16_t>(raw);
+      case Scalar::Int32:
+        return as<std::int32_t>(raw);
+      case Scalar::Uint32:
+        return as<std::uint32_t>(raw);
+      case Scalar::Float32:
+        return as<float>(raw);
+      case Scalar::Float64:
+        break;
     }
     return as<double>(raw);
   }
@@ -202,7 +219,8 @@ int propertyIndex(const Element& e, std::initializer_list<const char*> names) {
   return -1;
 }
 
-void readVertices(const Element& e, BodyReader& body, TriangleMesh& mesh, const std::string& label) {
+void readVertices(const Element& e, BodyReader& body, TriangleMesh& mesh,
+                  const std::string& label) {
   const int x = propertyIndex(e, {"x"}), y = propertyIndex(e, {"y"}), z = propertyIndex(e, {"z"});
   if (x < 0 || y < 0 || z < 0) refuse(label, "the vertex element has no x, y and z");
   std::vector<double> row(e.properties.size());
@@ -230,13 +248,15 @@ void readFaces(const Element& e, BodyReader& body, TriangleMesh& mesh, const std
         continue;
       }
       const double count = body.next(*p.countType);
-      if (!(count >= 0 && count <= 1000)) refuse(label, "face " + std::to_string(f) + " has " + std::to_string(count) + " corners");
+      if (!(count >= 0 && count <= 1000))
+        refuse(label, "face " + std::to_string(f) + " has " + std::to_string(count) + " corners");
       corners.clear();
       for (int c = 0; c < int(count); ++c) {
         const double v = body.next(p.type);
         if (!(v >= 0 && v < double(mesh.vertices.size())))
-          refuse(label, "face " + std::to_string(f) + " names vertex " + std::to_string((long long)v) +
-                            " of " + std::to_string(mesh.vertices.size()));
+          refuse(label, "face " + std::to_string(f) + " names vertex " +
+                            std::to_string((long long)v) + " of " +
+                            std::to_string(mesh.vertices.size()));
         corners.push_back(std::uint32_t(v));
       }
       if (int(k) == indices && corners.size() >= 3) addPolygon(mesh, corners);
@@ -252,7 +272,8 @@ void skipElement(const Element& e, BodyReader& body, const std::string& label) {
         continue;
       }
       const double count = body.next(*p.countType);
-      if (!(count >= 0 && count <= 1e6)) refuse(label, "a list of " + std::to_string(count) + " in " + e.name);
+      if (!(count >= 0 && count <= 1e6))
+        refuse(label, "a list of " + std::to_string(count) + " in " + e.name);
       for (int c = 0; c < int(count); ++c) body.next(p.type);
     }
 }

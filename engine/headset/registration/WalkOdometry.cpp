@@ -68,8 +68,8 @@ void OdometryBuilder::add(std::uint64_t timestamp, const Eigen::Matrix4d& rig2wo
   if (f > 0 && timestamp <= out_.timestamps.back())
     throw Error(ErrorCode::InvalidArgument, "",
                 "frame " + std::to_string(f) + " is not after the frame before it (timestamp " +
-                    std::to_string(timestamp) + " after " +
-                    std::to_string(out_.timestamps.back()) + ")");
+                    std::to_string(timestamp) + " after " + std::to_string(out_.timestamps.back()) +
+                    ")");
   out_.timestamps.push_back(timestamp);
   out_.heads.emplace_back(rig2world.topRightCorner<3, 1>());
   if (f == 0) {

@@ -411,8 +411,8 @@ void WalkTracker::listRooms() {
     const bool known = std::any_of(out_.rooms.begin(), out_.rooms.end(),
                                    [&](const WalkRoomVisit& v) { return v.workspace == room; });
     if (room < 0 || known) continue;
-    out_.rooms.push_back({room, model_.pack().workspaces[std::size_t(room)].name, f,
-                          out_.odometry.timestamps[f]});
+    out_.rooms.push_back(
+        {room, model_.pack().workspaces[std::size_t(room)].name, f, out_.odometry.timestamps[f]});
   }
 }
 

@@ -305,8 +305,8 @@ TEST_F(Cli, SimulateThenRegisterReportsEveryField) {
 TEST_F(Cli, RegistersASessionThatHoldsTheHeadsetsMeshOfTheRoom) {
   const std::string session = siteDir->file("session-mesh");
   const Result sim = runPlumb("simulate --model " + siteDir->file("site/model.glb") + " --pack " +
-                                  siteDir->file("site.plumbpack") + " --room 1 --seed 4 --as-mesh -o " +
-                                  session + " -q --json",
+                                  siteDir->file("site.plumbpack") +
+                                  " --room 1 --seed 4 --as-mesh -o " + session + " -q --json",
                               *siteDir);
   ASSERT_EQ(sim.status, 0) << sim.err;
   EXPECT_EQ(json(sim.out).value("capture").toString(), "mesh");
@@ -319,7 +319,8 @@ TEST_F(Cli, RegistersASessionThatHoldsTheHeadsetsMeshOfTheRoom) {
   ASSERT_EQ(reg.status, 0) << reg.err;
   const QJsonObject r = json(reg.out);
   EXPECT_EQ(r.value("capture").toString(), "mesh");
-  EXPECT_EQ(r.value("status").toString(), "registered") << r.value("reason").toString().toStdString();
+  EXPECT_EQ(r.value("status").toString(), "registered")
+      << r.value("reason").toString().toStdString();
   EXPECT_EQ(r.value("workspace").toInt(), 1);
   EXPECT_LT(r.value("errorToTruth").toObject().value("translationM").toDouble(), 0.03);
   // A mesh that cannot be read is refused by its name.

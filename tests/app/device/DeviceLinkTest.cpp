@@ -25,10 +25,10 @@
 #include <thread>
 
 #include "TestSupport.h"
-#include "headset/session/SessionLog.h"
 #include "app/HeadsetProcess.h"
 #include "device/DeviceError.h"
 #include "device/DeviceLink.h"
+#include "headset/session/SessionLog.h"
 #include "headset/session/SessionManifest.h"
 
 namespace {

@@ -87,7 +87,8 @@ TEST(DeviceMesh, TheSweepRegistersFromItsMesh) {
   const RegistrationResult r = model.registerScan(scan, options);
   ASSERT_EQ(r.status, RegistrationStatus::Registered) << r.reason;
   EXPECT_EQ(r.workspace, 3);
-  const PoseError e = poseError(r.T_bim_from_world, sweep.truth.T_bim_from_world, scan.headsetWorld);
+  const PoseError e =
+      poseError(r.T_bim_from_world, sweep.truth.T_bim_from_world, scan.headsetWorld);
   EXPECT_LT(e.translationM, 0.02);
   EXPECT_LT(e.rotationDeg, 0.5);
 }

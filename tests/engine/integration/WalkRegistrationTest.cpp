@@ -145,8 +145,9 @@ TEST(WalkRegistration, FedFrameByFrameAsTheHeadsetWalksItRegistersAsTheRecording
     }
   }
   // Kept: the longest window's frames (12 s) and one, not the walk.
-  const double fps = double(reader.frameCount() - 1) /
-                     (double(reader.timestamp(reader.frameCount() - 1) - reader.timestamp(0)) * 1e-7);
+  const double fps =
+      double(reader.frameCount() - 1) /
+      (double(reader.timestamp(reader.frameCount() - 1) - reader.timestamp(0)) * 1e-7);
   EXPECT_LE(double(mostKept), WalkTrackingOptions{}.startWindowS * fps + 2);
   EXPECT_LT(mostKept, reader.frameCount());
   // A frame from before the last is refused, and names itself.

@@ -100,8 +100,7 @@ PlumbError plumbSetWorkerThreads(int32_t threads);
 PlumbError plumbPackOpen(const char* path, PlumbPack* pack);
 /* The same from a pack's bytes in memory (`label` names it in errors). Everything is copied
  * and kept in memory: the bytes may be freed once this returns. */
-PlumbError plumbPackOpenMemory(const void* bytes, size_t size, const char* label,
-                               PlumbPack* pack);
+PlumbError plumbPackOpenMemory(const void* bytes, size_t size, const char* label, PlumbPack* pack);
 void plumbPackRelease(PlumbPack pack);
 PlumbError plumbPackGetWorkspaceCount(PlumbPack pack, size_t* count);
 /* A workspace's (room's) name, owned by the pack, valid while it is open. */
@@ -148,9 +147,9 @@ PlumbError plumbCaptureAddPoints(PlumbCapture capture, const float* points_xyz,
  * counter-clockwise seen from the front), and where known the sensor's path (`path_count`
  * positions, x, y, z each; NULL and 0 when unknown). Sampled every 2 cm; each sample is seen
  * from the nearest path position, or with no path from 1.5 m in front of its triangle. */
-PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz,
-                               size_t vertex_count, const uint32_t* triangles,
-                               size_t triangle_count, const float* path_xyz, size_t path_count);
+PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz, size_t vertex_count,
+                               const uint32_t* triangles, size_t triangle_count,
+                               const float* path_xyz, size_t path_count);
 PlumbError plumbCaptureGetCoverage(PlumbCapture capture, PlumbCoverage* coverage);
 /* The same as a sentence to show ("turn left about 120 degrees and ..."); "" when complete. */
 PlumbError plumbCaptureGetGuidance(PlumbCapture capture, const char** text);
@@ -269,10 +268,10 @@ typedef struct PlumbWalkSummary {
   size_t frames;
   size_t attempts;
   size_t accepted;
-  size_t segments;     /* stretches from a registration to the next, a break or the end */
-  size_t rooms;        /* visited, in the order entered */
-  size_t breaks;       /* where tracking was lost or jumped */
-  double seconds;      /* spent registering */
+  size_t segments; /* stretches from a registration to the next, a break or the end */
+  size_t rooms;    /* visited, in the order entered */
+  size_t breaks;   /* where tracking was lost or jumped */
+  double seconds;  /* spent registering */
 } PlumbWalkSummary;
 /* Ends the walk: a last attempt when it never registered, the rooms visited listed. No frame
  * may follow. */

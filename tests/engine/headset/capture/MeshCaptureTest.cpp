@@ -41,8 +41,7 @@ TEST(ObjMesh, ReadsVerticesAndFacesInEveryFormTheDevicesWrite) {
 }
 
 TEST(ObjMesh, NamesTheFileAndTheLineOfWhatItCannotRead) {
-  EXPECT_NE(refusal([] { parseObjMesh("v 0 0 0\nv 1 0\n", "scan.obj"); },
-                    ErrorCode::FileUnreadable)
+  EXPECT_NE(refusal([] { parseObjMesh("v 0 0 0\nv 1 0\n", "scan.obj"); }, ErrorCode::FileUnreadable)
                 .find("scan.obj: line 2"),
             std::string::npos);
   EXPECT_NE(refusal([] { parseObjMesh("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 4\n", "scan.obj"); },
@@ -55,11 +54,11 @@ TEST(ObjMesh, NamesTheFileAndTheLineOfWhatItCannotRead) {
 }
 
 std::string plyHeader(const std::string& format, std::size_t vertices, std::size_t faces) {
-  return "ply\nformat " + format +
-         " 1.0\ncomment from a headset\nelement vertex " + std::to_string(vertices) +
+  return "ply\nformat " + format + " 1.0\ncomment from a headset\nelement vertex " +
+         std::to_string(vertices) +
          "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
-         "element face " + std::to_string(faces) +
-         "\nproperty list uchar int vertex_indices\nend_header\n";
+         "element face " +
+         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
 }
 
 template <typename T>
@@ -117,9 +116,8 @@ TEST(PlyMesh, RefusesAFileThatLiesAndNamesIt) {
 }
 
 TEST(SensorPath, ReadsTimestampedPositions) {
-  const std::vector<SensorSample> path =
-      parseSensorPath("# t,x,y,z\n133000000000000001,0.5,1.6,-2\n133000000000000002,0.6,1.6,-2\n",
-                      "mesh_path.txt");
+  const std::vector<SensorSample> path = parseSensorPath(
+      "# t,x,y,z\n133000000000000001,0.5,1.6,-2\n133000000000000002,0.6,1.6,-2\n", "mesh_path.txt");
   ASSERT_EQ(path.size(), 2u);
   EXPECT_EQ(path[0].timestamp, 133000000000000001ull);  // exactly: beyond a double's 2^53
   EXPECT_EQ(path[1].position, Vec3d(0.6, 1.6, -2));
@@ -135,8 +133,8 @@ TriangleMesh boxRoom() {
   m.vertices = {{-x, -y, -z}, {x, -y, -z}, {x, y, -z}, {-x, y, -z},
                 {-x, -y, z},  {x, -y, z},  {x, y, z},  {-x, y, z}};
   // Each face counter-clockwise seen from the room's centre.
-  const std::vector<std::vector<std::uint32_t>> faces = {
-      {0, 1, 2, 3}, {5, 4, 7, 6}, {4, 0, 3, 7}, {1, 5, 6, 2}, {3, 2, 6, 7}, {4, 5, 1, 0}};
+  const std::vector<std::vector<std::uint32_t>> faces = {{0, 1, 2, 3}, {5, 4, 7, 6}, {4, 0, 3, 7},
+                                                         {1, 5, 6, 2}, {3, 2, 6, 7}, {4, 5, 1, 0}};
   for (const auto& f : faces) addPolygon(m, f);
   return m;
 }
@@ -182,9 +180,9 @@ TEST(MeshCapture, ReadsAFolderAndSaysWhenItHoldsNoMesh) {
   ASSERT_EQ(capture.path.size(), 1u);
   EXPECT_EQ(capture.path[0].timestamp, 5u);
   std::ofstream(dir.file("mesh.ply")) << "ply\n";  // PLY first, and its error named
-  EXPECT_NE(refusal([&] { readMeshCapture(dir.path().string()); }, ErrorCode::Truncated)
-                .find("mesh.ply"),
-            std::string::npos);
+  EXPECT_NE(
+      refusal([&] { readMeshCapture(dir.path().string()); }, ErrorCode::Truncated).find("mesh.ply"),
+      std::string::npos);
 }
 
 }  // namespace

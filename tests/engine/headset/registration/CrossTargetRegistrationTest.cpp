@@ -113,7 +113,8 @@ ApiPack openedThroughTheCApi(const std::string& path) {
 /// `pack`: its pose (identity when a call fails).
 Eigen::Matrix4d registeredThroughTheCApi(PlumbPack pack, const RecordingReader& reader) {
   std::vector<float> rays;
-  for (const Eigen::Vector3f& ray : reader.lut()) rays.insert(rays.end(), {ray.x(), ray.y(), ray.z()});
+  for (const Eigen::Vector3f& ray : reader.lut())
+    rays.insert(rays.end(), {ray.x(), ray.y(), ray.z()});
   PlumbDepthCamera camera{};
   camera.rays = rays.data();
   for (int k = 0; k < 16; ++k) camera.rig_to_camera[k] = reader.rig2cam()(k / 4, k % 4);
