@@ -27,14 +27,18 @@ for name in $(printf '%s\n' "${!models[@]}" | sort); do
   done
 done
 python3 - "$out" <<'PY'
-import glob, json, os, sys
-print("| building | capture | from | trials | right | wrong | median error cm | median ms |")
+import glob, json, os, statistics, sys
+print("| building | capture | from | trials | right | wrong | median error of the right, cm "
+      "| median ms |")
 print("|---|---|---|---|---|---|---|---|")
 for path in sorted(glob.glob(os.path.join(sys.argv[1], "*-mesh.json"))):
     name, kind = os.path.basename(path)[:-len("-mesh.json")].rsplit("-", 1)
     for method, label in (("plumb", "depth"), ("mesh", "mesh")):
         m = json.load(open(path))["methods"][method]
+        # Right: registered within 5 cm and 1 degree at the headset (the bench's success).
+        right = [r["t_err_m"] for r in m["runs"]
+                 if r["status"] == "registered" and r["t_err_m"] < 0.05 and r["r_err_deg"] < 1]
+        error = f"{100 * statistics.median(right):.2f}" if right else "-"
         print(f"| {name} | {kind} | {label} | {m['trials']} | {100 * m['success_rate']:.0f} % "
-              f"| {100 * m['false_confident_rate']:.0f} % | {100 * m['median_t_err_m']:.2f} "
-              f"| {m['median_ms']:.0f} |")
+              f"| {100 * m['false_confident_rate']:.0f} % | {error} | {m['median_ms']:.0f} |")
 PY
