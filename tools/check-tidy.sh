@@ -47,7 +47,10 @@ if [[ ${#compiled[@]} -eq 0 ]]; then
   echo "clang-tidy: no compiled C++ file changed since ${base:0:12}"
   exit 0
 fi
-headers=$(printf '%s\n' "${touched[@]}" | grep '\.h$' | sed 's/[.]/[.]/g' | paste -sd'|' || true)
+# The C API's header (engine/headset/include) is C99, not C++: the C++ rules do not hold for it
+# (its names are C's, its typedefs C's); headset_c_api_test compiles it as C with every warning.
+headers=$(printf '%s\n' "${touched[@]}" | grep '\.h$' | grep -v '^engine/headset/include/' |
+  sed 's/[.]/[.]/g' | paste -sd'|' || true)
 filter="^$root/(${headers:-NONE})\$"
 report=$(mktemp)
 trap 'rm -f "$report"' EXIT

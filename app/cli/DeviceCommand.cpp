@@ -53,7 +53,7 @@ QString askTerminal(const QString& question, bool secret) {
 QString devicePassword(const DeviceProfile& profile) {
   if (qEnvironmentVariableIsSet("PLUMB_DEVICE_PASSWORD"))
     return qEnvironmentVariable("PLUMB_DEVICE_PASSWORD");
-  const QString typed =
+  QString typed =
       askTerminal(QStringLiteral("Password for %1 on %2: ").arg(profile.user, profile.name), true);
   if (typed.isEmpty())
     throw DeviceError(DeviceError::Kind::Unauthorized,
@@ -127,7 +127,7 @@ int runDeviceAdd(const Arguments& args) {
 }
 
 int runDeviceRemove(const Arguments& args) {
-  const QString name = args.positional(0);
+  const QString& name = args.positional(0);
   if (!device::removeProfile(name))
     throw DeviceError(DeviceError::Kind::NotFound,
                       QStringLiteral("no device named '%1'").arg(name));
@@ -210,7 +210,7 @@ int runSessions(const Arguments& args) {
 
 int runPull(const Arguments& args) {
   const QString name = args.text("device");
-  const QString session = args.positional(0);
+  const QString& session = args.positional(0);
   Connection c = connect(name);
   const device::PullOutcome out = device::pullSession(*c.client, session, args.text("output"),
                                                       consoleProgress(args.isSet("quiet")));

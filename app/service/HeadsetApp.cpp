@@ -234,7 +234,7 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
                       request["walk"].is_boolean() && request["walk"].get<bool>();
     if (!request.is_object() || (!request.contains("workspace") && !walk))
       throw Error(ErrorCode::FileUnreadable, requestPath.string(),
-                  "a session request is JSON with a \"workspace\" number, or \"walk\": true");
+                  R"(a session request is JSON with a "workspace" number, or "walk": true)");
     json active;
     {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -21,7 +21,7 @@ Vec3d chooseOrigin(const std::vector<Vec3d>& vertices) {
   }
   if (lo.cwiseAbs().maxCoeff() < 1000.0 && hi.cwiseAbs().maxCoeff() < 1000.0) return Vec3d::Zero();
   const Vec3d centre = 0.5 * (lo + hi);
-  return Vec3d(std::round(centre.x()), std::round(centre.y()), std::round(centre.z()));
+  return {std::round(centre.x()), std::round(centre.y()), std::round(centre.z())};
 }
 
 }  // namespace
@@ -55,14 +55,15 @@ Model ModelBuilder::build(std::string path, std::string format) {
   model.format = std::move(format);
   model.origin = chooseOrigin(vertices_);
   model.mesh.vertices.reserve(vertices_.size());
-  for (const Vec3d& v : vertices_) model.mesh.vertices.push_back((v - model.origin).cast<float>());
+  for (const Vec3d& v : vertices_)
+    model.mesh.vertices.emplace_back((v - model.origin).cast<float>());
   model.mesh.triangles = std::move(triangles_);
   model.triangleElement = std::move(triangleElement_);
   model.elements = std::move(elements_);
   for (PendingSpace& pending : spaces_) {
     ModelSpace space = std::move(pending.space);
     for (const Vec3d& v : pending.vertices)
-      space.mesh.vertices.push_back((v - model.origin).cast<float>());
+      space.mesh.vertices.emplace_back((v - model.origin).cast<float>());
     for (std::size_t t = 0; t + 2 < pending.indices.size(); t += 3) {
       const std::uint32_t a = pending.indices[t], b = pending.indices[t + 1],
                           c = pending.indices[t + 2];

@@ -56,9 +56,10 @@ class DistanceField {
   std::vector<Cell> cells() const {
     std::vector<Cell> out;
     out.reserve(voxels_.size());
-    for (const auto& [key, v] : voxels_) {
-      if (v.weight <= 0) continue;
-      const auto part = [&](int shift) {
+    for (const auto& entry : voxels_) {
+      if (entry.second.weight <= 0) continue;
+      const std::uint64_t key = entry.first;
+      const auto part = [key](int shift) {
         return int(std::int64_t((key >> shift) & 0x1FFFFF) - kBias);
       };
       out.push_back({part(42), part(21), part(0)});

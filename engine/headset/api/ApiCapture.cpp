@@ -66,42 +66,42 @@ PlumbError plumbCaptureAddDepthFrame(PlumbCapture capture, const PlumbDepthFrame
   });
 }
 
-PlumbError plumbCaptureAddPoints(PlumbCapture capture, const float* points_xyz,
-                                 const float* viewpoints_xyz, size_t count) {
+PlumbError plumbCaptureAddPoints(PlumbCapture capture, const float* pointsXyz,
+                                 const float* viewpointsXyz, size_t count) {
   return guarded([&] {
     PlumbCaptureObject& c = captureOf(capture);
     if (count == 0) return;
-    require(points_xyz, "the points");
-    require(viewpoints_xyz, "the viewpoints");
+    require(pointsXyz, "the points");
+    require(viewpointsXyz, "the viewpoints");
     // Vec3f is three packed floats: the caller's arrays are read in place.
     static_assert(sizeof(plumb::Vec3f) == 3 * sizeof(float), "Vec3f is not packed");
     timed(c, [&] {
-      c.fusion.addPoints(reinterpret_cast<const plumb::Vec3f*>(points_xyz),
-                         reinterpret_cast<const plumb::Vec3f*>(viewpoints_xyz), count);
+      c.fusion.addPoints(reinterpret_cast<const plumb::Vec3f*>(pointsXyz),
+                         reinterpret_cast<const plumb::Vec3f*>(viewpointsXyz), count);
     });
   });
 }
 
-PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* vertices_xyz, size_t vertex_count,
-                               const uint32_t* triangles, size_t triangle_count,
-                               const float* path_xyz, size_t path_count) {
+PlumbError plumbCaptureAddMesh(PlumbCapture capture, const float* verticesXyz, size_t vertexCount,
+                               const uint32_t* triangles, size_t triangleCount,
+                               const float* pathXyz, size_t pathCount) {
   return guarded([&] {
     PlumbCaptureObject& c = captureOf(capture);
-    if (triangle_count == 0) return;
-    require(vertices_xyz, "the mesh's vertices");
+    if (triangleCount == 0) return;
+    require(verticesXyz, "the mesh's vertices");
     require(triangles, "the mesh's triangles");
-    if (path_count > 0) require(path_xyz, "the sensor's path");
+    if (pathCount > 0) require(pathXyz, "the sensor's path");
     plumb::MeshCapture mesh;
-    mesh.mesh.vertices.reserve(vertex_count);
-    for (std::size_t v = 0; v < vertex_count; ++v)
-      mesh.mesh.vertices.emplace_back(vertices_xyz[3 * v], vertices_xyz[3 * v + 1],
-                                      vertices_xyz[3 * v + 2]);
-    mesh.mesh.triangles.reserve(triangle_count);
-    for (std::size_t t = 0; t < triangle_count; ++t)
+    mesh.mesh.vertices.reserve(vertexCount);
+    for (std::size_t v = 0; v < vertexCount; ++v)
+      mesh.mesh.vertices.emplace_back(verticesXyz[3 * v], verticesXyz[3 * v + 1],
+                                      verticesXyz[3 * v + 2]);
+    mesh.mesh.triangles.reserve(triangleCount);
+    for (std::size_t t = 0; t < triangleCount; ++t)
       mesh.mesh.triangles.push_back({triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]});
-    for (std::size_t p = 0; p < path_count; ++p)
+    for (std::size_t p = 0; p < pathCount; ++p)
       mesh.path.push_back(
-          {0, plumb::Vec3d(path_xyz[3 * p], path_xyz[3 * p + 1], path_xyz[3 * p + 2])});
+          {0, plumb::Vec3d(pathXyz[3 * p], pathXyz[3 * p + 1], pathXyz[3 * p + 2])});
     timed(c, [&] { plumb::addMeshCapture(mesh, c.fusion); });
   });
 }

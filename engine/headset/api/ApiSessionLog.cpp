@@ -33,11 +33,11 @@ void plumbSessionLogRelease(PlumbSessionLog log) {
   delete log;
 }
 
-PlumbError plumbSessionLogAppendJson(PlumbSessionLog log, const char* json_object) {
+PlumbError plumbSessionLogAppendJson(PlumbSessionLog log, const char* jsonObject) {
   return guarded([&] {
     plumb::SessionLogWriter& writer = writerOf(log);
-    require(json_object, "the record");
-    nlohmann::json record = nlohmann::json::parse(json_object, nullptr, false);
+    require(jsonObject, "the record");
+    nlohmann::json record = nlohmann::json::parse(jsonObject, nullptr, false);
     if (record.is_discarded() || !record.is_object() || !record.contains("type") ||
         !record["type"].is_string())
       throw plumb::Error(plumb::ErrorCode::InvalidArgument, "",

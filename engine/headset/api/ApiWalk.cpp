@@ -120,16 +120,16 @@ PlumbError plumbWalkFinish(PlumbWalk walk, PlumbWalkSummary* summary) {
   });
 }
 
-PlumbError plumbWalkGetReviewPose(PlumbWalk walk, size_t frame, int32_t* has_pose,
-                                  double bim_from_world[16]) {
+PlumbError plumbWalkGetReviewPose(PlumbWalk walk, size_t frame, int32_t* hasPose,
+                                  double bimFromWorld[16]) {
   return guarded([&] {
     const plumb::WalkRegistration& r = finishedOf(walkOf(walk));
-    require(has_pose, "has_pose");
-    require(bim_from_world, "the pose");
+    require(hasPose, "has_pose");
+    require(bimFromWorld, "the pose");
     requireIndex(frame, r.odometry.timestamps.size(), "frame");
     const std::optional<Eigen::Matrix4d> pose = r.review(frame);
-    *has_pose = pose ? 1 : 0;
-    rowMajorFromMatrix(pose ? *pose : Eigen::Matrix4d::Identity(), bim_from_world);
+    *hasPose = pose ? 1 : 0;
+    rowMajorFromMatrix(pose ? *pose : Eigen::Matrix4d::Identity(), bimFromWorld);
   });
 }
 

@@ -76,7 +76,7 @@ void sampleTriangle(const Vec3f& a, const Vec3f& b, const Vec3f& c, std::size_t 
 
 std::string meshCaptureFile(const std::string& folder) {
   for (const char* name : {kMeshPlyName, kMeshObjName}) {
-    const std::string path = recording::joinPath(folder, name);
+    std::string path = recording::joinPath(folder, name);
     if (fileExists(path)) return path;
   }
   return {};

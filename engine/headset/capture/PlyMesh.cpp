@@ -92,7 +92,7 @@ Property propertyOf(const std::vector<std::string_view>& w, const std::string& l
   }
   const auto type = w.size() == 3 ? scalarNamed(w[1]) : std::nullopt;
   if (!type)
-    refuse(label, "a property is \"property TYPE NAME\" or \"property list COUNT TYPE NAME\"");
+    refuse(label, R"(a property is "property TYPE NAME" or "property list COUNT TYPE NAME")");
   p.type = *type;
   p.name = std::string(w[2]);
   return p;

@@ -35,19 +35,19 @@ struct WalkTracker::Trigger {
   bool kidnapped = false;
 };
 
-WalkTracker::WalkTracker(const RegistrationModel& model, const RegistrationOptions& options,
+WalkTracker::WalkTracker(const RegistrationModel& model, RegistrationOptions options,
                          const WalkTrackingOptions& walk, const FusionOptions& fusion,
                          std::vector<Eigen::Vector3f> lut, const Eigen::Matrix4d& rig2cam,
                          std::optional<double> frameIntervalS, FrameReader reread)
     : model_(model),
-      options_(options),
+      options_(std::move(options)),
       walk_(walk),
       fusion_(fusion),
       lut_(std::move(lut)),
-      rig2cam_(rig2cam),
       reread_(std::move(reread)),
       rooms_(model.pack()),
-      odometry_(walk.odometry, frameIntervalS) {
+      odometry_(walk_.odometry, frameIntervalS) {
+  rig2cam_ = rig2cam;  // Eigen's fixed-size matrices go by reference
   const std::size_t pixels = std::size_t(kLongThrowWidth) * kLongThrowHeight;
   if (lut_.size() != pixels)
     throw Error(ErrorCode::InvalidArgument, "",

@@ -30,7 +30,7 @@ class WalkTracker {
   /// interval when known (WalkOdometry); otherwise learnt from the frames as they come.
   /// `reread`: how to read a fed frame again; without it the tracker keeps the recent frames'
   /// depth images itself. The model must outlive the tracker.
-  WalkTracker(const RegistrationModel& model, const RegistrationOptions& options,
+  WalkTracker(const RegistrationModel& model, RegistrationOptions options,
               const WalkTrackingOptions& walk, const FusionOptions& fusion,
               std::vector<Eigen::Vector3f> lut, const Eigen::Matrix4d& rig2cam,
               std::optional<double> frameIntervalS = std::nullopt, FrameReader reread = {});
@@ -93,7 +93,7 @@ class WalkTracker {
   WalkTrackingOptions walk_;
   FusionOptions fusion_;
   std::vector<Eigen::Vector3f> lut_;
-  Eigen::Matrix4d rig2cam_;
+  Eigen::Matrix4d rig2cam_ = Eigen::Matrix4d::Identity();
   FrameReader reread_;
   RoomLocator rooms_;
   OdometryBuilder odometry_;

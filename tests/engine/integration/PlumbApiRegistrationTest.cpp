@@ -263,13 +263,7 @@ TEST(PlumbApi, AWalkFedFrameByFrameAnswersAsRegisterWalkDoes) {
   TempDir dir;
   const std::string packPath = dir.file("twins.plumbpack");
   writePackFile(prep.pack, packPath);
-  WalkOptions o;
-  o.route.minLengthM = 15;
-  o.route.minRooms = int(prep.pack.workspaces.size());
-  o.route.seed = 2;
-  o.drift.jumpsPer100M = 0;
-  o.asBuilt = false;
-  o.seed = 2;
+  const WalkOptions o = test::shortWalkOptions(int(prep.pack.workspaces.size()), 2);
   test::SimulatedWalk walk;
   test::simulate(model, prep.pack, o, walk);
   const RecordingReader reader(walk.folder());

@@ -42,6 +42,19 @@ inline WalkOptions labWalkOptions() {
   return o;
 }
 
+/// A short walk through every room of a small pack (`rooms`), on an as-designed site with no
+/// tracking jumps: the twin-room and frame-by-frame walk tests'.
+inline WalkOptions shortWalkOptions(int rooms, std::uint64_t seed) {
+  WalkOptions o;
+  o.route.minLengthM = 15;
+  o.route.minRooms = rooms;
+  o.route.seed = seed;
+  o.drift.jumpsPer100M = 0;
+  o.asBuilt = false;
+  o.seed = seed;
+  return o;
+}
+
 /// How far `pose` puts the head of frame `f` from where the truth has it.
 inline double headError(const Eigen::Matrix4d& pose, const WalkTruth& truth,
                         const WalkOdometry& odo, std::size_t f) {

@@ -83,14 +83,8 @@ TEST(WalkRegistration, NamesTheTwinRoomTheWearerWalkedInto) {
   const RegistrationOptions base;
   const RegistrationModel engine(pack, base);
   ASSERT_EQ(engine.twins().size(), 1u) << "the two rooms are not twins of the pack";
-  WalkOptions o;
-  o.route.minLengthM = 15;
-  o.route.minRooms = int(pack.workspaces.size());
-  o.route.seed = 2;
+  WalkOptions o = test::shortWalkOptions(int(pack.workspaces.size()), 2);
   o.drift.driftPercent = 1.0;
-  o.drift.jumpsPer100M = 0;
-  o.asBuilt = false;
-  o.seed = 2;
   SimulatedWalk walk;
   simulate(model, pack, o, walk);
   const RecordingReader reader(walk.folder());
@@ -116,13 +110,7 @@ TEST(WalkRegistration, FedFrameByFrameAsTheHeadsetWalksItRegistersAsTheRecording
   // tracker keeps the recent frames itself and learns the rate as the frames come.
   const Model model = test::twinRoomsThroughADoorModel();
   const SitePreparation prep = prepareSite(model, PackParameters{});
-  WalkOptions o;
-  o.route.minLengthM = 15;
-  o.route.minRooms = int(prep.pack.workspaces.size());
-  o.route.seed = 3;
-  o.drift.jumpsPer100M = 0;
-  o.asBuilt = false;
-  o.seed = 3;
+  const WalkOptions o = test::shortWalkOptions(int(prep.pack.workspaces.size()), 3);
   SimulatedWalk walk;
   simulate(model, prep.pack, o, walk);
   const RecordingReader reader(walk.folder());
