@@ -92,6 +92,7 @@ int runRegisterCommand(const Arguments& args) {
   readEngineOptions(args, request.options, request.fusion);
   readExpectedPose(args, request.options);
   request.recordToLog = args.isSet("record");
+  request.walkAsWalked = args.isSet("as-walked");
   if (args.isSet("walk")) return runRegisterWalkCommand(args, request);
   const RegisterOutcome outcome = runRegister(request, consoleProgress(args.isSet("quiet")));
   for (const std::string& w : outcome.recordingWarnings)
@@ -119,6 +120,10 @@ Command registerCommand() {
           flag({"single"},
                "With --walk: the baseline, one registration at the start and then tracking "
                "alone."),
+          flag({"as-walked"},
+               "With --walk: feed the frames one by one as the headset does (the engine keeps "
+               "the last seconds' images and learns the frame rate), instead of reading each "
+               "window again from the recording."),
           quietFlag()} +
           expectedPoseOptions() + engineOptions()};
   return {spec, runRegisterCommand};

@@ -29,6 +29,9 @@ struct RegisterRequest {
   int threads = 0;  ///< 0: all cores.
   /// Append the attempt to the session's log (plumb-session.log), as the headset app does.
   bool recordToLog = false;
+  /// A walk fed frame by frame as a headset feeds it (WalkTracker keeping the recent frames,
+  /// the frame rate learnt as it comes) instead of windows read again from the recording.
+  bool walkAsWalked = false;
   /// Keep the recording in the outcome (for a timeline); by default it is dropped once fused,
   /// as the headset does.
   bool keepRecording = false;

@@ -12,6 +12,7 @@
 #include "core/RegistrationBench.h"
 #include "headset/common/Error.h"
 #include "headset/pack/PackReader.h"
+#include "headset/registration/WalkTracker.h"
 #include "headset/session/RegistrationRecords.h"
 #include "headset/session/SessionLog.h"
 
@@ -190,6 +191,25 @@ WalkAccuracy walkAccuracy(const WalkRegistration& walk, const WalkTruthPoses& tr
   return out;
 }
 
+namespace {
+
+/// The walk `reader` holds, fed frame by frame as the headset walks it: each frame's images
+/// read once, in order, and kept by the tracker while a window may reach them.
+WalkRegistration registerAsWalked(const RecordingReader& reader, const RegistrationModel& model,
+                                  const RegistrationOptions& options,
+                                  const WalkTrackingOptions& walk, const FusionOptions& fusion,
+                                  const Progress& progress) {
+  WalkTracker tracker(model, options, walk, fusion, reader.lut(), reader.rig2cam());
+  const std::size_t n = reader.frameCount();
+  for (std::size_t f = 0; f < n; ++f) {
+    progress.update("registering the walk", double(f) / double(n));
+    tracker.addFrame(reader.frame(f));
+  }
+  return tracker.finish();
+}
+
+}  // namespace
+
 RegisterWalkOutcome runRegisterWalk(const RegisterRequest& request, const WalkTrackingOptions& walk,
                                     const Progress& progress) {
   const std::shared_ptr<void> threads = limitThreads(request.threads);
@@ -201,7 +221,9 @@ RegisterWalkOutcome runRegisterWalk(const RegisterRequest& request, const WalkTr
   const RegistrationModel model(pack, options, &file);
   const RecordingReader recording(request.sessionFolder.toStdString());
   RegisterWalkOutcome out;
-  out.walk = registerWalk(recording, model, options, walk, request.fusion, progress);
+  out.walk = request.walkAsWalked
+                 ? registerAsWalked(recording, model, options, walk, request.fusion, progress)
+                 : registerWalk(recording, model, options, walk, request.fusion, progress);
   out.summary = walkJson(out.walk);
   if (request.recordToLog) recordWalkRegistrations(request.sessionFolder, out.walk);
   out.rooms = std::make_shared<const RoomLocator>(pack);
