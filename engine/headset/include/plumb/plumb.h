@@ -9,9 +9,10 @@
  * engine never aborts and never writes to stdout or stderr.
  *
  * Threading: a pack is read-only once open; any number of threads may register against it at
- * once, and it must outlive every capture result and walk made with it. Any other handle is
- * used by one thread at a time. Registration runs its stages on the engine's worker threads
- * (plumbSetWorkerThreads limits them). Error messages are kept per thread.
+ * once, and it must outlive every walk made with it (captures and results do not refer to it).
+ * Any other handle is used by one thread at a time. Registration runs its stages on the
+ * engine's worker threads (plumbSetWorkerThreads limits them). Error messages are kept per
+ * thread.
  *
  * Conventions: metres; a pose is a 4 x 4 matrix of 16 doubles in row-major order (m[4 * row +
  * col]) mapping column vectors, translation in the last column. The headset's world frame is
