@@ -104,6 +104,7 @@ void ScanFusion::anchorVoxels(double headingDeg, const Vec3d& position) {
 }
 
 void ScanFusion::addPoints(const Vec3f* points, const Vec3f* viewpoints, std::size_t count) {
+  if (count == 0) return;
   // The view's gaze: the mean of its sight lines, levelled.
   Vec3f gaze = Vec3f::Zero();
   for (std::size_t i = 0; i < count; ++i) {
@@ -112,7 +113,6 @@ void ScanFusion::addPoints(const Vec3f* points, const Vec3f* viewpoints, std::si
     if (range >= options_.minRangeM && range <= options_.maxRangeM) gaze += sight / range;
   }
   gaze.y() = 0;
-  if (count == 0) return;
   // Seen all round (a whole room's mesh) or straight down, the view has no heading of its own:
   // any anchors the voxels.
   const double gazeDeg = gaze.squaredNorm() > 1e-12f ? headingOf(gaze) : 0.0;
