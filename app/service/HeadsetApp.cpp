@@ -54,6 +54,19 @@ std::string fileStamp(const fs::path& path) {
          std::to_string(st.st_mtim.tv_nsec);
 }
 
+/// The request's number `key` (`fallback` when absent), within [low, high]; otherwise an error
+/// naming the request and the field.
+double requestNumber(const json& request, const char* key, double fallback, double low, double high,
+                     const fs::path& requestPath) {
+  if (!request.contains(key)) return fallback;
+  const json& value = request[key];
+  if (!value.is_number() || value.get<double>() < low || value.get<double>() > high)
+    throw Error(ErrorCode::FileUnreadable, requestPath.string(),
+                std::string("\"") + key + "\" is a number from " + std::to_string((long long)low) +
+                    " to " + std::to_string((long long)high));
+  return value.get<double>();
+}
+
 std::string sessionStamp() {
   return utcNowFormatted("%Y-%m-%d-%H%M%S");
 }
@@ -254,12 +267,16 @@ void HeadsetApp::recordSession(const fs::path& requestPath) {
     simulate.packPath = packPath;
     simulate.deviationsPath = config_.deviationsPath;
     simulate.outputFolder = QString::fromStdString(work.string());
-    simulate.options.workspace = request.value("workspace", 0);
-    simulate.options.seed = request.value("seed", std::uint64_t(1));
+    simulate.options.workspace = int(requestNumber(request, "workspace", 0, 0, 1e6, requestPath));
+    simulate.options.seed = std::uint64_t(requestNumber(request, "seed", 1, 0, 1e15, requestPath));
     fs::create_directories(work);
-    if (walk)
-      recordWalk(request, pack.get(), simulate, outcome);
-    else
+    if (walk) {
+      simulate.walkOptions.route.minLengthM =
+          requestNumber(request, "walkLength", 20, 5, 1000, requestPath);
+      simulate.walkOptions.route.minRooms =
+          int(requestNumber(request, "walkRooms", 2, 1, 1000, requestPath));
+      recordWalk(pack.get(), simulate, outcome);
+    } else
       recordSweep(pack.get(), simulate, outcome);
 
     writeSessionManifest(work.string(), name, std::string("Plumb ") + PLUMB_VERSION_STRING);
@@ -292,14 +309,11 @@ void HeadsetApp::recordSweep(PlumbPack pack, const SimulateRequest& simulate, js
   outcome["workspace"] = info.workspace;
 }
 
-void HeadsetApp::recordWalk(const json& request, PlumbPack pack, SimulateRequest simulate,
-                            json& outcome) {
+void HeadsetApp::recordWalk(PlumbPack pack, SimulateRequest simulate, json& outcome) {
   simulate.walk = true;
   WalkOptions& w = simulate.walkOptions;
   w.seed = simulate.options.seed;
   w.route.seed = simulate.options.seed;
-  w.route.minLengthM = request.value("walkLength", 20.0);
-  w.route.minRooms = request.value("walkRooms", 2);
   setEngineState("walking");
   runSimulate(simulate, Progress{});  // the walk's frames written to the recording folder
   // As on the device: each frame to the engine as it comes, the pose it gives shown at once

@@ -70,10 +70,10 @@ class HeadsetApp {
   std::string followCapture(const Recording& recording, PlumbCapture capture);
   /// A sweep in the request's room, fused as it comes, registered and logged.
   void recordSweep(PlumbPack pack, const SimulateRequest& simulate, nlohmann::json& outcome);
-  /// A walk ("walk": true, "walkLength" metres, "walkRooms"), registered frame by frame as it
-  /// is walked, the live pose in status.json, every registration logged.
-  void recordWalk(const nlohmann::json& request, PlumbPack pack, SimulateRequest simulate,
-                  nlohmann::json& outcome);
+  /// A walk ("walk": true, "walkLength" metres, "walkRooms" in `simulate`'s walk options),
+  /// registered frame by frame as it is walked, the live pose in status.json, every
+  /// registration logged.
+  void recordWalk(PlumbPack pack, SimulateRequest simulate, nlohmann::json& outcome);
   void setEngineState(const std::string& state);
   /// status.json's engine record, written at once.
   void setEngine(nlohmann::json engine);

@@ -326,6 +326,22 @@ TEST_F(DeviceLink, AScriptedWalkIsRegisteredAsItIsWalked) {
     walkRecords += record.value("type", "") == "walk registration" ? 1 : 0;
   EXPECT_EQ(walkRecords, w.value("registrations").toInt());
   EXPECT_TRUE(fs::exists(session / "truth.json"));
+
+  // A request whose walk length is not a number is refused, naming the field.
+  direct.uploadBytes(QString::fromLatin1(plumb::device::kRequestsFolder), "bad-walk.json",
+                     R"({"walk": true, "walkLength": "far"})");
+  for (int k = 0; k < 200; ++k) {
+    const QJsonObject last = plumb::device::headsetStatus(direct).value("lastSession").toObject();
+    if (last.value("request").toString() == "bad-walk.json") {
+      EXPECT_FALSE(last.value("recorded").toBool());
+      EXPECT_NE(last.value("error").toString().toStdString().find("\"walkLength\" is a number"),
+                std::string::npos)
+          << last.value("error").toString().toStdString();
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ADD_FAILURE() << "the bad request was never answered";
 }
 
 TEST_F(DeviceLink, CutTransfersNeverLeaveACorruptPackActive) {
