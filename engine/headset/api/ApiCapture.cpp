@@ -56,10 +56,10 @@ PlumbError plumbCaptureAddDepthFrame(PlumbCapture capture, const PlumbDepthFrame
     if (!c.hasCamera)
       throw plumb::Error(plumb::ErrorCode::InvalidArgument, "",
                          "a capture made without a depth camera takes points, not depth frames");
-    if (c.fusion.coverage().framesUsed > 0 && frame->timestamp <= c.lastTimestamp)
+    if (c.lastTimestamp && frame->timestamp <= *c.lastTimestamp)
       throw plumb::Error(plumb::ErrorCode::InvalidArgument, "",
                          "the frame at " + std::to_string(frame->timestamp) +
-                             " is not after the last (" + std::to_string(c.lastTimestamp) + ")");
+                             " is not after the last (" + std::to_string(*c.lastTimestamp) + ")");
     const plumb::DepthFrame depth = plumb::api::depthFrameOf(*frame);
     timed(c, [&] { c.fusion.addFrame(depth, c.lut, c.rig2cam); });
     c.lastTimestamp = frame->timestamp;

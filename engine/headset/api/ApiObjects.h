@@ -30,7 +30,7 @@ struct PlumbCaptureObject {
   std::vector<Eigen::Vector3f> lut;
   Eigen::Matrix4d rig2cam = Eigen::Matrix4d::Identity();
   plumb::ScanFusion fusion;
-  std::uint64_t lastTimestamp = 0;
+  std::optional<std::uint64_t> lastTimestamp;  ///< The last depth frame's, once one came.
   double fuseSeconds = 0;
   plumb::WorkTally fuseWork;
   std::string guidance;  ///< The last plumbCaptureGetGuidance's.

@@ -98,13 +98,17 @@ void OdometryBuilder::add(std::uint64_t timestamp, const Eigen::Matrix4d& rig2wo
   out_.walkedM.push_back(out_.walkedM.back() + (out_.heads[f] - out_.heads[f - 1]).norm());
 }
 
-WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options) {
-  const std::size_t n = reader.frameCount();
+double medianFrameInterval(const RecordingReader& reader) {
   std::vector<std::uint64_t> timestamps;
-  timestamps.reserve(n);
-  for (std::size_t f = 0; f < n; ++f) timestamps.push_back(reader.timestamp(f));
-  OdometryBuilder builder(options, medianFrameInterval(timestamps));
-  for (std::size_t f = 0; f < n; ++f) builder.add(reader.timestamp(f), reader.rig2world(f));
+  timestamps.reserve(reader.frameCount());
+  for (std::size_t f = 0; f < reader.frameCount(); ++f) timestamps.push_back(reader.timestamp(f));
+  return medianFrameInterval(timestamps);
+}
+
+WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options) {
+  OdometryBuilder builder(options, medianFrameInterval(reader));
+  for (std::size_t f = 0; f < reader.frameCount(); ++f)
+    builder.add(reader.timestamp(f), reader.rig2world(f));
   return builder.take();
 }
 

@@ -71,6 +71,8 @@ class OdometryBuilder {
 
 /// The median interval between `timestamps` (FILETIME), seconds; 0.2 with fewer than two.
 double medianFrameInterval(const std::vector<std::uint64_t>& timestamps);
+/// The same over a recording's frames (their timestamps alone, no image read).
+double medianFrameInterval(const RecordingReader& reader);
 
 WalkOdometry walkOdometry(const RecordingReader& reader, const OdometryOptions& options = {});
 

@@ -35,13 +35,10 @@ WalkRegistration registerWalk(const RecordingReader& reader, const RegistrationM
                               const FusionOptions& fusion, const Progress& progress) {
   const std::size_t n = reader.frameCount();
   if (n == 0) return {};
-  std::vector<std::uint64_t> timestamps;
-  timestamps.reserve(n);
-  for (std::size_t f = 0; f < n; ++f) timestamps.push_back(reader.timestamp(f));
   // The recording is there to read again: the tracker reads a window's frames when it fuses
   // them, and knows the recording's frame rate from the start.
   WalkTracker tracker(model, options, walk, fusion, reader.lut(), reader.rig2cam(),
-                      medianFrameInterval(timestamps),
+                      medianFrameInterval(reader),
                       [&reader](std::size_t f) { return reader.frame(f); });
   for (std::size_t f = 0; f < n; ++f) {
     progress.update("registering the walk", double(f) / double(n));
